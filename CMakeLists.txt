@@ -1,0 +1,99 @@
+cmake_minimum_required(VERSION 3.20)
+# CXX must be enabled before any find_package: the multiarch library folder
+# is only searched once a language is on (see shared/setup-notes.md).
+project(objsearch VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OBJSEARCH_BUILD_PYTHON "Build the pybind11 extension objsearch._core" OFF)
+option(OBJSEARCH_BUILD_TESTS "Build the Catch2 tests" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+configure_file(cmake/version.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/objsearch/version.hpp @ONLY)
+
+# Sources are listed, never globbed.
+add_library(objsearch STATIC
+  cpp/error.cpp
+  cpp/search/termination.cpp
+  cpp/problem/problem.cpp
+  cpp/problem/json.cpp
+  cpp/problem/validate.cpp
+  cpp/problem/compiled.cpp
+  cpp/problem/evaluate.cpp
+  cpp/problem/plan.cpp
+  cpp/planners/registry.cpp
+  cpp/planners/dogar/single_keyplace.cpp
+  cpp/planners/dogar/random.cpp
+  cpp/planners/dogar/greedy.cpp
+  cpp/planners/dogar/astar.cpp
+  cpp/planners/dogar/connected_components.cpp
+  cpp/planners/exact/exact.cpp
+  cpp/generators/random_structured.cpp
+  cpp/generators/tabletop.cpp
+)
+add_library(objsearch::objsearch ALIAS objsearch)
+set_target_properties(objsearch PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(objsearch PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(objsearch
+  PUBLIC Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(objsearch PRIVATE -Wall -Wextra)
+
+# ---- install and export: find_package(objsearch) from an install ----------
+set(OBJSEARCH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/objsearch)
+install(TARGETS objsearch EXPORT objsearchTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/objsearch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/objsearch/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/objsearch)
+install(EXPORT objsearchTargets NAMESPACE objsearch::
+  DESTINATION ${OBJSEARCH_CMAKE_DIR})
+configure_package_config_file(cmake/objsearchConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/objsearchConfig.cmake
+  INSTALL_DESTINATION ${OBJSEARCH_CMAKE_DIR})
+write_basic_package_version_file(
+  ${CMAKE_CURRENT_BINARY_DIR}/objsearchConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/objsearchConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/objsearchConfigVersion.cmake
+  DESTINATION ${OBJSEARCH_CMAKE_DIR})
+# ... and from the build tree (objsearch_DIR=<build dir>).
+export(EXPORT objsearchTargets NAMESPACE objsearch::
+  FILE ${CMAKE_CURRENT_BINARY_DIR}/objsearchTargets.cmake)
+
+# ---- Python extension ------------------------------------------------------
+if(OBJSEARCH_BUILD_PYTHON)
+  find_package(Python 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(_core
+    bindings/module.cpp
+    bindings/problem.cpp
+    bindings/planners.cpp
+    bindings/generators.cpp)
+  target_link_libraries(_core PRIVATE objsearch)
+  target_compile_definitions(_core PRIVATE OBJSEARCH_VERSION_STRING="${PROJECT_VERSION}")
+  install(TARGETS _core DESTINATION objsearch)
+endif()
+
+# ---- tests -----------------------------------------------------------------
+if(OBJSEARCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+endif()

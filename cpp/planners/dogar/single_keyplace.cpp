@@ -1,0 +1,159 @@
+#include "objsearch/planners/dogar/single_keyplace.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "objsearch/error.hpp"
+#include "objsearch/planners/planner.hpp"
+
+namespace objsearch::dogar {
+
+double SubProblem::pick_time(int o, Mask removed) const {
+  for (const LocalGrasp& g : grasps[o])
+    if ((g.blocked_by & ~removed) == 0) return g.time;
+  return -1.0;
+}
+
+bool SubProblem::revealed(int group, Mask removed) const {
+  for (Mask v : groups[group].views)
+    if ((v & ~removed) == 0) return true;
+  return false;
+}
+
+double SubProblem::revealed_weight(Mask removed) const {
+  double w = 0.0;
+  for (int g = 0; g < static_cast<int>(groups.size()); ++g)
+    if (revealed(g, removed)) w += groups[g].weight;
+  return w;
+}
+
+double SubProblem::gain(int o, Mask removed) const {
+  double w = 0.0;
+  for (int g : groups_of[o])
+    if (!revealed(g, removed) && revealed(g, removed | bit(o))) w += groups[g].weight;
+  return w;
+}
+
+Mask SubProblem::relevant(Mask removed) const {
+  Mask need = 0;
+  for (int g = 0; g < static_cast<int>(groups.size()); ++g)
+    if (!revealed(g, removed)) need |= groups[g].objects;
+  need &= ~removed;
+  for (Mask frontier = need; frontier;) {
+    Mask more = 0;
+    for (Mask b = frontier; b; b &= b - 1) {
+      int o = __builtin_ctzll(b);
+      for (const LocalGrasp& g : grasps[o]) more |= g.blocked_by;
+    }
+    more &= ~removed & ~need;
+    need |= more;
+    frontier = more;
+  }
+  return need;
+}
+
+void require_single_keyplace(const Problem& problem, const std::string& planner) {
+  if (problem.single_keyplace()) return;
+  std::string multi;
+  for (const PlannerInfo& info : planner_list())
+    if (!info.single_keyplace_only) multi += (multi.empty() ? "" : ", ") + info.name;
+  throw Error("planner '" + planner + "' takes problems with one key-place (Dogar et al.'s setting); '" +
+              problem.name + "' has " + std::to_string(problem.keyplaces.size()) +
+              " key-places: use one of " + multi);
+}
+
+namespace {
+
+/// Builds the sub-problem of the given global objects and groups.
+SubProblem make_sub(const CompiledProblem& cp, const std::vector<int>& objects,
+                    const std::vector<int>& groups, const std::string& planner) {
+  if (objects.size() > 64)
+    throw Error("planner '" + planner + "': " + std::to_string(objects.size()) +
+                " interacting objects; it searches at most 64 at once");
+  SubProblem sp;
+  sp.objects = objects;
+  std::vector<int> local(cp.num_objects, -1);
+  for (std::size_t i = 0; i < objects.size(); ++i) local[objects[i]] = static_cast<int>(i);
+  auto to_mask = [&](const Bitset& b) {
+    Mask m = 0;
+    b.for_each([&](int o) { m |= bit(local[o]); });
+    return m;
+  };
+  for (int o : objects) {
+    std::vector<LocalGrasp> gs;
+    for (const CompiledGrasp& g : cp.objects[o].grasps) gs.push_back({g.time, to_mask(g.blocked_by)});
+    sp.grasps.push_back(std::move(gs));
+    sp.min_time.push_back(cp.objects[o].min_time);
+  }
+  sp.groups_of.resize(objects.size());
+  for (int g : groups) {
+    LocalGroup lg;
+    lg.weight = cp.groups[g].weight;
+    for (const GroupView& v : cp.groups[g].views) {
+      Mask m = to_mask(v.occluders);
+      lg.views.push_back(m);
+      lg.objects |= m;
+    }
+    for (Mask b = lg.objects; b; b &= b - 1) sp.groups_of[__builtin_ctzll(b)].push_back(static_cast<int>(sp.groups.size()));
+    sp.weight += lg.weight;
+    sp.groups.push_back(std::move(lg));
+  }
+  return sp;
+}
+
+}  // namespace
+
+SubProblem whole_problem(const CompiledProblem& cp, const std::string& planner) {
+  std::vector<int> objects(cp.num_objects), groups(cp.groups.size());
+  std::iota(objects.begin(), objects.end(), 0);
+  std::iota(groups.begin(), groups.end(), 0);
+  return make_sub(cp, objects, groups, planner);
+}
+
+std::vector<SubProblem> connected_components(const CompiledProblem& cp, const std::string& planner) {
+  const int n = cp.num_objects;
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  auto unite = [&](int a, int b) { parent[find(a)] = find(b); };
+  for (int o = 0; o < n; ++o)
+    for (const CompiledGrasp& g : cp.objects[o].grasps) g.blocked_by.for_each([&](int b) { unite(o, b); });
+  for (const CellGroup& g : cp.groups) {
+    int first = -1;
+    for (const GroupView& v : g.views)
+      v.occluders.for_each([&](int o) {
+        if (first < 0) first = o;
+        else unite(first, o);
+      });
+  }
+  // Components in order of their smallest object; groups go to the
+  // component of their occluders (every group has one: none is revealed at
+  // the start, and the only key-place is the start).
+  std::vector<int> comp_of_root(n, -1);
+  std::vector<std::vector<int>> objs, grps;
+  for (int o = 0; o < n; ++o) {
+    int r = find(o);
+    if (comp_of_root[r] < 0) {
+      comp_of_root[r] = static_cast<int>(objs.size());
+      objs.emplace_back();
+      grps.emplace_back();
+    }
+    objs[comp_of_root[r]].push_back(o);
+  }
+  for (int g = 0; g < static_cast<int>(cp.groups.size()); ++g) {
+    int any = -1;
+    for (const GroupView& v : cp.groups[g].views)
+      v.occluders.for_each([&](int o) { any = o; });
+    if (any < 0) throw Error("planner '" + planner + "': a cell group has a view without occluders");
+    grps[comp_of_root[find(any)]].push_back(g);
+  }
+  std::vector<SubProblem> out;
+  for (std::size_t c = 0; c < objs.size(); ++c)
+    if (!grps[c].empty()) out.push_back(make_sub(cp, objs[c], grps[c], planner));
+  return out;
+}
+
+}  // namespace objsearch::dogar

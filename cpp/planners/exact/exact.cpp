@@ -1,0 +1,197 @@
+#include "objsearch/planners/exact/exact.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "objsearch/error.hpp"
+
+namespace objsearch::exact {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Memo {
+  double cost_to_go;
+  int action;  ///< >= 0: pick object; < 0: visit key-place -(action + 1); n/a at the goal
+};
+
+class Solver {
+ public:
+  Solver(const Problem& p, const ExactSettings& s, const Termination& t)
+      : p_(p), settings_(s), term_(t), n_(static_cast<int>(p.objects.size())),
+        words_((p.cells.size() + 63) / 64) {}
+
+  struct State {
+    int at;
+    std::uint32_t removed;
+    std::vector<std::uint64_t> revealed;
+  };
+
+  State start() {
+    State s{p_.start, 0, std::vector<std::uint64_t>(words_, 0)};
+    reveal(s);
+    return s;
+  }
+
+  /// Reveals what the robot sees at s.at; returns the weight revealed.
+  double reveal(State& s) const {
+    double w = 0.0;
+    for (std::size_t c = 0; c < p_.cells.size(); ++c) {
+      if (s.revealed[c >> 6] >> (c & 63) & 1) continue;
+      for (const View& v : p_.cells[c].views) {
+        if (v.keyplace != s.at) continue;
+        bool free = std::all_of(v.occluders.begin(), v.occluders.end(),
+                                [&](int o) { return s.removed >> o & 1; });
+        if (free) {
+          s.revealed[c >> 6] |= std::uint64_t{1} << (c & 63);
+          w += p_.cells[c].weight;
+          break;
+        }
+      }
+    }
+    return w;
+  }
+
+  double unrevealed(const State& s) const {
+    double w = 0.0;
+    for (std::size_t c = 0; c < p_.cells.size(); ++c)
+      if (!(s.revealed[c >> 6] >> (c & 63) & 1)) w += p_.cells[c].weight;
+    return w;
+  }
+
+  bool complete(const State& s) const {
+    for (std::size_t c = 0; c < p_.cells.size(); ++c)
+      if (!(s.revealed[c >> 6] >> (c & 63) & 1)) return false;
+    return true;
+  }
+
+  double pick_time(int o, std::uint32_t removed) const {
+    double best = -1.0;
+    for (const Grasp& g : p_.objects[o].grasps)
+      if (std::all_of(g.blocked_by.begin(), g.blocked_by.end(), [&](int b) { return removed >> b & 1; }))
+        if (best < 0 || g.time < best) best = g.time;
+    return best;
+  }
+
+  std::string key(const State& s) const {
+    std::string k(sizeof(int) + sizeof(std::uint32_t) + words_ * 8, '\0');
+    std::memcpy(&k[0], &s.at, sizeof(int));
+    std::memcpy(&k[sizeof(int)], &s.removed, sizeof(std::uint32_t));
+    if (words_) std::memcpy(&k[sizeof(int) + sizeof(std::uint32_t)], s.revealed.data(), words_ * 8);
+    return k;
+  }
+
+  /// Minimum cost from s to completion; the step costs use the unrevealed
+  /// weight at the start of each step, exactly as problem-format.md defines.
+  double solve(const State& s) {
+    if (complete(s)) return 0.0;
+    std::string k = key(s);
+    if (auto it = memo_.find(k); it != memo_.end()) return it->second.cost_to_go;
+    if (memo_.size() >= settings_.max_states) throw StopReason::memory;
+    StopReason stop = term_.check(static_cast<long long>(memo_.size()), 0);
+    if (stop != StopReason::none) throw stop;
+    const double w = unrevealed(s);
+    Memo best{kInf, 0};
+    // Visit: drive to k and reveal something by arriving.
+    for (int kp = 0; kp < static_cast<int>(p_.keyplaces.size()); ++kp) {
+      if (kp == s.at) continue;
+      State t = s;
+      t.at = kp;
+      if (reveal(t) <= 0.0) continue;
+      double c = w * p_.travel_time[s.at][kp] + solve(t);
+      if (c < best.cost_to_go) best = Memo{c, -(kp + 1)};
+    }
+    // Pick: drive to the object's key-place when elsewhere, then pick it.
+    for (int o = 0; o < n_; ++o) {
+      if (s.removed >> o & 1) continue;
+      double tp = pick_time(o, s.removed);
+      if (tp < 0) continue;
+      State t = s;
+      double c = 0.0;
+      if (p_.objects[o].keyplace != s.at) {
+        c += w * p_.travel_time[s.at][p_.objects[o].keyplace];
+        t.at = p_.objects[o].keyplace;
+        reveal(t);
+      }
+      c += unrevealed(t) * tp;
+      t.removed |= std::uint32_t{1} << o;
+      reveal(t);
+      c += solve(t);
+      if (c < best.cost_to_go) best = Memo{c, o};
+    }
+    memo_[k] = best;
+    return best.cost_to_go;
+  }
+
+  std::vector<Step> extract(State s) {
+    std::vector<Step> steps;
+    while (!complete(s)) {
+      const Memo& m = memo_.at(key(s));
+      if (m.action < 0) {
+        int kp = -m.action - 1;
+        steps.push_back(Step::move(kp));
+        s.at = kp;
+        reveal(s);
+      } else {
+        int o = m.action;
+        if (p_.objects[o].keyplace != s.at) {
+          steps.push_back(Step::move(p_.objects[o].keyplace));
+          s.at = p_.objects[o].keyplace;
+          reveal(s);
+        }
+        steps.push_back(Step::pick(o));
+        s.removed |= std::uint32_t{1} << o;
+        reveal(s);
+      }
+    }
+    return steps;
+  }
+
+  std::size_t states() const { return memo_.size(); }
+
+ private:
+  const Problem& p_;
+  ExactSettings settings_;
+  const Termination& term_;
+  int n_;
+  std::size_t words_;
+  std::unordered_map<std::string, Memo> memo_;
+};
+
+}  // namespace
+
+Plan solve(const Problem& problem, const ExactSettings& settings, const Termination& termination) {
+  if (static_cast<int>(problem.objects.size()) > kMaxObjects ||
+      static_cast<int>(problem.keyplaces.size()) > kMaxKeyplaces)
+    throw Error("planner 'exact': '" + problem.name + "' has " + std::to_string(problem.objects.size()) +
+                " objects and " + std::to_string(problem.keyplaces.size()) + " key-places; exact solves at most " +
+                std::to_string(kMaxObjects) + " objects and " + std::to_string(kMaxKeyplaces) +
+                " key-places (its state space grows as 2^objects x key-places x revealed sets)");
+  Solver solver(problem, settings, termination);
+  Plan plan;
+  Solver::State s = solver.start();
+  try {
+    plan.cost = solver.solve(s);
+  } catch (StopReason stop) {
+    plan.status = stop == StopReason::memory      ? Status::out_of_memory
+                  : stop == StopReason::cancelled ? Status::cancelled
+                                                  : Status::timeout;
+    plan.message = stop == StopReason::memory
+                       ? "exact: state budget of " + std::to_string(settings.max_states) + " states exhausted"
+                       : std::string("exact: stopped by ") + to_string(stop);
+    plan.cost = 0.0;
+    plan.stats.expanded = static_cast<long long>(solver.states());
+    return plan;
+  }
+  plan.steps = solver.extract(s);
+  plan.status = Status::optimal;
+  plan.stats.expanded = static_cast<long long>(solver.states());
+  plan.stats.lower_bound = plan.cost;
+  return plan;
+}
+
+}  // namespace objsearch::exact

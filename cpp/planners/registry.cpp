@@ -1,0 +1,130 @@
+#include <cmath>
+#include <set>
+
+#include "objsearch/error.hpp"
+#include "objsearch/planners/dogar/astar.hpp"
+#include "objsearch/planners/dogar/connected_components.hpp"
+#include "objsearch/planners/dogar/greedy.hpp"
+#include "objsearch/planners/dogar/random.hpp"
+#include "objsearch/planners/exact/exact.hpp"
+#include "objsearch/planners/planner.hpp"
+#include "objsearch/problem/compiled.hpp"
+#include "objsearch/problem/evaluate.hpp"
+
+namespace objsearch {
+
+const std::vector<PlannerInfo>& planner_list() {
+  static const std::vector<PlannerInfo> list = {
+      {"random", "Dogar et al.'s baseline: a seeded random accessible object at each step", true, false,
+       {{"seed", "0", "random seed (non-negative integer)"}}},
+      {"greedy", "Dogar et al. Sec. 3: largest utility V/T first (Definition 5)", true, false, {}},
+      {"astar", "Dogar et al. Sec. 4: A* over removed sets; optimal", true, true,
+       {{"heuristic", "smith", "'smith' (tighter, consistent) or 'dogar' (Sec. 4.2)"},
+        {"prune_irrelevant", "1", "1: never pick objects that hide and block nothing still needed"},
+        {"weight", "1", "heuristic weight; > 1 gives weighted A* (bounded suboptimal)"}}},
+      {"connected-components",
+       "Dogar et al. Sec. 5, Algorithm 1: A* per connected component, merged by collective utility", true,
+       false,
+       {{"heuristic", "smith", "heuristic of each component's A*"},
+        {"prune_irrelevant", "1", "as for astar"}}},
+      {"exact",
+       "exhaustive memoised search for any problem (every key-place); at most 20 objects and 16 key-places",
+       false, true, {{"max_states", "4000000", "state budget; past it the status is out_of_memory"}}},
+  };
+  return list;
+}
+
+namespace {
+
+const PlannerInfo& find_planner(const std::string& name) {
+  for (const PlannerInfo& info : planner_list())
+    if (info.name == name) return info;
+  std::string names;
+  for (const PlannerInfo& info : planner_list()) names += (names.empty() ? "" : ", ") + info.name;
+  throw Error("unknown planner '" + name + "' (planners: " + names + ")");
+}
+
+class SettingReader {
+ public:
+  SettingReader(const PlannerInfo& info, const Settings& settings) : info_(info), settings_(settings) {
+    for (const auto& [key, value] : settings) {
+      bool known = false;
+      for (const PlannerSetting& s : info.settings) known = known || s.name == key;
+      if (!known) {
+        std::string names;
+        for (const PlannerSetting& s : info.settings) names += (names.empty() ? "" : ", ") + s.name;
+        throw Error("planner '" + info.name + "' has no setting '" + key + "'" +
+                    (names.empty() ? " (it takes none)" : " (settings: " + names + ")"));
+      }
+    }
+  }
+  double number(const std::string& key, double fallback) const {
+    auto it = settings_.find(key);
+    if (it == settings_.end()) return fallback;
+    if (const double* d = std::get_if<double>(&it->second)) return *d;
+    throw Error("planner '" + info_.name + "': setting '" + key + "' must be a number");
+  }
+  std::string text(const std::string& key, const std::string& fallback) const {
+    auto it = settings_.find(key);
+    if (it == settings_.end()) return fallback;
+    if (const std::string* s = std::get_if<std::string>(&it->second)) return *s;
+    throw Error("planner '" + info_.name + "': setting '" + key + "' must be a string");
+  }
+  dogar::AStarSettings astar() const {
+    dogar::AStarSettings s;
+    try {
+      s.heuristic = dogar::heuristic_from_string(text("heuristic", "smith"));
+    } catch (const Error& e) {
+      throw Error("planner '" + info_.name + "': setting 'heuristic': " + e.what());
+    }
+    s.prune_irrelevant = number("prune_irrelevant", 1.0) != 0.0;
+    s.weight = number("weight", 1.0);
+    if (!(s.weight >= 1.0) || !std::isfinite(s.weight))
+      throw Error("planner '" + info_.name + "': setting 'weight' must be a number >= 1");
+    return s;
+  }
+
+ private:
+  const PlannerInfo& info_;
+  const Settings& settings_;
+};
+
+}  // namespace
+
+Plan plan(const Problem& problem, const std::string& planner, const Settings& settings,
+          const Termination& termination_in) {
+  const PlannerInfo& info = find_planner(planner);
+  SettingReader read(info, settings);
+  Termination termination = termination_in;
+  termination.restart();
+  CompiledProblem cp = compile(problem);
+  Plan result;
+  if (planner == "random") {
+    double seed = read.number("seed", 0.0);
+    if (!(seed >= 0) || seed != std::floor(seed) || seed > 1.8e19)
+      throw Error("planner 'random': setting 'seed' must be a non-negative integer");
+    result = dogar::random_plan(problem, cp, {static_cast<std::uint64_t>(seed)}, termination);
+  } else if (planner == "greedy") {
+    result = dogar::greedy(problem, cp, termination);
+  } else if (planner == "astar") {
+    result = dogar::astar(problem, cp, read.astar(), termination);
+  } else if (planner == "connected-components") {
+    dogar::ComponentsSettings s;
+    s.astar = read.astar();
+    result = dogar::connected_components_plan(problem, cp, s, termination);
+  } else if (planner == "exact") {
+    double max_states = read.number("max_states", 4e6);
+    if (!(max_states >= 1)) throw Error("planner 'exact': setting 'max_states' must be >= 1");
+    result = exact::solve(problem, {static_cast<std::size_t>(max_states)}, termination);
+  }
+  result.planner = planner;
+  result.stats.planning_time_s = termination.elapsed_s();
+  if (!result.steps.empty()) {
+    Evaluation ev = evaluate(problem, result.steps);
+    result.steps = ev.steps;
+    result.expected_time = result.cost / ev.total_weight;
+  }
+  return result;
+}
+
+}  // namespace objsearch

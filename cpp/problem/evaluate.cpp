@@ -1,0 +1,87 @@
+#include "objsearch/problem/evaluate.hpp"
+
+#include <algorithm>
+
+#include "objsearch/error.hpp"
+
+namespace objsearch {
+
+Evaluation evaluate(const Problem& p, const std::vector<Step>& steps) {
+  const std::size_t n = p.objects.size(), C = p.cells.size();
+  Evaluation ev;
+  ev.total_weight = p.total_weight();
+  ev.reveal_time.assign(C, -1.0);
+  std::vector<char> removed(n, 0);
+  int at = p.start;
+  double now = 0.0, unrevealed = ev.total_weight;
+  std::size_t left = C;
+
+  auto reveal_here = [&]() {
+    double w = 0.0;
+    for (std::size_t c = 0; c < C; ++c) {
+      if (ev.reveal_time[c] >= 0) continue;
+      for (const View& v : p.cells[c].views) {
+        if (v.keyplace != at) continue;
+        if (std::all_of(v.occluders.begin(), v.occluders.end(), [&](int o) { return removed[o]; })) {
+          ev.reveal_time[c] = now;
+          w += p.cells[c].weight;
+          --left;
+          break;
+        }
+      }
+    }
+    unrevealed = left == 0 ? 0.0 : unrevealed - w;  // no drift once complete
+    return w;
+  };
+  reveal_here();  // a valid problem reveals nothing here; a hand-built one may
+
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    Step s = steps[i];
+    std::string where = "steps[" + std::to_string(i) + "]";
+    if (s.action == Step::Action::Move) {
+      if (s.target < 0 || s.target >= static_cast<int>(p.keyplaces.size()))
+        throw Error(where + ": move names no key-place (index " + std::to_string(s.target) + ")");
+      if (s.target == at)
+        throw Error(where + ": cannot move to '" + p.keyplaces[at].id + "': the robot is already there");
+      s.duration = p.travel_time[at][s.target];
+      at = s.target;
+    } else {
+      if (s.target < 0 || s.target >= static_cast<int>(n))
+        throw Error(where + ": pick names no object (index " + std::to_string(s.target) + ")");
+      const Object& o = p.objects[s.target];
+      if (removed[s.target]) throw Error(where + ": cannot pick '" + o.id + "': it was already removed");
+      if (o.keyplace != at)
+        throw Error(where + ": cannot pick '" + o.id + "' at '" + p.keyplaces[at].id +
+                    "': it is picked from '" + p.keyplaces[o.keyplace].id + "'");
+      double best = -1.0;
+      for (const Grasp& g : o.grasps)
+        if (std::all_of(g.blocked_by.begin(), g.blocked_by.end(), [&](int b) { return removed[b]; }))
+          if (best < 0 || g.time < best) best = g.time;
+      if (best < 0) {
+        std::string blockers;
+        for (const Grasp& g : o.grasps)
+          for (int b : g.blocked_by)
+            if (!removed[b] && blockers.find("'" + p.objects[b].id + "'") == std::string::npos)
+              blockers += (blockers.empty() ? "" : ", ") + ("'" + p.objects[b].id + "'");
+        throw Error(where + ": cannot pick '" + o.id + "': blocked by " + blockers);
+      }
+      s.duration = best;
+      removed[s.target] = 1;
+    }
+    ev.cost += unrevealed * s.duration;
+    now += s.duration;
+    s.revealed = reveal_here();
+    if (left == 0 && ev.complete_after < 0) ev.complete_after = static_cast<int>(i);
+    ev.steps.push_back(s);
+  }
+  if (left > 0) {
+    std::size_t first = 0;
+    while (ev.reveal_time[first] >= 0) ++first;
+    throw Error("the plan is incomplete: " + std::to_string(left) + " of " + std::to_string(C) +
+                " cells are never revealed (first: cells[" + std::to_string(first) + "])");
+  }
+  ev.expected_time = ev.cost / ev.total_weight;
+  return ev;
+}
+
+}  // namespace objsearch

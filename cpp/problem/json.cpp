@@ -1,0 +1,369 @@
+#include "objsearch/problem/json.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+#include "objsearch/error.hpp"
+#include "objsearch/problem/validate.hpp"
+
+namespace objsearch {
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& source, const std::string& where, const std::string& why) {
+  throw Error(source + ": " + where + ": " + why);
+}
+
+const char* type_name(const json& j) {
+  return j.type_name();
+}
+
+const json& require(const json& obj, const char* key, const std::string& source, const std::string& where) {
+  auto it = obj.find(key);
+  if (it == obj.end()) fail(source, where, std::string("missing required field '") + key + "'");
+  return *it;
+}
+
+void expect_object(const json& j, const std::string& source, const std::string& where) {
+  if (!j.is_object()) fail(source, where, std::string("must be an object, not ") + type_name(j));
+}
+void expect_array(const json& j, const std::string& source, const std::string& where) {
+  if (!j.is_array()) fail(source, where, std::string("must be an array, not ") + type_name(j));
+}
+std::string get_string(const json& j, const std::string& source, const std::string& where) {
+  if (!j.is_string()) fail(source, where, std::string("must be a string, not ") + type_name(j));
+  return j.get<std::string>();
+}
+double get_number(const json& j, const std::string& source, const std::string& where) {
+  if (!j.is_number()) fail(source, where, std::string("must be a number, not ") + type_name(j));
+  double v = j.get<double>();
+  if (!std::isfinite(v)) fail(source, where, "must be a finite number");
+  return v;
+}
+void reject_unknown_keys(const json& obj, std::initializer_list<const char*> known,
+                         const std::string& source, const std::string& where) {
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    bool ok = false;
+    for (const char* k : known) ok = ok || it.key() == k;
+    if (!ok) fail(source, where + "." + it.key(), "unknown field (allowed: " + [&] {
+      std::string s;
+      for (const char* k : known) s += (s.empty() ? "" : ", ") + std::string(k);
+      return s;
+    }() + ")");
+  }
+}
+
+std::vector<int> object_list(const json& j, const Problem& p, const std::string& source,
+                             const std::string& where) {
+  expect_array(j, source, where);
+  std::vector<int> out;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    std::string at = where + "[" + std::to_string(i) + "]";
+    std::string id = get_string(j[i], source, at);
+    int o = p.object_index(id);
+    if (o < 0) fail(source, at, "names no object ('" + id + "')");
+    out.push_back(o);
+  }
+  return out;
+}
+
+int keyplace_ref(const json& j, const Problem& p, const std::string& source, const std::string& where) {
+  std::string id = get_string(j, source, where);
+  int k = p.keyplace_index(id);
+  if (k < 0) fail(source, where, "names no key-place ('" + id + "')");
+  return k;
+}
+
+Problem parse_problem(const json& root, const std::string& source) {
+  expect_object(root, source, "(top level)");
+  Problem p;
+  std::string format = get_string(require(root, "format", source, "format"), source, "format");
+  if (format != kProblemFormat)
+    fail(source, "format", "must be '" + std::string(kProblemFormat) + "', not '" + format + "'");
+  if (auto it = root.find("name"); it != root.end()) p.name = get_string(*it, source, "name");
+
+  // Key-places and object ids first: everything else refers to them by name.
+  const json& kps = require(root, "keyplaces", source, "keyplaces");
+  expect_array(kps, source, "keyplaces");
+  if (kps.empty()) fail(source, "keyplaces", "must list at least one key-place");
+  for (std::size_t i = 0; i < kps.size(); ++i) {
+    std::string at = "keyplaces[" + std::to_string(i) + "]";
+    expect_object(kps[i], source, at);
+    reject_unknown_keys(kps[i], {"id", "kind"}, source, at);
+    Keyplace kp;
+    kp.id = get_string(require(kps[i], "id", source, at), source, at + ".id");
+    std::string kind = get_string(require(kps[i], "kind", source, at), source, at + ".kind");
+    if (kind == "start") kp.kind = KeyplaceKind::Start;
+    else if (kind == "container") kp.kind = KeyplaceKind::Container;
+    else if (kind == "viewpoint") kp.kind = KeyplaceKind::Viewpoint;
+    else fail(source, at + ".kind", "must be one of start, container, viewpoint, not '" + kind + "'");
+    p.keyplaces.push_back(kp);
+  }
+  const json& objs = require(root, "objects", source, "objects");
+  expect_array(objs, source, "objects");
+  for (std::size_t i = 0; i < objs.size(); ++i) {
+    std::string at = "objects[" + std::to_string(i) + "]";
+    expect_object(objs[i], source, at);
+    Object o;
+    o.id = get_string(require(objs[i], "id", source, at), source, at + ".id");
+    p.objects.push_back(o);
+  }
+  validate_ids(p, source);
+
+  p.start = keyplace_ref(require(root, "start", source, "start"), p, source, "start");
+
+  const json& tt = require(root, "travel_time", source, "travel_time");
+  expect_array(tt, source, "travel_time");
+  for (std::size_t i = 0; i < tt.size(); ++i) {
+    std::string at = "travel_time[" + std::to_string(i) + "]";
+    expect_array(tt[i], source, at);
+    std::vector<double> row;
+    for (std::size_t j = 0; j < tt[i].size(); ++j)
+      row.push_back(get_number(tt[i][j], source, at + "[" + std::to_string(j) + "]"));
+    p.travel_time.push_back(std::move(row));
+  }
+
+  for (std::size_t i = 0; i < objs.size(); ++i) {
+    std::string at = "objects[" + std::to_string(i) + "]";
+    const json& jo = objs[i];
+    reject_unknown_keys(jo, {"id", "keyplace", "pick_time", "blocked_by", "grasps"}, source, at);
+    Object& o = p.objects[i];
+    o.keyplace = keyplace_ref(require(jo, "keyplace", source, at), p, source, at + ".keyplace");
+    bool has_pick = jo.contains("pick_time"), has_grasps = jo.contains("grasps");
+    if (has_pick && has_grasps)
+      fail(source, at, "give either pick_time (with blocked_by) or grasps, not both");
+    if (has_grasps) {
+      if (jo.contains("blocked_by"))
+        fail(source, at + ".blocked_by", "an object with grasps lists blocked_by in each grasp");
+      const json& gs = jo["grasps"];
+      expect_array(gs, source, at + ".grasps");
+      if (gs.empty()) fail(source, at + ".grasps", "must list at least one grasp");
+      o.has_grasp_list = true;
+      for (std::size_t g = 0; g < gs.size(); ++g) {
+        std::string gat = at + ".grasps[" + std::to_string(g) + "]";
+        expect_object(gs[g], source, gat);
+        reject_unknown_keys(gs[g], {"time", "blocked_by"}, source, gat);
+        Grasp grasp;
+        grasp.time = get_number(require(gs[g], "time", source, gat), source, gat + ".time");
+        if (auto it = gs[g].find("blocked_by"); it != gs[g].end())
+          grasp.blocked_by = object_list(*it, p, source, gat + ".blocked_by");
+        o.grasps.push_back(std::move(grasp));
+      }
+    } else {
+      if (!has_pick) fail(source, at, "missing required field 'pick_time' (or 'grasps')");
+      Grasp grasp;
+      grasp.time = get_number(jo["pick_time"], source, at + ".pick_time");
+      if (auto it = jo.find("blocked_by"); it != jo.end())
+        grasp.blocked_by = object_list(*it, p, source, at + ".blocked_by");
+      o.grasps.push_back(std::move(grasp));
+    }
+  }
+
+  const json& cells = require(root, "cells", source, "cells");
+  expect_array(cells, source, "cells");
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    std::string at = "cells[" + std::to_string(i) + "]";
+    expect_object(cells[i], source, at);
+    reject_unknown_keys(cells[i], {"weight", "views"}, source, at);
+    Cell c;
+    c.weight = get_number(require(cells[i], "weight", source, at), source, at + ".weight");
+    const json& views = require(cells[i], "views", source, at);
+    expect_array(views, source, at + ".views");
+    for (std::size_t v = 0; v < views.size(); ++v) {
+      std::string vat = at + ".views[" + std::to_string(v) + "]";
+      expect_object(views[v], source, vat);
+      reject_unknown_keys(views[v], {"keyplace", "occluders"}, source, vat);
+      View view;
+      view.keyplace = keyplace_ref(require(views[v], "keyplace", source, vat), p, source, vat + ".keyplace");
+      view.occluders = object_list(require(views[v], "occluders", source, vat), p, source, vat + ".occluders");
+      c.views.push_back(std::move(view));
+    }
+    p.cells.push_back(std::move(c));
+  }
+
+  json extra = json::object();
+  static const std::set<std::string> known = {"format", "name", "keyplaces", "start",
+                                              "travel_time", "objects", "cells"};
+  for (auto it = root.begin(); it != root.end(); ++it)
+    if (!known.count(it.key())) extra[it.key()] = it.value();
+  p.extra_json = extra.dump();
+
+  validate(p, source);
+  return p;
+}
+
+json parse_text(const std::string& text, const std::string& source) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    // nlohmann's message carries line and column.
+    std::string what = e.what();
+    auto pos = what.find("parse error");
+    throw Error(source + ": not valid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+  }
+}
+
+std::string read_text_file(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open " + what + " file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+json names(const Problem& p, const std::vector<int>& objects) {
+  json a = json::array();
+  for (int o : objects) a.push_back(p.objects[o].id);
+  return a;
+}
+
+}  // namespace
+
+Problem problem_from_json(const std::string& text, const std::string& source) {
+  return parse_problem(parse_text(text, source), source);
+}
+
+Problem read_problem_file(const std::string& path) {
+  return problem_from_json(read_text_file(path, "problem"), path);
+}
+
+std::string problem_to_json(const Problem& p, int indent) {
+  json root = json::object();
+  root["format"] = kProblemFormat;
+  root["name"] = p.name;
+  json kps = json::array();
+  for (const Keyplace& k : p.keyplaces) kps.push_back({{"id", k.id}, {"kind", to_string(k.kind)}});
+  root["keyplaces"] = kps;
+  root["start"] = p.keyplaces.at(p.start).id;
+  root["travel_time"] = p.travel_time;
+  json objs = json::array();
+  for (const Object& o : p.objects) {
+    json jo = {{"id", o.id}, {"keyplace", p.keyplaces.at(o.keyplace).id}};
+    if (o.has_grasp_list) {
+      json gs = json::array();
+      for (const Grasp& g : o.grasps) gs.push_back({{"time", g.time}, {"blocked_by", names(p, g.blocked_by)}});
+      jo["grasps"] = gs;
+    } else {
+      jo["pick_time"] = o.grasps.at(0).time;
+      jo["blocked_by"] = names(p, o.grasps.at(0).blocked_by);
+    }
+    objs.push_back(jo);
+  }
+  root["objects"] = objs;
+  json cells = json::array();
+  for (const Cell& c : p.cells) {
+    json views = json::array();
+    for (const View& v : c.views)
+      views.push_back({{"keyplace", p.keyplaces.at(v.keyplace).id}, {"occluders", names(p, v.occluders)}});
+    cells.push_back({{"weight", c.weight}, {"views", views}});
+  }
+  root["cells"] = cells;
+  json extra = json::parse(p.extra_json.empty() ? "{}" : p.extra_json);
+  for (auto it = extra.begin(); it != extra.end(); ++it) root[it.key()] = it.value();
+  return root.dump(indent);
+}
+
+void write_text_file_atomic(const std::string& path, const std::string& text) {
+  std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(path + ": cannot write (cannot create " + tmp + ")");
+    out << text;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw Error(path + ": write failed");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw Error(path + ": cannot replace file");
+  }
+}
+
+void write_problem_file(const Problem& problem, const std::string& path) {
+  write_text_file_atomic(path, problem_to_json(problem) + "\n");
+}
+
+std::string plan_to_json(const Problem& p, const Plan& plan, int indent) {
+  json root = json::object();
+  root["format"] = kPlanFormat;
+  root["planner"] = plan.planner;
+  root["status"] = to_string(plan.status);
+  json steps = json::array();
+  for (const Step& s : plan.steps) {
+    json js;
+    if (s.action == Step::Action::Move) {
+      js["action"] = "move";
+      js["keyplace"] = p.keyplaces.at(s.target).id;
+    } else {
+      js["action"] = "pick";
+      js["object"] = p.objects.at(s.target).id;
+    }
+    js["duration"] = s.duration;
+    js["revealed"] = s.revealed;
+    steps.push_back(js);
+  }
+  root["steps"] = steps;
+  root["cost"] = plan.cost;
+  root["expected_time"] = plan.expected_time;
+  json stats = {{"planning_time_s", plan.stats.planning_time_s},
+                {"expanded", plan.stats.expanded},
+                {"generated", plan.stats.generated}};
+  if (plan.stats.lower_bound >= 0) stats["lower_bound"] = plan.stats.lower_bound;
+  for (const auto& [k, v] : plan.stats.extra) stats[k] = v;
+  root["stats"] = stats;
+  if (!plan.message.empty()) root["message"] = plan.message;
+  return root.dump(indent);
+}
+
+Plan plan_from_json(const Problem& p, const std::string& text, const std::string& source) {
+  json root = parse_text(text, source);
+  expect_object(root, source, "(top level)");
+  std::string format = get_string(require(root, "format", source, "format"), source, "format");
+  if (format != kPlanFormat)
+    fail(source, "format", "must be '" + std::string(kPlanFormat) + "', not '" + format + "'");
+  Plan plan;
+  if (auto it = root.find("planner"); it != root.end()) plan.planner = get_string(*it, source, "planner");
+  if (auto it = root.find("status"); it != root.end()) {
+    try {
+      plan.status = status_from_string(get_string(*it, source, "status"));
+    } catch (const Error& e) {
+      fail(source, "status", e.what());
+    }
+  }
+  const json& steps = require(root, "steps", source, "steps");
+  expect_array(steps, source, "steps");
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    std::string at = "steps[" + std::to_string(i) + "]";
+    expect_object(steps[i], source, at);
+    std::string action = get_string(require(steps[i], "action", source, at), source, at + ".action");
+    if (action == "move") {
+      plan.steps.push_back(Step::move(keyplace_ref(require(steps[i], "keyplace", source, at), p, source, at + ".keyplace")));
+    } else if (action == "pick") {
+      std::string at_o = at + ".object";
+      std::string id = get_string(require(steps[i], "object", source, at), source, at_o);
+      int o = p.object_index(id);
+      if (o < 0) fail(source, at_o, "names no object ('" + id + "')");
+      plan.steps.push_back(Step::pick(o));
+    } else {
+      fail(source, at + ".action", "must be 'move' or 'pick', not '" + action + "'");
+    }
+  }
+  if (auto it = root.find("cost"); it != root.end()) plan.cost = get_number(*it, source, "cost");
+  if (auto it = root.find("expected_time"); it != root.end())
+    plan.expected_time = get_number(*it, source, "expected_time");
+  return plan;
+}
+
+Plan read_plan_file(const Problem& problem, const std::string& path) {
+  return plan_from_json(problem, read_text_file(path, "plan"), path);
+}
+
+}  // namespace objsearch

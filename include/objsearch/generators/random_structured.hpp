@@ -1,0 +1,43 @@
+#pragma once
+// Seeded random single-key-place problems with structure: cells hidden by
+// one object, joint occlusions, cells with alternative views, blocking
+// chains and alternative grasps. For tests and benchmarks.
+#include <cstdint>
+#include <vector>
+
+#include "objsearch/problem/problem.hpp"
+
+namespace objsearch::generators {
+
+struct RandomStructuredOptions {
+  int num_objects = 8;
+  /// Link every object to an earlier one (by a joint occlusion or a block),
+  /// so the constraint graph is one connected component.
+  bool connected = false;
+  double p_block = 0.15;       ///< chance that an object is blocked by each earlier one (in a random order)
+  double joint_cells = 1.0;    ///< joint-occlusion cells per object, on average
+  double p_multiview = 0.1;    ///< chance that a cell gets a second view
+  double p_grasps = 0.1;       ///< chance that an object gets an alternative grasp
+};
+
+Problem random_structured(std::uint64_t seed, const RandomStructuredOptions& options);
+
+/// One single-key-place problem holding the given ones side by side (their
+/// objects renamed with a prefix "s<i>_"), e.g. shelves seen from one place.
+Problem side_by_side(const std::vector<Problem>& parts, const std::string& name);
+
+/// A small portable generator (splitmix64) shared by the generators.
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next();
+  double uniform();                      ///< [0, 1)
+  double uniform(double lo, double hi);  ///< [lo, hi)
+  int below(int n);                      ///< [0, n)
+  bool chance(double p) { return uniform() < p; }
+
+ private:
+  std::uint64_t state_;
+};
+
+}  // namespace objsearch::generators

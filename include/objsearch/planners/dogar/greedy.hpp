@@ -1,0 +1,14 @@
+#pragma once
+// Dogar et al. Section 3: repeatedly remove the accessible object of largest
+// utility U = V/T (Definition 5): V the weight its removal reveals now, T its
+// pick time now. Ties: larger V, then lower index. Only relevant objects are
+// considered (the others have V = 0 and are never needed).
+#include "objsearch/planners/dogar/single_keyplace.hpp"
+#include "objsearch/problem/plan.hpp"
+#include "objsearch/search/termination.hpp"
+
+namespace objsearch::dogar {
+
+Plan greedy(const Problem& problem, const CompiledProblem& cp, const Termination& termination);
+
+}  // namespace objsearch::dogar

@@ -1,0 +1,30 @@
+#pragma once
+// JSON in and out for objsearch.problem/1 and objsearch.plan/1.
+// Reading validates: a problem that loads is a problem every planner accepts.
+#include <string>
+
+#include "objsearch/problem/plan.hpp"
+#include "objsearch/problem/problem.hpp"
+
+namespace objsearch {
+
+inline constexpr const char* kProblemFormat = "objsearch.problem/1";
+inline constexpr const char* kPlanFormat = "objsearch.plan/1";
+
+/// Parses and validates; `source` names the input in error messages.
+Problem problem_from_json(const std::string& text, const std::string& source = "<problem>");
+Problem read_problem_file(const std::string& path);
+std::string problem_to_json(const Problem& problem, int indent = 1);
+/// Writes through a temporary file and a rename: never a half-written file.
+void write_problem_file(const Problem& problem, const std::string& path);
+
+/// Plans name key-places and objects by id; reading resolves them against
+/// `problem` (durations and revealed weights in the file are not trusted:
+/// evaluate the plan to recompute them).
+std::string plan_to_json(const Problem& problem, const Plan& plan, int indent = 1);
+Plan plan_from_json(const Problem& problem, const std::string& text,
+                    const std::string& source = "<plan>");
+Plan read_plan_file(const Problem& problem, const std::string& path);
+void write_text_file_atomic(const std::string& path, const std::string& text);
+
+}  // namespace objsearch

@@ -1,0 +1,32 @@
+#pragma once
+// A* and weighted A* on the best-first engine.
+#include "objsearch/search/best_first.hpp"
+
+namespace objsearch {
+
+template <class Action>
+struct SearchResult {
+  StopReason stop = StopReason::none;  ///< none: the search finished
+  SearchSolution<Action> solution;
+  SearchStats stats;
+};
+
+/// weight 1: A* (optimal for an admissible heuristic; closed nodes are
+/// reopened, so consistency is not needed). weight w > 1: weighted A*, whose
+/// solution costs at most w times the optimum; solution.bound is tighter.
+template <class Domain>
+SearchResult<typename Domain::Action> astar(const Domain& domain, const Termination& termination,
+                                            double weight = 1.0) {
+  BestFirstSearch<Domain> search(domain, termination);
+  SearchResult<typename Domain::Action> r;
+  r.stop = search.improve(weight, /*reopen=*/true);
+  r.solution = search.solution();
+  if (r.stop == StopReason::none && r.solution.found && weight == 1.0) {
+    r.solution.bound = 1.0;
+    r.solution.lower_bound = r.solution.cost;
+  }
+  r.stats = search.stats();
+  return r;
+}
+
+}  // namespace objsearch

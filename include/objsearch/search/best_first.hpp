@@ -1,0 +1,207 @@
+#pragma once
+// One best-first engine for A*, weighted A* and ARA*.
+//
+// A planner supplies a small Domain:
+//   using State  = ...;   // packed, trivially copyable, operator==
+//   using Action = ...;   // what an edge does (for the solution path)
+//   State start() const;
+//   bool is_goal(const State&) const;
+//   double heuristic(const State&) const;          // admissible lower bound
+//   std::uint64_t hash(const State&) const;
+//   template <class Emit> void successors(const State&, Emit&& emit) const;
+//        // emit(const State& next, const Action& a, double cost)
+//
+// Nodes live in a pool addressed by index; OPEN is an indexed heap keyed by
+// (g + eps*h, larger g first); a hash table maps states to node indices.
+// improve(eps) is ARA*'s ImprovePath (Likhachev, Gordon, Thrun 2003): with
+// reopen=false a closed node whose g improves goes to INCONS instead of OPEN.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "objsearch/search/indexed_heap.hpp"
+#include "objsearch/search/state_table.hpp"
+#include "objsearch/search/stats.hpp"
+#include "objsearch/search/termination.hpp"
+
+namespace objsearch {
+
+template <class Action>
+struct SearchSolution {
+  bool found = false;
+  double cost = std::numeric_limits<double>::infinity();
+  std::vector<Action> actions;
+  /// Proven: cost <= bound * optimum (1 when optimal).
+  double bound = std::numeric_limits<double>::infinity();
+  /// Proven lower bound on the optimal cost.
+  double lower_bound = 0.0;
+};
+
+template <class Domain>
+class BestFirstSearch {
+ public:
+  using State = typename Domain::State;
+  using Action = typename Domain::Action;
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  struct Node {
+    State state;
+    double g;
+    double h;
+    double edge;  ///< cost of the edge from parent, when parent was set
+    std::int32_t parent;
+    Action action;
+    bool closed;
+    bool incons;
+  };
+
+  BestFirstSearch(const Domain& domain, const Termination& termination)
+      : domain_(domain), term_(termination) {
+    State s = domain_.start();
+    std::int32_t n = add_node(s, domain_.hash(s));
+    nodes_[n].g = 0.0;
+    nodes_[n].h = domain_.heuristic(s);
+    if (domain_.is_goal(s)) goal_ = n;
+    open_.push_or_update(n, Key{eps_ * nodes_[n].h, 0.0});
+  }
+
+  /// ImprovePath at `eps`: expands until no OPEN key is below the incumbent
+  /// goal's cost. Returns why it stopped (none: finished).
+  StopReason improve(double eps, bool reopen) {
+    if (eps != eps_) rekey(eps);
+    while (!open_.empty()) {
+      if (goal_ >= 0 && !(open_.top_key().f < nodes_[goal_].g)) break;
+      StopReason stop = term_.check(stats_.expanded, memory_bytes());
+      if (stop != StopReason::none) return stop;
+      std::int32_t n = open_.pop();
+      nodes_[n].closed = true;
+      if (domain_.is_goal(nodes_[n].state)) continue;
+      ++stats_.expanded;
+      const State s = nodes_[n].state;
+      const double gs = nodes_[n].g;
+      domain_.successors(s, [&](const State& t, const Action& a, double cost) {
+        ++stats_.generated;
+        const double gt = gs + cost;
+        if (goal_ >= 0 && gt >= nodes_[goal_].g) return;  // cannot beat the incumbent
+        const std::uint64_t hash = domain_.hash(t);
+        std::int32_t m = table_.find(hash, [&](std::int32_t k) { return nodes_[k].state == t; });
+        if (m == detail::StateTable::kEmpty) {
+          m = add_node(t, hash);
+          nodes_[m].h = domain_.heuristic(t);
+        } else if (!(gt < nodes_[m].g)) {
+          return;
+        }
+        Node& node = nodes_[m];
+        node.g = gt;
+        node.edge = cost;
+        node.parent = n;
+        node.action = a;
+        if (domain_.is_goal(t)) {
+          if (goal_ < 0 || gt < nodes_[goal_].g) goal_ = m;
+          node.closed = true;  // goals are never expanded
+          return;
+        }
+        if (node.h == kInf) return;  // dead end
+        if (node.closed && !reopen) {
+          if (!node.incons) {
+            node.incons = true;
+            incons_.push_back(m);
+          }
+          return;
+        }
+        if (node.closed) {
+          node.closed = false;
+          ++stats_.reopened;
+        }
+        open_.push_or_update(m, Key{gt + eps_ * node.h, gt});
+      });
+    }
+    return StopReason::none;
+  }
+
+  /// ARA* between iterations: INCONS joins OPEN, CLOSED is emptied.
+  void next_iteration() {
+    for (std::int32_t m : incons_) {
+      nodes_[m].incons = false;
+      open_.push_or_update(m, Key{nodes_[m].g + eps_ * nodes_[m].h, nodes_[m].g});
+    }
+    incons_.clear();
+    for (std::size_t k = 0; k < nodes_.size(); ++k)
+      if (static_cast<std::int32_t>(k) != goal_ && nodes_[k].h != kInf) nodes_[k].closed = false;
+  }
+
+  /// The incumbent with its proven bound: lb = min(g_goal, min over OPEN and
+  /// INCONS of g + h), valid for an admissible heuristic.
+  SearchSolution<Action> solution() const {
+    SearchSolution<Action> sol;
+    double lb = goal_ >= 0 ? nodes_[goal_].g : kInf;
+    for (std::int32_t m : open_.items()) lb = std::min(lb, nodes_[m].g + nodes_[m].h);
+    for (std::int32_t m : incons_) lb = std::min(lb, nodes_[m].g + nodes_[m].h);
+    sol.lower_bound = lb == kInf ? 0.0 : lb;
+    if (goal_ < 0) return sol;
+    sol.found = true;
+    // The path's own cost: an ancestor's g may have dropped since the goal's
+    // g was set (ARA* leaves such nodes in INCONS), so the path can be
+    // cheaper than g(goal), never dearer.
+    sol.cost = 0.0;
+    for (std::int32_t n = goal_; nodes_[n].parent >= 0; n = nodes_[n].parent) {
+      sol.actions.push_back(nodes_[n].action);
+      sol.cost += nodes_[n].edge;
+    }
+    std::reverse(sol.actions.begin(), sol.actions.end());
+    sol.cost = std::min(sol.cost, nodes_[goal_].g);
+    sol.lower_bound = std::min(sol.lower_bound, sol.cost);
+    sol.bound = sol.lower_bound > 0 ? sol.cost / sol.lower_bound : (sol.cost == 0 ? 1.0 : kInf);
+    if (sol.bound < 1.0) sol.bound = 1.0;
+    return sol;
+  }
+
+  /// True when OPEN and INCONS are empty: the whole space was searched.
+  bool exhausted() const { return open_.empty() && incons_.empty(); }
+
+  const SearchStats& stats() {
+    stats_.nodes = nodes_.size();
+    stats_.memory_bytes = memory_bytes();
+    stats_.time_s = term_.elapsed_s();
+    return stats_;
+  }
+  std::size_t memory_bytes() const {
+    return nodes_.capacity() * sizeof(Node) + table_.memory_bytes() + open_.memory_bytes() +
+           incons_.capacity() * sizeof(std::int32_t);
+  }
+  const std::vector<Node>& nodes() const { return nodes_; }
+
+ private:
+  struct Key {
+    double f;
+    double g;
+    bool operator<(const Key& o) const { return f < o.f || (f == o.f && g > o.g); }
+  };
+
+  std::int32_t add_node(const State& s, std::uint64_t hash) {
+    std::int32_t n = static_cast<std::int32_t>(nodes_.size());
+    nodes_.push_back(Node{s, kInf, 0.0, 0.0, -1, Action{}, false, false});
+    table_.insert(hash, n, [&](std::int32_t k) { return domain_.hash(nodes_[k].state); });
+    return n;
+  }
+
+  void rekey(double eps) {
+    eps_ = eps;
+    std::vector<std::int32_t> items = open_.items();
+    for (std::int32_t m : items) open_.push_or_update(m, Key{nodes_[m].g + eps_ * nodes_[m].h, nodes_[m].g});
+  }
+
+  const Domain& domain_;
+  const Termination& term_;
+  std::vector<Node> nodes_;
+  detail::StateTable table_;
+  detail::IndexedHeap<Key> open_;
+  std::vector<std::int32_t> incons_;
+  std::int32_t goal_ = -1;
+  double eps_ = 1.0;
+  SearchStats stats_;
+};
+
+}  // namespace objsearch

@@ -1,0 +1,75 @@
+#pragma once
+// Open-addressing hash table from a packed state to its node index. The
+// states themselves live in the node pool; the table stores only indices.
+#include <cstdint>
+#include <vector>
+
+namespace objsearch::detail {
+
+class StateTable {
+ public:
+  static constexpr std::int32_t kEmpty = -1;
+
+  explicit StateTable(std::size_t initial = 1024) { reset(initial); }
+
+  /// Finds the node whose state equals the probe (`equal(node)` true), or
+  /// returns kEmpty. `hash` is the probe's hash.
+  template <class Equal>
+  std::int32_t find(std::uint64_t hash, Equal&& equal) const {
+    for (std::size_t i = hash & mask_;; i = (i + 1) & mask_) {
+      std::int32_t n = slots_[i];
+      if (n == kEmpty) return kEmpty;
+      if (hashes_[i] == static_cast<std::uint32_t>(hash) && equal(n)) return n;
+    }
+  }
+
+  /// Adds a node known to be absent. `rehash(node)` gives a stored node's hash.
+  template <class Rehash>
+  void insert(std::uint64_t hash, std::int32_t node, Rehash&& rehash) {
+    if ((size_ + 1) * 10 > slots_.size() * 7) grow(rehash);
+    place(hash, node);
+    ++size_;
+  }
+
+  std::size_t size() const { return size_; }
+  std::size_t memory_bytes() const { return slots_.capacity() * (sizeof(std::int32_t) + sizeof(std::uint32_t)); }
+
+ private:
+  void reset(std::size_t capacity) {
+    std::size_t c = 16;
+    while (c < capacity) c <<= 1;
+    slots_.assign(c, kEmpty);
+    hashes_.assign(c, 0);
+    mask_ = c - 1;
+  }
+  void place(std::uint64_t hash, std::int32_t node) {
+    std::size_t i = hash & mask_;
+    while (slots_[i] != kEmpty) i = (i + 1) & mask_;
+    slots_[i] = node;
+    hashes_[i] = static_cast<std::uint32_t>(hash);
+  }
+  template <class Rehash>
+  void grow(Rehash&& rehash) {
+    std::vector<std::int32_t> old = std::move(slots_);
+    reset(old.size() * 2);
+    for (std::int32_t n : old)
+      if (n != kEmpty) place(rehash(n), n);
+  }
+
+  std::vector<std::int32_t> slots_;
+  std::vector<std::uint32_t> hashes_;  // low bits of the hash: most mismatches skip the state compare
+  std::size_t mask_ = 0;
+  std::size_t size_ = 0;
+};
+
+/// A strong 64-bit mixer (splitmix64's finaliser) for packed states.
+inline std::uint64_t mix64(std::uint64_t x) {
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ULL;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebULL;
+  x ^= x >> 31;
+  return x;
+}
+
+}  // namespace objsearch::detail

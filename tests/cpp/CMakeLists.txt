@@ -1,0 +1,19 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_executable(objsearch_tests
+  test_problem.cpp
+  test_validation.cpp
+  test_search.cpp
+  test_planners.cpp
+  test_heuristic.cpp)
+target_link_libraries(objsearch_tests PRIVATE objsearch::objsearch Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
+# Test data is found through these definitions, never through the current directory.
+target_compile_definitions(objsearch_tests PRIVATE
+  OBJSEARCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  OBJSEARCH_SHARED_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/../shared/examples")
+catch_discover_tests(objsearch_tests)
+
+add_test(NAME cmake_export
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export -P ${PROJECT_SOURCE_DIR}/tests/cmake_export/run.cmake)

@@ -1,0 +1,167 @@
+// The search templates on a domain of their own (a weighted grid with
+// obstacles), against Dijkstra written independently here.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <queue>
+#include <vector>
+
+#include "objsearch/generators/random_structured.hpp"
+#include "objsearch/search/arastar.hpp"
+#include "objsearch/search/astar.hpp"
+
+using namespace objsearch;
+
+namespace {
+
+struct Grid {
+  int w, h;
+  std::vector<double> cost;  // cost of entering a cell; < 0 is a wall
+  int goal;
+
+  struct State {
+    int cell;
+    bool operator==(const State& o) const { return cell == o.cell; }
+  };
+  using Action = int;  // the cell entered
+
+  State start() const { return {0}; }
+  bool is_goal(const State& s) const { return s.cell == goal; }
+  double heuristic(const State& s) const {
+    // Manhattan distance times the cheapest step: admissible and consistent.
+    return (std::abs(s.cell % w - goal % w) + std::abs(s.cell / w - goal / w)) * 1.0;
+  }
+  std::uint64_t hash(const State& s) const { return detail::mix64(static_cast<std::uint64_t>(s.cell)); }
+  template <class Emit>
+  void successors(const State& s, Emit&& emit) const {
+    const int x = s.cell % w, y = s.cell / w;
+    const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+    for (int k = 0; k < 4; ++k) {
+      int nx = x + dx[k], ny = y + dy[k];
+      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+      int c = ny * w + nx;
+      if (cost[c] < 0) continue;
+      emit(State{c}, c, cost[c]);
+    }
+  }
+};
+
+Grid make_grid(std::uint64_t seed, int w, int h) {
+  generators::Rng rng(seed);
+  Grid g{w, h, std::vector<double>(w * h), w * h - 1};
+  for (double& c : g.cost) c = rng.chance(0.2) ? -1.0 : 1.0 + std::floor(rng.uniform(0, 9));
+  g.cost[0] = 1.0;
+  g.cost[g.goal] = 1.0;
+  return g;
+}
+
+double dijkstra(const Grid& g) {
+  std::vector<double> dist(g.cost.size(), INFINITY);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+  dist[0] = 0;
+  q.push({0.0, 0});
+  while (!q.empty()) {
+    auto [d, c] = q.top();
+    q.pop();
+    if (d > dist[c]) continue;
+    g.successors(Grid::State{c}, [&](const Grid::State& t, int, double cost) {
+      if (d + cost < dist[t.cell]) {
+        dist[t.cell] = d + cost;
+        q.push({dist[t.cell], t.cell});
+      }
+    });
+  }
+  return dist[g.goal];
+}
+
+double path_cost(const Grid& g, const std::vector<int>& actions) {
+  double c = 0;
+  for (int a : actions) c += g.cost[a];
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("A* and weighted A* match Dijkstra on random grids", "[search]") {
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    Grid g = make_grid(seed, 12 + seed % 9, 9 + seed % 7);
+    double best = dijkstra(g);
+    Termination term;
+    auto r = astar(g, term);
+    INFO("seed " << seed);
+    if (std::isinf(best)) {
+      CHECK_FALSE(r.solution.found);
+      CHECK(r.stop == StopReason::none);
+      continue;
+    }
+    REQUIRE(r.solution.found);
+    CHECK(r.solution.cost == Approx(best));
+    CHECK(path_cost(g, r.solution.actions) == Approx(best));
+    CHECK(r.solution.bound == 1.0);
+    for (double w : {1.5, 3.0}) {
+      auto rw = astar(g, term, w);
+      REQUIRE(rw.solution.found);
+      CHECK(rw.solution.cost <= w * best + 1e-9);
+      CHECK(rw.solution.cost >= best - 1e-9);
+      CHECK(rw.solution.lower_bound <= best + 1e-9);
+      CHECK(path_cost(g, rw.solution.actions) == Approx(rw.solution.cost));
+    }
+  }
+}
+
+TEST_CASE("ARA*: costs never rise, bounds hold, epsilon 1 is optimal", "[search][arastar]") {
+  int improvements = 0;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    Grid g = make_grid(seed, 20, 15);
+    double best = dijkstra(g);
+    if (std::isinf(best)) continue;
+    std::vector<AraStarIteration<int>> its;
+    Termination term;
+    auto r = arastar(g, AraStarSettings{3.0, 0.5}, term, [&](const AraStarIteration<int>& it) { its.push_back(it); });
+    INFO("seed " << seed);
+    REQUIRE(!its.empty());
+    for (std::size_t i = 0; i < its.size(); ++i) {
+      CHECK(its[i].cost <= its[i].bound * best + 1e-9);
+      CHECK(its[i].lower_bound <= best + 1e-9);
+      CHECK(path_cost(g, its[i].actions) == Approx(its[i].cost));
+      if (i > 0) {
+        CHECK(its[i].cost <= its[i - 1].cost + 1e-12);
+        CHECK(its[i].epsilon < its[i - 1].epsilon);
+      }
+    }
+    improvements += static_cast<int>(its.size());
+    CHECK(its.back().epsilon == 1.0);
+    CHECK(its.back().cost == Approx(best));
+    CHECK(r.solution.cost == Approx(best));
+    CHECK(r.solution.bound == 1.0);
+  }
+  CHECK(improvements > 200);  // some runs improve more than once
+}
+
+TEST_CASE("termination: expansions, memory and the cancel flag stop the search", "[search]") {
+  Grid g = make_grid(7, 60, 60);
+  REQUIRE_FALSE(std::isinf(dijkstra(g)));
+  {
+    Termination t;
+    t.max_expansions = 10;
+    auto r = astar(g, t);
+    CHECK(r.stop == StopReason::expansions);
+    CHECK(r.stats.expanded == 10);
+  }
+  {
+    Termination t;
+    t.memory_limit_bytes = 1;
+    CHECK(astar(g, t).stop == StopReason::memory);
+  }
+  {
+    std::atomic<bool> cancel{true};
+    Termination t;
+    t.cancel = &cancel;
+    CHECK(astar(g, t).stop == StopReason::cancelled);
+  }
+  {
+    Termination t;
+    t.time_limit_s = 0.0;
+    CHECK(astar(g, t).stop == StopReason::time);
+  }
+}
