@@ -1,0 +1,27 @@
+// The private extension objsearch._core: one init_<module> per C++ module.
+#include <pybind11/pybind11.h>
+
+#include "objsearch/error.hpp"
+
+namespace py = pybind11;
+
+void init_problem(py::module_& m);
+void init_planners(py::module_& m);
+void init_generators(py::module_& m);
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "objsearch's C++ core (private: use the objsearch package)";
+  m.attr("__version__") = OBJSEARCH_VERSION_STRING;
+  // Bad input and misuse: a ValueError whose message names file, field, rule.
+  static py::exception<objsearch::Error> error(m, "Error", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const objsearch::Error& e) {
+      py::set_error(error, e.what());
+    }
+  });
+  init_problem(m);
+  init_planners(m);
+  init_generators(m);
+}

@@ -1,0 +1,124 @@
+// Problem, Plan, Step and evaluation.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "objsearch/error.hpp"
+#include "objsearch/problem/compiled.hpp"
+#include "objsearch/problem/evaluate.hpp"
+#include "objsearch/problem/json.hpp"
+#include "objsearch/problem/validate.hpp"
+
+namespace py = pybind11;
+using namespace objsearch;
+
+namespace {
+
+/// Steps from Python: (action, id) pairs, action "move" or "pick".
+std::vector<Step> steps_from_python(const Problem& p, const std::vector<std::pair<std::string, std::string>>& items) {
+  std::vector<Step> steps;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const auto& [action, id] = items[i];
+    std::string at = "steps[" + std::to_string(i) + "]";
+    if (action == "move") {
+      int k = p.keyplace_index(id);
+      if (k < 0) throw Error(at + ": names no key-place ('" + id + "')");
+      steps.push_back(Step::move(k));
+    } else if (action == "pick") {
+      int o = p.object_index(id);
+      if (o < 0) throw Error(at + ": names no object ('" + id + "')");
+      steps.push_back(Step::pick(o));
+    } else {
+      throw Error(at + ": action must be 'move' or 'pick', not '" + action + "'");
+    }
+  }
+  return steps;
+}
+
+py::dict step_dict(const Problem& p, const Step& s) {
+  py::dict d;
+  bool move = s.action == Step::Action::Move;
+  d["action"] = move ? "move" : "pick";
+  d[move ? "keyplace" : "object"] = move ? p.keyplaces.at(s.target).id : p.objects.at(s.target).id;
+  d["duration"] = s.duration;
+  d["revealed"] = s.revealed;
+  return d;
+}
+
+}  // namespace
+
+py::list steps_to_python(const Problem& p, const std::vector<Step>& steps) {
+  py::list out;
+  for (const Step& s : steps) out.append(step_dict(p, s));
+  return out;
+}
+
+void init_problem(py::module_& m) {
+  py::class_<Problem>(m, "Problem", "A search problem (objsearch.problem/1), validated")
+      .def_static("from_json", &problem_from_json, py::arg("text"), py::arg("source") = "<problem>",
+                  "Parse and validate a problem from JSON text")
+      .def("to_json", &problem_to_json, py::arg("indent") = 1)
+      .def_readonly("name", &Problem::name)
+      .def_property_readonly("keyplaces", [](const Problem& p) {
+        py::list out;
+        for (const Keyplace& k : p.keyplaces) out.append(py::make_tuple(k.id, to_string(k.kind)));
+        return out;
+      }, "(id, kind) of each key-place")
+      .def_property_readonly("start", [](const Problem& p) { return p.keyplaces.at(p.start).id; })
+      .def_property_readonly("object_ids", [](const Problem& p) {
+        std::vector<std::string> ids;
+        for (const Object& o : p.objects) ids.push_back(o.id);
+        return ids;
+      })
+      .def_property_readonly("num_cells", [](const Problem& p) { return p.cells.size(); })
+      .def_property_readonly("num_groups", [](const Problem& p) { return compile(p).groups.size(); },
+                             "cells merged by identical views")
+      .def_property_readonly("total_weight", &Problem::total_weight)
+      .def_property_readonly("single_keyplace", &Problem::single_keyplace)
+      .def_property_readonly("travel_time", [](py::object self) {
+        const Problem& p = self.cast<const Problem&>();
+        const std::size_t K = p.keyplaces.size();
+        py::array_t<double> a({K, K});
+        auto v = a.mutable_unchecked<2>();
+        for (std::size_t i = 0; i < K; ++i)
+          for (std::size_t j = 0; j < K; ++j) v(i, j) = p.travel_time[i][j];
+        return a;
+      }, "travel times as a new (K, K) array")
+      .def_property_readonly("cell_weights", [](py::object self) {
+        // A read-only view into the cells (strided: one double per Cell),
+        // kept alive by the problem; no copy.
+        const Problem& p = self.cast<const Problem&>();
+        if (p.cells.empty()) return py::array_t<double>(0);
+        py::array_t<double> a({p.cells.size()}, {sizeof(Cell)}, &p.cells[0].weight, self);
+        py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+        return a;
+      }, "cell weights as a read-only numpy view (no copy)")
+      .def("with_cell_weights", [](const Problem& p, py::array_t<double, py::array::c_style | py::array::forcecast> w) {
+        if (w.ndim() != 1 || static_cast<std::size_t>(w.shape(0)) != p.cells.size())
+          throw Error("with_cell_weights: need one weight per cell (" + std::to_string(p.cells.size()) + ")");
+        Problem q = p;
+        auto v = w.unchecked<1>();
+        for (std::size_t c = 0; c < q.cells.size(); ++c) q.cells[c].weight = v(c);
+        validate(q, "with_cell_weights");
+        return q;
+      }, "a copy with new cell weights (e.g. a semantic prior), validated")
+      .def("__repr__", [](const Problem& p) {
+        return "<objsearch.Problem '" + p.name + "': " + std::to_string(p.keyplaces.size()) + " key-places, " +
+               std::to_string(p.objects.size()) + " objects, " + std::to_string(p.cells.size()) + " cells>";
+      });
+
+  m.def("load_problem", &read_problem_file, py::arg("path"), "Read and validate a problem file");
+  m.def("save_problem", &write_problem_file, py::arg("problem"), py::arg("path"),
+        "Write a problem file (atomically: never half-written)");
+  m.def("evaluate", [](const Problem& p, const std::vector<std::pair<std::string, std::string>>& items) {
+    Evaluation ev = evaluate(p, steps_from_python(p, items));
+    py::dict d;
+    d["cost"] = ev.cost;
+    d["expected_time"] = ev.expected_time;
+    d["total_weight"] = ev.total_weight;
+    d["steps"] = steps_to_python(p, ev.steps);
+    d["reveal_time"] = py::array_t<double>(ev.reveal_time.size(), ev.reveal_time.data());
+    d["complete_after"] = ev.complete_after;
+    return d;
+  }, py::arg("problem"), py::arg("steps"), "Evaluate (action, id) steps; illegal or incomplete plans raise Error");
+}

@@ -1,0 +1,68 @@
+"""objsearch: plan object search by manipulation and navigation.
+
+The C++ core does the work; this package adds what is natural in Python::
+
+    import objsearch
+    problem = objsearch.load_problem("data/problems/default.json")
+    plan = objsearch.plan(problem, planner="connected-components", time_limit=10)
+    print(plan.expected_time, [str(s) for s in plan.steps])
+"""
+from __future__ import annotations
+
+import json as _json
+from typing import Any, Dict, List, Optional
+
+from . import _core
+from ._core import Error, Problem, generators, load_problem, save_problem
+from ._plan import Plan, Step
+
+__version__: str = _core.__version__
+
+__all__ = [
+    "Error", "Problem", "Plan", "Step", "load_problem", "save_problem", "plan",
+    "planners", "evaluate", "generators", "__version__",
+]
+
+
+def _problem_from_dict(data: Dict[str, Any]) -> Problem:
+    """A problem from the dict form of its JSON (validated)."""
+    return Problem.from_json(_json.dumps(data), "<dict>")
+
+
+def _problem_to_dict(self: Problem) -> Dict[str, Any]:
+    """The dict form of the problem's JSON (objsearch.problem/1)."""
+    return _json.loads(self.to_json())
+
+
+Problem.from_dict = staticmethod(_problem_from_dict)  # type: ignore[attr-defined]
+Problem.to_dict = _problem_to_dict  # type: ignore[attr-defined]
+
+
+def planners() -> List[Dict[str, Any]]:
+    """Every planner: name, description, whether it takes one key-place only,
+    whether it proves optimality, and its settings with their defaults."""
+    return _core.planners()
+
+
+def default_planner(problem: Problem) -> str:
+    """connected-components for Dogar's one-key-place problems, else exact."""
+    return "connected-components" if problem.single_keyplace else "exact"
+
+
+def plan(problem: Problem, planner: Optional[str] = None, time_limit: Optional[float] = None,
+         max_expansions: int = -1, memory_limit_mb: float = 0.0, **settings: Any) -> Plan:
+    """Plan with a named planner (see planners()); settings are the planner's.
+
+    The GIL is released while planning and Ctrl-C stops it cleanly
+    (KeyboardInterrupt). Bad input raises objsearch.Error (a ValueError).
+    """
+    name = planner or default_planner(problem)
+    raw = _core.plan(problem, name, settings, time_limit, max_expansions, memory_limit_mb)
+    return Plan._from_core(raw)
+
+
+def evaluate(problem: Problem, plan_or_steps: Any) -> Dict[str, Any]:
+    """Cost, expected time, per-step durations and per-cell reveal times of a
+    plan (a Plan, or (action, id) pairs). Illegal steps raise Error."""
+    steps = plan_or_steps.step_pairs() if isinstance(plan_or_steps, Plan) else list(plan_or_steps)
+    return _core.evaluate(problem, steps)

@@ -1,0 +1,142 @@
+"""The objsearch command line: plan, evaluate, validate, planners.
+
+Bad input gives one line on stderr naming the file and the problem, and exit
+status 2; no traceback.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import List, Optional
+
+EXIT_BAD_INPUT = 2
+EXIT_INTERRUPTED = 130
+
+
+def _parse_setting(text: str):
+    if "=" not in text:
+        raise ValueError(f"--set expects NAME=VALUE, not '{text}'")
+    key, value = text.split("=", 1)
+    try:
+        return key, float(value)
+    except ValueError:
+        return key, value
+
+
+def _print_plan(problem, plan) -> None:
+    print(f"plan for '{problem.name}' by {plan.planner}: {plan.status}")
+    width = max([len(s.target) for s in plan.steps] + [4])
+    for i, s in enumerate(plan.steps, 1):
+        print(f"  {i:3d}. {s.action:4s} {s.target:<{width}s}  {s.duration:9.3f} s   revealed {s.revealed:.6g}")
+    st = plan.stats
+    print(f"expected time to find the target: {plan.expected_time:.6g} s   (cost {plan.cost:.6g})")
+    print(f"planning: {st.get('planning_time_s', 0.0) * 1e3:.3f} ms, {int(st.get('expanded', 0))} expansions")
+    if plan.message:
+        print(f"note: {plan.message}")
+
+
+def _cmd_plan(args) -> int:
+    import objsearch
+
+    problem = objsearch.load_problem(args.problem)
+    settings = dict(_parse_setting(s) for s in args.set)
+    try:
+        plan = objsearch.plan(problem, args.planner, time_limit=args.time_limit, **settings)
+    except objsearch.Error as e:
+        raise objsearch.Error(f"{args.problem}: {e}") from None
+    if args.json:
+        print(plan.to_json())
+    else:
+        _print_plan(problem, plan)
+    return 0 if plan.steps else 1
+
+
+def _cmd_evaluate(args) -> int:
+    import objsearch
+    from . import _core
+
+    problem = objsearch.load_problem(args.problem)
+    steps = _core.load_plan_steps(problem, args.plan)
+    try:
+        ev = objsearch.evaluate(problem, steps)
+    except objsearch.Error as e:
+        raise objsearch.Error(f"{args.plan}: {e}") from None
+    if args.json:
+        print(json.dumps({"cost": ev["cost"], "expected_time": ev["expected_time"], "steps": ev["steps"]}))
+    else:
+        print(f"{args.plan}: legal and complete, {len(steps)} steps")
+        print(f"expected time to find the target: {ev['expected_time']:.6g} s   (cost {ev['cost']:.6g})")
+    return 0
+
+
+def _cmd_validate(args) -> int:
+    import objsearch
+
+    p = objsearch.load_problem(args.problem)
+    print(f"{args.problem}: valid objsearch.problem/1 '{p.name}': {len(p.keyplaces)} key-places, "
+          f"{len(p.object_ids)} objects, {p.num_cells} cells in {p.num_groups} groups, "
+          f"total weight {p.total_weight:.6g}")
+    return 0
+
+
+def _cmd_planners(args) -> int:
+    import objsearch
+
+    for info in objsearch.planners():
+        scope = "one key-place" if info["single_keyplace_only"] else "any problem"
+        proof = ", proves optimality" if info["proves_optimality"] else ""
+        print(f"{info['name']:22s} {info['description']} ({scope}{proof})")
+        for s in info["settings"]:
+            print(f"{'':24s}--set {s['name']}=  {s['description']} (default {s['default']})")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="objsearch", description="Plan object search (expected time to find a hidden target).")
+    parser.add_argument("--version", action="store_true", help="print the version and exit")
+    sub = parser.add_subparsers(dest="command")
+    p = sub.add_parser("plan", help="plan a problem file")
+    p.add_argument("problem", help="objsearch.problem/1 JSON file")
+    p.add_argument("--planner", default=None, help="planner name (default: connected-components for one key-place, else exact)")
+    p.add_argument("--time-limit", type=float, default=None, metavar="S", help="planning time budget in seconds")
+    p.add_argument("--json", action="store_true", help="print objsearch.plan/1 JSON on stdout")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a planner setting (repeatable)")
+    p.set_defaults(func=_cmd_plan)
+    e = sub.add_parser("evaluate", help="check a plan file against a problem and print its cost")
+    e.add_argument("problem")
+    e.add_argument("plan", help="objsearch.plan/1 JSON file")
+    e.add_argument("--json", action="store_true")
+    e.set_defaults(func=_cmd_evaluate)
+    v = sub.add_parser("validate", help="check a problem file against every rule of the format")
+    v.add_argument("problem")
+    v.set_defaults(func=_cmd_validate)
+    pl = sub.add_parser("planners", help="list the planners and their settings")
+    pl.set_defaults(func=_cmd_planners)
+    return parser
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.version:
+        import objsearch
+
+        print(objsearch.__version__)
+        return 0
+    if not args.command:
+        parser.print_help()
+        return EXIT_BAD_INPUT
+    try:
+        return args.func(args)
+    except KeyboardInterrupt:
+        print("objsearch: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except (ValueError, OSError) as e:  # objsearch.Error is a ValueError
+        message = " ".join(str(e).split())  # one line
+        print(f"objsearch: error: {message}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,131 @@
+"""The Python API mirrors the C++ core's key scenarios."""
+import math
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import objsearch
+
+
+def test_version_is_the_cmake_version():
+    text = (objsearch_root() / "CMakeLists.txt").read_text()
+    assert f"VERSION {objsearch.__version__}" in text
+
+
+def objsearch_root():
+    import pathlib
+    return pathlib.Path(__file__).resolve().parents[2]
+
+
+def test_load_plan_and_evaluate(problems_dir):
+    p = objsearch.load_problem(str(problems_dir / "two-shelves.json"))
+    plan = objsearch.plan(p, planner="exact")
+    assert plan.status == "optimal"
+    assert [str(s) for s in plan.steps] == ["move shelf_a", "pick bottle", "pick box"]
+    assert plan.cost == pytest.approx(6.75)
+    assert plan.expected_time == pytest.approx(18.75)
+    assert plan.stats["lower_bound"] == pytest.approx(6.75)
+    ev = objsearch.evaluate(p, plan)
+    assert ev["cost"] == pytest.approx(plan.cost)
+    assert list(ev["reveal_time"]) == [19.0, 19.0, 10.0]
+    assert plan.to_dict()["format"] == "objsearch.plan/1"
+
+
+def test_dict_round_trip_keeps_meta(problems_dir):
+    p = objsearch.load_problem(str(problems_dir / "dogar-fig3-accessibility.json"))
+    d = p.to_dict()
+    assert d["meta"]["optimal_cost"] == 30.0
+    q = objsearch.Problem.from_dict(d)
+    assert q.to_dict() == d
+    d["cells"][0]["weight"] = -1
+    with pytest.raises(objsearch.Error, match=r"cells\[0\]\.weight: must be positive"):
+        objsearch.Problem.from_dict(d)
+
+
+def test_cell_weights_are_a_read_only_view(problems_dir):
+    p = objsearch.load_problem(str(problems_dir / "mobile-small.json"))
+    w = p.cell_weights
+    assert isinstance(w, np.ndarray) and w.dtype == np.float64
+    assert w.shape == (p.num_cells,)
+    assert not w.flags.writeable
+    assert not w.flags.owndata  # a view into the C++ cells, not a copy
+    assert w.sum() == pytest.approx(p.total_weight)
+    with pytest.raises(ValueError):
+        w[0] = 1.0
+    # A semantic prior: a new, validated problem.
+    q = p.with_cell_weights(np.ones(p.num_cells))
+    assert q.total_weight == pytest.approx(p.num_cells)
+    with pytest.raises(objsearch.Error):
+        p.with_cell_weights(np.zeros(p.num_cells))
+
+
+def test_planners_agree_with_exact_on_generated_problems():
+    for seed in range(60):
+        n = 2 + seed % 9
+        p = (objsearch.generators.tabletop(seed, n) if seed % 2
+             else objsearch.generators.random_structured(seed, n, connected=True))
+        best = objsearch.plan(p, "exact").cost
+        assert objsearch.plan(p, "astar").cost == pytest.approx(best, rel=1e-9)
+        for name in ("greedy", "random", "connected-components"):
+            plan = objsearch.plan(p, name)
+            assert plan.cost >= best * (1 - 1e-9)
+            assert objsearch.evaluate(p, plan)["cost"] == pytest.approx(plan.cost, rel=1e-9)
+
+
+def test_planner_list_and_errors(problems_dir):
+    names = [info["name"] for info in objsearch.planners()]
+    assert names == ["random", "greedy", "astar", "connected-components", "exact"]
+    p = objsearch.load_problem(str(problems_dir / "two-shelves.json"))
+    with pytest.raises(objsearch.Error, match="takes problems with one key-place.*use one of exact"):
+        objsearch.plan(p, "greedy")
+    with pytest.raises(objsearch.Error, match="unknown planner 'dijkstra'"):
+        objsearch.plan(p, "dijkstra")
+    q = objsearch.load_problem(str(problems_dir / "default.json"))
+    with pytest.raises(objsearch.Error, match="has no setting 'depth'"):
+        objsearch.plan(q, "astar", depth=3)
+    with pytest.raises(objsearch.Error, match="heuristic must be 'smith' or 'dogar'"):
+        objsearch.plan(q, "astar", heuristic="manhattan")
+    assert objsearch.plan(q, "random", seed=5).steps == objsearch.plan(q, "random", seed=5).steps
+
+
+def hard_problem():
+    # One component of 30 objects, two joint occlusions per object: A* with
+    # Dogar's heuristic runs for many seconds (measured: > 590,000 expansions
+    # in 3 s without an answer).
+    return objsearch.generators.random_structured(1, 30, connected=True, p_block=0.0, joint_cells=2.0,
+                                                  p_multiview=0.0)
+
+
+def test_time_limit_is_honoured():
+    p = hard_problem()
+    start = time.monotonic()
+    plan = objsearch.plan(p, "astar", time_limit=0.3, heuristic="dogar", prune_irrelevant=False)
+    elapsed = time.monotonic() - start
+    assert plan.status in ("timeout", "bounded")
+    assert elapsed < 3.0
+
+
+def test_planning_releases_the_gil():
+    p = hard_problem()
+    ticks = 0
+    done = threading.Event()
+
+    def run():
+        objsearch.plan(p, "astar", time_limit=0.5, heuristic="dogar", prune_irrelevant=False)
+        done.set()
+
+    t = threading.Thread(target=run)
+    t.start()
+    while not done.is_set():
+        ticks += 1
+        time.sleep(0.001)
+    t.join()
+    assert ticks > 50  # the main thread ran while C++ planned
+
+
+def test_memory_limit_stops_cleanly():
+    plan = objsearch.plan(hard_problem(), "astar", memory_limit_mb=1, heuristic="dogar", prune_irrelevant=False)
+    assert plan.status in ("out_of_memory", "bounded")
+    assert not math.isnan(plan.stats["planning_time_s"])

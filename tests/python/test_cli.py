@@ -1,0 +1,109 @@
+"""The objsearch command line, including every validation rule."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+import objsearch
+
+CLI = [sys.executable, "-m", "objsearch"]
+
+
+def run(*args, **kw):
+    return subprocess.run(CLI + [str(a) for a in args], capture_output=True, text=True, **kw)
+
+
+def test_plan_json_then_evaluate(tmp_path, problems_dir):
+    r = run("plan", problems_dir / "default.json", "--planner", "astar", "--json")
+    assert r.returncode == 0, r.stderr
+    plan = json.loads(r.stdout)
+    assert plan["format"] == "objsearch.plan/1" and plan["status"] == "optimal"
+    f = tmp_path / "plan.json"
+    f.write_text(r.stdout)
+    e = run("evaluate", problems_dir / "default.json", f, "--json")
+    assert e.returncode == 0, e.stderr
+    assert json.loads(e.stdout)["cost"] == pytest.approx(plan["cost"], rel=1e-12)
+
+
+def test_plan_human_output(problems_dir):
+    r = run("plan", problems_dir / "dogar-fig3-accessibility.json", "--planner", "astar")
+    assert r.returncode == 0
+    assert "expected time to find the target: 2.14286 s" in r.stdout
+    assert r.stdout.index("pick A") < r.stdout.index("pick B") < r.stdout.index("pick C")
+
+
+def test_planners_command():
+    r = run("planners")
+    assert r.returncode == 0
+    for name in ("random", "greedy", "astar", "connected-components", "exact"):
+        assert name in r.stdout
+
+
+def test_illegal_plan_is_a_one_line_error(tmp_path, problems_dir):
+    f = tmp_path / "bad.json"
+    f.write_text(json.dumps({"format": "objsearch.plan/1", "steps": [{"action": "pick", "object": "box"}]}))
+    r = run("evaluate", problems_dir / "two-shelves.json", f)
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in r.stderr
+    assert str(f) in lines[0] and "cannot pick 'box'" in lines[0]
+
+
+def test_wrong_planner_for_problem_names_file(problems_dir):
+    r = run("plan", problems_dir / "two-shelves.json", "--planner", "greedy")
+    assert r.returncode == 2
+    assert "two-shelves.json" in r.stderr and "use one of exact" in r.stderr
+
+
+def test_missing_file(tmp_path):
+    r = run("validate", tmp_path / "nope.json")
+    assert r.returncode == 2
+    assert "nope.json: cannot open problem file" in r.stderr
+
+
+def validation_cases():
+    import pathlib
+    path = pathlib.Path(__file__).resolve().parents[2] / "data" / "validation" / "cases.json"
+    return json.loads(path.read_text())
+
+
+@pytest.mark.parametrize("case", validation_cases(), ids=lambda c: c["rule"])
+def test_every_validation_rule_through_the_cli(tmp_path, case):
+    f = tmp_path / "problem.json"
+    problem = case["problem"]
+    f.write_text(problem if isinstance(problem, str) else json.dumps(problem))
+    r = run("validate", f)
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr
+    assert "Traceback" not in r.stderr
+    assert str(f) in lines[0]
+    assert case["expect"] in lines[0]
+
+
+def test_valid_problem_validates(problems_dir):
+    r = run("validate", problems_dir / "mobile-small.json")
+    assert r.returncode == 0
+    assert "228 cells in 10 groups" in r.stdout
+
+
+def test_ctrl_c_stops_planning_cleanly(tmp_path):
+    from test_api import hard_problem
+    p = hard_problem()
+    f = tmp_path / "hard.json"
+    objsearch.save_problem(p, str(f))
+    proc = subprocess.Popen(CLI + ["plan", str(f), "--planner", "astar", "--set", "heuristic=dogar",
+                                   "--set", "prune_irrelevant=0"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(1.5)  # well into the search
+    assert proc.poll() is None
+    start = time.monotonic()
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=20)
+    assert time.monotonic() - start < 5
+    assert proc.returncode == 130
+    assert "interrupted" in err and "Traceback" not in err
