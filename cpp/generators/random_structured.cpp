@@ -21,6 +21,8 @@ int Rng::below(int n) { return static_cast<int>(next() % static_cast<std::uint64
 
 Problem random_structured(std::uint64_t seed, const RandomStructuredOptions& opt) {
   if (opt.num_objects < 1 || opt.num_objects > 64) throw Error("random_structured: num_objects must be in 1..64");
+  if (!(opt.min_time > 0) || !(opt.max_time >= opt.min_time))
+    throw Error("random_structured: need 0 < min_time <= max_time");
   Rng rng(seed * 0x2545F4914F6CDD1DULL + 17);
   const int n = opt.num_objects;
   Problem p;
@@ -36,7 +38,7 @@ Problem random_structured(std::uint64_t seed, const RandomStructuredOptions& opt
     Object o;
     o.id = "o" + std::to_string(i);
     o.keyplace = 0;
-    o.grasps.push_back({std::round(rng.uniform(1.0, 10.0) * 100) / 100, {}});
+    o.grasps.push_back({std::round(rng.uniform(opt.min_time, opt.max_time) * 100) / 100, {}});
     p.objects.push_back(o);
   }
   auto add_cell = [&](std::vector<int> occ) {

@@ -18,6 +18,8 @@ struct RandomStructuredOptions {
   double joint_cells = 1.0;    ///< joint-occlusion cells per object, on average
   double p_multiview = 0.1;    ///< chance that a cell gets a second view
   double p_grasps = 0.1;       ///< chance that an object gets an alternative grasp
+  double min_time = 1.0;       ///< pick times are uniform in [min_time, max_time)
+  double max_time = 10.0;      ///< (close bounds make a flat, hard landscape)
 };
 
 Problem random_structured(std::uint64_t seed, const RandomStructuredOptions& options);
