@@ -10,8 +10,7 @@ add_executable(objsearch_tests
 target_link_libraries(objsearch_tests PRIVATE objsearch::objsearch Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
 # Test data is found through these definitions, never through the current directory.
 target_compile_definitions(objsearch_tests PRIVATE
-  OBJSEARCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-  OBJSEARCH_SHARED_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/../shared/examples")
+  OBJSEARCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 catch_discover_tests(objsearch_tests)
 
 add_test(NAME cmake_export

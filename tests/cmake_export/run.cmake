@@ -1,0 +1,115 @@
+# Checks that objsearch can be consumed with find_package(objsearch), both
+# from an install tree and from the build tree.
+#
+#   cmake -DSOURCE_DIR=<repo root> -DBUILD_DIR=<main build tree>
+#         -DWORK_DIR=<scratch dir> -P tests/cmake_export/run.cmake
+#
+# (i)  cmake --install BUILD_DIR into WORK_DIR/prefix, build the consumer
+#      in tests/cmake_export against it (CMAKE_PREFIX_PATH) and run it;
+# (ii) build the consumer against the build tree (objsearch_DIR=BUILD_DIR)
+#      and run it.
+# The consumer runs on SOURCE_DIR/data/problems/default.json; its output must
+# name the version in CMakeLists.txt's project() and contain "cost".
+cmake_minimum_required(VERSION 3.20)
+
+foreach(var SOURCE_DIR BUILD_DIR WORK_DIR)
+  if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
+    message(FATAL_ERROR "run.cmake: pass -D${var}=...")
+  endif()
+  get_filename_component(${var} "${${var}}" ABSOLUTE)
+endforeach()
+
+set(consumer_src "${SOURCE_DIR}/tests/cmake_export")
+set(problem "${SOURCE_DIR}/data/problems/default.json")
+foreach(f "${BUILD_DIR}/CMakeCache.txt" "${BUILD_DIR}/objsearchConfig.cmake"
+          "${consumer_src}/CMakeLists.txt" "${problem}")
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "run.cmake: missing ${f}")
+  endif()
+endforeach()
+
+# The version the consumer must report.
+file(READ "${SOURCE_DIR}/CMakeLists.txt" top_cmakelists)
+if(NOT top_cmakelists MATCHES "project\\([ \t\r\n]*objsearch[ \t\r\n]+VERSION[ \t\r\n]+([0-9]+(\\.[0-9]+)*)")
+  message(FATAL_ERROR "run.cmake: no project(objsearch VERSION x.y.z) in ${SOURCE_DIR}/CMakeLists.txt")
+endif()
+set(expected_version "${CMAKE_MATCH_1}")
+
+# Build the consumer with the main tree's generator, compiler and build type.
+load_cache("${BUILD_DIR}" READ_WITH_PREFIX main_
+  CMAKE_GENERATOR CMAKE_MAKE_PROGRAM CMAKE_CXX_COMPILER CMAKE_BUILD_TYPE)
+set(build_type "${main_CMAKE_BUILD_TYPE}")
+if(build_type STREQUAL "")
+  set(build_type Release)
+endif()
+set(common_args -G "${main_CMAKE_GENERATOR}"
+  "-DCMAKE_BUILD_TYPE=${build_type}"
+  "-DCMAKE_CXX_COMPILER=${main_CMAKE_CXX_COMPILER}"
+  # Find objsearch only where we say, never through a package registry.
+  -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+  -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF)
+if(main_CMAKE_MAKE_PROGRAM)
+  list(APPEND common_args "-DCMAKE_MAKE_PROGRAM=${main_CMAKE_MAKE_PROGRAM}")
+endif()
+
+function(run_step what)
+  execute_process(COMMAND ${ARGN}
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "cmake_export: ${what} failed (${rc})\n"
+      "command: ${ARGN}\n--- stdout:\n${out}\n--- stderr:\n${err}")
+  endif()
+endfunction()
+
+# Configure, build and run the consumer in WORK_DIR/<name>; objsearch must be
+# found in expected_dir.
+function(check_consumer name expected_dir)
+  set(bin "${WORK_DIR}/${name}")
+  file(REMOVE_RECURSE "${bin}")  # fresh cache: no stale objsearch_DIR
+  run_step("${name}: configure consumer"
+    "${CMAKE_COMMAND}" -S "${consumer_src}" -B "${bin}" ${common_args} ${ARGN})
+  load_cache("${bin}" READ_WITH_PREFIX consumer_ objsearch_DIR)
+  get_filename_component(found "${consumer_objsearch_DIR}" REALPATH)
+  get_filename_component(expected "${expected_dir}" REALPATH)
+  if(NOT found STREQUAL expected)
+    message(FATAL_ERROR "cmake_export: ${name}: objsearch found in "
+      "'${consumer_objsearch_DIR}', expected '${expected_dir}'")
+  endif()
+  run_step("${name}: build consumer"
+    "${CMAKE_COMMAND}" --build "${bin}" --config "${build_type}")
+  set(exe "${bin}/consumer")
+  if(NOT EXISTS "${exe}" AND EXISTS "${bin}/${build_type}/consumer")
+    set(exe "${bin}/${build_type}/consumer")  # multi-config generators
+  endif()
+  execute_process(COMMAND "${exe}" "${problem}"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "cmake_export: ${name}: consumer exited with ${rc}\n"
+      "--- stdout:\n${out}\n--- stderr:\n${err}")
+  endif()
+  if(NOT out MATCHES "cost")
+    message(FATAL_ERROR "cmake_export: ${name}: no \"cost\" in the consumer's output:\n${out}${err}")
+  endif()
+  if(NOT out MATCHES "objsearch ${expected_version}\n")
+    message(FATAL_ERROR "cmake_export: ${name}: the consumer does not report "
+      "version ${expected_version}:\n${out}")
+  endif()
+  string(STRIP "${out}" out)
+  message(STATUS "cmake_export: ${name}: ok: ${out}")
+endfunction()
+
+# (i) against an install tree
+set(prefix "${WORK_DIR}/prefix")
+file(REMOVE_RECURSE "${prefix}")
+run_step("cmake --install ${BUILD_DIR}"
+  "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}" --config "${build_type}")
+file(GLOB_RECURSE installed_config "${prefix}/*/objsearchConfig.cmake")
+list(LENGTH installed_config n)
+if(NOT n EQUAL 1)
+  message(FATAL_ERROR "cmake_export: expected one objsearchConfig.cmake under ${prefix}, found: ${installed_config}")
+endif()
+get_filename_component(installed_config_dir "${installed_config}" DIRECTORY)
+check_consumer(install "${installed_config_dir}" "-DCMAKE_PREFIX_PATH=${prefix}")
+
+# (ii) against the build tree
+check_consumer(build-tree "${BUILD_DIR}" "-Dobjsearch_DIR=${BUILD_DIR}")
