@@ -39,8 +39,13 @@ add_library(objsearch STATIC
   cpp/planners/dogar/astar.cpp
   cpp/planners/dogar/connected_components.cpp
   cpp/planners/exact/exact.cpp
+  cpp/planners/flat/flat.cpp
+  cpp/planners/omega2/model.cpp
+  cpp/planners/omega2/hierarchical.cpp
+  cpp/planners/omega2/baselines.cpp
   cpp/generators/random_structured.cpp
   cpp/generators/tabletop.cpp
+  cpp/generators/multi_container.cpp
 )
 add_library(objsearch::objsearch ALIAS objsearch)
 set_target_properties(objsearch PROPERTIES POSITION_INDEPENDENT_CODE ON)

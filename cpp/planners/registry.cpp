@@ -7,6 +7,9 @@
 #include "objsearch/planners/dogar/greedy.hpp"
 #include "objsearch/planners/dogar/random.hpp"
 #include "objsearch/planners/exact/exact.hpp"
+#include "objsearch/planners/flat/flat.hpp"
+#include "objsearch/planners/omega2/baselines.hpp"
+#include "objsearch/planners/omega2/hierarchical.hpp"
 #include "objsearch/planners/planner.hpp"
 #include "objsearch/problem/compiled.hpp"
 #include "objsearch/problem/evaluate.hpp"
@@ -30,6 +33,28 @@ const std::vector<PlannerInfo>& planner_list() {
       {"exact",
        "exhaustive memoised search for any problem (every key-place); at most 20 objects and 16 key-places",
        false, true, {{"max_states", "4000000", "state budget; past it the status is out_of_memory"}}},
+      {"omega2-astar",
+       "Cho et al.: A* over key-places with the containers' own plans, h = h_nav + h_manip; falls back to "
+       "flat-astar when containers are not independent",
+       false, true, {{"nav_bound", "tight", "'tight' or 'paper' (Sec. IV-B)"}}},
+      {"omega2-arastar", "Cho et al.: anytime ARA* over key-places, each improvement with its proven bound", false,
+       true,
+       {{"nav_bound", "tight", "'tight' or 'paper' (Sec. IV-B)"},
+        {"initial_epsilon", "4", "ARA*'s first inflation"},
+        {"epsilon_step", "0.2", "how much epsilon drops per iteration"}}},
+      {"flat-omega2", "Cho et al.'s FLAT baseline: ARA* over objects and viewpoints, navigation-aware heuristic",
+       false, true,
+       {{"initial_epsilon", "4", "ARA*'s first inflation"}, {"epsilon_step", "0.2", "epsilon drop per iteration"}}},
+      {"lin", "Lin et al. as in Cho et al.: ARA* over objects and viewpoints, heuristic ignoring navigation", false,
+       true,
+       {{"initial_epsilon", "4", "ARA*'s first inflation"}, {"epsilon_step", "0.2", "epsilon drop per iteration"}}},
+      {"dogar-greedy", "Cho et al.'s baseline: Dogar's greedy merge of container plans with travel time added",
+       false, false, {}},
+      {"dogar-tsp", "Cho et al.'s baseline: least-time tour of the key-places, each container finished on arrival",
+       false, false, {}},
+      {"flat-astar",
+       "A* over objects and key-places with an admissible heuristic valid for every problem of the format", false,
+       true, {}},
   };
   return list;
 }
@@ -92,14 +117,61 @@ class SettingReader {
 }  // namespace
 
 Plan plan(const Problem& problem, const std::string& planner, const Settings& settings,
-          const Termination& termination_in) {
+          const Termination& termination_in, const ImprovementCallback& on_improvement) {
   const PlannerInfo& info = find_planner(planner);
   SettingReader read(info, settings);
   Termination termination = termination_in;
   termination.restart();
   CompiledProblem cp = compile(problem);
   Plan result;
-  if (planner == "random") {
+  std::vector<Improvement> improvements;
+  auto report = [&](const Improvement& imp) {
+    improvements.push_back(imp);
+    if (on_improvement) on_improvement(imp);
+  };
+  auto ara = [&]() {
+    AraStarSettings a;
+    a.initial_epsilon = read.number("initial_epsilon", 4.0);
+    a.epsilon_step = read.number("epsilon_step", 0.2);
+    if (!(a.initial_epsilon >= 1.0) || !(a.epsilon_step > 0.0))
+      throw Error("planner '" + planner + "': need initial_epsilon >= 1 and epsilon_step > 0");
+    return a;
+  };
+  if (planner == "omega2-astar" || planner == "omega2-arastar") {
+    omega2::HierarchicalSettings hs;
+    hs.anytime = planner == "omega2-arastar";
+    if (hs.anytime) hs.arastar = ara();
+    const std::string nav = read.text("nav_bound", "tight");
+    if (nav == "tight") hs.nav = omega2::NavBound::tight;
+    else if (nav == "paper") hs.nav = omega2::NavBound::paper;
+    else throw Error("planner '" + planner + "': setting 'nav_bound' must be 'tight' or 'paper', not '" + nav + "'");
+    omega2::Assumptions assumptions = omega2::check_assumptions(problem, cp);
+    if (assumptions.hold()) {
+      result = omega2::hierarchical_plan(problem, cp, hs, termination, report);
+      result.stats.extra["assumptions_hold"] = 1.0;
+    } else {
+      flat::FlatSettings fs;
+      fs.anytime = hs.anytime;
+      fs.arastar = hs.arastar;
+      fs.planner = planner;
+      result = flat::flat_plan(problem, cp, fs, termination, report);
+      result.stats.extra["assumptions_hold"] = 0.0;
+      result.message = "containers are not independent: " + assumptions.summary() +
+                       "; planned without the hierarchy (the flat search of flat-astar)" +
+                       (result.message.empty() ? "" : "; " + result.message);
+    }
+  } else if (planner == "flat-omega2" || planner == "lin" || planner == "flat-astar") {
+    flat::FlatSettings fs;
+    fs.planner = planner;
+    fs.anytime = planner != "flat-astar";
+    if (fs.anytime) fs.arastar = ara();
+    fs.heuristic = planner == "lin" ? flat::FlatHeuristic::manip : flat::FlatHeuristic::general;
+    result = flat::flat_plan(problem, cp, fs, termination, report);
+  } else if (planner == "dogar-greedy") {
+    result = omega2::dogar_greedy(problem, cp, termination);
+  } else if (planner == "dogar-tsp") {
+    result = omega2::dogar_tsp(problem, cp, termination);
+  } else if (planner == "random") {
     double seed = read.number("seed", 0.0);
     if (!(seed >= 0) || seed != std::floor(seed) || seed > 1.8e19)
       throw Error("planner 'random': setting 'seed' must be a non-negative integer");
@@ -118,6 +190,7 @@ Plan plan(const Problem& problem, const std::string& planner, const Settings& se
     result = exact::solve(problem, {static_cast<std::size_t>(max_states)}, termination);
   }
   result.planner = planner;
+  result.improvements = std::move(improvements);
   result.stats.planning_time_s = termination.elapsed_s();
   if (!result.steps.empty()) {
     Evaluation ev = evaluate(problem, result.steps);

@@ -6,7 +6,8 @@ add_executable(objsearch_tests
   test_validation.cpp
   test_search.cpp
   test_planners.cpp
-  test_heuristic.cpp)
+  test_heuristic.cpp
+  test_omega2.cpp)
 target_link_libraries(objsearch_tests PRIVATE objsearch::objsearch Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
 # Test data is found through these definitions, never through the current directory.
 target_compile_definitions(objsearch_tests PRIVATE

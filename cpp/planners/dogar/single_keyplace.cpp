@@ -62,10 +62,7 @@ void require_single_keyplace(const Problem& problem, const std::string& planner)
               " key-places: use one of " + multi);
 }
 
-namespace {
-
-/// Builds the sub-problem of the given global objects and groups.
-SubProblem make_sub(const CompiledProblem& cp, const std::vector<int>& objects,
+SubProblem make_subproblem(const CompiledProblem& cp, const std::vector<int>& objects,
                     const std::vector<int>& groups, const std::string& planner) {
   if (objects.size() > 64)
     throw Error("planner '" + planner + "': " + std::to_string(objects.size()) +
@@ -101,13 +98,11 @@ SubProblem make_sub(const CompiledProblem& cp, const std::vector<int>& objects,
   return sp;
 }
 
-}  // namespace
-
 SubProblem whole_problem(const CompiledProblem& cp, const std::string& planner) {
   std::vector<int> objects(cp.num_objects), groups(cp.groups.size());
   std::iota(objects.begin(), objects.end(), 0);
   std::iota(groups.begin(), groups.end(), 0);
-  return make_sub(cp, objects, groups, planner);
+  return make_subproblem(cp, objects, groups, planner);
 }
 
 std::vector<SubProblem> connected_components(const CompiledProblem& cp, const std::string& planner) {
@@ -152,7 +147,7 @@ std::vector<SubProblem> connected_components(const CompiledProblem& cp, const st
   }
   std::vector<SubProblem> out;
   for (std::size_t c = 0; c < objs.size(); ++c)
-    if (!grps[c].empty()) out.push_back(make_sub(cp, objs[c], grps[c], planner));
+    if (!grps[c].empty()) out.push_back(make_subproblem(cp, objs[c], grps[c], planner));
   return out;
 }
 

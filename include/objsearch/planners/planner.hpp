@@ -1,5 +1,6 @@
 #pragma once
 // Planners by name, for the CLI, Python and the benchmarks.
+#include <functional>
 #include <map>
 #include <string>
 #include <variant>
@@ -35,7 +36,12 @@ using Settings = std::map<std::string, SettingValue>;
 /// a planner cannot take, throw Error. The returned steps carry their
 /// durations and revealed weights (from evaluate()); cost is the planner's
 /// own figure, which the tests compare with evaluate().
+///
+/// Anytime planners call `on_improvement` (on the planning thread) with
+/// every improved solution; the plan also lists them in `improvements`.
+using ImprovementCallback = std::function<void(const Improvement&)>;
 Plan plan(const Problem& problem, const std::string& planner = "connected-components",
-          const Settings& settings = {}, const Termination& termination = {});
+          const Settings& settings = {}, const Termination& termination = {},
+          const ImprovementCallback& on_improvement = {});
 
 }  // namespace objsearch

@@ -37,6 +37,15 @@ struct PlanStats {
   std::map<std::string, double> extra;
 };
 
+/// An improved solution reported by an anytime planner.
+struct Improvement {
+  double time_s = 0.0;
+  double cost = 0.0;
+  double bound = 1.0;    ///< proven: cost <= bound x optimum of the searched space
+  double epsilon = 1.0;  ///< ARA*'s inflation when it was found
+  long long expanded = 0;
+};
+
 struct Plan {
   std::string planner;
   Status status = Status::feasible;
@@ -45,6 +54,7 @@ struct Plan {
   double expected_time = 0.0;
   PlanStats stats;
   std::string message;  ///< why a plan is missing or what was assumed
+  std::vector<Improvement> improvements;  ///< anytime planners: every improved solution, in order
 };
 
 }  // namespace objsearch

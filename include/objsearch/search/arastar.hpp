@@ -27,7 +27,9 @@ struct AraStarIteration {
 
 /// `on_solution(const AraStarIteration<Action>&)` is called after every
 /// iteration that ends with a cheaper solution than the last one reported,
-/// and after the final one. Stops at epsilon 1 or at the termination.
+/// and after the final one. Stops at epsilon 1 or at the termination. The
+/// bounds are proven for any admissible heuristic (lb = min over OPEN and
+/// INCONS of g + h); with a consistent one the epsilon-1 solution is optimal.
 template <class Domain, class OnSolution>
 SearchResult<typename Domain::Action> arastar(const Domain& domain, const AraStarSettings& settings,
                                               const Termination& termination, OnSolution&& on_solution) {
@@ -65,14 +67,19 @@ SearchResult<typename Domain::Action> arastar(const Domain& domain, const AraSta
       reported = best.cost;
     }
     r.solution = best;
-    if (!finished || eps <= 1.0) break;
+    if (!finished) break;
+    if (eps <= 1.0) {
+      // At epsilon 1 an inconsistent heuristic can leave improved nodes in
+      // INCONS; repeat until the bound is proven 1 (or nothing is left).
+      if (search.has_incons() && best.bound > 1.0) {
+        search.next_iteration();
+        continue;
+      }
+      break;
+    }
     eps = std::max(1.0, eps - settings.epsilon_step);
     if (eps - 1.0 < 1e-12) eps = 1.0;
     search.next_iteration();
-  }
-  if (r.stop == StopReason::none && r.solution.found) {
-    r.solution.bound = 1.0;
-    r.solution.lower_bound = r.solution.cost;
   }
   r.stats = search.stats();
   return r;

@@ -158,6 +158,8 @@ class BestFirstSearch {
     return sol;
   }
 
+  bool has_incons() const { return !incons_.empty(); }
+
   /// True when OPEN and INCONS are empty: the whole space was searched.
   bool exhausted() const { return open_.empty() && incons_.empty(); }
 

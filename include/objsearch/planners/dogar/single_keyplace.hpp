@@ -52,6 +52,11 @@ struct SubProblem {
 /// Throws Error naming the planners that take multi-key-place problems.
 void require_single_keyplace(const Problem& problem, const std::string& planner);
 
+/// The given global objects and groups (every occluder and blocker of them
+/// among the objects); throws Error past 64 objects.
+SubProblem make_subproblem(const CompiledProblem& cp, const std::vector<int>& objects,
+                           const std::vector<int>& groups, const std::string& planner);
+
 /// All objects and groups; throws Error past 64 objects.
 SubProblem whole_problem(const CompiledProblem& cp, const std::string& planner);
 

@@ -1,0 +1,44 @@
+#pragma once
+// Search over the flat action space of any problem of the format: visit a
+// key-place whose arrival reveals something, or pick an object (driving to
+// its key-place first when elsewhere). The state is the robot's key-place,
+// the removed objects and the revealed cell groups, so no assumption about
+// containers is needed.
+//
+// Heuristics (both admissible and consistent; docs/omega2.md):
+//  - general = h_pick + h_nav: h_pick is the Smith-rule bound of Dogar's
+//    astar over every remaining object (travel free); h_nav is every
+//    unrevealed group's weight times the direct travel to its nearest
+//    viewing key-place. The two bound the pick and the travel parts of the
+//    cost, which are sums over different steps.
+//  - manip = h_pick alone (Lin et al.'s heuristic ignores navigation).
+#include <functional>
+
+#include "objsearch/planners/omega2/hierarchical.hpp"
+#include "objsearch/problem/compiled.hpp"
+#include "objsearch/problem/plan.hpp"
+#include "objsearch/search/arastar.hpp"
+
+namespace objsearch::flat {
+
+inline constexpr int kMaxObjects = 128;
+inline constexpr int kMaxGroups = 64 * 30;
+
+enum class FlatHeuristic { general, manip };
+
+struct FlatSettings {
+  bool anytime = false;  ///< ARA* instead of A*
+  AraStarSettings arastar;
+  FlatHeuristic heuristic = FlatHeuristic::general;
+  std::string planner = "flat-astar";  ///< for messages
+};
+
+Plan flat_plan(const Problem& problem, const CompiledProblem& cp, const FlatSettings& settings,
+               const Termination& termination, const omega2::ImprovementCallback& on_improvement);
+
+/// For the tests: the heuristic at a state given by the removed objects,
+/// the revealed cell groups (CompiledProblem order) and the key-place.
+double flat_heuristic(const Problem& problem, FlatHeuristic heuristic, int at, const std::vector<int>& removed,
+                      const std::vector<int>& revealed_groups);
+
+}  // namespace objsearch::flat

@@ -1,0 +1,66 @@
+#pragma once
+// Omega^2's decomposition (Cho et al. Sec. IV): containers with their own
+// removal plans, and open volume ("navigation groups") seen on arrival at
+// key-places. Valid when containers are independent; check_assumptions()
+// says which assumption a problem breaks.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "objsearch/planners/dogar/astar.hpp"
+#include "objsearch/problem/compiled.hpp"
+#include "objsearch/problem/problem.hpp"
+#include "objsearch/search/termination.hpp"
+
+namespace objsearch::omega2 {
+
+inline constexpr int kMaxKeyplaces = 64;
+inline constexpr int kMaxContainers = 22;
+
+/// The assumptions under which the hierarchy is exact.
+struct Assumptions {
+  std::vector<std::string> broken;  ///< one line each: which rule, where
+  bool hold() const { return broken.empty(); }
+  std::string summary() const;
+};
+
+/// - every cell hidden behind objects is seen only from one container's
+///   key-place, behind objects of that container ("cell seen from two
+///   key-places", "occluder from another container");
+/// - views at viewpoints (and the start) have no occluders ("occluded
+///   viewpoint view"); a cell seen openly somewhere is seen openly
+///   everywhere it is seen ("cell both open and occluded");
+/// - no object is blocked by an object of another container
+///   ("blocking across containers").
+Assumptions check_assumptions(const Problem& problem, const CompiledProblem& cp);
+
+struct ContainerPlan {
+  int keyplace = -1;
+  std::vector<int> objects;  ///< global object indices, in plan order
+  std::vector<double> time;  ///< pick time of each step
+  std::vector<double> gain;  ///< container weight revealed by each step
+  double weight = 0.0;       ///< container weight (cells behind its objects)
+  bool optimal = true;       ///< the container's A* finished
+};
+
+struct NavGroup {
+  double weight = 0.0;
+  std::uint64_t keyplaces = 0;  ///< revealed on arrival at any of these
+};
+
+struct Hierarchy {
+  int num_keyplaces = 0;
+  int start = 0;
+  std::vector<std::vector<double>> travel;
+  std::vector<ContainerPlan> containers;  ///< those with cells to reveal
+  std::vector<NavGroup> nav;
+  double total_weight = 0.0;
+  long long intra_expansions = 0;
+};
+
+/// Requires the assumptions to hold; each container's plan is optimal for
+/// that container alone (Dogar's astar).
+Hierarchy build_hierarchy(const Problem& problem, const CompiledProblem& cp,
+                          const dogar::AStarSettings& settings, const Termination& termination);
+
+}  // namespace objsearch::omega2

@@ -1,0 +1,357 @@
+// Omega^2, its baselines and the general flat planner against exact.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "objsearch/objsearch.hpp"
+
+using namespace objsearch;
+
+namespace {
+
+bool rel_equal(double a, double b, double tol = 1e-9) {
+  return std::fabs(a - b) <= tol * std::max({1.0, std::fabs(a), std::fabs(b)});
+}
+
+void check_plan(const Problem& p, const Plan& plan) {
+  INFO(p.name << " " << plan.planner);
+  REQUIRE(!plan.steps.empty());
+  Evaluation ev = evaluate(p, plan.steps);
+  REQUIRE(rel_equal(ev.cost, plan.cost));
+  REQUIRE(ev.complete_after == static_cast<int>(plan.steps.size()) - 1);
+}
+
+/// Alternative occluded views of a cell, or alternative grasps of an
+/// object: where a container's best order depends on what else happens.
+bool has_alternatives(const Problem& p) {
+  for (const Cell& c : p.cells) {
+    int occluded = 0;
+    for (const View& v : c.views) occluded += !v.occluders.empty();
+    if (occluded > 1) return true;
+  }
+  for (const Object& o : p.objects)
+    if (o.grasps.size() > 1) return true;
+  return false;
+}
+
+Problem small_problem(std::uint64_t seed) {
+  generators::MultiContainerOptions o;
+  o.num_containers = 2 + static_cast<int>(seed % 2);
+  o.num_objects = std::min(10, o.num_containers + static_cast<int>(seed % 8));
+  o.num_viewpoints = static_cast<int>(seed % 5);
+  if (seed % 7 == 0) o.container_weights = {5.0, 1.0, 0.5};
+  return generators::multi_container(seed, o);
+}
+
+}  // namespace
+
+TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the assumptions", "[omega2][agreement]") {
+  int total = 0, omega2_optimal = 0, altviews = 0;
+  std::map<std::string, double> worst;
+  for (std::uint64_t seed = 0; seed < 1200; ++seed) {
+    Problem p = small_problem(seed);
+    INFO(p.name);
+    REQUIRE(omega2::check_assumptions(p, compile(p)).hold());
+    ++total;
+    Plan e = objsearch::plan(p, "exact");
+    REQUIRE(e.status == Status::optimal);
+    for (const char* name : {"flat-astar", "flat-omega2", "lin"}) {
+      Plan f = objsearch::plan(p, name);
+      INFO(name);
+      check_plan(p, f);
+      REQUIRE(f.status == Status::optimal);
+      REQUIRE(rel_equal(f.cost, e.cost));
+    }
+    Plan a = objsearch::plan(p, "omega2-astar");
+    Plan ara = objsearch::plan(p, "omega2-arastar");
+    check_plan(p, a);
+    check_plan(p, ara);
+    REQUIRE(a.stats.extra.at("assumptions_hold") == 1.0);
+    REQUIRE(a.stats.extra.at("hierarchy_bound") == 1.0);
+    REQUIRE(rel_equal(a.cost, ara.cost));  // both optimal in the hierarchy
+    REQUIRE(a.cost >= e.cost * (1 - 1e-9));
+    REQUIRE(a.stats.lower_bound <= e.cost * (1 + 1e-9));  // a proven bound on the true optimum
+    // Whole Sidney blocks lose nothing within the hierarchy.
+    omega2::HierarchicalSettings per_object;
+    per_object.whole_blocks = false;
+    Plan po = omega2::hierarchical_plan(p, compile(p), per_object, Termination{}, {});
+    REQUIRE(rel_equal(po.cost, a.cost));
+    const bool alt = has_alternatives(p);
+    altviews += alt;
+    if (rel_equal(a.cost, e.cost)) {
+      ++omega2_optimal;
+    } else {
+      // Cho et al.'s theorem fails only where a container has alternative
+      // occluded views or alternative grasps (docs/omega2.md).
+      WARN("omega2 not optimal on " << p.name << ": " << a.cost << " vs " << e.cost);
+      CHECK(alt);
+    }
+    for (const char* name : {"dogar-greedy", "dogar-tsp"}) {
+      Plan b = objsearch::plan(p, name);
+      check_plan(p, b);
+      REQUIRE(b.cost >= e.cost * (1 - 1e-9));
+      worst[name] = std::max(worst[name], b.cost / e.cost);
+    }
+  }
+  WARN("omega2 agreement: " << total << " problems (" << altviews << " with alternative views or grasps); omega2 optimal on "
+                            << omega2_optimal << "; worst dogar-greedy " << worst["dogar-greedy"] << ", dogar-tsp "
+                            << worst["dogar-tsp"]);
+  CHECK(total >= 1000);
+}
+
+TEST_CASE("problems breaking the assumptions: flat-astar is optimal, Omega^2 says what broke", "[omega2][agreement]") {
+  int total = 0, omega2_matched = 0;
+  for (std::uint64_t seed = 0; seed < 600; ++seed) {
+    generators::MultiContainerOptions o;
+    o.num_containers = 2 + static_cast<int>(seed % 2);
+    o.num_objects = std::min(9, o.num_containers + 1 + static_cast<int>(seed % 7));
+    o.num_viewpoints = 1 + static_cast<int>(seed % 3);
+    o.cross_container_blocking = seed % 3 == 0;
+    o.occluded_viewpoint_views = seed % 3 == 1;
+    o.shared_container_cells = seed % 3 == 2;
+    Problem p = generators::multi_container(seed, o);
+    INFO(p.name);
+    omega2::Assumptions a = omega2::check_assumptions(p, compile(p));
+    if (a.hold()) continue;
+    ++total;
+    const std::string broke = seed % 3 == 0 ? "blocking across containers"
+                              : seed % 3 == 1 ? "occluded viewpoint view"
+                                              : "cell seen from two key-places";
+    CHECK(a.summary().find(broke) != std::string::npos);
+    Plan e = objsearch::plan(p, "exact");
+    Plan f = objsearch::plan(p, "flat-astar");
+    check_plan(p, f);
+    REQUIRE(f.status == Status::optimal);
+    REQUIRE(rel_equal(f.cost, e.cost));
+    Plan w = objsearch::plan(p, "omega2-astar");
+    check_plan(p, w);
+    CHECK(w.message.find(broke) != std::string::npos);
+    CHECK(w.stats.extra.at("assumptions_hold") == 0.0);
+    omega2_matched += rel_equal(w.cost, e.cost);
+    CHECK_THROWS_WITH(objsearch::plan(p, "dogar-greedy"), Catch::Matchers::Contains("needs independent containers"));
+  }
+  WARN("broken assumptions: " << total << " problems; omega2 (falling back to the flat search) matched exact on "
+                              << omega2_matched);
+  CHECK(total >= 400);
+  CHECK(omega2_matched == total);
+}
+
+TEST_CASE("the hierarchical heuristic is admissible and consistent at every reachable state", "[omega2][heuristic]") {
+  long long states = 0, edges = 0;
+  for (std::uint64_t seed = 0; seed < 250; ++seed) {
+    Problem p = small_problem(seed);
+    INFO(p.name);
+    for (omega2::NavBound nav : {omega2::NavBound::tight, omega2::NavBound::paper}) {
+      for (bool blocks : {true, false}) {
+        omega2::HierarchicalSettings s;
+        s.nav = nav;
+        s.whole_blocks = blocks;
+        omega2::HierarchicalProbe probe = omega2::make_probe(p, s);
+        // Exact cost-to-go of the hierarchical space by memoised recursion.
+        using State = omega2::HierarchicalProbe::State;
+        auto key = [](const State& st) {
+          std::string k = std::to_string(st.at) + ":" + std::to_string(st.done);
+          for (int x : st.progress) k += "," + std::to_string(x);
+          return k;
+        };
+        std::map<std::string, double> memo;
+        std::function<double(const State&)> solve = [&](const State& st) -> double {
+          if (probe.is_goal(st)) return 0.0;
+          auto it = memo.find(key(st));
+          if (it != memo.end()) return it->second;
+          double best = INFINITY;
+          for (const auto& [t, c] : probe.successors(st)) best = std::min(best, c + solve(t));
+          memo[key(st)] = best;
+          return best;
+        };
+        std::vector<State> stack = {probe.start()};
+        std::map<std::string, bool> seen;
+        while (!stack.empty()) {
+          State st = stack.back();
+          stack.pop_back();
+          if (seen[key(st)]) continue;
+          seen[key(st)] = true;
+          const double h = probe.heuristic(st), hstar = solve(st);
+          ++states;
+          REQUIRE(h <= hstar * (1 + 1e-9) + 1e-9);
+          if (probe.is_goal(st)) continue;
+          for (const auto& [t, c] : probe.successors(st)) {
+            ++edges;
+            REQUIRE(h <= c + probe.heuristic(t) + 1e-9 * (1 + h));
+            stack.push_back(t);
+          }
+        }
+      }
+    }
+  }
+  WARN("hierarchical heuristic: " << states << " states, " << edges << " edges checked");
+}
+
+TEST_CASE("the flat heuristic is admissible and consistent at every reachable state", "[omega2][heuristic]") {
+  long long states = 0, edges = 0;
+  for (std::uint64_t seed = 0; seed < 120; ++seed) {
+    generators::MultiContainerOptions o;
+    o.num_containers = 2;
+    o.num_objects = 2 + static_cast<int>(seed % 5);
+    o.num_viewpoints = static_cast<int>(seed % 3);
+    o.cross_container_blocking = seed % 4 == 1;
+    o.occluded_viewpoint_views = seed % 4 == 2;
+    o.shared_container_cells = seed % 4 == 3;
+    Problem p = generators::multi_container(seed, o);
+    INFO(p.name);
+    CompiledProblem cp = compile(p);
+    const int n = cp.num_objects, G = static_cast<int>(cp.groups.size());
+    // Brute force over (key-place, removed, revealed groups) with the flat
+    // macro-actions, straight from the compiled groups.
+    struct S {
+      int at;
+      unsigned removed;
+      std::vector<char> rev;
+    };
+    auto key = [](const S& s) { return std::to_string(s.at) + ":" + std::to_string(s.removed) + ":" + std::string(s.rev.begin(), s.rev.end()); };
+    auto reveal = [&](S& s) {
+      for (int g = 0; g < G; ++g) {
+        if (s.rev[g]) continue;
+        for (const GroupView& v : cp.groups[g].views) {
+          bool free = v.keyplace == s.at;
+          v.occluders.for_each([&](int ob) { free = free && (s.removed >> ob & 1); });
+          if (free) s.rev[g] = 1;
+        }
+      }
+    };
+    auto left = [&](const S& s) {
+      double w = 0;
+      for (int g = 0; g < G; ++g)
+        if (!s.rev[g]) w += cp.groups[g].weight;
+      return w;
+    };
+    auto succ = [&](const S& s) {
+      std::vector<std::pair<S, double>> out;
+      const double w = left(s);
+      for (int k = 0; k < cp.num_keyplaces; ++k) {
+        if (k == s.at) continue;
+        S t = s;
+        t.at = k;
+        reveal(t);
+        if (t.rev != s.rev) out.push_back({t, w * cp.travel_time[s.at][k]});
+      }
+      for (int ob = 0; ob < n; ++ob) {
+        if (s.removed >> ob & 1) continue;
+        Bitset removed(n);
+        for (int j = 0; j < n; ++j)
+          if (s.removed >> j & 1) removed.set(j);
+        double tp = cp.pick_time(ob, removed);
+        if (tp < 0) continue;
+        S t = s;
+        double c = 0;
+        if (cp.objects[ob].keyplace != s.at) {
+          c += w * cp.travel_time[s.at][cp.objects[ob].keyplace];
+          t.at = cp.objects[ob].keyplace;
+          reveal(t);
+        }
+        c += left(t) * tp;
+        t.removed |= 1u << ob;
+        reveal(t);
+        out.push_back({t, c});
+      }
+      return out;
+    };
+    std::map<std::string, double> memo;
+    std::function<double(const S&)> solve = [&](const S& s) -> double {
+      if (left(s) <= 0) return 0.0;
+      auto it = memo.find(key(s));
+      if (it != memo.end()) return it->second;
+      double best = INFINITY;
+      for (const auto& [t, c] : succ(s)) best = std::min(best, c + solve(t));
+      return memo[key(s)] = best;
+    };
+    auto h = [&](const S& s, flat::FlatHeuristic kind) {
+      std::vector<int> removed, revealed;
+      for (int j = 0; j < n; ++j)
+        if (s.removed >> j & 1) removed.push_back(j);
+      for (int g = 0; g < G; ++g)
+        if (s.rev[g]) revealed.push_back(g);
+      return flat::flat_heuristic(p, kind, s.at, removed, revealed);
+    };
+    S start{cp.start, 0, std::vector<char>(G, 0)};
+    reveal(start);
+    REQUIRE(rel_equal(solve(start), objsearch::plan(p, "exact").cost));
+    std::vector<S> stack = {start};
+    std::map<std::string, bool> seen;
+    while (!stack.empty()) {
+      S s = stack.back();
+      stack.pop_back();
+      if (seen[key(s)] || left(s) <= 0) continue;
+      seen[key(s)] = true;
+      ++states;
+      for (auto kind : {flat::FlatHeuristic::general, flat::FlatHeuristic::manip}) {
+        double hs = h(s, kind);
+        REQUIRE(hs <= solve(s) * (1 + 1e-9) + 1e-9);
+        for (const auto& [t, c] : succ(s)) {
+          ++edges;
+          REQUIRE(hs <= c + h(t, kind) + 1e-9 * (1 + hs));
+        }
+      }
+      for (const auto& [t, c] : succ(s)) stack.push_back(t);
+    }
+  }
+  WARN("flat heuristic: " << states << " states, " << edges << " edges checked");
+}
+
+TEST_CASE("ARA*: reported costs never rise, bounds hold, epsilon 1 is optimal", "[omega2][arastar]") {
+  int runs = 0, multi = 0;
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    Problem p = small_problem(seed);
+    INFO(p.name);
+    const double hier_opt = objsearch::plan(p, "omega2-astar").cost;
+    const double opt = objsearch::plan(p, "exact").cost;
+    for (const char* name : {"omega2-arastar", "flat-omega2", "lin"}) {
+      std::vector<Improvement> seen;
+      Plan r = objsearch::plan(p, name, {{"initial_epsilon", 3.0}, {"epsilon_step", 0.5}}, Termination{},
+                               [&](const Improvement& i) { seen.push_back(i); });
+      INFO(name);
+      REQUIRE(!seen.empty());
+      REQUIRE(seen.size() == r.improvements.size());
+      const double reference = std::string(name) == "omega2-arastar" ? hier_opt : opt;
+      for (std::size_t i = 0; i < seen.size(); ++i) {
+        CHECK(seen[i].cost <= seen[i].bound * reference * (1 + 1e-9));
+        CHECK(seen[i].bound >= 1.0);
+        if (i > 0) CHECK(seen[i].cost <= seen[i - 1].cost);
+      }
+      multi += seen.size() > 1;
+      CHECK(seen.back().epsilon == 1.0);
+      CHECK(rel_equal(seen.back().cost, reference));
+      CHECK(rel_equal(r.cost, reference));
+      ++runs;
+    }
+  }
+  CHECK(multi > 10);  // some runs improve more than once
+}
+
+TEST_CASE("the four domain generators have the paper's shapes", "[omega2][domains]") {
+  struct Shape {
+    const char* name;
+    int objects, containers, viewpoints;
+  };
+  for (Shape s : {Shape{"pomaria2", 24, 3, 7}, Shape{"merom0", 32, 4, 11}, Shape{"benevolence2", 21, 3, 19},
+                  Shape{"merom1", 75, 10, 18}}) {
+    INFO(s.name);
+    Problem p = generators::multi_container(3, generators::omega2_domain_options(s.name));
+    CHECK(static_cast<int>(p.objects.size()) == s.objects);
+    int containers = 0, viewpoints = 0;
+    for (const Keyplace& k : p.keyplaces) {
+      containers += k.kind == KeyplaceKind::Container;
+      viewpoints += k.kind == KeyplaceKind::Viewpoint;
+    }
+    CHECK(containers == s.containers);
+    CHECK(viewpoints == s.viewpoints);
+    std::map<int, int> per;
+    for (const Object& o : p.objects) ++per[o.keyplace];
+    for (const auto& [kp, count] : per) CHECK(count <= 8);
+    CHECK(omega2::check_assumptions(p, compile(p)).hold());
+    // 0.2 m/s over rooms of 5 m: neighbouring key-places are seconds to a minute apart.
+    CHECK(p.travel_time[0][1] > 1.0);
+  }
+  CHECK_THROWS_WITH(generators::omega2_domain_options("pomaria3"), Catch::Matchers::Contains("unknown Omega^2 domain"));
+}
