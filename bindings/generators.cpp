@@ -2,6 +2,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "objsearch/generators/multi_container.hpp"
 #include "objsearch/generators/random_structured.hpp"
 #include "objsearch/generators/tabletop.hpp"
 
@@ -32,4 +33,28 @@ void init_generators(py::module_& m) {
     return generators::tabletop(seed, o);
   }, py::arg("seed"), py::arg("num_objects"));
   g.def("side_by_side", &generators::side_by_side, py::arg("parts"), py::arg("name"));
+  g.def("multi_container", [](std::uint64_t seed, int num_containers, int num_objects, int num_viewpoints,
+                              std::vector<double> container_weights, bool tabletop_containers,
+                              bool cross_container_blocking, bool occluded_viewpoint_views,
+                              bool shared_container_cells) {
+    generators::MultiContainerOptions o;
+    o.num_containers = num_containers;
+    o.num_objects = num_objects;
+    o.num_viewpoints = num_viewpoints;
+    o.container_weights = std::move(container_weights);
+    o.tabletop_containers = tabletop_containers;
+    o.cross_container_blocking = cross_container_blocking;
+    o.occluded_viewpoint_views = occluded_viewpoint_views;
+    o.shared_container_cells = shared_container_cells;
+    return generators::multi_container(seed, o);
+  }, py::arg("seed"), py::arg("num_containers") = 2, py::arg("num_objects") = 6, py::arg("num_viewpoints") = 2,
+     py::arg("container_weights") = std::vector<double>{}, py::arg("tabletop_containers") = false,
+     py::arg("cross_container_blocking") = false, py::arg("occluded_viewpoint_views") = false,
+     py::arg("shared_container_cells") = false);
+  g.def("omega2_domain", [](const std::string& domain, std::uint64_t seed) {
+    Problem p = generators::multi_container(seed, generators::omega2_domain_options(domain));
+    p.name = domain + "-" + std::to_string(seed);
+    return p;
+  }, py::arg("domain"), py::arg("seed"), "A problem shaped like one of Cho et al.'s four domains");
+  g.def("omega2_domains", &generators::omega2_domains);
 }

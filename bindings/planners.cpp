@@ -33,6 +33,16 @@ Settings settings_from_python(const py::dict& d) {
   return s;
 }
 
+py::dict improvement_dict(const Improvement& i) {
+  py::dict d;
+  d["time_s"] = i.time_s;
+  d["cost"] = i.cost;
+  d["bound"] = i.bound;
+  d["epsilon"] = i.epsilon;
+  d["expanded"] = i.expanded;
+  return d;
+}
+
 py::dict plan_to_python(const Problem& p, const Plan& plan) {
   py::dict d;
   d["planner"] = plan.planner;
@@ -48,6 +58,9 @@ py::dict plan_to_python(const Problem& p, const Plan& plan) {
   for (const auto& [k, v] : plan.stats.extra) stats[k.c_str()] = v;
   d["stats"] = stats;
   d["message"] = plan.message;
+  py::list improvements;
+  for (const Improvement& i : plan.improvements) improvements.append(improvement_dict(i));
+  d["improvements"] = improvements;
   d["json"] = plan_to_json(p, plan);
   return d;
 }
@@ -78,7 +91,8 @@ void init_planners(py::module_& m) {
   });
 
   m.def("plan", [](const Problem& problem, const std::string& planner, const py::dict& settings_dict,
-                   py::object time_limit, long long max_expansions, double memory_limit_mb) {
+                   py::object time_limit, long long max_expansions, double memory_limit_mb,
+                   py::object on_improvement) {
     Settings settings = settings_from_python(settings_dict);
     std::atomic<bool> cancel{false};
     Termination term;
@@ -92,11 +106,26 @@ void init_planners(py::module_& m) {
 
     // Plan on a worker thread; this thread keeps the GIL only to look for
     // signals every 20 ms, and on Ctrl-C sets the cancel flag and waits.
+    // An anytime planner's reports go to the Python callback, under the GIL;
+    // an exception there cancels the search and is raised afterwards.
+    py::object callback_error;
+    ImprovementCallback report;
+    if (!on_improvement.is_none())
+      report = [&](const Improvement& i) {
+        py::gil_scoped_acquire gil;
+        if (callback_error) return;
+        try {
+          on_improvement(improvement_dict(i));
+        } catch (py::error_already_set& e) {
+          callback_error = py::reinterpret_borrow<py::object>(e.value());
+          cancel = true;
+        }
+      };
     std::promise<Plan> promise;
     std::future<Plan> result = promise.get_future();
     std::thread worker([&] {
       try {
-        promise.set_value(objsearch::plan(problem, planner, settings, term));
+        promise.set_value(objsearch::plan(problem, planner, settings, term, report));
       } catch (...) {
         promise.set_exception(std::current_exception());
       }
@@ -119,10 +148,15 @@ void init_planners(py::module_& m) {
     }
     worker.join();
     if (interrupted) throw py::error_already_set();
+    if (callback_error) {
+      PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(callback_error.ptr())), callback_error.ptr());
+      throw py::error_already_set();
+    }
     Plan plan = result.get();  // rethrows the planner's Error
     return plan_to_python(problem, plan);
   }, py::arg("problem"), py::arg("planner"), py::arg("settings") = py::dict(), py::arg("time_limit") = py::none(),
-     py::arg("max_expansions") = -1, py::arg("memory_limit_mb") = 0.0);
+     py::arg("max_expansions") = -1, py::arg("memory_limit_mb") = 0.0,
+     py::arg("on_improvement") = py::none());
 
   m.def("load_plan_steps", [](const Problem& problem, const std::string& path) {
     Plan plan = read_plan_file(problem, path);

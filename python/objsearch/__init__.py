@@ -10,7 +10,7 @@ The C++ core does the work; this package adds what is natural in Python::
 from __future__ import annotations
 
 import json as _json
-from typing import Any, Dict, List, Optional
+from typing import Any, Callable, Dict, List, Optional
 
 from . import _core
 from ._core import Error, Problem, generators, load_problem, save_problem
@@ -50,14 +50,18 @@ def default_planner(problem: Problem) -> str:
 
 
 def plan(problem: Problem, planner: Optional[str] = None, time_limit: Optional[float] = None,
-         max_expansions: int = -1, memory_limit_mb: float = 0.0, **settings: Any) -> Plan:
+         max_expansions: int = -1, memory_limit_mb: float = 0.0,
+         on_improvement: Optional[Callable[[Dict[str, Any]], None]] = None, **settings: Any) -> Plan:
     """Plan with a named planner (see planners()); settings are the planner's.
 
+    Anytime planners (omega2-arastar, flat-omega2, lin) call
+    ``on_improvement(dict(time_s, cost, bound, epsilon, expanded))`` for
+    every improved solution, and list them in ``Plan.improvements``.
     The GIL is released while planning and Ctrl-C stops it cleanly
     (KeyboardInterrupt). Bad input raises objsearch.Error (a ValueError).
     """
     name = planner or default_planner(problem)
-    raw = _core.plan(problem, name, settings, time_limit, max_expansions, memory_limit_mb)
+    raw = _core.plan(problem, name, settings, time_limit, max_expansions, memory_limit_mb, on_improvement)
     return Plan._from_core(raw)
 
 

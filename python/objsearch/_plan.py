@@ -26,6 +26,8 @@ class Plan:
     expected_time: float
     stats: Dict[str, Any] = field(default_factory=dict)
     message: str = ""
+    #: anytime planners: every improved solution (time_s, cost, bound, epsilon, expanded)
+    improvements: List[Dict[str, Any]] = field(default_factory=list)
     _json: str = field(default="", repr=False)
 
     @classmethod
@@ -33,7 +35,7 @@ class Plan:
         steps = [Step(s["action"], s.get("keyplace", s.get("object")), s["duration"], s["revealed"])
                  for s in raw["steps"]]
         return cls(raw["planner"], raw["status"], steps, raw["cost"], raw["expected_time"],
-                   dict(raw["stats"]), raw["message"], raw["json"])
+                   dict(raw["stats"]), raw["message"], list(raw["improvements"]), raw["json"])
 
     def step_pairs(self) -> List[Tuple[str, str]]:
         return [(s.action, s.target) for s in self.steps]

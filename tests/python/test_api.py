@@ -76,7 +76,8 @@ def test_planners_agree_with_exact_on_generated_problems():
 
 def test_planner_list_and_errors(problems_dir):
     names = [info["name"] for info in objsearch.planners()]
-    assert names == ["random", "greedy", "astar", "connected-components", "exact"]
+    assert names[:5] == ["random", "greedy", "astar", "connected-components", "exact"]
+    assert {"omega2-astar", "omega2-arastar", "flat-omega2", "lin", "dogar-greedy", "dogar-tsp", "flat-astar"} <= set(names)
     p = objsearch.load_problem(str(problems_dir / "two-shelves.json"))
     with pytest.raises(objsearch.Error, match="takes problems with one key-place.*use one of exact"):
         objsearch.plan(p, "greedy")
@@ -129,3 +130,40 @@ def test_memory_limit_stops_cleanly():
     plan = objsearch.plan(hard_problem(), "astar", memory_limit_mb=1, heuristic="dogar", prune_irrelevant=False)
     assert plan.status in ("out_of_memory", "bounded")
     assert not math.isnan(plan.stats["planning_time_s"])
+
+
+def test_omega2_from_python_with_improvements():
+    p = objsearch.generators.omega2_domain("pomaria2", 1)
+    seen = []
+    plan = objsearch.plan(p, "omega2-arastar", on_improvement=seen.append)
+    assert seen and seen == plan.improvements
+    costs = [i["cost"] for i in seen]
+    assert costs == sorted(costs, reverse=True)
+    assert seen[-1]["epsilon"] == 1.0 and seen[-1]["bound"] == pytest.approx(1.0)
+    best = objsearch.plan(p, "omega2-astar")
+    assert plan.cost == pytest.approx(best.cost, rel=1e-9)
+    assert objsearch.evaluate(p, plan)["cost"] == pytest.approx(plan.cost, rel=1e-9)
+    for name in ("dogar-greedy", "dogar-tsp"):
+        assert objsearch.plan(p, name).cost >= best.cost * (1 - 1e-9)
+
+
+def test_an_exception_in_the_callback_stops_planning():
+    p = objsearch.generators.omega2_domain("merom0", 2)
+
+    def fail(_):
+        raise RuntimeError("enough")
+
+    with pytest.raises(RuntimeError, match="enough"):
+        objsearch.plan(p, "omega2-arastar", on_improvement=fail)
+
+
+def test_general_planner_on_a_problem_breaking_the_assumptions():
+    p = objsearch.generators.multi_container(5, num_containers=2, num_objects=5, num_viewpoints=2,
+                                             cross_container_blocking=True)
+    exact = objsearch.plan(p, "exact")
+    flat = objsearch.plan(p, "flat-astar")
+    assert flat.status == "optimal" and flat.cost == pytest.approx(exact.cost, rel=1e-9)
+    omega = objsearch.plan(p, "omega2-astar")
+    assert "blocking across containers" in omega.message
+    with pytest.raises(objsearch.Error, match="needs independent containers"):
+        objsearch.plan(p, "dogar-tsp")
