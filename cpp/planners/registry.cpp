@@ -35,11 +35,14 @@ const std::vector<PlannerInfo>& planner_list() {
        false, true, {{"max_states", "4000000", "state budget; past it the status is out_of_memory"}}},
       {"omega2-astar",
        "Cho et al.: A* over key-places with the containers' own plans, h = h_nav + h_manip; falls back to "
-       "flat-astar when containers are not independent",
-       false, true, {{"nav_bound", "tight", "'tight' or 'paper' (Sec. IV-B)"}}},
-      {"omega2-arastar", "Cho et al.: anytime ARA* over key-places, each improvement with its proven bound", false,
-       true,
+       "flat-astar when containers are not independent; optimal among plans that follow the containers' plans",
+       false, false,
        {{"nav_bound", "tight", "'tight' or 'paper' (Sec. IV-B)"},
+        {"whole_blocks", "1", "1: a container advances a whole Sidney block per step; 0: one object (the paper)"}}},
+      {"omega2-arastar", "Cho et al.: anytime ARA* over key-places, each improvement with its proven bound", false,
+       false,
+       {{"nav_bound", "tight", "'tight' or 'paper' (Sec. IV-B)"},
+        {"whole_blocks", "1", "as for omega2-astar"},
         {"initial_epsilon", "4", "ARA*'s first inflation"},
         {"epsilon_step", "0.2", "how much epsilon drops per iteration"}}},
       {"flat-omega2", "Cho et al.'s FLAT baseline: ARA* over objects and viewpoints, navigation-aware heuristic",
@@ -48,9 +51,10 @@ const std::vector<PlannerInfo>& planner_list() {
       {"lin", "Lin et al. as in Cho et al.: ARA* over objects and viewpoints, heuristic ignoring navigation", false,
        true,
        {{"initial_epsilon", "4", "ARA*'s first inflation"}, {"epsilon_step", "0.2", "epsilon drop per iteration"}}},
-      {"dogar-greedy", "Cho et al.'s baseline: Dogar's greedy merge of container plans with travel time added",
+      {"dogar-greedy", "Cho et al.'s baseline: Dogar's greedy merge of container plans with travel time added (independent containers)",
        false, false, {}},
-      {"dogar-tsp", "Cho et al.'s baseline: least-time tour of the key-places, each container finished on arrival",
+      {"dogar-tsp", "Cho et al.'s baseline: least-time tour of the key-places, each container finished on arrival (independent "
+       "containers)",
        false, false, {}},
       {"flat-astar",
        "A* over objects and key-places with an admissible heuristic valid for every problem of the format", false,
@@ -145,6 +149,7 @@ Plan plan(const Problem& problem, const std::string& planner, const Settings& se
     if (nav == "tight") hs.nav = omega2::NavBound::tight;
     else if (nav == "paper") hs.nav = omega2::NavBound::paper;
     else throw Error("planner '" + planner + "': setting 'nav_bound' must be 'tight' or 'paper', not '" + nav + "'");
+    hs.whole_blocks = read.number("whole_blocks", 1.0) != 0.0;
     omega2::Assumptions assumptions = omega2::check_assumptions(problem, cp);
     if (assumptions.hold()) {
       result = omega2::hierarchical_plan(problem, cp, hs, termination, report);

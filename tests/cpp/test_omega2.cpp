@@ -72,10 +72,14 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     REQUIRE(rel_equal(a.cost, ara.cost));  // both optimal in the hierarchy
     REQUIRE(a.cost >= e.cost * (1 - 1e-9));
     REQUIRE(a.stats.lower_bound <= e.cost * (1 + 1e-9));  // a proven bound on the true optimum
-    // Whole Sidney blocks lose nothing within the hierarchy.
-    omega2::HierarchicalSettings per_object;
-    per_object.whole_blocks = false;
-    Plan po = omega2::hierarchical_plan(p, compile(p), per_object, Termination{}, {});
+    // Whole Sidney blocks and the stay dominance lose nothing within the
+    // hierarchy: the plain search (one object per step, no pruning, the
+    // paper's h_nav) reaches the same cost.
+    omega2::HierarchicalSettings plain;
+    plain.whole_blocks = false;
+    plain.stay_dominance = false;
+    plain.nav = omega2::NavBound::paper;
+    Plan po = omega2::hierarchical_plan(p, compile(p), plain, Termination{}, {});
     REQUIRE(rel_equal(po.cost, a.cost));
     const bool alt = has_alternatives(p);
     altviews += alt;

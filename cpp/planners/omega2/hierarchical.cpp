@@ -82,6 +82,10 @@ class Model {
       else multi_open_.push_back(g);
     }
     build_tour(nav);
+    entry_.assign(K, kInf);
+    for (int k = 0; k < K; ++k)
+      for (int u = 0; u < K; ++u)
+        if (u != k) entry_[k] = std::min(entry_[k], h.travel[u][k]);
     // Key-places whose open volume is all seen from the start.
     initial_done_ = 0;
     for (int k = 0; k < K; ++k)
@@ -90,6 +94,12 @@ class Model {
   }
 
   const Hierarchy& h() const { return h_; }
+  /// Ratio of the next Sidney block of container c after p picks.
+  double block_ratio(std::size_t c, int p) const { return blocks_[c][p].front().ratio; }
+  /// The shortest way into k from any other key-place.
+  double entry(int k) const { return entry_[k]; }
+  const std::vector<std::vector<int>>& nav_of_kp() const { return nav_of_kp_; }
+
   /// Objects in the next Sidney block of container c after p picks.
   int block_steps(std::size_t c, int p) const { return blocks_[c][p].front().steps; }
 
@@ -324,6 +334,7 @@ class Model {
   std::vector<int> tour_count_;      ///< unrevealed tour groups per visited subset
   std::vector<double> tour_cost_;    ///< [subset * m + j]: cost-to-go standing at tour_kps_[j]
   bool tour_ = false;
+  std::vector<double> entry_;        ///< shortest way into each key-place
   std::vector<double> single_open_;  ///< open weight seen only from each key-place
   std::vector<int> multi_open_;      ///< open groups seen from several key-places
   std::uint64_t initial_done_ = 0, all_done_ = 0;
@@ -352,7 +363,31 @@ class HierarchicalDomain {
   using State = HState;
   using Action = HAction;
 
-  HierarchicalDomain(const Model& m, bool whole_blocks) : m_(m), h_(m.h()), whole_blocks_(whole_blocks) {}
+  HierarchicalDomain(const Model& m, bool whole_blocks, bool stay) : m_(m), h_(m.h()), whole_blocks_(whole_blocks), stay_(stay) {}
+
+  /// Stay dominance (docs/omega2.md): standing at container c whose next
+  /// block reveals weight per second at least as fast as any loop away from
+  /// c could (no faster than the best next block of another container, or
+  /// than an arrival's open weight over the shortest way in), some optimal
+  /// continuation takes that block now.
+  int forced_container(const State& s) const {
+    int c = -1;
+    for (std::size_t i = 0; i < h_.containers.size(); ++i)
+      if (h_.containers[i].keyplace == s.at && s.progress[i] < h_.containers[i].objects.size()) c = static_cast<int>(i);
+    if (c < 0) return -1;
+    const double mine = m_.block_ratio(c, s.progress[c]);
+    for (std::size_t i = 0; i < h_.containers.size(); ++i)
+      if (static_cast<int>(i) != c && s.progress[i] < h_.containers[i].objects.size() &&
+          m_.block_ratio(i, s.progress[i]) > mine)
+        return -1;
+    double open[64] = {0};
+    for (std::size_t g = 0; g < h_.nav.size(); ++g)
+      if (!(h_.nav[g].keyplaces & s.done))
+        for (std::uint64_t b = h_.nav[g].keyplaces; b; b &= b - 1) open[__builtin_ctzll(b)] += h_.nav[g].weight;
+    for (int k = 0; k < h_.num_keyplaces; ++k)
+      if (open[k] > 0 && k != s.at && !(open[k] <= mine * m_.entry(k))) return -1;
+    return c;
+  }
 
   State start() const {
     State s;
@@ -403,7 +438,8 @@ class HierarchicalDomain {
 
   template <class Emit>
   void successors(const State& s, Emit&& emit) const {
-    for (int k = 0; k < h_.num_keyplaces; ++k) {
+    const int forced = stay_ ? forced_container(s) : -1;
+    for (int k = 0; k < h_.num_keyplaces && forced < 0; ++k) {
       if (k == s.at || (s.done >> k & 1)) continue;
       double cost;
       State t = arrive(s, k, cost);
@@ -414,6 +450,7 @@ class HierarchicalDomain {
       const ContainerPlan& plan = h_.containers[c];
       int p = s.progress[c];
       if (p >= static_cast<int>(plan.objects.size())) continue;
+      if (forced >= 0 && static_cast<int>(c) != forced) continue;
       // Whole Sidney blocks: leaving a container inside one is never needed
       // (docs/omega2.md has the exchange argument).
       const int count = whole_blocks_ ? m_.block_steps(c, p) : 1;
@@ -433,6 +470,7 @@ class HierarchicalDomain {
   const Model& m_;
   const Hierarchy& h_;
   bool whole_blocks_;
+  bool stay_;
 };
 
 std::vector<Step> to_steps(const Hierarchy& h, const std::vector<HAction>& actions) {
@@ -483,7 +521,7 @@ HierarchicalProbe make_probe(const Problem& problem, const HierarchicalSettings&
   if (!a.hold()) throw Error("Omega^2 probe: assumptions broken: " + a.summary());
   impl->h = build_hierarchy(problem, impl->cp, settings.intra, Termination{});
   impl->model = std::make_unique<Model>(impl->h, settings.nav);
-  impl->domain = std::make_unique<HierarchicalDomain>(*impl->model, settings.whole_blocks);
+  impl->domain = std::make_unique<HierarchicalDomain>(*impl->model, settings.whole_blocks, settings.stay_dominance);
   HierarchicalProbe probe;
   probe.impl = impl;
   return probe;
@@ -518,7 +556,7 @@ Plan hierarchical_plan(const Problem& problem, const CompiledProblem& cp, const 
   Plan plan;
   Hierarchy h = build_hierarchy(problem, cp, settings.intra, termination);
   Model model(h, settings.nav);
-  HierarchicalDomain domain(model, settings.whole_blocks);
+  HierarchicalDomain domain(model, settings.whole_blocks, settings.stay_dominance);
   SearchResult<HAction> r;
   std::vector<Improvement> improvements;
   if (settings.anytime) {

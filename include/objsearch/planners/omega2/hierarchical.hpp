@@ -26,6 +26,9 @@ struct HierarchicalSettings {
   /// Take a container's plan a whole Sidney block at a time (a dominance:
   /// an optimal plan never leaves a container inside a block).
   bool whole_blocks = true;
+  /// At a container whose next block is at least as fast (revealed weight
+  /// per second) as anything a detour could achieve, take it (a dominance).
+  bool stay_dominance = true;
   dogar::AStarSettings intra;  ///< for each container's plan
 };
 

@@ -1,0 +1,156 @@
+"""Benchmark of Omega^2 and its baselines on the four domains (issue 3).
+
+For each of Cho et al.'s domains (Pomaria2, Merom0, Benevolence2, Merom1),
+seeded problems of the same shape: cost ratio to the best plan found and
+time to the best solution for every planner, like Table II, and anytime
+curves (cost against time, log axis) as PNG plots like Figure 4. The
+`omega2-astar-paper` row is the straightforward port (Sec. IV-B's h_nav,
+one object per step), run in this same process as the baseline; the
+speed-up of omega2-astar over it is printed per domain.
+
+    .venv/bin/python bench/omega2_domains.py --seeds 10 --out bench/out
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import platform
+import statistics
+import sys
+import time
+
+import objsearch
+
+PLANNERS = [
+    # (row name, planner, settings, time-limit key)
+    ("omega2-astar", "omega2-astar", {}, "search"),
+    ("omega2-arastar", "omega2-arastar", {}, "search"),
+    ("omega2-astar-paper", "omega2-astar", {"nav_bound": "paper", "whole_blocks": 0}, "search"),
+    ("flat-omega2", "flat-omega2", {}, "flat"),
+    ("lin", "lin", {}, "flat"),
+    ("dogar-greedy", "dogar-greedy", {}, "search"),
+    ("dogar-tsp", "dogar-tsp", {}, "search"),
+]
+MEMORY_MB = 3000  # per run: the search stops with out_of_memory past it
+PAPER = {  # Table II: cost ratio, time to best (s)
+    "omega2-astar": [(1.00, 0.00), (1.00, 0.83), (1.00, 100.30), (1.00, 214.77)],
+    "dogar-greedy": [(1.67, 0.00), (1.18, 0.00), (1.20, 0.00), (1.75, 0.01)],
+    "dogar-tsp": [(2.89, 0.01), (1.35, 0.01), (1.49, 0.02), (2.93, 0.03)],
+}
+
+
+def ci95(values):
+    if len(values) < 2:
+        return 0.0
+    return 1.96 * statistics.stdev(values) / math.sqrt(len(values))
+
+
+def run_one(problem, planner, settings, limit):
+    t0 = time.perf_counter()
+    plan = objsearch.plan(problem, planner, time_limit=limit, memory_limit_mb=MEMORY_MB, **settings)
+    wall = time.perf_counter() - t0
+    if plan.improvements:
+        curve = [(i["time_s"], i["cost"]) for i in plan.improvements]
+        best_time = next(t for t, c in curve if c <= plan.cost * (1 + 1e-12))
+    else:
+        curve = [(plan.stats["planning_time_s"], plan.cost)] if plan.steps else []
+        best_time = plan.stats["planning_time_s"]
+    return {"plan": plan, "wall": wall, "curve": curve, "best_time": best_time,
+            "finished": bool(plan.steps) and "stopped" not in plan.message and plan.status != "timeout"
+                        and plan.stats.get("hierarchy_bound", plan.stats.get("bound", 1.0)) <= 1.0}
+
+
+def plot(domain, results, best, out_dir):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return None
+    fig, ax = plt.subplots(figsize=(6, 4))
+    colors = {"omega2-arastar": "tab:blue", "flat-omega2": "tab:orange", "lin": "tab:green"}
+    for name, color in colors.items():
+        for i, (seed, runs) in enumerate(sorted(results.items())):
+            r = runs.get(name)
+            if not r or not r["curve"]:
+                continue
+            xs = [max(t, 1e-4) for t, _ in r["curve"]]
+            ys = [c / best[seed] for _, c in r["curve"]]
+            ax.step(xs + [r["wall"]], ys + [ys[-1]], where="post", color=color, alpha=0.6,
+                    label=name if i == 0 else None)
+    ax.axhline(1.0, color="k", ls=":", lw=1)
+    ax.set_xscale("log")
+    ax.set_xlabel("planning time (s, log)")
+    ax.set_ylabel("cost / best cost found")
+    ax.set_title(f"{domain}: anytime planners ({len(results)} seeds)")
+    ax.legend()
+    path = os.path.join(out_dir, f"anytime_{domain}.png")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--seeds", type=int, default=10)
+    ap.add_argument("--search-limit", type=float, default=60.0, help="seconds for the hierarchical searches")
+    ap.add_argument("--flat-limit", type=float, default=20.0, help="seconds for flat-omega2 and lin")
+    ap.add_argument("--domains", default=",".join(objsearch.generators.omega2_domains()))
+    ap.add_argument("--out", default="bench/out")
+    args = ap.parse_args(argv)
+    os.makedirs(args.out, exist_ok=True)
+    limits = {"search": args.search_limit, "flat": args.flat_limit}
+    domains = args.domains.split(",")
+    print(f"# Omega^2 domains benchmark (objsearch {objsearch.__version__}, {platform.machine()}, "
+          f"{os.cpu_count()} cores); {args.seeds} seeds per domain; time limits: hierarchical "
+          f"{args.search_limit:g} s, flat {args.flat_limit:g} s\n")
+    table = {}
+    for di, domain in enumerate(domains):
+        results = {}
+        for seed in range(args.seeds):
+            p = objsearch.generators.omega2_domain(domain, seed)
+            runs = {}
+            for name, planner, settings, key in PLANNERS:
+                runs[name] = run_one(p, planner, settings, limits[key])
+                print(f"  {domain} seed {seed} {name}: cost {runs[name]['plan'].cost:.6g} "
+                      f"({runs[name]['plan'].status}) best at {runs[name]['best_time']:.3f} s, "
+                      f"wall {runs[name]['wall']:.2f} s", file=sys.stderr, flush=True)
+            results[seed] = runs
+        best = {seed: min(r["plan"].cost for r in runs.values() if r["plan"].steps) for seed, runs in results.items()}
+        png = plot(domain, results, best, args.out)
+        table[domain] = {}
+        for name, *_ in PLANNERS:
+            ratios = [results[s][name]["plan"].cost / best[s] for s in results if results[s][name]["plan"].steps]
+            times = [results[s][name]["best_time"] for s in results if results[s][name]["plan"].steps]
+            done = sum(results[s][name]["finished"] for s in results)
+            table[domain][name] = (ratios, times, done)
+        a = [results[s]["omega2-astar"] for s in results]
+        print(f"- {domain}: omega2-astar finished {sum(r['finished'] for r in a)}/{len(a)}, median "
+              f"{statistics.median(r['plan'].stats['planning_time_s'] for r in a):.3f} s, median expansions "
+              f"{statistics.median(r['plan'].stats['expanded'] for r in a):.0f}; the straightforward port "
+              f"(omega2-astar-paper): median "
+              f"{statistics.median(results[s]['omega2-astar-paper']['plan'].stats['planning_time_s'] for s in results):.3f} s, "
+              f"median expansions {statistics.median(results[s]['omega2-astar-paper']['plan'].stats['expanded'] for s in results):.0f}"
+              + (f"; plot {png}" if png else ""), flush=True)
+    print("\n| planner | " + " | ".join(f"{d}: cost ratio | {d}: time to best (s) | {d}: finished" for d in domains) + " |")
+    print("|---|" + "---|---|---|" * len(domains))
+    for name, *_ in PLANNERS:
+        cells = []
+        for d in domains:
+            ratios, times, done = table[d][name]
+            if ratios:
+                cells.append(f"{statistics.mean(ratios):.2f} ± {ci95(ratios):.2f} | {statistics.median(times):.3f} | "
+                             f"{done}/{args.seeds}")
+            else:
+                cells.append(f"- | - | 0/{args.seeds}")
+        print(f"| {name} | " + " | ".join(cells) + " |")
+    print("\nPaper (Table II; cost ratio, time to best):")
+    for name, row in PAPER.items():
+        print(f"- {name}: " + ", ".join(f"{d} {r:.2f} / {t:.2f} s" for d, (r, t) in zip(objsearch.generators.omega2_domains(), row)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
