@@ -5,22 +5,14 @@
 #include <map>
 
 #include "objsearch/objsearch.hpp"
+#include "plan_checks.hpp"
 
 using namespace objsearch;
 
+using testing::check_plan;
+using testing::rel_equal;
+
 namespace {
-
-bool rel_equal(double a, double b, double tol = 1e-9) {
-  return std::fabs(a - b) <= tol * std::max({1.0, std::fabs(a), std::fabs(b)});
-}
-
-void check_plan(const Problem& p, const Plan& plan) {
-  INFO(p.name << " " << plan.planner);
-  REQUIRE(!plan.steps.empty());
-  Evaluation ev = evaluate(p, plan.steps);
-  REQUIRE(rel_equal(ev.cost, plan.cost));
-  REQUIRE(ev.complete_after == static_cast<int>(plan.steps.size()) - 1);
-}
 
 /// Alternative occluded views of a cell, or alternative grasps of an
 /// object: where a container's best order depends on what else happens.

@@ -5,23 +5,14 @@
 #include <string>
 
 #include "objsearch/objsearch.hpp"
+#include "plan_checks.hpp"
 
 using namespace objsearch;
 
+using testing::check_plan;
+using testing::rel_equal;
+
 namespace {
-
-bool rel_equal(double a, double b, double tol = 1e-9) {
-  return std::fabs(a - b) <= tol * std::max({1.0, std::fabs(a), std::fabs(b)});
-}
-
-/// The plan is legal, complete, and evaluates to the cost it reports.
-void check_plan(const Problem& p, const Plan& plan) {
-  INFO(p.name << " " << plan.planner);
-  Evaluation ev = evaluate(p, plan.steps);
-  REQUIRE(rel_equal(ev.cost, plan.cost));
-  REQUIRE(rel_equal(ev.expected_time, plan.expected_time));
-  REQUIRE(ev.complete_after == static_cast<int>(plan.steps.size()) - 1);
-}
 
 Problem load(const std::string& name) { return read_problem_file(std::string(OBJSEARCH_DATA_DIR) + "/problems/" + name); }
 

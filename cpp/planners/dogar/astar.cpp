@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "objsearch/error.hpp"
+#include "objsearch/planners/detail/search_result.hpp"
 #include "objsearch/search/astar.hpp"
 
 namespace objsearch::dogar {
@@ -162,16 +163,10 @@ Plan astar(const Problem& problem, const CompiledProblem& cp, const AStarSetting
   SubProblem sub = whole_problem(cp, "astar");
   Arrangement a = solve_subproblem(sub, settings, termination);
   Plan plan;
-  plan.stats.expanded = a.stats.expanded;
-  plan.stats.generated = a.stats.generated;
-  plan.stats.extra["nodes"] = static_cast<double>(a.stats.nodes);
-  plan.stats.extra["memory_bytes"] = static_cast<double>(a.stats.memory_bytes);
+  detail::record_search_stats(plan, a.stats);
   plan.stats.lower_bound = a.lower_bound;
   if (!a.found) {
-    plan.status = a.stop == StopReason::none        ? Status::infeasible
-                  : a.stop == StopReason::memory    ? Status::out_of_memory
-                  : a.stop == StopReason::cancelled ? Status::cancelled
-                                                    : Status::timeout;
+    plan.status = detail::status_without_solution(a.stop);
     if (a.stop != StopReason::none) plan.message = std::string("stopped by ") + to_string(a.stop) + " before any solution";
     return plan;
   }

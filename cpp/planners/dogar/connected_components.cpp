@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "objsearch/planners/detail/search_result.hpp"
+
 namespace objsearch::dogar {
 namespace {
 
@@ -65,13 +67,9 @@ Plan connected_components_plan(const Problem& problem, const CompiledProblem& cp
   for (const SubProblem& sub : subs) {
     largest = std::max<std::size_t>(largest, sub.objects.size());
     Arrangement a = solve_subproblem(sub, settings.astar, termination);
-    plan.stats.expanded += a.stats.expanded;
-    plan.stats.generated += a.stats.generated;
+    detail::record_search_stats(plan, a.stats);
     if (a.stop != StopReason::none || !a.found) {
-      plan.status = a.stop == StopReason::memory      ? Status::out_of_memory
-                    : a.stop == StopReason::cancelled ? Status::cancelled
-                    : a.stop == StopReason::none      ? Status::infeasible
-                                                      : Status::timeout;
+      plan.status = detail::status_without_solution(a.stop);
       plan.message = "a component of " + std::to_string(sub.objects.size()) + " objects was not solved";
       return plan;
     }

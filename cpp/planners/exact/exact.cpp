@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "objsearch/error.hpp"
+#include "objsearch/planners/detail/search_result.hpp"
 
 namespace objsearch::exact {
 namespace {
@@ -177,9 +178,7 @@ Plan solve(const Problem& problem, const ExactSettings& settings, const Terminat
   try {
     plan.cost = solver.solve(s);
   } catch (StopReason stop) {
-    plan.status = stop == StopReason::memory      ? Status::out_of_memory
-                  : stop == StopReason::cancelled ? Status::cancelled
-                                                  : Status::timeout;
+    plan.status = detail::status_without_solution(stop);
     plan.message = stop == StopReason::memory
                        ? "exact: state budget of " + std::to_string(settings.max_states) + " states exhausted"
                        : std::string("exact: stopped by ") + to_string(stop);

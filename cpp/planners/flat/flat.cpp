@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "objsearch/error.hpp"
+#include "objsearch/planners/detail/search_result.hpp"
 #include "objsearch/search/astar.hpp"
 
 namespace objsearch::flat {
@@ -294,15 +295,9 @@ Plan run(const FlatModel& model, const FlatSettings& settings, const Termination
     r = astar(domain, termination);
   }
   Plan plan;
-  plan.stats.expanded = r.stats.expanded;
-  plan.stats.generated = r.stats.generated;
-  plan.stats.extra["nodes"] = static_cast<double>(r.stats.nodes);
-  plan.stats.extra["memory_bytes"] = static_cast<double>(r.stats.memory_bytes);
+  detail::record_search_stats(plan, r.stats);
   if (!r.solution.found) {
-    plan.status = r.stop == StopReason::memory      ? Status::out_of_memory
-                  : r.stop == StopReason::cancelled ? Status::cancelled
-                  : r.stop == StopReason::none      ? Status::infeasible
-                                                    : Status::timeout;
+    plan.status = detail::status_without_solution(r.stop);
     return plan;
   }
   plan.steps = to_steps(model, r.solution.actions);

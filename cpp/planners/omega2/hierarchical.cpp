@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "objsearch/error.hpp"
+#include "objsearch/planners/detail/search_result.hpp"
 #include "objsearch/planners/flat/flat.hpp"
 #include "objsearch/search/astar.hpp"
 
@@ -567,16 +568,11 @@ Plan hierarchical_plan(const Problem& problem, const CompiledProblem& cp, const 
   } else {
     r = astar(domain, termination);
   }
-  plan.stats.expanded = r.stats.expanded + h.intra_expansions;
-  plan.stats.generated = r.stats.generated;
-  plan.stats.extra["nodes"] = static_cast<double>(r.stats.nodes);
-  plan.stats.extra["memory_bytes"] = static_cast<double>(r.stats.memory_bytes);
+  detail::record_search_stats(plan, r.stats);
+  plan.stats.expanded += h.intra_expansions;
   plan.stats.extra["containers"] = static_cast<double>(h.containers.size());
   if (!r.solution.found) {
-    plan.status = r.stop == StopReason::memory      ? Status::out_of_memory
-                  : r.stop == StopReason::cancelled ? Status::cancelled
-                  : r.stop == StopReason::none      ? Status::infeasible
-                                                    : Status::timeout;
+    plan.status = detail::status_without_solution(r.stop);
     return plan;
   }
   plan.steps = to_steps(h, r.solution.actions);
