@@ -171,16 +171,23 @@ class Model {
       tour_count_[set] = inside_count[(full - 1) ^ set];
     }
     tour_cost_.assign(full * m, 0.0);
+    // Distances between tour key-places, row-major, for a tight inner loop.
+    std::vector<double> d(static_cast<std::size_t>(m) * m);
+    for (int j = 0; j < m; ++j)
+      for (int k = 0; k < m; ++k) d[j * m + k] = h_.travel[tour_kps_[j]][tour_kps_[k]];
+    std::vector<double> next_cost(m);
     for (std::size_t set = full; set-- > 0;) {
       if (tour_count_[set] == 0) continue;
+      // The cost-to-go after stepping to each k outside the set, gathered
+      // once per set (not once per (j, k)).
+      for (int k = 0; k < m; ++k)
+        next_cost[k] = (set >> k & 1) ? kInf : tour_cost_[(set | (std::size_t{1} << k)) * m + k];
+      const double w = tour_left_[set];
       for (int j = 0; j < m; ++j) {
         if (!(set >> j & 1)) continue;
+        const double* row = &d[static_cast<std::size_t>(j) * m];
         double best = kInf;
-        for (int k = 0; k < m; ++k) {
-          if (set >> k & 1) continue;
-          std::size_t next = set | (std::size_t{1} << k);
-          best = std::min(best, tour_left_[set] * h_.travel[tour_kps_[j]][tour_kps_[k]] + tour_cost_[next * m + k]);
-        }
+        for (int k = 0; k < m; ++k) best = std::min(best, w * row[k] + next_cost[k]);
         tour_cost_[set * m + j] = best;
       }
     }
@@ -556,16 +563,45 @@ Plan hierarchical_plan(const Problem& problem, const CompiledProblem& cp, const 
                        const Termination& termination, const ImprovementCallback& on_improvement) {
   Plan plan;
   Hierarchy h = build_hierarchy(problem, cp, settings.intra, termination);
-  Model model(h, settings.nav);
-  HierarchicalDomain domain(model, settings.whole_blocks, settings.stay_dominance);
   SearchResult<HAction> r;
-  std::vector<Improvement> improvements;
   if (settings.anytime) {
+    // A first solution fast: weighted A* at the first epsilon with the
+    // paper's h_nav, which needs no tour table. The tight heuristic's table
+    // (2^viewpoints x viewpoints entries) can take a fraction of a second to
+    // build; ARA* then starts on it, and only cheaper solutions (and the
+    // final epsilon-1 one) are reported after the quick one.
+    double reported = kInf;
+    SearchSolution<HAction> quick;
+    if (settings.nav == NavBound::tight) {
+      Model fast(h, NavBound::paper);
+      HierarchicalDomain fast_domain(fast, settings.whole_blocks, settings.stay_dominance);
+      auto q = astar(fast_domain, termination, std::max(1.0, settings.arastar.initial_epsilon));
+      detail::record_search_stats(plan, q.stats);
+      if (q.solution.found) {
+        quick = q.solution;
+        quick.bound = std::min(quick.bound, std::max(1.0, settings.arastar.initial_epsilon));
+        reported = quick.cost;
+        if (on_improvement)
+          on_improvement(Improvement{termination.elapsed_s(), quick.cost, quick.bound,
+                                     settings.arastar.initial_epsilon, q.stats.expanded});
+      }
+    }
+    Model model(h, settings.nav);
+    HierarchicalDomain domain(model, settings.whole_blocks, settings.stay_dominance);
     r = arastar(domain, settings.arastar, termination, [&](const AraStarIteration<HAction>& it) {
+      if (!(it.cost < reported) && it.epsilon > 1.0) return;
+      reported = std::min(reported, it.cost);
       Improvement imp{it.time_s, it.cost, it.bound, it.epsilon, it.expanded};
       if (on_improvement) on_improvement(imp);
     });
+    if (quick.found && (!r.solution.found || quick.cost < r.solution.cost)) {
+      quick.lower_bound = std::max(quick.lower_bound, r.solution.lower_bound);
+      quick.bound = std::min(quick.bound, quick.lower_bound > 0 ? quick.cost / quick.lower_bound : kInf);
+      r.solution = quick;
+    }
   } else {
+    Model model(h, settings.nav);
+    HierarchicalDomain domain(model, settings.whole_blocks, settings.stay_dominance);
     r = astar(domain, termination);
   }
   detail::record_search_stats(plan, r.stats);
