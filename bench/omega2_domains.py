@@ -92,6 +92,22 @@ def plot(domain, results, best, out_dir):
     return path
 
 
+def first_solution(args) -> int:
+    print(f"# omega2-arastar: time to the first solution (objsearch {objsearch.__version__}, {args.seeds} seeds)\n")
+    print("| domain | median first solution | max | its cost / final cost within 1 s |")
+    print("|---|---|---|---|")
+    for domain in args.domains.split(","):
+        firsts, ratios = [], []
+        for seed in range(args.seeds):
+            p = objsearch.generators.omega2_domain(domain, seed)
+            plan = objsearch.plan(p, "omega2-arastar", time_limit=1.0, memory_limit_mb=MEMORY_MB)
+            firsts.append(plan.improvements[0]["time_s"])
+            ratios.append(plan.improvements[0]["cost"] / plan.cost)
+        print(f"| {domain} | {statistics.median(firsts) * 1e3:.2f} ms | {max(firsts) * 1e3:.2f} ms | "
+              f"{statistics.median(ratios):.3f} |", flush=True)
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=10)
@@ -99,7 +115,11 @@ def main(argv=None) -> int:
     ap.add_argument("--flat-limit", type=float, default=20.0, help="seconds for flat-omega2 and lin")
     ap.add_argument("--domains", default=",".join(objsearch.generators.omega2_domains()))
     ap.add_argument("--out", default="bench/out")
+    ap.add_argument("--first-solution", action="store_true",
+                    help="only time omega2-arastar's first solution (1 s budget per run)")
     args = ap.parse_args(argv)
+    if args.first_solution:
+        return first_solution(args)
     os.makedirs(args.out, exist_ok=True)
     limits = {"search": args.search_limit, "flat": args.flat_limit}
     domains = args.domains.split(",")
