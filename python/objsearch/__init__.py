@@ -45,8 +45,11 @@ def planners() -> List[Dict[str, Any]]:
 
 
 def default_planner(problem: Problem) -> str:
-    """connected-components for Dogar's one-key-place problems, else exact."""
-    return "connected-components" if problem.single_keyplace else "exact"
+    """connected-components for Dogar's one-key-place problems, else
+    omega2-arastar (anytime: with a time limit it returns the best plan found
+    and its proven bound; it falls back to the flat search by itself when
+    containers are not independent)."""
+    return "connected-components" if problem.single_keyplace else "omega2-arastar"
 
 
 def plan(problem: Problem, planner: Optional[str] = None, time_limit: Optional[float] = None,

@@ -32,6 +32,10 @@ def _print_plan(problem, plan) -> None:
     st = plan.stats
     print(f"expected time to find the target: {plan.expected_time:.6g} s   (cost {plan.cost:.6g})")
     print(f"planning: {st.get('planning_time_s', 0.0) * 1e3:.3f} ms, {int(st.get('expanded', 0))} expansions")
+    if plan.improvements:
+        last = plan.improvements[-1]
+        print(f"anytime: {len(plan.improvements)} improvements; last at {last['time_s'] * 1e3:.3f} ms, "
+              f"epsilon {last['epsilon']:g}, proven bound {last['bound']:.4g}")
     if plan.message:
         print(f"note: {plan.message}")
 
@@ -98,7 +102,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command")
     p = sub.add_parser("plan", help="plan a problem file")
     p.add_argument("problem", help="objsearch.problem/1 JSON file")
-    p.add_argument("--planner", default=None, help="planner name (default: connected-components for one key-place, else exact)")
+    p.add_argument("--planner", default=None, help="planner name (default: connected-components for one key-place, else omega2-arastar)")
     p.add_argument("--time-limit", type=float, default=None, metavar="S", help="planning time budget in seconds")
     p.add_argument("--json", action="store_true", help="print objsearch.plan/1 JSON on stdout")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a planner setting (repeatable)")

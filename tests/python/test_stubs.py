@@ -5,12 +5,12 @@ import pathlib
 import objsearch
 from objsearch import _core
 
-STUB = pathlib.Path(objsearch.__file__).with_name("_core.pyi")
+TYPE_HINTS_FILE = pathlib.Path(objsearch.__file__).with_name("_core.pyi")
 ADDED_IN_PYTHON = {"from_dict", "to_dict"}
 
 
 def stub_names():
-    tree = ast.parse(STUB.read_text())
+    tree = ast.parse(TYPE_HINTS_FILE.read_text())
     top, members = set(), {}
     for node in tree.body:
         if isinstance(node, (ast.FunctionDef, ast.ClassDef)):
@@ -23,8 +23,8 @@ def stub_names():
 
 
 def test_stub_is_shipped_and_true():
-    assert STUB.exists()
-    assert STUB.with_name("py.typed").exists()
+    assert TYPE_HINTS_FILE.exists()
+    assert TYPE_HINTS_FILE.with_name("py.typed").exists()
     top, members = stub_names()
     public = {n for n in dir(_core) if not n.startswith("_")} | {"__version__"}
     assert top == public
