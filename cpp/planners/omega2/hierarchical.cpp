@@ -19,7 +19,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// revealed-weight-per-second, with its internal cost.
 struct Block {
   double ratio, time, gain, internal;
-  int steps = 0;  ///< objects in the block (container blocks)
+  int steps;  ///< objects in the block (container blocks); no initialiser: scratch arrays stay uninitialised
 };
 
 /// The precomputed model the search and its heuristic share.
@@ -257,9 +257,9 @@ class Model {
     // Key-places with weight of their own still to show.
     int container_of[64];
     double open[64];
+    std::fill(container_of, container_of + 64, -1);
     std::uint64_t pending = 0;
     for (int k = 0; k < h_.num_keyplaces; ++k) {
-      container_of[k] = -1;
       open[k] = (done >> k & 1) ? 0.0 : single_open_[k];
       if (open[k] > 0 && k != at) pending |= std::uint64_t{1} << k;  // a predecessor of entry legs either way
       if (tour_ && tour_bit_[k] >= 0) open[k] = 0.0;                   // its weight goes to the tour bound
@@ -271,9 +271,9 @@ class Model {
         if (k != at) pending |= std::uint64_t{1} << k;
       }
     }
-    Block blocks[600];
+    Block heads[64];  // one entry leg per chain
     const Block* order[600];
-    int nb = 0;
+    int nb = 0, nh = 0;
     auto push_chain = [&](int k) {
       Block head{0, 0, 0, 0, 0};
       bool has_head = false;
@@ -299,9 +299,8 @@ class Model {
           head.gain += b.gain;
         }
         head.ratio = ratio(head);
-        blocks[nb] = head;
-        order[nb] = &blocks[nb];
-        ++nb;
+        heads[nh] = head;
+        order[nb++] = &heads[nh++];
       }
       if (tail)
         for (; i < tail->size() && nb < 600; ++i) order[nb++] = &(*tail)[i];
