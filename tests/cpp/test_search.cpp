@@ -45,6 +45,11 @@ struct Grid {
   }
 };
 
+/// The same domain with lazy heuristic evaluation (its heuristic is consistent).
+struct LazyGrid : Grid {
+  static constexpr bool kLazyHeuristic = true;
+};
+
 Grid make_grid(std::uint64_t seed, int w, int h) {
   generators::Rng rng(seed);
   Grid g{w, h, std::vector<double>(w * h), w * h - 1};
@@ -88,7 +93,11 @@ TEST_CASE("A* and weighted A* match Dijkstra on random grids", "[search]") {
     double best = dijkstra(g);
     Termination term;
     auto r = astar(g, term);
+    auto lazy = astar(LazyGrid{g}, term);
     INFO("seed " << seed);
+    CHECK(lazy.solution.found == r.solution.found);
+    if (lazy.solution.found) CHECK(lazy.solution.cost == Approx(r.solution.cost));
+    CHECK(lazy.stats.evaluated <= r.stats.evaluated);
     if (std::isinf(best)) {
       CHECK_FALSE(r.solution.found);
       CHECK(r.stop == StopReason::none);
@@ -118,6 +127,11 @@ TEST_CASE("ARA*: costs never rise, bounds hold, epsilon 1 is optimal", "[search]
     std::vector<AraStarIteration<int>> its;
     Termination term;
     auto r = arastar(g, AraStarSettings{3.0, 0.5}, term, [&](const AraStarIteration<int>& it) { its.push_back(it); });
+    std::vector<AraStarIteration<int>> lazy_its;
+    auto lazy = arastar(LazyGrid{g}, AraStarSettings{3.0, 0.5}, term,
+                        [&](const AraStarIteration<int>& it) { lazy_its.push_back(it); });
+    CHECK(lazy.solution.cost == Approx(best));
+    for (std::size_t i = 0; i < lazy_its.size(); ++i) CHECK(lazy_its[i].cost <= lazy_its[i].bound * best + 1e-9);
     INFO("seed " << seed);
     REQUIRE(!its.empty());
     for (std::size_t i = 0; i < its.size(); ++i) {
