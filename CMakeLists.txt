@@ -24,7 +24,6 @@ configure_file(cmake/version.hpp.in
 
 # Sources are listed, never globbed.
 add_library(objsearch STATIC
-  cpp/error.cpp
   cpp/search/termination.cpp
   cpp/problem/problem.cpp
   cpp/problem/json.cpp

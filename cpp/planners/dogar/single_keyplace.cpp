@@ -20,13 +20,6 @@ bool SubProblem::revealed(int group, Mask removed) const {
   return false;
 }
 
-double SubProblem::revealed_weight(Mask removed) const {
-  double w = 0.0;
-  for (int g = 0; g < static_cast<int>(groups.size()); ++g)
-    if (revealed(g, removed)) w += groups[g].weight;
-  return w;
-}
-
 double SubProblem::gain(int o, Mask removed) const {
   double w = 0.0;
   for (int g : groups_of[o])

@@ -99,7 +99,6 @@ class Model {
   double block_ratio(std::size_t c, int p) const { return blocks_[c][p].front().ratio; }
   /// The shortest way into k from any other key-place.
   double entry(int k) const { return entry_[k]; }
-  const std::vector<std::vector<int>>& nav_of_kp() const { return nav_of_kp_; }
 
   /// Objects in the next Sidney block of container c after p picks.
   int block_steps(std::size_t c, int p) const { return blocks_[c][p].front().steps; }
@@ -401,7 +400,6 @@ class HierarchicalDomain {
     std::memset(&s, 0, sizeof s);
     s.at = static_cast<std::uint8_t>(h_.start);
     s.done = m_.close(std::uint64_t{1} << h_.start);
-    s.unrevealed = h_.total_weight;
     s.unrevealed = unrevealed(s);
     return s;
   }

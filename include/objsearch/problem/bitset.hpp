@@ -2,7 +2,6 @@
 // A small dynamic bitset over object indices, for the problem-level model.
 // Planners pack their own fixed-width states; this one favours clarity.
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 namespace objsearch {
@@ -12,7 +11,6 @@ class Bitset {
   Bitset() = default;
   explicit Bitset(int bits) : words_((bits + 63) / 64, 0) {}
   void set(int i) { words_[i >> 6] |= (std::uint64_t{1} << (i & 63)); }
-  void reset(int i) { words_[i >> 6] &= ~(std::uint64_t{1} << (i & 63)); }
   bool test(int i) const { return (words_[i >> 6] >> (i & 63)) & 1u; }
   bool none() const {
     for (std::uint64_t w : words_) if (w) return false;
@@ -29,11 +27,6 @@ class Bitset {
       if (words_[i] & ~other.words_[i]) return false;
     return true;
   }
-  bool intersects(const Bitset& other) const {
-    for (std::size_t i = 0; i < words_.size(); ++i)
-      if (words_[i] & other.words_[i]) return true;
-    return false;
-  }
   Bitset& operator|=(const Bitset& o) {
     for (std::size_t i = 0; i < words_.size(); ++i) words_[i] |= o.words_[i];
     return *this;
@@ -46,8 +39,6 @@ class Bitset {
   bool operator==(const Bitset& o) const { return words_ == o.words_; }
   bool operator<(const Bitset& o) const { return words_ < o.words_; }
   const std::vector<std::uint64_t>& words() const { return words_; }
-  /// The low 64 bits: the whole set when it has at most 64 members.
-  std::uint64_t low_word() const { return words_.empty() ? 0 : words_[0]; }
 
  private:
   std::vector<std::uint64_t> words_;

@@ -198,9 +198,6 @@ class BestFirstSearch {
 
   bool has_incons() const { return !incons_.empty(); }
 
-  /// True when OPEN and INCONS are empty: the whole space was searched.
-  bool exhausted() const { return open_.empty() && incons_.empty(); }
-
   const SearchStats& stats() {
     stats_.nodes = nodes_.size();
     stats_.memory_bytes = memory_bytes();
@@ -211,7 +208,6 @@ class BestFirstSearch {
     return nodes_.capacity() * sizeof(Node) + table_.memory_bytes() + open_.memory_bytes() +
            incons_.capacity() * sizeof(std::int32_t);
   }
-  const std::vector<Node>& nodes() const { return nodes_; }
 
  private:
   struct Key {

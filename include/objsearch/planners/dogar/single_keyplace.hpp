@@ -39,8 +39,6 @@ struct SubProblem {
   /// Shortest free grasp once `removed` are gone; negative when blocked.
   double pick_time(int o, Mask removed) const;
   bool revealed(int group, Mask removed) const;
-  /// Weight of the groups revealed once `removed` are gone.
-  double revealed_weight(Mask removed) const;
   /// Weight newly revealed by removing `o` after `removed`.
   double gain(int o, Mask removed) const;
   /// Objects still worth picking: occluders of unrevealed groups and,

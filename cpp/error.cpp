@@ -1,2 +1,0 @@
-#include "objsearch/error.hpp"
-// Error is header-only; this unit keeps a home for its vtable.
