@@ -118,6 +118,13 @@ class Model {
     }
     return done;
   }
+  /// Open weight seen once `done` grows to `later` (groups newly covered).
+  double nav_revealed(std::uint64_t done, std::uint64_t later) const {
+    double w = 0;
+    for (const NavGroup& g : h_.nav)
+      if (!(g.keyplaces & done) && (g.keyplaces & later)) w += g.weight;
+    return w;
+  }
   double nav_unrevealed(std::uint64_t done) const {
     double w = 0;
     for (const NavGroup& g : h_.nav)
@@ -436,7 +443,7 @@ class HierarchicalDomain {
     std::uint64_t done = m_.close(s.done | (std::uint64_t{1} << k));
     if (done != s.done) {
       t.done = done;
-      t.unrevealed -= m_.nav_unrevealed(s.done) - m_.nav_unrevealed(done);
+      t.unrevealed -= m_.nav_revealed(s.done, done);
     }
     return t;
   }
