@@ -18,6 +18,13 @@ include(CMakePackageConfigHelpers)
 
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+# Geometry and perception (shared/setup-notes.md has how each is found).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(embree 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(assimp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(fcl REQUIRED)
 
 configure_file(cmake/version.hpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/objsearch/version.hpp @ONLY)
@@ -45,6 +52,13 @@ add_library(objsearch STATIC
   cpp/generators/random_structured.cpp
   cpp/generators/tabletop.cpp
   cpp/generators/multi_container.cpp
+  cpp/generators/scenes.cpp
+  cpp/geometry/mesh.cpp
+  cpp/geometry/shape.cpp
+  cpp/geometry/scene.cpp
+  cpp/geometry/scene_yaml.cpp
+  cpp/geometry/mesh_io.cpp
+  cpp/geometry/urdf_static.cpp
 )
 add_library(objsearch::objsearch ALIAS objsearch)
 set_target_properties(objsearch PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -53,8 +67,8 @@ target_include_directories(objsearch PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(objsearch
-  PUBLIC Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json)
+  PUBLIC Threads::Threads Eigen3::Eigen
+  PRIVATE nlohmann_json::nlohmann_json embree yaml-cpp assimp::assimp urdfdom::urdfdom_model fcl)
 target_compile_options(objsearch PRIVATE -Wall -Wextra)
 
 # ---- install and export: find_package(objsearch) from an install ----------

@@ -7,7 +7,10 @@ add_executable(objsearch_tests
   test_search.cpp
   test_planners.cpp
   test_heuristic.cpp
-  test_omega2.cpp)
+  test_omega2.cpp
+  test_scene_io.cpp
+  test_scene_generators.cpp
+  test_perception.cpp)
 target_link_libraries(objsearch_tests PRIVATE objsearch::objsearch Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
 # Test data is found through these definitions, never through the current directory.
 target_compile_definitions(objsearch_tests PRIVATE

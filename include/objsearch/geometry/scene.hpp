@@ -1,0 +1,120 @@
+#pragma once
+// A scene: what perception reads. Static world, containers, movable
+// objects, the target's shape, the camera, the cell model and the prior.
+// Field-by-field meaning and the YAML form: docs/scene-format.md.
+#include <string>
+#include <vector>
+
+#include "objsearch/geometry/shape.hpp"
+
+namespace objsearch::geometry {
+
+/// An oriented box: `pose` puts its centre and axes, `size` its full extents.
+struct OrientedBox {
+  Pose pose = Pose::Identity();
+  Vec3 size = Vec3::Zero();
+  bool contains(const Vec3& p, double margin = 0.0) const;
+  Aabb bounds() const;
+};
+
+/// Fixed geometry: walls, floor, furniture (one part per link geometry when
+/// it came from a URDF).
+struct StaticPart {
+  std::string name;
+  Shape shape;
+  Pose pose = Pose::Identity();
+};
+
+/// A rectangle the target can rest on: `pose` is its centre with z along the
+/// surface normal, `size` its x and y extents.
+struct SupportSurface {
+  Pose pose = Pose::Identity();
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();
+};
+
+struct Container {
+  std::string id;
+  /// Where the target may lie inside it (voxel cells fill these boxes).
+  std::vector<OrientedBox> regions;
+  /// Where the target may rest (pose cells sample these).
+  std::vector<SupportSurface> surfaces;
+  /// Prior density multiplier of its cells (weight = prior x volume or area).
+  double prior = 1.0;
+};
+
+struct MovableObject {
+  std::string id;
+  Shape shape;
+  Pose pose = Pose::Identity();
+  std::string container;  ///< id of the container it stands in
+};
+
+/// A camera on the robot. At a container key-place it aims at the
+/// container's centre; at a viewpoint key-place it turns a full circle
+/// (every yaw), keeping its tilt.
+struct Camera {
+  double horizontal_fov = 1.0472;  ///< radians (60 deg)
+  double vertical_fov = 0.7854;    ///< radians (45 deg)
+  double min_range = 0.1;          ///< metres
+  double max_range = 4.0;          ///< metres
+  double height = 1.2;             ///< lens height above the floor, metres
+  double tilt = 0.35;              ///< downward tilt at viewpoints, radians
+};
+
+struct CellModel {
+  enum class Kind { Voxels, Poses };
+  Kind kind = Kind::Voxels;
+  double voxel_size = 0.02;   ///< Voxels: edge length, metres
+  double xy_step = 0.02;      ///< Poses: grid step on each support surface
+  int yaw_steps = 8;          ///< Poses: yaw samples over [0, pi) or [0, 2 pi)
+  int samples_per_edge = 3;   ///< Poses: target surface sample density
+};
+
+/// Voxels of the open space (outside containers) that viewpoints reveal.
+struct OpenSpace {
+  std::vector<OrientedBox> regions;
+  double voxel_size = 0.1;
+  double prior = 0.01;  ///< density multiplier of open-space cells
+};
+
+/// Dogar Section 8: prior density near a named object,
+/// multiplied by 1 + amplitude * exp(-d^2 / (2 sigma^2)).
+struct PriorBump {
+  std::string object;
+  double sigma = 0.1;
+  double amplitude = 1.0;
+};
+
+/// Where the robot may stand.
+struct Floor {
+  /// The free floor is the union of these boxes (their x-y extents) minus
+  /// the footprint of every static part below `robot_height`.
+  std::vector<OrientedBox> areas;
+  double robot_radius = 0.3;
+  double robot_height = 1.5;
+};
+
+struct Scene {
+  std::string name;
+  std::string source;  ///< file it was read from, for messages
+  std::vector<StaticPart> statics;
+  std::vector<Container> containers;
+  std::vector<MovableObject> objects;
+  Shape target = Shape::box(Vec3(0.05, 0.05, 0.1));
+  Camera camera;
+  CellModel cells;
+  OpenSpace open_space;
+  std::vector<PriorBump> prior_bumps;
+  Floor floor;
+  /// Robot start on the floor: x, y, yaw.
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();
+
+  int container_index(const std::string& id) const;  ///< -1 when absent
+  int object_index(const std::string& id) const;     ///< -1 when absent
+};
+
+/// Checks references and values (ids unique, objects name containers,
+/// positive sizes, ...); throws objsearch::Error naming the field.
+void validate_scene(const Scene& scene);
+
+}  // namespace objsearch::geometry

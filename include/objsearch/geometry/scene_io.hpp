@@ -1,0 +1,38 @@
+#pragma once
+// Scene files: YAML read and written with yaml-cpp (docs/scene-format.md).
+// Meshes are read with assimp (OBJ, STL, PLY, DAE, glTF, ...), static
+// furniture URDFs with urdfdom. Errors name the file, line and field, and
+// what was expected; a missing mesh names every path tried.
+#include <string>
+#include <vector>
+
+#include "objsearch/geometry/scene.hpp"
+
+namespace objsearch::geometry {
+
+struct SceneLoadOptions {
+  /// Extra folders for relative mesh paths and `package://` URIs (after the
+  /// scene file's own folder).
+  std::vector<std::string> search_paths;
+};
+
+Scene load_scene(const std::string& path, const SceneLoadOptions& options = {});
+Scene scene_from_yaml(const std::string& text, const std::string& source_name,
+                      const SceneLoadOptions& options = {});
+/// Writes atomically (temporary file, then rename). Mesh shapes are written
+/// by path, URDF parts as the parts they expanded to.
+void save_scene(const Scene& scene, const std::string& path);
+std::string scene_to_yaml(const Scene& scene);
+
+/// Reads a mesh file with assimp, triangulated, vertices scaled.
+TriangleMesh load_mesh(const std::string& path, const Vec3& scale = Vec3::Ones());
+
+/// Reads a URDF with urdfdom and returns one static part per collision
+/// geometry (visual when a link has none), posed in the world with the
+/// joints at zero. `package://pkg/...` and relative URIs are resolved
+/// against the URDF's folder and then `search_paths`.
+std::vector<StaticPart> load_static_urdf(const std::string& path, const Pose& pose,
+                                         const std::vector<std::string>& search_paths,
+                                         const std::string& name_prefix);
+
+}  // namespace objsearch::geometry
