@@ -59,6 +59,14 @@ add_library(objsearch STATIC
   cpp/geometry/scene_yaml.cpp
   cpp/geometry/mesh_io.cpp
   cpp/geometry/urdf_static.cpp
+  cpp/geometry/collision.cpp
+  cpp/perception/embree_device.cpp
+  cpp/perception/camera.cpp
+  cpp/perception/cells.cpp
+  cpp/perception/occlusion.cpp
+  cpp/keyplaces/keyplaces.cpp
+  cpp/builder/problem_builder.cpp
+  cpp/perception/ray_scene.cpp
 )
 add_library(objsearch::objsearch ALIAS objsearch)
 set_target_properties(objsearch PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -104,7 +112,8 @@ if(OBJSEARCH_BUILD_PYTHON)
     bindings/module.cpp
     bindings/problem.cpp
     bindings/planners.cpp
-    bindings/generators.cpp)
+    bindings/generators.cpp
+    bindings/perception.cpp)
   target_link_libraries(_core PRIVATE objsearch)
   target_compile_definitions(_core PRIVATE OBJSEARCH_VERSION_STRING="${PROJECT_VERSION}")
   install(TARGETS _core DESTINATION objsearch)
@@ -114,4 +123,11 @@ endif()
 if(OBJSEARCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests/cpp)
+endif()
+
+# ---- benchmarks (C++ side; bench/*.py drive the rest) ------------------------
+option(OBJSEARCH_BUILD_BENCH "Build the C++ benchmark programs in bench/cpp" OFF)
+if(OBJSEARCH_BUILD_BENCH)
+  add_executable(raycast_bench bench/cpp/raycast_bench.cpp)
+  target_link_libraries(raycast_bench PRIVATE objsearch)
 endif()

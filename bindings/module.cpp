@@ -8,6 +8,7 @@ namespace py = pybind11;
 void init_problem(py::module_& m);
 void init_planners(py::module_& m);
 void init_generators(py::module_& m);
+void init_perception(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "objsearch's C++ core (private: use the objsearch package)";
@@ -24,4 +25,5 @@ PYBIND11_MODULE(_core, m) {
   init_problem(m);
   init_planners(m);
   init_generators(m);
+  init_perception(m);
 }

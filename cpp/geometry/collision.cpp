@@ -1,0 +1,58 @@
+#include "objsearch/geometry/collision.hpp"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+
+#include "objsearch/error.hpp"
+
+namespace objsearch::geometry {
+
+struct CollisionShape::Impl {
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+};
+
+CollisionShape::CollisionShape(const Shape& shape) : impl_(std::make_unique<Impl>()), bounds_(shape.local_bounds()) {
+  switch (shape.kind) {
+    case Shape::Kind::Box: impl_->geometry = std::make_shared<fcl::Boxd>(shape.size); break;
+    case Shape::Kind::Cylinder: impl_->geometry = std::make_shared<fcl::Cylinderd>(shape.radius, shape.length); break;
+    case Shape::Kind::Sphere: impl_->geometry = std::make_shared<fcl::Sphered>(shape.radius); break;
+    case Shape::Kind::Mesh: {
+      if (shape.mesh.empty()) throw Error("CollisionShape: mesh '" + shape.mesh_path + "' has no triangles");
+      auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+      std::vector<fcl::Triangle> tris;
+      tris.reserve(shape.mesh.triangles.size());
+      for (const auto& t : shape.mesh.triangles) tris.emplace_back(t[0], t[1], t[2]);
+      model->beginModel();
+      model->addSubModel(shape.mesh.vertices, tris);
+      model->endModel();
+      impl_->geometry = model;
+      break;
+    }
+  }
+  impl_->geometry->computeLocalAABB();
+}
+
+CollisionShape::~CollisionShape() = default;
+CollisionShape::CollisionShape(CollisionShape&&) noexcept = default;
+CollisionShape& CollisionShape::operator=(CollisionShape&&) noexcept = default;
+
+bool shapes_meet(const CollisionShape& a, const Pose& pose_a, const CollisionShape& b, const Pose& pose_b) {
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(a.impl_->geometry.get(), pose_a, b.impl_->geometry.get(), pose_b, request, result);
+  return result.isCollision();
+}
+
+Aabb transformed_bounds(const Aabb& local, const Pose& pose) {
+  Aabb out;
+  if (local.empty()) return out;
+  for (int i = 0; i < 8; ++i)
+    out.extend(pose * Vec3((i & 1) ? local.hi.x() : local.lo.x(), (i & 2) ? local.hi.y() : local.lo.y(),
+                           (i & 4) ? local.hi.z() : local.lo.z()));
+  return out;
+}
+
+}  // namespace objsearch::geometry

@@ -1,0 +1,254 @@
+#include "objsearch/keyplaces/keyplaces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "../detail/parallel.hpp"
+#include "objsearch/error.hpp"
+#include "objsearch/geometry/collision.hpp"
+
+namespace objsearch::keyplaces {
+namespace {
+
+using perception::CellSet;
+using perception::KeyplaceCamera;
+using perception::RayScene;
+using Bits = std::vector<std::uint64_t>;
+
+std::size_t count(const Bits& b) {
+  std::size_t n = 0;
+  for (auto w : b) n += __builtin_popcountll(w);
+  return n;
+}
+
+/// Which of `cell_ids` the camera at `kp` sees with only static geometry in
+/// the way (objects are what the robot removes; they do not limit coverage).
+Bits seen_ignoring_objects(const geometry::Scene& scene, const CellSet& set, const std::vector<std::size_t>& cell_ids,
+                           const KeyplaceCamera& kp, const RayScene& rays, int threads) {
+  const perception::CameraPlacement cam = perception::camera_at(scene, kp);
+  std::vector<geometry::Vec3> ends;
+  std::vector<std::uint32_t> first(cell_ids.size() + 1);
+  std::vector<std::uint8_t> ok(cell_ids.size(), 0);
+  for (std::size_t j = 0; j < cell_ids.size(); ++j) {
+    first[j] = static_cast<std::uint32_t>(ends.size());
+    const perception::Cell& c = set.cells[cell_ids[j]];
+    bool all_in = true;
+    std::size_t facing = 0;
+    const std::size_t before = ends.size();
+    for (std::uint32_t s = c.first_sample; s < c.first_sample + c.num_samples && all_in; ++s) {
+      const auto& nrm = set.normals[s];
+      if (!nrm.isZero() && nrm.dot(cam.position - set.samples[s]) <= 0) continue;
+      ++facing;
+      all_in = perception::in_view(scene.camera, cam, set.samples[s]);
+      ends.push_back(set.samples[s]);
+    }
+    ok[j] = all_in && facing > 0;
+    if (!ok[j]) ends.resize(before);
+  }
+  first[cell_ids.size()] = static_cast<std::uint32_t>(ends.size());
+  perception::TraceOptions opt;
+  opt.threads = threads;
+  perception::TraceResult r;
+  rays.trace(&cam.position, 1, ends.data(), ends.size(), r, opt);
+  Bits seen((cell_ids.size() + 63) / 64, 0);
+  for (std::size_t j = 0; j < cell_ids.size(); ++j) {
+    if (!ok[j]) continue;
+    bool blocked = false;
+    for (std::uint32_t s = first[j]; s < first[j + 1]; ++s) blocked = blocked || r.blocked[s];
+    if (!blocked) seen[j / 64] |= std::uint64_t{1} << (j % 64);
+  }
+  return seen;
+}
+
+}  // namespace
+
+FreeFloor::FreeFloor(const geometry::Scene& scene) : scene_(&scene) {
+  auto add = [&](const geometry::Shape& shape, const geometry::Pose& pose) {
+    geometry::Aabb b = geometry::transformed_bounds(shape.local_bounds(), pose);
+    if (b.lo.z() < scene.floor.robot_height) obstacles_.push_back(b);
+  };
+  for (const auto& s : scene.statics) add(s.shape, s.pose);
+  for (const auto& o : scene.objects) add(o.shape, o.pose);
+  for (const auto& a : scene.floor.areas) bounds_.extend(a.bounds());
+}
+
+bool FreeFloor::free(double x, double y) const {
+  bool on_floor = false;
+  for (const auto& a : scene_->floor.areas) {
+    const geometry::Vec3 local = a.pose.inverse() * geometry::Vec3(x, y, a.pose.translation().z());
+    on_floor = on_floor || (std::abs(local.x()) <= a.size.x() / 2 && std::abs(local.y()) <= a.size.y() / 2);
+  }
+  if (!on_floor) return false;
+  const double r = scene_->floor.robot_radius;
+  for (const auto& b : obstacles_) {
+    const double dx = x - std::clamp(x, b.lo.x(), b.hi.x()), dy = y - std::clamp(y, b.lo.y(), b.hi.y());
+    if (dx * dx + dy * dy < r * r) return false;
+  }
+  return true;
+}
+
+std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, const CellSet& cells,
+                                                const RayScene& rays, const KeyplaceOptions& options) {
+  const FreeFloor floor(scene);
+  std::vector<KeyplaceCamera> out;
+  for (std::size_t ci = 0; ci < scene.containers.size(); ++ci) {
+    const auto& container = scene.containers[ci];
+    if (options.progress) options.progress("container key-places", ci, scene.containers.size());
+    // Cells to score by: every cell of the container, or an even stride.
+    std::vector<std::size_t> mine;
+    for (std::size_t i = 0; i < cells.cells.size(); ++i)
+      if (cells.cells[i].container == static_cast<int>(ci)) mine.push_back(i);
+    std::vector<std::size_t> sample;
+    const std::size_t stride = std::max<std::size_t>(1, mine.size() / std::max(1, options.score_samples));
+    for (std::size_t j = 0; j < mine.size(); j += stride) sample.push_back(mine[j]);
+    // Candidates: free grid positions with every region corner in reach.
+    geometry::Aabb box;
+    std::vector<geometry::Vec3> corners;
+    for (const auto& r : container.regions) {
+      box.extend(r.bounds());
+      for (int k = 0; k < 8; ++k)
+        corners.push_back(r.pose * geometry::Vec3((k & 1 ? 0.5 : -0.5) * r.size.x(), (k & 2 ? 0.5 : -0.5) * r.size.y(),
+                                                  (k & 4 ? 0.5 : -0.5) * r.size.z()));
+    }
+    const geometry::Vec3 centre = perception::container_centre(scene, static_cast<int>(ci));
+    std::vector<KeyplaceCamera> cand;
+    const double step = options.grid_step;
+    for (double x = std::floor((box.lo.x() - options.reach) / step) * step; x <= box.hi.x() + options.reach; x += step)
+      for (double y = std::floor((box.lo.y() - options.reach) / step) * step; y <= box.hi.y() + options.reach; y += step) {
+        bool reach = true;
+        for (const auto& c : corners) reach = reach && std::hypot(c.x() - x, c.y() - y) <= options.reach;
+        if (reach && floor.free(x, y)) cand.push_back({container.id, x, y, static_cast<int>(ci)});
+      }
+    if (cand.empty())
+      throw Error(scene.source + ": container '" + container.id + "': no free floor position within reach " +
+                  std::to_string(options.reach) + " m of all its region corners (robot radius " +
+                  std::to_string(scene.floor.robot_radius) + " m)");
+    if (sample.empty()) {  // nothing to see: the free position nearest to it
+      auto best = std::min_element(cand.begin(), cand.end(), [&](const auto& a, const auto& b) {
+        return std::hypot(a.x - centre.x(), a.y - centre.y()) < std::hypot(b.x - centre.x(), b.y - centre.y());
+      });
+      out.push_back(*best);
+      continue;
+    }
+    std::vector<Bits> seen(cand.size());
+    objsearch::detail::parallel_chunks(cand.size(), 1, options.threads, [] {}, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) seen[i] = seen_ignoring_objects(scene, cells, sample, cand[i], rays, 1);
+    });
+    // Greedy cover of the sampled cells; ties go to the position nearest
+    // the container's centre, then grid order.
+    Bits covered((sample.size() + 63) / 64, 0);
+    int added = 0;
+    for (;;) {
+      std::size_t best = cand.size(), best_gain = 0;
+      double best_dist = 1e300;
+      for (std::size_t i = 0; i < cand.size(); ++i) {
+        std::size_t gain = 0;
+        for (std::size_t w = 0; w < covered.size(); ++w) gain += __builtin_popcountll(seen[i][w] & ~covered[w]);
+        const double dist = std::hypot(cand[i].x - centre.x(), cand[i].y - centre.y());
+        if (gain > best_gain || (gain == best_gain && gain > 0 && dist < best_dist - 1e-12)) {
+          best = i;
+          best_gain = gain;
+          best_dist = dist;
+        }
+      }
+      if (best == cand.size()) break;
+      KeyplaceCamera kp = cand[best];
+      if (added > 0) kp.id = container.id + "#" + std::to_string(added + 1);
+      out.push_back(kp);
+      ++added;
+      for (std::size_t w = 0; w < covered.size(); ++w) covered[w] |= seen[best][w];
+      if (count(covered) >= options.container_coverage * sample.size()) break;
+    }
+    if (added == 0)
+      throw Error(scene.source + ": container '" + container.id + "': no free position within reach sees its inside");
+  }
+  return out;
+}
+
+KeyplaceSet compute_keyplaces(const geometry::Scene& scene, const CellSet& cells, const RayScene& rays,
+                              const KeyplaceOptions& options) {
+  KeyplaceSet result;
+  result.keyplaces = container_keyplaces(scene, cells, rays, options);
+  std::vector<std::size_t> open;
+  for (std::size_t i = 0; i < cells.cells.size(); ++i)
+    if (cells.cells[i].container < 0) open.push_back(i);
+  if (open.empty()) return result;
+  const std::size_t words = (open.size() + 63) / 64;
+  auto bit = [](const Bits& b, std::size_t j) { return (b[j / 64] >> (j % 64)) & 1u; };
+  // What container key-places already see of the open space.
+  Bits base(words, 0);
+  for (const auto& kp : result.keyplaces) {
+    Bits s = seen_ignoring_objects(scene, cells, open, kp, rays, options.threads);
+    for (std::size_t w = 0; w < words; ++w) base[w] |= s[w];
+  }
+  // Dual sampling: draw an uncovered voxel, sample base positions in range
+  // that see it, keep the one that sees the most uncovered voxels.
+  const FreeFloor floor(scene);
+  std::mt19937_64 rng(options.seed);
+  Bits covered = base, hopeless(words, 0);
+  std::vector<KeyplaceCamera> samples;
+  std::vector<Bits> sample_seen;
+  const double range = scene.camera.max_range;
+  for (int round = 0; round < options.max_rounds; ++round) {
+    std::vector<std::size_t> pool;
+    for (std::size_t j = 0; j < open.size(); ++j)
+      if (!bit(covered, j) && !bit(hopeless, j)) pool.push_back(j);
+    const double uncovered = static_cast<double>(open.size() - count(covered)) / open.size();
+    if (options.progress) options.progress("viewpoint sampling", static_cast<std::size_t>((1 - uncovered) * 1000), 1000);
+    if (pool.empty() || 1 - uncovered >= options.open_coverage) break;
+    const std::size_t target = pool[std::uniform_int_distribution<std::size_t>(0, pool.size() - 1)(rng)];
+    const geometry::Vec3 p = cells.cells[open[target]].centre;
+    std::vector<KeyplaceCamera> cand;
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int attempt = 0; attempt < 40 * options.candidates_per_voxel &&
+                          static_cast<int>(cand.size()) < options.candidates_per_voxel; ++attempt) {
+      const double r = range * std::sqrt(u(rng)), a = 2 * M_PI * u(rng);
+      const double x = p.x() + r * std::cos(a), y = p.y() + r * std::sin(a);
+      if (!floor.free(x, y)) continue;
+      KeyplaceCamera kp{"viewpoint", x, y, -1};
+      if (bit(seen_ignoring_objects(scene, cells, {open[target]}, kp, rays, 1), 0)) cand.push_back(kp);
+    }
+    if (cand.empty()) {
+      hopeless[target / 64] |= std::uint64_t{1} << (target % 64);
+      continue;
+    }
+    std::vector<Bits> seen(cand.size());
+    objsearch::detail::parallel_chunks(cand.size(), 1, options.threads, [] {}, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) seen[i] = seen_ignoring_objects(scene, cells, open, cand[i], rays, 1);
+    });
+    std::size_t best = 0, best_gain = 0;
+    for (std::size_t i = 0; i < cand.size(); ++i) {
+      std::size_t gain = 0;
+      for (std::size_t w = 0; w < words; ++w) gain += __builtin_popcountll(seen[i][w] & ~covered[w]);
+      if (gain > best_gain) best = i, best_gain = gain;
+    }
+    for (std::size_t w = 0; w < words; ++w) covered[w] |= seen[best][w];
+    samples.push_back(cand[best]);
+    sample_seen.push_back(std::move(seen[best]));
+  }
+  result.viewpoint_samples = samples.size();
+  // Set cover over the samples: greedy, most newly covered first.
+  Bits chosen_cover = base;
+  std::vector<bool> used(samples.size(), false);
+  int index = 0;
+  for (;;) {
+    std::size_t best = samples.size(), best_gain = 0;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (used[i]) continue;
+      std::size_t gain = 0;
+      for (std::size_t w = 0; w < words; ++w) gain += __builtin_popcountll(sample_seen[i][w] & ~chosen_cover[w]);
+      if (gain > best_gain) best = i, best_gain = gain;
+    }
+    if (best == samples.size()) break;
+    used[best] = true;
+    for (std::size_t w = 0; w < words; ++w) chosen_cover[w] |= sample_seen[best][w];
+    KeyplaceCamera kp = samples[best];
+    kp.id = "viewpoint" + std::to_string(index++);
+    result.keyplaces.push_back(kp);
+  }
+  result.open_uncovered = static_cast<double>(open.size() - count(chosen_cover)) / open.size();
+  return result;
+}
+
+}  // namespace objsearch::keyplaces

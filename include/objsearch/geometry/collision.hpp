@@ -1,0 +1,34 @@
+#pragma once
+// Exact overlap tests between shapes with FCL: primitives as FCL
+// primitives, meshes as OBBRSS bounding-volume hierarchies. FCL types stay
+// in the source file.
+#include <memory>
+
+#include "objsearch/geometry/shape.hpp"
+
+namespace objsearch::geometry {
+
+/// A shape prepared once for many collision queries.
+class CollisionShape {
+ public:
+  explicit CollisionShape(const Shape& shape);
+  ~CollisionShape();
+  CollisionShape(CollisionShape&&) noexcept;
+  CollisionShape& operator=(CollisionShape&&) noexcept;
+
+  const Aabb& local_bounds() const { return bounds_; }
+
+ private:
+  friend bool shapes_meet(const CollisionShape&, const Pose&, const CollisionShape&, const Pose&);
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  Aabb bounds_;
+};
+
+/// Do the two shapes at these poses overlap (touching counts)?
+bool shapes_meet(const CollisionShape& a, const Pose& pose_a, const CollisionShape& b, const Pose& pose_b);
+
+/// World bounds of a box of local bounds `local` under `pose`.
+Aabb transformed_bounds(const Aabb& local, const Pose& pose);
+
+}  // namespace objsearch::geometry

@@ -1,0 +1,71 @@
+#pragma once
+// Key-places (Omega^2 Sec. IV-A). Container key-places: base positions on
+// the free floor from which the whole container is within reach and its
+// inside is seen; more than one when no single position sees it all.
+// Viewpoint key-places: Gonzalez-Banos's randomised art-gallery sampling on
+// the open-space voxels (dual sampling: candidates are drawn from where an
+// uncovered voxel can be seen from), then a greedy set cover that drops
+// redundant ones, counting what container key-places already see.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "objsearch/perception/cells.hpp"
+#include "objsearch/perception/occlusion.hpp"
+
+namespace objsearch::keyplaces {
+
+struct KeyplaceOptions {
+  /// Base-to-point horizontal reach: every corner of a container's regions
+  /// must be within it (the robot issue replaces this with IK).
+  double reach = 1.0;
+  /// Candidate base positions are on this grid over the floor.
+  double grid_step = 0.05;
+  /// Container cells sampled to score a candidate's view of the inside.
+  int score_samples = 600;
+  /// Stop adding container key-places once this fraction is seen.
+  double container_coverage = 0.999;
+  // Art-gallery sampling.
+  int candidates_per_voxel = 12;  ///< dual samples per uncovered voxel
+  int max_rounds = 400;
+  double open_coverage = 0.98;    ///< stop when this share of open voxels is covered
+  std::uint64_t seed = 1;
+  int threads = 0;
+  std::function<void(const char* stage, std::size_t done, std::size_t total)> progress;
+};
+
+/// Where the robot's base may stand: a disc of the robot's radius inside a
+/// floor area and clear of the bounding boxes of every static part and
+/// object that starts below the robot's height.
+class FreeFloor {
+ public:
+  explicit FreeFloor(const geometry::Scene& scene);
+  bool free(double x, double y) const;
+  const geometry::Aabb& bounds() const { return bounds_; }
+
+ private:
+  const geometry::Scene* scene_;
+  std::vector<geometry::Aabb> obstacles_;
+  geometry::Aabb bounds_;
+};
+
+struct KeyplaceSet {
+  std::vector<perception::KeyplaceCamera> keyplaces;  ///< containers first, then viewpoints
+  /// Open-space voxels no key-place sees (share of open cells).
+  double open_uncovered = 0.0;
+  std::size_t viewpoint_samples = 0;  ///< before set cover
+};
+
+/// Container key-places (one or more per container, in container order;
+/// ids "<container>" or "<container>#2"...). Throws when a container has no
+/// free base position within reach.
+std::vector<perception::KeyplaceCamera> container_keyplaces(const geometry::Scene& scene,
+                                                            const perception::CellSet& cells,
+                                                            const perception::RayScene& rays,
+                                                            const KeyplaceOptions& options);
+
+/// Container key-places plus viewpoints covering the open-space cells.
+KeyplaceSet compute_keyplaces(const geometry::Scene& scene, const perception::CellSet& cells,
+                              const perception::RayScene& rays, const KeyplaceOptions& options = {});
+
+}  // namespace objsearch::keyplaces

@@ -1,0 +1,64 @@
+#pragma once
+// Occluder sets: for each cell and key-place, whether the camera there can
+// see the cell once some objects are gone, and which objects must go. A
+// cell is seen from a key-place when every one of its sample points that
+// faces the camera is in view and no static geometry crosses the segment
+// to it; its occluders are every movable object crossing any of those
+// segments (all hits along each ray, Embree).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "objsearch/perception/camera.hpp"
+#include "objsearch/perception/cells.hpp"
+#include "objsearch/perception/ray_scene.hpp"
+
+namespace objsearch::perception {
+
+/// A key-place as perception sees it: a base position and how the camera
+/// points there.
+struct KeyplaceCamera {
+  std::string id;
+  double x = 0.0, y = 0.0;
+  /// Scene container index the camera aims at; -1: a viewpoint (full circle).
+  int container = -1;
+};
+
+struct CellView {
+  int keyplace = -1;
+  std::vector<int> occluders;  ///< scene object indices, ascending
+};
+
+struct OcclusionOptions {
+  TraceOptions trace;
+  /// Omega^2's reading (Sec. IV-A): a container's inside is searched from
+  /// its own key-places, so only they get views of its cells; viewpoints
+  /// and other containers' key-places see the open space. Off: every
+  /// key-place sees whatever its camera sees.
+  bool container_cells_from_own_keyplaces = true;
+  /// Called after each key-place with (done, total).
+  std::function<void(std::size_t, std::size_t)> progress;
+};
+
+struct OcclusionStats {
+  std::size_t segments = 0;
+  double trace_seconds = 0.0;
+};
+
+/// views[cell] lists the key-places (by index into `keyplaces`) that can
+/// see it, each with its occluders, in key-place order.
+std::vector<std::vector<CellView>> compute_views(const geometry::Scene& scene, const CellSet& cells,
+                                                 const std::vector<KeyplaceCamera>& keyplaces,
+                                                 const RayScene& rays, const OcclusionOptions& options = {},
+                                                 OcclusionStats* stats = nullptr);
+
+/// The camera at a key-place (aimed at its container's centre, or turning).
+CameraPlacement camera_at(const geometry::Scene& scene, const KeyplaceCamera& keyplace);
+
+/// The scene's movable objects and static world as ray-casting meshes.
+RayScene make_ray_scene(const geometry::Scene& scene);
+
+/// Centre of a container (the centre of its regions' bounds).
+Vec3 container_centre(const geometry::Scene& scene, int container);
+
+}  // namespace objsearch::perception
