@@ -124,12 +124,19 @@ Problem build_problem(const geometry::Scene& scene, const BuildOptions& options,
   report.seconds_trace = ostats.trace_seconds;
   report.segments = ostats.segments;
 
-  // The problem: start, then the key-places in their order.
+  // The problem: start, then the key-places in their order. One container
+  // key-place and nothing else is Dogar's setting: the robot starts there
+  // (shared/problem-format.md: that key-place is also the start).
   t0 = Clock::now();
   Problem p;
   p.name = scene.name;
-  p.keyplaces.push_back({"start", KeyplaceKind::Start});
-  std::vector<Vec3> base{Vec3(scene.start.x(), scene.start.y(), 0)};
+  const bool dogar = kps.keyplaces.size() == 1 && kps.keyplaces[0].container >= 0;
+  const int offset = dogar ? 0 : 1;
+  std::vector<Vec3> base;
+  if (!dogar) {
+    p.keyplaces.push_back({"start", KeyplaceKind::Start});
+    base.emplace_back(scene.start.x(), scene.start.y(), 0);
+  }
   for (const auto& k : kps.keyplaces) {
     p.keyplaces.push_back({k.id, k.container >= 0 ? KeyplaceKind::Container : KeyplaceKind::Viewpoint});
     base.emplace_back(k.x, k.y, 0);
@@ -147,7 +154,7 @@ Problem build_problem(const geometry::Scene& scene, const BuildOptions& options,
       if (kps.keyplaces[k].container == ci) object_kp[i] = static_cast<int>(k);
     Object o;
     o.id = scene.objects[i].id;
-    o.keyplace = object_kp[i] + 1;
+    o.keyplace = object_kp[i] + offset;
     p.objects.push_back(o);
   }
   simple_manipulator(scene, kps.keyplaces, object_kp, options, p);
@@ -163,12 +170,23 @@ Problem build_problem(const geometry::Scene& scene, const BuildOptions& options,
     }
     Cell c;
     c.weight = w;
-    for (const auto& v : views[i]) c.views.push_back({v.keyplace + 1, v.occluders});
+    bool seen_at_start = false;
+    for (const auto& v : views[i]) {
+      c.views.push_back({v.keyplace + offset, v.occluders});
+      seen_at_start = seen_at_start || (c.views.back().keyplace == p.start && v.occluders.empty());
+    }
+    if (seen_at_start) {  // in plain view before any step: cannot hide the target
+      ++report.cells_seen_at_start;
+      report.weight_seen_at_start += w;
+      continue;
+    }
     p.cells.push_back(std::move(c));
   }
   report.weight_total += cells.dropped_colliding_weight;
   report.cells = p.cells.size();
-  if (p.cells.empty()) throw Error(scene.source + ": no key-place sees any cell of the scene: nothing to search");
+  if (p.cells.empty())
+    throw Error((scene.source.empty() ? scene.name : scene.source) +
+                ": every cell is either unseen from every key-place or in plain view at the start: nothing to search");
 
   nlohmann::json meta = {
       {"built_from", scene.source.empty() ? scene.name : scene.source},
@@ -176,6 +194,8 @@ Problem build_problem(const geometry::Scene& scene, const BuildOptions& options,
       {"cells", report.cells},
       {"cells_dropped_colliding", report.cells_dropped_colliding},
       {"cells_unseen", report.cells_unseen},
+      {"cells_seen_at_start", report.cells_seen_at_start},
+      {"weight_seen_at_start", report.weight_seen_at_start},
       {"weight_unseen", report.weight_unseen},
       {"open_space_uncovered", report.open_uncovered},
       {"motion_model", "simple manipulator (straight gripper) and straight-line base travel"},

@@ -61,6 +61,10 @@ Bits seen_ignoring_objects(const geometry::Scene& scene, const CellSet& set, con
   return seen;
 }
 
+std::string where(const geometry::Scene& scene) {
+  return scene.source.empty() ? "scene '" + scene.name + "'" : scene.source;
+}
+
 }  // namespace
 
 FreeFloor::FreeFloor(const geometry::Scene& scene) : scene_(&scene) {
@@ -121,7 +125,7 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
         if (reach && floor.free(x, y)) cand.push_back({container.id, x, y, static_cast<int>(ci)});
       }
     if (cand.empty())
-      throw Error(scene.source + ": container '" + container.id + "': no free floor position within reach " +
+      throw Error(where(scene) + ": container '" + container.id + "': no free floor position within reach " +
                   std::to_string(options.reach) + " m of all its region corners (robot radius " +
                   std::to_string(scene.floor.robot_radius) + " m)");
     if (sample.empty()) {  // nothing to see: the free position nearest to it
@@ -153,6 +157,7 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
         }
       }
       if (best == cand.size()) break;
+      if (added > 0 && best_gain < options.container_min_gain * sample.size()) break;
       KeyplaceCamera kp = cand[best];
       if (added > 0) kp.id = container.id + "#" + std::to_string(added + 1);
       out.push_back(kp);
@@ -161,7 +166,7 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
       if (count(covered) >= options.container_coverage * sample.size()) break;
     }
     if (added == 0)
-      throw Error(scene.source + ": container '" + container.id + "': no free position within reach sees its inside");
+      throw Error(where(scene) + ": container '" + container.id + "': no free position within reach sees its inside");
   }
   return out;
 }

@@ -2,7 +2,9 @@
 // analytic cases of the issue.
 #include <catch2/catch.hpp>
 
+#include <map>
 #include <random>
+#include <set>
 
 #include "brute_force_rays.hpp"
 #include "objsearch/error.hpp"
@@ -92,4 +94,215 @@ TEST_CASE("bad triangles and origin counts are errors", "[perception][rays]") {
   REQUIRE_THROWS_WITH(ok.trace(o.data(), o.size(), e.data(), e.size(), r), Catch::Contains("2 origins for 3"));
   r = ok.trace(Vec3(5, 0, 0), e);
   REQUIRE(r.hit(0, 0));
+}
+
+// ---- occluder sets ------------------------------------------------------
+
+#include "objsearch/perception/occlusion.hpp"
+
+namespace {
+
+/// Slab test: does the segment from -> to cross the axis-aligned box?
+bool segment_crosses_box(const Vec3& from, const Vec3& to, const Vec3& lo, const Vec3& hi) {
+  double t0 = 0, t1 = 1;
+  const Vec3 d = to - from;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-15) {
+      if (from[k] < lo[k] || from[k] > hi[k]) return false;
+      continue;
+    }
+    double a = (lo[k] - from[k]) / d[k], b = (hi[k] - from[k]) / d[k];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  }
+  return t0 <= t1;
+}
+
+geometry::Scene box_scene(geometry::CellModel::Kind kind) {
+  geometry::Scene s;
+  s.name = "analytic";
+  geometry::Container c;
+  c.id = "table";
+  geometry::OrientedBox region;
+  region.pose.translation() = Vec3(0.5, 0.5, 0.2);
+  region.size = Vec3(1.0, 1.0, 0.4);
+  c.regions.push_back(region);
+  geometry::SupportSurface surface;
+  surface.pose.translation() = Vec3(0.5, 0.5, 0.0);
+  surface.size = Eigen::Vector2d(1.0, 1.0);
+  c.surfaces.push_back(surface);
+  s.containers.push_back(c);
+  s.camera.horizontal_fov = s.camera.vertical_fov = 3.0;  // ~172 deg: everything in view
+  s.camera.min_range = 0.0;
+  s.camera.max_range = 100.0;
+  s.camera.height = 0.6;
+  s.cells.kind = kind;
+  s.cells.voxel_size = 0.04;
+  s.cells.xy_step = 0.04;
+  s.cells.yaw_steps = 1;
+  s.cells.samples_per_edge = 2;
+  s.target = geometry::Shape::box(Vec3(0.06, 0.06, 0.1));
+  return s;
+}
+
+void add_box(geometry::Scene& s, const std::string& id, const Vec3& lo, const Vec3& hi) {
+  geometry::MovableObject o;
+  o.id = id;
+  o.shape = geometry::Shape::box(hi - lo);
+  o.pose = Pose::Identity();
+  o.pose.translation() = (lo + hi) / 2;
+  o.container = "table";
+  s.objects.push_back(o);
+}
+
+/// Expected occluders by slab tests over the facing samples (same facing
+/// rule as the model); `blocked_by_static` says which segments a wall cuts.
+template <class Blocked>
+void check_against_slabs(const geometry::Scene& s, const std::vector<std::pair<Vec3, Vec3>>& boxes,
+                         Blocked blocked_by_static, int& with_views, int& without, std::map<std::set<int>, int>& sets) {
+  const perception::CellSet cells = perception::make_cells(s);
+  const perception::RayScene rays = perception::make_ray_scene(s);
+  perception::KeyplaceCamera kp{"front", 0.5, -0.5, 0};
+  const auto views = perception::compute_views(s, cells, {kp}, rays);
+  const Vec3 cam(0.5, -0.5, s.camera.height);
+  REQUIRE(!cells.cells.empty());
+  for (std::size_t i = 0; i < cells.cells.size(); ++i) {
+    const auto& c = cells.cells[i];
+    std::set<int> expect;
+    bool blocked = false;
+    for (std::uint32_t k = c.first_sample; k < c.first_sample + c.num_samples; ++k) {
+      const Vec3& p = cells.samples[k];
+      if (!cells.normals[k].isZero() && cells.normals[k].dot(cam - p) <= 0) continue;
+      blocked = blocked || blocked_by_static(cam, p);
+      for (std::size_t b = 0; b < boxes.size(); ++b)
+        if (segment_crosses_box(cam, p, boxes[b].first, boxes[b].second)) expect.insert(static_cast<int>(b));
+    }
+    INFO("cell " << i << " at " << c.centre.transpose());
+    if (blocked) {
+      REQUIRE(views[i].empty());
+      ++without;
+      continue;
+    }
+    REQUIRE(views[i].size() == 1);
+    REQUIRE(std::set<int>(views[i][0].occluders.begin(), views[i][0].occluders.end()) == expect);
+    ++with_views;
+    ++sets[expect];
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a box in front of the camera hides exactly its shadow", "[perception][occlusion]") {
+  geometry::Scene s = box_scene(geometry::CellModel::Kind::Voxels);
+  const Vec3 lo(0.3107, 0.2113, 0.0), hi(0.5309, 0.3311, 0.3101);  // off-grid, see below
+  add_box(s, "A", lo, hi);
+  const perception::CellSet cells = perception::make_cells(s);
+  // Voxels meeting the box are dropped: count them by an AABB test.
+  std::size_t meeting = 0;
+  const double h = s.cells.voxel_size / 2;
+  for (int i = 0; i < 25; ++i)
+    for (int j = 0; j < 25; ++j)
+      for (int k = 0; k < 10; ++k) {
+        Vec3 c(0.02 + 0.04 * i, 0.02 + 0.04 * j, 0.02 + 0.04 * k);
+        if ((c.array() + h >= lo.array()).all() && (c.array() - h <= hi.array()).all()) ++meeting;
+      }
+  REQUIRE(cells.cells.size() == 25 * 25 * 10 - meeting);
+  REQUIRE(cells.dropped_colliding == meeting);
+  int with_views = 0, without = 0;
+  std::map<std::set<int>, int> sets;
+  check_against_slabs(s, {{lo, hi}}, [](const Vec3&, const Vec3&) { return false; }, with_views, without, sets);
+  CHECK(without == 0);
+  CHECK(sets[{0}] > 100);  // a real shadow
+  CHECK(sets[{}] > 1000);
+}
+
+TEST_CASE("two boxes side by side make Dogar's joint occlusion (Fig. 2)", "[perception][occlusion]") {
+  geometry::Scene s = box_scene(geometry::CellModel::Kind::Poses);
+  // A gap narrower than the target: poses behind it are seen only when one
+  // of the two boxes is gone, their samples hidden partly by each.
+  // Off-grid corners: a segment exactly through a box edge is a touch that
+  // float and double may call either way.
+  const Vec3 a_lo(0.3011, 0.2017, 0.0), a_hi(0.4693, 0.3031, 0.3013);
+  const Vec3 b_lo(0.4851, 0.2017, 0.0), b_hi(0.7023, 0.3031, 0.3013);
+  add_box(s, "A", a_lo, a_hi);
+  add_box(s, "B", b_lo, b_hi);
+  int with_views = 0, without = 0;
+  std::map<std::set<int>, int> sets;
+  check_against_slabs(s, {{a_lo, a_hi}, {b_lo, b_hi}}, [](const Vec3&, const Vec3&) { return false; }, with_views,
+                      without, sets);
+  CHECK(sets[{0, 1}] > 5);
+  CHECK(sets[{0}] > 5);
+  CHECK(sets[{1}] > 5);
+}
+
+TEST_CASE("a wall hides everything behind it", "[perception][occlusion]") {
+  geometry::Scene s = box_scene(geometry::CellModel::Kind::Voxels);
+  geometry::StaticPart wall;
+  wall.name = "wall";
+  const Vec3 wlo(0.3013, 0.4907, 0.0), whi(0.7011, 0.5109, 0.4003);  // across the middle
+  wall.shape = geometry::Shape::box(whi - wlo);
+  wall.pose = Pose::Identity();
+  wall.pose.translation() = (wlo + whi) / 2;
+  s.statics.push_back(wall);
+  int with_views = 0, without = 0;
+  std::map<std::set<int>, int> sets;
+  check_against_slabs(s, {}, [&](const Vec3& a, const Vec3& b) { return segment_crosses_box(a, b, wlo, whi); },
+                      with_views, without, sets);
+  CHECK(without > 300);
+  CHECK(with_views > 1000);
+}
+
+// ---- scene to problem ---------------------------------------------------
+
+#include "objsearch/builder/problem_builder.hpp"
+#include "objsearch/generators/scenes.hpp"
+#include "objsearch/objsearch.hpp"
+#include "objsearch/problem/validate.hpp"
+#include "plan_checks.hpp"
+
+TEST_CASE("tabletop scenes build into problems the core planners solve", "[perception][builder]") {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    generators::TabletopSceneOptions o;
+    o.num_objects = 4 + 2 * static_cast<int>(seed % 3);
+    o.xy_step = 0.04;
+    const geometry::Scene scene = generators::tabletop_scene(seed, o);
+    builder::BuildReport report;
+    const Problem p = builder::build_problem(scene, {}, &report);
+    INFO("seed " << seed << " cells " << report.cells);
+    REQUIRE_NOTHROW(validate(p));
+    REQUIRE(p.single_keyplace());  // Dogar's setting: the table's key-place is the start
+    REQUIRE(p.objects.size() == static_cast<std::size_t>(o.num_objects));
+    REQUIRE(report.cells > 100);
+    // Some cells are hidden: a problem where every cell is in plain view of
+    // the table's key-place would be trivial.
+    std::size_t occluded = 0;
+    for (const auto& c : p.cells) occluded += c.views.size() == 1 && !c.views[0].occluders.empty();
+    REQUIRE(occluded > 10);
+    const Plan exact = objsearch::plan(p, "exact");
+    const Plan astar = objsearch::plan(p, "astar");
+    REQUIRE(exact.status == Status::optimal);
+    objsearch::testing::check_plan(p, astar);
+    REQUIRE(objsearch::testing::rel_equal(astar.cost, exact.cost, 1e-9));
+  }
+}
+
+TEST_CASE("a small box in front of a large one blocks it (Dogar Fig. 1/3)", "[perception][builder]") {
+  geometry::Scene s = box_scene(geometry::CellModel::Kind::Voxels);
+  s.cells.voxel_size = 0.05;
+  geometry::OrientedBox floor_area;
+  floor_area.pose.translation() = Vec3(0.5, -0.6, 0);
+  floor_area.size = Vec3(2, 1, 0.01);
+  s.floor.areas.push_back(floor_area);
+  s.floor.robot_radius = 0.2;
+  s.start = Eigen::Vector3d(0.5, -0.8, 0);
+  add_box(s, "large", Vec3(0.3011, 0.5017, 0), Vec3(0.6013, 0.6019, 0.3007));
+  add_box(s, "small", Vec3(0.4009, 0.3011, 0), Vec3(0.5021, 0.3517, 0.1013));
+  builder::BuildOptions opt;
+  opt.keyplaces.reach = 1.6;
+  const Problem p = builder::build_problem(s, opt);
+  const int large = p.object_index("large"), small = p.object_index("small");
+  REQUIRE(p.objects[large].grasps.size() == 1);
+  REQUIRE(p.objects[large].grasps[0].blocked_by == std::vector<int>{small});
+  REQUIRE(p.objects[small].grasps[0].blocked_by.empty());
 }

@@ -33,6 +33,8 @@ struct BuildReport {
   std::size_t cells_unseen = 0;     ///< no key-place sees them
   double weight_total = 0.0;        ///< before dropping
   double weight_unseen = 0.0;
+  std::size_t cells_seen_at_start = 0;  ///< Dogar's setting: in plain view at the start
+  double weight_seen_at_start = 0.0;
   std::size_t container_keyplaces = 0, viewpoints = 0, viewpoint_samples = 0;
   double open_uncovered = 0.0;
   std::size_t segments = 0;

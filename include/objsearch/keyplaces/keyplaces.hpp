@@ -18,13 +18,16 @@ namespace objsearch::keyplaces {
 struct KeyplaceOptions {
   /// Base-to-point horizontal reach: every corner of a container's regions
   /// must be within it (the robot issue replaces this with IK).
-  double reach = 1.0;
+  double reach = 1.5;
   /// Candidate base positions are on this grid over the floor.
   double grid_step = 0.05;
   /// Container cells sampled to score a candidate's view of the inside.
   int score_samples = 600;
   /// Stop adding container key-places once this fraction is seen.
   double container_coverage = 0.999;
+  /// ... and never add one that sees less than this share of them anew
+  /// (what no key-place sees is reported as unseen weight).
+  double container_min_gain = 0.02;
   // Art-gallery sampling.
   int candidates_per_voxel = 12;  ///< dual samples per uncovered voxel
   int max_rounds = 400;
