@@ -1,1 +1,183 @@
-// placeholder: filled by the scene-loader work
+// Scene helpers and validation. Validation is separate from the YAML loader
+// so scenes built in code (generators, Python) get the same checks; the
+// loader passes a locator so messages also name the line.
+#include "objsearch/geometry/scene.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "objsearch/error.hpp"
+#include "objsearch/geometry/scene_io.hpp"
+
+namespace objsearch::geometry {
+
+bool OrientedBox::contains(const Vec3& p, double margin) const {
+  const Vec3 local = pose.inverse() * p;
+  return (local.cwiseAbs().array() <= (size / 2).array() + margin).all();
+}
+
+Aabb OrientedBox::bounds() const {
+  Aabb b;
+  const Vec3 h = size / 2;
+  for (int i = 0; i < 8; ++i) b.extend(pose * Vec3((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z()));
+  return b;
+}
+
+int Scene::container_index(const std::string& id) const {
+  for (size_t i = 0; i < containers.size(); ++i)
+    if (containers[i].id == id) return static_cast<int>(i);
+  return -1;
+}
+
+int Scene::object_index(const std::string& id) const {
+  for (size_t i = 0; i < objects.size(); ++i)
+    if (objects[i].id == id) return static_cast<int>(i);
+  return -1;
+}
+
+namespace {
+
+using Where = std::function<std::string(const std::string&)>;
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// One object per validation so each check is a line and every message has
+// the same "where: field: what" form.
+class Checker {
+ public:
+  explicit Checker(const Where& where) : where_(where) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw Error(where_(field) + ": " + field + ": " + what);
+  }
+  void finite(const std::string& field, double v) const {
+    if (!std::isfinite(v)) fail(field, "must be a finite number, got " + fmt(v));
+  }
+  void positive(const std::string& field, double v) const {
+    if (!(v > 0) || !std::isfinite(v)) fail(field, "must be positive, got " + fmt(v));
+  }
+  void at_least(const std::string& field, double v, double lo) const {
+    if (!(v >= lo) || !std::isfinite(v)) fail(field, "must be >= " + fmt(lo) + ", got " + fmt(v));
+  }
+  void positive(const std::string& field, const Vec3& v, int n = 3) const {
+    for (int i = 0; i < n; ++i)
+      if (!(v[i] > 0) || !std::isfinite(v[i])) fail(field, "every entry must be positive, got " + fmt(v[i]) + " at [" + std::to_string(i) + "]");
+  }
+  void pose(const std::string& field, const Pose& p) const {
+    if (!p.matrix().allFinite()) fail(field, "must be finite");
+  }
+  void shape(const std::string& field, const Shape& s) const {
+    switch (s.kind) {
+      case Shape::Kind::Box: positive(field + ".box", s.size); break;
+      case Shape::Kind::Cylinder:
+        positive(field + ".cylinder.radius", s.radius);
+        positive(field + ".cylinder.length", s.length);
+        break;
+      case Shape::Kind::Sphere: positive(field + ".sphere", s.radius); break;
+      case Shape::Kind::Mesh:
+        positive(field + ".scale", s.scale);
+        if (s.mesh.empty()) fail(field + ".mesh", "mesh '" + s.mesh_path + "' has no triangles (not loaded?)");
+        break;
+    }
+  }
+  void box(const std::string& field, const OrientedBox& b) const {
+    pose(field + ".pose", b.pose);
+    positive(field + ".size", b.size);
+  }
+
+ private:
+  const Where& where_;
+};
+
+std::string at(const std::string& list, size_t i) { return list + "[" + std::to_string(i) + "]"; }
+
+}  // namespace
+
+void validate_scene(const Scene& scene) {
+  const std::string source = scene.source.empty() ? std::string("scene") : scene.source;
+  validate_scene(scene, [&](const std::string&) { return source; });
+}
+
+void validate_scene(const Scene& scene, const Where& where) {
+  const Checker c(where);
+  for (size_t i = 0; i < scene.statics.size(); ++i) {
+    // URDF parts have no entry of their own in the file: the name finds them.
+    const std::string f = at("statics", i);
+    const std::string named = " (part '" + scene.statics[i].name + "')";
+    try {
+      c.shape(f + ".shape", scene.statics[i].shape);
+      c.pose(f + ".pose", scene.statics[i].pose);
+    } catch (const Error& e) {
+      throw Error(e.what() + named);
+    }
+  }
+
+  // Containers and objects share one id space: a plan step names either.
+  std::set<std::string> ids;
+  auto id = [&](const std::string& f, const std::string& v) {
+    if (v.empty()) c.fail(f, "must not be empty");
+    if (!ids.insert(v).second) c.fail(f, "'" + v + "' is used twice (container and object ids must be unique)");
+  };
+  for (size_t i = 0; i < scene.containers.size(); ++i) {
+    const Container& k = scene.containers[i];
+    const std::string f = at("containers", i);
+    id(f + ".id", k.id);
+    for (size_t j = 0; j < k.regions.size(); ++j) c.box(at(f + ".regions", j), k.regions[j]);
+    for (size_t j = 0; j < k.surfaces.size(); ++j) {
+      const std::string g = at(f + ".surfaces", j);
+      c.pose(g + ".pose", k.surfaces[j].pose);
+      c.positive(g + ".size", Vec3(k.surfaces[j].size.x(), k.surfaces[j].size.y(), 1.0), 2);
+    }
+    c.at_least(f + ".prior", k.prior, 0.0);
+  }
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const MovableObject& o = scene.objects[i];
+    const std::string f = at("objects", i);
+    id(f + ".id", o.id);
+    c.shape(f + ".shape", o.shape);
+    c.pose(f + ".pose", o.pose);
+    if (scene.container_index(o.container) < 0) c.fail(f + ".container", "'" + o.container + "' is not a container id");
+  }
+  c.shape("target", scene.target);
+
+  const Camera& cam = scene.camera;
+  for (auto [name, v] : {std::pair<const char*, double>{"camera.horizontal_fov", cam.horizontal_fov},
+                         {"camera.vertical_fov", cam.vertical_fov}})
+    if (!(v > 0 && v <= 2 * M_PI)) c.fail(name, "must be in (0, 360] degrees, got " + fmt(v * 180 / M_PI));
+  c.at_least("camera.min_range", cam.min_range, 0.0);
+  c.finite("camera.max_range", cam.max_range);
+  if (!(cam.max_range > cam.min_range))
+    c.fail("camera.max_range", "must be greater than min_range (" + fmt(cam.min_range) + "), got " + fmt(cam.max_range));
+  c.finite("camera.height", cam.height);
+  c.finite("camera.tilt", cam.tilt);
+
+  c.positive("cells.voxel_size", scene.cells.voxel_size);
+  c.positive("cells.xy_step", scene.cells.xy_step);
+  c.positive("cells.yaw_steps", scene.cells.yaw_steps);
+  c.positive("cells.samples_per_edge", scene.cells.samples_per_edge);
+
+  for (size_t j = 0; j < scene.open_space.regions.size(); ++j) c.box(at("open_space.regions", j), scene.open_space.regions[j]);
+  c.positive("open_space.voxel_size", scene.open_space.voxel_size);
+  c.at_least("open_space.prior", scene.open_space.prior, 0.0);
+
+  for (size_t i = 0; i < scene.prior_bumps.size(); ++i) {
+    const PriorBump& b = scene.prior_bumps[i];
+    const std::string f = at("prior_bumps", i);
+    if (scene.object_index(b.object) < 0) c.fail(f + ".object", "'" + b.object + "' is not an object id");
+    c.positive(f + ".sigma", b.sigma);
+    // The density is multiplied by 1 + amplitude * (0..1]: below -1 it would go negative.
+    c.at_least(f + ".amplitude", b.amplitude, -1.0);
+  }
+
+  for (size_t j = 0; j < scene.floor.areas.size(); ++j) c.box(at("floor.areas", j), scene.floor.areas[j]);
+  c.positive("floor.robot_radius", scene.floor.robot_radius);
+  c.positive("floor.robot_height", scene.floor.robot_height);
+  if (!scene.start.allFinite()) c.fail("start", "must be finite");
+}
+
+}  // namespace objsearch::geometry

@@ -1,1 +1,717 @@
-// placeholder: filled by the scene-loader work
+// Scene files in YAML (docs/scene-format.md). Reading is strict: every map
+// lists its allowed keys, every value its expected type, and a message
+// names the file, line and field so a typo is found without a debugger.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "objsearch/error.hpp"
+#include "objsearch/geometry/scene_io.hpp"
+
+namespace objsearch::geometry {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kFormat = "objsearch.scene/1";
+constexpr double kDeg = M_PI / 180.0;
+
+using YAML::Node;
+using Keys = std::initializer_list<const char*>;
+
+std::string item(const std::string& list, size_t i) { return list + "[" + std::to_string(i) + "]"; }
+std::string field(const std::string& map, const std::string& key) { return map.empty() ? key : map + "." + key; }
+
+std::string describe(const Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "nothing";
+  if (n.IsMap()) return "a map";
+  if (n.IsSequence()) return "a list of " + std::to_string(n.size());
+  const std::string& v = n.Scalar();  // a pasted mesh file should not fill the screen
+  return "'" + (v.size() > 40 ? v.substr(0, 37) + "..." : v) + "'";
+}
+
+// ---- reading ---------------------------------------------------------------
+
+class Reader {
+ public:
+  Reader(std::string source, std::string base_dir, const SceneLoadOptions& options)
+      : source_(std::move(source)), base_dir_(std::move(base_dir)), search_paths_(options.search_paths) {}
+
+  Scene scene(const Node& root);
+  /// Where a field came from, for validate_scene's messages.
+  std::string where(const std::string& path) const;
+
+ private:
+  std::string source_, base_dir_;
+  std::vector<std::string> search_paths_;
+  std::map<std::string, int> lines_;        // field path (as in the file) -> 1-based line
+  std::map<std::string, int> scene_lines_;  // statics renumbered as in Scene::statics
+
+  static int line(const Node& n) {
+    if (!n.IsDefined()) return 0;
+    const YAML::Mark m = n.Mark();
+    return m.is_null() ? 0 : m.line + 1;
+  }
+  std::string at(int line) const { return line > 0 ? source_ + ":" + std::to_string(line) : source_; }
+  [[noreturn]] void fail(const Node& n, const std::string& path, const std::string& what) const {
+    throw Error(at(line(n)) + ": " + (path.empty() ? "" : path + ": ") + what);
+  }
+  void seen(const Node& n, const std::string& path) { lines_[path] = line(n); }
+
+  // `n` must be a map whose keys are all in `allowed`, none twice.
+  void map(const Node& n, const std::string& path, Keys allowed) {
+    if (!n.IsMap()) fail(n, path, "expected a map, got " + describe(n));
+    seen(n, path);
+    std::vector<std::string> keys;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : describe(kv.first);
+      bool ok = false;
+      for (const char* a : allowed) ok = ok || key == a;
+      if (!ok) {
+        std::string list;
+        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(kv.first, field(path, key), "unknown key; allowed here: " + list);
+      }
+      for (const std::string& k : keys)
+        if (k == key) fail(kv.first, field(path, key), "key given twice");
+      keys.push_back(key);
+    }
+  }
+  static Node opt(const Node& map, const char* key) { return map[key]; }
+  Node req(const Node& map, const std::string& path, const char* key) const {
+    Node n = map[key];
+    if (!n.IsDefined()) fail(map, path, std::string("missing required key '") + key + "'");
+    return n;
+  }
+  const Node& list(const Node& n, const std::string& path) {
+    if (!n.IsSequence()) fail(n, path, "expected a list, got " + describe(n));
+    seen(n, path);
+    return n;
+  }
+
+  double number(const Node& n, const std::string& path) {
+    seen(n, path);
+    if (n.IsScalar()) {
+      try {
+        return n.as<double>();
+      } catch (const YAML::Exception&) {
+      }
+    }
+    fail(n, path, "expected a number, got " + describe(n));
+  }
+  void number(const Node& map, const std::string& path, const char* key, double& out, double unit = 1.0) {
+    const Node n = opt(map, key);
+    if (n.IsDefined()) out = number(n, field(path, key)) * unit;
+  }
+  int integer(const Node& n, const std::string& path) {
+    seen(n, path);
+    if (n.IsScalar()) {
+      try {
+        return n.as<int>();
+      } catch (const YAML::Exception&) {
+      }
+    }
+    fail(n, path, "expected a whole number, got " + describe(n));
+  }
+  std::string text(const Node& n, const std::string& path) {
+    seen(n, path);
+    if (!n.IsScalar()) fail(n, path, "expected a string, got " + describe(n));
+    return n.Scalar();
+  }
+  std::vector<double> numbers(const Node& n, const std::string& path, size_t count) {
+    if (!n.IsSequence() || n.size() != count)
+      fail(n, path, "expected a list of " + std::to_string(count) + " numbers, got " + describe(n));
+    seen(n, path);
+    std::vector<double> out;
+    for (size_t i = 0; i < count; ++i) out.push_back(number(n[i], item(path, i)));
+    return out;
+  }
+  Vec3 vec3(const Node& n, const std::string& path) {
+    const auto v = numbers(n, path, 3);
+    return Vec3(v[0], v[1], v[2]);
+  }
+
+  Pose pose(const Node& n, const std::string& path);
+  Shape shape(const Node& n, const std::string& path);
+  OrientedBox box(const Node& n, const std::string& path);
+  std::vector<OrientedBox> boxes(const Node& n, const std::string& path);
+  std::string resolve(const Node& n, const std::string& path, const std::string& uri, const char* what);
+  void statics(const Node& n, Scene& s);
+  Container container(const Node& n, const std::string& path);
+  MovableObject object(const Node& n, const std::string& path);
+  Camera camera(const Node& n);
+};
+
+Pose Reader::pose(const Node& n, const std::string& path) {
+  map(n, path, {"xyz", "rpy", "quat"});
+  Pose p = Pose::Identity();
+  if (Node xyz = opt(n, "xyz"); xyz.IsDefined()) p.translation() = vec3(xyz, field(path, "xyz"));
+  const Node rpy = opt(n, "rpy"), quat = opt(n, "quat");
+  if (rpy.IsDefined() && quat.IsDefined()) fail(n, path, "give rpy or quat, not both");
+  if (rpy.IsDefined()) {
+    // URDF convention: roll about x, then pitch about y, then yaw about z (fixed axes).
+    const Vec3 a = vec3(rpy, field(path, "rpy")) * kDeg;
+    p.linear() = (Eigen::AngleAxisd(a.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(a.y(), Vec3::UnitY()) *
+                  Eigen::AngleAxisd(a.x(), Vec3::UnitX()))
+                     .toRotationMatrix();
+  }
+  if (quat.IsDefined()) {
+    const auto q = numbers(quat, field(path, "quat"), 4);
+    const Eigen::Quaterniond e(q[0], q[1], q[2], q[3]);
+    if (!(e.norm() > 1e-9)) fail(quat, field(path, "quat"), "expected a non-zero quaternion [w, x, y, z]");
+    p.linear() = e.normalized().toRotationMatrix();
+  }
+  return p;
+}
+
+std::string Reader::resolve(const Node& n, const std::string& path, const std::string& uri, const char* what) {
+  std::vector<std::string> tried;
+  std::vector<std::string> dirs = search_paths_;
+  const std::string found = resolve_resource(uri, base_dir_, dirs, &tried);
+  if (found.empty()) {
+    std::string list;
+    for (const std::string& t : tried) list += (list.empty() ? "" : ", ") + t;
+    fail(n, path, std::string(what) + " '" + uri + "' not found; tried: " + (list.empty() ? "(no folder to look in)" : list));
+  }
+  return found;
+}
+
+Shape Reader::shape(const Node& n, const std::string& path) {
+  map(n, path, {"box", "cylinder", "sphere", "mesh", "scale"});
+  const char* kinds[] = {"box", "cylinder", "sphere", "mesh"};
+  int given = 0;
+  for (const char* k : kinds) given += opt(n, k).IsDefined() ? 1 : 0;
+  if (given != 1) fail(n, path, "expected exactly one of box, cylinder, sphere, mesh");
+  if (opt(n, "scale").IsDefined() && !opt(n, "mesh").IsDefined()) fail(n, field(path, "scale"), "scale is only for mesh shapes");
+  if (Node b = opt(n, "box"); b.IsDefined()) return Shape::box(vec3(b, field(path, "box")));
+  if (Node s = opt(n, "sphere"); s.IsDefined()) return Shape::sphere(number(s, field(path, "sphere")));
+  if (Node c = opt(n, "cylinder"); c.IsDefined()) {
+    const std::string f = field(path, "cylinder");
+    map(c, f, {"radius", "length"});
+    return Shape::cylinder(number(req(c, f, "radius"), field(f, "radius")), number(req(c, f, "length"), field(f, "length")));
+  }
+  const Node m = opt(n, "mesh");
+  const std::string f = field(path, "mesh");
+  Shape s;
+  s.kind = Shape::Kind::Mesh;
+  if (Node sc = opt(n, "scale"); sc.IsDefined())
+    s.scale = sc.IsSequence() ? vec3(sc, field(path, "scale")) : Vec3::Constant(number(sc, field(path, "scale")));
+  if (!(s.scale.array() > 0).all()) fail(n, field(path, "scale"), "every scale factor must be positive");
+  s.mesh_path = resolve(m, f, text(m, f), "mesh file");
+  try {
+    s.mesh = load_mesh(s.mesh_path, s.scale);
+  } catch (const Error& e) {
+    fail(m, f, e.what());
+  }
+  return s;
+}
+
+OrientedBox Reader::box(const Node& n, const std::string& path) {
+  map(n, path, {"pose", "size"});
+  OrientedBox b;
+  if (Node p = opt(n, "pose"); p.IsDefined()) b.pose = pose(p, field(path, "pose"));
+  b.size = vec3(req(n, path, "size"), field(path, "size"));
+  return b;
+}
+
+std::vector<OrientedBox> Reader::boxes(const Node& n, const std::string& path) {
+  std::vector<OrientedBox> out;
+  for (size_t i = 0; i < list(n, path).size(); ++i) out.push_back(box(n[i], item(path, i)));
+  return out;
+}
+
+void Reader::statics(const Node& n, Scene& s) {
+  for (size_t i = 0; i < list(n, "statics").size(); ++i) {
+    const Node e = n[i];
+    const std::string path = item("statics", i);
+    const size_t first = s.statics.size();
+    if (e.IsMap() && opt(e, "urdf").IsDefined()) {
+      map(e, path, {"urdf", "pose", "name"});
+      const std::string f = field(path, "urdf");
+      const std::string urdf = resolve(e["urdf"], f, text(e["urdf"], f), "URDF file");
+      Pose p = Pose::Identity();
+      if (Node pn = opt(e, "pose"); pn.IsDefined()) p = pose(pn, field(path, "pose"));
+      std::string name = fs::path(urdf).stem().string();
+      if (Node nn = opt(e, "name"); nn.IsDefined()) name = text(nn, field(path, "name"));
+      // The URDF's meshes may also live next to the scene file.
+      std::vector<std::string> dirs = search_paths_;
+      if (!base_dir_.empty()) dirs.insert(dirs.begin(), base_dir_);
+      try {
+        for (StaticPart& part : load_static_urdf(urdf, p, dirs, name)) s.statics.push_back(std::move(part));
+      } catch (const Error& err) {
+        fail(e["urdf"], f, err.what());
+      }
+      // Every expanded part points back at the one entry.
+      for (size_t k = first; k < s.statics.size(); ++k) scene_lines_[item("statics", k)] = line(e);
+    } else {
+      map(e, path, {"name", "shape", "pose"});
+      StaticPart part;
+      part.name = text(req(e, path, "name"), field(path, "name"));
+      part.shape = shape(req(e, path, "shape"), field(path, "shape"));
+      if (Node pn = opt(e, "pose"); pn.IsDefined()) part.pose = pose(pn, field(path, "pose"));
+      s.statics.push_back(std::move(part));
+      // Renumber this entry's fields as its index in Scene::statics.
+      const std::string to = item("statics", first);
+      for (auto it = lines_.lower_bound(path); it != lines_.end() && it->first.rfind(path, 0) == 0; ++it) {
+        const std::string rest = it->first.substr(path.size());
+        if (rest.empty() || rest[0] == '.' || rest[0] == '[') scene_lines_[to + rest] = it->second;
+      }
+    }
+  }
+}
+
+Container Reader::container(const Node& n, const std::string& path) {
+  map(n, path, {"id", "regions", "surfaces", "prior"});
+  Container c;
+  c.id = text(req(n, path, "id"), field(path, "id"));
+  if (Node r = opt(n, "regions"); r.IsDefined()) c.regions = boxes(r, field(path, "regions"));
+  if (Node sf = opt(n, "surfaces"); sf.IsDefined()) {
+    const std::string f = field(path, "surfaces");
+    for (size_t i = 0; i < list(sf, f).size(); ++i) {
+      const std::string g = item(f, i);
+      map(sf[i], g, {"pose", "size"});
+      SupportSurface s;
+      if (Node p = opt(sf[i], "pose"); p.IsDefined()) s.pose = pose(p, field(g, "pose"));
+      const auto v = numbers(req(sf[i], g, "size"), field(g, "size"), 2);
+      s.size = Eigen::Vector2d(v[0], v[1]);
+      c.surfaces.push_back(s);
+    }
+  }
+  number(n, path, "prior", c.prior);
+  return c;
+}
+
+MovableObject Reader::object(const Node& n, const std::string& path) {
+  map(n, path, {"id", "shape", "pose", "container"});
+  MovableObject o;
+  o.id = text(req(n, path, "id"), field(path, "id"));
+  o.shape = shape(req(n, path, "shape"), field(path, "shape"));
+  o.pose = pose(req(n, path, "pose"), field(path, "pose"));
+  o.container = text(req(n, path, "container"), field(path, "container"));
+  return o;
+}
+
+Camera Reader::camera(const Node& n) {
+  map(n, "camera", {"horizontal_fov", "vertical_fov", "intrinsics", "min_range", "max_range", "height", "tilt"});
+  Camera c;
+  const Node in = opt(n, "intrinsics");
+  if (in.IsDefined()) {
+    if (opt(n, "horizontal_fov").IsDefined() || opt(n, "vertical_fov").IsDefined())
+      fail(in, "camera.intrinsics", "give horizontal_fov/vertical_fov or intrinsics, not both");
+    map(in, "camera.intrinsics", {"fx", "fy", "width", "height"});
+    double v[4];
+    const char* keys[] = {"fx", "fy", "width", "height"};
+    for (int i = 0; i < 4; ++i) {
+      const std::string f = field("camera.intrinsics", keys[i]);
+      v[i] = number(req(in, "camera.intrinsics", keys[i]), f);
+      if (!(v[i] > 0) || !std::isfinite(v[i])) fail(in[keys[i]], f, "expected a positive number (pixels)");
+    }
+    // A pinhole of focal length f pixels sees width w over 2 atan(w / 2f).
+    c.horizontal_fov = 2 * std::atan(v[2] / (2 * v[0]));
+    c.vertical_fov = 2 * std::atan(v[3] / (2 * v[1]));
+  }
+  number(n, "camera", "horizontal_fov", c.horizontal_fov, kDeg);
+  number(n, "camera", "vertical_fov", c.vertical_fov, kDeg);
+  number(n, "camera", "min_range", c.min_range);
+  number(n, "camera", "max_range", c.max_range);
+  number(n, "camera", "height", c.height);
+  number(n, "camera", "tilt", c.tilt, kDeg);
+  return c;
+}
+
+Scene Reader::scene(const Node& root) {
+  if (!root.IsDefined() || root.IsNull()) throw Error(source_ + ": the file is empty; expected a map with format: " + kFormat);
+  map(root, "", {"format", "name", "statics", "containers", "objects", "target", "camera", "cells", "open_space",
+                 "prior_bumps", "floor", "start"});
+  const std::string format = text(req(root, "", "format"), "format");
+  if (format != kFormat) fail(root["format"], "format", "expected '" + std::string(kFormat) + "', got '" + format + "'");
+
+  Scene s;
+  s.source = source_;
+  if (Node n = opt(root, "name"); n.IsDefined()) s.name = text(n, "name");
+  if (Node n = opt(root, "statics"); n.IsDefined()) statics(n, s);
+  if (Node n = opt(root, "containers"); n.IsDefined())
+    for (size_t i = 0; i < list(n, "containers").size(); ++i) s.containers.push_back(container(n[i], item("containers", i)));
+  if (Node n = opt(root, "objects"); n.IsDefined())
+    for (size_t i = 0; i < list(n, "objects").size(); ++i) s.objects.push_back(object(n[i], item("objects", i)));
+  if (Node n = opt(root, "target"); n.IsDefined()) s.target = shape(n, "target");
+  if (Node n = opt(root, "camera"); n.IsDefined()) s.camera = camera(n);
+  if (Node n = opt(root, "cells"); n.IsDefined()) {
+    map(n, "cells", {"model", "voxel_size", "xy_step", "yaw_steps", "samples_per_edge"});
+    if (Node m = opt(n, "model"); m.IsDefined()) {
+      const std::string model = text(m, "cells.model");
+      if (model == "voxels")
+        s.cells.kind = CellModel::Kind::Voxels;
+      else if (model == "poses")
+        s.cells.kind = CellModel::Kind::Poses;
+      else
+        fail(m, "cells.model", "expected voxels or poses, got '" + model + "'");
+    }
+    number(n, "cells", "voxel_size", s.cells.voxel_size);
+    number(n, "cells", "xy_step", s.cells.xy_step);
+    if (Node v = opt(n, "yaw_steps"); v.IsDefined()) s.cells.yaw_steps = integer(v, "cells.yaw_steps");
+    if (Node v = opt(n, "samples_per_edge"); v.IsDefined()) s.cells.samples_per_edge = integer(v, "cells.samples_per_edge");
+  }
+  if (Node n = opt(root, "open_space"); n.IsDefined()) {
+    map(n, "open_space", {"regions", "voxel_size", "prior"});
+    if (Node r = opt(n, "regions"); r.IsDefined()) s.open_space.regions = boxes(r, "open_space.regions");
+    number(n, "open_space", "voxel_size", s.open_space.voxel_size);
+    number(n, "open_space", "prior", s.open_space.prior);
+  }
+  if (Node n = opt(root, "prior_bumps"); n.IsDefined()) {
+    for (size_t i = 0; i < list(n, "prior_bumps").size(); ++i) {
+      const std::string f = item("prior_bumps", i);
+      map(n[i], f, {"object", "sigma", "amplitude"});
+      PriorBump b;
+      b.object = text(req(n[i], f, "object"), field(f, "object"));
+      number(n[i], f, "sigma", b.sigma);
+      number(n[i], f, "amplitude", b.amplitude);
+      s.prior_bumps.push_back(b);
+    }
+  }
+  if (Node n = opt(root, "floor"); n.IsDefined()) {
+    map(n, "floor", {"areas", "robot_radius", "robot_height"});
+    if (Node a = opt(n, "areas"); a.IsDefined()) s.floor.areas = boxes(a, "floor.areas");
+    number(n, "floor", "robot_radius", s.floor.robot_radius);
+    number(n, "floor", "robot_height", s.floor.robot_height);
+  }
+  if (Node n = opt(root, "start"); n.IsDefined()) {
+    const auto v = numbers(n, "start", 3);
+    s.start = Eigen::Vector3d(v[0], v[1], v[2] * kDeg);
+  }
+  for (const auto& [path, l] : lines_)
+    if (path.rfind("statics", 0) != 0) scene_lines_[path] = l;
+  return s;
+}
+
+std::string Reader::where(const std::string& path) const {
+  // The field itself, else the nearest enclosing one that was in the file.
+  std::string p = path;
+  while (!p.empty()) {
+    auto it = scene_lines_.find(p);
+    if (it != scene_lines_.end()) return at(it->second);
+    const size_t cut = p.find_last_of(".[");
+    if (cut == std::string::npos) break;
+    p = p.substr(0, cut);
+  }
+  return source_;
+}
+
+// ---- writing ---------------------------------------------------------------
+
+// Shortest text that reads back as the same double (to_chars round trips).
+std::string num(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+class Writer {
+ public:
+  std::string scene(const Scene& s);
+
+ private:
+  YAML::Emitter e_;
+
+  void str(const std::string& v) { e_ << YAML::DoubleQuoted << v; }
+  void key(const char* k) { e_ << YAML::Key << k << YAML::Value; }
+  void numbers(const double* v, int n) {
+    e_ << YAML::Flow << YAML::BeginSeq;
+    for (int i = 0; i < n; ++i) e_ << num(v[i]);
+    e_ << YAML::EndSeq;
+  }
+  void vec3(const Vec3& v) { numbers(v.data(), 3); }
+  // Lists of maps in block style, but an empty one as [] on the key's line.
+  void begin_list(size_t size) {
+    if (size == 0) e_ << YAML::Flow;
+    e_ << YAML::BeginSeq;
+  }
+  void pose(const Pose& p) {
+    e_ << YAML::Flow << YAML::BeginMap;
+    key("xyz");
+    vec3(p.translation());
+    // A quaternion, not rpy: no gimbal lock and no degree conversion.
+    if (!p.linear().isIdentity(0.0)) {
+      Eigen::Quaterniond q(p.linear());
+      if (q.w() < 0) q.coeffs() = -q.coeffs();
+      const double wxyz[4] = {q.w(), q.x(), q.y(), q.z()};
+      key("quat");
+      numbers(wxyz, 4);
+    }
+    e_ << YAML::EndMap;
+  }
+  void shape(const Shape& s, const std::string& path) {
+    e_ << YAML::Flow << YAML::BeginMap;
+    switch (s.kind) {
+      case Shape::Kind::Box: key("box"); vec3(s.size); break;
+      case Shape::Kind::Cylinder:
+        key("cylinder");
+        e_ << YAML::Flow << YAML::BeginMap;
+        key("radius");
+        e_ << num(s.radius);
+        key("length");
+        e_ << num(s.length);
+        e_ << YAML::EndMap;
+        break;
+      case Shape::Kind::Sphere: key("sphere"); e_ << num(s.radius); break;
+      case Shape::Kind::Mesh:
+        if (s.mesh_path.empty()) throw Error(path + ": a mesh shape without mesh_path cannot be written to a scene file");
+        key("mesh");
+        str(s.mesh_path);
+        if (s.scale != Vec3::Ones()) {
+          key("scale");
+          vec3(s.scale);
+        }
+        break;
+    }
+    e_ << YAML::EndMap;
+  }
+  void boxes(const std::vector<OrientedBox>& bs) {
+    begin_list(bs.size());
+    for (const OrientedBox& b : bs) {
+      e_ << YAML::Flow << YAML::BeginMap;
+      key("pose");
+      pose(b.pose);
+      key("size");
+      vec3(b.size);
+      e_ << YAML::EndMap;
+    }
+    e_ << YAML::EndSeq;
+  }
+};
+
+std::string Writer::scene(const Scene& s) {
+  e_ << YAML::BeginMap;
+  key("format");
+  str(kFormat);
+  key("name");
+  str(s.name);
+
+  key("statics");
+  begin_list(s.statics.size());
+  for (size_t i = 0; i < s.statics.size(); ++i) {
+    e_ << YAML::BeginMap;
+    key("name");
+    str(s.statics[i].name);
+    key("shape");
+    shape(s.statics[i].shape, item("statics", i) + ".shape");
+    key("pose");
+    pose(s.statics[i].pose);
+    e_ << YAML::EndMap;
+  }
+  e_ << YAML::EndSeq;
+
+  key("containers");
+  begin_list(s.containers.size());
+  for (const Container& c : s.containers) {
+    e_ << YAML::BeginMap;
+    key("id");
+    str(c.id);
+    key("regions");
+    boxes(c.regions);
+    key("surfaces");
+    begin_list(c.surfaces.size());
+    for (const SupportSurface& f : c.surfaces) {
+      e_ << YAML::Flow << YAML::BeginMap;
+      key("pose");
+      pose(f.pose);
+      key("size");
+      numbers(f.size.data(), 2);
+      e_ << YAML::EndMap;
+    }
+    e_ << YAML::EndSeq;
+    key("prior");
+    e_ << num(c.prior);
+    e_ << YAML::EndMap;
+  }
+  e_ << YAML::EndSeq;
+
+  key("objects");
+  begin_list(s.objects.size());
+  for (size_t i = 0; i < s.objects.size(); ++i) {
+    const MovableObject& o = s.objects[i];
+    e_ << YAML::BeginMap;
+    key("id");
+    str(o.id);
+    key("shape");
+    shape(o.shape, item("objects", i) + ".shape");
+    key("pose");
+    pose(o.pose);
+    key("container");
+    str(o.container);
+    e_ << YAML::EndMap;
+  }
+  e_ << YAML::EndSeq;
+
+  key("target");
+  shape(s.target, "target");
+
+  // Angles in the file are degrees.
+  key("camera");
+  e_ << YAML::BeginMap;
+  key("horizontal_fov");
+  e_ << num(s.camera.horizontal_fov / kDeg);
+  key("vertical_fov");
+  e_ << num(s.camera.vertical_fov / kDeg);
+  key("min_range");
+  e_ << num(s.camera.min_range);
+  key("max_range");
+  e_ << num(s.camera.max_range);
+  key("height");
+  e_ << num(s.camera.height);
+  key("tilt");
+  e_ << num(s.camera.tilt / kDeg);
+  e_ << YAML::EndMap;
+
+  key("cells");
+  e_ << YAML::BeginMap;
+  key("model");
+  e_ << (s.cells.kind == CellModel::Kind::Voxels ? "voxels" : "poses");
+  key("voxel_size");
+  e_ << num(s.cells.voxel_size);
+  key("xy_step");
+  e_ << num(s.cells.xy_step);
+  key("yaw_steps");
+  e_ << s.cells.yaw_steps;
+  key("samples_per_edge");
+  e_ << s.cells.samples_per_edge;
+  e_ << YAML::EndMap;
+
+  key("open_space");
+  e_ << YAML::BeginMap;
+  key("regions");
+  boxes(s.open_space.regions);
+  key("voxel_size");
+  e_ << num(s.open_space.voxel_size);
+  key("prior");
+  e_ << num(s.open_space.prior);
+  e_ << YAML::EndMap;
+
+  key("prior_bumps");
+  begin_list(s.prior_bumps.size());
+  for (const PriorBump& b : s.prior_bumps) {
+    e_ << YAML::Flow << YAML::BeginMap;
+    key("object");
+    str(b.object);
+    key("sigma");
+    e_ << num(b.sigma);
+    key("amplitude");
+    e_ << num(b.amplitude);
+    e_ << YAML::EndMap;
+  }
+  e_ << YAML::EndSeq;
+
+  key("floor");
+  e_ << YAML::BeginMap;
+  key("areas");
+  boxes(s.floor.areas);
+  key("robot_radius");
+  e_ << num(s.floor.robot_radius);
+  key("robot_height");
+  e_ << num(s.floor.robot_height);
+  e_ << YAML::EndMap;
+
+  key("start");
+  const double start[3] = {s.start.x(), s.start.y(), s.start.z() / kDeg};
+  numbers(start, 3);
+  e_ << YAML::EndMap;
+  if (!e_.good()) throw Error("scene_to_yaml: yaml-cpp emitter failed: " + e_.GetLastError());
+  return std::string(e_.c_str()) + "\n";
+}
+
+}  // namespace
+
+// ---- entry points ----------------------------------------------------------
+
+namespace {
+
+Scene parse(const std::string& text, const std::string& source, const std::string& base_dir,
+            const SceneLoadOptions& options) {
+  Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  Reader reader(source, base_dir, options);
+  Scene scene;
+  try {
+    scene = reader.scene(root);
+  } catch (const YAML::Exception& e) {  // a yaml-cpp surprise, still with a place
+    throw Error(source + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  validate_scene(scene, [&](const std::string& f) { return reader.where(f); });
+  return scene;
+}
+
+}  // namespace
+
+Scene scene_from_yaml(const std::string& text, const std::string& source_name, const SceneLoadOptions& options) {
+  // Relative paths start at source_name's folder; a bare name has none, and
+  // then only the search paths are tried (never the working directory).
+  return parse(text, source_name, fs::path(source_name).parent_path().string(), options);
+}
+
+Scene load_scene(const std::string& path, const SceneLoadOptions& options) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw Error(path + ": cannot open scene file: no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open scene file: " + std::strerror(errno));
+  std::stringstream text;
+  text << in.rdbuf();
+  const fs::path p(path);
+  return parse(text.str(), path, p.has_parent_path() ? p.parent_path().string() : std::string("."), options);
+}
+
+std::string scene_to_yaml(const Scene& scene) { return Writer().scene(scene); }
+
+void save_scene(const Scene& scene, const std::string& path) {
+  // Build the text first: a scene that cannot be written leaves no file.
+  const std::string text = scene_to_yaml(scene);
+  static std::atomic<int> counter{0};
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const fs::path tmp = dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+                              std::to_string(counter++));
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error(path + ": cannot create temporary file " + tmp.string() + ": " + std::strerror(errno));
+  auto fail = [&](const std::string& what) {
+    const int err = errno;
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw Error(path + ": " + what + ": " + std::strerror(err));
+  };
+  for (size_t done = 0; done < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail("cannot write");
+    }
+    done += static_cast<size_t>(n);
+  }
+  // fsync before rename: after a crash the file is the old one or the new one.
+  if (::fsync(fd) != 0) fail("cannot sync");
+  if (::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw Error(path + ": cannot close: " + std::strerror(err));
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw Error(path + ": cannot rename " + tmp.string() + " into place: " + std::strerror(err));
+  }
+}
+
+}  // namespace objsearch::geometry

@@ -1,1 +1,158 @@
-// placeholder: filled by the scene-loader work
+// Static furniture from URDF: the link tree with every joint at zero, one
+// StaticPart per collision geometry. Also the resource lookup that scene
+// files and URDFs share (relative paths and package:// URIs).
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <urdf_parser/urdf_parser.h>
+
+#include "objsearch/error.hpp"
+#include "objsearch/geometry/scene_io.hpp"
+
+namespace objsearch::geometry {
+
+namespace fs = std::filesystem;
+
+std::string resolve_resource(const std::string& uri, const std::string& base_dir,
+                             const std::vector<std::string>& search_paths, std::vector<std::string>* tried) {
+  std::vector<fs::path> candidates;
+  const std::string package = "package://", file = "file://";
+  if (uri.rfind(package, 0) == 0) {
+    // No ROS here to ask where a package lives: guess that it is a folder
+    // next to (or above) the file, or that the URI is relative to one.
+    const std::string body = uri.substr(package.size());
+    const size_t slash = body.find('/');
+    const std::string pkg = body.substr(0, slash);
+    const std::string rest = slash == std::string::npos ? std::string() : body.substr(slash + 1);
+    std::vector<fs::path> dirs;
+    if (!base_dir.empty()) {
+      fs::path d = fs::absolute(base_dir).lexically_normal();
+      if (d.filename().empty() && d.has_relative_path()) d = d.parent_path();  // "a/b/" -> "a/b"
+      for (int up = 0; up <= 3; ++up) {
+        dirs.push_back(d);
+        if (!d.has_relative_path()) break;  // reached the root
+        d = d.parent_path();
+      }
+    }
+    for (const std::string& s : search_paths) dirs.emplace_back(s);
+    for (const fs::path& d : dirs) {
+      candidates.push_back(d / pkg / rest);
+      if (!rest.empty()) candidates.push_back(d / rest);
+    }
+  } else {
+    const fs::path p(uri.rfind(file, 0) == 0 ? uri.substr(file.size()) : uri);
+    if (p.is_absolute()) {
+      candidates.push_back(p);
+    } else {
+      if (!base_dir.empty()) candidates.push_back(fs::path(base_dir) / p);
+      for (const std::string& s : search_paths) candidates.push_back(fs::path(s) / p);
+    }
+  }
+  if (tried) tried->clear();
+  for (const fs::path& c : candidates) {
+    const fs::path abs = fs::absolute(c).lexically_normal();
+    if (tried) tried->push_back(abs.string());
+    std::error_code ec;
+    if (fs::is_regular_file(abs, ec)) return abs.string();
+  }
+  return {};
+}
+
+namespace {
+
+Pose to_pose(const urdf::Pose& p) {
+  Pose out = Pose::Identity();
+  out.translation() = Vec3(p.position.x, p.position.y, p.position.z);
+  out.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  return out;
+}
+
+struct Walker {
+  const urdf::ModelInterface& model;
+  std::string path;  // the URDF, for messages
+  std::string dir;   // its folder, where relative meshes start
+  const std::vector<std::string>& search_paths;
+  std::string prefix;
+  std::vector<StaticPart> parts;
+
+  Shape shape(const urdf::Geometry& g, const std::string& link) const {
+    switch (g.type) {
+      case urdf::Geometry::BOX: {
+        const auto& b = static_cast<const urdf::Box&>(g);
+        return Shape::box(Vec3(b.dim.x, b.dim.y, b.dim.z));
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& c = static_cast<const urdf::Cylinder&>(g);
+        return Shape::cylinder(c.radius, c.length);
+      }
+      case urdf::Geometry::SPHERE: return Shape::sphere(static_cast<const urdf::Sphere&>(g).radius);
+      case urdf::Geometry::MESH: {
+        const auto& m = static_cast<const urdf::Mesh&>(g);
+        std::vector<std::string> tried;
+        const std::string found = resolve_resource(m.filename, dir, search_paths, &tried);
+        if (found.empty()) {
+          std::string list;
+          for (const std::string& t : tried) list += (list.empty() ? "" : ", ") + t;
+          throw Error(path + ": link '" + link + "': mesh '" + m.filename + "' not found; tried: " + list);
+        }
+        Shape s;
+        s.kind = Shape::Kind::Mesh;
+        s.mesh_path = found;
+        s.scale = Vec3(m.scale.x, m.scale.y, m.scale.z);
+        s.mesh = load_mesh(found, s.scale);
+        return s;
+      }
+    }
+    throw Error(path + ": link '" + link + "': unknown geometry type");
+  }
+
+  template <class Element>
+  void add(const std::string& link, const std::vector<std::shared_ptr<Element>>& elements, const Pose& world) {
+    for (size_t i = 0; i < elements.size(); ++i) {
+      if (!elements[i] || !elements[i]->geometry) continue;
+      StaticPart part;
+      part.name = (prefix.empty() ? "" : prefix + "/") + link + "/" + std::to_string(i);
+      part.shape = shape(*elements[i]->geometry, link);
+      part.pose = world * to_pose(elements[i]->origin);
+      parts.push_back(std::move(part));
+    }
+  }
+
+  void walk(const urdf::Link& link, const Pose& world) {
+    // Older urdfdom filled only the single collision/visual member.
+    auto collisions = link.collision_array;
+    if (collisions.empty() && link.collision) collisions.push_back(link.collision);
+    auto visuals = link.visual_array;
+    if (visuals.empty() && link.visual) visuals.push_back(link.visual);
+    if (!collisions.empty())
+      add(link.name, collisions, world);
+    else
+      add(link.name, visuals, world);
+    // Joints at zero: a revolute or prismatic joint adds only its origin.
+    for (const auto& joint : link.child_joints) {
+      urdf::LinkConstSharedPtr child = model.getLink(joint->child_link_name);
+      if (child) walk(*child, world * to_pose(joint->parent_to_joint_origin_transform));
+    }
+  }
+};
+
+}  // namespace
+
+std::vector<StaticPart> load_static_urdf(const std::string& path, const Pose& pose,
+                                         const std::vector<std::string>& search_paths,
+                                         const std::string& name_prefix) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": URDF file not found or not readable");
+  std::stringstream text;
+  text << in.rdbuf();
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  if (!model || !model->getRoot())
+    throw Error(path + ": urdfdom could not parse the URDF (its reason is printed above)");
+  Walker w{*model, path, fs::path(path).parent_path().string(), search_paths, name_prefix, {}};
+  if (w.dir.empty()) w.dir = ".";
+  w.walk(*model->getRoot(), pose);
+  return std::move(w.parts);
+}
+
+}  // namespace objsearch::geometry

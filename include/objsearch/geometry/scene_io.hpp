@@ -3,6 +3,7 @@
 // Meshes are read with assimp (OBJ, STL, PLY, DAE, glTF, ...), static
 // furniture URDFs with urdfdom. Errors name the file, line and field, and
 // what was expected; a missing mesh names every path tried.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,5 +35,20 @@ TriangleMesh load_mesh(const std::string& path, const Vec3& scale = Vec3::Ones()
 std::vector<StaticPart> load_static_urdf(const std::string& path, const Pose& pose,
                                          const std::vector<std::string>& search_paths,
                                          const std::string& name_prefix);
+
+/// Finds a resource named in a scene or URDF: an absolute path, a path
+/// relative to `base_dir` and then to each of `search_paths`, or a
+/// `package://pkg/rest` URI (tried as <dir>/pkg/rest and <dir>/rest for dir in
+/// `base_dir`, its parents up to 3 levels, then `search_paths`). Returns the
+/// absolute path of the first existing file; otherwise returns "" and, when
+/// `tried` is given, fills it with every path tried, in order.
+std::string resolve_resource(const std::string& uri, const std::string& base_dir,
+                             const std::vector<std::string>& search_paths,
+                             std::vector<std::string>* tried = nullptr);
+
+/// validate_scene with a locator: `where(field)` gives the text put before a
+/// field path in a message ("scene.yaml:12"), so the YAML loader can name
+/// the line a bad value came from. validate_scene(scene) uses scene.source.
+void validate_scene(const Scene& scene, const std::function<std::string(const std::string& field)>& where);
 
 }  // namespace objsearch::geometry
