@@ -218,19 +218,19 @@ KeyplaceSet compute_keyplaces(const geometry::Scene& scene, const CellSet& cells
       hopeless[target / 64] |= std::uint64_t{1} << (target % 64);
       continue;
     }
-    std::vector<Bits> seen(cand.size());
+    // Score candidates on the still-uncovered voxels only; the winner's
+    // full coverage (for the set cover) is traced once.
+    std::vector<std::size_t> uncovered_cells;
+    for (std::size_t j : pool) uncovered_cells.push_back(open[j]);
+    std::vector<std::size_t> gains(cand.size());
     objsearch::detail::parallel_chunks(cand.size(), 1, options.threads, [] {}, [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) seen[i] = seen_ignoring_objects(scene, cells, open, cand[i], rays, 1);
+      for (std::size_t i = b; i < e; ++i) gains[i] = count(seen_ignoring_objects(scene, cells, uncovered_cells, cand[i], rays, 1));
     });
-    std::size_t best = 0, best_gain = 0;
-    for (std::size_t i = 0; i < cand.size(); ++i) {
-      std::size_t gain = 0;
-      for (std::size_t w = 0; w < words; ++w) gain += __builtin_popcountll(seen[i][w] & ~covered[w]);
-      if (gain > best_gain) best = i, best_gain = gain;
-    }
-    for (std::size_t w = 0; w < words; ++w) covered[w] |= seen[best][w];
+    const std::size_t best = static_cast<std::size_t>(std::max_element(gains.begin(), gains.end()) - gains.begin());
+    Bits full = seen_ignoring_objects(scene, cells, open, cand[best], rays, options.threads);
+    for (std::size_t w = 0; w < words; ++w) covered[w] |= full[w];
     samples.push_back(cand[best]);
-    sample_seen.push_back(std::move(seen[best]));
+    sample_seen.push_back(std::move(full));
   }
   result.viewpoint_samples = samples.size();
   // Set cover over the samples: greedy, most newly covered first.

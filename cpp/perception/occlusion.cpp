@@ -37,29 +37,52 @@ std::vector<std::vector<CellView>> compute_views(const geometry::Scene& scene, c
   std::vector<std::uint32_t> first_segment(n + 1);
   std::vector<Vec3> ends;
   TraceResult traced;
+  // Index ranges of each container's cells and of the open space, checking
+  // that cells come grouped that way (make_cells writes them so).
+  std::vector<std::pair<std::size_t, std::size_t>> container_range(scene.containers.size(), {0, 0});
+  std::pair<std::size_t, std::size_t> open_range{n, n};
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    const int c = set.cells[i].container;
+    while (j < n && set.cells[j].container == c) ++j;
+    auto& r = c < 0 ? open_range : container_range.at(c);
+    if (r.second != r.first) throw Error("compute_views: cells of a container are not contiguous");
+    r = {i, j};
+    i = j;
+  }
   for (std::size_t k = 0; k < keyplaces.size(); ++k) {
     const KeyplaceCamera& kp = keyplaces[k];
     if (kp.container >= static_cast<int>(scene.containers.size()))
       throw Error("compute_views: key-place '" + kp.id + "' names container " + std::to_string(kp.container));
     const CameraPlacement cam = camera_at(scene, kp);
     // Which cells can this camera see at all (policy, field of view, range)?
-    objsearch::detail::parallel_chunks(n, 2048, options.trace.threads, [] {}, [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) {
-        const Cell& c = set.cells[i];
-        candidate[i] = 0;
-        if (options.container_cells_from_own_keyplaces && c.container >= 0 && c.container != kp.container) continue;
-        std::uint32_t facing = 0;
-        bool all_in = true;
-        for (std::uint32_t s = c.first_sample; s < c.first_sample + c.num_samples && all_in; ++s) {
-          const Vec3& p = set.samples[s];
-          const Vec3& nrm = set.normals[s];
-          if (!nrm.isZero() && nrm.dot(cam.position - p) <= 0) continue;  // faces away: hidden by the target itself
-          ++facing;
-          all_in = in_view(scene.camera, cam, p);
+    // Under the own-key-place policy only its container's cells and the open
+    // space are tested (cells come grouped by container, open space last).
+    std::fill(candidate.begin(), candidate.end(), 0);
+    std::vector<std::pair<std::size_t, std::size_t>> ranges;
+    if (options.container_cells_from_own_keyplaces) {
+      if (kp.container >= 0) ranges.push_back(container_range[kp.container]);
+      ranges.push_back(open_range);
+    } else {
+      ranges.push_back({0, n});
+    }
+    for (const auto& range : ranges)
+      objsearch::detail::parallel_chunks(range.second - range.first, 2048, options.trace.threads, [] {},
+                                         [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = range.first + b; i < range.first + e; ++i) {
+          const Cell& c = set.cells[i];
+          std::uint32_t facing = 0;
+          bool all_in = true;
+          for (std::uint32_t s = c.first_sample; s < c.first_sample + c.num_samples && all_in; ++s) {
+            const Vec3& p = set.samples[s];
+            const Vec3& nrm = set.normals[s];
+            if (!nrm.isZero() && nrm.dot(cam.position - p) <= 0) continue;  // faces away: hidden by the target itself
+            ++facing;
+            all_in = in_view(scene.camera, cam, p);
+          }
+          candidate[i] = all_in && facing > 0 ? static_cast<std::uint8_t>(1) : 0;
         }
-        candidate[i] = all_in && facing > 0 ? static_cast<std::uint8_t>(1) : 0;
-      }
-    });
+      });
     // Segments to the facing samples of every candidate, in cell order.
     ends.clear();
     for (std::size_t i = 0; i < n; ++i) {
