@@ -113,7 +113,8 @@ if(OBJSEARCH_BUILD_PYTHON)
     bindings/problem.cpp
     bindings/planners.cpp
     bindings/generators.cpp
-    bindings/perception.cpp)
+    bindings/perception.cpp
+    bindings/scene.cpp)
   target_link_libraries(_core PRIVATE objsearch)
   target_compile_definitions(_core PRIVATE OBJSEARCH_VERSION_STRING="${PROJECT_VERSION}")
   install(TARGETS _core DESTINATION objsearch)

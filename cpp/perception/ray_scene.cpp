@@ -57,29 +57,25 @@ std::uint32_t interleave16(std::uint32_t x, std::uint32_t y) {
   return spread(x) | (spread(y) << 1);
 }
 
-/// Morton code of a direction's octahedral map: nearby directions get
-/// nearby codes, so sorted segments make coherent packets.
-std::uint32_t direction_key(const Vec3& d) {
+/// A direction's octahedral map: nearby directions get nearby (u, v).
+Eigen::Vector2d octahedral(const Vec3& d) {
   const double l1 = std::abs(d.x()) + std::abs(d.y()) + std::abs(d.z());
-  if (l1 == 0) return 0;
+  if (l1 == 0) return {0, 0};
   double u = d.x() / l1, v = d.y() / l1;
   if (d.z() < 0) {
     const double pu = u, pv = v;
     u = (1 - std::abs(pv)) * (pu >= 0 ? 1 : -1);
     v = (1 - std::abs(pu)) * (pv >= 0 ? 1 : -1);
   }
-  // 8 bits per axis: 65,536 direction bins, fine enough for packets of 16
-  // and sorted in two radix passes.
-  auto q = [](double t) { return static_cast<std::uint32_t>(std::clamp((t + 1) * 0.5, 0.0, 1.0) * 255.0); };
-  return interleave16(q(u), q(v));
+  return {u, v};
 }
 
-/// Indices 0..n-1 ordered by 16-bit key (LSD radix sort, stable, 2 passes).
+/// Indices 0..n-1 ordered by 32-bit key (LSD radix sort, stable, 4 passes).
 std::vector<std::uint32_t> sort_by_key(const std::vector<std::uint32_t>& keys) {
   const std::size_t n = keys.size();
   std::vector<std::uint32_t> order(n), tmp(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
-  for (int shift = 0; shift < 16; shift += 8) {
+  for (int shift = 0; shift < 32; shift += 8) {
     std::size_t count[257] = {};
     for (std::size_t i = 0; i < n; ++i) ++count[((keys[order[i]] >> shift) & 0xff) + 1];
     for (int b = 0; b < 256; ++b) count[b + 1] += count[b];
@@ -208,9 +204,22 @@ void RayScene::trace(const Vec3* origins, std::size_t num_origins, const Vec3* e
   } else {
     proto.stop_at_static = true;
     proto.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    // Morton order of the directions, 16 bits per axis over the range the
+    // segments actually span (from one key-place that is a small patch of
+    // the sphere; coarse bins there would leave packets incoherent).
+    std::vector<Eigen::Vector2d> uv(n);
+    objsearch::detail::parallel_chunks(n, 1 << 16, options.threads, [] {}, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) uv[i] = octahedral(ends[i] - origin(i));
+    });
+    Eigen::Vector2d lo = uv[0], hi = uv[0];
+    for (const auto& q : uv) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    const Eigen::Vector2d scale = (hi - lo).cwiseMax(Eigen::Vector2d::Constant(1e-300)).cwiseInverse() * 65535.0;
     std::vector<std::uint32_t> keys(n);
     objsearch::detail::parallel_chunks(n, 1 << 16, options.threads, [] {}, [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) keys[i] = direction_key(ends[i] - origin(i));
+      for (std::size_t i = b; i < e; ++i) {
+        const Eigen::Vector2d q = (uv[i] - lo).cwiseProduct(scale);
+        keys[i] = interleave16(static_cast<std::uint32_t>(q.x()), static_cast<std::uint32_t>(q.y()));
+      }
     });
     const std::vector<std::uint32_t> order = sort_by_key(keys);
     // Chunks are whole packets of the global order, so packets (and thus

@@ -13,7 +13,7 @@ import json as _json
 from typing import Any, Callable, Dict, List, Optional
 
 from . import _core
-from ._core import Error, Problem, generators, load_problem, save_problem
+from ._core import Error, Problem, RayScene, Scene, generators, load_problem, load_scene, save_problem, save_scene
 from ._plan import Plan, Step
 
 __version__: str = _core.__version__
@@ -21,6 +21,7 @@ __version__: str = _core.__version__
 __all__ = [
     "Error", "Problem", "Plan", "Step", "load_problem", "save_problem", "plan",
     "planners", "evaluate", "generators", "__version__",
+    "Scene", "RayScene", "load_scene", "save_scene", "build_problem",
 ]
 
 
@@ -73,3 +74,38 @@ def evaluate(problem: Problem, plan_or_steps: Any) -> Dict[str, Any]:
     plan (a Plan, or (action, id) pairs). Illegal steps raise Error."""
     steps = plan_or_steps.step_pairs() if isinstance(plan_or_steps, Plan) else list(plan_or_steps)
     return _core.evaluate(problem, steps)
+
+
+class _ProgressBar:
+    """One line on stderr, redrawn in place: stage, bar, percent."""
+
+    def __init__(self, stream=None):
+        import sys
+
+        self.stream = stream or sys.stderr
+        self.last = None
+
+    def __call__(self, stage: str, fraction: float) -> None:
+        pct = int(round(100 * max(0.0, min(1.0, fraction))))
+        if (stage, pct) == self.last:
+            return
+        self.last = (stage, pct)
+        filled = pct * 30 // 100
+        self.stream.write(f"\r{stage:<22s} [{'#' * filled}{'.' * (30 - filled)}] {pct:3d}%")
+        if stage == "done":
+            self.stream.write("\n")
+        self.stream.flush()
+
+
+def build_problem(scene: Any, threads: int = 0, seed: int = 1, progress: Any = False):
+    """Scene (a Scene or a YAML path) -> (Problem, report dict).
+
+    Cells, key-places, occluder sets (Embree) and motion times; the report
+    has counts, dropped weight and seconds per stage. ``progress=True``
+    draws a bar on stderr; a callable gets (stage, fraction). Ctrl-C stops
+    the build (KeyboardInterrupt).
+    """
+    if isinstance(scene, str) or hasattr(scene, "__fspath__"):
+        scene = load_scene(str(scene))
+    callback = _ProgressBar() if progress is True else (progress or None)
+    return _core.build_problem(scene, threads, seed, callback)

@@ -40,10 +40,41 @@ def _print_plan(problem, plan) -> None:
         print(f"note: {plan.message}")
 
 
+def _is_scene(path: str) -> bool:
+    return path.endswith((".yaml", ".yml"))
+
+
+def _load_or_build(path: str, quiet: bool = False):
+    """A problem file as is; a scene file built into a problem first."""
+    import objsearch
+
+    if not _is_scene(path):
+        return objsearch.load_problem(path)
+    problem, report = objsearch.build_problem(path, progress=not quiet)
+    if not quiet:
+        print(f"{path}: {report['cells']} cells, {report['container_keyplaces']} container key-places, "
+              f"{report['viewpoints']} viewpoints; {report['cells_unseen']} cells no key-place sees", file=sys.stderr)
+    return problem
+
+
+def _cmd_build(args) -> int:
+    import objsearch
+
+    problem, report = objsearch.build_problem(args.scene, threads=args.threads, seed=args.seed,
+                                              progress=not args.quiet)
+    objsearch.save_problem(problem, args.output)
+    secs = report["seconds"]
+    print(f"wrote {args.output}: {len(problem.keyplaces)} key-places, {len(problem.object_ids)} objects, "
+          f"{report['cells']} cells ({report['cells_unseen']} unseen, {report['cells_dropped_colliding']} inside objects "
+          f"dropped); {report['segments']} segments traced; "
+          f"{sum(v for k, v in secs.items() if k != 'trace'):.2f} s")
+    return 0
+
+
 def _cmd_plan(args) -> int:
     import objsearch
 
-    problem = objsearch.load_problem(args.problem)
+    problem = _load_or_build(args.problem, quiet=args.json)
     settings = dict(_parse_setting(s) for s in args.set)
     try:
         plan = objsearch.plan(problem, args.planner, time_limit=args.time_limit, **settings)
@@ -101,12 +132,19 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="store_true", help="print the version and exit")
     sub = parser.add_subparsers(dest="command")
     p = sub.add_parser("plan", help="plan a problem file")
-    p.add_argument("problem", help="objsearch.problem/1 JSON file")
+    p.add_argument("problem", help="objsearch.problem/1 JSON file, or a scene (.yaml) to build first")
     p.add_argument("--planner", default=None, help="planner name (default: connected-components for one key-place, else omega2-arastar)")
     p.add_argument("--time-limit", type=float, default=None, metavar="S", help="planning time budget in seconds")
     p.add_argument("--json", action="store_true", help="print objsearch.plan/1 JSON on stdout")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a planner setting (repeatable)")
     p.set_defaults(func=_cmd_plan)
+    b = sub.add_parser("build", help="build a problem from a 3D scene file (cells, key-places, occluders)")
+    b.add_argument("scene", help="objsearch.scene/1 YAML file")
+    b.add_argument("-o", "--output", required=True, help="problem JSON to write (atomically)")
+    b.add_argument("--threads", type=int, default=0, help="threads (default: all cores)")
+    b.add_argument("--seed", type=int, default=1, help="seed of the viewpoint sampling")
+    b.add_argument("--quiet", action="store_true", help="no progress bar")
+    b.set_defaults(func=_cmd_build)
     e = sub.add_parser("evaluate", help="check a plan file against a problem and print its cost")
     e.add_argument("problem")
     e.add_argument("plan", help="objsearch.plan/1 JSON file")
