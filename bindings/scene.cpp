@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "objsearch/builder/problem_builder.hpp"
+#include "objsearch/error.hpp"
 #include "objsearch/generators/scenes.hpp"
 #include "objsearch/geometry/scene_io.hpp"
 
@@ -57,9 +58,11 @@ void init_scene(py::module_& m) {
   }, py::arg("path"), py::arg("search_paths") = std::vector<std::string>{});
   m.def("save_scene", &geometry::save_scene, py::arg("scene"), py::arg("path"));
   m.def("build_problem", [](const geometry::Scene& scene, int threads, std::uint64_t seed,
-                            std::function<void(const std::string&, double)> progress) {
+                            std::function<void(const std::string&, double)> progress, const std::string& method) {
     builder::BuildOptions o;
     o.threads = threads;
+    if (method == "plain") o.occlusion.trace.method = perception::TraceMethod::Plain;
+    else if (method != "coherent") throw Error("build_problem: method '" + method + "' is not one of coherent, plain");
     o.keyplaces.seed = seed;
     builder::BuildReport report;
     Problem p;
@@ -78,6 +81,7 @@ void init_scene(py::module_& m) {
     }
     return py::make_tuple(p, report_dict(report));
   }, py::arg("scene"), py::arg("threads") = 0, py::arg("seed") = 1, py::arg("progress") = nullptr,
+     py::arg("method") = "coherent",
      "Scene -> (Problem, report): cells, key-places, occluder sets, motion times");
   py::module_ g = m.attr("generators").cast<py::module_>();
   g.def("tabletop_scene", [](std::uint64_t seed, int num_objects) {

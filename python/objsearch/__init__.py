@@ -97,15 +97,16 @@ class _ProgressBar:
         self.stream.flush()
 
 
-def build_problem(scene: Any, threads: int = 0, seed: int = 1, progress: Any = False):
+def build_problem(scene: Any, threads: int = 0, seed: int = 1, progress: Any = False, method: str = "coherent"):
     """Scene (a Scene or a YAML path) -> (Problem, report dict).
 
     Cells, key-places, occluder sets (Embree) and motion times; the report
     has counts, dropped weight and seconds per stage. ``progress=True``
     draws a bar on stderr; a callable gets (stage, fraction). Ctrl-C stops
-    the build (KeyboardInterrupt).
+    the build (KeyboardInterrupt). ``method="plain"`` traces one ray at a
+    time (the benchmark's baseline); results are the same.
     """
     if isinstance(scene, str) or hasattr(scene, "__fspath__"):
         scene = load_scene(str(scene))
     callback = _ProgressBar() if progress is True else (progress or None)
-    return _core.build_problem(scene, threads, seed, callback)
+    return _core.build_problem(scene, threads, seed, callback, method)

@@ -18,7 +18,7 @@ def stub_names():
         elif isinstance(node, ast.AnnAssign):
             top.add(node.target.id)
         if isinstance(node, ast.ClassDef):
-            members[node.name] = {n.name for n in node.body if isinstance(n, ast.FunctionDef)}
+            members[node.name] = {n.name for n in node.body if isinstance(n, ast.FunctionDef) and not n.name.startswith("_")}
     return top, members
 
 
