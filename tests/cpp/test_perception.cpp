@@ -306,3 +306,88 @@ TEST_CASE("a small box in front of a large one blocks it (Dogar Fig. 1/3)", "[pe
   REQUIRE(p.objects[large].grasps[0].blocked_by == std::vector<int>{small});
   REQUIRE(p.objects[small].grasps[0].blocked_by.empty());
 }
+
+TEST_CASE("occluder sets match a brute force for every cell and key-place of random scenes", "[perception][occlusion]") {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  int cells_checked = 0, ambiguous = 0, occluded = 0, unseen = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    geometry::Scene s = box_scene(trial % 2 ? geometry::CellModel::Kind::Poses : geometry::CellModel::Kind::Voxels);
+    s.cells.voxel_size = 0.05;
+    s.cells.xy_step = 0.05;
+    s.cells.yaw_steps = 2;
+    s.camera.horizontal_fov = 1.2;
+    s.camera.vertical_fov = 0.9;
+    s.camera.max_range = 1.6;
+    for (int i = 0; i < 5 + trial % 4; ++i) {
+      geometry::MovableObject o;
+      o.id = "o" + std::to_string(i);
+      o.shape = i % 2 ? geometry::Shape::cylinder(0.02 + 0.04 * u(rng), 0.1 + 0.2 * u(rng))
+                      : geometry::Shape::box(Vec3(0.04 + 0.12 * u(rng), 0.04 + 0.12 * u(rng), 0.1 + 0.2 * u(rng)));
+      o.pose = Pose::Identity();
+      o.pose.linear() = Eigen::AngleAxisd(u(rng) * M_PI, Vec3::UnitZ()).toRotationMatrix();
+      o.pose.translation() = Vec3(0.1 + 0.8 * u(rng), 0.1 + 0.8 * u(rng), o.shape.local_bounds().hi.z());
+      o.container = "table";
+      s.objects.push_back(o);
+    }
+    geometry::StaticPart post;
+    post.name = "post";
+    post.shape = geometry::Shape::box(Vec3(0.05, 0.05, 0.5));
+    post.pose = Pose::Identity();
+    post.pose.translation() = Vec3(0.2 + 0.6 * u(rng), 0.2 + 0.6 * u(rng), 0.25);
+    s.statics.push_back(post);
+    const perception::CellSet cells = perception::make_cells(s);
+    const perception::RayScene rays = perception::make_ray_scene(s);
+    std::vector<geometry::TriangleMesh> objects;
+    for (const auto& o : s.objects) objects.push_back(o.shape.triangles().transformed(o.pose));
+    geometry::TriangleMesh statics = post.shape.triangles().transformed(post.pose);
+    const std::vector<perception::KeyplaceCamera> kps = {
+        {"front", 0.5, -0.4, 0}, {"side", 1.4, 0.5, 0}, {"turning", -0.3, -0.3, -1}};
+    perception::OcclusionOptions opt;
+    opt.container_cells_from_own_keyplaces = false;  // the turning camera sees the cells too
+    const auto views = perception::compute_views(s, cells, kps, rays, opt);
+    for (std::size_t i = 0; i < cells.cells.size(); ++i) {
+      const auto& c = cells.cells[i];
+      std::vector<perception::CellView> expect;
+      bool skip = false;
+      for (std::size_t k = 0; k < kps.size() && !skip; ++k) {
+        const perception::CameraPlacement cam = perception::camera_at(s, kps[k]);
+        bool visible = true;
+        int facing = 0;
+        std::set<int> occ;
+        for (std::uint32_t j = c.first_sample; j < c.first_sample + c.num_samples; ++j) {
+          const Vec3& p = cells.samples[j];
+          if (!cells.normals[j].isZero() && cells.normals[j].dot(cam.position - p) <= 0) continue;
+          ++facing;
+          if (!perception::in_view(s.camera, cam, p)) {
+            visible = false;
+            break;
+          }
+          testing::BruteHits bf = testing::brute_force_segment(objects, statics, cam.position, p);
+          skip = skip || bf.ambiguous;
+          visible = visible && !bf.blocked;
+          occ.insert(bf.objects.begin(), bf.objects.end());
+        }
+        if (visible && facing > 0) expect.push_back({static_cast<int>(k), std::vector<int>(occ.begin(), occ.end())});
+      }
+      if (skip) {
+        ++ambiguous;
+        continue;
+      }
+      ++cells_checked;
+      INFO("trial " << trial << " cell " << i);
+      REQUIRE(views[i].size() == expect.size());
+      for (std::size_t v = 0; v < expect.size(); ++v) {
+        REQUIRE(views[i][v].keyplace == expect[v].keyplace);
+        REQUIRE(views[i][v].occluders == expect[v].occluders);
+        occluded += !expect[v].occluders.empty();
+      }
+      unseen += expect.empty();
+    }
+  }
+  INFO("checked " << cells_checked << " ambiguous " << ambiguous);
+  CHECK(cells_checked > 10000);
+  CHECK(ambiguous * 100 < cells_checked);
+  CHECK(occluded > 1000);
+  CHECK(unseen > 20);  // some cells no camera sees (post, field of view)
+}
