@@ -61,14 +61,22 @@ void init_perception(py::module_& m) {
       .def_property_readonly("num_objects", &perception::RayScene::num_objects)
       .def("all_hits", [](const perception::RayScene& scene, const F64& origins, const F64& ends,
                           const std::string& method, int threads) {
-        std::vector<Vec3> o = points(origins, "origins"), e = points(ends, "ends");
+        // Eigen's Vector3d is three packed doubles (8-byte aligned), so a
+        // C-contiguous (N, 3) float64 array is read in place, not copied.
+        static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+        for (const F64* a : {&origins, &ends})
+          if (a->ndim() != 2 || a->shape(1) != 3)
+            throw Error(std::string(a == &origins ? "origins" : "ends") + ": expected an (N, 3) array");
+        const Vec3* o = reinterpret_cast<const Vec3*>(origins.data());
+        const Vec3* e = reinterpret_cast<const Vec3*>(ends.data());
+        const std::size_t no = static_cast<std::size_t>(origins.shape(0)), ne = static_cast<std::size_t>(ends.shape(0));
         perception::TraceResult r;
         perception::TraceOptions opt;
         opt.method = method_from(method);
         opt.threads = threads;
         {
           py::gil_scoped_release release;
-          scene.trace(o.data(), o.size(), e.data(), e.size(), r, opt);
+          scene.trace(o, no, e, ne, r, opt);
         }
         const std::size_t n = r.size();
         py::array_t<std::int64_t> offsets(n + 1);
