@@ -17,9 +17,13 @@ namespace {
 using F64 = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using I32 = py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>;
 
-std::vector<Vec3> points(const F64& a, const char* what) {
+void require_points(const F64& a, const std::string& what) {
   if (a.ndim() != 2 || a.shape(1) != 3)
-    throw Error(std::string(what) + ": expected an (N, 3) array, got " + std::to_string(a.ndim()) + " dimensions");
+    throw Error(what + ": expected an (N, 3) array, got shape with " + std::to_string(a.ndim()) + " dimensions");
+}
+
+std::vector<Vec3> points(const F64& a, const std::string& what) {
+  require_points(a, what);
   std::vector<Vec3> out(a.shape(0));
   auto r = a.unchecked<2>();
   for (py::ssize_t i = 0; i < a.shape(0); ++i) out[i] = Vec3(r(i, 0), r(i, 1), r(i, 2));
@@ -29,7 +33,7 @@ std::vector<Vec3> points(const F64& a, const char* what) {
 geometry::TriangleMesh mesh(const py::tuple& t, const std::string& what) {
   if (t.size() != 2) throw Error(what + ": expected a (vertices, triangles) pair");
   geometry::TriangleMesh m;
-  m.vertices = points(t[0].cast<F64>(), (what + " vertices").c_str());
+  m.vertices = points(t[0].cast<F64>(), what + " vertices");
   I32 tri = t[1].cast<I32>();
   if (tri.ndim() != 2 || tri.shape(1) != 3) throw Error(what + " triangles: expected an (T, 3) integer array");
   auto r = tri.unchecked<2>();
@@ -64,9 +68,8 @@ void init_perception(py::module_& m) {
         // Eigen's Vector3d is three packed doubles (8-byte aligned), so a
         // C-contiguous (N, 3) float64 array is read in place, not copied.
         static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
-        for (const F64* a : {&origins, &ends})
-          if (a->ndim() != 2 || a->shape(1) != 3)
-            throw Error(std::string(a == &origins ? "origins" : "ends") + ": expected an (N, 3) array");
+        require_points(origins, "origins");
+        require_points(ends, "ends");
         const Vec3* o = reinterpret_cast<const Vec3*>(origins.data());
         const Vec3* e = reinterpret_cast<const Vec3*>(ends.data());
         const std::size_t no = static_cast<std::size_t>(origins.shape(0)), ne = static_cast<std::size_t>(ends.shape(0));

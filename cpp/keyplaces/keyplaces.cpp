@@ -33,18 +33,8 @@ Bits seen_ignoring_objects(const geometry::Scene& scene, const CellSet& set, con
   for (std::size_t j = 0; j < cell_ids.size(); ++j) {
     first[j] = static_cast<std::uint32_t>(ends.size());
     const perception::Cell& c = set.cells[cell_ids[j]];
-    bool all_in = true;
-    std::size_t facing = 0;
-    const std::size_t before = ends.size();
-    for (std::uint32_t s = c.first_sample; s < c.first_sample + c.num_samples && all_in; ++s) {
-      const auto& nrm = set.normals[s];
-      if (!nrm.isZero() && nrm.dot(cam.position - set.samples[s]) <= 0) continue;
-      ++facing;
-      all_in = perception::in_view(scene.camera, cam, set.samples[s]);
-      ends.push_back(set.samples[s]);
-    }
-    ok[j] = all_in && facing > 0;
-    if (!ok[j]) ends.resize(before);
+    ok[j] = perception::cell_in_view(scene.camera, cam, set, c);
+    if (ok[j]) perception::append_facing_samples(set, c, cam.position, ends);
   }
   first[cell_ids.size()] = static_cast<std::uint32_t>(ends.size());
   perception::TraceOptions opt;

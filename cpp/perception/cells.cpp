@@ -87,7 +87,8 @@ std::vector<Vec3> voxel_centres(const geometry::OrientedBox& box, double step) {
 }
 
 /// Adds the voxels of `regions` (keeping those `keep` accepts) that meet
-/// no obstacle, in parallel but in a fixed order.
+/// no obstacle, in parallel but in a fixed order. Per voxel: 0 not kept,
+/// 1 free, 2 meets an obstacle (dropped and counted), as for poses.
 void add_voxels(CellSet& set, const std::vector<geometry::OrientedBox>& regions, double step, int container,
                 double prior, const Obstacles& obstacles, const Prior& bumps, int threads,
                 const std::function<bool(const Vec3&)>& keep) {
@@ -102,18 +103,17 @@ void add_voxels(CellSet& set, const std::vector<geometry::OrientedBox>& regions,
     objsearch::detail::parallel_chunks(centres.size(), 4096, threads, [] {}, [&](std::size_t b, std::size_t e) {
       Pose p = pose;
       for (std::size_t i = b; i < e; ++i) {
-        if (!keep(centres[i])) continue;
+        if (!keep(centres[i])) continue;  // 0: not wanted
         p.translation() = centres[i];
-        ok[i] = !obstacles.meets(near, probe, p);
+        ok[i] = obstacles.meets(near, probe, p) ? 2 : 1;
       }
     });
     for (std::size_t i = 0; i < centres.size(); ++i) {
+      if (ok[i] == 0) continue;
       const double w = prior * volume * bumps.factor(centres[i]);
-      if (!ok[i]) {
-        if (keep(centres[i])) {
-          ++set.dropped_colliding;
-          set.dropped_colliding_weight += w;
-        }
+      if (ok[i] == 2) {
+        ++set.dropped_colliding;
+        set.dropped_colliding_weight += w;
         continue;
       }
       Cell c;

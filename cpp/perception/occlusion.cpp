@@ -18,6 +18,27 @@ CameraPlacement camera_at(const geometry::Scene& scene, const KeyplaceCamera& kp
   return aimed_camera(scene.camera, kp.x, kp.y, container_centre(scene, kp.container));
 }
 
+bool faces_camera(const CellSet& set, std::uint32_t s, const Vec3& camera) {
+  const Vec3& nrm = set.normals[s];
+  return nrm.isZero() || nrm.dot(camera - set.samples[s]) > 0;
+}
+
+bool cell_in_view(const geometry::Camera& camera, const CameraPlacement& placement, const CellSet& set,
+                  const Cell& c) {
+  bool any = false;
+  for (std::uint32_t s = c.first_sample; s < c.first_sample + c.num_samples; ++s) {
+    if (!faces_camera(set, s, placement.position)) continue;
+    if (!in_view(camera, placement, set.samples[s])) return false;
+    any = true;
+  }
+  return any;
+}
+
+void append_facing_samples(const CellSet& set, const Cell& c, const Vec3& camera, std::vector<Vec3>& ends) {
+  for (std::uint32_t s = c.first_sample; s < c.first_sample + c.num_samples; ++s)
+    if (faces_camera(set, s, camera)) ends.push_back(set.samples[s]);
+}
+
 RayScene make_ray_scene(const geometry::Scene& scene) {
   std::vector<geometry::TriangleMesh> objects;
   objects.reserve(scene.objects.size());
@@ -69,31 +90,14 @@ std::vector<std::vector<CellView>> compute_views(const geometry::Scene& scene, c
     for (const auto& range : ranges)
       objsearch::detail::parallel_chunks(range.second - range.first, 2048, options.trace.threads, [] {},
                                          [&](std::size_t b, std::size_t e) {
-        for (std::size_t i = range.first + b; i < range.first + e; ++i) {
-          const Cell& c = set.cells[i];
-          std::uint32_t facing = 0;
-          bool all_in = true;
-          for (std::uint32_t s = c.first_sample; s < c.first_sample + c.num_samples && all_in; ++s) {
-            const Vec3& p = set.samples[s];
-            const Vec3& nrm = set.normals[s];
-            if (!nrm.isZero() && nrm.dot(cam.position - p) <= 0) continue;  // faces away: hidden by the target itself
-            ++facing;
-            all_in = in_view(scene.camera, cam, p);
-          }
-          candidate[i] = all_in && facing > 0 ? static_cast<std::uint8_t>(1) : 0;
-        }
+        for (std::size_t i = range.first + b; i < range.first + e; ++i)
+          candidate[i] = cell_in_view(scene.camera, cam, set, set.cells[i]) ? 1 : 0;
       });
     // Segments to the facing samples of every candidate, in cell order.
     ends.clear();
     for (std::size_t i = 0; i < n; ++i) {
       first_segment[i] = static_cast<std::uint32_t>(ends.size());
-      if (!candidate[i]) continue;
-      const Cell& c = set.cells[i];
-      for (std::uint32_t s = c.first_sample; s < c.first_sample + c.num_samples; ++s) {
-        const Vec3& nrm = set.normals[s];
-        if (!nrm.isZero() && nrm.dot(cam.position - set.samples[s]) <= 0) continue;
-        ends.push_back(set.samples[s]);
-      }
+      if (candidate[i]) append_facing_samples(set, set.cells[i], cam.position, ends);
     }
     first_segment[n] = static_cast<std::uint32_t>(ends.size());
     const auto t0 = std::chrono::steady_clock::now();

@@ -45,6 +45,17 @@ struct OcclusionStats {
   double trace_seconds = 0.0;
 };
 
+/// The visibility rule, shared by the occluder sets and the key-place
+/// search. A sample faces the camera when its outward normal points to it
+/// (a voxel centre, normal zero, faces every camera); one facing away is
+/// hidden by the (convex) target itself.
+bool faces_camera(const CellSet& set, std::uint32_t sample, const Vec3& camera);
+/// The cell has a facing sample and every facing sample is in view and range.
+bool cell_in_view(const geometry::Camera& camera, const CameraPlacement& placement, const CellSet& set,
+                  const Cell& cell);
+/// Appends the cell's facing samples: the ends of the segments to trace.
+void append_facing_samples(const CellSet& set, const Cell& cell, const Vec3& camera, std::vector<Vec3>& ends);
+
 /// views[cell] lists the key-places (by index into `keyplaces`) that can
 /// see it, each with its occluders, in key-place order.
 std::vector<std::vector<CellView>> compute_views(const geometry::Scene& scene, const CellSet& cells,
