@@ -9,6 +9,7 @@
 
 #include "objsearch/error.hpp"
 #include "objsearch/geometry/scene_io.hpp"
+#include "urdf_common.hpp"
 
 namespace objsearch::geometry {
 
@@ -59,7 +60,7 @@ std::string resolve_resource(const std::string& uri, const std::string& base_dir
   return {};
 }
 
-namespace {
+namespace urdf_detail {
 
 Pose to_pose(const urdf::Pose& p) {
   Pose out = Pose::Identity();
@@ -67,6 +68,58 @@ Pose to_pose(const urdf::Pose& p) {
   out.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
   return out;
 }
+
+Shape to_shape(const urdf::Geometry& g, const std::string& source, const std::string& link, const std::string& dir,
+               const std::vector<std::string>& search_paths) {
+  switch (g.type) {
+    case urdf::Geometry::BOX: {
+      const auto& b = static_cast<const urdf::Box&>(g);
+      return Shape::box(Vec3(b.dim.x, b.dim.y, b.dim.z));
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& c = static_cast<const urdf::Cylinder&>(g);
+      return Shape::cylinder(c.radius, c.length);
+    }
+    case urdf::Geometry::SPHERE: return Shape::sphere(static_cast<const urdf::Sphere&>(g).radius);
+    case urdf::Geometry::MESH: {
+      const auto& m = static_cast<const urdf::Mesh&>(g);
+      std::vector<std::string> tried;
+      const std::string found = resolve_resource(m.filename, dir, search_paths, &tried);
+      if (found.empty()) {
+        std::string list;
+        for (const std::string& t : tried) list += (list.empty() ? "" : ", ") + t;
+        throw Error(source + ": link '" + link + "': mesh '" + m.filename + "' not found; tried: " + list);
+      }
+      Shape s;
+      s.kind = Shape::Kind::Mesh;
+      s.mesh_path = found;
+      s.scale = Vec3(m.scale.x, m.scale.y, m.scale.z);
+      s.mesh = load_mesh(found, s.scale);
+      return s;
+    }
+  }
+  throw Error(source + ": link '" + link + "': unknown geometry type");
+}
+
+std::vector<GeometryElement> collision_geometry(const urdf::Link& link) {
+  auto collisions = link.collision_array;
+  if (collisions.empty() && link.collision) collisions.push_back(link.collision);
+  std::vector<GeometryElement> out;
+  for (const auto& c : collisions)
+    if (c && c->geometry) out.push_back({c->geometry, c->origin});
+  if (!out.empty()) return out;
+  auto visuals = link.visual_array;
+  if (visuals.empty() && link.visual) visuals.push_back(link.visual);
+  for (const auto& v : visuals)
+    if (v && v->geometry) out.push_back({v->geometry, v->origin});
+  return out;
+}
+
+}  // namespace urdf_detail
+
+namespace {
+
+using urdf_detail::to_pose;
 
 struct Walker {
   const urdf::ModelInterface& model;
@@ -76,59 +129,15 @@ struct Walker {
   std::string prefix;
   std::vector<StaticPart> parts;
 
-  Shape shape(const urdf::Geometry& g, const std::string& link) const {
-    switch (g.type) {
-      case urdf::Geometry::BOX: {
-        const auto& b = static_cast<const urdf::Box&>(g);
-        return Shape::box(Vec3(b.dim.x, b.dim.y, b.dim.z));
-      }
-      case urdf::Geometry::CYLINDER: {
-        const auto& c = static_cast<const urdf::Cylinder&>(g);
-        return Shape::cylinder(c.radius, c.length);
-      }
-      case urdf::Geometry::SPHERE: return Shape::sphere(static_cast<const urdf::Sphere&>(g).radius);
-      case urdf::Geometry::MESH: {
-        const auto& m = static_cast<const urdf::Mesh&>(g);
-        std::vector<std::string> tried;
-        const std::string found = resolve_resource(m.filename, dir, search_paths, &tried);
-        if (found.empty()) {
-          std::string list;
-          for (const std::string& t : tried) list += (list.empty() ? "" : ", ") + t;
-          throw Error(path + ": link '" + link + "': mesh '" + m.filename + "' not found; tried: " + list);
-        }
-        Shape s;
-        s.kind = Shape::Kind::Mesh;
-        s.mesh_path = found;
-        s.scale = Vec3(m.scale.x, m.scale.y, m.scale.z);
-        s.mesh = load_mesh(found, s.scale);
-        return s;
-      }
-    }
-    throw Error(path + ": link '" + link + "': unknown geometry type");
-  }
-
-  template <class Element>
-  void add(const std::string& link, const std::vector<std::shared_ptr<Element>>& elements, const Pose& world) {
+  void walk(const urdf::Link& link, const Pose& world) {
+    const auto elements = urdf_detail::collision_geometry(link);
     for (size_t i = 0; i < elements.size(); ++i) {
-      if (!elements[i] || !elements[i]->geometry) continue;
       StaticPart part;
-      part.name = (prefix.empty() ? "" : prefix + "/") + link + "/" + std::to_string(i);
-      part.shape = shape(*elements[i]->geometry, link);
-      part.pose = world * to_pose(elements[i]->origin);
+      part.name = (prefix.empty() ? "" : prefix + "/") + link.name + "/" + std::to_string(i);
+      part.shape = urdf_detail::to_shape(*elements[i].geometry, path, link.name, dir, search_paths);
+      part.pose = world * to_pose(elements[i].origin);
       parts.push_back(std::move(part));
     }
-  }
-
-  void walk(const urdf::Link& link, const Pose& world) {
-    // Older urdfdom filled only the single collision/visual member.
-    auto collisions = link.collision_array;
-    if (collisions.empty() && link.collision) collisions.push_back(link.collision);
-    auto visuals = link.visual_array;
-    if (visuals.empty() && link.visual) visuals.push_back(link.visual);
-    if (!collisions.empty())
-      add(link.name, collisions, world);
-    else
-      add(link.name, visuals, world);
     // Joints at zero: a revolute or prismatic joint adds only its origin.
     for (const auto& joint : link.child_joints) {
       urdf::LinkConstSharedPtr child = model.getLink(joint->child_link_name);

@@ -1,0 +1,181 @@
+// The robot model: URDF robots, forward and inverse kinematics (numpy in,
+// numpy out; poses as 4x4 arrays, configurations as 1-D arrays).
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+
+#include "objsearch/error.hpp"
+#include "objsearch/robot/inverse_kinematics.hpp"
+#include "objsearch/robot/robot_model.hpp"
+
+namespace py = pybind11;
+using namespace objsearch;
+using robot::RobotModel;
+
+namespace {
+
+using F64 = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+Eigen::VectorXd configuration(const RobotModel& r, const F64& q, const std::string& what) {
+  if (q.ndim() != 1 || q.shape(0) != r.dof())
+    throw Error(what + ": expected " + std::to_string(r.dof()) + " joint values for robot '" + r.name() + "'");
+  return Eigen::Map<const Eigen::VectorXd>(q.data(), r.dof());
+}
+
+Eigen::Vector3d base_of(const F64& b) {
+  if (b.ndim() != 1 || b.shape(0) != 3) throw Error("base: expected (x, y, yaw)");
+  return Eigen::Vector3d(b.data()[0], b.data()[1], b.data()[2]);
+}
+
+geometry::Pose pose_of(const F64& m, const std::string& what) {
+  if (m.ndim() != 2 || m.shape(0) != 4 || m.shape(1) != 4) throw Error(what + ": expected a 4x4 array");
+  Eigen::Matrix4d mat;
+  auto r = m.unchecked<2>();
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) mat(i, j) = r(i, j);
+  geometry::Pose p = geometry::Pose::Identity();
+  p.linear() = mat.topLeftCorner<3, 3>();
+  p.translation() = mat.topRightCorner<3, 1>();
+  // Re-orthonormalise so that a pose typed with a few digits still works.
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(p.linear(), Eigen::ComputeFullU | Eigen::ComputeFullV);
+  if ((p.linear() - svd.matrixU() * svd.matrixV().transpose()).norm() > 1e-3 || p.linear().determinant() <= 0)
+    throw Error(what + ": the top-left 3x3 block is not a rotation");
+  p.linear() = svd.matrixU() * svd.matrixV().transpose();
+  return p;
+}
+
+Eigen::Matrix4d matrix(const geometry::Pose& p) { return p.matrix(); }
+
+const char* kind_name(robot::JointType t) {
+  switch (t) {
+    case robot::JointType::Fixed: return "fixed";
+    case robot::JointType::Revolute: return "revolute";
+    case robot::JointType::Continuous: return "continuous";
+    case robot::JointType::Prismatic: return "prismatic";
+    case robot::JointType::Planar: return "planar";
+    case robot::JointType::Floating: return "floating";
+  }
+  return "?";
+}
+
+py::object link_name_or_none(const RobotModel& r, int l) {
+  if (l < 0) return py::none();
+  return py::str(r.links()[l].name);
+}
+
+int link_of(const RobotModel& r, const std::string& name) {
+  const int l = r.link_index(name);
+  if (l < 0) throw Error("robot '" + r.name() + "': no link '" + name + "'");
+  return l;
+}
+
+}  // namespace
+
+void init_robot(py::module_& m) {
+  py::class_<RobotModel>(m, "RobotModel",
+                         "A robot from URDF: links with collision geometry, a mobile base (x, y, yaw), an arm chain")
+      .def_static("load", [](const std::string& path, const std::string& base_link, const std::string& tool_frame,
+                             const std::string& camera_link, const std::vector<std::string>& search_paths,
+                             bool load_meshes) {
+        robot::RobotOptions o;
+        o.base_link = base_link;
+        o.tool_frame = tool_frame;
+        o.camera_link = camera_link;
+        o.search_paths = search_paths;
+        o.load_meshes = load_meshes;
+        return RobotModel::load(path, o);
+      }, py::arg("path"), py::arg("base_link") = "", py::arg("tool_frame") = "", py::arg("camera_link") = "",
+         py::arg("search_paths") = std::vector<std::string>{}, py::arg("load_meshes") = true,
+         "Reads a URDF file; package:// URIs resolve against search_paths")
+      .def_static("from_string", [](const std::string& urdf, const std::string& base_dir, const std::string& base_link,
+                                    const std::string& tool_frame, const std::string& camera_link,
+                                    const std::vector<std::string>& search_paths, bool load_meshes) {
+        robot::RobotOptions o;
+        o.base_link = base_link;
+        o.tool_frame = tool_frame;
+        o.camera_link = camera_link;
+        o.search_paths = search_paths;
+        o.load_meshes = load_meshes;
+        return RobotModel::from_string(urdf, base_dir, o);
+      }, py::arg("urdf"), py::arg("base_dir") = "", py::arg("base_link") = "", py::arg("tool_frame") = "",
+         py::arg("camera_link") = "", py::arg("search_paths") = std::vector<std::string>{},
+         py::arg("load_meshes") = true)
+      .def_static("default_robot", &RobotModel::default_robot, "objsearch's mobile manipulator (built in)")
+      .def_property_readonly("name", &RobotModel::name)
+      .def_property_readonly("dof", &RobotModel::dof)
+      .def_property_readonly("link_names", &RobotModel::link_names)
+      .def_property_readonly("joint_names", &RobotModel::arm_joint_names, "the arm joints, in the order of q")
+      .def_property_readonly("lower", &RobotModel::lower)
+      .def_property_readonly("upper", &RobotModel::upper)
+      .def_property_readonly("velocity_limits", &RobotModel::velocity_limits)
+      .def_property("rest", &RobotModel::rest, [](RobotModel& r, const F64& q) { r.set_rest(configuration(r, q, "rest")); })
+      .def_property_readonly("has_base_joint", &RobotModel::has_base_joint)
+      .def_property_readonly("arm_base_link", [](const RobotModel& r) { return link_name_or_none(r, r.arm_base_link()); })
+      .def_property_readonly("tool_link", [](const RobotModel& r) { return link_name_or_none(r, r.tool_link()); })
+      .def_property_readonly("camera_link", [](const RobotModel& r) { return link_name_or_none(r, r.camera_link()); })
+      .def_property_readonly("arm_links", [](const RobotModel& r) {
+        std::vector<std::string> out;
+        for (int l : r.arm_links()) out.push_back(r.links()[l].name);
+        return out;
+      }, "links that the arm joints move")
+      .def("link_geometry", [](const RobotModel& r, const std::string& name) {
+        const robot::RobotLink& link = r.links()[link_of(r, name)];
+        py::list out;
+        for (size_t i = 0; i < link.shapes.size(); ++i) {
+          const geometry::Shape& s = link.shapes[i];
+          py::dict d;
+          d["kind"] = geometry::to_string(s.kind);
+          d["pose"] = matrix(link.shape_poses[i]);
+          d["triangles"] = s.kind == geometry::Shape::Kind::Mesh ? s.mesh.triangles.size() : s.triangles().triangles.size();
+          d["mesh_path"] = s.mesh_path;
+          out.append(d);
+        }
+        return out;
+      }, py::arg("link"), "collision shapes of a link: kind, pose in the link frame, triangles, mesh_path")
+      .def("link_radius", [](const RobotModel& r, const std::string& name) { return r.links()[link_of(r, name)].radius; },
+           py::arg("link"))
+      .def("joint_types", [](const RobotModel& r) {
+        py::dict d;
+        for (const auto& j : r.joints()) d[py::str(j.name)] = kind_name(j.type);
+        return d;
+      })
+      .def("link_poses", [](const RobotModel& r, const F64& base, const F64& q) {
+        std::vector<geometry::Pose> poses;
+        r.link_poses(base_of(base), configuration(r, q, "link_poses"), poses);
+        py::dict d;
+        for (size_t i = 0; i < poses.size(); ++i) d[py::str(r.links()[i].name)] = matrix(poses[i]);
+        return d;
+      }, py::arg("base"), py::arg("q"), "{link name: 4x4 world pose} with the base at (x, y, yaw)")
+      .def("arm_base_pose", [](const RobotModel& r, const F64& base) { return matrix(r.arm_base_pose(base_of(base))); },
+           py::arg("base"))
+      .def("arm_fk", [](const RobotModel& r, const F64& q) { return matrix(r.arm_fk(configuration(r, q, "arm_fk"))); },
+           py::arg("q"), "the tool frame in the arm base link frame (4x4)")
+      .def("tool_pose", [](const RobotModel& r, const F64& base, const F64& q) {
+        return matrix(r.tool_pose(base_of(base), configuration(r, q, "tool_pose")));
+      }, py::arg("base"), py::arg("q"), "the tool frame in the world (4x4)")
+      .def("arm_jacobian", [](const RobotModel& r, const F64& q) {
+        return Eigen::MatrixXd(r.arm_jacobian(configuration(r, q, "arm_jacobian")));
+      }, py::arg("q"), "(6, dof): linear then angular velocity of the tool, arm base frame")
+      .def("displacement_bound", [](const RobotModel& r, const std::string& link, const F64& dq, double extra) {
+        return r.displacement_bound(link_of(r, link), configuration(r, dq, "displacement_bound"), extra);
+      }, py::arg("link"), py::arg("dq"), py::arg("extra_radius") = 0.0)
+      .def("solve_ik", [](const RobotModel& r, const F64& target, const py::object& seed_q, std::uint64_t seed,
+                          int restarts) -> py::object {
+        const geometry::Pose t = pose_of(target, "solve_ik target");
+        const Eigen::VectorXd start = seed_q.is_none() ? r.rest() : configuration(r, seed_q.cast<F64>(), "solve_ik seed_q");
+        robot::IkOptions o;
+        o.seed = seed;
+        o.restarts = restarts;
+        std::optional<Eigen::VectorXd> q;
+        {
+          py::gil_scoped_release release;
+          q = robot::solve_ik(r, t, start, o);
+        }
+        if (!q) return py::none();
+        return py::cast(*q);
+      }, py::arg("target"), py::arg("seed_q") = py::none(), py::arg("seed") = 1, py::arg("restarts") = 30,
+         "q reaching the 4x4 tool pose `target` (in the arm base frame), or None");
+}

@@ -1,0 +1,459 @@
+// The robot's structure once read (finish: tree order, base, arm chain,
+// camera, reach tables) and its kinematics (Eigen). The URDF reader is
+// urdf_robot.cpp.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <functional>
+
+#include "objsearch/error.hpp"
+#include "objsearch/robot/robot_model.hpp"
+
+namespace objsearch::robot {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+bool contains_camera(const std::string& name) {
+  std::string lower = name;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  return lower.find("camera") != std::string::npos;
+}
+
+/// Radius of a ball about the link frame's origin holding the shape at
+/// `pose`: exact for boxes, cylinders, spheres and meshes (the farthest
+/// vertex bounds the farthest point of their convex hull).
+double shape_reach(const geometry::Shape& s, const Pose& pose) {
+  const Vec3 c = pose.translation();
+  switch (s.kind) {
+    case geometry::Shape::Kind::Sphere: return c.norm() + s.radius;
+    case geometry::Shape::Kind::Box: {
+      double r = 0.0;
+      for (int i = 0; i < 8; ++i) {
+        const Vec3 corner(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5);
+        r = std::max(r, (pose * corner.cwiseProduct(s.size)).norm());
+      }
+      return r;
+    }
+    case geometry::Shape::Kind::Cylinder: {
+      // The farthest point is on one end circle: centre e, axis a; the circle
+      // point farthest from the origin is e + radius * (unit part of e
+      // across a).
+      const Vec3 a = pose.linear().col(2);
+      double r = 0.0;
+      for (double h : {-0.5 * s.length, 0.5 * s.length}) {
+        const Vec3 e = c + h * a;
+        const double along = e.dot(a);
+        const double across = (e - along * a).norm();
+        r = std::max(r, std::hypot(along, across + s.radius));
+      }
+      return r;
+    }
+    case geometry::Shape::Kind::Mesh: {
+      double r = 0.0;
+      for (const Vec3& v : s.mesh.vertices) r = std::max(r, (pose * v).norm());
+      return r;
+    }
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+int RobotModel::link_index(const std::string& name) const {
+  for (size_t i = 0; i < links_.size(); ++i)
+    if (links_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int RobotModel::joint_index(const std::string& name) const {
+  for (size_t i = 0; i < joints_.size(); ++i)
+    if (joints_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::vector<std::string> RobotModel::link_names() const {
+  std::vector<std::string> out;
+  for (const RobotLink& l : links_) out.push_back(l.name);
+  return out;
+}
+
+std::vector<std::string> RobotModel::arm_joint_names() const {
+  std::vector<std::string> out;
+  for (int j : arm_joints_) out.push_back(joints_[j].name);
+  return out;
+}
+
+Eigen::VectorXd RobotModel::lower() const {
+  Eigen::VectorXd v(dof());
+  for (int i = 0; i < dof(); ++i) v[i] = joints_[arm_joints_[i]].lower;
+  return v;
+}
+
+Eigen::VectorXd RobotModel::upper() const {
+  Eigen::VectorXd v(dof());
+  for (int i = 0; i < dof(); ++i) v[i] = joints_[arm_joints_[i]].upper;
+  return v;
+}
+
+Eigen::VectorXd RobotModel::velocity_limits() const {
+  Eigen::VectorXd v(dof());
+  for (int i = 0; i < dof(); ++i) v[i] = joints_[arm_joints_[i]].velocity;
+  return v;
+}
+
+Eigen::VectorXd RobotModel::clamp(const Eigen::VectorXd& q) const {
+  if (q.size() != dof())
+    throw Error("robot '" + name_ + "': configuration has " + std::to_string(q.size()) + " values, the arm has " +
+                std::to_string(dof()) + " joints");
+  Eigen::VectorXd out = q;
+  for (int i = 0; i < dof(); ++i) {
+    const RobotJoint& j = joints_[arm_joints_[i]];
+    if (j.type == JointType::Continuous) out[i] = std::remainder(out[i], 2.0 * kPi);
+    out[i] = std::min(std::max(out[i], j.lower), j.upper);
+  }
+  return out;
+}
+
+void RobotModel::set_rest(const Eigen::VectorXd& q) {
+  if (q.size() != dof())
+    throw Error("robot '" + name_ + "': rest has " + std::to_string(q.size()) + " values, the arm has " +
+                std::to_string(dof()) + " joints");
+  for (int i = 0; i < dof(); ++i) {
+    const RobotJoint& j = joints_[arm_joints_[i]];
+    if (!(q[i] >= j.lower - 1e-12 && q[i] <= j.upper + 1e-12))
+      throw Error("robot '" + name_ + "': rest value " + std::to_string(q[i]) + " of joint '" + j.name +
+                  "' is outside its limits [" + std::to_string(j.lower) + ", " + std::to_string(j.upper) + "]");
+  }
+  rest_ = q;
+}
+
+// ---- structure --------------------------------------------------------------
+
+void RobotModel::finish(const RobotOptions& options, const std::string& source) {
+  const int nl = static_cast<int>(links_.size()), nj = static_cast<int>(joints_.size());
+  auto fail = [&](const std::string& what) { throw Error(source + ": " + what); };
+
+  // Root and tree order (joints parent before child).
+  root_link_ = -1;
+  for (int l = 0; l < nl; ++l)
+    if (links_[l].parent_joint < 0) {
+      if (root_link_ >= 0) fail("more than one root link ('" + links_[root_link_].name + "', '" + links_[l].name + "')");
+      root_link_ = l;
+    }
+  if (root_link_ < 0) fail("no root link");
+  std::vector<std::vector<int>> children(nl);
+  for (int j = 0; j < nj; ++j) children[joints_[j].parent_link].push_back(j);
+  order_.clear();
+  std::vector<int> frontier{root_link_};  // breadth first: parents before children
+  for (size_t next = 0; next < frontier.size(); ++next)
+    for (int j : children[frontier[next]]) {
+      order_.push_back(j);
+      frontier.push_back(joints_[j].child_link);
+    }
+  if (static_cast<int>(order_.size()) != nj) fail("the joints do not form one tree");
+
+  // Link balls.
+  for (RobotLink& link : links_) {
+    link.radius = 0.0;
+    for (size_t i = 0; i < link.shapes.size(); ++i)
+      link.radius = std::max(link.radius, shape_reach(link.shapes[i], link.shape_poses[i]));
+  }
+
+  // The base: the first planar or floating joint from the root, if any.
+  base_joint_ = -1;
+  for (int j : order_)
+    if (joints_[j].type == JointType::Planar || joints_[j].type == JointType::Floating) {
+      base_joint_ = j;
+      break;
+    }
+
+  auto find_link = [&](const std::string& name, const std::string& what) {
+    const int l = link_index(name);
+    if (l < 0) fail(what + " '" + name + "' is not a link of the URDF; its links: " + join(link_names()));
+    return l;
+  };
+  auto is_ancestor = [&](int above, int l) {
+    for (int cur = l;; cur = joints_[links_[cur].parent_joint].parent_link) {
+      if (cur == above) return true;
+      if (links_[cur].parent_joint < 0) return false;
+    }
+  };
+
+  if (!options.base_link.empty())
+    arm_base_link_ = find_link(options.base_link, "base link");
+  else
+    arm_base_link_ = base_joint_ >= 0 ? joints_[base_joint_].child_link : root_link_;
+  if (base_joint_ >= 0 && !is_ancestor(joints_[base_joint_].child_link, arm_base_link_))
+    fail("base link '" + links_[arm_base_link_].name + "' is above the base joint '" + joints_[base_joint_].name +
+         "'; pick a link at or below '" + links_[joints_[base_joint_].child_link].name + "'");
+
+  if (!options.tool_frame.empty()) {
+    tool_link_ = find_link(options.tool_frame, "tool frame");
+  } else {
+    std::vector<std::string> leaves;
+    for (int l = 0; l < nl; ++l)
+      if (children[l].empty() && is_ancestor(arm_base_link_, l)) leaves.push_back(links_[l].name);
+    if (leaves.size() != 1)
+      fail("no tool frame given and the links below '" + links_[arm_base_link_].name + "' end in " +
+           std::to_string(leaves.size()) + " leaves (" + join(leaves) + "): name one as the tool frame");
+    tool_link_ = link_index(leaves.front());
+  }
+  if (!is_ancestor(arm_base_link_, tool_link_))
+    fail("tool frame '" + links_[tool_link_].name + "' is not below the base link '" + links_[arm_base_link_].name + "'");
+
+  if (!options.camera_link.empty()) {
+    camera_link_ = find_link(options.camera_link, "camera link");
+  } else {
+    camera_link_ = -1;
+    int found = 0;
+    for (int l = 0; l < nl; ++l)
+      if (contains_camera(links_[l].name)) {
+        camera_link_ = l;
+        ++found;
+      }
+    if (found != 1) camera_link_ = -1;
+  }
+
+  // Mimic joints: resolve to their master (in chains too), reject cycles.
+  for (int j = 0; j < nj; ++j) {
+    int cur = j, steps = 0;
+    while (joints_[cur].mimic_joint >= 0) {
+      cur = joints_[cur].mimic_joint;
+      if (++steps > nj) fail("joint '" + joints_[j].name + "': mimic joints form a cycle");
+    }
+  }
+
+  // The arm chain: every joint from the arm base to the tool; its movable
+  // joints that mimic no other are the arm's degrees of freedom.
+  chain_.clear();
+  for (int l = tool_link_; l != arm_base_link_; l = joints_[links_[l].parent_joint].parent_link)
+    chain_.push_back(links_[l].parent_joint);
+  std::reverse(chain_.begin(), chain_.end());
+  for (int j : chain_)
+    if (joints_[j].type == JointType::Planar || joints_[j].type == JointType::Floating)
+      fail("joint '" + joints_[j].name + "' on the arm chain is " +
+           (joints_[j].type == JointType::Planar ? "planar" : "floating") + ": only the base may be");
+  arm_joints_.clear();
+  arm_index_.assign(nj, -1);
+  for (int j : chain_)
+    if (joints_[j].movable() && joints_[j].mimic_joint < 0) {
+      arm_index_[j] = static_cast<int>(arm_joints_.size());
+      arm_joints_.push_back(j);
+    }
+
+  // Joint values: arm joints from q; other movable joints at 0 clamped into
+  // their limits; mimic joints follow their master.
+  fixed_value_.assign(nj, 0.0);
+  for (int j = 0; j < nj; ++j) {
+    const RobotJoint& jt = joints_[j];
+    if (jt.movable() && jt.lower <= jt.upper) fixed_value_[j] = std::min(std::max(0.0, jt.lower), jt.upper);
+  }
+  driver_.assign(nj, -1);
+  drive_factor_.assign(nj, 0.0);
+  for (int j = 0; j < nj; ++j) {
+    double factor = 1.0;
+    int cur = j;
+    while (joints_[cur].mimic_joint >= 0) {
+      factor *= joints_[cur].mimic_multiplier;
+      cur = joints_[cur].mimic_joint;
+    }
+    if (arm_index_[cur] >= 0 && joints_[j].movable()) {
+      driver_[j] = arm_index_[cur];
+      drive_factor_[j] = factor;
+    }
+  }
+  // Mimic joints of a master no arm joint drives hold the mimicked value.
+  std::function<double(int)> held = [&](int j) -> double {
+    const RobotJoint& jt = joints_[j];
+    return jt.mimic_joint < 0 ? fixed_value_[j] : jt.mimic_multiplier * held(jt.mimic_joint) + jt.mimic_offset;
+  };
+  std::vector<double> held_values(nj);
+  for (int j = 0; j < nj; ++j) held_values[j] = held(j);
+  for (int j = 0; j < nj; ++j)
+    if (driver_[j] < 0) fixed_value_[j] = held_values[j];
+
+  // Arm links: links below a joint some arm joint drives.
+  arm_links_.clear();
+  for (int l = 0; l < nl; ++l) {
+    bool moved = false;
+    for (int cur = l; links_[cur].parent_joint >= 0 && !moved; cur = joints_[links_[cur].parent_joint].parent_link)
+      moved = driver_[links_[cur].parent_joint] >= 0;
+    if (moved) arm_links_.push_back(l);
+  }
+
+  // Reach tables. For a driven joint d and a link l below it, the distance
+  // from d's origin (on its axis) to any point of l is at most the sum of
+  // the joint-origin translations from d's child down to l, plus the travel
+  // of prismatic joints on the way, plus l's ball.
+  auto travel = [&](int k) {
+    const RobotJoint& jt = joints_[k];
+    if (jt.type != JointType::Prismatic) return 0.0;
+    if (driver_[k] < 0) return std::abs(fixed_value_[k]);
+    const RobotJoint& master = joints_[arm_joints_[driver_[k]]];
+    double lo = master.lower, hi = master.upper;
+    if (jt.mimic_joint >= 0) {
+      // An affine function of the master: extreme at the ends of its range.
+      Eigen::VectorXd q_lo = Eigen::VectorXd::Zero(dof()), q_hi = q_lo;
+      q_lo[driver_[k]] = lo;
+      q_hi[driver_[k]] = hi;
+      return std::max(std::abs(joint_value(k, q_lo)), std::abs(joint_value(k, q_hi)));
+    }
+    return std::max(std::abs(lo), std::abs(hi));
+  };
+  chain_reach_.assign(dof(), std::vector<double>(nl, 0.0));
+  ball_weight_.assign(dof(), std::vector<double>(nl, 0.0));
+  slide_weight_.assign(dof(), std::vector<double>(nl, 0.0));
+  for (int l : arm_links_) {
+    // Walk up from l: `lever` is the chain length from the current joint's
+    // child down to l.
+    double lever = 0.0;
+    for (int cur = l; links_[cur].parent_joint >= 0;) {
+      const int k = links_[cur].parent_joint;
+      const int a = driver_[k];
+      if (a >= 0) {
+        const double f = std::abs(drive_factor_[k]);
+        if (joints_[k].type == JointType::Prismatic) {
+          slide_weight_[a][l] += f;
+        } else {
+          chain_reach_[a][l] += f * lever;
+          ball_weight_[a][l] += f;
+        }
+      }
+      lever += joints_[k].origin.translation().norm() + travel(k);
+      cur = joints_[k].parent_link;
+    }
+  }
+
+  rest_ = clamp(Eigen::VectorXd::Zero(dof()));
+}
+
+// ---- kinematics ---------------------------------------------------------------
+
+double RobotModel::joint_value(int joint, const Eigen::VectorXd& q) const {
+  const RobotJoint& j = joints_[joint];
+  if (arm_index_[joint] >= 0) return q[arm_index_[joint]];
+  if (j.mimic_joint >= 0 && driver_[joint] >= 0)
+    return j.mimic_multiplier * joint_value(j.mimic_joint, q) + j.mimic_offset;
+  return fixed_value_[joint];
+}
+
+Pose RobotModel::joint_motion(int joint, double value) const {
+  const RobotJoint& j = joints_[joint];
+  Pose m = Pose::Identity();
+  switch (j.type) {
+    case JointType::Revolute:
+    case JointType::Continuous: m.linear() = Eigen::AngleAxisd(value, j.axis).toRotationMatrix(); break;
+    case JointType::Prismatic: m.translation() = value * j.axis; break;
+    default: break;  // fixed; planar and floating off the base stay at identity
+  }
+  return m;
+}
+
+Pose RobotModel::base_motion(const Eigen::Vector3d& base) const {
+  Pose planar = Pose::Identity();
+  planar.translation() = Vec3(base[0], base[1], 0.0);
+  planar.linear() = Eigen::AngleAxisd(base[2], Vec3::UnitZ()).toRotationMatrix();
+  if (base_joint_ < 0 || joints_[base_joint_].type == JointType::Floating) return planar;
+  // A planar joint moves in the plane normal to its axis: the same motion
+  // in a frame whose z is the axis.
+  Pose frame = Pose::Identity();
+  frame.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), joints_[base_joint_].axis).toRotationMatrix();
+  return frame * planar * frame.inverse();
+}
+
+void RobotModel::link_poses(const Eigen::Vector3d& base, const Eigen::VectorXd& q, std::vector<Pose>& out) const {
+  if (q.size() != dof())
+    throw Error("robot '" + name_ + "': configuration has " + std::to_string(q.size()) + " values, the arm has " +
+                std::to_string(dof()) + " joints");
+  out.resize(links_.size());
+  out[root_link_] = base_joint_ >= 0 ? Pose::Identity() : base_motion(base);
+  for (int j : order_) {
+    const RobotJoint& jt = joints_[j];
+    const Pose motion = j == base_joint_ ? base_motion(base) : joint_motion(j, joint_value(j, q));
+    out[jt.child_link] = out[jt.parent_link] * jt.origin * motion;
+  }
+}
+
+Pose RobotModel::arm_base_pose(const Eigen::Vector3d& base) const {
+  // Walk up from the arm base link; no arm joint lies on this path.
+  Pose above_base = Pose::Identity();
+  int l = arm_base_link_;
+  Pose p = Pose::Identity();
+  while (links_[l].parent_joint >= 0) {
+    const int j = links_[l].parent_joint;
+    const Pose motion = j == base_joint_ ? base_motion(base) : joint_motion(j, fixed_value_[j]);
+    p = joints_[j].origin * motion * p;
+    l = joints_[j].parent_link;
+  }
+  if (base_joint_ < 0) above_base = base_motion(base);
+  return above_base * p;
+}
+
+Pose RobotModel::arm_fk(const Eigen::VectorXd& q) const {
+  if (q.size() != dof())
+    throw Error("robot '" + name_ + "': configuration has " + std::to_string(q.size()) + " values, the arm has " +
+                std::to_string(dof()) + " joints");
+  Pose t = Pose::Identity();
+  for (int j : chain_) t = t * joints_[j].origin * joint_motion(j, joint_value(j, q));
+  return t;
+}
+
+Pose RobotModel::tool_pose(const Eigen::Vector3d& base, const Eigen::VectorXd& q) const {
+  return arm_base_pose(base) * arm_fk(q);
+}
+
+Eigen::Matrix<double, 6, Eigen::Dynamic> RobotModel::arm_jacobian(const Eigen::VectorXd& q) const {
+  if (q.size() != dof())
+    throw Error("robot '" + name_ + "': configuration has " + std::to_string(q.size()) + " values, the arm has " +
+                std::to_string(dof()) + " joints");
+  struct Axis {
+    int column;
+    double factor;
+    bool prismatic;
+    Vec3 axis, origin;
+  };
+  std::vector<Axis> axes;
+  axes.reserve(chain_.size());
+  Pose t = Pose::Identity();
+  for (int j : chain_) {
+    t = t * joints_[j].origin;
+    if (driver_[j] >= 0)
+      axes.push_back({driver_[j], drive_factor_[j], joints_[j].type == JointType::Prismatic,
+                      t.linear() * joints_[j].axis, t.translation()});
+    t = t * joint_motion(j, joint_value(j, q));
+  }
+  const Vec3 tip = t.translation();
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jac = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, dof());
+  for (const Axis& a : axes) {
+    if (a.prismatic) {
+      jac.col(a.column).head<3>() += a.factor * a.axis;
+    } else {
+      jac.col(a.column).head<3>() += a.factor * a.axis.cross(tip - a.origin);
+      jac.col(a.column).tail<3>() += a.factor * a.axis;
+    }
+  }
+  return jac;
+}
+
+double RobotModel::displacement_bound(int link, const Eigen::VectorXd& dq, double extra_radius) const {
+  if (link < 0 || link >= static_cast<int>(links_.size()))
+    throw Error("robot '" + name_ + "': displacement_bound: no link " + std::to_string(link));
+  if (dq.size() != dof())
+    throw Error("robot '" + name_ + "': displacement_bound: dq has " + std::to_string(dq.size()) +
+                " values, the arm has " + std::to_string(dof()) + " joints");
+  const double ball = links_[link].radius + extra_radius;
+  double bound = 0.0;
+  for (int a = 0; a < dof(); ++a)
+    bound += std::abs(dq[a]) * (chain_reach_[a][link] + ball_weight_[a][link] * ball + slide_weight_[a][link]);
+  return bound;
+}
+
+}  // namespace objsearch::robot

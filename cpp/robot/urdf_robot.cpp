@@ -1,0 +1,148 @@
+// RobotModel from URDF (urdfdom): links with their collision geometry (the
+// same reading as static furniture: urdf_common.hpp), joints with limits
+// and mimic, then RobotModel::finish for the structure.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <urdf_parser/urdf_parser.h>
+
+#include "../geometry/urdf_common.hpp"
+#include "objsearch/error.hpp"
+#include "objsearch/robot/robot_model.hpp"
+
+namespace objsearch::robot {
+
+namespace detail {
+extern const char* const default_robot_urdf;  // generated from data/robots/objsearch_mm.urdf
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+using geometry::urdf_detail::to_pose;
+
+constexpr double kPi = 3.14159265358979323846;
+
+JointType joint_type(const urdf::Joint& j, const std::string& source) {
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE: return JointType::Revolute;
+    case urdf::Joint::CONTINUOUS: return JointType::Continuous;
+    case urdf::Joint::PRISMATIC: return JointType::Prismatic;
+    case urdf::Joint::FLOATING: return JointType::Floating;
+    case urdf::Joint::PLANAR: return JointType::Planar;
+    case urdf::Joint::FIXED: return JointType::Fixed;
+    default: break;
+  }
+  throw Error(source + ": joint '" + j.name + "' has an unknown type");
+}
+
+}  // namespace
+
+RobotModel RobotModel::from_string(const std::string& urdf_xml, const std::string& base_dir,
+                                   const RobotOptions& options, const std::string& source) {
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
+  if (!model || !model->getRoot())
+    throw Error(source + ": urdfdom could not parse the URDF (its reason is printed above)");
+
+  RobotModel robot;
+  robot.name_ = model->getName();
+  // Links depth first from the root, so that names come in tree order.
+  std::map<std::string, int> link_of;
+  std::vector<urdf::LinkConstSharedPtr> stack{model->getRoot()};
+  std::vector<urdf::LinkConstSharedPtr> urdf_links;
+  while (!stack.empty()) {
+    urdf::LinkConstSharedPtr link = stack.back();
+    stack.pop_back();
+    link_of[link->name] = static_cast<int>(urdf_links.size());
+    urdf_links.push_back(link);
+    for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it) stack.push_back(*it);
+  }
+  const std::string dir = base_dir.empty() ? std::string(".") : base_dir;
+  for (const auto& ul : urdf_links) {
+    RobotLink link;
+    link.name = ul->name;
+    for (const auto& element : geometry::urdf_detail::collision_geometry(*ul)) {
+      if (!options.load_meshes && element.geometry->type == urdf::Geometry::MESH) continue;
+      link.shapes.push_back(geometry::urdf_detail::to_shape(*element.geometry, source, ul->name, dir, options.search_paths));
+      link.shape_poses.push_back(to_pose(element.origin));
+    }
+    robot.links_.push_back(std::move(link));
+  }
+
+  // Joints in the order of their child links (so parents come first).
+  std::map<std::string, int> joint_of;
+  std::vector<urdf::JointConstSharedPtr> urdf_joints;
+  for (const auto& ul : urdf_links) {
+    if (!ul->parent_joint) continue;
+    const urdf::Joint& uj = *ul->parent_joint;
+    RobotJoint joint;
+    joint.name = uj.name;
+    joint.type = joint_type(uj, source);
+    joint.parent_link = link_of.at(uj.parent_link_name);
+    joint.child_link = link_of.at(uj.child_link_name);
+    joint.origin = to_pose(uj.parent_to_joint_origin_transform);
+    const Vec3 axis(uj.axis.x, uj.axis.y, uj.axis.z);
+    if (joint.type != JointType::Fixed && joint.type != JointType::Floating) {
+      if (!(axis.norm() > 1e-9)) throw Error(source + ": joint '" + uj.name + "' has a zero axis");
+      joint.axis = axis.normalized();
+    }
+    if (joint.type == JointType::Continuous) {
+      joint.lower = -kPi;
+      joint.upper = kPi;
+    } else if (uj.limits && (joint.type == JointType::Revolute || joint.type == JointType::Prismatic)) {
+      joint.lower = uj.limits->lower;
+      joint.upper = uj.limits->upper;
+      if (joint.lower > joint.upper)
+        throw Error(source + ": joint '" + uj.name + "': lower limit " + std::to_string(joint.lower) +
+                    " above upper limit " + std::to_string(joint.upper));
+    }
+    if (uj.limits) joint.velocity = uj.limits->velocity;
+    robot.links_[joint.child_link].parent_joint = static_cast<int>(robot.joints_.size());
+    joint_of[uj.name] = static_cast<int>(robot.joints_.size());
+    robot.joints_.push_back(joint);
+    urdf_joints.push_back(ul->parent_joint);
+  }
+  for (size_t j = 0; j < urdf_joints.size(); ++j) {
+    const auto& mimic = urdf_joints[j]->mimic;
+    if (!mimic) continue;
+    auto it = joint_of.find(mimic->joint_name);
+    if (it == joint_of.end())
+      throw Error(source + ": joint '" + urdf_joints[j]->name + "' mimics unknown joint '" + mimic->joint_name + "'");
+    robot.joints_[j].mimic_joint = it->second;
+    robot.joints_[j].mimic_multiplier = mimic->multiplier;
+    robot.joints_[j].mimic_offset = mimic->offset;
+  }
+
+  robot.finish(options, source);
+  return robot;
+}
+
+RobotModel RobotModel::load(const std::string& urdf_path, const RobotOptions& options) {
+  std::ifstream in(urdf_path);
+  if (!in) throw Error(urdf_path + ": URDF file not found or not readable");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string dir = fs::path(urdf_path).parent_path().string();
+  return from_string(text.str(), dir.empty() ? "." : dir, options, urdf_path);
+}
+
+RobotModel RobotModel::default_robot() {
+  RobotOptions options;
+  options.base_link = "arm_base_link";
+  options.tool_frame = "tool";
+  options.camera_link = "head_camera";
+  RobotModel robot = from_string(detail::default_robot_urdf, "", options, "objsearch_mm.urdf (built in)");
+  // Tucked (data/robots/objsearch_mm.urdf): upper arm down, forearm folded
+  // up and forward, gripper up beside the shoulder; clear of the base and
+  // mast, inside the footprint radius.
+  const double deg = kPi / 180.0;
+  Eigen::VectorXd rest(6);
+  rest << 0.0, 90.0 * deg, -155.0 * deg, -25.0 * deg, 0.0, 0.0;
+  robot.set_rest(rest);
+  return robot;
+}
+
+}  // namespace objsearch::robot

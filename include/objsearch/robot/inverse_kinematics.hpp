@@ -1,0 +1,26 @@
+#pragma once
+// Inverse kinematics of the arm chain: damped least squares from a seed,
+// then seeded random restarts inside the joint limits. Deterministic for a
+// seed.
+#include <cstdint>
+#include <optional>
+
+#include "objsearch/robot/robot_model.hpp"
+
+namespace objsearch::robot {
+
+struct IkOptions {
+  int restarts = 30;                  ///< random seeds tried after the given one
+  int iterations = 150;               ///< per attempt
+  double position_tolerance = 1e-4;   ///< m
+  double orientation_tolerance = 1e-3;  ///< rad
+  double damping = 0.05;
+  std::uint64_t seed = 1;
+};
+
+/// A configuration within the limits whose tool pose (in the arm base link
+/// frame) matches `target`, or nothing.
+std::optional<Eigen::VectorXd> solve_ik(const RobotModel& robot, const Pose& target_in_arm_base,
+                                        const Eigen::VectorXd& seed_q, const IkOptions& options = {});
+
+}  // namespace objsearch::robot

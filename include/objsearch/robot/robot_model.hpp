@@ -1,0 +1,158 @@
+#pragma once
+// A robot read from URDF (urdfdom): its links with collision geometry, its
+// joints with limits, a mobile base (the URDF's planar joint, or a virtual
+// SE(2) base under the root link when it has none), the arm chain from a
+// named base link to a named tool frame, and the camera link. Forward
+// kinematics with Eigen. No urdfdom type appears here.
+//
+// Frames: the base configuration is (x, y, yaw) of the robot's root on the
+// floor; arm configurations q are the movable joints of the arm chain, in
+// chain order (root to tool). Joints off the chain stay at 0 (clamped into
+// their limits).
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "objsearch/geometry/shape.hpp"
+
+namespace objsearch::robot {
+
+using geometry::Pose;
+using geometry::Vec3;
+
+enum class JointType { Fixed, Revolute, Continuous, Prismatic, Planar, Floating };
+
+struct RobotJoint {
+  std::string name;
+  JointType type = JointType::Fixed;
+  int parent_link = -1;
+  int child_link = -1;
+  Pose origin = Pose::Identity();  ///< child joint frame in the parent link frame
+  Vec3 axis = Vec3::UnitZ();        ///< unit, in the joint frame
+  double lower = 0.0, upper = 0.0;  ///< radians or metres (continuous: -pi..pi)
+  double velocity = 0.0;            ///< URDF velocity limit (0: none given)
+  /// Mimic: value = mimic_multiplier * value(mimic_joint) + mimic_offset.
+  int mimic_joint = -1;
+  double mimic_multiplier = 1.0, mimic_offset = 0.0;
+  bool movable() const { return type == JointType::Revolute || type == JointType::Continuous || type == JointType::Prismatic; }
+};
+
+struct RobotLink {
+  std::string name;
+  int parent_joint = -1;  ///< -1: the root link
+  std::vector<geometry::Shape> shapes;  ///< collision geometry
+  std::vector<Pose> shape_poses;        ///< in the link frame
+  /// Radius of a ball about the link frame's origin holding all its shapes
+  /// (0 without geometry).
+  double radius = 0.0;
+};
+
+struct RobotOptions {
+  std::string base_link;    ///< root of the arm chain; "" : the root link (or the planar joint's child)
+  std::string tool_frame;   ///< end of the arm chain; required unless the URDF has one leaf chain
+  std::string camera_link;  ///< "" : none, or a link whose name contains "camera" if exactly one does
+  /// Folders that package://NAME/... URIs are resolved against (as NAME/...),
+  /// after the URDF's own folder for relative URIs.
+  std::vector<std::string> search_paths;
+  bool load_meshes = true;  ///< false: skip mesh geometry (kinematics only)
+};
+
+class RobotModel {
+ public:
+  /// Reads a URDF file; throws objsearch::Error naming the file and what is
+  /// wrong (unknown link, missing mesh with every path tried, ...).
+  static RobotModel load(const std::string& urdf_path, const RobotOptions& options = {});
+  /// From URDF text; `base_dir` resolves relative mesh URIs.
+  static RobotModel from_string(const std::string& urdf_xml, const std::string& base_dir,
+                                const RobotOptions& options = {}, const std::string& source = "<string>");
+  /// Our default mobile manipulator (data/robots/objsearch_mm.urdf, built in).
+  static RobotModel default_robot();
+
+  const std::string& name() const { return name_; }
+  const std::vector<RobotLink>& links() const { return links_; }
+  const std::vector<RobotJoint>& joints() const { return joints_; }
+  int link_index(const std::string& name) const;  ///< -1 when absent
+  int joint_index(const std::string& name) const;  ///< -1 when absent
+  std::vector<std::string> link_names() const;
+  std::vector<std::string> arm_joint_names() const;
+
+  /// True when the URDF has a planar (or floating) joint for the base; else
+  /// the base is virtual. Either way base configurations are (x, y, yaw).
+  bool has_base_joint() const { return base_joint_ >= 0; }
+  int root_link() const { return root_link_; }
+  int arm_base_link() const { return arm_base_link_; }
+  int tool_link() const { return tool_link_; }
+  int camera_link() const { return camera_link_; }  ///< -1: none
+
+  /// Movable joints of the arm chain (indices into joints()), root to tool.
+  const std::vector<int>& arm_joints() const { return arm_joints_; }
+  int dof() const { return static_cast<int>(arm_joints_.size()); }
+  Eigen::VectorXd lower() const;
+  Eigen::VectorXd upper() const;
+  /// URDF velocity limits of the arm joints (0 where none was given).
+  Eigen::VectorXd velocity_limits() const;
+  /// q clamped into the limits (continuous joints wrapped into -pi..pi).
+  Eigen::VectorXd clamp(const Eigen::VectorXd& q) const;
+  /// Rest configuration of the arm (default: 0 clamped into the limits).
+  const Eigen::VectorXd& rest() const { return rest_; }
+  void set_rest(const Eigen::VectorXd& q);
+  /// Links whose pose depends on the arm joints (descendants of the first
+  /// arm joint): the ones a pick motion moves.
+  const std::vector<int>& arm_links() const { return arm_links_; }
+
+  // ---- kinematics --------------------------------------------------------
+  /// World pose of every link, base at (x, y, yaw), arm at q.
+  void link_poses(const Eigen::Vector3d& base, const Eigen::VectorXd& q, std::vector<Pose>& out) const;
+  /// World pose of the arm base link (independent of q).
+  Pose arm_base_pose(const Eigen::Vector3d& base) const;
+  /// Tool frame in the arm base link frame.
+  Pose arm_fk(const Eigen::VectorXd& q) const;
+  /// World pose of the tool frame: arm_base_pose(base) * arm_fk(q).
+  Pose tool_pose(const Eigen::Vector3d& base, const Eigen::VectorXd& q) const;
+  /// Geometric Jacobian of the tool (rows: linear then angular velocity, in
+  /// the arm base link frame) at q.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> arm_jacobian(const Eigen::VectorXd& q) const;
+
+  /// A bound on how far any point of `link` (its collision geometry) moves
+  /// when the arm goes linearly in joint space from q to q + dq:
+  /// sum over arm joints j of |dq_j| * r(j, link), with r the largest
+  /// distance from joint j's axis to the link's geometry over every
+  /// configuration (revolute), or 1 (prismatic). `extra_radius` widens the
+  /// link's ball (a carried object).
+  /// r(j, link) = (sum of the lengths of the joint-origin translations from
+  /// joint j down to the link's frame, plus the travel of prismatic joints
+  /// on the way) + link radius + extra_radius: the triangle inequality along
+  /// the chain. Mimic joints driven by j add their own term times
+  /// |multiplier|. 0 for links that no arm joint moves.
+  double displacement_bound(int link, const Eigen::VectorXd& dq, double extra_radius = 0.0) const;
+
+ private:
+  /// Built from links_/joints_ (filled by the URDF reader): the tree order,
+  /// base joint, arm chain, camera, rest and the reach tables. Throws Error
+  /// prefixed with `source`.
+  void finish(const RobotOptions& options, const std::string& source);
+  std::string name_;
+  std::vector<RobotLink> links_;
+  std::vector<RobotJoint> joints_;
+  int root_link_ = -1, arm_base_link_ = -1, tool_link_ = -1, camera_link_ = -1, base_joint_ = -1;
+  std::vector<int> arm_joints_;
+  std::vector<int> arm_links_;
+  Eigen::VectorXd rest_;
+  // Implementation may add members (topological order, chain radii, ...).
+  std::vector<int> order_;                      ///< joints parent before child
+  std::vector<std::vector<double>> chain_reach_;  ///< [arm joint][link]: r without the link ball
+  /// [arm joint][link]: weight of the link ball (sum of |multiplier| of the
+  /// revolute joints it drives that move the link) and of prismatic travel.
+  std::vector<std::vector<double>> ball_weight_, slide_weight_;
+  std::vector<int> chain_;        ///< every joint from the arm base link to the tool link, in order
+  std::vector<int> arm_index_;    ///< [joint]: its index in q, or -1
+  std::vector<int> driver_;       ///< [joint]: the index in q that drives it (itself or through mimic), or -1
+  std::vector<double> drive_factor_;  ///< [joint]: d value / d q[driver_]
+  std::vector<double> fixed_value_;   ///< [joint]: its value when no arm joint drives it
+  double joint_value(int joint, const Eigen::VectorXd& q) const;
+  Pose joint_motion(int joint, double value) const;
+  Pose base_motion(const Eigen::Vector3d& base) const;  ///< the root's world pose, or the base joint's motion
+};
+
+}  // namespace objsearch::robot

@@ -1,0 +1,512 @@
+// The robot model: the default robot's structure, forward kinematics against
+// poses composed by hand from the URDF's numbers, the Jacobian against
+// finite differences, IK round trips, the displacement bound against
+// sampled motions, special URDFs (planar base, prismatic, mimic, meshes) and
+// the errors.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <set>
+
+#include "objsearch/error.hpp"
+#include "objsearch/geometry/collision.hpp"
+#include "objsearch/robot/inverse_kinematics.hpp"
+#include "objsearch/robot/robot_model.hpp"
+
+using namespace objsearch;
+using namespace objsearch::robot;
+using geometry::Pose;
+using geometry::Vec3;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+Eigen::VectorXd vec(std::initializer_list<double> v) {
+  Eigen::VectorXd out(static_cast<int>(v.size()));
+  int i = 0;
+  for (double x : v) out[i++] = x;
+  return out;
+}
+
+Pose pose_from(const Eigen::Matrix<double, 3, 4>& m) {
+  Pose p = Pose::Identity();
+  p.linear() = m.leftCols<3>();
+  p.translation() = m.col(3);
+  return p;
+}
+
+void check_pose(const Pose& actual, const Pose& expected, double tol = 1e-6) {
+  INFO("actual\n" << actual.matrix() << "\nexpected\n" << expected.matrix());
+  CHECK((actual.matrix() - expected.matrix()).cwiseAbs().maxCoeff() < tol);
+}
+
+Eigen::VectorXd random_q(const RobotModel& r, std::mt19937_64& rng) {
+  Eigen::VectorXd q(r.dof());
+  for (int i = 0; i < r.dof(); ++i) q[i] = std::uniform_real_distribution<double>(r.lower()[i], r.upper()[i])(rng);
+  return q;
+}
+
+/// Points of a link's geometry in its frame (the tessellation's vertices, on
+/// the true surfaces).
+std::vector<Vec3> link_points(const RobotLink& link) {
+  std::vector<Vec3> pts;
+  for (size_t i = 0; i < link.shapes.size(); ++i)
+    for (const Vec3& v : link.shapes[i].triangles().vertices) pts.push_back(link.shape_poses[i] * v);
+  return pts;
+}
+
+/// Largest path length of any sampled point of any arm link over the
+/// linear motion q -> q + dq, minus the bound: must be <= 0. `extra` puts
+/// a point that far from the link frame origin (a carried object).
+double worst_bound_excess(const RobotModel& r, const Eigen::VectorXd& q, const Eigen::VectorXd& dq, double extra) {
+  const int steps = 200;
+  const Vec3 base(0.3, -0.2, 0.7);
+  double worst = -1e9;
+  std::vector<Pose> prev, cur;
+  r.link_poses(base, q, prev);
+  std::vector<std::vector<Vec3>> points(r.links().size());
+  for (int l : r.arm_links()) {
+    points[l] = link_points(r.links()[l]);
+    if (extra > 0) {
+      points[l].push_back(Vec3(extra, 0, 0));
+      points[l].push_back(Vec3(0, -extra, 0));
+      points[l].push_back(Vec3(0, 0, extra));
+    }
+  }
+  std::vector<std::vector<double>> travelled(r.links().size());
+  for (int l : r.arm_links()) travelled[l].assign(points[l].size(), 0.0);
+  for (int s = 1; s <= steps; ++s) {
+    r.link_poses(base, q + dq * (double(s) / steps), cur);
+    for (int l : r.arm_links())
+      for (size_t i = 0; i < points[l].size(); ++i)
+        travelled[l][i] += (cur[l] * points[l][i] - prev[l] * points[l][i]).norm();
+    prev.swap(cur);
+  }
+  for (int l : r.arm_links()) {
+    const double bound = r.displacement_bound(l, dq, extra);
+    for (double t : travelled[l]) worst = std::max(worst, t - bound);
+  }
+  return worst;
+}
+
+std::string temp_file(const std::string& name, const std::string& text) {
+  const std::string path = std::string("/tmp/objsearch_test_robot_") + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// A planar base, a prismatic lift, a revolute arm joint and a mimic finger.
+const char* kPlanarPrismatic = R"(<?xml version="1.0"?>
+<robot name="lift_bot">
+  <link name="world"/>
+  <joint name="base_planar" type="planar">
+    <parent link="world"/><child link="base"/>
+    <origin xyz="0 0 0.1"/><axis xyz="0 0 1"/>
+  </joint>
+  <link name="base"><collision><geometry><box size="0.4 0.4 0.2"/></geometry></collision></link>
+  <joint name="lift" type="prismatic">
+    <parent link="base"/><child link="carriage"/>
+    <origin xyz="0.1 0 0.2"/><axis xyz="0 0 1"/>
+    <limit lower="0" upper="0.5" effort="10" velocity="0.2"/>
+  </joint>
+  <link name="carriage"><collision><origin xyz="0 0 0.05"/><geometry><sphere radius="0.05"/></geometry></collision></link>
+  <joint name="swing" type="revolute">
+    <parent link="carriage"/><child link="arm"/>
+    <origin xyz="0 0 0.1"/><axis xyz="0 1 0"/>
+    <limit lower="-1.5" upper="1.5" effort="10" velocity="1"/>
+  </joint>
+  <link name="arm"><collision><origin xyz="0.2 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.03" length="0.4"/></geometry></collision></link>
+  <joint name="finger_a" type="revolute">
+    <parent link="arm"/><child link="finger_a_link"/>
+    <origin xyz="0.4 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+  <link name="finger_a_link"><collision><origin xyz="0.05 0 0"/><geometry><box size="0.1 0.01 0.01"/></geometry></collision></link>
+  <joint name="finger_b" type="revolute">
+    <parent link="arm"/><child link="finger_b_link"/>
+    <origin xyz="0.4 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+    <mimic joint="swing" multiplier="-2" offset="0.1"/>
+  </joint>
+  <link name="finger_b_link"><collision><origin xyz="0.05 0 0"/><geometry><box size="0.1 0.01 0.01"/></geometry></collision></link>
+  <joint name="tip_joint" type="fixed">
+    <parent link="finger_a_link"/><child link="tip"/><origin xyz="0.1 0 0"/>
+  </joint>
+  <link name="tip"/>
+</robot>)";
+
+}  // namespace
+
+TEST_CASE("the default robot has the documented structure", "[robot]") {
+  const RobotModel r = RobotModel::default_robot();
+  CHECK(r.name() == "objsearch_mm");
+  REQUIRE(r.dof() == 6);
+  CHECK(r.arm_joint_names() == std::vector<std::string>{"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                                        "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"});
+  CHECK_FALSE(r.has_base_joint());
+  CHECK(r.links()[r.root_link()].name == "base_footprint");
+  CHECK(r.links()[r.arm_base_link()].name == "arm_base_link");
+  CHECK(r.links()[r.tool_link()].name == "tool");
+  REQUIRE(r.camera_link() >= 0);
+  CHECK(r.links()[r.camera_link()].name == "head_camera");
+  CHECK(r.lower()[0] == Approx(-170 * kDeg).epsilon(1e-6));
+  CHECK(r.upper()[2] == Approx(160 * kDeg).epsilon(1e-6));
+  CHECK(r.velocity_limits()[0] == 2.0);
+  CHECK(r.velocity_limits()[5] == 3.0);
+  // The arm links: everything below the shoulder pan joint.
+  std::set<std::string> arm;
+  for (int l : r.arm_links()) arm.insert(r.links()[l].name);
+  CHECK(arm == std::set<std::string>{"shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link",
+                                     "wrist_2_link", "wrist_3_link", "tool"});
+  // The base cylinder: radius 0.25 m, 2 cm above the floor, 0.35 m tall.
+  const RobotLink& base = r.links()[r.link_index("base_link")];
+  REQUIRE(base.shapes.size() == 1);
+  CHECK(base.shapes[0].kind == geometry::Shape::Kind::Cylinder);
+  CHECK(base.shapes[0].radius == 0.25);
+  // Ball about the frame: the farthest rim point at z = 0.35.
+  CHECK(base.radius == Approx(std::hypot(0.25, 0.35)));
+  // The gripper: two fingers open 0.12 m.
+  const RobotLink& hand = r.links()[r.link_index("wrist_3_link")];
+  REQUIRE(hand.shapes.size() == 4);
+  CHECK(hand.shape_poses[2].translation().y() - 0.5 * hand.shapes[2].size.y() ==
+        Approx(0.06));
+  CHECK(hand.shape_poses[3].translation().y() + 0.5 * hand.shapes[3].size.y() == Approx(-0.06));
+}
+
+TEST_CASE("default robot forward kinematics matches poses composed by hand", "[robot]") {
+  const RobotModel r = RobotModel::default_robot();
+  // Chain (URDF): pan T(0,0,.10)Rz, lift T(0,.14,0)Ry, elbow T(.50,-.14,0)Ry,
+  // wrist_1 T(.42,0,0)Ry, wrist_2 T(.07,0,0)Rz, wrist_3 T(.05,0,0)Rx,
+  // tool T(.08,0,0)Ry(pi/2). Ry(pi/2) = [0 0 1; 0 1 0; -1 0 0].
+  Eigen::Matrix<double, 3, 4> m;
+  // q = 0: stretched along x; the lateral offsets cancel.
+  m << 0, 0, 1, 1.12,  //
+      0, 1, 0, 0,      //
+      -1, 0, 0, 0.10;
+  check_pose(r.arm_fk(vec({0, 0, 0, 0, 0, 0})), pose_from(m));
+  // Pan 90 deg: everything turned onto +y; R = Rz(90) Ry(90).
+  m << 0, -1, 0, 0,  //
+      0, 0, 1, 1.12,  //
+      -1, 0, 0, 0.10;
+  check_pose(r.arm_fk(vec({kPi / 2, 0, 0, 0, 0, 0})), pose_from(m));
+  // Lift 90 (upper arm down to z = 0.10 - 0.50), elbow -90 (forearm back to
+  // +x): tool at x = 0.42 + 0.07 + 0.05 + 0.08.
+  m << 0, 0, 1, 0.62,  //
+      0, 1, 0, 0,      //
+      -1, 0, 0, -0.40;
+  check_pose(r.arm_fk(vec({0, kPi / 2, -kPi / 2, 0, 0, 0})), pose_from(m));
+  // Wrist_2 90: the hand turns to +y from wrist_2 at x = 0.99; wrist_3 90
+  // rolls it: R = Rz(90) Rx(90) Ry(90).
+  m << -1, 0, 0, 0.99,  //
+      0, 0, 1, 0.13,    //
+      0, 1, 0, 0.10;
+  check_pose(r.arm_fk(vec({0, 0, 0, 0, kPi / 2, kPi / 2})), pose_from(m));
+
+  // In the world with the base at (1, 2, 90 deg): the arm base is 0.90 m up.
+  const Eigen::Vector3d base(1.0, 2.0, kPi / 2);
+  m << 0, -1, 0, 1,  //
+      1, 0, 0, 2,    //
+      0, 0, 1, 0.90;
+  check_pose(r.arm_base_pose(base), pose_from(m));
+  m << 0, -1, 0, 1,  //
+      0, 0, 1, 3.12,  //
+      -1, 0, 0, 1.0;
+  check_pose(r.tool_pose(base, vec({0, 0, 0, 0, 0, 0})), pose_from(m));
+  std::vector<Pose> poses;
+  r.link_poses(base, vec({0, 0, 0, 0, 0, 0}), poses);
+  check_pose(poses[r.tool_link()], pose_from(m));
+  // The camera: (-0.055, 0, 1.20) in the base frame, looking along its +x.
+  m << 0, -1, 0, 1,  //
+      1, 0, 0, 2 - 0.055,  //
+      0, 0, 1, 1.20;
+  check_pose(poses[r.camera_link()], pose_from(m));
+}
+
+TEST_CASE("the Jacobian matches finite differences of forward kinematics", "[robot]") {
+  const RobotModel r = RobotModel::default_robot();
+  std::mt19937_64 rng(7);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = random_q(r, rng);
+    const auto jac = r.arm_jacobian(q);
+    const Pose p0 = r.arm_fk(q);
+    for (int i = 0; i < r.dof(); ++i) {
+      Eigen::VectorXd qh = q;
+      qh[i] += h;
+      const Pose p1 = r.arm_fk(qh);
+      const Vec3 v = (p1.translation() - p0.translation()) / h;
+      const Eigen::AngleAxisd aa(p1.linear() * p0.linear().transpose());
+      const Vec3 w = aa.angle() * aa.axis() / h;
+      CHECK((jac.col(i).head<3>() - v).norm() < 1e-5);
+      CHECK((jac.col(i).tail<3>() - w).norm() < 1e-5);
+    }
+  }
+}
+
+TEST_CASE("IK recovers random reachable poses within the limits", "[robot]") {
+  const RobotModel r = RobotModel::default_robot();
+  std::mt19937_64 rng(11);
+  int solved = 0;
+  const int trials = 200;
+  const IkOptions options;
+  for (int t = 0; t < trials; ++t) {
+    const Eigen::VectorXd q = random_q(r, rng);
+    const Pose target = r.arm_fk(q);
+    const auto sol = solve_ik(r, target, r.rest(), options);
+    if (!sol) continue;
+    ++solved;
+    REQUIRE(sol->size() == 6);
+    CHECK(((sol->array() >= r.lower().array()) && (sol->array() <= r.upper().array())).all());
+    const Pose got = r.arm_fk(*sol);
+    CHECK((got.translation() - target.translation()).norm() <= options.position_tolerance * 1.0001);
+    CHECK(Eigen::AngleAxisd(got.linear() * target.linear().transpose()).angle() <= options.orientation_tolerance * 1.0001);
+  }
+  INFO("solved " << solved << " of " << trials);
+  CHECK(solved >= trials - 2);
+}
+
+TEST_CASE("IK finds nothing for a pose out of reach and is deterministic", "[robot]") {
+  const RobotModel r = RobotModel::default_robot();
+  Pose far = r.arm_fk(r.rest());
+  far.translation() += Vec3(2.0, 0, 0);
+  CHECK_FALSE(solve_ik(r, far, r.rest()).has_value());
+  // The same seed gives the same answer.
+  const Pose target = r.arm_fk(vec({0.3, -0.5, 1.0, 0.2, -0.7, 0.4}));
+  IkOptions o;
+  o.seed = 5;
+  const auto a = solve_ik(r, target, vec({2.5, 2.0, -2.0, 0, 0, 0}), o);
+  const auto b = solve_ik(r, target, vec({2.5, 2.0, -2.0, 0, 0, 0}), o);
+  REQUIRE(a.has_value());
+  REQUIRE(b.has_value());
+  CHECK(*a == *b);
+}
+
+TEST_CASE("the displacement bound holds along sampled motions", "[robot]") {
+  const RobotModel r = RobotModel::default_robot();
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 30; ++trial) {
+    const Eigen::VectorXd q = random_q(r, rng);
+    Eigen::VectorXd dq = random_q(r, rng) - q;
+    dq *= std::uniform_real_distribution<double>(0.01, 1.0)(rng);  // short and long motions
+    const double extra = trial % 3 == 0 ? 0.15 : 0.0;
+    CHECK(worst_bound_excess(r, q, dq, extra) <= 1e-9);
+  }
+  // One joint alone: the bound is the lever arm times the angle and not
+  // much more (the test must be able to fail: shrink it and it does).
+  const int tool = r.tool_link();
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(6);
+  Eigen::VectorXd dq = Eigen::VectorXd::Zero(6);
+  dq[0] = 0.1;
+  // Stretched out, the tool point is 1.12 m from the pan axis.
+  CHECK(r.displacement_bound(tool, dq) >= 0.1 * 1.12);
+  CHECK(r.displacement_bound(tool, dq) <= 0.1 * 1.6);
+  CHECK(r.displacement_bound(r.link_index("base_link"), dq) == 0.0);
+  CHECK(r.displacement_bound(tool, dq, 0.2) == Approx(r.displacement_bound(tool, dq) + 0.1 * 0.2));
+}
+
+TEST_CASE("the rest pose is clear of the robot itself and inside the footprint", "[robot]") {
+  const RobotModel r = RobotModel::default_robot();
+  std::vector<Pose> poses;
+  r.link_poses(Eigen::Vector3d::Zero(), r.rest(), poses);
+  const auto& links = r.links();
+  std::vector<std::vector<geometry::CollisionShape>> shapes(links.size());
+  for (size_t l = 0; l < links.size(); ++l)
+    for (const auto& s : links[l].shapes) shapes[l].emplace_back(s);
+  auto adjacent = [&](int a, int b) {
+    auto parent = [&](int l) { return links[l].parent_joint < 0 ? -1 : r.joints()[links[l].parent_joint].parent_link; };
+    return parent(a) == b || parent(b) == a;
+  };
+  const std::vector<int>& arm = r.arm_links();
+  for (int a : arm)
+    for (size_t b = 0; b < links.size(); ++b) {
+      if (int(b) == a || adjacent(a, int(b))) continue;
+      for (size_t i = 0; i < shapes[a].size(); ++i)
+        for (size_t j = 0; j < shapes[b].size(); ++j) {
+          INFO(links[a].name << " shape " << i << " vs " << links[b].name << " shape " << j);
+          CHECK_FALSE(geometry::shapes_meet(shapes[a][i], poses[a] * links[a].shape_poses[i], shapes[b][j],
+                                            poses[b] * links[b].shape_poses[j]));
+        }
+    }
+  double widest = 0.0, lowest = 1e9;
+  for (int a : arm)
+    for (const Vec3& p : link_points(links[a])) {
+      const Vec3 w = poses[a] * p;
+      widest = std::max(widest, std::hypot(w.x(), w.y()));
+      lowest = std::min(lowest, w.z());
+    }
+  CHECK(widest <= 0.25);
+  CHECK(lowest > 0.35);  // above the base top
+  // The check can fail: with the arm straight down the forearm goes into
+  // the base.
+  const int forearm = r.link_index("forearm_link"), base_link = r.link_index("base_link");
+  r.link_poses(Eigen::Vector3d::Zero(), vec({0, kPi / 2, 0, 0, 0, 0}), poses);
+  bool hit = false;
+  for (size_t i = 0; i < shapes[forearm].size(); ++i)
+    hit = hit || geometry::shapes_meet(shapes[forearm][i], poses[forearm] * links[forearm].shape_poses[i],
+                                       shapes[base_link][0], poses[base_link] * links[base_link].shape_poses[0]);
+  CHECK(hit);
+}
+
+TEST_CASE("a planar base joint, a prismatic joint and a mimic joint", "[robot]") {
+  RobotOptions o;
+  o.tool_frame = "tip";
+  const RobotModel r = RobotModel::from_string(kPlanarPrismatic, "", o, "lift_bot");
+  CHECK(r.has_base_joint());
+  CHECK(r.links()[r.arm_base_link()].name == "base");  // the planar joint's child
+  CHECK(r.arm_joint_names() == std::vector<std::string>{"lift", "swing", "finger_a"});
+  CHECK(r.camera_link() == -1);
+  // World pose of the base: the planar joint at (x, y, yaw) above its origin.
+  const Eigen::Vector3d base(1.0, -1.0, kPi / 2);
+  Eigen::Matrix<double, 3, 4> m;
+  m << 0, -1, 0, 1,  //
+      1, 0, 0, -1,   //
+      0, 0, 1, 0.1;
+  check_pose(r.arm_base_pose(base), pose_from(m));
+  std::vector<Pose> poses;
+  // lift 0.3, swing 90 deg (x -> -z), finger_a 0.
+  const Eigen::VectorXd q = vec({0.3, kPi / 2, 0.0});
+  r.link_poses(base, q, poses);
+  check_pose(poses[r.link_index("base")], pose_from(m));
+  // Tip in the base frame: (0.1, 0, 0.2 + 0.3 + 0.1) then 0.5 down along -z.
+  m << 0, 0, 1, 0.1,  //
+      0, 1, 0, 0,     //
+      -1, 0, 0, 0.1;
+  check_pose(r.arm_fk(q), pose_from(m));
+  // finger_b mimics swing: -2 * (pi/2) + 0.1 about the arm's z.
+  const Pose fb = poses[r.link_index("arm")].inverse() * poses[r.link_index("finger_b_link")];
+  CHECK(Eigen::AngleAxisd(fb.linear()).angle() == Approx(kPi - 0.1));
+  // Prismatic column of the Jacobian: the lift axis, no rotation.
+  const auto jac = r.arm_jacobian(q);
+  CHECK((jac.col(0) - (Eigen::Matrix<double, 6, 1>() << 0, 0, 1, 0, 0, 0).finished()).norm() < 1e-12);
+  // The bound holds with the prismatic lift and the mimic finger.
+  std::mt19937_64 rng(9);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q0 = random_q(r, rng);
+    const Eigen::VectorXd dq = random_q(r, rng) - q0;
+    CHECK(worst_bound_excess(r, q0, dq, 0.05) <= 1e-9);
+  }
+  // Pure lift moves everything by exactly |dq|: the bound is tight there.
+  Eigen::VectorXd dq = Eigen::VectorXd::Zero(3);
+  dq[0] = 0.2;
+  CHECK(r.displacement_bound(r.link_index("finger_b_link"), dq) == Approx(0.2));
+  // IK on a 3-dof arm: a pose it reached.
+  const Pose target = r.arm_fk(vec({0.2, 0.4, -0.3}));
+  const auto sol = solve_ik(r, target, r.rest());
+  REQUIRE(sol.has_value());
+  CHECK((r.arm_fk(*sol).translation() - target.translation()).norm() < 1e-4);
+}
+
+TEST_CASE("package:// meshes resolve through search_paths and can be skipped", "[robot]") {
+  const std::string urdf = R"(<?xml version="1.0"?>
+<robot name="meshy">
+  <link name="root"/>
+  <joint name="j" type="continuous">
+    <parent link="root"/><child link="body"/><axis xyz="0 0 1"/>
+  </joint>
+  <link name="body"><collision><origin xyz="1 0 0"/>
+    <geometry><mesh filename="package://objsearch_data/meshes/cube.stl" scale="0.2 0.2 0.2"/></geometry>
+  </collision></link>
+</robot>)";
+  RobotOptions o;
+  o.search_paths = {OBJSEARCH_DATA_DIR};
+  const RobotModel r = RobotModel::from_string(urdf, "/nonexistent", o);
+  const RobotLink& body = r.links()[r.link_index("body")];
+  REQUIRE(body.shapes.size() == 1);
+  CHECK(body.shapes[0].kind == geometry::Shape::Kind::Mesh);
+  CHECK(body.shapes[0].mesh.triangles.size() == 12);
+  // A 0.2 m cube centred 1 m out: the farthest corner.
+  CHECK(body.radius == Approx(std::sqrt(1.1 * 1.1 + 0.1 * 0.1 + 0.1 * 0.1)));
+  CHECK(r.tool_link() == r.link_index("body"));  // the one leaf
+  CHECK(r.lower()[0] == Approx(-kPi));
+  CHECK(r.clamp(vec({4.0}))[0] == Approx(4.0 - 2 * kPi));
+  o.load_meshes = false;
+  o.search_paths.clear();
+  const RobotModel bare = RobotModel::from_string(urdf, "/nonexistent", o);
+  CHECK(bare.links()[bare.link_index("body")].shapes.empty());
+}
+
+TEST_CASE("robot errors name the file and what is wrong", "[robot]") {
+  const std::string mesh_urdf = R"(<?xml version="1.0"?>
+<robot name="m"><link name="a"><collision><geometry><mesh filename="package://nowhere/meshes/x.stl"/></geometry></collision></link></robot>)";
+  RobotOptions o;
+  o.search_paths = {"/tmp/search_here"};
+  try {
+    RobotModel::from_string(mesh_urdf, "/tmp/robot_dir", o, "m.urdf");
+    FAIL("no error");
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    CHECK_THAT(msg, Catch::Contains("m.urdf") && Catch::Contains("link 'a'") &&
+                        Catch::Contains("/tmp/robot_dir/nowhere/meshes/x.stl") &&
+                        Catch::Contains("/tmp/search_here/nowhere/meshes/x.stl"));
+  }
+  // Unknown tool frame: the message lists the links.
+  RobotOptions bad_tool;
+  bad_tool.tool_frame = "gripper";
+  try {
+    RobotModel::from_string(kPlanarPrismatic, "", bad_tool, "lift_bot.urdf");
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("lift_bot.urdf") && Catch::Contains("'gripper'") &&
+                                          Catch::Contains("carriage") && Catch::Contains("finger_b_link"));
+  }
+  // No tool frame with several leaves: the leaves are listed.
+  try {
+    RobotModel::from_string(kPlanarPrismatic, "", RobotOptions{}, "lift_bot.urdf");
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("tip") && Catch::Contains("finger_b_link"));
+  }
+  // A file urdfdom cannot parse, and one that is not there.
+  const std::string bad = temp_file("bad.urdf", "<robot name='x'><link name='a'/><joint name='j' type='revolute'></robot>");
+  CHECK_THROWS_WITH(RobotModel::load(bad), Catch::Contains(bad));
+  CHECK_THROWS_WITH(RobotModel::load("/tmp/no_such_robot.urdf"), Catch::Contains("/tmp/no_such_robot.urdf"));
+  std::remove(bad.c_str());
+  // A rest outside the limits.
+  RobotModel r = RobotModel::default_robot();
+  CHECK_THROWS_WITH(r.set_rest(vec({0, 0, 3.0, 0, 0, 0})), Catch::Contains("elbow_joint"));
+}
+
+TEST_CASE("IK timing on the default robot", "[.robot_bench]") {
+  const RobotModel r = RobotModel::default_robot();
+  std::mt19937_64 rng(21);
+  const int trials = 1000;
+  std::vector<Pose> targets;
+  for (int t = 0; t < trials; ++t) targets.push_back(r.arm_fk(random_q(r, rng)));
+  int solved = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (const Pose& p : targets) solved += solve_ik(r, p, r.rest()).has_value();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  Pose far = targets[0];
+  far.translation() += Vec3(2, 0, 0);
+  const auto start2 = std::chrono::steady_clock::now();
+  for (int i = 0; i < 20; ++i) (void)solve_ik(r, far, r.rest());
+  const double s2 = std::chrono::duration<double>(std::chrono::steady_clock::now() - start2).count();
+  WARN("IK: solved " << solved << "/" << trials << ", " << 1e3 * s / trials << " ms per solve; unreachable: "
+                     << 1e3 * s2 / 20 << " ms per failure");
+}
+
+TEST_CASE("options left empty pick the root, the one camera, and demand a tool among several leaves", "[robot]") {
+  const std::string path = OBJSEARCH_DATA_DIR "/robots/objsearch_mm.urdf";
+  RobotOptions o;
+  o.tool_frame = "tool";
+  const RobotModel r = RobotModel::load(path, o);
+  CHECK(r.links()[r.arm_base_link()].name == "base_footprint");
+  REQUIRE(r.camera_link() >= 0);
+  CHECK(r.links()[r.camera_link()].name == "head_camera");
+  // The same arm, now seen from the floor: 0.90 m lower arm base.
+  const RobotModel d = RobotModel::default_robot();
+  const Eigen::VectorXd q = vec({0.4, -0.3, 1.1, 0.2, -0.5, 0.9});
+  Pose up = Pose::Identity();
+  up.translation() = Vec3(0, 0, 0.90);
+  check_pose(r.arm_fk(q), up * d.arm_fk(q));
+  CHECK_THROWS_WITH(RobotModel::load(path), Catch::Contains(path) && Catch::Contains("head_camera") &&
+                                                Catch::Contains("tool") && Catch::Contains("2 leaves"));
+  o.camera_link = "eye";
+  CHECK_THROWS_WITH(RobotModel::load(path, o), Catch::Contains("camera link 'eye'") && Catch::Contains("mast_link"));
+}
