@@ -5,6 +5,7 @@
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 
 #include "objsearch/error.hpp"
 
@@ -44,6 +45,14 @@ bool shapes_meet(const CollisionShape& a, const Pose& pose_a, const CollisionSha
   fcl::CollisionResultd result;
   fcl::collide(a.impl_->geometry.get(), pose_a, b.impl_->geometry.get(), pose_b, request, result);
   return result.isCollision();
+}
+
+double shapes_distance(const CollisionShape& a, const Pose& pose_a, const CollisionShape& b, const Pose& pose_b) {
+  fcl::DistanceRequestd request;  // no nearest points, unsigned: only the clearance is wanted
+  fcl::DistanceResultd result;
+  const double d =
+      fcl::distance(a.impl_->geometry.get(), pose_a, b.impl_->geometry.get(), pose_b, request, result);
+  return d > 0.0 ? d : 0.0;  // FCL reports "in collision" as a negative value (mostly -1)
 }
 
 Aabb transformed_bounds(const Aabb& local, const Pose& pose) {

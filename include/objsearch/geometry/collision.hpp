@@ -20,6 +20,7 @@ class CollisionShape {
 
  private:
   friend bool shapes_meet(const CollisionShape&, const Pose&, const CollisionShape&, const Pose&);
+  friend double shapes_distance(const CollisionShape&, const Pose&, const CollisionShape&, const Pose&);
   struct Impl;
   std::unique_ptr<Impl> impl_;
   Aabb bounds_;
@@ -27,6 +28,11 @@ class CollisionShape {
 
 /// Do the two shapes at these poses overlap (touching counts)?
 bool shapes_meet(const CollisionShape& a, const Pose& pose_a, const CollisionShape& b, const Pose& pose_b);
+
+/// Smallest distance between the two shapes at these poses; 0 when they
+/// meet. FCL's distance (GJK via libccd for primitives, to about 1e-6 m;
+/// meshes are their triangle surfaces, as in shapes_meet).
+double shapes_distance(const CollisionShape& a, const Pose& pose_a, const CollisionShape& b, const Pose& pose_b);
 
 /// World bounds of a box of local bounds `local` under `pose`.
 Aabb transformed_bounds(const Aabb& local, const Pose& pose);

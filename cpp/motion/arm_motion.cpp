@@ -1,0 +1,486 @@
+#include "objsearch/motion/arm_motion.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include "objsearch/error.hpp"
+#include "ompl_support.hpp"
+
+namespace objsearch::motion {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using geometry::Pose;
+using geometry::Vec3;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kHalfPi = 1.57079632679489661923;
+/// RRTConnect's step in joint space (rad, Euclidean). OMPL's default (a
+/// fifth of the space's diagonal, 2.9 rad for this arm) makes most steps
+/// fail near a table after long certified checks; shorter steps are cheaper
+/// to check and fail less.
+constexpr double kArmRange = 0.6;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// Collision checks of arm configurations for one base pose: each arm link
+/// against the static world, against the robot's links the arm does not
+/// move (fixed for this base), and against the other arm links. A "check"
+/// is one of those pairs with its own clearance and displacement bound.
+class ArmChecker {
+ public:
+  ArmChecker(const robot::RobotModel& robot, const StaticWorld& world, const Eigen::Vector3d& base,
+             double resolution)
+      : robot_(robot), world_(world), base_(base), resolution_(resolution) {
+    const auto& links = robot.links();
+    std::vector<char> moves(links.size(), 0);
+    for (int l : robot.arm_links()) moves[l] = 1;
+    for (int l : robot.arm_links())
+      if (!links[l].shapes.empty()) arm_.push_back(make_body(l));
+    for (int l = 0; l < static_cast<int>(links.size()); ++l)
+      if (!moves[l] && !links[l].shapes.empty()) fixed_.push_back(make_body(l));
+    // Fixed links stay where the rest configuration puts them.
+    robot.link_poses(base, robot.rest(), poses_);
+    for (auto& f : fixed_)
+      for (std::size_t s = 0; s < f.shapes.size(); ++s) f.world.push_back(poses_[f.link] * f.in_link[s]);
+
+    // Self pairs worth checking: not joined by a joint, not touching at
+    // rest nor at zero (those touch by design: a mount, a wrist's parts).
+    std::vector<std::vector<Pose>> at;
+    for (const Eigen::VectorXd& q : {robot.rest(), robot.clamp(Eigen::VectorXd::Zero(robot.dof()))}) {
+      std::vector<Pose> p;
+      robot.link_poses(Eigen::Vector3d::Zero(), q, p);
+      at.push_back(std::move(p));
+    }
+    auto touching = [&](const Body& a, const Body& b) {
+      for (const auto& p : at)
+        for (std::size_t i = 0; i < a.shapes.size(); ++i)
+          for (std::size_t j = 0; j < b.shapes.size(); ++j)
+            if (geometry::shapes_meet(a.shapes[i], p[a.link] * a.in_link[i], b.shapes[j], p[b.link] * b.in_link[j]))
+              return true;
+      return false;
+    };
+    auto parent = [&](int l) {
+      const int j = l < 0 ? -1 : links[l].parent_joint;
+      return j < 0 ? -1 : robot.joints()[j].parent_link;
+    };
+    auto joined = [&](int a, int b) { return parent(a) == b || parent(b) == a; };
+    // Two arm links one link apart overlap near the joint between them as
+    // the joint turns (the forearm's end and the second wrist link: the
+    // links of a real arm are modelled with that overlap too), so they are
+    // skipped like joined ones; the joint limits keep them apart.
+    auto near = [&](int a, int b) { return joined(a, b) || parent(parent(a)) == b || parent(parent(b)) == a; };
+    for (int i = 0; i < static_cast<int>(arm_.size()); ++i) {
+      checks_.push_back({Check::World, i, -1});
+      for (int f = 0; f < static_cast<int>(fixed_.size()); ++f)
+        if (!joined(arm_[i].link, fixed_[f].link) && !touching(arm_[i], fixed_[f])) checks_.push_back({Check::Fixed, i, f});
+      for (int j = i + 1; j < static_cast<int>(arm_.size()); ++j)
+        if (!near(arm_[i].link, arm_[j].link) && !touching(arm_[i], arm_[j])) checks_.push_back({Check::Arm, i, j});
+    }
+  }
+
+  std::size_t states_checked = 0;
+
+  /// Is the configuration free (touching counts as a collision)?
+  bool state_free(const Eigen::VectorXd& q) {
+    place(q);
+    for (const Check& c : checks_)
+      if (meets(c)) return false;
+    return true;
+  }
+
+  /// Certified straight move a -> b (see arm_motion_valid).
+  bool segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    const Eigen::VectorXd dq = b - a;
+    std::vector<double> bound(arm_.size());
+    for (std::size_t i = 0; i < arm_.size(); ++i) bound[i] = robot_.displacement_bound(arm_[i].link, dq);
+    std::vector<double> full(checks_.size());
+    std::vector<int> active(checks_.size());
+    for (std::size_t k = 0; k < checks_.size(); ++k) {
+      const Check& c = checks_[k];
+      full[k] = bound[c.a] + (c.kind == Check::Arm ? bound[c.b] : 0.0);
+      active[k] = static_cast<int>(k);
+    }
+    // A quick rejection first: plain collision tests, coarse to fine, at
+    // points where no link moves more than kCoarse between them. Most
+    // motions RRTConnect tries near obstacles fail here, at a fraction of
+    // the certified test's cost.
+    constexpr double kCoarse = 0.03;  // m
+    const double worst = *std::max_element(bound.begin(), bound.end());
+    const auto n = static_cast<std::size_t>(std::ceil(worst / kCoarse));
+    if (!state_free(b)) return false;
+    if (n >= 2) {
+      std::size_t top = 1;
+      while (top * 2 < n) top *= 2;
+      for (std::size_t stride = top; stride >= 1; stride /= 2)
+        for (std::size_t i = stride; i < n; i += stride) {
+          if (stride != top && (i / stride) % 2 == 0) continue;  // checked at a coarser stride
+          if (!state_free(a + dq * (static_cast<double>(i) / static_cast<double>(n)))) return false;
+        }
+    }
+    std::vector<double> ca(checks_.size()), cb(checks_.size());
+    if (!clearances(a, active, full, ca) || !clearances(b, active, full, cb)) return false;
+    return piece_free(a, dq, 0.0, 1.0, ca, cb, full, active);
+  }
+
+ private:
+  struct Body {
+    int link = -1;
+    std::vector<geometry::CollisionShape> shapes;
+    std::vector<Pose> in_link, world;  // world: for fixed links; for arm links, refreshed by place()
+  };
+  struct Check {
+    enum Kind { World, Fixed, Arm } kind;
+    int a, b;  // arm body; fixed body or second arm body
+  };
+
+  Body make_body(int l) const {
+    Body b;
+    b.link = l;
+    const auto& link = robot_.links()[l];
+    for (std::size_t s = 0; s < link.shapes.size(); ++s) {
+      b.shapes.emplace_back(link.shapes[s]);
+      b.in_link.push_back(link.shape_poses[s]);
+    }
+    return b;
+  }
+
+  void place(const Eigen::VectorXd& q) {
+    ++states_checked;
+    robot_.link_poses(base_, q, poses_);
+    for (auto& a : arm_) {
+      a.world.resize(a.shapes.size());
+      for (std::size_t s = 0; s < a.shapes.size(); ++s) a.world[s] = poses_[a.link] * a.in_link[s];
+    }
+  }
+
+  bool meets(const Check& c) const {
+    const Body& a = arm_[c.a];
+    for (std::size_t i = 0; i < a.shapes.size(); ++i) {
+      if (c.kind == Check::World) {
+        if (world_.collides(a.shapes[i], a.world[i])) return true;
+        continue;
+      }
+      const Body& b = c.kind == Check::Fixed ? fixed_[c.b] : arm_[c.b];
+      for (std::size_t j = 0; j < b.shapes.size(); ++j)
+        if (geometry::shapes_meet(a.shapes[i], a.world[i], b.shapes[j], b.world[j])) return true;
+    }
+    return false;
+  }
+
+  double clearance(const Check& c) const {
+    const Body& a = arm_[c.a];
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < a.shapes.size() && d > 0; ++i) {
+      if (c.kind == Check::World) {
+        d = std::min(d, world_.distance(a.shapes[i], a.world[i]));
+        continue;
+      }
+      const Body& b = c.kind == Check::Fixed ? fixed_[c.b] : arm_[c.b];
+      for (std::size_t j = 0; j < b.shapes.size() && d > 0; ++j)
+        d = std::min(d, geometry::shapes_distance(a.shapes[i], a.world[i], b.shapes[j], b.world[j]));
+    }
+    return d;
+  }
+
+  /// A cheap lower bound on a check's clearance: between the links' balls
+  /// (RobotLink::radius about the link origin), or from the arm link's
+  /// ball's bounds to the static parts' bounds.
+  double clearance_bound(const Check& c) const {
+    const Body& a = arm_[c.a];
+    const double ra = robot_.links()[a.link].radius;
+    const Vec3 pa = poses_[a.link].translation();
+    if (c.kind == Check::World) {
+      geometry::Aabb box;
+      box.lo = pa - Vec3::Constant(ra);
+      box.hi = pa + Vec3::Constant(ra);
+      return world_.distance_bound(box);
+    }
+    const Body& b = c.kind == Check::Fixed ? fixed_[c.b] : arm_[c.b];
+    return std::max(0.0, (poses_[b.link].translation() - pa).norm() - ra - robot_.links()[b.link].radius);
+  }
+
+  /// Clearances of the active checks at q into out[k]; false when one is 0.
+  /// A check whose cheap bound already reaches needed[k] (enough to clear
+  /// the pieces this configuration ends, whatever the other end) keeps the
+  /// bound; the others get the exact distance.
+  bool clearances(const Eigen::VectorXd& q, const std::vector<int>& active, const std::vector<double>& needed,
+                  std::vector<double>& out) {
+    place(q);
+    for (int k : active) {
+      const double bound = clearance_bound(checks_[k]);
+      out[k] = bound >= needed[k] ? bound : clearance(checks_[k]);
+      if (out[k] <= 0.0) return false;
+    }
+    return true;
+  }
+
+  /// The piece t in [t0, t1] of a + t dq, with clearances ca at t0 and cb at
+  /// t1 of the checks in `active`. A check is cleared on the piece when
+  /// ca + cb covers its bound over the piece (every point of the piece is
+  /// within reach of one end's clearance ball); the rest are halved.
+  bool piece_free(const Eigen::VectorXd& a, const Eigen::VectorXd& dq, double t0, double t1,
+                  const std::vector<double>& ca, const std::vector<double>& cb, const std::vector<double>& full,
+                  const std::vector<int>& active) {
+    // FCL's distances are good to about 1e-6 m; keep a margin above that.
+    constexpr double kDistanceSlack = 1e-5;
+    std::vector<int> left;
+    double worst = 0.0;
+    for (int k : active) {
+      const double b = full[k] * (t1 - t0);
+      if (ca[k] + cb[k] - 2 * kDistanceSlack >= b) continue;
+      left.push_back(k);
+      worst = std::max(worst, b);
+    }
+    if (left.empty()) return true;
+    if (worst <= resolution_) return false;  // closer than the resolution: a contact
+    const double tm = 0.5 * (t0 + t1);
+    std::vector<double> cm(full.size()), needed(full.size());
+    for (int k : left) needed[k] = full[k] * (tm - t0);  // a half's bound
+    if (!clearances(a + tm * dq, left, needed, cm)) return false;
+    return piece_free(a, dq, t0, tm, ca, cm, full, left) && piece_free(a, dq, tm, t1, cm, cb, full, left);
+  }
+
+  const robot::RobotModel& robot_;
+  const StaticWorld& world_;
+  Eigen::Vector3d base_;
+  double resolution_;
+  std::vector<Body> arm_, fixed_;
+  std::vector<Check> checks_;
+  std::vector<Pose> poses_;
+};
+
+Eigen::VectorXd to_vector(const ob::State* s, int n) {
+  const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+  return Eigen::Map<const Eigen::VectorXd>(v->values, n);
+}
+
+class ArmMotionValidator : public ob::MotionValidator {
+ public:
+  ArmMotionValidator(const ob::SpaceInformationPtr& si, ArmChecker& checker, int dof)
+      : MotionValidator(si), checker_(checker), dof_(dof) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const bool ok = checker_.segment_free(to_vector(s1, dof_), to_vector(s2, dof_));
+    ok ? ++valid_ : ++invalid_;
+    return ok;
+  }
+  // Not used by RRTConnect nor by the simplifier steps we run: answers with
+  // the start only, which is always a valid (if poor) "last valid state".
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last) const override {
+    if (checkMotion(s1, s2)) return true;
+    if (last.first) si_->copyState(last.first, s1);
+    last.second = 0.0;
+    return false;
+  }
+
+ private:
+  ArmChecker& checker_;
+  int dof_;
+};
+
+/// rest -> goal: straight when valid, else RRTConnect and simplification.
+/// Empty when no path is found within plan_time.
+JointPath plan_arm(const robot::RobotModel& robot, ArmChecker& checker, const Eigen::VectorXd& start,
+                   const Eigen::VectorXd& goal, const PickOptions& options, std::uint64_t seed, PickStats& stats) {
+  if (checker.segment_free(start, goal)) {
+    ++stats.straight;
+    return {start, goal};
+  }
+  ++stats.planned;
+  const auto t0 = Clock::now();
+  const int n = robot.dof();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  ob::RealVectorBounds bounds(n);
+  const Eigen::VectorXd lo = robot.lower(), hi = robot.upper();
+  for (int i = 0; i < n; ++i) bounds.setLow(i, lo[i]), bounds.setHigh(i, hi[i]);
+  space->setBounds(bounds);
+  detail::seed_samplers(*space, detail::mix_seed(seed, 0));
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([&checker, n](const ob::State* s) { return checker.state_free(to_vector(s, n)); });
+  si->setMotionValidator(std::make_shared<ArmMotionValidator>(si, checker, n));
+  si->setup();
+  ob::ScopedState<ob::RealVectorStateSpace> s(space), g(space);
+  for (int i = 0; i < n; ++i) s[i] = start[i], g[i] = goal[i];
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(s, g);
+  og::RRTConnect planner(si);
+  planner.setProblemDefinition(pdef);
+  planner.setNearestNeighbors<ompl::NearestNeighborsLinear>();  // see ompl_support.hpp
+  planner.setRange(kArmRange);
+  JointPath out;
+  if (planner.solve(ob::timedPlannerTerminationCondition(options.plan_time)) == ob::PlannerStatus::EXACT_SOLUTION) {
+    og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
+    detail::SeededSimplifier simplifier(si, detail::mix_seed(seed, 1));
+    // Short-cuts are certified motion checks, the bulk of a query's cost:
+    // 10 tries a round, 2 rounds (100 x 5 rounds took 5x longer for paths
+    // within a few percent of the same time).
+    detail::simplify_fixed(simplifier, path, 10, 5, 2);
+    for (const ob::State* st : path.getStates()) out.push_back(to_vector(st, n));
+    out.front() = start;  // exact ends (the simplifier keeps them; no round trip through doubles' copies)
+    out.back() = goal;
+  } else {
+    ++stats.plan_failed;
+  }
+  stats.seconds_ompl += seconds_since(t0);
+  return out;
+}
+
+void check_options(const PickOptions& o) {
+  if (!(o.joint_speed > 0)) throw Error("plan_picks: joint_speed must be positive");
+  if (o.grasp_yaws < 0) throw Error("plan_picks: grasp_yaws must be >= 0");
+  if (!(o.grasp_yaw_spread >= 0)) throw Error("plan_picks: grasp_yaw_spread must be >= 0");
+  if (!(o.pregrasp_distance >= 0)) throw Error("plan_picks: pregrasp_distance must be >= 0");
+  if (o.max_grasps < 1) throw Error("plan_picks: max_grasps must be >= 1");
+  if (!(o.plan_time > 0)) throw Error("plan_picks: plan_time must be positive");
+  if (!(o.check_resolution > 0)) throw Error("plan_picks: check_resolution must be positive");
+}
+
+}  // namespace
+
+double path_time(const JointPath& path, double joint_speed) {
+  if (!(joint_speed > 0)) throw Error("path_time: joint_speed must be positive");
+  double t = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (path[i].size() != path[i - 1].size())
+      throw Error("path_time: waypoint " + std::to_string(i) + " has " + std::to_string(path[i].size()) +
+                  " joints, the one before " + std::to_string(path[i - 1].size()));
+    t += (path[i] - path[i - 1]).cwiseAbs().maxCoeff() / joint_speed;
+  }
+  return t;
+}
+
+bool arm_motion_valid(const robot::RobotModel& robot, const StaticWorld& world, const Eigen::Vector3d& base,
+                      const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
+  if (a.size() != robot.dof() || b.size() != robot.dof())
+    throw Error("arm_motion_valid: configurations need " + std::to_string(robot.dof()) + " joints");
+  if (!(resolution > 0)) throw Error("arm_motion_valid: resolution must be positive");
+  ArmChecker checker(robot, world, base, resolution);
+  return checker.segment_free(a, b);
+}
+
+std::vector<GraspPose> grasp_poses(const Eigen::Vector3d& base, const geometry::Shape& object,
+                                   const geometry::Pose& object_pose, const PickOptions& options) {
+  const geometry::Aabb local = object.local_bounds();
+  const Vec3 centre = object_pose * (0.5 * (local.lo + local.hi));
+  const double facing = std::atan2(centre.y() - base.y(), centre.x() - base.x());
+  auto grasp = [&](const Vec3& approach, const Vec3& across, bool top) {
+    GraspPose g;
+    g.tool.linear().col(0) = across.cross(approach);
+    g.tool.linear().col(1) = across;
+    g.tool.linear().col(2) = approach;
+    g.tool.translation() = centre;
+    g.pregrasp = g.tool;
+    g.pregrasp.translation() -= options.pregrasp_distance * approach;
+    g.top = top;
+    return g;
+  };
+  // Evenly over [-spread, +spread], facing first, then outwards (the
+  // likeliest first: plan_picks keeps the earlier of two equally fast).
+  std::vector<double> offsets;
+  for (int k = 0; k < options.grasp_yaws; ++k)
+    offsets.push_back(options.grasp_yaws == 1 ? 0.0
+                                              : options.grasp_yaw_spread * (2.0 * k / (options.grasp_yaws - 1) - 1.0));
+  std::stable_sort(offsets.begin(), offsets.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+  std::vector<GraspPose> out;
+  for (double offset : offsets) {
+    const double yaw = facing + offset;
+    out.push_back(grasp(Vec3(std::cos(yaw), std::sin(yaw), 0), Vec3(-std::sin(yaw), std::cos(yaw), 0), false));
+  }
+  if (options.top_grasps)
+    for (double yaw : {facing, facing + kHalfPi})
+      out.push_back(grasp(Vec3(0, 0, -1), Vec3(-std::sin(yaw), std::cos(yaw), 0), true));
+  return out;
+}
+
+std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticWorld& world,
+                                   const Eigen::Vector3d& base, const geometry::Shape& object,
+                                   const geometry::Pose& object_pose, const PickOptions& options,
+                                   PickStats* stats_out) {
+  check_options(options);
+  if (robot.dof() == 0) throw Error("plan_picks: robot '" + robot.name() + "' has no arm joints");
+  const auto t_start = Clock::now();
+  PickStats stats;
+  const detail::QuietOmpl quiet;
+  ArmChecker checker(robot, world, base, options.check_resolution);
+  const Pose to_arm = robot.arm_base_pose(base).inverse();
+  const Eigen::VectorXd& rest = robot.rest();
+  std::vector<PickMotion> out;
+
+  struct Candidate {
+    std::size_t index;
+    Eigen::VectorXd pre, grasp;
+    double bound;  // time of the straight joint path rest -> pre -> grasp
+  };
+  std::vector<Candidate> candidates;
+  const std::vector<GraspPose> grasps = grasp_poses(base, object, object_pose, options);
+  if (checker.state_free(rest)) {
+    for (std::size_t i = 0; i < grasps.size(); ++i) {
+      ++stats.grasps;
+      const auto t0 = Clock::now();
+      robot::IkOptions ik = options.ik;
+      ik.seed = detail::mix_seed(options.seed, 2 * i);
+      const auto pre = robot::solve_ik(robot, to_arm * grasps[i].pregrasp, rest, ik);
+      stats.seconds_ik += seconds_since(t0);
+      if (!pre || !checker.state_free(*pre)) continue;
+      const auto t1 = Clock::now();
+      ik.seed = detail::mix_seed(options.seed, 2 * i + 1);
+      const auto at = robot::solve_ik(robot, to_arm * grasps[i].tool, *pre, ik);
+      stats.seconds_ik += seconds_since(t1);
+      if (!at || !checker.state_free(*at) || !checker.segment_free(*pre, *at)) continue;
+      ++stats.ik_solved;
+      const double bound = path_time({rest, *pre, *at}, options.joint_speed);
+      candidates.push_back({i, *pre, *at, bound});
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; });
+
+  for (const Candidate& c : candidates) {
+    if (static_cast<int>(out.size()) >= options.max_grasps &&
+        2 * c.bound + options.grasp_and_place_time >= out.back().time) {
+      ++stats.pruned;
+      continue;
+    }
+    JointPath path = plan_arm(robot, checker, rest, c.pre, options, detail::mix_seed(options.seed, 1000 + c.index),
+                              stats);
+    if (path.empty()) continue;
+    path.push_back(c.grasp);
+    PickMotion m;
+    m.time = 2 * path_time(path, options.joint_speed) + options.grasp_and_place_time;
+    m.object_in_tool = robot.tool_pose(base, c.grasp).inverse() * object_pose;
+    m.approach = std::move(path);
+    // Keep the fastest, ties to the earlier grasp (stable insertion).
+    auto pos = std::upper_bound(out.begin(), out.end(), m.time,
+                                [](double t, const PickMotion& o) { return t < o.time; });
+    out.insert(pos, std::move(m));
+    if (static_cast<int>(out.size()) > options.max_grasps) out.pop_back();
+  }
+  stats.states_checked = checker.states_checked;
+  stats.seconds_total = seconds_since(t_start);
+  if (stats_out) {
+    stats_out->grasps += stats.grasps;
+    stats_out->ik_solved += stats.ik_solved;
+    stats_out->straight += stats.straight;
+    stats_out->planned += stats.planned;
+    stats_out->plan_failed += stats.plan_failed;
+    stats_out->pruned += stats.pruned;
+    stats_out->states_checked += stats.states_checked;
+    stats_out->seconds_ik += stats.seconds_ik;
+    stats_out->seconds_ompl += stats.seconds_ompl;
+    stats_out->seconds_total += stats.seconds_total;
+  }
+  return out;
+}
+
+}  // namespace objsearch::motion

@@ -1,0 +1,116 @@
+#include "objsearch/motion/static_world.hpp"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/box.h>
+
+#include <limits>
+
+namespace objsearch::motion {
+namespace {
+
+// The broad phase holds one axis-aligned box per static part (its world
+// bounds) as a proxy; the exact test is then shapes_meet / shapes_distance
+// on the part's own CollisionShape. That keeps FCL's geometry of a
+// CollisionShape private to geometry/collision.cpp, and the proxies' bounds
+// are exactly the parts' bounds, so the broad phase prunes nothing it should
+// not (a bound on the distance is a lower bound on the parts' distance).
+std::shared_ptr<fcl::CollisionObjectd> box_proxy(const geometry::Aabb& box, void* user) {
+  const geometry::Vec3 size = (box.hi - box.lo).cwiseMax(1e-9);
+  auto object = std::make_shared<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(size));
+  object->setTranslation(0.5 * (box.lo + box.hi));
+  object->computeAABB();
+  object->setUserData(user);
+  return object;
+}
+
+}  // namespace
+
+struct StaticWorld::Impl {
+  std::vector<geometry::CollisionShape> shapes;
+  std::vector<geometry::Pose> poses;
+  std::vector<std::shared_ptr<fcl::CollisionObjectd>> proxies;  // userData: index + 1 into shapes
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+
+  // A query: the shape, its pose, and the answer so far.
+  struct Query {
+    const Impl* world;
+    const geometry::CollisionShape* shape;
+    const geometry::Pose* pose;
+    bool hit = false;
+    double distance = std::numeric_limits<double>::infinity();
+  };
+
+  static std::size_t part_of(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b) {
+    // Exactly one of the pair is a registered proxy (the query has no user data).
+    const auto tag = reinterpret_cast<std::uintptr_t>(a->getUserData() ? a->getUserData() : b->getUserData());
+    return static_cast<std::size_t>(tag - 1);
+  }
+
+  static bool on_overlap(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+    auto* q = static_cast<Query*>(data);
+    const std::size_t i = part_of(a, b);
+    q->hit = geometry::shapes_meet(*q->shape, *q->pose, q->world->shapes[i], q->world->poses[i]);
+    return q->hit;  // true stops the traversal
+  }
+
+  static bool on_near(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& best) {
+    auto* q = static_cast<Query*>(data);
+    const std::size_t i = part_of(a, b);
+    const double d = geometry::shapes_distance(*q->shape, *q->pose, q->world->shapes[i], q->world->poses[i]);
+    if (d < q->distance) q->distance = d;
+    best = q->distance;
+    return q->distance <= 0.0;
+  }
+
+  static bool on_near_bounds(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& best) {
+    auto* q = static_cast<Query*>(data);
+    const double d = a->getAABB().distance(b->getAABB());
+    if (d < q->distance) q->distance = d;
+    best = q->distance;
+    return q->distance <= 0.0;
+  }
+};
+
+StaticWorld::StaticWorld(const geometry::Scene& scene) : impl_(std::make_unique<Impl>()) {
+  std::vector<fcl::CollisionObjectd*> objects;
+  for (std::size_t i = 0; i < scene.statics.size(); ++i) {
+    const auto& part = scene.statics[i];
+    impl_->shapes.emplace_back(part.shape);
+    impl_->poses.push_back(part.pose);
+    const geometry::Aabb box = geometry::transformed_bounds(impl_->shapes.back().local_bounds(), part.pose);
+    impl_->proxies.push_back(box_proxy(box, reinterpret_cast<void*>(static_cast<std::uintptr_t>(i + 1))));
+    objects.push_back(impl_->proxies.back().get());
+  }
+  impl_->manager.registerObjects(objects);
+  impl_->manager.setup();
+}
+
+StaticWorld::~StaticWorld() = default;
+StaticWorld::StaticWorld(StaticWorld&&) noexcept = default;
+StaticWorld& StaticWorld::operator=(StaticWorld&&) noexcept = default;
+
+bool StaticWorld::collides(const geometry::CollisionShape& shape, const geometry::Pose& pose) const {
+  if (impl_->proxies.empty()) return false;
+  Impl::Query q{impl_.get(), &shape, &pose};
+  auto query = box_proxy(geometry::transformed_bounds(shape.local_bounds(), pose), nullptr);
+  impl_->manager.collide(query.get(), &q, &Impl::on_overlap);
+  return q.hit;
+}
+
+double StaticWorld::distance(const geometry::CollisionShape& shape, const geometry::Pose& pose) const {
+  if (impl_->proxies.empty()) return std::numeric_limits<double>::infinity();
+  Impl::Query q{impl_.get(), &shape, &pose};
+  auto query = box_proxy(geometry::transformed_bounds(shape.local_bounds(), pose), nullptr);
+  impl_->manager.distance(query.get(), &q, &Impl::on_near);
+  return q.distance;
+}
+
+double StaticWorld::distance_bound(const geometry::Aabb& box) const {
+  if (impl_->proxies.empty()) return std::numeric_limits<double>::infinity();
+  Impl::Query q{impl_.get(), nullptr, nullptr};
+  auto query = box_proxy(box, nullptr);
+  impl_->manager.distance(query.get(), &q, &Impl::on_near_bounds);
+  return q.distance;
+}
+
+}  // namespace objsearch::motion

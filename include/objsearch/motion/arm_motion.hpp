@@ -1,0 +1,109 @@
+#pragma once
+// Pick motions (Omega^2 Sec. V-A): grasp poses sampled around an object,
+// inverse kinematics, then an OMPL motion (RRTConnect, then path
+// simplification) in joint space from the arm's rest pose, collision-checked
+// with FCL against the static world and the robot itself (arm links against
+// the robot's other links and against each other; not against movable
+// objects, which the swept-volume check handles). Deterministic for a seed
+// (cpp/motion/ompl_support.hpp says how).
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "objsearch/geometry/shape.hpp"
+#include "objsearch/motion/static_world.hpp"
+#include "objsearch/robot/inverse_kinematics.hpp"
+#include "objsearch/robot/robot_model.hpp"
+
+namespace objsearch::motion {
+
+/// A joint-space polyline: the arm moves linearly between waypoints.
+using JointPath = std::vector<Eigen::VectorXd>;
+
+struct PickOptions {
+  double joint_speed = 0.5235987755982988;  ///< rad/s (30 deg/s) on the joint that moves most
+  double grasp_and_place_time = 2.0;         ///< s added to each pick
+  int grasp_yaws = 7;                        ///< side-grasp approach directions sampled
+  double grasp_yaw_spread = 1.0471975511965976;  ///< +- around facing the robot, rad
+  bool top_grasps = true;
+  double pregrasp_distance = 0.08;  ///< m backed off along the approach
+  int max_grasps = 1;               ///< pick plans kept per object (fastest first)
+  double plan_time = 0.5;           ///< s per OMPL query
+  double check_resolution = 0.005;  ///< m: arm_motion_valid's resolution (a piece of motion this short not cleared is a contact)
+  robot::IkOptions ik;
+  std::uint64_t seed = 1;
+};
+
+/// Where the tool goes to grasp: its world pose at the grasp (tool at the
+/// object's centre, z the approach direction, y across the fingers, kept
+/// horizontal) and at the pre-grasp (backed off by pregrasp_distance along
+/// the approach).
+struct GraspPose {
+  geometry::Pose tool = geometry::Pose::Identity();
+  geometry::Pose pregrasp = geometry::Pose::Identity();
+  bool top = false;  ///< approach straight down (else horizontal)
+};
+
+/// The grasps plan_picks tries, in its order: grasp_yaws side grasps with
+/// the approach horizontal, pointing at the object's centre from directions
+/// within +-grasp_yaw_spread of "from the base (x, y) toward the object",
+/// then (top_grasps) two top grasps, approach down, fingers across and
+/// along that direction.
+std::vector<GraspPose> grasp_poses(const Eigen::Vector3d& base, const geometry::Shape& object,
+                                   const geometry::Pose& object_pose, const PickOptions& options);
+
+/// What plan_picks spent (summed over calls when the same struct is passed).
+struct PickStats {
+  std::size_t grasps = 0;          ///< grasp poses tried
+  std::size_t ik_solved = 0;       ///< with both IK solutions collision-free and the straight final move valid
+  std::size_t straight = 0;        ///< approaches where rest -> pre-grasp was straight (no OMPL)
+  std::size_t planned = 0;         ///< RRTConnect queries
+  std::size_t plan_failed = 0;     ///< of those, none found within plan_time
+  std::size_t pruned = 0;          ///< grasps not planned: their lower bound could not beat the kept ones
+  std::size_t states_checked = 0;  ///< configurations checked for collision (with or without distance)
+  double seconds_ik = 0.0, seconds_ompl = 0.0, seconds_total = 0.0;
+};
+
+/// One way to pick an object: the arm goes rest -> pre-grasp -> grasp along
+/// `approach` and back along its reverse carrying the object.
+struct PickMotion {
+  JointPath approach;               ///< from rest to the grasp configuration
+  geometry::Pose object_in_tool;    ///< the carried object in the tool frame
+  double time = 0.0;                ///< both ways at joint_speed + grasp_and_place_time
+};
+
+/// The time to follow `path` at `joint_speed` (the slowest joint sets the pace).
+double path_time(const JointPath& path, double joint_speed);
+
+/// Checks the straight joint-space motion a -> b against the static world
+/// and the robot itself, certified: a piece of the motion is cleared only
+/// when, for every arm link, its clearances at the piece's two ends add up
+/// to at least how far it can move over the piece
+/// (RobotModel::displacement_bound; for two arm links, both bounds). Pieces
+/// are halved until cleared; one whose bound is under `resolution` and still
+/// not cleared counts as a contact. So an accepted motion touches nothing,
+/// and a motion passing within about resolution / 2 of an obstacle may be
+/// rejected. Self pairs skipped: links joined by a joint, two arm links one
+/// link apart (they overlap near the joint between them), and pairs touching
+/// at the rest or zero configuration (the arm's mount).
+bool arm_motion_valid(const robot::RobotModel& robot, const StaticWorld& world, const Eigen::Vector3d& base,
+                      const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution);
+
+/// Pick motions for an object at `object_pose` with the base at `base`
+/// (x, y, yaw), fastest first, at most options.max_grasps; empty when no
+/// grasp is reachable and collision-free. For each grasp: IK for the
+/// pre-grasp (seeded from rest) and the grasp (seeded from the pre-grasp, so
+/// both are on one branch), the straight joint move pre-grasp -> grasp must
+/// be valid; then rest -> pre-grasp straight when valid, else RRTConnect
+/// and simplification. Grasps are planned in order of a lower bound on their
+/// time (the straight joint path) and skipped once max_grasps are kept and
+/// the bound cannot beat them. time = 2 path_time(approach) +
+/// grasp_and_place_time. The carried object is not checked here (the
+/// swept-volume check is).
+std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticWorld& world,
+                                   const Eigen::Vector3d& base, const geometry::Shape& object,
+                                   const geometry::Pose& object_pose, const PickOptions& options,
+                                   PickStats* stats = nullptr);
+
+}  // namespace objsearch::motion

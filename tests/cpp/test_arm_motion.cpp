@@ -1,0 +1,242 @@
+// Pick motions with the default robot: every returned motion checked by an
+// independent dense walk (1 mrad joint steps, FK, shapes_meet against each
+// static part and against the robot's base and mast), its ends (rest; the
+// tool at the object's centre, approach horizontal or down), its time;
+// nothing for an object in a closed box; determinism; path_time by hand;
+// arm_motion_valid against a post the arm sweeps through.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "objsearch/error.hpp"
+#include "objsearch/geometry/collision.hpp"
+#include "objsearch/motion/arm_motion.hpp"
+#include "objsearch/motion/static_world.hpp"
+
+using namespace objsearch;
+using geometry::Pose;
+using geometry::Vec3;
+
+namespace {
+
+geometry::StaticPart slab(const std::string& name, const Vec3& lo, const Vec3& hi) {
+  geometry::StaticPart p;
+  p.name = name;
+  p.shape = geometry::Shape::box(hi - lo);
+  p.pose = Pose::Identity();
+  p.pose.translation() = 0.5 * (lo + hi);
+  return p;
+}
+
+Pose at(const Vec3& t) {
+  Pose p = Pose::Identity();
+  p.translation() = t;
+  return p;
+}
+
+/// A table top (z 0.70 .. 0.75) in front of a robot at the origin facing +x.
+geometry::Scene table_scene() {
+  geometry::Scene s;
+  s.statics.push_back(slab("floor", Vec3(-2, -2, -0.02), Vec3(2, 2, 0)));
+  s.statics.push_back(slab("table", Vec3(0.45, -0.4, 0.70), Vec3(1.05, 0.4, 0.75)));
+  return s;
+}
+
+/// A shelf cell open toward the robot: board z 0.80 .. 0.82, top 1.10 ..
+/// 1.12, back at x 0.95, sides at y +-0.25.
+geometry::Scene shelf_scene(bool closed = false) {
+  geometry::Scene s;
+  s.statics.push_back(slab("floor", Vec3(-2, -2, -0.02), Vec3(2, 2, 0)));
+  s.statics.push_back(slab("board", Vec3(0.55, -0.27, 0.78), Vec3(0.97, 0.27, 0.80)));
+  s.statics.push_back(slab("top", Vec3(0.55, -0.27, 1.10), Vec3(0.97, 0.27, 1.12)));
+  s.statics.push_back(slab("back", Vec3(0.95, -0.27, 0.80), Vec3(0.97, 0.27, 1.10)));
+  s.statics.push_back(slab("left", Vec3(0.55, 0.25, 0.80), Vec3(0.95, 0.27, 1.10)));
+  s.statics.push_back(slab("right", Vec3(0.55, -0.27, 0.80), Vec3(0.95, -0.25, 1.10)));
+  if (closed) s.statics.push_back(slab("door", Vec3(0.53, -0.27, 0.78), Vec3(0.55, 0.27, 1.12)));
+  return s;
+}
+
+/// Independent dense check: every joint moves at most `step` rad between
+/// checked configurations; arm links against every static part and against
+/// the robot's base and mast.
+bool dense_free(const robot::RobotModel& robot, const geometry::Scene& scene, const Eigen::Vector3d& base,
+                const motion::JointPath& path, double step) {
+  std::vector<geometry::CollisionShape> statics;
+  for (const auto& p : scene.statics) statics.emplace_back(p.shape);
+  std::vector<int> body;
+  for (const char* name : {"base_link", "mast_link"}) body.push_back(robot.link_index(name));
+  std::vector<std::vector<geometry::CollisionShape>> shapes(robot.links().size());
+  for (std::size_t l = 0; l < robot.links().size(); ++l)
+    for (const auto& s : robot.links()[l].shapes) shapes[l].emplace_back(s);
+  const int shoulder = robot.link_index("shoulder_link");  // mounted on the arm base, not near base or mast
+  std::vector<Pose> poses;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const int n = std::max(1, static_cast<int>(std::ceil((path[i] - path[i - 1]).cwiseAbs().maxCoeff() / step)));
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::VectorXd q = path[i - 1] + (path[i] - path[i - 1]) * (static_cast<double>(k) / n);
+      robot.link_poses(base, q, poses);
+      for (int l : robot.arm_links())
+        for (std::size_t s = 0; s < shapes[l].size(); ++s) {
+          const Pose ps = poses[l] * robot.links()[l].shape_poses[s];
+          for (std::size_t j = 0; j < statics.size(); ++j)
+            if (geometry::shapes_meet(shapes[l][s], ps, statics[j], scene.statics[j].pose)) return false;
+          if (l == shoulder) continue;
+          for (int b : body)
+            for (std::size_t t = 0; t < shapes[b].size(); ++t)
+              if (geometry::shapes_meet(shapes[l][s], ps, shapes[b][t], poses[b] * robot.links()[b].shape_poses[t]))
+                return false;
+        }
+    }
+  }
+  return true;
+}
+
+void check_motions(const robot::RobotModel& robot, const geometry::Scene& scene, const Eigen::Vector3d& base,
+                   const Pose& object_pose, const std::vector<motion::PickMotion>& motions,
+                   const motion::PickOptions& options) {
+  for (const auto& m : motions) {
+    REQUIRE(m.approach.size() >= 2);
+    CHECK(m.approach.front() == robot.rest());
+    const Pose tool = robot.tool_pose(base, m.approach.back());
+    CHECK((tool.translation() - object_pose.translation()).norm() < 1e-3);
+    const Vec3 approach = tool.linear().col(2);
+    CHECK((std::abs(approach.z()) < 1e-3 || approach.z() < -1 + 1e-3));
+    CHECK(m.time == Approx(2 * motion::path_time(m.approach, options.joint_speed) + options.grasp_and_place_time));
+    // The carried object sits in the tool frame where it is now.
+    CHECK((tool * m.object_in_tool).isApprox(object_pose, 1e-9));
+    for (const auto& q : m.approach) {
+      CHECK((q.array() >= robot.lower().array() - 1e-12).all());
+      CHECK((q.array() <= robot.upper().array() + 1e-12).all());
+    }
+    CHECK(dense_free(robot, scene, base, m.approach, 1e-3));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("path_time: the joint that moves most sets the pace", "[arm_motion]") {
+  Eigen::VectorXd a(3), b(3), c(3);
+  a << 0, 0, 0;
+  b << 0.5, -0.2, 0.1;   // 0.5 rad on joint 0
+  c << 0.5, 0.4, 0.1;    // 0.6 rad on joint 1
+  CHECK(motion::path_time({a, b, c}, 0.5) == Approx((0.5 + 0.6) / 0.5));
+  CHECK(motion::path_time({a}, 0.5) == 0.0);
+  CHECK(motion::path_time({}, 0.5) == 0.0);
+  CHECK_THROWS_AS(motion::path_time({a, b}, 0.0), Error);
+}
+
+TEST_CASE("arm_motion_valid: a sweep through a post is caught, the same sweep without it passes", "[arm_motion]") {
+  const auto robot = robot::RobotModel::default_robot();
+  const Eigen::Vector3d base = Eigen::Vector3d::Zero();
+  // At q = 0 the arm is stretched along +x at 1 m height, the forearm on
+  // the pan axis' line; panning from -1.2 to 0.2 rad sweeps it across the
+  // direction -0.5 rad. (Panning further toward +y would put the upper
+  // arm, offset to the left, into the mast.)
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(robot.dof()), b = a;
+  a[0] = -1.2;
+  b[0] = 0.2;
+  geometry::Scene open;
+  geometry::Scene post;
+  const Vec3 c(0.8 * std::cos(-0.5), 0.8 * std::sin(-0.5), 1.0);
+  post.statics.push_back(slab("post", c - Vec3(0.02, 0.02, 0.5), c + Vec3(0.02, 0.02, 0.5)));
+  const motion::StaticWorld open_world(open), post_world(post);
+  CHECK(dense_free(robot, post, base, {a}, 1e-3));  // both ends clear of the post ...
+  CHECK(dense_free(robot, post, base, {b}, 1e-3));
+  CHECK_FALSE(dense_free(robot, post, base, {a, b}, 1e-3));  // ... the middle is not
+  CHECK_FALSE(motion::arm_motion_valid(robot, post_world, base, a, b, 0.005));
+  CHECK(motion::arm_motion_valid(robot, open_world, base, a, b, 0.005));
+  CHECK(dense_free(robot, open, base, {a, b}, 1e-3));
+}
+
+TEST_CASE("plan_picks: an object on a table", "[arm_motion]") {
+  const auto robot = robot::RobotModel::default_robot();
+  const geometry::Scene scene = table_scene();
+  const motion::StaticWorld world(scene);
+  const Eigen::Vector3d base(0, 0, 0);
+  const geometry::Shape object = geometry::Shape::box(Vec3(0.05, 0.05, 0.12));
+  const Pose object_pose = at(Vec3(0.65, 0.1, 0.75 + 0.06));
+  motion::PickOptions options;
+  options.max_grasps = 3;
+  motion::PickStats stats;
+  const auto motions = motion::plan_picks(robot, world, base, object, object_pose, options, &stats);
+  INFO("grasps " << stats.grasps << " ik " << stats.ik_solved << " straight " << stats.straight << " planned "
+                 << stats.planned << " failed " << stats.plan_failed << " pruned " << stats.pruned << " states "
+                 << stats.states_checked << " ik s " << stats.seconds_ik << " ompl s " << stats.seconds_ompl
+                 << " total s " << stats.seconds_total);
+  REQUIRE(!motions.empty());
+  CHECK(motions.size() <= 3);
+  for (std::size_t i = 1; i < motions.size(); ++i) CHECK(motions[i - 1].time <= motions[i].time);
+  check_motions(robot, scene, base, object_pose, motions, options);
+  CHECK(stats.grasps == 9);  // 7 side + 2 top
+}
+
+TEST_CASE("plan_picks: inside a shelf; nothing inside a closed box", "[arm_motion]") {
+  const auto robot = robot::RobotModel::default_robot();
+  const Eigen::Vector3d base(0, 0, 0);
+  const geometry::Shape object = geometry::Shape::box(Vec3(0.05, 0.05, 0.12));
+  const Pose object_pose = at(Vec3(0.70, 0.0, 0.80 + 0.06));  // 15 cm inside: deeper, the forearm meets the board
+  motion::PickOptions options;
+  const geometry::Scene shelf = shelf_scene();
+  motion::PickStats stats;
+  const auto motions = motion::plan_picks(robot, motion::StaticWorld(shelf), base, object, object_pose, options, &stats);
+  INFO("grasps " << stats.grasps << " ik " << stats.ik_solved << " straight " << stats.straight << " planned "
+                 << stats.planned << " failed " << stats.plan_failed << " pruned " << stats.pruned << " states "
+                 << stats.states_checked << " ik s " << stats.seconds_ik << " ompl s " << stats.seconds_ompl
+                 << " total s " << stats.seconds_total);
+  REQUIRE(motions.size() == 1);
+  check_motions(robot, shelf, base, object_pose, motions, options);
+  // The grasp is a side grasp: there is no room above the object for a top one.
+  CHECK(std::abs(robot.tool_pose(base, motions[0].approach.back()).linear().col(2).z()) < 1e-3);
+
+  const geometry::Scene closed = shelf_scene(true);
+  CHECK(motion::plan_picks(robot, motion::StaticWorld(closed), base, object, object_pose, options).empty());
+}
+
+TEST_CASE("plan_picks is deterministic: repeated, with other calls in between", "[arm_motion]") {
+  const auto robot = robot::RobotModel::default_robot();
+  const geometry::Scene scene = table_scene();  // here the approaches need RRTConnect
+  const motion::StaticWorld world(scene);
+  const Eigen::Vector3d base(0, 0, 0);
+  const geometry::Shape object = geometry::Shape::box(Vec3(0.05, 0.05, 0.12));
+  motion::PickOptions options;
+  options.max_grasps = 2;
+  options.seed = 9;
+  const Pose pose = at(Vec3(0.65, 0.1, 0.81));
+  motion::PickStats stats;
+  const auto first = motion::plan_picks(robot, world, base, object, pose, options, &stats);
+  CHECK(stats.planned > 0);
+  motion::PickOptions other = options;
+  other.seed = 3;
+  (void)motion::plan_picks(robot, world, base, object, at(Vec3(0.6, -0.1, 0.81)), other);
+  const auto second = motion::plan_picks(robot, world, base, object, pose, options);
+  REQUIRE(!first.empty());
+  REQUIRE(first.size() == second.size());
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    CHECK(first[i].time == second[i].time);
+    CHECK(first[i].approach == second[i].approach);  // bit for bit
+  }
+}
+
+TEST_CASE("grasp_poses: side grasps face the object from the base's side, top grasps point down", "[arm_motion]") {
+  motion::PickOptions options;
+  const Pose pose = at(Vec3(1.0, 1.0, 0.8));
+  const auto grasps = motion::grasp_poses(Eigen::Vector3d(0, 0, 0.3), geometry::Shape::box(Vec3(0.04, 0.04, 0.1)),
+                                          pose, options);
+  REQUIRE(grasps.size() == 9);
+  const Vec3 facing = Vec3(1, 1, 0).normalized();
+  for (const auto& g : grasps) {
+    CHECK(g.tool.translation().isApprox(pose.translation()));
+    CHECK(g.tool.linear().isUnitary(1e-12));
+    CHECK(g.tool.linear().determinant() == Approx(1.0));
+    CHECK(std::abs(g.tool.linear().col(1).z()) < 1e-12);  // fingers close horizontally
+    const Vec3 z = g.tool.linear().col(2);
+    CHECK((g.pregrasp.translation() - (g.tool.translation() - options.pregrasp_distance * z)).norm() < 1e-12);
+    if (g.top) {
+      CHECK(z.isApprox(Vec3(0, 0, -1)));
+    } else {
+      CHECK(std::abs(z.z()) < 1e-12);
+      CHECK(std::acos(std::min(1.0, z.dot(facing))) <= options.grasp_yaw_spread + 1e-9);
+    }
+  }
+  CHECK(grasps[0].tool.linear().col(2).isApprox(facing));  // facing first
+}
