@@ -25,9 +25,17 @@ find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(fcl REQUIRED)
+# OMPL has no imported target: variables only (shared/setup-notes.md).
+find_package(ompl REQUIRED)
 
 configure_file(cmake/version.hpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/objsearch/version.hpp @ONLY)
+# The default robot's URDF is built into the library, so that it needs no
+# data files at run time; data/robots/objsearch_mm.urdf stays the one source.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/robots/objsearch_mm.urdf)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/robots/objsearch_mm.urdf OBJSEARCH_DEFAULT_ROBOT_URDF)
+configure_file(cmake/default_robot_urdf.cpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_robot_urdf.cpp @ONLY)
 
 # Sources are listed, never globbed.
 add_library(objsearch STATIC
@@ -66,7 +74,17 @@ add_library(objsearch STATIC
   cpp/perception/occlusion.cpp
   cpp/keyplaces/keyplaces.cpp
   cpp/builder/problem_builder.cpp
+  cpp/builder/simple_manipulator.cpp
+  cpp/builder/robot_picks.cpp
   cpp/perception/ray_scene.cpp
+  cpp/robot/robot_model.cpp
+  cpp/robot/urdf_robot.cpp
+  cpp/robot/inverse_kinematics.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_robot_urdf.cpp
+  cpp/motion/static_world.cpp
+  cpp/motion/arm_motion.cpp
+  cpp/motion/swept_volume.cpp
+  cpp/motion/base_motion.cpp
 )
 add_library(objsearch::objsearch ALIAS objsearch)
 set_target_properties(objsearch PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -77,6 +95,8 @@ target_include_directories(objsearch PUBLIC
 target_link_libraries(objsearch
   PUBLIC Threads::Threads Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json embree yaml-cpp assimp::assimp urdfdom::urdfdom_model fcl)
+target_include_directories(objsearch SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(objsearch PRIVATE ${OMPL_LIBRARIES})
 target_compile_options(objsearch PRIVATE -Wall -Wextra)
 
 # ---- install and export: find_package(objsearch) from an install ----------
@@ -114,7 +134,8 @@ if(OBJSEARCH_BUILD_PYTHON)
     bindings/planners.cpp
     bindings/generators.cpp
     bindings/perception.cpp
-    bindings/scene.cpp)
+    bindings/scene.cpp
+    bindings/robot.cpp)
   target_link_libraries(_core PRIVATE objsearch)
   target_compile_definitions(_core PRIVATE OBJSEARCH_VERSION_STRING="${PROJECT_VERSION}")
   install(TARGETS _core DESTINATION objsearch)

@@ -20,7 +20,7 @@ def run(scene, method, repeat):
     best = None
     for _ in range(repeat):
         t0 = time.perf_counter()
-        problem, report = objsearch.build_problem(scene, method=method)
+        problem, report = objsearch.build_problem(scene, method=method, robot="simple")  # perception only: no arm planning
         total = time.perf_counter() - t0
         if best is None or total < best[0]:
             best = (total, problem, report)

@@ -10,6 +10,7 @@ void init_planners(py::module_& m);
 void init_generators(py::module_& m);
 void init_perception(py::module_& m);
 void init_scene(py::module_& m);
+void init_robot(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "objsearch's C++ core (private: use the objsearch package)";
@@ -28,4 +29,5 @@ PYBIND11_MODULE(_core, m) {
   init_generators(m);
   init_perception(m);
   init_scene(m);
+  init_robot(m);
 }

@@ -7,7 +7,8 @@
 #   (c) `pip install --no-build-isolation .` only when the sources changed
 #       (stamp .venv/.objsearch-build.sha256; scikit-build-core keeps its
 #       build tree in build/<wheel_tag>, so rebuilds are incremental);
-#   (d) unless --no-run: .venv/bin/objsearch plan data/problems/default.json
+#   (d) unless --no-run: .venv/bin/objsearch plan data/scenes/home-pomaria2.yaml
+#       --picture plan.png (scene -> problem -> plan, and a top-down picture)
 # Stamps are written only after the step they guard succeeded.
 #
 # Usage: scripts/setup.sh [--no-run] [--force]
@@ -67,7 +68,8 @@ fi
 # ---- (b) virtual environment and build/test deps -------------------------------
 VENV="$ROOT/.venv"
 PY="$VENV/bin/python"
-REQUIREMENTS=(numpy pytest "pybind11>=3" "scikit-build-core>=1.2" matplotlib)
+# example-robot-data: the UR5 and Panda URDFs (with meshes) the robot tests read.
+REQUIREMENTS=(numpy pytest "pybind11>=3" "scikit-build-core>=1.2" matplotlib "example-robot-data==6.0.0")
 export PIP_DISABLE_PIP_VERSION_CHECK=1
 
 if ! [[ -x "$PY" ]] || ! "$PY" -c 'import sys' >/dev/null 2>&1; then
@@ -115,7 +117,7 @@ fi
 
 # ---- (d) main job -------------------------------------------------------------
 if ((RUN)); then
-  say "running: objsearch plan data/problems/default.json"
-  exec "$VENV/bin/objsearch" plan data/problems/default.json
+  say "running: objsearch plan data/scenes/home-pomaria2.yaml --picture plan.png"
+  exec "$VENV/bin/objsearch" plan data/scenes/home-pomaria2.yaml --picture plan.png
 fi
 say "done"

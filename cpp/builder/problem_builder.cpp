@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "objsearch/error.hpp"
-#include "objsearch/geometry/collision.hpp"
 #include "objsearch/problem/validate.hpp"
+#include "stages.hpp"
 
 namespace objsearch::builder {
 namespace {
@@ -16,195 +16,333 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-/// Dogar's simple manipulator: the gripper holds the object and slides it
-/// straight out, horizontally, toward the robot's base, until it leaves its
-/// container's region; back in and out again takes 2 L / speed. Every other
-/// object of the container that the swept object (widened by the margin)
-/// meets must go first.
-void simple_manipulator(const geometry::Scene& scene, const std::vector<perception::KeyplaceCamera>& kps,
-                        const std::vector<int>& object_kp, const BuildOptions& o, Problem& p) {
-  std::vector<geometry::CollisionShape> shapes;
-  for (const auto& obj : scene.objects) shapes.emplace_back(obj.shape);
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const auto& obj = scene.objects[i];
-    const auto& kp = kps[object_kp[i]];
-    const Vec3 c = obj.pose.translation();
-    Vec3 d(kp.x - c.x(), kp.y - c.y(), 0);
-    if (d.norm() < 1e-9) d = Vec3::UnitX();
-    d.normalize();
-    // Extent of the object along d and across it (its bounds' corners).
-    const geometry::Aabb lb = obj.shape.local_bounds();
-    const Vec3 across = Vec3::UnitZ().cross(d);
-    double along_hi = 0, across_hi = 0, z_lo = 1e300, z_hi = -1e300;
-    for (int k = 0; k < 8; ++k) {
-      const Vec3 q = obj.pose * Vec3(k & 1 ? lb.hi.x() : lb.lo.x(), k & 2 ? lb.hi.y() : lb.lo.y(), k & 4 ? lb.hi.z() : lb.lo.z()) - c;
-      along_hi = std::max(along_hi, std::abs(q.dot(d)));
-      across_hi = std::max(across_hi, std::abs(q.dot(across)));
-      z_lo = std::min(z_lo, q.z());
-      z_hi = std::max(z_hi, q.z());
-    }
-    // Distance until the object's back face leaves the container's regions.
-    const int ci = scene.container_index(obj.container);
-    double exit = 0;
-    for (const auto& r : scene.containers[ci].regions) {
-      const geometry::Aabb b = r.bounds();
-      for (double t = 0; t < 10; t += 0.005) {
-        const Vec3 q = c + d * t;
-        if (!b.contains(Vec3(q.x(), q.y(), b.lo.z()))) {
-          exit = std::max(exit, t);
-          break;
-        }
-      }
-    }
-    const double length = exit + 2 * along_hi;  // travel until fully out
-    Object& po = p.objects[i];
-    Grasp g;
-    g.time = o.grasp_time + 2 * length / o.gripper_speed;
-    // The swept box: from the object's start to its exit position.
-    geometry::Pose sweep = geometry::Pose::Identity();
-    sweep.linear().col(0) = d;
-    sweep.linear().col(1) = across;
-    sweep.linear().col(2) = Vec3::UnitZ();
-    sweep.translation() = c + d * (length / 2) + Vec3(0, 0, (z_lo + z_hi) / 2);
-    const geometry::CollisionShape swept(geometry::Shape::box(
-        Vec3(length + 2 * along_hi, 2 * (across_hi + o.gripper_margin), std::max(1e-3, z_hi - z_lo))));
-    for (std::size_t j = 0; j < scene.objects.size(); ++j) {
-      if (j == i || scene.objects[j].container != obj.container) continue;
-      // Only what lies ahead on the way out can be in the way.
-      if ((scene.objects[j].pose.translation() - c).dot(d) <= 0) continue;
-      if (geometry::shapes_meet(swept, sweep, shapes[j], scene.objects[j].pose)) g.blocked_by.push_back(static_cast<int>(j));
-    }
-    po.grasps = {g};
-  }
-}
+std::string where(const geometry::Scene& s) { return s.source.empty() ? s.name : s.source; }
 
 }  // namespace
 
-Problem build_problem(const geometry::Scene& scene, const BuildOptions& options, BuildReport* report_out) {
-  geometry::validate_scene(scene);
-  BuildReport report;
-  auto progress = [&](const std::string& stage, double f) {
-    if (options.progress) options.progress(stage, f);
-  };
-  // Cells.
-  auto t0 = Clock::now();
-  progress("cells", 0);
-  perception::CellOptions cell_options = options.cells;
-  cell_options.threads = options.threads;
-  const perception::CellSet cells = perception::make_cells(scene, cell_options);
-  report.seconds_cells = seconds_since(t0);
-  report.cells_dropped_colliding = cells.dropped_colliding;
-  progress("cells", 1);
-  // Embree scene.
-  t0 = Clock::now();
-  const perception::RayScene rays = perception::make_ray_scene(scene);
-  report.seconds_rays = seconds_since(t0);
-  // Key-places.
-  t0 = Clock::now();
-  keyplaces::KeyplaceOptions kp_options = options.keyplaces;
-  kp_options.threads = options.threads;
-  if (!kp_options.progress && options.progress)
-    kp_options.progress = [&](const char* stage, std::size_t done, std::size_t total) {
-      progress(stage, total ? static_cast<double>(done) / total : 1.0);
-    };
-  const keyplaces::KeyplaceSet kps = keyplaces::compute_keyplaces(scene, cells, rays, kp_options);
-  report.seconds_keyplaces = seconds_since(t0);
-  report.viewpoint_samples = kps.viewpoint_samples;
-  report.open_uncovered = kps.open_uncovered;
-  for (const auto& k : kps.keyplaces) (k.container >= 0 ? report.container_keyplaces : report.viewpoints)++;
-  // Occluder sets.
-  t0 = Clock::now();
-  perception::OcclusionOptions occ = options.occlusion;
-  occ.trace.threads = options.threads;
-  if (!occ.progress && options.progress)
-    occ.progress = [&](std::size_t done, std::size_t total) { progress("occlusion", static_cast<double>(done) / total); };
-  perception::OcclusionStats ostats;
-  const auto views = perception::compute_views(scene, cells, kps.keyplaces, rays, occ, &ostats);
-  report.seconds_views = seconds_since(t0);
-  report.seconds_trace = ostats.trace_seconds;
-  report.segments = ostats.segments;
+struct ProblemBuilder::Cache {
+  std::optional<perception::CellSet> cells;
+  std::optional<perception::RayScene> rays;
+  std::optional<keyplaces::KeyplaceSet> keyplaces;
+  std::optional<std::vector<std::vector<perception::CellView>>> views;
+  std::optional<std::vector<ObjectPicks>> picks;
+  std::optional<motion::BaseMotions> base;
+  std::optional<Problem> problem;
+};
 
-  // The problem: start, then the key-places in their order. One container
-  // key-place and nothing else is Dogar's setting: the robot starts there
-  // (shared/problem-format.md: that key-place is also the start).
-  t0 = Clock::now();
+ProblemBuilder::ProblemBuilder(geometry::Scene scene, BuildOptions options)
+    : scene_(std::move(scene)), options_(std::move(options)), cache_(std::make_unique<Cache>()) {
+  geometry::validate_scene(scene_);
+  // The robot's camera link sets the lens height perception uses (its
+  // height with the arm at rest and the base on the floor).
+  if (options_.robot && options_.robot->camera_link() >= 0) {
+    std::vector<geometry::Pose> poses;
+    options_.robot->link_poses(Eigen::Vector3d::Zero(), options_.robot->rest(), poses);
+    scene_.camera.height = poses[options_.robot->camera_link()].translation().z();
+  }
+}
+
+ProblemBuilder::~ProblemBuilder() = default;
+
+void ProblemBuilder::set_pick_options(const motion::PickOptions& picks, const motion::SweptOptions& swept,
+                                      const SimpleManipulator& simple) {
+  options_.picks = picks;
+  options_.swept = swept;
+  options_.simple = simple;
+  cache_->picks.reset();
+  cache_->problem.reset();
+}
+
+void ProblemBuilder::set_base_options(const motion::BaseOptions& base) {
+  options_.base = base;
+  cache_->base.reset();
+  cache_->problem.reset();
+}
+
+void ProblemBuilder::set_progress(std::function<void(const std::string&, double)> progress) {
+  options_.progress = std::move(progress);
+}
+
+const perception::CellSet& ProblemBuilder::cells() {
+  if (!cache_->cells) {
+    const auto t0 = Clock::now();
+    if (options_.progress) options_.progress("cells", 0);
+    perception::CellOptions o = options_.cells;
+    o.threads = options_.threads;
+    cache_->cells = perception::make_cells(scene_, o);
+    report_.seconds_cells = seconds_since(t0);
+    report_.cells_dropped_colliding = cache_->cells->dropped_colliding;
+    stages_run_.push_back("cells");
+    if (options_.progress) options_.progress("cells", 1);
+  }
+  return *cache_->cells;
+}
+
+const keyplaces::KeyplaceSet& ProblemBuilder::keyplaces() {
+  if (!cache_->keyplaces) {
+    const perception::CellSet& c = cells();
+    auto t0 = Clock::now();
+    if (!cache_->rays) cache_->rays.emplace(perception::make_ray_scene(scene_));
+    report_.seconds_rays = seconds_since(t0);
+    t0 = Clock::now();
+    keyplaces::KeyplaceOptions o = options_.keyplaces;
+    o.threads = options_.threads;
+    o.seed = options_.seed;
+    if (!o.progress && options_.progress)
+      o.progress = [this](const char* stage, std::size_t done, std::size_t total) {
+        options_.progress(stage, total ? static_cast<double>(done) / total : 1.0);
+      };
+    if (options_.robot && !o.reach_score) {
+      // Real reachability: the share of the container's objects with a grasp
+      // that IK reaches from (x, y), facing the container.
+      const robot::RobotModel& robot = *options_.robot;
+      o.reach = detail::horizontal_reach(robot);
+      o.reach_score = [this, &robot](int ci, double x, double y) {
+        const perception::KeyplaceCamera kp{"", x, y, ci};
+        const Eigen::Vector3d base = detail::keyplace_base(scene_, kp);
+        int total = 0, ok = 0;
+        for (const auto& obj : scene_.objects) {
+          if (scene_.container_index(obj.container) != ci) continue;
+          ++total;
+          ok += detail::grasp_reachable(robot, base, obj.shape, obj.pose, options_.picks) ? 1 : 0;
+        }
+        return total ? static_cast<double>(ok) / total : 1.0;
+      };
+    }
+    cache_->keyplaces = keyplaces::compute_keyplaces(scene_, c, *cache_->rays, o);
+    report_.seconds_keyplaces = seconds_since(t0);
+    report_.viewpoint_samples = cache_->keyplaces->viewpoint_samples;
+    report_.open_uncovered = cache_->keyplaces->open_uncovered;
+    report_.container_keyplaces = report_.viewpoints = 0;
+    for (const auto& k : cache_->keyplaces->keyplaces) (k.container >= 0 ? report_.container_keyplaces : report_.viewpoints)++;
+    stages_run_.push_back("keyplaces");
+  }
+  return *cache_->keyplaces;
+}
+
+const std::vector<std::vector<perception::CellView>>& ProblemBuilder::views() {
+  if (!cache_->views) {
+    const keyplaces::KeyplaceSet& kps = keyplaces();
+    const auto t0 = Clock::now();
+    perception::OcclusionOptions occ = options_.occlusion;
+    occ.trace.threads = options_.threads;
+    if (!occ.progress && options_.progress)
+      occ.progress = [this](std::size_t done, std::size_t total) {
+        options_.progress("occlusion", static_cast<double>(done) / total);
+      };
+    perception::OcclusionStats stats;
+    cache_->views = perception::compute_views(scene_, *cache_->cells, kps.keyplaces, *cache_->rays, occ, &stats);
+    report_.seconds_views = seconds_since(t0);
+    report_.seconds_trace = stats.trace_seconds;
+    report_.segments = stats.segments;
+    stages_run_.push_back("views");
+  }
+  return *cache_->views;
+}
+
+const std::vector<ObjectPicks>& ProblemBuilder::picks() {
+  if (!cache_->picks) {
+    const auto& v = views();
+    const auto& kps = keyplaces().keyplaces;
+    const auto t0 = Clock::now();
+    report_.seconds_swept = 0;
+    cache_->picks = options_.robot
+                        ? detail::robot_picks(scene_, *options_.robot, cells(), kps, v, options_, report_)
+                        : detail::simple_manipulator_picks(scene_, kps, options_.simple);
+    report_.seconds_picks = seconds_since(t0);
+    stages_run_.push_back("picks");
+    if (options_.progress) options_.progress("pick motions", 1);
+  }
+  return *cache_->picks;
+}
+
+const motion::BaseMotions& ProblemBuilder::base_motions() {
+  if (!cache_->base) {
+    const auto& kps = keyplaces().keyplaces;
+    const auto t0 = Clock::now();
+    // Start, then the key-places; Dogar's setting (one container key-place)
+    // has the robot start there and never drive.
+    std::vector<Eigen::Vector2d> points;
+    std::vector<std::string> names;
+    const bool dogar = kps.size() == 1 && kps[0].container >= 0;
+    if (!dogar) {
+      points.emplace_back(scene_.start.x(), scene_.start.y());
+      names.push_back("start");
+    }
+    for (const auto& k : kps) {
+      points.emplace_back(k.x, k.y);
+      names.push_back(k.id);
+    }
+    motion::BaseOptions o = options_.base;
+    o.seed = options_.seed;
+    if (!o.progress && options_.progress)
+      o.progress = [this](std::size_t done, std::size_t total) {
+        options_.progress("base motions", total ? static_cast<double>(done) / total : 1.0);
+      };
+    cache_->base = motion::plan_base_motions(scene_, points, names, o);
+    report_.seconds_base = seconds_since(t0);
+    report_.base_closures = cache_->base->closures;
+    stages_run_.push_back("base");
+  }
+  return *cache_->base;
+}
+
+const Problem& ProblemBuilder::problem() {
+  if (cache_->problem) return *cache_->problem;
+  const perception::CellSet& cells_ = cells();
+  const auto& kps = keyplaces().keyplaces;
+  const auto& views_ = views();
+  const auto& picks_ = picks();
+  const auto& base = base_motions();
+  const auto t0 = Clock::now();
+  const std::string source = where(scene_);
+
   Problem p;
-  p.name = scene.name;
-  const bool dogar = kps.keyplaces.size() == 1 && kps.keyplaces[0].container >= 0;
+  p.name = scene_.name;
+  const bool dogar = kps.size() == 1 && kps[0].container >= 0;
   const int offset = dogar ? 0 : 1;
-  std::vector<Vec3> base;
+  std::vector<Eigen::Vector2d> positions;
   if (!dogar) {
     p.keyplaces.push_back({"start", KeyplaceKind::Start});
-    base.emplace_back(scene.start.x(), scene.start.y(), 0);
+    positions.emplace_back(scene_.start.x(), scene_.start.y());
   }
-  for (const auto& k : kps.keyplaces) {
+  for (const auto& k : kps) {
     p.keyplaces.push_back({k.id, k.container >= 0 ? KeyplaceKind::Container : KeyplaceKind::Viewpoint});
-    base.emplace_back(k.x, k.y, 0);
+    positions.emplace_back(k.x, k.y);
   }
   p.start = 0;
-  const std::size_t nk = p.keyplaces.size();
-  p.travel_time.assign(nk, std::vector<double>(nk, 0.0));
-  for (std::size_t a = 0; a < nk; ++a)
-    for (std::size_t b = 0; b < nk; ++b) p.travel_time[a][b] = (base[a] - base[b]).norm() / options.base_speed;
-  // Objects: at their container's first key-place.
-  std::vector<int> object_kp(scene.objects.size(), -1);
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const int ci = scene.container_index(scene.objects[i].container);
-    for (std::size_t k = 0; k < kps.keyplaces.size() && object_kp[i] < 0; ++k)
-      if (kps.keyplaces[k].container == ci) object_kp[i] = static_cast<int>(k);
+  p.travel_time = base.times;
+
+  // Objects that can never be picked leave the problem; views that need
+  // one of them are impossible (the object stays where it is, like the
+  // static world), and a cell left without views cannot be searched.
+  const std::vector<bool> stuck = detail::unpickable_objects(picks_);
+  const std::size_t n = scene_.objects.size();
+  std::vector<int> remap(n, -1);
+  report_.objects_unpickable.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (stuck[i]) {
+      report_.objects_unpickable.push_back(scene_.objects[i].id);
+      continue;
+    }
+    remap[i] = static_cast<int>(p.objects.size());
     Object o;
-    o.id = scene.objects[i].id;
-    o.keyplace = object_kp[i] + offset;
-    p.objects.push_back(o);
+    o.id = scene_.objects[i].id;
+    o.keyplace = picks_[i].keyplace + offset;
+    p.objects.push_back(std::move(o));
   }
-  simple_manipulator(scene, kps.keyplaces, object_kp, options, p);
-  report.seconds_motion = seconds_since(t0);
+  report_.grasps = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (remap[i] < 0) continue;
+    Object& o = p.objects[remap[i]];
+    for (const Grasp& g : picks_[i].grasps) {
+      Grasp h;
+      h.time = g.time;
+      bool possible = true;
+      for (int b : g.blocked_by) {
+        possible = possible && remap[b] >= 0;
+        if (remap[b] >= 0) h.blocked_by.push_back(remap[b]);
+      }
+      if (possible) o.grasps.push_back(std::move(h));
+    }
+    o.has_grasp_list = o.grasps.size() > 1;
+    report_.grasps += o.grasps.size();
+  }
   // Cells that some key-place sees.
-  for (std::size_t i = 0; i < cells.cells.size(); ++i) {
-    const double w = cells.cells[i].weight;
-    report.weight_total += w;
-    if (views[i].empty()) {
-      ++report.cells_unseen;
-      report.weight_unseen += w;
+  report_.weight_total = report_.weight_unseen = report_.weight_seen_at_start = report_.weight_unreachable = 0;
+  report_.cells_unseen = report_.cells_seen_at_start = report_.cells_unreachable = 0;
+  report_.cell_centres.clear();
+  for (std::size_t i = 0; i < cells_.cells.size(); ++i) {
+    const double w = cells_.cells[i].weight;
+    report_.weight_total += w;
+    if (views_[i].empty()) {
+      ++report_.cells_unseen;
+      report_.weight_unseen += w;
       continue;
     }
     Cell c;
     c.weight = w;
     bool seen_at_start = false;
-    for (const auto& v : views[i]) {
-      c.views.push_back({v.keyplace + offset, v.occluders});
-      seen_at_start = seen_at_start || (c.views.back().keyplace == p.start && v.occluders.empty());
+    for (const auto& v : views_[i]) {
+      View view{v.keyplace + offset, {}};
+      bool possible = true;
+      for (int o : v.occluders) {
+        possible = possible && remap[o] >= 0;
+        if (remap[o] >= 0) view.occluders.push_back(remap[o]);
+      }
+      if (!possible) continue;
+      seen_at_start = seen_at_start || (view.keyplace == p.start && view.occluders.empty());
+      c.views.push_back(std::move(view));
     }
     if (seen_at_start) {  // in plain view before any step: cannot hide the target
-      ++report.cells_seen_at_start;
-      report.weight_seen_at_start += w;
+      ++report_.cells_seen_at_start;
+      report_.weight_seen_at_start += w;
+      continue;
+    }
+    if (c.views.empty()) {
+      ++report_.cells_unreachable;
+      report_.weight_unreachable += w;
       continue;
     }
     p.cells.push_back(std::move(c));
+    report_.cell_centres.push_back(cells_.cells[i].centre);
   }
-  report.weight_total += cells.dropped_colliding_weight;
-  report.cells = p.cells.size();
+  report_.weight_total += cells_.dropped_colliding_weight;
+  report_.cells = p.cells.size();
   if (p.cells.empty())
-    throw Error((scene.source.empty() ? scene.name : scene.source) +
-                ": every cell is either unseen from every key-place or in plain view at the start: nothing to search");
+    throw Error(source + ": every cell is unseen from every key-place, in plain view at the start, or behind "
+                         "objects that cannot be picked: nothing to search");
 
   nlohmann::json meta = {
-      {"built_from", scene.source.empty() ? scene.name : scene.source},
-      {"cell_model", scene.cells.kind == geometry::CellModel::Kind::Voxels ? "voxels" : "poses"},
-      {"cells", report.cells},
-      {"cells_dropped_colliding", report.cells_dropped_colliding},
-      {"cells_unseen", report.cells_unseen},
-      {"cells_seen_at_start", report.cells_seen_at_start},
-      {"weight_seen_at_start", report.weight_seen_at_start},
-      {"weight_unseen", report.weight_unseen},
-      {"open_space_uncovered", report.open_uncovered},
-      {"motion_model", "simple manipulator (straight gripper) and straight-line base travel"},
+      {"built_from", source},
+      {"cell_model", scene_.cells.kind == geometry::CellModel::Kind::Voxels ? "voxels" : "poses"},
+      {"cells", report_.cells},
+      {"cells_dropped_colliding", report_.cells_dropped_colliding},
+      {"cells_unseen", report_.cells_unseen},
+      {"cells_seen_at_start", report_.cells_seen_at_start},
+      {"cells_unreachable", report_.cells_unreachable},
+      {"weight_seen_at_start", report_.weight_seen_at_start},
+      {"weight_unseen", report_.weight_unseen},
+      {"weight_unreachable", report_.weight_unreachable},
+      {"objects_unpickable", report_.objects_unpickable},
+      {"open_space_uncovered", report_.open_uncovered},
+      {"seed", options_.seed},
+      {"robot", options_.robot ? options_.robot->name() : std::string("simple-manipulator")},
+      {"motion_model", options_.robot ? "OMPL pick motions (RRTConnect + simplification), certified swept-volume "
+                                        "accessibility, OMPL base motions"
+                                      : "simple manipulator (straight gripper), OMPL base motions"},
       {"keyplace_positions", nlohmann::json::array()}};
-  for (std::size_t k = 0; k < nk; ++k) meta["keyplace_positions"].push_back({base[k].x(), base[k].y()});
+  for (const auto& q : positions) meta["keyplace_positions"].push_back({q.x(), q.y()});
   p.extra_json = nlohmann::json{{"meta", meta}}.dump();
-  validate(p, scene.source.empty() ? scene.name : scene.source);
-  if (report_out) *report_out = report;
-  progress("done", 1);
+  validate(p, source);
+  report_.seconds_assemble = seconds_since(t0);
+  stages_run_.push_back("problem");
+  if (options_.progress) options_.progress("done", 1);
+  cache_->problem = std::move(p);
+  return *cache_->problem;
+}
+
+std::shared_ptr<const robot::RobotModel> robot_for(const geometry::RobotSpec& spec,
+                                                   const std::vector<std::string>& search_paths) {
+  switch (spec.kind) {
+    case geometry::RobotSpec::Kind::Simple: return nullptr;
+    case geometry::RobotSpec::Kind::Default: return std::make_shared<const robot::RobotModel>(robot::RobotModel::default_robot());
+    case geometry::RobotSpec::Kind::Urdf: {
+      robot::RobotOptions o;
+      o.base_link = spec.base_link;
+      o.tool_frame = spec.tool_frame;
+      o.camera_link = spec.camera_link;
+      o.search_paths = search_paths;
+      return std::make_shared<const robot::RobotModel>(robot::RobotModel::load(spec.urdf, o));
+    }
+  }
+  return nullptr;
+}
+
+Problem build_problem(const geometry::Scene& scene, const BuildOptions& options, BuildReport* report) {
+  ProblemBuilder b(scene, options);
+  Problem p = b.problem();
+  if (report) *report = b.report();
   return p;
 }
 

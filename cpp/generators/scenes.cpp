@@ -397,6 +397,7 @@ Scene single_furniture_scene(const std::string& name, const Furniture& f, const 
   s.camera.vertical_fov = 1.0;
   s.floor.areas.push_back(floor_area(-1.5, -3.0, 1.5, 0.0));
   s.start = Eigen::Vector3d(0.0, -1.0, kPi / 2);
+  s.robot.kind = geometry::RobotSpec::Kind::Simple;  // Dogar Sec. 6.2's setting
   return s;
 }
 
@@ -643,6 +644,7 @@ Scene tabletop_scene(std::uint64_t seed, const TabletopSceneOptions& o) {
     s.camera.height = 1.2;
     s.camera.horizontal_fov = 1.4;
     s.start = Eigen::Vector3d(o.width / 2, -o.standoff, kPi / 2);
+    s.robot.kind = geometry::RobotSpec::Kind::Simple;  // Dogar Sec. 6: the straight-line gripper
     return s;
   }
   throw Error("tabletop_scene: cannot place " + std::to_string(o.num_objects) + " objects on the table (seed " +

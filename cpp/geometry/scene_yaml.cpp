@@ -333,7 +333,7 @@ Camera Reader::camera(const Node& n) {
 Scene Reader::scene(const Node& root) {
   if (!root.IsDefined() || root.IsNull()) throw Error(source_ + ": the file is empty; expected a map with format: " + kFormat);
   map(root, "", {"format", "name", "statics", "containers", "objects", "target", "camera", "cells", "open_space",
-                 "prior_bumps", "floor", "start"});
+                 "prior_bumps", "floor", "start", "robot"});
   const std::string format = text(req(root, "", "format"), "format");
   if (format != kFormat) fail(root["format"], "format", "expected '" + std::string(kFormat) + "', got '" + format + "'");
 
@@ -389,6 +389,21 @@ Scene Reader::scene(const Node& root) {
   if (Node n = opt(root, "start"); n.IsDefined()) {
     const auto v = numbers(n, "start", 3);
     s.start = Eigen::Vector3d(v[0], v[1], v[2] * kDeg);
+  }
+  if (Node n = opt(root, "robot"); n.IsDefined()) {
+    if (n.IsScalar()) {
+      const std::string k = text(n, "robot");
+      if (k == "default") s.robot.kind = RobotSpec::Kind::Default;
+      else if (k == "simple") s.robot.kind = RobotSpec::Kind::Simple;
+      else fail(n, "robot", "expected default, simple, or a map {urdf, base_link, tool_frame, camera_link}; got '" + k + "'");
+    } else {
+      map(n, "robot", {"urdf", "base_link", "tool_frame", "camera_link"});
+      s.robot.kind = RobotSpec::Kind::Urdf;
+      s.robot.urdf = resolve(req(n, "robot", "urdf"), "robot.urdf", text(n["urdf"], "robot.urdf"), "robot URDF");
+      if (Node v = opt(n, "base_link"); v.IsDefined()) s.robot.base_link = text(v, "robot.base_link");
+      if (Node v = opt(n, "tool_frame"); v.IsDefined()) s.robot.tool_frame = text(v, "robot.tool_frame");
+      if (Node v = opt(n, "camera_link"); v.IsDefined()) s.robot.camera_link = text(v, "robot.camera_link");
+    }
   }
   for (const auto& [path, l] : lines_)
     if (path.rfind("statics", 0) != 0) scene_lines_[path] = l;
@@ -625,6 +640,18 @@ std::string Writer::scene(const Scene& s) {
   key("start");
   const double start[3] = {s.start.x(), s.start.y(), s.start.z() / kDeg};
   numbers(start, 3);
+  key("robot");
+  if (s.robot.kind == RobotSpec::Kind::Urdf) {
+    e_ << YAML::BeginMap;
+    key("urdf");
+    str(s.robot.urdf);
+    if (!s.robot.base_link.empty()) key("base_link"), str(s.robot.base_link);
+    if (!s.robot.tool_frame.empty()) key("tool_frame"), str(s.robot.tool_frame);
+    if (!s.robot.camera_link.empty()) key("camera_link"), str(s.robot.camera_link);
+    e_ << YAML::EndMap;
+  } else {
+    e_ << (s.robot.kind == RobotSpec::Kind::Simple ? "simple" : "default");
+  }
   e_ << YAML::EndMap;
   if (!e_.good()) throw Error("scene_to_yaml: yaml-cpp emitter failed: " + e_.GetLastError());
   return std::string(e_.c_str()) + "\n";

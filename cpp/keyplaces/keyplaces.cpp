@@ -55,6 +55,41 @@ std::string where(const geometry::Scene& scene) {
   return scene.source.empty() ? "scene '" + scene.name + "'" : scene.source;
 }
 
+
+/// With real reachability: among the candidates in order of new coverage
+/// (then grid order), the first whose reach score is 1, else the best
+/// score among the first `reach_tests` with any new coverage. Scores are
+/// cached in `scores` (-1: not computed).
+std::size_t reachable_choice(const KeyplaceOptions& options, int ci, const std::vector<KeyplaceCamera>& cand,
+                             const std::vector<Bits>& seen, const Bits& covered, const geometry::Vec3& centre,
+                             std::vector<double>& scores) {
+  // Candidates seeing within 5% of the best new coverage count as equal and
+  // go nearest the container first (where an arm reaches best).
+  std::vector<std::pair<double, double>> key(cand.size());  // (gain, distance)
+  std::vector<std::size_t> order;
+  double max_gain = 0;
+  for (std::size_t i = 0; i < cand.size(); ++i) {
+    std::size_t gain = 0;
+    for (std::size_t w = 0; w < covered.size(); ++w) gain += __builtin_popcountll(seen[i][w] & ~covered[w]);
+    key[i] = {static_cast<double>(gain), std::hypot(cand[i].x - centre.x(), cand[i].y - centre.y())};
+    max_gain = std::max(max_gain, key[i].first);
+    if (gain > 0) order.push_back(i);
+  }
+  for (auto& k : key) k.first = k.first >= 0.95 * max_gain ? max_gain : k.first;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return key[a].first != key[b].first ? key[a].first > key[b].first : key[a].second < key[b].second;
+  });
+  std::size_t best = cand.size();
+  double best_score = -1;
+  for (std::size_t r = 0; r < order.size() && static_cast<int>(r) < options.reach_tests; ++r) {
+    const std::size_t i = order[r];
+    if (scores[i] < 0) scores[i] = options.reach_score(ci, cand[i].x, cand[i].y);
+    if (scores[i] >= 1.0 - 1e-12) return i;
+    if (scores[i] > best_score) best = i, best_score = scores[i];
+  }
+  return best;
+}
+
 }  // namespace
 
 FreeFloor::FreeFloor(const geometry::Scene& scene) : scene_(&scene) {
@@ -111,7 +146,13 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
     for (double x = std::floor((box.lo.x() - options.reach) / step) * step; x <= box.hi.x() + options.reach; x += step)
       for (double y = std::floor((box.lo.y() - options.reach) / step) * step; y <= box.hi.y() + options.reach; y += step) {
         bool reach = true;
-        for (const auto& c : corners) reach = reach && std::hypot(c.x() - x, c.y() - y) <= options.reach;
+        if (options.reach_score) {  // some point of the footprint within reach; IK decides later
+          const double dx = std::max({box.lo.x() - x, 0.0, x - box.hi.x()});
+          const double dy = std::max({box.lo.y() - y, 0.0, y - box.hi.y()});
+          reach = std::hypot(dx, dy) <= options.reach;
+        } else {
+          for (const auto& c : corners) reach = reach && std::hypot(c.x() - x, c.y() - y) <= options.reach;
+        }
         if (reach && floor.free(x, y)) cand.push_back({container.id, x, y, static_cast<int>(ci)});
       }
     if (cand.empty())
@@ -132,6 +173,7 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
     // Greedy cover of the sampled cells; ties go to the position nearest
     // the container's centre, then grid order.
     Bits covered((sample.size() + 63) / 64, 0);
+    std::vector<double> rejected(cand.size(), -1.0);  // reach scores tried (-1: not yet)
     int added = 0;
     for (;;) {
       std::size_t best = cand.size(), best_gain = 0;
@@ -148,6 +190,10 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
       }
       if (best == cand.size()) break;
       if (added > 0 && best_gain < options.container_min_gain * sample.size()) break;
+      if (options.reach_score) {
+        best = reachable_choice(options, static_cast<int>(ci), cand, seen, covered, centre, rejected);
+        if (best == cand.size()) break;
+      }
       KeyplaceCamera kp = cand[best];
       if (added > 0) kp.id = container.id + "#" + std::to_string(added + 1);
       out.push_back(kp);

@@ -101,3 +101,4 @@ floor:
   robot_radius: 0.3
   robot_height: 1.5
 start: [0, -1, 90]
+robot: simple

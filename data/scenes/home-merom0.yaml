@@ -304,3 +304,4 @@ floor:
   robot_radius: 0.3
   robot_height: 1.5
 start: [2.25, 2, 0]
+robot: default

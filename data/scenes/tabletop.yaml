@@ -73,3 +73,4 @@ floor:
   robot_radius: 0.3
   robot_height: 1.5
 start: [0.7, -1, 90]
+robot: simple

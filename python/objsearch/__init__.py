@@ -10,10 +10,12 @@ The C++ core does the work; this package adds what is natural in Python::
 from __future__ import annotations
 
 import json as _json
+import os
 from typing import Any, Callable, Dict, List, Optional
 
 from . import _core
-from ._core import Error, Problem, RayScene, Scene, generators, load_problem, load_scene, save_problem, save_scene
+from ._core import (Error, Problem, RayScene, RobotModel, Scene, generators, load_problem, load_scene, save_problem,
+                    save_scene)
 from ._plan import Plan, Step
 
 __version__: str = _core.__version__
@@ -21,7 +23,7 @@ __version__: str = _core.__version__
 __all__ = [
     "Error", "Problem", "Plan", "Step", "load_problem", "save_problem", "plan",
     "planners", "evaluate", "generators", "__version__",
-    "Scene", "RayScene", "load_scene", "save_scene", "build_problem",
+    "Scene", "RayScene", "load_scene", "save_scene", "build_problem", "RobotModel",
 ]
 
 
@@ -97,16 +99,23 @@ class _ProgressBar:
         self.stream.flush()
 
 
-def build_problem(scene: Any, threads: int = 0, seed: int = 1, progress: Any = False, method: str = "coherent"):
+def build_problem(scene: Any, threads: int = 0, seed: int = 1, progress: Any = False, method: str = "coherent",
+                  robot: Any = "scene", search_paths: Any = ()):
     """Scene (a Scene or a YAML path) -> (Problem, report dict).
 
-    Cells, key-places, occluder sets (Embree) and motion times; the report
-    has counts, dropped weight and seconds per stage. ``progress=True``
-    draws a bar on stderr; a callable gets (stage, fraction). Ctrl-C stops
-    the build (KeyboardInterrupt). ``method="plain"`` traces one ray at a
-    time (the benchmark's baseline); results are the same.
+    Cells, key-places, occluder sets (Embree), pick motions with their
+    swept-volume accessibility and base motions (OMPL, FCL); the report has
+    counts, dropped weight, seconds per stage and ``cell_centres`` (an
+    (n, 3) array, problem order). ``robot``: "scene" (what the scene names),
+    "default", "simple", a URDF path, or a RobotModel. Deterministic for a
+    seed. ``progress=True`` draws a bar on stderr; a callable gets (stage,
+    fraction). Ctrl-C stops the build (KeyboardInterrupt). ``method="plain"``
+    traces one ray at a time (the benchmark's baseline); results are the same.
     """
+    search_paths = [str(p) for p in search_paths]
     if isinstance(scene, str) or hasattr(scene, "__fspath__"):
-        scene = load_scene(str(scene))
+        scene = load_scene(str(scene), search_paths)
     callback = _ProgressBar() if progress is True else (progress or None)
-    return _core.build_problem(scene, threads, seed, callback, method)
+    if isinstance(robot, (str, os.PathLike)):
+        return _core.build_problem(scene, threads, seed, callback, method, str(robot), None, search_paths)
+    return _core.build_problem(scene, threads, seed, callback, method, "scene", robot, search_paths)

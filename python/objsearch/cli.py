@@ -44,37 +44,52 @@ def _is_scene(path: str) -> bool:
     return path.endswith((".yaml", ".yml"))
 
 
-def _load_or_build(path: str, quiet: bool = False):
-    """A problem file as is; a scene file built into a problem first."""
-    import objsearch
+def _build_report_line(path: str, report, from_cache: bool) -> str:
+    secs = report["seconds"]
+    total = sum(v for k, v in secs.items() if k not in ("trace", "swept"))
+    how = "from the cache (--rebuild to redo)" if from_cache else f"built in {total:.1f} s"
+    line = (f"{path}: {report['cells']} cells, {report['container_keyplaces']} container key-places, "
+            f"{report['viewpoints']} viewpoints, {report['grasps']} grasps; {how}")
+    if report["cells_unseen"] or report.get("cells_unreachable"):
+        line += (f"; {report['cells_unseen']} cells no key-place sees, {report.get('cells_unreachable', 0)} "
+                 f"behind objects that cannot be picked")
+    if report.get("objects_unpickable"):
+        line += f"; cannot pick: {', '.join(report['objects_unpickable'])}"
+    return line
 
-    if not _is_scene(path):
-        return objsearch.load_problem(path)
-    problem, report = objsearch.build_problem(path, progress=not quiet)
+
+def _build(args, scene_path: str, quiet: bool):
+    """(problem, report) for a scene file, through the cache unless --rebuild."""
+    import objsearch
+    from ._build import build_cached
+
+    progress = None if quiet else objsearch._ProgressBar()
+    problem, report, cached = build_cached(scene_path, robot=args.robot, seed=args.seed, threads=args.threads,
+                                           progress=progress, search_paths=args.search_path,
+                                           cache=not getattr(args, "rebuild", False))
     if not quiet:
-        print(f"{path}: {report['cells']} cells, {report['container_keyplaces']} container key-places, "
-              f"{report['viewpoints']} viewpoints; {report['cells_unseen']} cells no key-place sees", file=sys.stderr)
-    return problem
+        print(_build_report_line(scene_path, report, cached), file=sys.stderr)
+    return problem, report
 
 
 def _cmd_build(args) -> int:
     import objsearch
 
-    problem, report = objsearch.build_problem(args.scene, threads=args.threads, seed=args.seed,
-                                              progress=not args.quiet)
+    problem, report = _build(args, args.scene, quiet=args.quiet)
     objsearch.save_problem(problem, args.output)
-    secs = report["seconds"]
     print(f"wrote {args.output}: {len(problem.keyplaces)} key-places, {len(problem.object_ids)} objects, "
-          f"{report['cells']} cells ({report['cells_unseen']} unseen, {report['cells_dropped_colliding']} inside objects "
-          f"dropped); {report['segments']} segments traced; "
-          f"{sum(v for k, v in secs.items() if k != 'trace'):.2f} s")
+          f"{report['cells']} cells")
     return 0
 
 
 def _cmd_plan(args) -> int:
     import objsearch
 
-    problem = _load_or_build(args.problem, quiet=args.json)
+    report = None
+    if _is_scene(args.problem):
+        problem, report = _build(args, args.problem, quiet=args.json)
+    else:
+        problem = objsearch.load_problem(args.problem)
     settings = dict(_parse_setting(s) for s in args.set)
     try:
         plan = objsearch.plan(problem, args.planner, time_limit=args.time_limit, **settings)
@@ -84,6 +99,14 @@ def _cmd_plan(args) -> int:
         print(plan.to_json())
     else:
         _print_plan(problem, plan)
+    if args.picture:
+        if report is None:
+            raise objsearch.Error(f"{args.problem}: --picture needs a scene file (.yaml), not a problem file")
+        from .picture import draw_plan
+
+        draw_plan(objsearch.load_scene(args.problem, args.search_path), problem, plan, report, args.picture)
+        if not args.json:
+            print(f"wrote {args.picture}")
     return 0 if plan.steps else 1
 
 
@@ -127,6 +150,16 @@ def _cmd_planners(args) -> int:
     return 0
 
 
+def _robot_arguments(p) -> None:
+    p.add_argument("--robot", default="scene", metavar="ROBOT",
+                   help="scenes only: 'scene' (what the scene names; default), 'default' (our mobile manipulator), "
+                        "'simple' (Dogar's straight-line gripper) or a URDF file")
+    p.add_argument("--search-path", action="append", default=[], metavar="DIR",
+                   help="folder for package:// URIs of the scene and robot (repeatable)")
+    p.add_argument("--threads", type=int, default=0, help="scenes only: build threads (default: all cores)")
+    p.add_argument("--seed", type=int, default=1, help="scenes only: seed of every randomised build stage")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="objsearch", description="Plan object search (expected time to find a hidden target).")
     parser.add_argument("--version", action="store_true", help="print the version and exit")
@@ -137,13 +170,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--time-limit", type=float, default=None, metavar="S", help="planning time budget in seconds")
     p.add_argument("--json", action="store_true", help="print objsearch.plan/1 JSON on stdout")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a planner setting (repeatable)")
+    p.add_argument("--picture", metavar="FILE.png", default=None,
+                   help="scenes only: write a top-down picture of the scene, its cells and the plan's order")
+    p.add_argument("--rebuild", action="store_true", help="scenes only: ignore the build cache")
+    _robot_arguments(p)
     p.set_defaults(func=_cmd_plan)
-    b = sub.add_parser("build", help="build a problem from a 3D scene file (cells, key-places, occluders)")
+    b = sub.add_parser("build", help="build a problem from a 3D scene file (cells, key-places, occluders, motions)")
     b.add_argument("scene", help="objsearch.scene/1 YAML file")
     b.add_argument("-o", "--output", required=True, help="problem JSON to write (atomically)")
-    b.add_argument("--threads", type=int, default=0, help="threads (default: all cores)")
-    b.add_argument("--seed", type=int, default=1, help="seed of the viewpoint sampling")
     b.add_argument("--quiet", action="store_true", help="no progress bar")
+    _robot_arguments(b)
     b.set_defaults(func=_cmd_build)
     e = sub.add_parser("evaluate", help="check a plan file against a problem and print its cost")
     e.add_argument("problem")

@@ -10,7 +10,12 @@ add_executable(objsearch_tests
   test_omega2.cpp
   test_scene_io.cpp
   test_scene_generators.cpp
-  test_perception.cpp)
+  test_perception.cpp
+  test_robot.cpp
+  test_arm_motion.cpp
+  test_swept_volume.cpp
+  test_base_motion.cpp
+  test_builder.cpp)
 target_link_libraries(objsearch_tests PRIVATE objsearch::objsearch Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
 # Test data is found through these definitions, never through the current directory.
 target_compile_definitions(objsearch_tests PRIVATE

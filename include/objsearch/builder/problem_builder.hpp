@@ -1,27 +1,47 @@
 #pragma once
-// Scene -> objsearch.problem/1: cells, key-places, occluder sets (Embree),
-// and the motion model. Until the robot issue lands, motion is Dogar's
-// simple manipulator (Sec. 6: a gripper moving straight, parallel to the
-// support, at constant speed) and straight-line base travel; docs/perception.md
-// says what each number is.
+// Scene (+ robot) -> objsearch.problem/1, in stages: cells, key-places,
+// occluder sets (Embree), pick motions with their swept-volume accessibility
+// (OMPL + FCL, or Dogar's simple manipulator), base motions between
+// key-places (OMPL), then the problem. ProblemBuilder keeps each finished
+// stage, so changing only what a later stage reads (pick or base settings)
+// recomputes only that stage and what follows. docs/motion.md says what
+// each number is.
+#include <cstdint>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "objsearch/geometry/scene.hpp"
 #include "objsearch/keyplaces/keyplaces.hpp"
+#include "objsearch/motion/arm_motion.hpp"
+#include "objsearch/motion/base_motion.hpp"
+#include "objsearch/motion/swept_volume.hpp"
 #include "objsearch/perception/occlusion.hpp"
 #include "objsearch/problem/problem.hpp"
+#include "objsearch/robot/robot_model.hpp"
 
 namespace objsearch::builder {
+
+/// Dogar Sec. 6's simple manipulator: a gripper that slides the object
+/// straight out, parallel to the support, toward the robot.
+struct SimpleManipulator {
+  double gripper_speed = 0.1;    ///< m/s
+  double grasp_time = 0.0;       ///< s added to every pick
+  double gripper_margin = 0.01;  ///< m on each side of the swept object
+};
 
 struct BuildOptions {
   perception::CellOptions cells;
   keyplaces::KeyplaceOptions keyplaces;
   perception::OcclusionOptions occlusion;
-  double gripper_speed = 0.1;   ///< m/s, straight-line gripper
-  double grasp_time = 0.0;      ///< s added to every pick
-  double gripper_margin = 0.01; ///< m on each side of the swept object
-  double base_speed = 0.2;      ///< m/s, straight-line base travel
+  /// The robot whose arm picks. Empty: the simple manipulator.
+  std::shared_ptr<const robot::RobotModel> robot;
+  SimpleManipulator simple;
+  motion::PickOptions picks;    ///< with a robot
+  motion::SweptOptions swept;   ///< with a robot
+  motion::BaseOptions base;     ///< base motions (any arm)
+  std::uint64_t seed = 1;       ///< every randomised stage derives its seed from it
   int threads = 0;              ///< for every stage; 0: all cores
   /// Called with a stage name and its completed fraction.
   std::function<void(const std::string& stage, double fraction)> progress;
@@ -35,13 +55,72 @@ struct BuildReport {
   double weight_unseen = 0.0;
   std::size_t cells_seen_at_start = 0;  ///< Dogar's setting: in plain view at the start
   double weight_seen_at_start = 0.0;
+  std::size_t cells_unreachable = 0;    ///< every view needs an object that cannot be picked
+  double weight_unreachable = 0.0;
+  std::vector<std::string> objects_unpickable;  ///< no grasp, or blocked for ever
   std::size_t container_keyplaces = 0, viewpoints = 0, viewpoint_samples = 0;
   double open_uncovered = 0.0;
   std::size_t segments = 0;
-  double seconds_cells = 0, seconds_rays = 0, seconds_keyplaces = 0, seconds_views = 0, seconds_motion = 0;
+  std::size_t grasps = 0;           ///< pick motions in the problem
+  std::size_t base_closures = 0;    ///< travel times shortened through a third key-place
+  double seconds_cells = 0, seconds_rays = 0, seconds_keyplaces = 0, seconds_views = 0, seconds_picks = 0,
+         seconds_base = 0, seconds_assemble = 0;
   double seconds_trace = 0;          ///< inside seconds_views: Embree only
+  double seconds_swept = 0;          ///< inside seconds_picks: swept-volume checks
+  /// Where each of the problem's cells is (its centre), in problem order:
+  /// for pictures and for tying plans back to the scene.
+  std::vector<geometry::Vec3> cell_centres;
 };
 
+/// The pick motions of one object at its key-place (index into the
+/// key-place set), each with the objects that must go first.
+struct ObjectPicks {
+  int keyplace = -1;  ///< -1: not pickable from any key-place of its container
+  std::vector<Grasp> grasps;  ///< blocked_by: scene object indices
+  std::vector<motion::PickMotion> motions;  ///< with a robot, one per grasp
+};
+
+class ProblemBuilder {
+ public:
+  ProblemBuilder(geometry::Scene scene, BuildOptions options = {});
+  ~ProblemBuilder();
+
+  const geometry::Scene& scene() const { return scene_; }
+  const BuildOptions& options() const { return options_; }
+  /// New pick (and swept, simple-manipulator) settings: the pick stage and what follows are redone.
+  void set_pick_options(const motion::PickOptions& picks, const motion::SweptOptions& swept,
+                        const SimpleManipulator& simple);
+  /// New base settings: only base motions and the problem are redone.
+  void set_base_options(const motion::BaseOptions& base);
+  void set_progress(std::function<void(const std::string&, double)> progress);
+
+  const perception::CellSet& cells();
+  const keyplaces::KeyplaceSet& keyplaces();
+  const std::vector<std::vector<perception::CellView>>& views();
+  const std::vector<ObjectPicks>& picks();
+  const motion::BaseMotions& base_motions();
+  /// The problem (built once; later calls return the same).
+  const Problem& problem();
+  const BuildReport& report() const { return report_; }
+  /// Stages computed so far, in order (for tests of reuse and for reports).
+  const std::vector<std::string>& stages_run() const { return stages_run_; }
+
+ private:
+  struct Cache;
+  geometry::Scene scene_;
+  BuildOptions options_;
+  BuildReport report_;
+  std::vector<std::string> stages_run_;
+  std::unique_ptr<Cache> cache_;
+};
+
+/// The robot a scene names (RobotSpec): null for the simple manipulator,
+/// the default robot, or the URDF loaded with its chain; `search_paths`
+/// resolve its package:// URIs.
+std::shared_ptr<const robot::RobotModel> robot_for(const geometry::RobotSpec& spec,
+                                                   const std::vector<std::string>& search_paths = {});
+
+/// One-shot: ProblemBuilder(scene, options).problem().
 Problem build_problem(const geometry::Scene& scene, const BuildOptions& options = {}, BuildReport* report = nullptr);
 
 }  // namespace objsearch::builder

@@ -94,6 +94,14 @@ struct Floor {
   double robot_height = 1.5;
 };
 
+/// Which robot searches the scene (docs/scene-format.md).
+struct RobotSpec {
+  enum class Kind { Default, Simple, Urdf };
+  Kind kind = Kind::Default;  ///< our mobile manipulator, Dogar's simple manipulator, or a URDF
+  std::string urdf;           ///< Urdf: the file (resolved when read from a scene file)
+  std::string base_link, tool_frame, camera_link;  ///< Urdf: its arm chain ("" : the model's rule)
+};
+
 struct Scene {
   std::string name;
   std::string source;  ///< file it was read from, for messages
@@ -108,6 +116,7 @@ struct Scene {
   Floor floor;
   /// Robot start on the floor: x, y, yaw.
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
+  RobotSpec robot;
 
   int container_index(const std::string& id) const;  ///< -1 when absent
   int object_index(const std::string& id) const;     ///< -1 when absent

@@ -16,9 +16,17 @@
 namespace objsearch::keyplaces {
 
 struct KeyplaceOptions {
-  /// Base-to-point horizontal reach: every corner of a container's regions
-  /// must be within it (the robot issue replaces this with IK).
+  /// Base-to-point horizontal reach. Without `reach_score`, every corner
+  /// of a container's regions must be within it; with it, some point of the
+  /// container's footprint must be, and `reach_score` decides.
   double reach = 1.5;
+  /// Real reachability (the builder passes IK on the container's grasps):
+  /// the share in [0, 1] of container `ci`'s objects the robot can grasp
+  /// standing at (x, y) facing the container. Candidates are tried in
+  /// order of how much of the inside they see, lazily: the first that reaches
+  /// every object wins, else the best of the first `reach_tests`.
+  std::function<double(int ci, double x, double y)> reach_score;
+  int reach_tests = 24;
   /// Candidate base positions are on this grid over the floor.
   double grid_step = 0.05;
   /// Container cells sampled to score a candidate's view of the inside.

@@ -1,0 +1,194 @@
+// Robot picks: for each object, OMPL pick motions from the first of its
+// container's key-places where one exists, then the swept-volume check of
+// each motion (links there and back, the object carried on the way out)
+// against every other object and every cell still occluded from that
+// key-place. Dogar Sec. 2.2: what the motion touches must be gone or seen
+// first, so an object hit blocks the pick, and so do the occluders of an
+// occluded cell hit (the cell's smallest occluder set from this key-place:
+// removing it is enough to see the cell; docs/motion.md).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <random>
+
+#include "objsearch/geometry/collision.hpp"
+#include "objsearch/motion/static_world.hpp"
+#include "stages.hpp"
+
+namespace objsearch::builder::detail {
+
+using geometry::Pose;
+using geometry::Vec3;
+
+Eigen::Vector3d keyplace_base(const geometry::Scene& scene, const perception::KeyplaceCamera& kp) {
+  if (kp.container < 0) return {kp.x, kp.y, 0.0};
+  const Vec3 c = perception::container_centre(scene, kp.container);
+  return {kp.x, kp.y, std::atan2(c.y() - kp.y, c.x() - kp.x)};
+}
+
+namespace {
+
+/// splitmix64: independent, reproducible seeds per (object, key-place).
+std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t z = a * 0x9E3779B97F4A7C15ull + b + 0x632BE59BD9B4E019ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+/// The cells still occluded from key-place k, as swept obstacles tagged
+/// n_objects + g, where g indexes `groups` (each a smallest occluder set).
+struct OccludedCells {
+  std::vector<Pose> poses;
+  std::vector<std::vector<int>> groups;
+  std::vector<int> group_of;  ///< per pose
+};
+
+OccludedCells occluded_cells(const perception::CellSet& cells,
+                             const std::vector<std::vector<perception::CellView>>& views, int k) {
+  OccludedCells out;
+  std::map<std::vector<int>, int> index;
+  for (std::size_t c = 0; c < cells.cells.size(); ++c) {
+    const std::vector<int>* best = nullptr;
+    bool plain = false;
+    for (const auto& v : views[c]) {
+      if (v.keyplace != k) continue;
+      if (v.occluders.empty()) plain = true;
+      if (!best || v.occluders.size() < best->size() || (v.occluders.size() == best->size() && v.occluders < *best))
+        best = &v.occluders;
+    }
+    if (!best || plain) continue;  // not seen from here at all, or in plain view
+    auto [it, fresh] = index.emplace(*best, static_cast<int>(out.groups.size()));
+    if (fresh) out.groups.push_back(*best);
+    Pose p = Pose::Identity();
+    p.translation() = cells.cells[c].centre;
+    p.linear() = Eigen::AngleAxisd(cells.cells[c].yaw, Vec3::UnitZ()).toRotationMatrix();
+    out.poses.push_back(p);
+    out.group_of.push_back(it->second);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::RobotModel& robot,
+                                     const perception::CellSet& cells,
+                                     const std::vector<perception::KeyplaceCamera>& kps,
+                                     const std::vector<std::vector<perception::CellView>>& views,
+                                     const BuildOptions& options, BuildReport& report) {
+  using Clock = std::chrono::steady_clock;
+  const int n = static_cast<int>(scene.objects.size());
+  const motion::StaticWorld world(scene);
+  std::vector<geometry::CollisionShape> object_shapes;
+  for (const auto& o : scene.objects) object_shapes.emplace_back(o.shape);
+  // What a cell occupies: a voxel, or the target at its pose.
+  const geometry::CollisionShape cell_shape(
+      cells.kind == geometry::CellModel::Kind::Voxels
+          ? geometry::Shape::box(Vec3::Constant(scene.cells.voxel_size))
+          : scene.target);
+  std::map<int, OccludedCells> occluded;  // per container key-place, built when first needed
+  std::vector<ObjectPicks> out(n);
+  for (int i = 0; i < n; ++i) {
+    if (options.progress) options.progress("pick motions", static_cast<double>(i) / n);
+    const auto& obj = scene.objects[i];
+    const int ci = scene.container_index(obj.container);
+    for (std::size_t k = 0; k < kps.size() && out[i].keyplace < 0; ++k) {
+      if (kps[k].container != ci) continue;
+      motion::PickOptions po = options.picks;
+      po.seed = mix(options.seed, static_cast<std::uint64_t>(i) * 1000003u + k);
+      const Eigen::Vector3d base = keyplace_base(scene, kps[k]);
+      std::vector<motion::PickMotion> motions = motion::plan_picks(robot, world, base, obj.shape, obj.pose, po);
+      if (motions.empty()) continue;
+      out[i].keyplace = static_cast<int>(k);
+      auto it = occluded.find(static_cast<int>(k));
+      if (it == occluded.end()) it = occluded.emplace(static_cast<int>(k), occluded_cells(cells, views, static_cast<int>(k))).first;
+      const OccludedCells& oc = it->second;
+      // Obstacles: every other object (tag j), the occluded cells whose
+      // occluder set is not just this object (the gripper closing around
+      // it enters only space it alone hides; tag n + group).
+      std::vector<motion::SweptObstacle> obstacles;
+      for (int j = 0; j < n; ++j)
+        if (j != i) obstacles.push_back({&object_shapes[j], scene.objects[j].pose, j});
+      for (std::size_t c = 0; c < oc.poses.size(); ++c) {
+        const auto& g = oc.groups[oc.group_of[c]];
+        if (g.size() == 1 && g[0] == i) continue;
+        obstacles.push_back({&cell_shape, oc.poses[c], n + oc.group_of[c]});
+      }
+      for (auto& m : motions) {
+        const auto t0 = Clock::now();
+        const std::vector<int> hits = motion::swept_hits(robot, base, m.approach, obstacles,
+                                                         motion::Carried{&object_shapes[i], m.object_in_tool},
+                                                         options.swept);
+        report.seconds_swept += std::chrono::duration<double>(Clock::now() - t0).count();
+        Grasp g;
+        g.time = m.time;
+        for (int h : hits) {
+          if (h < n) g.blocked_by.push_back(h);
+          else
+            for (int o : oc.groups[h - n]) g.blocked_by.push_back(o);
+        }
+        std::sort(g.blocked_by.begin(), g.blocked_by.end());
+        g.blocked_by.erase(std::unique(g.blocked_by.begin(), g.blocked_by.end()), g.blocked_by.end());
+        g.blocked_by.erase(std::remove(g.blocked_by.begin(), g.blocked_by.end(), i), g.blocked_by.end());
+        out[i].grasps.push_back(std::move(g));
+      }
+      out[i].motions = std::move(motions);
+    }
+  }
+  return out;
+}
+
+std::vector<bool> unpickable_objects(const std::vector<ObjectPicks>& picks) {
+  const std::size_t n = picks.size();
+  std::vector<bool> pickable(n, false);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (pickable[i] || picks[i].keyplace < 0) continue;
+      for (const auto& g : picks[i].grasps) {
+        bool free = true;
+        for (int b : g.blocked_by) free = free && pickable[b];
+        if (free) {
+          pickable[i] = changed = true;
+          break;
+        }
+      }
+    }
+  }
+  std::vector<bool> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = !pickable[i];
+  return out;
+}
+
+}  // namespace objsearch::builder::detail
+
+namespace objsearch::builder::detail {
+
+double horizontal_reach(const robot::RobotModel& robot) {
+  // Sampled, not a bound: it only narrows the key-place candidates that IK
+  // then decides on; the 5 cm margin covers what the samples miss.
+  std::mt19937_64 rng(12345);
+  const Eigen::VectorXd lo = robot.lower(), hi = robot.upper();
+  const geometry::Pose base = robot.arm_base_pose(Eigen::Vector3d::Zero());
+  double reach = 0;
+  Eigen::VectorXd q(robot.dof());
+  for (int s = 0; s < 4000; ++s) {
+    for (int j = 0; j < robot.dof(); ++j) q[j] = std::uniform_real_distribution<double>(lo[j], hi[j])(rng);
+    const Vec3 p = (base * robot.arm_fk(q)).translation();
+    reach = std::max(reach, std::hypot(p.x(), p.y()));
+  }
+  return reach + 0.05;
+}
+
+bool grasp_reachable(const robot::RobotModel& robot, const Eigen::Vector3d& base, const geometry::Shape& object,
+                     const geometry::Pose& object_pose, const motion::PickOptions& options) {
+  const geometry::Pose to_arm = robot.arm_base_pose(base).inverse();
+  robot::IkOptions ik = options.ik;
+  ik.restarts = std::min(ik.restarts, 6);  // a screening test: plan_picks tries harder
+  for (const auto& g : motion::grasp_poses(base, object, object_pose, options))
+    if (robot::solve_ik(robot, to_arm * g.tool, robot.rest(), ik)) return true;
+  return false;
+}
+
+}  // namespace objsearch::builder::detail

@@ -1,0 +1,42 @@
+#pragma once
+// The builder's stages that are not perception: pick motions (simple
+// manipulator or robot) and the problem's assembly. Internal.
+#include <vector>
+
+#include "objsearch/builder/problem_builder.hpp"
+
+namespace objsearch::builder::detail {
+
+/// Container key-place of each object: the first of its container's
+/// key-places (simple manipulator), or per robot picks.
+std::vector<ObjectPicks> simple_manipulator_picks(const geometry::Scene& scene,
+                                                  const std::vector<perception::KeyplaceCamera>& kps,
+                                                  const SimpleManipulator& model);
+
+/// Robot picks: OMPL pick motions from each object's container key-places
+/// (first that works), swept-volume accessibility against the other objects
+/// and against the cells still occluded from that key-place.
+std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::RobotModel& robot,
+                                     const perception::CellSet& cells,
+                                     const std::vector<perception::KeyplaceCamera>& kps,
+                                     const std::vector<std::vector<perception::CellView>>& views,
+                                     const BuildOptions& options, BuildReport& report);
+
+/// Base pose (x, y, yaw) at a key-place: facing its container's centre, or
+/// the world's +x at a viewpoint.
+Eigen::Vector3d keyplace_base(const geometry::Scene& scene, const perception::KeyplaceCamera& kp);
+
+/// How far from the base's centre (horizontally) the tool can get: the
+/// largest of many sampled arm configurations, plus 5 cm. A prefilter for
+/// key-place candidates only; IK decides.
+double horizontal_reach(const robot::RobotModel& robot);
+
+/// Does IK reach some grasp of the object from this base pose?
+bool grasp_reachable(const robot::RobotModel& robot, const Eigen::Vector3d& base, const geometry::Shape& object,
+                     const geometry::Pose& object_pose, const motion::PickOptions& options);
+
+/// Objects that can never be picked (no grasp, or every grasp waits on such
+/// an object): least fixed point. Returns a flag per scene object.
+std::vector<bool> unpickable_objects(const std::vector<ObjectPicks>& picks);
+
+}  // namespace objsearch::builder::detail

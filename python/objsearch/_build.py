@@ -1,0 +1,84 @@
+"""Scene -> problem with a disk cache, so that planning a scene again (another
+planner, another time limit) does not rebuild it.
+
+The cache key is the SHA-256 of everything the build reads that a user may
+change: the objsearch version, the scene file's bytes, the robot choice (and
+the URDF's bytes), the seed and the build settings. A mesh or URDF that the
+scene names is not hashed: after editing one, pass ``cache=False`` (CLI:
+``--rebuild``). Entries are written atomically (a temporary file, then
+rename), so an interrupted build leaves nothing half-written.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any, Dict, Optional, Tuple
+
+import numpy as np
+
+from . import _core
+
+
+def cache_dir() -> Path:
+    """$OBJSEARCH_CACHE_DIR, else $XDG_CACHE_HOME/objsearch, else ~/.cache/objsearch."""
+    if os.environ.get("OBJSEARCH_CACHE_DIR"):
+        return Path(os.environ["OBJSEARCH_CACHE_DIR"])
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "objsearch"
+
+
+def cache_key(scene_path: str, robot: str, seed: int, settings: Dict[str, Any]) -> str:
+    h = hashlib.sha256()
+    h.update(f"objsearch {_core.__version__}\n".encode())
+    h.update(Path(scene_path).read_bytes())
+    h.update(f"\nrobot={robot}\nseed={seed}\n".encode())
+    if robot not in ("scene", "simple", "default") and os.path.isfile(robot):
+        h.update(Path(robot).read_bytes())
+    h.update(json.dumps(settings, sort_keys=True).encode())
+    return h.hexdigest()
+
+
+def _atomic_write(path: Path, data: bytes) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: int = 0, progress: Any = None,
+                 search_paths: Optional[list] = None, cache: bool = True) -> Tuple[Any, Dict[str, Any], bool]:
+    """(problem, report, from_cache). The report of a cached build is the one
+    saved with it (its seconds are those of the original build)."""
+    search_paths = list(search_paths or [])
+    key = cache_key(scene_path, robot, seed, {"search_paths": search_paths})
+    entry = cache_dir() / "problems" / key
+    problem_file, report_file = entry.with_suffix(".json"), entry.with_suffix(".report.npz")
+    if cache and problem_file.is_file() and report_file.is_file():
+        try:
+            problem = _core.load_problem(str(problem_file))
+            with np.load(report_file, allow_pickle=False) as z:
+                report = json.loads(str(z["report"]))
+                report["cell_centres"] = z["cell_centres"]
+            return problem, report, True
+        except (OSError, ValueError, KeyError):
+            pass  # a damaged entry is rebuilt and overwritten
+    scene = _core.load_scene(scene_path, search_paths)
+    problem, report = _core.build_problem(scene, threads, seed, progress, "coherent", robot, None, search_paths)
+    if cache:
+        import io
+
+        plain = {k: v for k, v in report.items() if k != "cell_centres"}
+        buf = io.BytesIO()
+        np.savez(buf, report=np.array(json.dumps(plain)), cell_centres=np.asarray(report["cell_centres"]))
+        _atomic_write(report_file, buf.getvalue())
+        _atomic_write(problem_file, problem.to_json().encode())
+    return problem, report, False

@@ -1,0 +1,153 @@
+// The builder end to end with a robot: scene + robot -> problem. Dogar's
+// Fig. 1/3 in 3D with the default robot, stage reuse, determinism, the
+// unpickable-object rule, base times' triangle inequality.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "objsearch/builder/problem_builder.hpp"
+#include "objsearch/error.hpp"
+#include "objsearch/problem/json.hpp"
+#include "objsearch/problem/validate.hpp"
+#include "../../cpp/builder/stages.hpp"
+
+using namespace objsearch;
+using geometry::Pose;
+using geometry::Vec3;
+
+namespace {
+
+/// A 1.0 x 0.6 m table, top at 0.75 m, in front of the robot at y = -0.75;
+/// `items` are boxes (lo, hi corners) standing on it.
+geometry::Scene table_scene(const std::vector<std::pair<std::string, std::pair<Vec3, Vec3>>>& items) {
+  geometry::Scene s;
+  s.name = "table";
+  geometry::StaticPart top;
+  top.name = "table_top";
+  top.shape = geometry::Shape::box(Vec3(1.0, 0.6, 0.04));
+  top.pose.translation() = Vec3(0, 0, 0.73);
+  s.statics.push_back(top);
+  geometry::Container c;
+  c.id = "table";
+  geometry::OrientedBox region;
+  region.pose.translation() = Vec3(0, 0, 0.75 + 0.175);
+  region.size = Vec3(1.0, 0.6, 0.35);
+  c.regions.push_back(region);
+  s.containers.push_back(c);
+  for (const auto& [id, box] : items) {
+    geometry::MovableObject o;
+    o.id = id;
+    o.shape = geometry::Shape::box(box.second - box.first);
+    o.pose.translation() = (box.first + box.second) / 2;
+    o.container = "table";
+    s.objects.push_back(o);
+  }
+  s.cells.kind = geometry::CellModel::Kind::Voxels;
+  s.cells.voxel_size = 0.05;
+  geometry::OrientedBox floor;
+  floor.pose.translation() = Vec3(0, -1.2, 0);
+  floor.size = Vec3(3, 1.6, 0.01);
+  s.floor.areas.push_back(floor);
+  s.start = Eigen::Vector3d(0, -1.6, M_PI / 2);
+  return s;
+}
+
+builder::BuildOptions robot_options() {
+  builder::BuildOptions o;
+  o.robot = std::make_shared<const robot::RobotModel>(robot::RobotModel::default_robot());
+  o.threads = 2;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("with the default robot, a small box in front of a large one blocks it (Dogar Fig. 1/3 in 3D)",
+          "[builder]") {
+  // From the robot's side (-y) the small box stands right in front of the
+  // large one: reaching the large one passes through it.
+  const geometry::Scene s = table_scene({{"large", {Vec3(-0.12, 0.0, 0.75), Vec3(0.12, 0.2, 1.0)}},
+                                         {"small", {Vec3(-0.04, -0.16, 0.75), Vec3(0.04, -0.08, 0.87)}}});
+  builder::ProblemBuilder b(s, robot_options());
+  const Problem& p = b.problem();
+  REQUIRE_NOTHROW(validate(p));
+  const int large = p.object_index("large"), small = p.object_index("small");
+  REQUIRE(large >= 0);
+  REQUIRE(small >= 0);
+  // Every grasp of the large box waits for the small one; the small one is
+  // free (nothing stands in front of it and nothing it alone does not hide).
+  for (const Grasp& g : p.objects[large].grasps)
+    REQUIRE(std::find(g.blocked_by.begin(), g.blocked_by.end(), small) != g.blocked_by.end());
+  bool small_free = false;
+  for (const Grasp& g : p.objects[small].grasps)
+    small_free = small_free || std::find(g.blocked_by.begin(), g.blocked_by.end(), large) == g.blocked_by.end();
+  REQUIRE(small_free);
+  // Pick times: the approach there and back at 30 deg/s plus the grasp time.
+  for (const auto& o : p.objects)
+    for (const Grasp& g : o.grasps) REQUIRE(g.time > robot_options().picks.grasp_and_place_time);
+}
+
+TEST_CASE("the builder reuses finished stages and is deterministic", "[builder]") {
+  const geometry::Scene s = table_scene({{"a", {Vec3(-0.3, -0.1, 0.75), Vec3(-0.2, 0.0, 0.9)}},
+                                         {"b", {Vec3(0.1, 0.05, 0.75), Vec3(0.2, 0.15, 0.95)}}});
+  builder::ProblemBuilder b(s, robot_options());
+  const std::string first = problem_to_json(b.problem());
+  REQUIRE(b.stages_run() == std::vector<std::string>{"cells", "keyplaces", "views", "picks", "base", "problem"});
+  // Asking again computes nothing.
+  REQUIRE(problem_to_json(b.problem()) == first);
+  REQUIRE(b.stages_run().size() == 6);
+  // Only base settings changed: only base motions and the problem are redone.
+  motion::BaseOptions slower = b.options().base;
+  slower.speed = 0.1;
+  b.set_base_options(slower);
+  const Problem& q = b.problem();
+  REQUIRE(b.stages_run() == std::vector<std::string>{"cells", "keyplaces", "views", "picks", "base", "problem",
+                                                     "base", "problem"});
+  const Problem p1 = problem_from_json(first);
+  for (std::size_t a = 0; a < q.travel_time.size(); ++a)
+    for (std::size_t c = 0; c < q.travel_time.size(); ++c)
+      REQUIRE(q.travel_time[a][c] == Approx(2 * p1.travel_time[a][c]).margin(1e-9));
+  // Pick settings changed: picks, base? no: picks and the problem.
+  motion::PickOptions picks = b.options().picks;
+  picks.grasp_and_place_time += 1.0;
+  b.set_pick_options(picks, b.options().swept, b.options().simple);
+  const Problem& r = b.problem();
+  REQUIRE(b.stages_run().back() == "problem");
+  REQUIRE(b.stages_run()[b.stages_run().size() - 2] == "picks");
+  for (std::size_t i = 0; i < r.objects.size(); ++i)
+    REQUIRE(r.objects[i].grasps[0].time == Approx(p1.objects[i].grasps[0].time + 1.0).margin(1e-9));
+  // A fresh builder with the same seed gives the same bytes.
+  builder::ProblemBuilder again(s, robot_options());
+  REQUIRE(problem_to_json(again.problem()) == first);
+}
+
+TEST_CASE("objects that can never be picked leave the problem with the views that need them", "[builder]") {
+  // Least fixed point over grasps: a and b block each other (a cycle), c
+  // waits for a, d has no grasp, e is free, f waits for e.
+  std::vector<builder::ObjectPicks> picks(6);
+  for (auto& p : picks) p.keyplace = 0;
+  picks[0].grasps = {{1.0, {1}}};
+  picks[1].grasps = {{1.0, {0}}};
+  picks[2].grasps = {{1.0, {0}}, {2.0, {4, 1}}};
+  picks[3].keyplace = -1;
+  picks[4].grasps = {{1.0, {}}};
+  picks[5].grasps = {{1.0, {4}}};
+  const std::vector<bool> stuck = builder::detail::unpickable_objects(picks);
+  REQUIRE(stuck == std::vector<bool>{true, true, true, true, false, false});
+  // One grasp out of the cycle frees both.
+  picks[1].grasps.push_back({3.0, {4}});
+  REQUIRE(builder::detail::unpickable_objects(picks) == std::vector<bool>{false, false, false, true, false, false});
+}
+
+TEST_CASE("built travel times obey the triangle inequality", "[builder]") {
+  const geometry::Scene s = table_scene({{"a", {Vec3(-0.3, -0.1, 0.75), Vec3(-0.2, 0.0, 0.9)}}});
+  builder::ProblemBuilder b(s, robot_options());
+  const Problem& p = b.problem();
+  const std::size_t n = p.travel_time.size();
+  REQUIRE(n >= 2);
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t c = 0; c < n; ++c) {
+      REQUIRE(p.travel_time[a][c] == Approx(p.travel_time[c][a]).margin(1e-12));
+      for (std::size_t m = 0; m < n; ++m) REQUIRE(p.travel_time[a][c] <= p.travel_time[a][m] + p.travel_time[m][c] + 1e-9);
+    }
+}
+
