@@ -7,6 +7,8 @@
 // occluded cell hit (the cell's smallest occluder set from this key-place:
 // removing it is enough to see the cell; docs/motion.md).
 #include <algorithm>
+#include <atomic>
+#include <mutex>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -14,6 +16,7 @@
 
 #include "objsearch/geometry/collision.hpp"
 #include "objsearch/motion/static_world.hpp"
+#include "../detail/parallel.hpp"
 #include "stages.hpp"
 
 namespace objsearch::builder::detail {
@@ -87,55 +90,71 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
       cells.kind == geometry::CellModel::Kind::Voxels
           ? geometry::Shape::box(Vec3::Constant(scene.cells.voxel_size))
           : scene.target);
-  std::map<int, OccludedCells> occluded;  // per container key-place, built when first needed
+  std::vector<OccludedCells> occluded(kps.size());
+  for (std::size_t k = 0; k < kps.size(); ++k)
+    if (kps[k].container >= 0) occluded[k] = occluded_cells(cells, views, static_cast<int>(k));
+  const motion::SweptRobot swept_robot(robot);
   std::vector<ObjectPicks> out(n);
-  for (int i = 0; i < n; ++i) {
-    if (options.progress) options.progress("pick motions", static_cast<double>(i) / n);
-    const auto& obj = scene.objects[i];
-    const int ci = scene.container_index(obj.container);
-    for (std::size_t k = 0; k < kps.size() && out[i].keyplace < 0; ++k) {
-      if (kps[k].container != ci) continue;
-      motion::PickOptions po = options.picks;
-      po.seed = mix(options.seed, static_cast<std::uint64_t>(i) * 1000003u + k);
-      const Eigen::Vector3d base = keyplace_base(scene, kps[k]);
-      std::vector<motion::PickMotion> motions = motion::plan_picks(robot, world, base, obj.shape, obj.pose, po);
-      if (motions.empty()) continue;
-      out[i].keyplace = static_cast<int>(k);
-      auto it = occluded.find(static_cast<int>(k));
-      if (it == occluded.end()) it = occluded.emplace(static_cast<int>(k), occluded_cells(cells, views, static_cast<int>(k))).first;
-      const OccludedCells& oc = it->second;
-      // Obstacles: every other object (tag j), the occluded cells whose
-      // occluder set is not just this object (the gripper closing around
-      // it enters only space it alone hides; tag n + group).
-      std::vector<motion::SweptObstacle> obstacles;
-      for (int j = 0; j < n; ++j)
-        if (j != i) obstacles.push_back({&object_shapes[j], scene.objects[j].pose, j});
-      for (std::size_t c = 0; c < oc.poses.size(); ++c) {
-        const auto& g = oc.groups[oc.group_of[c]];
-        if (g.size() == 1 && g[0] == i) continue;
-        obstacles.push_back({&cell_shape, oc.poses[c], n + oc.group_of[c]});
-      }
-      for (auto& m : motions) {
-        const auto t0 = Clock::now();
-        const std::vector<int> hits = motion::swept_hits(robot, base, m.approach, obstacles,
-                                                         motion::Carried{&object_shapes[i], m.object_in_tool},
-                                                         options.swept);
-        report.seconds_swept += std::chrono::duration<double>(Clock::now() - t0).count();
-        Grasp g;
-        g.time = m.time;
-        for (int h : hits) {
-          if (h < n) g.blocked_by.push_back(h);
-          else
-            for (int o : oc.groups[h - n]) g.blocked_by.push_back(o);
+  std::vector<double> swept_seconds(n, 0.0);
+  std::atomic<int> done{0};
+  std::mutex progress_mutex;
+  // Objects are independent and every OMPL query is seeded from (seed,
+  // object, key-place) alone, so the result does not depend on the threads.
+  objsearch::detail::parallel_chunks(static_cast<std::size_t>(n), 1, options.threads, [] {}, [&](std::size_t b, std::size_t e) {
+    for (std::size_t ii = b; ii < e; ++ii) {
+      const int i = static_cast<int>(ii);
+      const auto& obj = scene.objects[i];
+      const int ci = scene.container_index(obj.container);
+      for (std::size_t k = 0; k < kps.size() && out[i].keyplace < 0; ++k) {
+        if (kps[k].container != ci) continue;
+        motion::PickOptions po = options.picks;
+        po.seed = mix(options.seed, static_cast<std::uint64_t>(i) * 1000003u + k);
+        const Eigen::Vector3d base = keyplace_base(scene, kps[k]);
+        std::vector<motion::PickMotion> motions = motion::plan_picks(robot, world, base, obj.shape, obj.pose, po);
+        if (motions.empty()) continue;
+        out[i].keyplace = static_cast<int>(k);
+        const OccludedCells& oc = occluded[k];
+        // Obstacles: every other object (tag j), the occluded cells whose
+        // occluder set is not just this object (the gripper closing around
+        // it enters only space it alone hides; tag n + group).
+        std::vector<motion::SweptObstacle> obstacles;
+        for (int j = 0; j < n; ++j)
+          if (j != i) obstacles.push_back({&object_shapes[j], scene.objects[j].pose, j});
+        for (std::size_t c = 0; c < oc.poses.size(); ++c) {
+          const auto& g = oc.groups[oc.group_of[c]];
+          if (g.size() == 1 && g[0] == i) continue;
+          obstacles.push_back({&cell_shape, oc.poses[c], n + oc.group_of[c]});
         }
-        std::sort(g.blocked_by.begin(), g.blocked_by.end());
-        g.blocked_by.erase(std::unique(g.blocked_by.begin(), g.blocked_by.end()), g.blocked_by.end());
-        g.blocked_by.erase(std::remove(g.blocked_by.begin(), g.blocked_by.end(), i), g.blocked_by.end());
-        out[i].grasps.push_back(std::move(g));
+        for (auto& m : motions) {
+          const auto t0 = Clock::now();
+          // One call covers both ways: the path and its reverse sweep the
+          // same volume, and the carried object is included throughout.
+          const std::vector<int> hits = motion::swept_hits(swept_robot, base, m.approach, obstacles,
+                                                           motion::Carried{&object_shapes[i], m.object_in_tool},
+                                                           options.swept);
+          swept_seconds[i] += std::chrono::duration<double>(Clock::now() - t0).count();
+          Grasp g;
+          g.time = m.time;
+          for (int h : hits) {
+            if (h < n) g.blocked_by.push_back(h);
+            else
+              for (int o : oc.groups[h - n]) g.blocked_by.push_back(o);
+          }
+          std::sort(g.blocked_by.begin(), g.blocked_by.end());
+          g.blocked_by.erase(std::unique(g.blocked_by.begin(), g.blocked_by.end()), g.blocked_by.end());
+          g.blocked_by.erase(std::remove(g.blocked_by.begin(), g.blocked_by.end(), i), g.blocked_by.end());
+          out[i].grasps.push_back(std::move(g));
+        }
+        out[i].motions = std::move(motions);
       }
-      out[i].motions = std::move(motions);
+      const int finished = ++done;
+      if (options.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        options.progress("pick motions", static_cast<double>(finished) / n);
+      }
     }
-  }
+  });
+  for (double t : swept_seconds) report.seconds_swept += t;
   return out;
 }
 

@@ -63,8 +63,9 @@ std::string where(const geometry::Scene& scene) {
 std::size_t reachable_choice(const KeyplaceOptions& options, int ci, const std::vector<KeyplaceCamera>& cand,
                              const std::vector<Bits>& seen, const Bits& covered, const geometry::Vec3& centre,
                              std::vector<double>& scores) {
-  // Candidates seeing within 5% of the best new coverage count as equal and
-  // go nearest the container first (where an arm reaches best).
+  // Reach comes first (Omega^2: every object reachable): candidates that see
+  // at least half the best new coverage are tried nearest the container
+  // first (where an arm reaches best), by coverage among equals.
   std::vector<std::pair<double, double>> key(cand.size());  // (gain, distance)
   std::vector<std::size_t> order;
   double max_gain = 0;
@@ -75,9 +76,10 @@ std::size_t reachable_choice(const KeyplaceOptions& options, int ci, const std::
     max_gain = std::max(max_gain, key[i].first);
     if (gain > 0) order.push_back(i);
   }
-  for (auto& k : key) k.first = k.first >= 0.95 * max_gain ? max_gain : k.first;
+  order.erase(std::remove_if(order.begin(), order.end(), [&](std::size_t i) { return key[i].first < 0.5 * max_gain; }),
+              order.end());
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return key[a].first != key[b].first ? key[a].first > key[b].first : key[a].second < key[b].second;
+    return key[a].second != key[b].second ? key[a].second < key[b].second : key[a].first > key[b].first;
   });
   std::size_t best = cand.size();
   double best_score = -1;

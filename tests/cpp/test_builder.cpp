@@ -115,8 +115,10 @@ TEST_CASE("the builder reuses finished stages and is deterministic", "[builder]"
   REQUIRE(b.stages_run()[b.stages_run().size() - 2] == "picks");
   for (std::size_t i = 0; i < r.objects.size(); ++i)
     REQUIRE(r.objects[i].grasps[0].time == Approx(p1.objects[i].grasps[0].time + 1.0).margin(1e-9));
-  // A fresh builder with the same seed gives the same bytes.
-  builder::ProblemBuilder again(s, robot_options());
+  // A fresh builder with the same seed gives the same bytes, on one thread too.
+  builder::BuildOptions one = robot_options();
+  one.threads = 1;
+  builder::ProblemBuilder again(s, one);
   REQUIRE(problem_to_json(again.problem()) == first);
 }
 

@@ -22,9 +22,10 @@ struct KeyplaceOptions {
   double reach = 1.5;
   /// Real reachability (the builder passes IK on the container's grasps):
   /// the share in [0, 1] of container `ci`'s objects the robot can grasp
-  /// standing at (x, y) facing the container. Candidates are tried in
-  /// order of how much of the inside they see, lazily: the first that reaches
-  /// every object wins, else the best of the first `reach_tests`.
+  /// standing at (x, y) facing the container. Candidates that see at least
+  /// half as much of the inside as the best are tried nearest the container
+  /// first, lazily: the first that reaches every object wins, else the best
+  /// of the first `reach_tests`.
   std::function<double(int ci, double x, double y)> reach_score;
   int reach_tests = 24;
   /// Candidate base positions are on this grid over the floor.
