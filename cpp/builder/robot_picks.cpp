@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cmath>
 #include <map>
-#include <random>
 
 #include "objsearch/geometry/collision.hpp"
 #include "objsearch/motion/static_world.hpp"
@@ -184,29 +183,39 @@ std::vector<bool> unpickable_objects(const std::vector<ObjectPicks>& picks) {
 
 namespace objsearch::builder::detail {
 
-double horizontal_reach(const robot::RobotModel& robot) {
-  // Sampled, not a bound: it only narrows the key-place candidates that IK
-  // then decides on; the 5 cm margin covers what the samples miss.
-  std::mt19937_64 rng(12345);
-  const Eigen::VectorXd lo = robot.lower(), hi = robot.upper();
-  const geometry::Pose base = robot.arm_base_pose(Eigen::Vector3d::Zero());
+double arm_reach(const robot::RobotModel& robot) {
+  // Triangle inequality along the chain: the tool is never farther from the
+  // arm base than the sum of the joint offsets between them (plus the
+  // travel of prismatic joints).
   double reach = 0;
-  Eigen::VectorXd q(robot.dof());
-  for (int s = 0; s < 4000; ++s) {
-    for (int j = 0; j < robot.dof(); ++j) q[j] = std::uniform_real_distribution<double>(lo[j], hi[j])(rng);
-    const Vec3 p = (base * robot.arm_fk(q)).translation();
-    reach = std::max(reach, std::hypot(p.x(), p.y()));
+  for (int link = robot.tool_link(); link >= 0 && link != robot.arm_base_link();) {
+    const int j = robot.links()[link].parent_joint;
+    if (j < 0) break;
+    const auto& joint = robot.joints()[j];
+    reach += joint.origin.translation().norm();
+    if (joint.type == robot::JointType::Prismatic) reach += std::max(std::abs(joint.lower), std::abs(joint.upper));
+    link = joint.parent_link;
   }
-  return reach + 0.05;
+  return reach;
 }
 
-bool grasp_reachable(const robot::RobotModel& robot, const Eigen::Vector3d& base, const geometry::Shape& object,
-                     const geometry::Pose& object_pose, const motion::PickOptions& options) {
+double horizontal_reach(const robot::RobotModel& robot) {
+  return robot.arm_base_pose(Eigen::Vector3d::Zero()).translation().head<2>().norm() + arm_reach(robot);
+}
+
+bool grasp_reachable(const robot::RobotModel& robot, const motion::StaticWorld& world, const Eigen::Vector3d& base,
+                     const geometry::Shape& object, const geometry::Pose& object_pose,
+                     const motion::PickOptions& options, double reach) {
   const geometry::Pose to_arm = robot.arm_base_pose(base).inverse();
   robot::IkOptions ik = options.ik;
   ik.restarts = std::min(ik.restarts, 6);  // a screening test: plan_picks tries harder
-  for (const auto& g : motion::grasp_poses(base, object, object_pose, options))
-    if (robot::solve_ik(robot, to_arm * g.tool, robot.rest(), ik)) return true;
+  for (const auto& g : motion::grasp_poses(base, object, object_pose, options)) {
+    const geometry::Pose target = to_arm * g.tool;
+    if (target.translation().norm() > reach) continue;  // farther than the arm ever gets
+    const auto q = robot::solve_ik(robot, target, robot.rest(), ik);
+    // The arm at the grasp must be clear of the static world and itself.
+    if (q && motion::arm_motion_valid(robot, world, base, *q, *q, options.check_resolution)) return true;
+  }
   return false;
 }
 

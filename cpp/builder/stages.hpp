@@ -26,14 +26,21 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
 /// the world's +x at a viewpoint.
 Eigen::Vector3d keyplace_base(const geometry::Scene& scene, const perception::KeyplaceCamera& kp);
 
-/// How far from the base's centre (horizontally) the tool can get: the
-/// largest of many sampled arm configurations, plus 5 cm. A prefilter for
-/// key-place candidates only; IK decides.
+/// A bound on how far from the base's centre (horizontally) the tool gets:
+/// the arm base's offset plus arm_reach. Prefilters key-place candidates; IK decides.
 double horizontal_reach(const robot::RobotModel& robot);
 
-/// Does IK reach some grasp of the object from this base pose?
-bool grasp_reachable(const robot::RobotModel& robot, const Eigen::Vector3d& base, const geometry::Shape& object,
-                     const geometry::Pose& object_pose, const motion::PickOptions& options);
+/// A bound on how far from the arm base frame's origin the tool gets (the
+/// sum of the joint offsets along the chain).
+double arm_reach(const robot::RobotModel& robot);
+
+/// Does IK reach some grasp of the object from this base pose with the arm
+/// clear of the static world and itself there? A screening test (one IK
+/// branch per grasp); plan_picks decides. Grasps farther than `reach`
+/// (arm_reach) from the arm base are skipped.
+bool grasp_reachable(const robot::RobotModel& robot, const motion::StaticWorld& world, const Eigen::Vector3d& base,
+                     const geometry::Shape& object, const geometry::Pose& object_pose,
+                     const motion::PickOptions& options, double reach);
 
 /// Objects that can never be picked (no grasp, or every grasp waits on such
 /// an object): least fixed point. Returns a flag per scene object.

@@ -83,11 +83,23 @@ std::size_t reachable_choice(const KeyplaceOptions& options, int ci, const std::
   });
   std::size_t best = cand.size();
   double best_score = -1;
-  for (std::size_t r = 0; r < order.size() && static_cast<int>(r) < options.reach_tests; ++r) {
-    const std::size_t i = order[r];
-    if (scores[i] < 0) scores[i] = options.reach_score(ci, cand[i].x, cand[i].y);
-    if (scores[i] >= 1.0 - 1e-12) return i;
-    if (scores[i] > best_score) best = i, best_score = scores[i];
+  const std::size_t tests = std::min<std::size_t>(order.size(), static_cast<std::size_t>(std::max(0, options.reach_tests)));
+  // Scores are computed a batch at a time in parallel (one per thread), then
+  // read in order, so the choice does not depend on the thread count.
+  const std::size_t batch = static_cast<std::size_t>(objsearch::detail::resolve_threads(options.threads));
+  for (std::size_t r0 = 0; r0 < tests; r0 += batch) {
+    const std::size_t r1 = std::min(tests, r0 + batch);
+    objsearch::detail::parallel_chunks(r1 - r0, 1, options.threads, [] {}, [&](std::size_t b, std::size_t e) {
+      for (std::size_t r = r0 + b; r < r0 + e; ++r) {
+        const std::size_t i = order[r];
+        if (scores[i] < 0) scores[i] = options.reach_score(ci, cand[i].x, cand[i].y);
+      }
+    });
+    for (std::size_t r = r0; r < r1; ++r) {
+      const std::size_t i = order[r];
+      if (scores[i] >= 1.0 - 1e-12) return i;
+      if (scores[i] > best_score) best = i, best_score = scores[i];
+    }
   }
   return best;
 }

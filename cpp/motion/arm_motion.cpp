@@ -103,6 +103,9 @@ class ArmChecker {
   /// Certified straight move a -> b (see arm_motion_valid).
   bool segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     const Eigen::VectorXd dq = b - a;
+    // Standing still: the state itself (the certified rule below needs a
+    // positive bound to clear anything).
+    if (dq.cwiseAbs().maxCoeff() == 0.0) return state_free(a);
     std::vector<double> bound(arm_.size());
     for (std::size_t i = 0; i < arm_.size(); ++i) bound[i] = robot_.displacement_bound(arm_[i].link, dq);
     std::vector<double> full(checks_.size());

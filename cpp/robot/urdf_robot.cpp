@@ -135,12 +135,15 @@ RobotModel RobotModel::default_robot() {
   options.tool_frame = "tool";
   options.camera_link = "head_camera";
   RobotModel robot = from_string(detail::default_robot_urdf, "", options, "objsearch_mm.urdf (built in)");
-  // Tucked (data/robots/objsearch_mm.urdf): upper arm down, forearm folded
-  // up and forward, gripper up beside the shoulder; clear of the base and
-  // mast, inside the footprint radius.
+  // Tucked (data/robots/objsearch_mm.urdf): upper arm up, forearm folded
+  // down in front of it, the hand turned sideways to the right; clear of
+  // the base and mast by 1 cm or more, inside the footprint radius. The
+  // elbow-up fold makes IK from rest prefer elbow-up solutions (forearm
+  // hanging down in front of a shelf), and unfolding goes forward, away
+  // from the mast.
   const double deg = kPi / 180.0;
   Eigen::VectorXd rest(6);
-  rest << 0.0, 90.0 * deg, -155.0 * deg, -25.0 * deg, 0.0, 0.0;
+  rest << 0.0, -95.0 * deg, 165.0 * deg, 20.0 * deg, -90.0 * deg, 0.0;
   robot.set_rest(rest);
   return robot;
 }

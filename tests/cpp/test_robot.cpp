@@ -156,7 +156,7 @@ TEST_CASE("the default robot has the documented structure", "[robot]") {
   REQUIRE(r.camera_link() >= 0);
   CHECK(r.links()[r.camera_link()].name == "head_camera");
   CHECK(r.lower()[0] == Approx(-170 * kDeg).epsilon(1e-6));
-  CHECK(r.upper()[2] == Approx(160 * kDeg).epsilon(1e-6));
+  CHECK(r.upper()[2] == Approx(170 * kDeg).epsilon(1e-6));
   CHECK(r.velocity_limits()[0] == 2.0);
   CHECK(r.velocity_limits()[5] == 3.0);
   // The arm links: everything below the shoulder pan joint.
@@ -181,42 +181,46 @@ TEST_CASE("the default robot has the documented structure", "[robot]") {
 
 TEST_CASE("default robot forward kinematics matches poses composed by hand", "[robot]") {
   const RobotModel r = RobotModel::default_robot();
-  // Chain (URDF): pan T(0,0,.10)Rz, lift T(0,.14,0)Ry, elbow T(.50,-.14,0)Ry,
-  // wrist_1 T(.42,0,0)Ry, wrist_2 T(.07,0,0)Rz, wrist_3 T(.05,0,0)Rx,
+  // Chain (URDF): pan T(0,0,.25)Rz, lift T(0,.14,0)Ry, elbow T(.40,-.14,0)Ry,
+  // wrist_1 T(.48,0,0)Ry, wrist_2 T(.07,0,0)Rz, wrist_3 T(.05,0,0)Rx,
   // tool T(.08,0,0)Ry(pi/2). Ry(pi/2) = [0 0 1; 0 1 0; -1 0 0].
   Eigen::Matrix<double, 3, 4> m;
-  // q = 0: stretched along x; the lateral offsets cancel.
-  m << 0, 0, 1, 1.12,  //
+  // q = 0: stretched along x (0.40 + 0.48 + 0.07 + 0.05 + 0.08); the
+  // lateral offsets cancel.
+  m << 0, 0, 1, 1.08,  //
       0, 1, 0, 0,      //
-      -1, 0, 0, 0.10;
+      -1, 0, 0, 0.25;
   check_pose(r.arm_fk(vec({0, 0, 0, 0, 0, 0})), pose_from(m));
   // Pan 90 deg: everything turned onto +y; R = Rz(90) Ry(90).
   m << 0, -1, 0, 0,  //
-      0, 0, 1, 1.12,  //
-      -1, 0, 0, 0.10;
+      0, 0, 1, 1.08,  //
+      -1, 0, 0, 0.25;
   check_pose(r.arm_fk(vec({kPi / 2, 0, 0, 0, 0, 0})), pose_from(m));
-  // Lift 90 (upper arm down to z = 0.10 - 0.50), elbow -90 (forearm back to
-  // +x): tool at x = 0.42 + 0.07 + 0.05 + 0.08.
-  m << 0, 0, 1, 0.62,  //
+  // Lift 90 (upper arm down to z = 0.25 - 0.40), elbow -90 (forearm back to
+  // +x): tool at x = 0.48 + 0.07 + 0.05 + 0.08.
+  m << 0, 0, 1, 0.68,  //
       0, 1, 0, 0,      //
-      -1, 0, 0, -0.40;
+      -1, 0, 0, -0.15;
   check_pose(r.arm_fk(vec({0, kPi / 2, -kPi / 2, 0, 0, 0})), pose_from(m));
-  // Wrist_2 90: the hand turns to +y from wrist_2 at x = 0.99; wrist_3 90
-  // rolls it: R = Rz(90) Rx(90) Ry(90).
-  m << -1, 0, 0, 0.99,  //
+  // Wrist_2 90: the hand turns to +y from wrist_2 at x = 0.40 + 0.48 +
+  // 0.07; wrist_3 90 rolls it: R = Rz(90) Rx(90) Ry(90).
+  m << -1, 0, 0, 0.95,  //
       0, 0, 1, 0.13,    //
-      0, 1, 0, 0.10;
+      0, 1, 0, 0.25;
   check_pose(r.arm_fk(vec({0, 0, 0, 0, kPi / 2, kPi / 2})), pose_from(m));
 
-  // In the world with the base at (1, 2, 90 deg): the arm base is 0.90 m up.
+  // In the world with the base at (1, 2, 90 deg): the arm base (the
+  // pedestal) is at (0.05, 0, 0.35) in the base frame, so 0.05 along world
+  // +y; the tool at q = 0 is 0.05 + 1.08 out along world +y and 0.35 + 0.25
+  // up.
   const Eigen::Vector3d base(1.0, 2.0, kPi / 2);
   m << 0, -1, 0, 1,  //
-      1, 0, 0, 2,    //
-      0, 0, 1, 0.90;
+      1, 0, 0, 2.05,  //
+      0, 0, 1, 0.35;
   check_pose(r.arm_base_pose(base), pose_from(m));
   m << 0, -1, 0, 1,  //
-      0, 0, 1, 3.12,  //
-      -1, 0, 0, 1.0;
+      0, 0, 1, 3.13,  //
+      -1, 0, 0, 0.60;
   check_pose(r.tool_pose(base, vec({0, 0, 0, 0, 0, 0})), pose_from(m));
   std::vector<Pose> poses;
   r.link_poses(base, vec({0, 0, 0, 0, 0, 0}), poses);
@@ -303,8 +307,8 @@ TEST_CASE("the displacement bound holds along sampled motions", "[robot]") {
   const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(6);
   Eigen::VectorXd dq = Eigen::VectorXd::Zero(6);
   dq[0] = 0.1;
-  // Stretched out, the tool point is 1.12 m from the pan axis.
-  CHECK(r.displacement_bound(tool, dq) >= 0.1 * 1.12);
+  // Stretched out, the tool point is 1.08 m from the pan axis.
+  CHECK(r.displacement_bound(tool, dq) >= 0.1 * 1.08);
   CHECK(r.displacement_bound(tool, dq) <= 0.1 * 1.6);
   CHECK(r.displacement_bound(r.link_index("base_link"), dq) == 0.0);
   CHECK(r.displacement_bound(tool, dq, 0.2) == Approx(r.displacement_bound(tool, dq) + 0.1 * 0.2));
@@ -329,8 +333,10 @@ TEST_CASE("the rest pose is clear of the robot itself and inside the footprint",
       for (size_t i = 0; i < shapes[a].size(); ++i)
         for (size_t j = 0; j < shapes[b].size(); ++j) {
           INFO(links[a].name << " shape " << i << " vs " << links[b].name << " shape " << j);
-          CHECK_FALSE(geometry::shapes_meet(shapes[a][i], poses[a] * links[a].shape_poses[i], shapes[b][j],
-                                            poses[b] * links[b].shape_poses[j]));
+          // Clear by a margin, not merely apart: the arm planner skips
+          // self pairs that touch at rest.
+          CHECK(geometry::shapes_distance(shapes[a][i], poses[a] * links[a].shape_poses[i], shapes[b][j],
+                                          poses[b] * links[b].shape_poses[j]) > 0.005);
         }
     }
   double widest = 0.0, lowest = 1e9;
@@ -351,6 +357,164 @@ TEST_CASE("the rest pose is clear of the robot itself and inside the footprint",
     hit = hit || geometry::shapes_meet(shapes[forearm][i], poses[forearm] * links[forearm].shape_poses[i],
                                        shapes[base_link][0], poses[base_link] * links[base_link].shape_poses[0]);
   CHECK(hit);
+}
+
+namespace {
+
+/// A side grasp of an object centred `d` m from the base centre at bearing
+/// `bearing` and height z, in the base frame: tool z horizontal along the
+/// bearing turned by `yaw`, tool y horizontal (flipped: the other way), so
+/// tool x is vertical.
+Pose side_grasp(double d, double bearing, double z, double yaw = 0.0, bool flipped = false) {
+  const double a = bearing + yaw;
+  const Vec3 approach(std::cos(a), std::sin(a), 0), across = (flipped ? -1.0 : 1.0) * Vec3(-std::sin(a), std::cos(a), 0);
+  Pose t = Pose::Identity();
+  t.linear().col(0) = across.cross(approach);
+  t.linear().col(1) = across;
+  t.linear().col(2) = approach;
+  t.translation() = Vec3(d * std::cos(bearing), d * std::sin(bearing), z);
+  return t;
+}
+
+/// The robot's links' collision shapes, prepared once.
+struct RobotShapes {
+  const RobotModel& robot;
+  std::vector<std::vector<geometry::CollisionShape>> shapes;
+  explicit RobotShapes(const RobotModel& r) : robot(r), shapes(r.links().size()) {
+    for (size_t l = 0; l < r.links().size(); ++l)
+      for (const auto& s : r.links()[l].shapes) shapes[l].emplace_back(s);
+  }
+  bool joined(int a, int b) const {
+    auto parent = [&](int l) { return robot.links()[l].parent_joint < 0 ? -1 : robot.joints()[robot.links()[l].parent_joint].parent_link; };
+    return parent(a) == b || parent(b) == a;
+  }
+  /// Does an arm link meet another link not joined to it (base on the floor)?
+  bool self_collides(const Eigen::VectorXd& q) const {
+    std::vector<Pose> p;
+    robot.link_poses(Eigen::Vector3d::Zero(), q, p);
+    for (int a : robot.arm_links())
+      for (size_t b = 0; b < shapes.size(); ++b) {
+        if (int(b) == a || joined(a, int(b))) continue;
+        for (size_t i = 0; i < shapes[a].size(); ++i)
+          for (size_t j = 0; j < shapes[b].size(); ++j)
+            if (geometry::shapes_meet(shapes[a][i], p[a] * robot.links()[a].shape_poses[i], shapes[b][j],
+                                      p[b] * robot.links()[b].shape_poses[j]))
+              return true;
+      }
+    return false;
+  }
+  /// Does an arm link meet one of these boxes (base-frame poses)?
+  bool hits(const Eigen::VectorXd& q, const std::vector<geometry::CollisionShape>& boxes, const std::vector<Pose>& at) const {
+    std::vector<Pose> p;
+    robot.link_poses(Eigen::Vector3d::Zero(), q, p);
+    for (int a : robot.arm_links())
+      for (size_t i = 0; i < shapes[a].size(); ++i)
+        for (size_t k = 0; k < boxes.size(); ++k)
+          if (geometry::shapes_meet(shapes[a][i], p[a] * robot.links()[a].shape_poses[i], boxes[k], at[k])) return true;
+    return false;
+  }
+};
+
+/// The bottom of a cabinet (data/scenes/cabinet.yaml's layout) whose front
+/// is `front` m ahead of the base centre: the base board (top z = 0.08), the
+/// front rail under the first board (z 0.34 .. 0.38), the board (z 0.38 ..
+/// 0.40) and the top (z 0.70 .. 0.72); 0.8 m wide, 0.4 m deep. The opening
+/// the hand goes through is z 0.08 .. 0.34.
+struct CabinetBottom {
+  std::vector<geometry::CollisionShape> boxes;
+  std::vector<Pose> poses;
+  explicit CabinetBottom(double front) {
+    auto add = [&](double x0, double x1, double z0, double z1) {
+      boxes.emplace_back(geometry::Shape::box(Vec3(x1 - x0, 0.8, z1 - z0)));
+      Pose p = Pose::Identity();
+      p.translation() = Vec3(0.5 * (x0 + x1), 0, 0.5 * (z0 + z1));
+      poses.push_back(p);
+    };
+    add(front, front + 0.4, 0.0, 0.08);
+    add(front, front + 0.02, 0.34, 0.38);
+    add(front, front + 0.4, 0.38, 0.40);
+    add(front, front + 0.4, 0.70, 0.72);
+  }
+};
+
+/// Collision-free side grasps of an object at (d, 0, z) in the cabinet
+/// bottom: IK from rest over grasp yaws -30..30 deg, both finger sides and
+/// several IK seeds. Returns how many of the tries found one.
+int free_low_shelf_grasps(const RobotModel& r, const RobotShapes& shapes, const CabinetBottom& cabinet, double d,
+                          double z, int seeds) {
+  const Pose to_arm = r.arm_base_pose(Eigen::Vector3d::Zero()).inverse();
+  int found = 0;
+  for (int yaw = -30; yaw <= 30; yaw += 10)
+    for (int flipped = 0; flipped < 2; ++flipped)
+      for (int seed = 1; seed <= seeds; ++seed) {
+        IkOptions o;
+        o.seed = static_cast<std::uint64_t>(seed);
+        const auto q = solve_ik(r, to_arm * side_grasp(d, 0.0, z, yaw * kDeg, flipped != 0), r.rest(), o);
+        if (q && !shapes.self_collides(*q) && !shapes.hits(*q, cabinet.boxes, cabinet.poses)) ++found;
+      }
+  return found;
+}
+
+}  // namespace
+
+TEST_CASE("the default robot reaches side grasps from the bottom shelf to the top shelves", "[robot]") {
+  const RobotModel r = RobotModel::default_robot();
+  const RobotShapes shapes(r);
+  const Pose to_arm = r.arm_base_pose(Eigen::Vector3d::Zero()).inverse();
+  // A few points of the design range (z 0.08 .. 1.15, 0.45 .. 0.85 m out,
+  // +-45 deg): IK from rest finds a side grasp, and it is clear of the
+  // robot itself.
+  for (const Eigen::Vector3d& c : {Eigen::Vector3d(0.6, 0.0, 0.15), Eigen::Vector3d(0.85, 45.0, 0.3),
+                                   Eigen::Vector3d(0.7, -30.0, 0.75), Eigen::Vector3d(0.8, 20.0, 1.15),
+                                   Eigen::Vector3d(0.55, 0.0, 1.15)}) {
+    INFO("object " << c.x() << " m out at " << c.y() << " deg, z " << c.z());
+    const auto q = solve_ik(r, to_arm * side_grasp(c.x(), c.y() * kDeg, c.z()), r.rest());
+    REQUIRE(q.has_value());
+    const Pose tool = r.tool_pose(Eigen::Vector3d::Zero(), *q);
+    CHECK(std::abs(tool.linear().col(2).z()) < 1e-3);  // horizontal approach
+    CHECK(tool.translation().z() == Approx(c.z()).margin(1e-4));
+    CHECK_FALSE(shapes.self_collides(*q));
+  }
+  // The bottom shelf of a cabinet 0.5 m ahead, an object 0.1 m in at
+  // z = 0.15: some grasp passes under the board (forearm hanging in front
+  // of the rail). It can fail: with the front at 0.3 m the forearm cannot
+  // hang in front of the rail.
+  CHECK(free_low_shelf_grasps(r, shapes, CabinetBottom(0.5), 0.6, 0.15, 2) > 0);
+  CHECK(free_low_shelf_grasps(r, shapes, CabinetBottom(0.3), 0.4, 0.15, 2) == 0);
+}
+
+TEST_CASE("side-grasp reachability of the default robot over the design grid", "[.robot_reach]") {
+  const RobotModel r = RobotModel::default_robot();
+  const RobotShapes shapes(r);
+  const Pose to_arm = r.arm_base_pose(Eigen::Vector3d::Zero()).inverse();
+  int points = 0, reached = 0, reached_one_side = 0, clear = 0;
+  for (int iz = 0; iz <= 20; ++iz)
+    for (int id = 0; id <= 8; ++id)
+      for (int ia = 0; ia <= 6; ++ia) {
+        const double z = 0.08 + (1.15 - 0.08) * iz / 20, d = 0.45 + 0.40 * id / 8, bearing = (-45.0 + 15.0 * ia) * kDeg;
+        ++points;
+        bool any = false, self_clear = false;
+        for (int flipped = 0; flipped < 2; ++flipped) {
+          const auto q = solve_ik(r, to_arm * side_grasp(d, bearing, z, 0.0, flipped != 0), r.rest());
+          if (!q) continue;
+          if (flipped == 0) ++reached_one_side;
+          any = true;
+          self_clear = self_clear || !shapes.self_collides(*q);
+        }
+        reached += any;
+        clear += self_clear;
+      }
+  const double fraction = double(reached) / points;
+  WARN("side grasps over z 0.08..1.15 x 0.45..0.85 m x -45..45 deg (" << points << " points): IK "
+       << 100.0 * fraction << "% (one finger side only: " << 100.0 * reached_one_side / points
+       << "%), clear of the robot itself: " << 100.0 * clear / points << "%");
+  CHECK(fraction > 0.95);
+  // The low shelf (front 0.5 m, board at 0.39 m, object 0.6 m out at z = 0.15)
+  // and deeper objects.
+  for (const double d : {0.6, 0.65, 0.7}) {
+    const int found = free_low_shelf_grasps(r, shapes, CabinetBottom(0.5), d, 0.15, 8);
+    WARN("low shelf, front 0.5 m, object " << d << " m out at z 0.15: " << found << " of 112 IK tries collision-free");
+  }
 }
 
 TEST_CASE("a planar base joint, a prismatic joint and a mimic joint", "[robot]") {
@@ -499,11 +663,11 @@ TEST_CASE("options left empty pick the root, the one camera, and demand a tool a
   CHECK(r.links()[r.arm_base_link()].name == "base_footprint");
   REQUIRE(r.camera_link() >= 0);
   CHECK(r.links()[r.camera_link()].name == "head_camera");
-  // The same arm, now seen from the floor: 0.90 m lower arm base.
+  // The same arm, now seen from the floor: the pedestal at (0.05, 0, 0.35).
   const RobotModel d = RobotModel::default_robot();
   const Eigen::VectorXd q = vec({0.4, -0.3, 1.1, 0.2, -0.5, 0.9});
   Pose up = Pose::Identity();
-  up.translation() = Vec3(0, 0, 0.90);
+  up.translation() = Vec3(0.05, 0, 0.35);
   check_pose(r.arm_fk(q), up * d.arm_fk(q));
   CHECK_THROWS_WITH(RobotModel::load(path), Catch::Contains(path) && Catch::Contains("head_camera") &&
                                                 Catch::Contains("tool") && Catch::Contains("2 leaves"));

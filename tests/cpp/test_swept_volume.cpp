@@ -296,9 +296,10 @@ TEST_CASE("swept: a thin plate crossed between two far-apart waypoints is met", 
   const motion::SweptRobot prepared(robot);
   const auto link_shapes = arm_link_shapes(robot);
   REQUIRE(robot.dof() > 0);
-  // The first arm joint swings 1.6 rad; a 2 mm plate stands square to the
-  // tool's path at its middle.
-  Eigen::VectorXd a = robot.rest(), b = robot.rest();
+  // The stretched-out arm (q = 0) swings its first joint 1.6 rad; a 2 mm
+  // plate stands square to the tool's path at its middle, where only the
+  // hand passes (the folded rest pose would put the wrist in it at the ends).
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(robot.dof()), b = a;
   a[0] = std::clamp(-0.8, robot.lower()[0], robot.upper()[0]);
   b[0] = std::clamp(0.8, robot.lower()[0], robot.upper()[0]);
   const Eigen::Vector3d base = Eigen::Vector3d::Zero();

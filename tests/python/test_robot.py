@@ -222,12 +222,12 @@ def test_panda_ik_round_trip(panda):
 def test_default_robot_from_python():
     r = RobotModel.default_robot()
     assert r.name == "objsearch_mm" and r.dof == 6 and r.camera_link == "head_camera"
-    np.testing.assert_allclose(r.rest, np.radians([0, 90, -155, -25, 0, 0]))
+    np.testing.assert_allclose(r.rest, np.radians([0, -95, 165, 20, -90, 0]))
     base = np.array([1.0, 2.0, math.pi / 2])
-    # q = 0: the tool 1.12 m out along the base's x (here world +y), 1.0 m up,
+    # q = 0: the tool 0.05 + 1.08 m out along the base's x (here world +y), 0.60 m up,
     # approach (tool z) along it too.
     t = r.tool_pose(base, np.zeros(6))
-    np.testing.assert_allclose(t[:3, 3], [1.0, 3.12, 1.0], atol=1e-9)
+    np.testing.assert_allclose(t[:3, 3], [1.0, 3.13, 0.60], atol=1e-9)
     np.testing.assert_allclose(t[:3, 2], [0, 1, 0], atol=1e-9)
     np.testing.assert_allclose(r.link_poses(base, np.zeros(6))["tool"], t)
     assert r.solve_ik(trans(3, 0, 0)) is None

@@ -25,7 +25,7 @@ struct KeyplaceOptions {
   /// standing at (x, y) facing the container. Candidates that see at least
   /// half as much of the inside as the best are tried nearest the container
   /// first, lazily: the first that reaches every object wins, else the best
-  /// of the first `reach_tests`.
+  /// of the first `reach_tests`. Called from several threads at once.
   std::function<double(int ci, double x, double y)> reach_score;
   int reach_tests = 24;
   /// Candidate base positions are on this grid over the floor.

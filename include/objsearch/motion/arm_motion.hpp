@@ -87,6 +87,7 @@ double path_time(const JointPath& path, double joint_speed);
 /// rejected. Self pairs skipped: links joined by a joint, two arm links one
 /// link apart (they overlap near the joint between them), and pairs touching
 /// at the rest or zero configuration (the arm's mount).
+/// With a == b it checks that one configuration.
 bool arm_motion_valid(const robot::RobotModel& robot, const StaticWorld& world, const Eigen::Vector3d& base,
                       const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution);
 
