@@ -40,6 +40,10 @@ py::dict report_dict(const builder::BuildReport& r) {
   for (std::size_t i = 0; i < r.cell_centres.size(); ++i)
     for (int k = 0; k < 3; ++k) c(static_cast<py::ssize_t>(i), k) = r.cell_centres[i][k];
   d["cell_centres"] = centres;
+  py::array_t<bool> occluded(static_cast<py::ssize_t>(r.cell_occluded.size()));
+  auto o = occluded.mutable_unchecked<1>();
+  for (std::size_t i = 0; i < r.cell_occluded.size(); ++i) o(static_cast<py::ssize_t>(i)) = r.cell_occluded[i];
+  d["cell_occluded"] = occluded;
   d["seconds"] = py::dict(py::arg("cells") = r.seconds_cells, py::arg("ray_scene") = r.seconds_rays,
                           py::arg("keyplaces") = r.seconds_keyplaces, py::arg("views") = r.seconds_views,
                           py::arg("trace") = r.seconds_trace, py::arg("picks") = r.seconds_picks,

@@ -7,7 +7,7 @@
 #   (c) `pip install --no-build-isolation .` only when the sources changed
 #       (stamp .venv/.objsearch-build.sha256; scikit-build-core keeps its
 #       build tree in build/<wheel_tag>, so rebuilds are incremental);
-#   (d) unless --no-run: .venv/bin/objsearch plan data/scenes/home-pomaria2.yaml
+#   (d) unless --no-run: .venv/bin/objsearch plan data/scenes/home-pomaria2.yaml --time-limit 10
 #       --picture plan.png (scene -> problem -> plan, and a top-down picture)
 # Stamps are written only after the step they guard succeeded.
 #
@@ -117,7 +117,7 @@ fi
 
 # ---- (d) main job -------------------------------------------------------------
 if ((RUN)); then
-  say "running: objsearch plan data/scenes/home-pomaria2.yaml --picture plan.png"
-  exec "$VENV/bin/objsearch" plan data/scenes/home-pomaria2.yaml --picture plan.png
+  say "running: objsearch plan data/scenes/home-pomaria2.yaml --time-limit 10 --picture plan.png"
+  exec "$VENV/bin/objsearch" plan data/scenes/home-pomaria2.yaml --time-limit 10 --picture plan.png
 fi
 say "done"

@@ -255,6 +255,7 @@ const Problem& ProblemBuilder::problem() {
   report_.weight_total = report_.weight_unseen = report_.weight_seen_at_start = report_.weight_unreachable = 0;
   report_.cells_unseen = report_.cells_seen_at_start = report_.cells_unreachable = 0;
   report_.cell_centres.clear();
+  report_.cell_occluded.clear();
   for (std::size_t i = 0; i < cells_.cells.size(); ++i) {
     const double w = cells_.cells[i].weight;
     report_.weight_total += w;
@@ -289,6 +290,9 @@ const Problem& ProblemBuilder::problem() {
     }
     p.cells.push_back(std::move(c));
     report_.cell_centres.push_back(cells_.cells[i].centre);
+    bool hidden = true;
+    for (const View& v : p.cells.back().views) hidden = hidden && !v.occluders.empty();
+    report_.cell_occluded.push_back(hidden);
   }
   report_.weight_total += cells_.dropped_colliding_weight;
   report_.cells = p.cells.size();

@@ -208,7 +208,7 @@ bool grasp_reachable(const robot::RobotModel& robot, const motion::StaticWorld& 
                      const motion::PickOptions& options, double reach) {
   const geometry::Pose to_arm = robot.arm_base_pose(base).inverse();
   robot::IkOptions ik = options.ik;
-  ik.restarts = std::min(ik.restarts, 6);  // a screening test: plan_picks tries harder
+  ik.restarts = std::min(ik.restarts, 2);  // a screening test: plan_picks tries harder
   for (const auto& g : motion::grasp_poses(base, object, object_pose, options)) {
     const geometry::Pose target = to_arm * g.tool;
     if (target.translation().norm() > reach) continue;  // farther than the arm ever gets

@@ -214,6 +214,7 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
       ++added;
       for (std::size_t w = 0; w < covered.size(); ++w) covered[w] |= seen[best][w];
       if (count(covered) >= options.container_coverage * sample.size()) break;
+      if (options.max_per_container > 0 && added >= options.max_per_container) break;
     }
     if (added == 0)
       throw Error(where(scene) + ": container '" + container.id + "': no free position within reach sees its inside");

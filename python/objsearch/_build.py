@@ -68,6 +68,7 @@ def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: 
             with np.load(report_file, allow_pickle=False) as z:
                 report = json.loads(str(z["report"]))
                 report["cell_centres"] = z["cell_centres"]
+                report["cell_occluded"] = z["cell_occluded"]
             return problem, report, True
         except (OSError, ValueError, KeyError):
             pass  # a damaged entry is rebuilt and overwritten
@@ -76,9 +77,10 @@ def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: 
     if cache:
         import io
 
-        plain = {k: v for k, v in report.items() if k != "cell_centres"}
+        plain = {k: v for k, v in report.items() if k not in ("cell_centres", "cell_occluded")}
         buf = io.BytesIO()
-        np.savez(buf, report=np.array(json.dumps(plain)), cell_centres=np.asarray(report["cell_centres"]))
+        np.savez(buf, report=np.array(json.dumps(plain)), cell_centres=np.asarray(report["cell_centres"]),
+                 cell_occluded=np.asarray(report["cell_occluded"]))
         _atomic_write(report_file, buf.getvalue())
         _atomic_write(problem_file, problem.to_json().encode())
     return problem, report, False

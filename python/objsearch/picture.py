@@ -1,8 +1,8 @@
 """A top-down picture of a scene, its hidden cells and a plan's order.
 
 Static parts grey, container regions blue, movable objects orange (numbered
-in the order the plan picks them), the problem's cells as dots coloured by
-their prior weight, key-places as triangles, and the plan's drives as
+in the order the plan picks them), the cells hidden behind objects as dots
+coloured by their prior weight, key-places as triangles, and the plan's drives as
 arrows between key-places in the order it visits them (drawn straight; the
 robot follows the planned base paths). Needs matplotlib (``pip install
 objsearch[plot]``); drawn with the Agg backend, no display needed.
@@ -40,13 +40,16 @@ def draw_plan(scene: Any, problem: Any, plan: Any, report: Dict[str, Any], path:
             labelled.add(cid)
             c = np.mean(corners, axis=0)
             ax.text(c[0], c[1], cid, color="#1f5fbf", fontsize=7, ha="center", va="center", zorder=6)
+    # The hidden cells: behind objects in every view, coloured by weight
+    # (the open space and plain-view cells would bury them).
     centres = np.asarray(report.get("cell_centres", np.zeros((0, 3))))
-    if len(centres):
-        weights = np.asarray(problem.cell_weights) if len(problem.cell_weights) == len(centres) else None
-        sc = ax.scatter(centres[:, 0], centres[:, 1], s=2, c=weights if weights is not None else "#7b3fa0",
-                        cmap="viridis", alpha=0.5, lw=0, zorder=3)
-        if weights is not None:
-            fig.colorbar(sc, ax=ax, shrink=0.6, label="cell prior weight")
+    hidden = np.asarray(report.get("cell_occluded", np.ones(len(centres), dtype=bool)), dtype=bool)
+    if len(centres) and hidden.any():
+        weights = np.asarray(problem.cell_weights)
+        keep = np.flatnonzero(hidden)
+        sc = ax.scatter(centres[keep, 0], centres[keep, 1], s=3, c=weights[keep] if len(weights) == len(centres) else None,
+                        cmap="viridis", alpha=0.6, lw=0, zorder=3)
+        fig.colorbar(sc, ax=ax, shrink=0.6, label=f"weight of a hidden cell ({len(keep)} hidden)")
     order = {}
     for s in plan.steps:
         if s.action == "pick":

@@ -141,11 +141,35 @@ TEST_CASE("objects that can never be picked leave the problem with the views tha
 }
 
 TEST_CASE("built travel times obey the triangle inequality", "[builder]") {
-  const geometry::Scene s = table_scene({{"a", {Vec3(-0.3, -0.1, 0.75), Vec3(-0.2, 0.0, 0.9)}}});
+  // Two tables 2.5 m apart with a wall half-way between them: a start and
+  // two container key-places, and a detour.
+  geometry::Scene s = table_scene({{"a", {Vec3(-0.3, -0.1, 0.75), Vec3(-0.2, 0.0, 0.9)}}});
+  const geometry::Scene other = table_scene({{"b", {Vec3(-0.3, -0.1, 0.75), Vec3(-0.2, 0.0, 0.9)}}});
+  const Vec3 shift(2.5, 0, 0);
+  geometry::StaticPart top = other.statics[0];
+  top.name = "table2_top";
+  top.pose.pretranslate(shift);
+  s.statics.push_back(top);
+  geometry::StaticPart wall;
+  wall.name = "wall";
+  wall.shape = geometry::Shape::box(Vec3(0.1, 1.0, 2.0));
+  wall.pose.translation() = Vec3(1.25, -1.0, 1.0);
+  s.statics.push_back(wall);
+  geometry::Container c = other.containers[0];
+  c.id = "table2";
+  c.regions[0].pose.pretranslate(shift);
+  s.containers.push_back(c);
+  geometry::MovableObject moved = other.objects[0];
+  moved.container = "table2";
+  moved.pose.pretranslate(shift);
+  s.objects.push_back(moved);
+  s.floor.areas[0].pose.translation() = Vec3(1.25, -1.2, 0);
+  s.floor.areas[0].size = Vec3(5.5, 1.6, 0.01);
+  s.start = Eigen::Vector3d(1.25, -1.85, M_PI / 2);
   builder::ProblemBuilder b(s, robot_options());
   const Problem& p = b.problem();
   const std::size_t n = p.travel_time.size();
-  REQUIRE(n >= 2);
+  REQUIRE(n == 3);
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t c = 0; c < n; ++c) {
       REQUIRE(p.travel_time[a][c] == Approx(p.travel_time[c][a]).margin(1e-12));

@@ -70,6 +70,8 @@ struct BuildReport {
   /// Where each of the problem's cells is (its centre), in problem order:
   /// for pictures and for tying plans back to the scene.
   std::vector<geometry::Vec3> cell_centres;
+  /// Per problem cell: is it hidden behind objects in every view?
+  std::vector<bool> cell_occluded;
 };
 
 /// The pick motions of one object at its key-place (index into the

@@ -37,6 +37,12 @@ struct KeyplaceOptions {
   /// ... and never add one that sees less than this share of them anew
   /// (what no key-place sees is reported as unseen weight).
   double container_min_gain = 0.02;
+  /// At most this many key-places per container (0: no limit). One is
+  /// Omega^2's decomposition (and Dogar's setting for a single container):
+  /// with more, a hidden cell is seen from two key-places, which breaks
+  /// Omega^2's assumptions, and its planners fall back to the flat search
+  /// (docs/omega2.md); more see more of deep shelves.
+  int max_per_container = 1;
   // Art-gallery sampling.
   int candidates_per_voxel = 12;  ///< dual samples per uncovered voxel
   int max_rounds = 400;
