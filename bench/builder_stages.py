@@ -17,7 +17,7 @@ import time
 import objsearch
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-DEFAULT = ["tabletop:simple", "tabletop:default", "shelf:default", "home-pomaria2:default", "home-merom1:default"]
+DEFAULT = ["tabletop:simple", "tabletop:default", "shelf:simple", "home-pomaria2:default", "home-merom0:default", "home-merom1:default"]
 STAGES = ["cells", "keyplaces", "views", "picks", "swept", "base", "assemble"]
 
 

@@ -72,6 +72,19 @@ int link_of(const RobotModel& r, const std::string& name) {
   return l;
 }
 
+/// The keyword arguments of load and from_string as RobotOptions.
+robot::RobotOptions robot_options(const std::string& base_link, const std::string& tool_frame,
+                                  const std::string& camera_link, const std::vector<std::string>& search_paths,
+                                  bool load_meshes) {
+  robot::RobotOptions o;
+  o.base_link = base_link;
+  o.tool_frame = tool_frame;
+  o.camera_link = camera_link;
+  o.search_paths = search_paths;
+  o.load_meshes = load_meshes;
+  return o;
+}
+
 }  // namespace
 
 void init_robot(py::module_& m) {
@@ -80,26 +93,15 @@ void init_robot(py::module_& m) {
       .def_static("load", [](const std::string& path, const std::string& base_link, const std::string& tool_frame,
                              const std::string& camera_link, const std::vector<std::string>& search_paths,
                              bool load_meshes) {
-        robot::RobotOptions o;
-        o.base_link = base_link;
-        o.tool_frame = tool_frame;
-        o.camera_link = camera_link;
-        o.search_paths = search_paths;
-        o.load_meshes = load_meshes;
-        return RobotModel::load(path, o);
+        return RobotModel::load(path, robot_options(base_link, tool_frame, camera_link, search_paths, load_meshes));
       }, py::arg("path"), py::arg("base_link") = "", py::arg("tool_frame") = "", py::arg("camera_link") = "",
          py::arg("search_paths") = std::vector<std::string>{}, py::arg("load_meshes") = true,
          "Reads a URDF file; package:// URIs resolve against search_paths")
       .def_static("from_string", [](const std::string& urdf, const std::string& base_dir, const std::string& base_link,
                                     const std::string& tool_frame, const std::string& camera_link,
                                     const std::vector<std::string>& search_paths, bool load_meshes) {
-        robot::RobotOptions o;
-        o.base_link = base_link;
-        o.tool_frame = tool_frame;
-        o.camera_link = camera_link;
-        o.search_paths = search_paths;
-        o.load_meshes = load_meshes;
-        return RobotModel::from_string(urdf, base_dir, o);
+        return RobotModel::from_string(urdf, base_dir,
+                                       robot_options(base_link, tool_frame, camera_link, search_paths, load_meshes));
       }, py::arg("urdf"), py::arg("base_dir") = "", py::arg("base_link") = "", py::arg("tool_frame") = "",
          py::arg("camera_link") = "", py::arg("search_paths") = std::vector<std::string>{},
          py::arg("load_meshes") = true)

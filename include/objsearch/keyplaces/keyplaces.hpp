@@ -1,7 +1,8 @@
 #pragma once
 // Key-places (Omega^2 Sec. IV-A). Container key-places: base positions on
 // the free floor from which the whole container is within reach and its
-// inside is seen; more than one when no single position sees it all.
+// inside is seen (one per container by default, Omega^2's decomposition;
+// more, up to max_per_container, when no single position sees it all).
 // Viewpoint key-places: Gonzalez-Banos's randomised art-gallery sampling on
 // the open-space voxels (dual sampling: candidates are drawn from where an
 // uncovered voxel can be seen from), then a greedy set cover that drops
