@@ -210,19 +210,19 @@
     </collision>
     <!-- fingers, fixed open: inner faces at y = +-0.06 -->
     <collision>
-      <origin xyz="0.115 0.0675 0" rpy="0 0 0"/>
-      <geometry><box size="0.13 0.015 0.025"/></geometry>
+      <origin xyz="0.075 0.0675 0" rpy="0 0 0"/>
+      <geometry><box size="0.05 0.015 0.025"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.115 -0.0675 0" rpy="0 0 0"/>
-      <geometry><box size="0.13 0.015 0.025"/></geometry>
+      <origin xyz="0.075 -0.0675 0" rpy="0 0 0"/>
+      <geometry><box size="0.05 0.015 0.025"/></geometry>
     </collision>
   </link>
 
   <joint name="tool_joint" type="fixed">
     <parent link="wrist_3_link"/>
     <child link="tool"/>
-    <origin xyz="0.16 0 0" rpy="0 1.5707963267948966 0"/>
+    <origin xyz="0.08 0 0" rpy="0 1.5707963267948966 0"/>
   </joint>
   <link name="tool"/>
 </robot>
