@@ -95,7 +95,8 @@ fi
 # ---- (c) build and install objsearch into the venv ------------------------------
 BUILD_STAMP="$VENV/.objsearch-build.sha256"
 SOURCES=()
-for s in CMakeLists.txt pyproject.toml cmake include cpp bindings python; do
+# data/robots: the default robot URDF is compiled into the library.
+for s in CMakeLists.txt pyproject.toml cmake include cpp bindings python data/robots; do
   [[ -e "$s" ]] && SOURCES+=("$s")
 done
 src_hash="$({
