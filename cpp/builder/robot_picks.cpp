@@ -144,7 +144,16 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
           g.blocked_by.erase(std::remove(g.blocked_by.begin(), g.blocked_by.end(), i), g.blocked_by.end());
           out[i].grasps.push_back(std::move(g));
         }
-        out[i].motions = std::move(motions);
+        const std::vector<bool> dominated = dominated_grasps(out[i].grasps);
+        std::vector<Grasp> kept;
+        std::vector<motion::PickMotion> kept_motions;
+        for (std::size_t a = 0; a < dominated.size(); ++a)
+          if (!dominated[a]) {
+            kept.push_back(std::move(out[i].grasps[a]));
+            kept_motions.push_back(std::move(motions[a]));
+          }
+        out[i].grasps = std::move(kept);
+        out[i].motions = std::move(kept_motions);
       }
       const int finished = ++done;
       if (options.progress) {
@@ -155,6 +164,20 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
   });
   for (double t : swept_seconds) report.seconds_swept += t;
   return out;
+}
+
+std::vector<bool> dominated_grasps(const std::vector<Grasp>& grasps) {
+  std::vector<bool> dominated(grasps.size(), false);
+  for (std::size_t a = 0; a < grasps.size(); ++a)
+    for (std::size_t b = 0; b < grasps.size() && !dominated[a]; ++b) {
+      if (a == b || dominated[b]) continue;
+      const Grasp &ga = grasps[a], &gb = grasps[b];
+      const bool subset = std::includes(ga.blocked_by.begin(), ga.blocked_by.end(), gb.blocked_by.begin(),
+                                        gb.blocked_by.end());
+      const bool same = ga.blocked_by == gb.blocked_by && ga.time == gb.time;
+      if (subset && gb.time <= ga.time && (!same || b < a)) dominated[a] = true;
+    }
+  return dominated;
 }
 
 std::vector<bool> unpickable_objects(const std::vector<ObjectPicks>& picks) {

@@ -42,6 +42,11 @@ bool grasp_reachable(const robot::RobotModel& robot, const motion::StaticWorld& 
                      const geometry::Shape& object, const geometry::Pose& object_pose,
                      const motion::PickOptions& options, double reach);
 
+/// Per grasp: is another grasp at least as fast that waits on a subset of
+/// its objects (so it is never the one taken)? Of identical grasps the first
+/// is kept. blocked_by lists must be sorted.
+std::vector<bool> dominated_grasps(const std::vector<Grasp>& grasps);
+
 /// Objects that can never be picked (no grasp, or every grasp waits on such
 /// an object): least fixed point. Returns a flag per scene object.
 std::vector<bool> unpickable_objects(const std::vector<ObjectPicks>& picks);

@@ -140,6 +140,14 @@ TEST_CASE("objects that can never be picked leave the problem with the views tha
   REQUIRE(builder::detail::unpickable_objects(picks) == std::vector<bool>{false, false, false, true, false, false});
 }
 
+TEST_CASE("a grasp slower than another and blocked by more is dropped", "[builder]") {
+  // 0: 5 s after {1}; 1: 4 s after {1, 2} (faster, more blocked: kept);
+  // 2: 6 s after {1, 3} (slower than 0 and a superset: dropped);
+  // 3: 5 s after {1} (same as 0: the first is kept); 4: 7 s after {} (kept).
+  const std::vector<Grasp> g = {{5, {1}}, {4, {1, 2}}, {6, {1, 3}}, {5, {1}}, {7, {}}};
+  REQUIRE(builder::detail::dominated_grasps(g) == std::vector<bool>{false, false, true, true, false});
+}
+
 TEST_CASE("built travel times obey the triangle inequality", "[builder]") {
   // Two tables 2.5 m apart with a wall half-way between them: a start and
   // two container key-places, and a detour.

@@ -28,7 +28,11 @@ struct PickOptions {
   double grasp_yaw_spread = 1.0471975511965976;  ///< +- around facing the robot, rad
   bool top_grasps = true;
   double pregrasp_distance = 0.08;  ///< m backed off along the approach
-  int max_grasps = 1;               ///< pick plans kept per object (fastest first)
+  /// Pick plans kept per object (fastest first). More than one lets the
+  /// builder offer alternative grasps whose swept volumes differ: on
+  /// Merom0, 3 keep 18 objects pickable where 1 keeps 9 (the others wait
+  /// for ever on blocked neighbours).
+  int max_grasps = 3;
   double plan_time = 0.5;           ///< s per OMPL query
   double check_resolution = 0.005;  ///< m: arm_motion_valid's resolution (a piece of motion this short not cleared is a contact)
   robot::IkOptions ik;
