@@ -110,6 +110,15 @@ def _cmd_plan(args) -> int:
     return 0 if plan.steps else 1
 
 
+def _cmd_bench(args) -> int:
+    from . import bench
+
+    counts = bench.run(args.experiment, args.output, workers=args.workers, ns=args.n or None, seeds=args.seeds,
+                       planners=args.planner or None, time_limit=args.time_limit, progress=not args.quiet)
+    print(f"{args.output}: {counts['run']} scenes run, {counts['skipped']} already there, {counts['rows']} rows written")
+    return 0
+
+
 def _cmd_evaluate(args) -> int:
     import objsearch
     from . import _core
@@ -181,6 +190,16 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--quiet", action="store_true", help="no progress bar")
     _robot_arguments(b)
     b.set_defaults(func=_cmd_build)
+    be = sub.add_parser("bench", help="run a named experiment over seeded scenes into a CSV file (resumable)")
+    be.add_argument("experiment", help="dogar-sec6")
+    be.add_argument("-o", "--output", required=True, help="results CSV (appended to; finished rows are skipped)")
+    be.add_argument("--workers", type=int, default=0, help="worker processes (default: all cores)")
+    be.add_argument("--n", type=int, action="append", default=[], help="scene size (repeatable; default: the experiment's)")
+    be.add_argument("--seeds", type=int, default=None, help="seeds per size (default: the experiment's)")
+    be.add_argument("--planner", action="append", default=[], help="planner (repeatable; default: the experiment's)")
+    be.add_argument("--time-limit", type=float, default=None, metavar="S", help="per plan")
+    be.add_argument("--quiet", action="store_true", help="no progress line")
+    be.set_defaults(func=_cmd_bench)
     e = sub.add_parser("evaluate", help="check a plan file against a problem and print its cost")
     e.add_argument("problem")
     e.add_argument("plan", help="objsearch.plan/1 JSON file")
