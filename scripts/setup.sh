@@ -68,8 +68,9 @@ fi
 # ---- (b) virtual environment and build/test deps -------------------------------
 VENV="$ROOT/.venv"
 PY="$VENV/bin/python"
-# example-robot-data: the UR5 and Panda URDFs (with meshes) the robot tests read.
-REQUIREMENTS=(numpy pytest "pybind11>=3" "scikit-build-core>=1.2" matplotlib "example-robot-data==6.0.0")
+# example-robot-data: the UR5 and Panda URDFs (with meshes) the robot tests read;
+# ray: the benchmark runner's optional cluster executor, tested on a local Ray.
+REQUIREMENTS=(numpy pytest "pybind11>=3" "scikit-build-core>=1.2" matplotlib "example-robot-data==6.0.0" "ray==2.61.0")
 export PIP_DISABLE_PIP_VERSION_CHECK=1
 
 if ! [[ -x "$PY" ]] || ! "$PY" -c 'import sys' >/dev/null 2>&1; then

@@ -152,8 +152,15 @@ class _Writer:
 
 def run(experiment: str, out: str, workers: int = 0, ns: Optional[Sequence[int]] = None, seeds: Optional[int] = None,
         planners: Optional[Sequence[str]] = None, time_limit: Optional[float] = None, progress: bool = True,
-        max_attempts: int = 3) -> Dict[str, int]:
-    """Runs (or resumes) an experiment; returns counts of tasks done now, skipped, and rows written."""
+        max_attempts: int = 3, executor: str = "local", ray_address: Optional[str] = None) -> Dict[str, int]:
+    """Runs (or resumes) an experiment; returns counts of tasks done now, skipped, and rows written.
+
+    ``executor="ray"`` runs the tasks on a Ray cluster (``ray_address``, or
+    $RAY_ADDRESS, or a local instance when neither is set; ``pip install
+    objsearch[ray]``); rows are still written here, by this process, so
+    resuming works the same way."""
+    if executor not in ("local", "ray"):
+        raise ValueError(f"objsearch bench: executor '{executor}' is not one of local, ray")
     if experiment not in EXPERIMENTS:
         raise ValueError(f"objsearch bench: unknown experiment '{experiment}'; known: {', '.join(EXPERIMENTS)}")
     e = EXPERIMENTS[experiment]
@@ -189,6 +196,9 @@ def run(experiment: str, out: str, workers: int = 0, ns: Optional[Sequence[int]]
         report()
 
     try:
+        if executor == "ray":
+            _run_on_ray(pending, record, died, attempts, max_attempts, workers, ray_address)
+            pending = []
         while pending:
             # A worker that dies breaks the whole pool: which of the tasks in
             # flight killed it is unknown, so each of them is charged an
@@ -215,3 +225,39 @@ def run(experiment: str, out: str, workers: int = 0, ns: Optional[Sequence[int]]
         if progress:
             sys.stderr.write("\n")
     return {"tasks": len(tasks), "run": finished, "skipped": skipped, "rows": written}
+
+
+def _run_on_ray(tasks, record, died, attempts, max_attempts, workers, address) -> None:
+    """The tasks as Ray remote calls. A worker that dies is retried by Ray
+    itself (max_retries); a task that still fails gets worker_died rows."""
+    try:
+        import ray
+    except ImportError:
+        raise ValueError("objsearch bench: --executor ray needs Ray: pip install 'objsearch[ray]'") from None
+    started = False
+    if not ray.is_initialized():
+        address = address or os.environ.get("RAY_ADDRESS")
+        if address:
+            ray.init(address=address, log_to_driver=False)
+        else:
+            ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False,
+                     runtime_env={"env_vars": {k: v for k, v in os.environ.items() if k.startswith("OBJSEARCH_")}})
+        started = True
+    try:
+        remote = ray.remote(max_retries=max_attempts - 1, retry_exceptions=False)(_run_task)
+        refs = {remote.remote(t): t for t in tasks}
+        while refs:
+            ready, _ = ray.wait(list(refs), num_returns=1)
+            for ref in ready:
+                t = refs.pop(ref)
+                try:
+                    record(ray.get(ref))
+                except (ray.exceptions.WorkerCrashedError, ray.exceptions.RayTaskError) as e:
+                    attempts[t] = max_attempts
+                    rows = died(t)
+                    for r in rows:
+                        r["message"] = f"{type(e).__name__} after {max_attempts} attempts"
+                    record(rows)
+    finally:
+        if started:
+            ray.shutdown()

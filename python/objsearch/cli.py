@@ -114,7 +114,8 @@ def _cmd_bench(args) -> int:
     from . import bench
 
     counts = bench.run(args.experiment, args.output, workers=args.workers, ns=args.n or None, seeds=args.seeds,
-                       planners=args.planner or None, time_limit=args.time_limit, progress=not args.quiet)
+                       planners=args.planner or None, time_limit=args.time_limit, progress=not args.quiet,
+                       executor=args.executor, ray_address=args.ray_address)
     print(f"{args.output}: {counts['run']} scenes run, {counts['skipped']} already there, {counts['rows']} rows written")
     return 0
 
@@ -198,6 +199,9 @@ def build_parser() -> argparse.ArgumentParser:
     be.add_argument("--seeds", type=int, default=None, help="seeds per size (default: the experiment's)")
     be.add_argument("--planner", action="append", default=[], help="planner (repeatable; default: the experiment's)")
     be.add_argument("--time-limit", type=float, default=None, metavar="S", help="per plan")
+    be.add_argument("--executor", choices=("local", "ray"), default="local",
+                    help="local process pool (default) or a Ray cluster (pip install 'objsearch[ray]')")
+    be.add_argument("--ray-address", default=None, help="Ray cluster address (default: $RAY_ADDRESS, else a local Ray)")
     be.add_argument("--quiet", action="store_true", help="no progress line")
     be.set_defaults(func=_cmd_bench)
     e = sub.add_parser("evaluate", help="check a plan file against a problem and print its cost")

@@ -70,3 +70,17 @@ def test_an_interrupted_run_resumes_without_redoing_rows(tmp_path):
     clean = tmp_path / "clean.csv"
     bench.run("dogar-sec6", str(clean), workers=2, ns=(4,), seeds=8, planners=("greedy",), progress=False)
     assert stable(after) == stable(bench.read_rows(str(clean)))
+
+
+def test_the_ray_executor_gives_the_same_rows_and_survives_a_killed_worker(tmp_path, monkeypatch):
+    # A local Ray instance (Ray is a test requirement here, an optional extra
+    # for users: pip install 'objsearch[ray]').
+    local = str(tmp_path / "local.csv")
+    bench.run("dogar-sec6", local, workers=2, **KW)
+    out = str(tmp_path / "ray.csv")
+    monkeypatch.setenv("OBJSEARCH_BENCH_KILL_SEED", "3")
+    monkeypatch.setenv("OBJSEARCH_BENCH_KILL_MARKER", str(tmp_path / "ray-died-once"))
+    counts = bench.run("dogar-sec6", out, workers=2, executor="ray", **KW)
+    assert os.path.exists(tmp_path / "ray-died-once")
+    assert counts["run"] == 4 and counts["rows"] == 8
+    assert stable(bench.read_rows(out)) == stable(bench.read_rows(local))
