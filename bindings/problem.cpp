@@ -59,6 +59,8 @@ void init_problem(py::module_& m) {
                   "Parse and validate a problem from JSON text")
       .def("to_json", &problem_to_json, py::arg("indent") = 1)
       .def_readonly("name", &Problem::name)
+      .def_readonly("extra_json", &Problem::extra_json,
+                    "The file's unknown top-level keys (meta, ...) as JSON object text")
       .def_property_readonly("keyplaces", [](const Problem& p) {
         py::list out;
         for (const Keyplace& k : p.keyplaces) out.append(py::make_tuple(k.id, to_string(k.kind)));

@@ -19,9 +19,41 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 
 std::string where(const geometry::Scene& s) { return s.source.empty() ? s.name : s.source; }
 
+/// The problem's key-places in order, with their floor positions: the start,
+/// then the key-places, except in Dogar's setting (one container key-place
+/// and nothing else), where the robot starts at that key-place and never
+/// drives (shared/problem-format.md). `offset` maps a key-place set index
+/// to a problem index.
+struct ProblemKeyplaces {
+  std::vector<Keyplace> keyplaces;
+  std::vector<Eigen::Vector2d> positions;
+  int offset = 0;
+};
+
+ProblemKeyplaces problem_keyplaces(const geometry::Scene& scene, const std::vector<perception::KeyplaceCamera>& kps) {
+  ProblemKeyplaces out;
+  const bool dogar = kps.size() == 1 && kps[0].container >= 0;
+  out.offset = dogar ? 0 : 1;
+  if (!dogar) {
+    out.keyplaces.push_back({"start", KeyplaceKind::Start});
+    out.positions.emplace_back(scene.start.x(), scene.start.y());
+  }
+  for (const auto& k : kps) {
+    out.keyplaces.push_back({k.id, k.container >= 0 ? KeyplaceKind::Container : KeyplaceKind::Viewpoint});
+    out.positions.emplace_back(k.x, k.y);
+  }
+  return out;
+}
+
 }  // namespace
 
 struct ProblemBuilder::Cache {
+  /// The static world for arm checks: key-place screening and pick motions.
+  std::shared_ptr<const motion::StaticWorld> world;
+  const std::shared_ptr<const motion::StaticWorld>& static_world(const geometry::Scene& scene) {
+    if (!world) world = std::make_shared<const motion::StaticWorld>(scene);
+    return world;
+  }
   std::optional<perception::CellSet> cells;
   std::optional<perception::RayScene> rays;
   std::optional<keyplaces::KeyplaceSet> keyplaces;
@@ -99,7 +131,7 @@ const keyplaces::KeyplaceSet& ProblemBuilder::keyplaces() {
       const robot::RobotModel& robot = *options_.robot;
       o.reach = detail::horizontal_reach(robot);
       const double arm_reach = detail::arm_reach(robot);
-      auto world = std::make_shared<const motion::StaticWorld>(scene_);
+      std::shared_ptr<const motion::StaticWorld> world = cache_->static_world(scene_);
       o.reach_score = [this, &robot, arm_reach, world](int ci, double x, double y) {
         const perception::KeyplaceCamera kp{"", x, y, ci};
         const Eigen::Vector3d base = detail::keyplace_base(scene_, kp);
@@ -150,7 +182,8 @@ const std::vector<ObjectPicks>& ProblemBuilder::picks() {
     const auto t0 = Clock::now();
     report_.seconds_swept = 0;
     cache_->picks = options_.robot
-                        ? detail::robot_picks(scene_, *options_.robot, cells(), kps, v, options_, report_)
+                        ? detail::robot_picks(scene_, *options_.robot, *cache_->static_world(scene_), cells(), kps, v,
+                                              options_, report_)
                         : detail::simple_manipulator_picks(scene_, kps, options_.simple);
     report_.seconds_picks = seconds_since(t0);
     stages_run_.push_back("picks");
@@ -163,26 +196,16 @@ const motion::BaseMotions& ProblemBuilder::base_motions() {
   if (!cache_->base) {
     const auto& kps = keyplaces().keyplaces;
     const auto t0 = Clock::now();
-    // Start, then the key-places; Dogar's setting (one container key-place)
-    // has the robot start there and never drive.
-    std::vector<Eigen::Vector2d> points;
+    const ProblemKeyplaces pk = problem_keyplaces(scene_, kps);
     std::vector<std::string> names;
-    const bool dogar = kps.size() == 1 && kps[0].container >= 0;
-    if (!dogar) {
-      points.emplace_back(scene_.start.x(), scene_.start.y());
-      names.push_back("start");
-    }
-    for (const auto& k : kps) {
-      points.emplace_back(k.x, k.y);
-      names.push_back(k.id);
-    }
+    for (const Keyplace& k : pk.keyplaces) names.push_back(k.id);
     motion::BaseOptions o = options_.base;
     o.seed = options_.seed;
     if (!o.progress && options_.progress)
       o.progress = [this](std::size_t done, std::size_t total) {
         options_.progress("base motions", total ? static_cast<double>(done) / total : 1.0);
       };
-    cache_->base = motion::plan_base_motions(scene_, points, names, o);
+    cache_->base = motion::plan_base_motions(scene_, pk.positions, names, o);
     report_.seconds_base = seconds_since(t0);
     report_.base_closures = cache_->base->closures;
     stages_run_.push_back("base");
@@ -202,17 +225,9 @@ const Problem& ProblemBuilder::problem() {
 
   Problem p;
   p.name = scene_.name;
-  const bool dogar = kps.size() == 1 && kps[0].container >= 0;
-  const int offset = dogar ? 0 : 1;
-  std::vector<Eigen::Vector2d> positions;
-  if (!dogar) {
-    p.keyplaces.push_back({"start", KeyplaceKind::Start});
-    positions.emplace_back(scene_.start.x(), scene_.start.y());
-  }
-  for (const auto& k : kps) {
-    p.keyplaces.push_back({k.id, k.container >= 0 ? KeyplaceKind::Container : KeyplaceKind::Viewpoint});
-    positions.emplace_back(k.x, k.y);
-  }
+  const ProblemKeyplaces pk = problem_keyplaces(scene_, kps);
+  const int offset = pk.offset;
+  p.keyplaces = pk.keyplaces;
   p.start = 0;
   p.travel_time = base.times;
 
@@ -319,7 +334,7 @@ const Problem& ProblemBuilder::problem() {
                                         "accessibility, OMPL base motions"
                                       : "simple manipulator (straight gripper), OMPL base motions"},
       {"keyplace_positions", nlohmann::json::array()}};
-  for (const auto& q : positions) meta["keyplace_positions"].push_back({q.x(), q.y()});
+  for (const auto& q : pk.positions) meta["keyplace_positions"].push_back({q.x(), q.y()});
   p.extra_json = nlohmann::json{{"meta", meta}}.dump();
   validate(p, source);
   report_.seconds_assemble = seconds_since(t0);

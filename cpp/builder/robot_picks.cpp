@@ -75,13 +75,12 @@ OccludedCells occluded_cells(const perception::CellSet& cells,
 }  // namespace
 
 std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::RobotModel& robot,
-                                     const perception::CellSet& cells,
+                                     const motion::StaticWorld& world, const perception::CellSet& cells,
                                      const std::vector<perception::KeyplaceCamera>& kps,
                                      const std::vector<std::vector<perception::CellView>>& views,
                                      const BuildOptions& options, BuildReport& report) {
   using Clock = std::chrono::steady_clock;
   const int n = static_cast<int>(scene.objects.size());
-  const motion::StaticWorld world(scene);
   std::vector<geometry::CollisionShape> object_shapes;
   for (const auto& o : scene.objects) object_shapes.emplace_back(o.shape);
   // What a cell occupies: a voxel, or the target at its pose.

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "objsearch/builder/problem_builder.hpp"
+#include "objsearch/motion/static_world.hpp"
 
 namespace objsearch::builder::detail {
 
@@ -17,7 +18,7 @@ std::vector<ObjectPicks> simple_manipulator_picks(const geometry::Scene& scene,
 /// (first that works), swept-volume accessibility against the other objects
 /// and against the cells still occluded from that key-place.
 std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::RobotModel& robot,
-                                     const perception::CellSet& cells,
+                                     const motion::StaticWorld& world, const perception::CellSet& cells,
                                      const std::vector<perception::KeyplaceCamera>& kps,
                                      const std::vector<std::vector<perception::CellView>>& views,
                                      const BuildOptions& options, BuildReport& report);

@@ -187,7 +187,7 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
     // Greedy cover of the sampled cells; ties go to the position nearest
     // the container's centre, then grid order.
     Bits covered((sample.size() + 63) / 64, 0);
-    std::vector<double> rejected(cand.size(), -1.0);  // reach scores tried (-1: not yet)
+    std::vector<double> reach_scores(cand.size(), -1.0);  // -1: not computed yet
     int added = 0;
     for (;;) {
       std::size_t best = cand.size(), best_gain = 0;
@@ -205,7 +205,7 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
       if (best == cand.size()) break;
       if (added > 0 && best_gain < options.container_min_gain * sample.size()) break;
       if (options.reach_score) {
-        best = reachable_choice(options, static_cast<int>(ci), cand, seen, covered, centre, rejected);
+        best = reachable_choice(options, static_cast<int>(ci), cand, seen, covered, centre, reach_scores);
         if (best == cand.size()) break;
       }
       KeyplaceCamera kp = cand[best];

@@ -37,8 +37,15 @@ def _problem_to_dict(self: Problem) -> Dict[str, Any]:
     return _json.loads(self.to_json())
 
 
+def _problem_meta(self: Problem) -> Dict[str, Any]:
+    """The file's `meta` object (what the builder recorded), {} when absent;
+    read without serialising the whole problem."""
+    return _json.loads(self.extra_json).get("meta", {})
+
+
 Problem.from_dict = staticmethod(_problem_from_dict)  # type: ignore[attr-defined]
 Problem.to_dict = _problem_to_dict  # type: ignore[attr-defined]
+Problem.meta = property(_problem_meta)  # type: ignore[attr-defined]
 
 
 def planners() -> List[Dict[str, Any]]:

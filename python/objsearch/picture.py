@@ -61,7 +61,7 @@ def draw_plan(scene: Any, problem: Any, plan: Any, report: Dict[str, Any], path:
         if picked:
             c = np.mean(corners, axis=0)
             ax.text(c[0], c[1], str(order[oid]), fontsize=7, ha="center", va="center", weight="bold", zorder=7)
-    meta = problem.to_dict().get("meta", {})
+    meta = problem.meta
     pos = meta.get("keyplace_positions", [])
     ids = [k for k, _ in problem.keyplaces]
     where = {ids[i]: pos[i] for i in range(min(len(ids), len(pos)))}

@@ -1,11 +1,8 @@
 """Scene + robot -> problem from Python and the CLI: robot choice, the build
 cache, the top-down picture, errors."""
-import json
 import os
 import subprocess
 import sys
-
-import pytest
 
 import objsearch
 

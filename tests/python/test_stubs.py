@@ -6,7 +6,7 @@ import objsearch
 from objsearch import _core
 
 TYPE_HINTS_FILE = pathlib.Path(objsearch.__file__).with_name("_core.pyi")
-ADDED_IN_PYTHON = {"from_dict", "to_dict"}
+ADDED_IN_PYTHON = {"from_dict", "to_dict", "meta"}
 
 
 def stub_names():
