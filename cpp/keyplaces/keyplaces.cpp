@@ -296,7 +296,7 @@ KeyplaceSet compute_keyplaces(const geometry::Scene& scene, const CellSet& cells
       for (std::size_t w = 0; w < words; ++w) gain += __builtin_popcountll(sample_seen[i][w] & ~chosen_cover[w]);
       if (gain > best_gain) best = i, best_gain = gain;
     }
-    if (best == samples.size()) break;
+    if (best == samples.size() || best_gain < options.open_min_gain * open.size()) break;
     used[best] = true;
     for (std::size_t w = 0; w < words; ++w) chosen_cover[w] |= sample_seen[best][w];
     KeyplaceCamera kp = samples[best];

@@ -1,5 +1,6 @@
 #include "objsearch/perception/occlusion.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "../detail/parallel.hpp"
@@ -117,6 +118,9 @@ std::vector<std::vector<CellView>> compute_views(const geometry::Scene& scene, c
         for (int w = 0; w < traced.words; ++w) mask[w] |= m[w];
       }
       if (blocked) continue;
+      if (options.open_cells_unoccluded_only && set.cells[i].container < 0 &&
+          std::any_of(mask.begin(), mask.end(), [](std::uint64_t w) { return w != 0; }))
+        continue;
       CellView v;
       v.keyplace = static_cast<int>(k);
       for (int w = 0; w < traced.words; ++w)

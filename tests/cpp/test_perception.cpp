@@ -253,6 +253,54 @@ TEST_CASE("a wall hides everything behind it", "[perception][occlusion]") {
   CHECK(with_views > 1000);
 }
 
+TEST_CASE("open-space cells behind an object get no view by default", "[perception][occlusion]") {
+  // Open space beside the table, a box standing in it between the camera
+  // and part of the open voxels (it belongs to the table's container, as an
+  // object on a counter's edge would).
+  geometry::Scene s = box_scene(geometry::CellModel::Kind::Voxels);
+  geometry::OrientedBox open;
+  open.pose.translation() = Vec3(1.5, 0.5, 0.2);
+  open.size = Vec3(0.8, 1.0, 0.4);
+  s.open_space.regions.push_back(open);
+  s.open_space.voxel_size = 0.1;
+  const Vec3 lo(1.3013, 0.1017, 0.0), hi(1.4021, 0.2031, 0.3807);
+  add_box(s, "A", lo, hi);
+  const perception::CellSet cells = perception::make_cells(s);
+  const perception::RayScene rays = perception::make_ray_scene(s);
+  const std::vector<perception::KeyplaceCamera> kps = {{"front", 0.5, -0.5, 0}, {"viewpoint", 0.075, -0.825, -1}};  // behind "front", same line through the box
+  perception::OcclusionOptions keep;
+  keep.open_cells_unoccluded_only = false;
+  const auto all = perception::compute_views(s, cells, kps, rays, keep);
+  const auto open_only = perception::compute_views(s, cells, kps, rays);
+  int open_cells = 0, behind = 0, unseen_now = 0;
+  for (std::size_t i = 0; i < cells.cells.size(); ++i) {
+    const bool is_open = cells.cells[i].container < 0;
+    std::vector<perception::CellView> expect;
+    for (const auto& v : all[i])
+      if (!is_open || v.occluders.empty()) expect.push_back(v);
+    INFO("cell " << i);
+    REQUIRE(open_only[i].size() == expect.size());
+    for (std::size_t v = 0; v < expect.size(); ++v) {
+      REQUIRE(open_only[i][v].keyplace == expect[v].keyplace);
+      REQUIRE(open_only[i][v].occluders == expect[v].occluders);
+    }
+    if (!is_open) continue;
+    ++open_cells;
+    for (const auto& v : all[i]) {
+      if (v.occluders.empty()) continue;
+      ++behind;
+      // Independent check of the kept view's occluder: the centre's segment
+      // from that camera crosses the box.
+      const Vec3 cam = perception::camera_at(s, kps[v.keyplace]).position;
+      CHECK(segment_crosses_box(cam, cells.cells[i].centre, lo, hi));
+    }
+    unseen_now += !all[i].empty() && open_only[i].empty();
+  }
+  CHECK(open_cells > 100);
+  CHECK(behind > 5);       // the box does hide open voxels ...
+  CHECK(unseen_now > 0);   // ... some from both cameras, now unseen
+}
+
 // ---- scene to problem ---------------------------------------------------
 
 #include "objsearch/builder/problem_builder.hpp"

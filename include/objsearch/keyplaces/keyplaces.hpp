@@ -48,6 +48,13 @@ struct KeyplaceOptions {
   int candidates_per_voxel = 12;  ///< dual samples per uncovered voxel
   int max_rounds = 400;
   double open_coverage = 0.98;    ///< stop when this share of open voxels is covered
+  /// The set cover never keeps a viewpoint that sees less than this share of
+  /// the open voxels anew. A viewpoint is a trip; the last few of a full
+  /// cover each show a sliver (on Pomaria2 the 13th to 27th add < 0.3% of
+  /// the open space each) and make the key-place tour, which every planner
+  /// must order, grow from about 10 to 27 stops. 1% gives counts near
+  /// Omega^2's (docs/perception.md); what is left unseen is reported.
+  double open_min_gain = 0.01;
   std::uint64_t seed = 1;
   int threads = 0;
   std::function<void(const char* stage, std::size_t done, std::size_t total)> progress;

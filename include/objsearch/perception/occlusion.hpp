@@ -36,6 +36,13 @@ struct OcclusionOptions {
   /// and other containers' key-places see the open space. Off: every
   /// key-place sees whatever its camera sees.
   bool container_cells_from_own_keyplaces = true;
+  /// Omega^2's other half: the open space is revealed by looking, objects
+  /// are moved only at containers. An open-space cell behind a movable
+  /// object from a key-place gets no view there (on Merom0, open voxels
+  /// behind a counter's objects were seen from viewpoints and container
+  /// key-places alike, which broke every Omega^2 assumption at once); a cell
+  /// left with no view is unseen and reported. Off: such views are kept.
+  bool open_cells_unoccluded_only = true;
   /// Called after each key-place with (done, total).
   std::function<void(std::size_t, std::size_t)> progress;
 };
