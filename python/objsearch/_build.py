@@ -2,7 +2,8 @@
 planner, another time limit) does not rebuild it.
 
 The cache key is the SHA-256 of everything the build reads that a user may
-change: the objsearch version, the scene file's bytes, the robot choice (and
+change: the objsearch version and the compiled extension's bytes (a
+rebuilt library with the same version number is another builder), the scene file's bytes, the robot choice (and
 the URDF's bytes), the seed and the build settings. A mesh or URDF that the
 scene names is not hashed: after editing one, pass ``cache=False`` (CLI:
 ``--rebuild``). Entries are written atomically (a temporary file, then
@@ -10,6 +11,7 @@ rename), so an interrupted build leaves nothing half-written.
 """
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -30,9 +32,15 @@ def cache_dir() -> Path:
     return Path(base) / "objsearch"
 
 
+@functools.lru_cache(maxsize=1)
+def _library_digest() -> str:
+    """SHA-256 of the extension module: the code that builds problems."""
+    return hashlib.sha256(Path(_core.__file__).read_bytes()).hexdigest()
+
+
 def cache_key(scene_path: str, robot: str, seed: int, settings: Dict[str, Any]) -> str:
     h = hashlib.sha256()
-    h.update(f"objsearch {_core.__version__}\n".encode())
+    h.update(f"objsearch {_core.__version__} {_library_digest()}\n".encode())
     h.update(Path(scene_path).read_bytes())
     h.update(f"\nrobot={robot}\nseed={seed}\n".encode())
     if robot not in ("scene", "simple", "default") and os.path.isfile(robot):
