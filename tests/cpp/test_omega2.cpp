@@ -313,7 +313,9 @@ TEST_CASE("ARA*: reported costs never rise, bounds hold, epsilon 1 is optimal", 
       for (std::size_t i = 0; i < seen.size(); ++i) {
         CHECK(seen[i].cost <= seen[i].bound * reference * (1 + 1e-9));
         CHECK(seen[i].bound >= 1.0);
-        if (i > 0) CHECK(seen[i].cost <= seen[i - 1].cost);
+        // The final epsilon-1 report may be another plan of the same cost,
+        // summed in another order: equal up to float rounding.
+        if (i > 0) CHECK(seen[i].cost <= seen[i - 1].cost * (1 + 1e-12));
       }
       multi += seen.size() > 1;
       CHECK(seen.back().epsilon == 1.0);

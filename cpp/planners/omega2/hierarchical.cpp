@@ -9,6 +9,7 @@
 #include "objsearch/planners/detail/search_result.hpp"
 #include "objsearch/planners/flat/flat.hpp"
 #include "objsearch/search/astar.hpp"
+#include "../tour_bound.hpp"
 
 namespace objsearch::omega2 {
 namespace {
@@ -82,7 +83,18 @@ class Model {
       if (__builtin_popcountll(h.nav[g].keyplaces) == 1) single_open_[__builtin_ctzll(h.nav[g].keyplaces)] += h.nav[g].weight;
       else multi_open_.push_back(g);
     }
-    build_tour(nav);
+    if (nav == NavBound::tight) {
+      // The viewpoint tour: groups seen only from non-container key-places.
+      std::uint64_t containers = 0;
+      for (const ContainerPlan& c : h.containers) containers |= std::uint64_t{1} << c.keyplace;
+      const std::uint64_t all = K == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << K) - 1;
+      std::vector<search_bounds::TourGroup> groups;
+      for (const NavGroup& g : h.nav) groups.push_back({g.keyplaces, g.weight});
+      viewpoint_tour_.build(K, h.travel, groups, all & ~containers, kMaxTour);
+      // The joint tour: every open group, containers' key-places included
+      // (a container's inside seen on arrival is most of a home's weight).
+      joint_tour_.build(K, h.travel, groups, all, kMaxTour);
+    }
     entry_.assign(K, kInf);
     for (int k = 0; k < K; ++k)
       for (int u = 0; u < K; ++u)
@@ -134,88 +146,6 @@ class Model {
   std::uint64_t initial_done() const { return initial_done_; }
   std::uint64_t all_done() const { return all_done_; }
 
-  void build_tour(NavBound nav) {
-    const int K = h_.num_keyplaces;
-    std::uint64_t containers = 0;
-    for (const ContainerPlan& c : h_.containers) containers |= std::uint64_t{1} << c.keyplace;
-    std::uint64_t kps = 0;
-    for (const NavGroup& g : h_.nav)
-      if (!(g.keyplaces & containers)) kps |= g.keyplaces;
-    for (int k = 0; k < K; ++k) tour_bit_[k] = -1;
-    for (int k = 0; k < K; ++k)
-      if (kps >> k & 1) {
-        tour_bit_[k] = static_cast<int>(tour_kps_.size());
-        tour_kps_.push_back(k);
-      }
-    const int m = static_cast<int>(tour_kps_.size());
-    in_tour_group_.assign(h_.nav.size(), 0);
-    if (nav != NavBound::tight || m == 0 || m > kMaxTour) return;
-    tour_ = true;
-    const std::size_t full = std::size_t{1} << m;
-    // Weight and count of the tour groups inside each key-place set, then
-    // the unrevealed ones of a visited set are those inside its complement.
-    std::vector<double> inside(full, 0.0);
-    std::vector<int> inside_count(full, 0);
-    for (std::size_t g = 0; g < h_.nav.size(); ++g) {
-      if (h_.nav[g].keyplaces & containers) continue;
-      in_tour_group_[g] = 1;
-      std::size_t mask = 0;
-      for (std::uint64_t b = h_.nav[g].keyplaces; b; b &= b - 1) mask |= std::size_t{1} << tour_bit_[__builtin_ctzll(b)];
-      inside[mask] += h_.nav[g].weight;
-      inside_count[mask] += 1;
-    }
-    for (int i = 0; i < m; ++i)
-      for (std::size_t set = 0; set < full; ++set)
-        if (set >> i & 1) {
-          inside[set] += inside[set ^ (std::size_t{1} << i)];
-          inside_count[set] += inside_count[set ^ (std::size_t{1} << i)];
-        }
-    tour_left_.resize(full);
-    tour_count_.resize(full);
-    for (std::size_t set = 0; set < full; ++set) {
-      tour_left_[set] = inside[(full - 1) ^ set];
-      tour_count_[set] = inside_count[(full - 1) ^ set];
-    }
-    tour_cost_.assign(full * m, 0.0);
-    // Distances between tour key-places, row-major, for a tight inner loop.
-    std::vector<double> d(static_cast<std::size_t>(m) * m);
-    for (int j = 0; j < m; ++j)
-      for (int k = 0; k < m; ++k) d[j * m + k] = h_.travel[tour_kps_[j]][tour_kps_[k]];
-    std::vector<double> next_cost(m);
-    for (std::size_t set = full; set-- > 0;) {
-      if (tour_count_[set] == 0) continue;
-      // The cost-to-go after stepping to each k outside the set, gathered
-      // once per set (not once per (j, k)).
-      for (int k = 0; k < m; ++k)
-        next_cost[k] = (set >> k & 1) ? kInf : tour_cost_[(set | (std::size_t{1} << k)) * m + k];
-      const double w = tour_left_[set];
-      for (int j = 0; j < m; ++j) {
-        if (!(set >> j & 1)) continue;
-        const double* row = &d[static_cast<std::size_t>(j) * m];
-        double best = kInf;
-        for (int k = 0; k < m; ++k) best = std::min(best, w * row[k] + next_cost[k]);
-        tour_cost_[set * m + j] = best;
-      }
-    }
-  }
-
-  /// The tour bound at (at, done).
-  double tour_value(int at, std::uint64_t done) const {
-    const int m = static_cast<int>(tour_kps_.size());
-    std::size_t set = 0;
-    for (int j = 0; j < m; ++j)
-      if (done >> tour_kps_[j] & 1) set |= std::size_t{1} << j;
-    if (tour_count_[set] == 0) return 0.0;
-    if (tour_bit_[at] >= 0 && (set >> tour_bit_[at] & 1)) return tour_cost_[set * m + tour_bit_[at]];
-    double best = kInf;
-    for (int k = 0; k < m; ++k) {
-      if (set >> k & 1) continue;
-      std::size_t next = set | (std::size_t{1} << k);
-      best = std::min(best, tour_left_[set] * h_.travel[at][tour_kps_[k]] + tour_cost_[next * m + k]);
-    }
-    return best;
-  }
-
   /// h_manip: the optimal interleaving of the remaining container plans as
   /// chains with free travel: their Sidney blocks merged by ratio.
   template <class Progress>
@@ -260,6 +190,16 @@ class Model {
   double heuristic(int at, std::uint64_t done, const Progress& progress) const {
     const double base = h_manip(progress) + h_nav(at, done, progress);
     if (nav_ == NavBound::paper) return base;
+    double best = std::max(base, relaxed(at, done, progress, viewpoint_tour_));
+    if (joint_tour_.active()) best = std::max(best, relaxed(at, done, progress, joint_tour_));
+    return best;
+  }
+
+  /// R + L + M (docs/omega2.md) with `tour` as L: the open groups it covers
+  /// go to it, the other open weight rides on the chains' entry legs (seen
+  /// only from one key-place) or on direct travel (M).
+  template <class Progress>
+  double relaxed(int at, std::uint64_t done, const Progress& progress, const search_bounds::TourBound& tour) const {
     // Key-places with weight of their own still to show.
     int container_of[64];
     double open[64];
@@ -268,7 +208,7 @@ class Model {
     for (int k = 0; k < h_.num_keyplaces; ++k) {
       open[k] = (done >> k & 1) ? 0.0 : single_open_[k];
       if (open[k] > 0 && k != at) pending |= std::uint64_t{1} << k;  // a predecessor of entry legs either way
-      if (tour_ && tour_bit_[k] >= 0) open[k] = 0.0;                   // its weight goes to the tour bound
+      if (tour.bit(k) >= 0) open[k] = 0.0;                             // its weight goes to the tour bound
     }
     for (std::size_t c = 0; c < h_.containers.size(); ++c) {
       int k = h_.containers[c].keyplace;
@@ -280,15 +220,21 @@ class Model {
     Block heads[64];  // one entry leg per chain
     const Block* order[600];
     int nb = 0, nh = 0;
+    // The shortest way into k from the robot or another pending key-place:
+    // no route reaches its next pending key-place faster.
+    auto entry_leg = [&](int k) {
+      double e = h_.travel[at][k];
+      for (std::uint64_t u = pending; u; u &= u - 1) {
+        int j = __builtin_ctzll(u);
+        if (j != k) e = std::min(e, h_.travel[j][k]);
+      }
+      return e;
+    };
     auto push_chain = [&](int k) {
       Block head{0, 0, 0, 0, 0};
       bool has_head = false;
       if (k != at) {
-        double e = h_.travel[at][k];
-        for (std::uint64_t u = pending; u; u &= u - 1) {
-          int j = __builtin_ctzll(u);
-          if (j != k) e = std::min(e, h_.travel[j][k]);
-        }
+        const double e = entry_leg(k);
         head = Block{0, e, open[k], open[k] * e, 0};
         has_head = true;
       }
@@ -313,7 +259,7 @@ class Model {
     };
     for (std::uint64_t u = pending; u; u &= u - 1) {
       int k = __builtin_ctzll(u);
-      if (!(tour_ && tour_bit_[k] >= 0 && container_of[k] < 0)) push_chain(k);
+      if (!(tour.bit(k) >= 0 && container_of[k] < 0)) push_chain(k);
     }
     if (container_of[at] >= 0) push_chain(at);
     std::sort(order, order + nb, [](const Block* a, const Block* b) { return a->ratio > b->ratio; });
@@ -324,9 +270,22 @@ class Model {
     }
     // Open groups seen from several key-places: direct travel to the nearest.
     for (int g : multi_open_)
-      if (!(h_.nav[g].keyplaces & done) && !(tour_ && in_tour_group_[g])) relaxed += h_.nav[g].weight * nav_dist_[at][g];
-    if (tour_) relaxed += tour_value(at, done);
-    return std::max(base, relaxed);
+      if (!(h_.nav[g].keyplaces & done) && !tour.covers(g)) relaxed += h_.nav[g].weight * nav_dist_[at][g];
+    if (tour.active()) relaxed += tour.value(at, done);
+    // Blocks against the tour's own key-places (docs/omega2.md, "X"): the
+    // tour bound counts travel only and the chains skip those key-places'
+    // legs, so for a container block b and a key-place v outside the
+    // chains whose exclusive weight s_v is unrevealed, either v comes
+    // first (b's weight waits at least v's entry leg) or b does (s_v waits
+    // b's manipulation time); each pair costs at least the smaller.
+    for (std::uint64_t u = pending; u; u &= u - 1) {
+      const int v = __builtin_ctzll(u);
+      if (!(tour.bit(v) >= 0 && container_of[v] < 0) || !(single_open_[v] > 0)) continue;
+      const double e = entry_leg(v), sv = single_open_[v];
+      for (std::size_t c = 0; c < h_.containers.size(); ++c)
+        for (const Block& b : blocks_[c][progress[c]]) relaxed += std::min(b.gain * e, sv * b.time);
+    }
+    return relaxed;
   }
 
  private:
@@ -336,17 +295,11 @@ class Model {
   std::vector<std::vector<double>> nav_dist_;
   std::vector<std::vector<std::vector<Block>>> blocks_;
   std::vector<std::vector<double>> suffix_weight_;
-  // The tour bound: exact minimum latency of revealing the open groups seen
-  // only from non-container key-places (tour_kps_), travel only, by dynamic
-  // programming over the visited subsets (when there are at most kMaxTour).
+  // The tour bounds (tour_bound.hpp): the viewpoint tour covers the open
+  // groups seen only from non-container key-places, the joint tour every
+  // open group; each is built when it uses at most kMaxTour key-places.
   static constexpr int kMaxTour = 20;
-  std::vector<int> tour_kps_;
-  int tour_bit_[64];
-  std::vector<char> in_tour_group_;  ///< per open group: handled by the tour bound
-  std::vector<double> tour_left_;    ///< unrevealed tour weight per visited subset
-  std::vector<int> tour_count_;      ///< unrevealed tour groups per visited subset
-  std::vector<double> tour_cost_;    ///< [subset * m + j]: cost-to-go standing at tour_kps_[j]
-  bool tour_ = false;
+  search_bounds::TourBound viewpoint_tour_, joint_tour_;
   std::vector<double> entry_;        ///< shortest way into each key-place
   std::vector<double> single_open_;  ///< open weight seen only from each key-place
   std::vector<int> multi_open_;      ///< open groups seen from several key-places

@@ -1,0 +1,141 @@
+#pragma once
+// Private to the planners: an exact minimum-latency table for revealing
+// groups of cells by travel alone (docs/omega2.md, "tight").
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace objsearch::search_bounds {
+
+/// An open group for the table: revealed on the first arrival at any
+/// key-place of `keyplaces` (a bit set).
+struct TourGroup {
+  std::uint64_t keyplaces;
+  double weight;
+};
+
+/// The least sum of (unrevealed weight x travel time) to reveal every open
+/// group whose key-places all lie in a given set, standing at a key-place
+/// with a given set done, if the robot did nothing but travel: dynamic
+/// programming over the subsets of the key-places those groups use, built
+/// once per problem (2^m x m entries; not built above `max_size` of them).
+/// A lower bound on those groups' share of the cost of any plan: the
+/// robot's route visits the key-places in some order, manipulation only
+/// delays it, and travel obeys the triangle inequality (detours cost no
+/// less than direct legs). Consistent: one travel step lowers it by at most
+/// the covered weight still unrevealed times the step's time.
+class TourBound {
+ public:
+  /// Covers the groups whose key-places are all in `allowed`, with
+  /// `travel` (K x K, obeying the triangle inequality) between key-places.
+  /// Returns whether the table was built (false: no such group, or more
+  /// than `max_size` key-places among them).
+  bool build(int K, const std::vector<std::vector<double>>& travel, const std::vector<TourGroup>& groups,
+             std::uint64_t allowed, int max_size) {
+    travel_ = &travel;
+    std::uint64_t used = 0;
+    for (const TourGroup& g : groups)
+      if (!(g.keyplaces & ~allowed)) used |= g.keyplaces;
+    for (int k = 0; k < 64; ++k) bit_[k] = -1;
+    kps_.clear();
+    for (int k = 0; k < K; ++k)
+      if (used >> k & 1) {
+        bit_[k] = static_cast<int>(kps_.size());
+        kps_.push_back(k);
+      }
+    covers_.assign(groups.size(), 0);
+    const int m = static_cast<int>(kps_.size());
+    active_ = false;
+    if (m == 0 || m > max_size) {
+      for (int k = 0; k < 64; ++k) bit_[k] = -1;
+      kps_.clear();
+      return false;
+    }
+    active_ = true;
+    const std::size_t full = std::size_t{1} << m;
+    // Weight and count of the covered groups inside each key-place set; the
+    // unrevealed ones of a done set are those inside its complement.
+    std::vector<double> inside(full, 0.0);
+    std::vector<int> inside_count(full, 0);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      if (groups[g].keyplaces & ~allowed) continue;
+      covers_[g] = 1;
+      std::size_t mask = 0;
+      for (std::uint64_t b = groups[g].keyplaces; b; b &= b - 1) mask |= std::size_t{1} << bit_[__builtin_ctzll(b)];
+      inside[mask] += groups[g].weight;
+      inside_count[mask] += 1;
+    }
+    for (int i = 0; i < m; ++i)
+      for (std::size_t set = 0; set < full; ++set)
+        if (set >> i & 1) {
+          inside[set] += inside[set ^ (std::size_t{1} << i)];
+          inside_count[set] += inside_count[set ^ (std::size_t{1} << i)];
+        }
+    left_.resize(full);
+    count_.resize(full);
+    for (std::size_t set = 0; set < full; ++set) {
+      left_[set] = inside[(full - 1) ^ set];
+      count_[set] = inside_count[(full - 1) ^ set];
+    }
+    cost_.assign(full * m, 0.0);
+    // Distances between the table's key-places, row-major, for a tight inner loop.
+    std::vector<double> d(static_cast<std::size_t>(m) * m);
+    for (int j = 0; j < m; ++j)
+      for (int k = 0; k < m; ++k) d[j * m + k] = travel[kps_[j]][kps_[k]];
+    std::vector<double> next_cost(m);
+    for (std::size_t set = full; set-- > 0;) {
+      if (count_[set] == 0) continue;
+      // The cost-to-go after stepping to each k outside the set, gathered
+      // once per set (not once per (j, k)).
+      for (int k = 0; k < m; ++k) next_cost[k] = (set >> k & 1) ? kInf : cost_[(set | (std::size_t{1} << k)) * m + k];
+      const double w = left_[set];
+      for (int j = 0; j < m; ++j) {
+        if (!(set >> j & 1)) continue;
+        const double* row = &d[static_cast<std::size_t>(j) * m];
+        double best = kInf;
+        for (int k = 0; k < m; ++k) best = std::min(best, w * row[k] + next_cost[k]);
+        cost_[set * m + j] = best;
+      }
+    }
+    return true;
+  }
+
+  bool active() const { return active_; }
+  /// The key-place's index in the table, -1 if the table does not use it.
+  int bit(int k) const { return bit_[k]; }
+  /// Whether open group g is accounted for by the table.
+  bool covers(std::size_t g) const { return active_ && covers_[g]; }
+
+  /// The bound standing at `at` with `done`: key-places every group of
+  /// which is revealed (any group with no key-place in `done` must be
+  /// unrevealed, else the value is not a bound).
+  double value(int at, std::uint64_t done) const {
+    const int m = static_cast<int>(kps_.size());
+    std::size_t set = 0;
+    for (int j = 0; j < m; ++j)
+      if (done >> kps_[j] & 1) set |= std::size_t{1} << j;
+    if (count_[set] == 0) return 0.0;
+    if (bit_[at] >= 0 && (set >> bit_[at] & 1)) return cost_[set * m + bit_[at]];
+    double best = kInf;
+    for (int k = 0; k < m; ++k) {
+      if (set >> k & 1) continue;
+      const std::size_t next = set | (std::size_t{1} << k);
+      best = std::min(best, left_[set] * (*travel_)[at][kps_[k]] + cost_[next * m + k]);
+    }
+    return best;
+  }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  const std::vector<std::vector<double>>* travel_ = nullptr;
+  bool active_ = false;
+  std::vector<int> kps_;
+  int bit_[64];
+  std::vector<char> covers_;   ///< per open group
+  std::vector<double> left_;   ///< unrevealed covered weight per done subset
+  std::vector<int> count_;     ///< unrevealed covered groups per done subset
+  std::vector<double> cost_;   ///< [subset * m + j]: cost-to-go standing at kps_[j]
+};
+
+}  // namespace objsearch::search_bounds
