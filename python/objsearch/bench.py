@@ -19,7 +19,24 @@ was interrupted without redoing finished rows.
 
 Experiments: ``dogar-sec6`` (Dogar et al. Sec. 6 from 3D: the 1.4 x 0.8 m
 table, n objects, half bottles, half large boxes, the straight-line gripper,
-target poses with the fully-visible criterion).
+target poses with the fully-visible criterion); ``dogar-sec62`` (Dogar et
+al. Sec. 6.2, Table 1: the shelf, cabinet and fridge scenes of
+data/scenes/, the straight-line gripper; ``n`` is the scene's index in
+``SEC62_SCENES``, so ``--n 2`` is the fridge, and the ``scene`` column names
+it). dogar-sec62 plans each scene once and then *simulates execution*: it
+hides the target in ``SEC62_DRAWS`` cells drawn from the prior (seeded by
+the task's seed, the same draws for every planner) and runs the plan until
+the step that reveals it (``reveal_times``, computed from the problem's
+cells, not from ``evaluate``); its extra columns are ``SEC62_COLUMNS``; ``omega2-homes`` (Cho et al.
+Sec. V from 3D: ``n`` indexes ``HOMES``, the seed is the build's, so each
+seed is another set of viewpoints and motions; every Omega^2 planner and
+baseline plus ``flat-astar``, whose proven optimum the cost ratios use;
+extra columns ``HOMES_COLUMNS``).
+
+Columns: ``COLUMNS`` plus the experiment's own (``Experiment.columns``). A
+file is resumed with the header it already has; one that lacks a column the
+experiment writes is refused with a message (old dogar-sec6 files have the
+same header as new ones, so they resume as before).
 """
 from __future__ import annotations
 
@@ -31,11 +48,11 @@ import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
-from typing import Callable, Dict, Iterable, List, Optional, Sequence, Tuple
+from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence, Tuple
 
 COLUMNS = ["experiment", "scene", "n", "seed", "planner", "status", "cost", "expected_time", "expanded",
            "largest_component", "objects", "cells", "groups", "build_s", "planning_s", "message"]
-TIMING = ("build_s", "planning_s")
+TIMING = ("build_s", "planning_s", "trace")  # measured seconds (trace: anytime improvements with their times)
 
 
 @dataclass(frozen=True)
@@ -45,10 +62,11 @@ class Task:
     seed: int
     planners: Tuple[str, ...]
     time_limit: float
+    label: str = ""  #: the scene's name when the experiment names its scenes (dogar-sec62), else n{n}
 
     @property
     def scene(self) -> str:
-        return f"{self.experiment}/n{self.n}/s{self.seed}"
+        return f"{self.experiment}/{self.label or f'n{self.n}'}/s{self.seed}"
 
 
 @dataclass
@@ -60,6 +78,10 @@ class Experiment:
     planners: Tuple[str, ...]
     time_limit: float = 10.0
     run: Callable[[Task], List[Dict[str, object]]] = field(default=None, repr=False)  # type: ignore[assignment]
+    #: scene names indexed by n (then ns are indices into it); empty: n is a scene size
+    scene_names: Tuple[str, ...] = ()
+    #: columns this experiment writes after COLUMNS
+    columns: Tuple[str, ...] = ()
 
 
 def _dogar_sec6(task: Task) -> List[Dict[str, object]]:
@@ -81,11 +103,176 @@ def _dogar_sec6(task: Task) -> List[Dict[str, object]]:
     return rows
 
 
+def reveal_times(problem: Dict[str, Any], steps: Sequence[Tuple[str, str]]) -> List[float]:
+    """Per cell of ``problem`` (the dict of objsearch.problem/1), the time at
+    which executing ``steps`` ((action, id) pairs) reveals it: the end of the
+    first step after which the robot stands at one of the cell's views'
+    key-places with all that view's occluders removed (0 for what the start
+    shows). Straight from problem-format.md, independently of ``evaluate``
+    (tests compare the two). Raises ValueError for an illegal step or a plan
+    that leaves a cell unrevealed."""
+    keyplaces = {k["id"]: i for i, k in enumerate(problem["keyplaces"])}
+    objects = {o["id"]: o for o in problem["objects"]}
+    travel = problem["travel_time"]
+    at, t = keyplaces[problem["start"]], 0.0
+    removed: set = set()
+    times: List[Optional[float]] = [None] * len(problem["cells"])
+
+    def reveal() -> None:
+        for i, cell in enumerate(problem["cells"]):
+            if times[i] is None and any(keyplaces[v["keyplace"]] == at and removed.issuperset(v["occluders"])
+                                        for v in cell["views"]):
+                times[i] = t
+
+    reveal()
+    for k, (action, target) in enumerate(steps):
+        if action == "move":
+            to = keyplaces[target]
+            if to == at:
+                raise ValueError(f"step {k}: move {target}: the robot is already there")
+            t += travel[at][to]
+            at = to
+        elif action == "pick":
+            o = objects[target]
+            if target in removed or keyplaces[o["keyplace"]] != at:
+                raise ValueError(f"step {k}: pick {target}: already removed or away from its key-place")
+            grasps = o.get("grasps") or [{"time": o["pick_time"], "blocked_by": o.get("blocked_by", [])}]
+            free = [g["time"] for g in grasps if removed.issuperset(g.get("blocked_by", []))]
+            if not free:
+                raise ValueError(f"step {k}: pick {target}: every grasp is blocked")
+            t += min(free)
+            removed.add(target)
+        else:
+            raise ValueError(f"step {k}: unknown action '{action}'")
+        reveal()
+    missing = [i for i, x in enumerate(times) if x is None]
+    if missing:
+        raise ValueError(f"the plan leaves {len(missing)} cells unrevealed (first: cell {missing[0]})")
+    return [float(x) for x in times]  # type: ignore[arg-type]
+
+
+def simulate_execution(weights: Sequence[float], reveal: Sequence[float], draws: int, seed: int) -> Dict[str, float]:
+    """Hides the target ``draws`` times in a cell drawn with probability
+    weight / total (numpy's PCG64, seeded) and executes until it is revealed:
+    the sample's mean and standard deviation of the execution time, and the
+    exact median, 95th percentile and maximum of one run's execution time
+    (from the weights, not the sample)."""
+    import numpy as np
+
+    w = np.asarray(weights, dtype=float)
+    r = np.asarray(reveal, dtype=float)
+    x = r[np.random.default_rng(seed).choice(len(w), size=draws, p=w / w.sum())]
+    order = np.argsort(r, kind="stable")
+    cum = np.cumsum(w[order]) / w.sum()
+    quantile = lambda q: float(r[order][min(len(r) - 1, int(np.searchsorted(cum, q - 1e-12)))])
+    return {"draws": draws, "mean": float(x.mean()), "sd": float(x.std(ddof=1)) if draws > 1 else 0.0,
+            "median": quantile(0.5), "p95": quantile(0.95), "max": float(r.max())}
+
+
+SEC62_SCENES = ("shelf", "cabinet", "fridge")
+SEC62_DRAWS = 1000
+SEC62_COLUMNS = ("sim_draws", "sim_mean", "sim_sd", "exec_median", "exec_p95", "exec_max")
+
+
+def _dogar_sec62(task: Task) -> List[Dict[str, object]]:
+    import objsearch
+
+    # The scene is fixed (the paper's one scene per place), so it is built
+    # with one seed: every task plans the same problem and the task's seed
+    # only picks where the target hides (and random's choices).
+    path = os.path.join(_data_dir(), "scenes", f"{SEC62_SCENES[task.n]}.yaml")
+    t0 = time.perf_counter()
+    problem, _ = objsearch.build_problem(path, threads=1, seed=1, robot="simple")
+    build_s = time.perf_counter() - t0
+    data = problem.to_dict()
+    weights = [c["weight"] for c in data["cells"]]
+    rows = []
+    for planner in task.planners:
+        settings = {"seed": task.seed} if planner == "random" else {}
+        plan = objsearch.plan(problem, planner, time_limit=task.time_limit, **settings)
+        st = plan.stats
+        row: Dict[str, object] = {
+            "status": plan.status, "cost": repr(plan.cost), "expected_time": repr(plan.expected_time),
+            "expanded": int(st.get("expanded", 0)), "largest_component": int(st.get("largest_component", -1)),
+            "objects": len(problem.object_ids), "cells": problem.num_cells, "groups": problem.num_groups,
+            "build_s": f"{build_s:.4f}", "planning_s": f"{st.get('planning_time_s', 0.0):.6f}",
+            "message": plan.message, "planner": planner}
+        if plan.steps:
+            sim = simulate_execution(weights, reveal_times(data, plan.step_pairs()), SEC62_DRAWS, task.seed)
+            row.update(sim_draws=sim["draws"], sim_mean=repr(sim["mean"]), sim_sd=repr(sim["sd"]),
+                       exec_median=repr(sim["median"]), exec_p95=repr(sim["p95"]), exec_max=repr(sim["max"]))
+        rows.append(row)
+    return rows
+
+
+HOMES = ("pomaria2", "merom0", "benevolence2", "merom1")
+HOMES_COLUMNS = ("keyplaces", "viewpoints", "containers", "hierarchy_bound", "lower_bound", "trace")
+#: every Omega^2 planner and baseline; flat-astar proves the optimum the ratios are taken to
+HOMES_PLANNERS = ("omega2-astar", "omega2-arastar", "flat-omega2", "lin", "dogar-greedy", "dogar-tsp", "flat-astar")
+HOMES_MEMORY_MB = 6000.0  # per planner run; a search that needs more stops with status memory
+
+
+def _omega2_homes(task: Task) -> List[Dict[str, object]]:
+    """Omega^2 Sec. V from 3D: one home (n indexes HOMES) built with the seed
+    (viewpoint sampling, OMPL), the default robot, then every planner. The
+    anytime planners' improvements go to ``trace`` as time:cost:bound;
+    planners stopped by the time limit depend on the machine's speed (their
+    rows are not identical across machines, unlike the others')."""
+    import objsearch
+
+    home = HOMES[task.n]
+    t0 = time.perf_counter()
+    problem, report = objsearch.build_problem(os.path.join(_data_dir(), "scenes", f"home-{home}.yaml"), threads=1,
+                                              seed=task.seed)
+    build_s = time.perf_counter() - t0
+    kinds = [kind for _, kind in problem.keyplaces]
+    rows = []
+    for planner in task.planners:
+        try:
+            plan = objsearch.plan(problem, planner, time_limit=task.time_limit, memory_limit_mb=HOMES_MEMORY_MB)
+        except objsearch.Error as e:  # a baseline that refuses this problem (assumptions broken)
+            rows.append({"planner": planner, "status": "refused", "message": str(e), "build_s": f"{build_s:.4f}"})
+            continue
+        st = plan.stats
+        trace = ";".join(f"{i['time_s']:.6f}:{i['cost']!r}:{i['bound']!r}" for i in plan.improvements)
+        rows.append({"status": plan.status, "cost": repr(plan.cost), "expected_time": repr(plan.expected_time),
+                     "expanded": int(st.get("expanded", 0)), "largest_component": -1,
+                     "objects": len(problem.object_ids), "cells": problem.num_cells, "groups": problem.num_groups,
+                     "build_s": f"{build_s:.4f}", "planning_s": f"{st.get('planning_time_s', 0.0):.6f}",
+                     "message": plan.message, "planner": planner, "keyplaces": len(kinds),
+                     "viewpoints": kinds.count("viewpoint"), "containers": kinds.count("container"),
+                     "hierarchy_bound": repr(st["hierarchy_bound"]) if "hierarchy_bound" in st else "",
+                     "lower_bound": repr(st["lower_bound"]) if "lower_bound" in st else "",
+                     "trace": trace})
+    return rows
+
+
+def _data_dir() -> str:
+    """data/ of the source tree ($OBJSEARCH_DATA_DIR overrides): the scenes
+    are files there, not part of the installed package."""
+    env = os.environ.get("OBJSEARCH_DATA_DIR")
+    if env:
+        return env
+    for base in (os.getcwd(), os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))):
+        if os.path.isdir(os.path.join(base, "data", "scenes")):
+            return os.path.join(base, "data")
+    raise ValueError("objsearch bench: data/scenes not found: run from the source tree or set OBJSEARCH_DATA_DIR")
+
+
 EXPERIMENTS: Dict[str, Experiment] = {
     "dogar-sec6": Experiment(
         "dogar-sec6", "Dogar et al. Sec. 6 from 3D tabletop scenes (straight-line gripper)",
         ns=(4, 6, 8, 10, 12), seeds=400,
         planners=("random", "greedy", "connected-components", "astar"), time_limit=10.0, run=_dogar_sec6),
+    "dogar-sec62": Experiment(
+        "dogar-sec62", "Dogar et al. Sec. 6.2, Table 1: shelf, cabinet, fridge (straight-line gripper), "
+        "planned once, execution simulated over hidden targets drawn from the prior",
+        ns=(0, 1, 2), seeds=10, planners=("connected-components", "greedy", "astar", "random"), time_limit=10.0,
+        run=_dogar_sec62, scene_names=SEC62_SCENES, columns=SEC62_COLUMNS),
+    "omega2-homes": Experiment(
+        "omega2-homes", "Cho et al. (Omega^2) Sec. V from 3D: the four homes, default robot, every planner",
+        ns=(0, 1, 2, 3), seeds=10, planners=HOMES_PLANNERS, time_limit=30.0, run=_omega2_homes,
+        scene_names=HOMES, columns=HOMES_COLUMNS),
 }
 
 
@@ -129,15 +316,24 @@ def read_rows(path: str) -> List[Dict[str, str]]:
 
 
 class _Writer:
-    def __init__(self, path: str):
+    def __init__(self, path: str, columns: Sequence[str] = COLUMNS):
         fresh = not os.path.exists(path) or os.path.getsize(path) == 0
+        if fresh:
+            self.columns = list(columns)
+        else:  # resume with the file's own header, if it has every column needed
+            with open(path, newline="") as f:
+                self.columns = next(csv.reader(f), [])
+            lacking = [c for c in columns if c not in self.columns]
+            if lacking:
+                raise ValueError(f"objsearch bench: {path} has no column {', '.join(lacking)}: "
+                                 f"it was written by another experiment or version; write to a new file")
         self.f = open(path, "a", newline="")
         if fresh:
-            self._write({c: c for c in COLUMNS})  # the header
+            self._write({c: c for c in self.columns})  # the header
 
     def _write(self, row: Dict[str, object]) -> None:
         buf = io.StringIO()
-        csv.DictWriter(buf, COLUMNS, lineterminator="\n").writerow({c: row.get(c, "") for c in COLUMNS})
+        csv.DictWriter(buf, self.columns, lineterminator="\n").writerow({c: row.get(c, "") for c in self.columns})
         self.f.write(buf.getvalue())  # one write per row
         self.f.flush()
         os.fsync(self.f.fileno())
@@ -164,12 +360,17 @@ def run(experiment: str, out: str, workers: int = 0, ns: Optional[Sequence[int]]
     if experiment not in EXPERIMENTS:
         raise ValueError(f"objsearch bench: unknown experiment '{experiment}'; known: {', '.join(EXPERIMENTS)}")
     e = EXPERIMENTS[experiment]
-    tasks = [Task(experiment, n, s, tuple(planners or e.planners), time_limit if time_limit is not None else e.time_limit)
-             for n in (ns or e.ns) for s in range(1, (seeds or e.seeds) + 1)]
+    ns = tuple(ns or e.ns)
+    if e.scene_names and any(not 0 <= n < len(e.scene_names) for n in ns):
+        raise ValueError(f"objsearch bench: {experiment}: n is a scene index, 0.."
+                         f"{len(e.scene_names) - 1} ({', '.join(e.scene_names)}); got {list(ns)}")
+    tasks = [Task(experiment, n, s, tuple(planners or e.planners), time_limit if time_limit is not None else e.time_limit,
+                  e.scene_names[n] if e.scene_names else "")
+             for n in ns for s in range(1, (seeds or e.seeds) + 1)]
     done = {(r["scene"], r["planner"]) for r in read_rows(out)}
     todo = [t for t in tasks if any((t.scene, p) not in done for p in t.planners)]
     skipped = len(tasks) - len(todo)
-    writer = _Writer(out)
+    writer = _Writer(out, COLUMNS + list(e.columns))
     attempts: Dict[Task, int] = {}
     finished = written = 0
     workers = workers or os.cpu_count() or 1

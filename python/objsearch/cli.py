@@ -192,10 +192,12 @@ def build_parser() -> argparse.ArgumentParser:
     _robot_arguments(b)
     b.set_defaults(func=_cmd_build)
     be = sub.add_parser("bench", help="run a named experiment over seeded scenes into a CSV file (resumable)")
-    be.add_argument("experiment", help="dogar-sec6")
+    be.add_argument("experiment", help="dogar-sec6 (tabletop sweep), dogar-sec62 (shelf, cabinet, fridge), "
+                    "omega2-homes (the four homes)")
     be.add_argument("-o", "--output", required=True, help="results CSV (appended to; finished rows are skipped)")
     be.add_argument("--workers", type=int, default=0, help="worker processes (default: all cores)")
-    be.add_argument("--n", type=int, action="append", default=[], help="scene size (repeatable; default: the experiment's)")
+    be.add_argument("--n", type=int, action="append", default=[], help="scene size (dogar-sec6) or scene index (dogar-sec62: 0 shelf, 1 cabinet, 2 fridge; "
+                    "omega2-homes: 0 pomaria2, 1 merom0, 2 benevolence2, 3 merom1); repeatable; default: all")
     be.add_argument("--seeds", type=int, default=None, help="seeds per size (default: the experiment's)")
     be.add_argument("--planner", action="append", default=[], help="planner (repeatable; default: the experiment's)")
     be.add_argument("--time-limit", type=float, default=None, metavar="S", help="per plan")
