@@ -38,11 +38,13 @@ const std::vector<PlannerInfo>& planner_list() {
        "flat-astar when containers are not independent; optimal among plans that follow the containers' plans",
        false, false,
        {{"nav_bound", "tight", "'tight' or 'paper' (Sec. IV-B)"},
-        {"whole_blocks", "1", "1: a container advances a whole Sidney block per step; 0: one object (the paper)"}}},
+        {"whole_blocks", "1", "1: a container advances a whole Sidney block per step; 0: one object (the paper)"},
+        {"max_tour_keyplaces", "20", "largest tour table of the tight bound (2^n x n entries; 2..24)"}}},
       {"omega2-arastar", "Cho et al.: anytime ARA* over key-places, each improvement with its proven bound", false,
        false,
        {{"nav_bound", "tight", "'tight' or 'paper' (Sec. IV-B)"},
         {"whole_blocks", "1", "as for omega2-astar"},
+        {"max_tour_keyplaces", "20", "as for omega2-astar"},
         {"initial_epsilon", "4", "ARA*'s first inflation"},
         {"epsilon_step", "0.2", "how much epsilon drops per iteration"}}},
       {"flat-omega2", "Cho et al.'s FLAT baseline: ARA* over objects and viewpoints, navigation-aware heuristic",
@@ -150,6 +152,11 @@ Plan plan(const Problem& problem, const std::string& planner, const Settings& se
     else if (nav == "paper") hs.nav = omega2::NavBound::paper;
     else throw Error("planner '" + planner + "': setting 'nav_bound' must be 'tight' or 'paper', not '" + nav + "'");
     hs.whole_blocks = read.number("whole_blocks", 1.0) != 0.0;
+    const double tour = read.number("max_tour_keyplaces", 20.0);
+    if (!(tour >= 2 && tour <= 24 && tour == static_cast<int>(tour)))
+      throw Error("planner '" + planner + "': setting 'max_tour_keyplaces' must be an integer in 2..24, not " +
+                  std::to_string(tour));
+    hs.max_tour_keyplaces = static_cast<int>(tour);
     omega2::Assumptions assumptions = omega2::check_assumptions(problem, cp);
     if (assumptions.hold()) {
       result = omega2::hierarchical_plan(problem, cp, hs, termination, report);

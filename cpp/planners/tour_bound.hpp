@@ -84,17 +84,23 @@ class TourBound {
     for (int j = 0; j < m; ++j)
       for (int k = 0; k < m; ++k) d[j * m + k] = travel[kps_[j]][kps_[k]];
     std::vector<double> next_cost(m);
+    std::vector<int> out(m);
     for (std::size_t set = full; set-- > 0;) {
       if (count_[set] == 0) continue;
-      // The cost-to-go after stepping to each k outside the set, gathered
-      // once per set (not once per (j, k)).
-      for (int k = 0; k < m; ++k) next_cost[k] = (set >> k & 1) ? kInf : cost_[(set | (std::size_t{1} << k)) * m + k];
+      // The key-places outside the set and the cost-to-go after stepping to
+      // each, gathered once per set (not once per (j, k)).
+      int r = 0;
+      for (int k = 0; k < m; ++k)
+        if (!(set >> k & 1)) {
+          out[r] = k;
+          next_cost[r++] = cost_[(set | (std::size_t{1} << k)) * m + k];
+        }
       const double w = left_[set];
       for (int j = 0; j < m; ++j) {
         if (!(set >> j & 1)) continue;
         const double* row = &d[static_cast<std::size_t>(j) * m];
         double best = kInf;
-        for (int k = 0; k < m; ++k) best = std::min(best, w * row[k] + next_cost[k]);
+        for (int i = 0; i < r; ++i) best = std::min(best, w * row[out[i]] + next_cost[i]);
         cost_[set * m + j] = best;
       }
     }
@@ -137,5 +143,33 @@ class TourBound {
   std::vector<int> count_;     ///< unrevealed covered groups per done subset
   std::vector<double> cost_;   ///< [subset * m + j]: cost-to-go standing at kps_[j]
 };
+
+/// The key-places of `allowed` a table of at most `max_size` should use:
+/// all the groups inside `allowed` use if they are few enough, else those of
+/// `first` and then the ones carrying most weight (each group's weight
+/// shared among its key-places). Groups using a key-place left out are not
+/// covered (their weight keeps the direct-travel bound).
+inline std::uint64_t choose_keyplaces(int K, const std::vector<TourGroup>& groups, std::uint64_t allowed,
+                                      std::uint64_t first, int max_size) {
+  std::uint64_t used = 0;
+  std::vector<double> share(K, 0.0);
+  for (const TourGroup& g : groups) {
+    if (g.keyplaces & ~allowed) continue;
+    used |= g.keyplaces;
+    const double w = g.weight / __builtin_popcountll(g.keyplaces);
+    for (std::uint64_t b = g.keyplaces; b; b &= b - 1) share[__builtin_ctzll(b)] += w;
+  }
+  if (__builtin_popcountll(used) <= max_size) return allowed;
+  std::vector<int> order;
+  for (int k = 0; k < K; ++k)
+    if (used >> k & 1) order.push_back(k);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const bool fa = first >> a & 1, fb = first >> b & 1;
+    return fa != fb ? fa : share[a] > share[b];
+  });
+  std::uint64_t chosen = 0;
+  for (int i = 0; i < max_size && i < static_cast<int>(order.size()); ++i) chosen |= std::uint64_t{1} << order[i];
+  return chosen;
+}
 
 }  // namespace objsearch::search_bounds

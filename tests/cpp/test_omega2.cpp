@@ -138,11 +138,15 @@ TEST_CASE("the hierarchical heuristic is admissible and consistent at every reac
   for (std::uint64_t seed = 0; seed < 250; ++seed) {
     Problem p = small_problem(seed);
     INFO(p.name);
-    for (omega2::NavBound nav : {omega2::NavBound::tight, omega2::NavBound::paper}) {
+    // The third setting caps the tour tables at 2 key-places, so they keep
+    // the heaviest and leave the rest to direct travel (as on big homes).
+    for (int variant = 0; variant < 3; ++variant) {
       for (bool blocks : {true, false}) {
+        if (variant == 2 && !blocks) continue;
         omega2::HierarchicalSettings s;
-        s.nav = nav;
+        s.nav = variant == 1 ? omega2::NavBound::paper : omega2::NavBound::tight;
         s.whole_blocks = blocks;
+        if (variant == 2) s.max_tour_keyplaces = 2;
         omega2::HierarchicalProbe probe = omega2::make_probe(p, s);
         // Exact cost-to-go of the hierarchical space by memoised recursion.
         using State = omega2::HierarchicalProbe::State;

@@ -26,7 +26,7 @@ struct Block {
 /// The precomputed model the search and its heuristic share.
 class Model {
  public:
-  Model(const Hierarchy& h, NavBound nav) : h_(h), nav_(nav) {
+  Model(const Hierarchy& h, NavBound nav, int max_tour = 20) : h_(h), nav_(nav), max_tour_(max_tour) {
     const int K = h.num_keyplaces;
     nav_of_kp_.assign(K, {});
     for (int g = 0; g < static_cast<int>(h.nav.size()); ++g)
@@ -90,10 +90,17 @@ class Model {
       const std::uint64_t all = K == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << K) - 1;
       std::vector<search_bounds::TourGroup> groups;
       for (const NavGroup& g : h.nav) groups.push_back({g.keyplaces, g.weight});
-      viewpoint_tour_.build(K, h.travel, groups, all & ~containers, kMaxTour);
+      // Above max_tour_ key-places, the tables keep the heaviest (containers
+      // first for the joint one) and leave the rest to direct travel.
+      using search_bounds::choose_keyplaces;
+      viewpoint_tour_.build(K, h.travel, groups, choose_keyplaces(K, groups, all & ~containers, 0, max_tour_), max_tour_);
       // The joint tour: every open group, containers' key-places included
       // (a container's inside seen on arrival is most of a home's weight).
-      joint_tour_.build(K, h.travel, groups, all, kMaxTour);
+      joint_tour_.build(K, h.travel, groups, choose_keyplaces(K, groups, all, containers, max_tour_), max_tour_);
+      for (int g : multi_open_) {
+        if (!viewpoint_tour_.covers(g)) viewpoint_uncovered_.push_back(g);
+        if (!joint_tour_.covers(g)) joint_uncovered_.push_back(g);
+      }
     }
     entry_.assign(K, kInf);
     for (int k = 0; k < K; ++k)
@@ -130,11 +137,19 @@ class Model {
     }
     return done;
   }
-  /// Open weight seen once `done` grows to `later` (groups newly covered).
+  /// Open weight seen once `done` grows to `later` (groups newly covered):
+  /// only groups of the new key-places, each counted at the lowest of them.
   double nav_revealed(std::uint64_t done, std::uint64_t later) const {
     double w = 0;
-    for (const NavGroup& g : h_.nav)
-      if (!(g.keyplaces & done) && (g.keyplaces & later)) w += g.weight;
+    const std::uint64_t fresh = later & ~done;
+    for (std::uint64_t b = fresh; b; b &= b - 1) {
+      const int k = __builtin_ctzll(b);
+      const std::uint64_t lower = fresh & ((std::uint64_t{1} << k) - 1);
+      for (int g : nav_of_kp_[k]) {
+        const std::uint64_t kps = h_.nav[g].keyplaces;
+        if (!(kps & done) && !(kps & lower)) w += h_.nav[g].weight;
+      }
+    }
     return w;
   }
   double nav_unrevealed(std::uint64_t done) const {
@@ -269,8 +284,8 @@ class Model {
       t += order[i]->time;
     }
     // Open groups seen from several key-places: direct travel to the nearest.
-    for (int g : multi_open_)
-      if (!(h_.nav[g].keyplaces & done) && !tour.covers(g)) relaxed += h_.nav[g].weight * nav_dist_[at][g];
+    for (int g : tour.active() ? uncovered_multi(tour) : multi_open_)
+      if (!(h_.nav[g].keyplaces & done)) relaxed += h_.nav[g].weight * nav_dist_[at][g];
     if (tour.active()) relaxed += tour.value(at, done);
     // Blocks against the tour's own key-places (docs/omega2.md, "X"): the
     // tour bound counts travel only and the chains skip those key-places'
@@ -297,9 +312,13 @@ class Model {
   std::vector<std::vector<double>> suffix_weight_;
   // The tour bounds (tour_bound.hpp): the viewpoint tour covers the open
   // groups seen only from non-container key-places, the joint tour every
-  // open group; each is built when it uses at most kMaxTour key-places.
-  static constexpr int kMaxTour = 20;
+  // open group; above max_tour_ key-places each keeps the heaviest.
+  int max_tour_;
   search_bounds::TourBound viewpoint_tour_, joint_tour_;
+  std::vector<int> viewpoint_uncovered_, joint_uncovered_;  ///< multi-key-place groups each tour leaves to M
+  const std::vector<int>& uncovered_multi(const search_bounds::TourBound& tour) const {
+    return &tour == &joint_tour_ ? joint_uncovered_ : viewpoint_uncovered_;
+  }
   std::vector<double> entry_;        ///< shortest way into each key-place
   std::vector<double> single_open_;  ///< open weight seen only from each key-place
   std::vector<int> multi_open_;      ///< open groups seen from several key-places
@@ -485,7 +504,7 @@ HierarchicalProbe make_probe(const Problem& problem, const HierarchicalSettings&
   Assumptions a = check_assumptions(problem, impl->cp);
   if (!a.hold()) throw Error("Omega^2 probe: assumptions broken: " + a.summary());
   impl->h = build_hierarchy(problem, impl->cp, settings.intra, Termination{});
-  impl->model = std::make_unique<Model>(impl->h, settings.nav);
+  impl->model = std::make_unique<Model>(impl->h, settings.nav, settings.max_tour_keyplaces);
   impl->domain = std::make_unique<HierarchicalDomain>(*impl->model, settings.whole_blocks, settings.stay_dominance);
   HierarchicalProbe probe;
   probe.impl = impl;
@@ -543,7 +562,7 @@ Plan hierarchical_plan(const Problem& problem, const CompiledProblem& cp, const 
                                      settings.arastar.initial_epsilon, q.stats.expanded});
       }
     }
-    Model model(h, settings.nav);
+    Model model(h, settings.nav, settings.max_tour_keyplaces);
     HierarchicalDomain domain(model, settings.whole_blocks, settings.stay_dominance);
     r = arastar(domain, settings.arastar, termination, [&](const AraStarIteration<HAction>& it) {
       if (!(it.cost < reported) && it.epsilon > 1.0) return;
@@ -557,7 +576,7 @@ Plan hierarchical_plan(const Problem& problem, const CompiledProblem& cp, const 
       r.solution = quick;
     }
   } else {
-    Model model(h, settings.nav);
+    Model model(h, settings.nav, settings.max_tour_keyplaces);
     HierarchicalDomain domain(model, settings.whole_blocks, settings.stay_dominance);
     r = astar(domain, termination);
   }

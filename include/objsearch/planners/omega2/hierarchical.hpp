@@ -29,6 +29,9 @@ struct HierarchicalSettings {
   /// At a container whose next block is at least as fast (revealed weight
   /// per second) as anything a detour could achieve, take it (a dominance).
   bool stay_dominance = true;
+  /// Largest tour table (2^n x n entries): above it the tables keep the
+  /// heaviest n key-places and leave the rest to direct travel.
+  int max_tour_keyplaces = 20;
   dogar::AStarSettings intra;  ///< for each container's plan
 };
 
