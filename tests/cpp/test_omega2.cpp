@@ -39,7 +39,7 @@ Problem small_problem(std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the assumptions", "[omega2][agreement]") {
-  int total = 0, omega2_optimal = 0, altviews = 0;
+  int total = 0, omega2_optimal = 0, paper_optimal = 0, altviews = 0, flat_containers = 0;
   std::map<std::string, double> worst;
   for (std::uint64_t seed = 0; seed < 1200; ++seed) {
     Problem p = small_problem(seed);
@@ -75,12 +75,29 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     REQUIRE(rel_equal(po.cost, a.cost));
     const bool alt = has_alternatives(p);
     altviews += alt;
-    if (rel_equal(a.cost, e.cost)) {
-      ++omega2_optimal;
+    // With containers that have alternatives searched object by object
+    // (the default), Omega^2 is optimal unless such a container is too big
+    // to be (none is here: checked).
+    const omega2::Hierarchy hier = omega2::build_hierarchy(p, compile(p), {}, Termination{}, true);
+    bool chain_with_alternatives = false;
+    for (const omega2::ContainerPlan& c : hier.containers) {
+      flat_containers += c.flat;
+      chain_with_alternatives = chain_with_alternatives || (!c.flat && omega2::has_alternatives(c.sub));
+    }
+    CHECK(!chain_with_alternatives);
+    if (rel_equal(a.cost, e.cost)) ++omega2_optimal;
+    else WARN("omega2 not optimal on " << p.name << ": " << a.cost << " vs " << e.cost);
+    CHECK(rel_equal(a.cost, e.cost));
+    // The paper's hierarchy (every container along its own plan): Cho et
+    // al.'s theorem fails only where a container has alternative occluded
+    // views or alternative grasps (docs/omega2.md).
+    omega2::HierarchicalSettings paper_hierarchy;
+    paper_hierarchy.exact_containers = false;
+    Plan ph = omega2::hierarchical_plan(p, compile(p), paper_hierarchy, Termination{}, {});
+    REQUIRE(ph.cost >= e.cost * (1 - 1e-9));
+    if (rel_equal(ph.cost, e.cost)) {
+      ++paper_optimal;
     } else {
-      // Cho et al.'s theorem fails only where a container has alternative
-      // occluded views or alternative grasps (docs/omega2.md).
-      WARN("omega2 not optimal on " << p.name << ": " << a.cost << " vs " << e.cost);
       CHECK(alt);
     }
     for (const char* name : {"dogar-greedy", "dogar-tsp"}) {
@@ -90,10 +107,12 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
       worst[name] = std::max(worst[name], b.cost / e.cost);
     }
   }
-  WARN("omega2 agreement: " << total << " problems (" << altviews << " with alternative views or grasps); omega2 optimal on "
-                            << omega2_optimal << "; worst dogar-greedy " << worst["dogar-greedy"] << ", dogar-tsp "
-                            << worst["dogar-tsp"]);
+  WARN("omega2 agreement: " << total << " problems (" << altviews << " with alternative views or grasps, "
+                            << flat_containers << " containers searched object by object); omega2 optimal on "
+                            << omega2_optimal << ", the paper's hierarchy on " << paper_optimal << "; worst dogar-greedy "
+                            << worst["dogar-greedy"] << ", dogar-tsp " << worst["dogar-tsp"]);
   CHECK(total >= 1000);
+  CHECK(paper_optimal < total);  // the paper's hierarchy does lose on some: the comparison has teeth
 }
 
 TEST_CASE("problems breaking the assumptions: flat-astar is optimal, Omega^2 says what broke", "[omega2][agreement]") {

@@ -23,6 +23,38 @@ struct Block {
   int steps;  ///< objects in the block (container blocks); no initialiser: scratch arrays stay uninitialised
 };
 
+/// The Sidney blocks of a chain of steps (gain and time each): repeatedly
+/// the prefix of largest revealed weight per second.
+std::vector<Block> sidney_blocks(const double* gain, const double* time, int m) {
+  std::vector<Block> blocks;
+  int i = 0;
+  while (i < m) {
+    double v = 0, t = 0, best = -1;
+    int best_end = i + 1;
+    for (int j = i; j < m; ++j) {
+      v += gain[j];
+      t += time[j];
+      if (v / t > best) {
+        best = v / t;
+        best_end = j + 1;
+      }
+    }
+    Block b{best, 0, 0, 0, best_end - i};
+    for (int j = i; j < best_end; ++j) {
+      b.time += time[j];
+      b.gain += gain[j];
+    }
+    double left = b.gain;
+    for (int j = i; j < best_end; ++j) {
+      b.internal += left * time[j];
+      left -= gain[j];
+    }
+    blocks.push_back(b);
+    i = best_end;
+  }
+  return blocks;
+}
+
 /// The precomputed model the search and its heuristic share.
 class Model {
  public:
@@ -44,39 +76,18 @@ class Model {
     // Sidney blocks of every suffix of every container plan.
     blocks_.resize(h.containers.size());
     suffix_weight_.resize(h.containers.size());
+    flat_.resize(h.containers.size());
     for (std::size_t c = 0; c < h.containers.size(); ++c) {
       const ContainerPlan& plan = h.containers[c];
+      if (plan.flat) {
+        build_flat(c);
+        continue;
+      }
       const int m = static_cast<int>(plan.objects.size());
       blocks_[c].resize(m + 1);
       suffix_weight_[c].assign(m + 1, 0.0);
       for (int p = m - 1; p >= 0; --p) suffix_weight_[c][p] = suffix_weight_[c][p + 1] + plan.gain[p];
-      for (int p = 0; p < m; ++p) {
-        int i = p;
-        while (i < m) {
-          double v = 0, t = 0, best = -1;
-          int best_end = i + 1;
-          for (int j = i; j < m; ++j) {
-            v += plan.gain[j];
-            t += plan.time[j];
-            if (v / t > best) {
-              best = v / t;
-              best_end = j + 1;
-            }
-          }
-          Block b{best, 0, 0, 0, best_end - i};
-          for (int j = i; j < best_end; ++j) {
-            b.time += plan.time[j];
-            b.gain += plan.gain[j];
-          }
-          double left = b.gain;
-          for (int j = i; j < best_end; ++j) {
-            b.internal += left * plan.time[j];
-            left -= plan.gain[j];
-          }
-          blocks_[c][p].push_back(b);
-          i = best_end;
-        }
-      }
+      for (int p = 0; p < m; ++p) blocks_[c][p] = sidney_blocks(plan.gain.data() + p, plan.time.data() + p, m - p);
     }
     single_open_.assign(K, 0.0);
     for (int g = 0; g < static_cast<int>(h.nav.size()); ++g) {
@@ -115,12 +126,28 @@ class Model {
 
   const Hierarchy& h() const { return h_; }
   /// Ratio of the next Sidney block of container c after p picks.
-  double block_ratio(std::size_t c, int p) const { return blocks_[c][p].front().ratio; }
+  double block_ratio(std::size_t c, int p) const {
+    return blocks_[c][p].empty() ? kInf : blocks_[c][p].front().ratio;  // empty: a flat container's relaxation shows nothing
+  }
   /// The shortest way into k from any other key-place.
   double entry(int k) const { return entry_[k]; }
 
   /// Objects in the next Sidney block of container c after p picks.
   int block_steps(std::size_t c, int p) const { return blocks_[c][p].front().steps; }
+
+  /// Whether container c still has weight to show at progress p (a plan
+  /// index, or the removed set of a flat container).
+  bool has_work(std::size_t c, int p) const {
+    const ContainerPlan& plan = h_.containers[c];
+    return plan.flat ? !flat_[c].done[p] : p < static_cast<int>(plan.objects.size());
+  }
+  /// Flat container c with removed set `mask`: revealed weight, objects
+  /// worth picking, shortest free grasp of local object o (negative: blocked).
+  double flat_revealed(std::size_t c, int mask) const { return flat_[c].revealed[mask]; }
+  std::uint64_t flat_relevant(std::size_t c, int mask) const { return flat_[c].relevant[mask]; }
+  double flat_pick(std::size_t c, int mask, int o) const {
+    return flat_[c].pick[static_cast<std::size_t>(mask) * h_.containers[c].sub.size() + o];
+  }
 
   /// Key-places all of whose open groups are seen once `visited` were.
   std::uint64_t close(std::uint64_t visited) const {
@@ -168,14 +195,19 @@ class Model {
     const Block* list[512];
     int n = 0;
     double w = 0;
+    double cost = 0;
     for (std::size_t c = 0; c < h_.containers.size(); ++c) {
       int p = progress[c];
-      w += suffix_weight_[c][p];
+      // A flat container's blocks carry its relaxed weight (see build_flat).
+      if (h_.containers[c].flat) {
+        for (const Block& b : blocks_[c][p]) w += b.gain;
+      } else {
+        w += suffix_weight_[c][p];
+      }
       for (const Block& b : blocks_[c][p])
         if (n < 512) list[n++] = &b;
     }
     std::sort(list, list + n, [](const Block* a, const Block* b) { return a->ratio > b->ratio; });
-    double cost = 0;
     for (int i = 0; i < n; ++i) {
       cost += list[i]->internal + (w - list[i]->gain) * list[i]->time;
       w -= list[i]->gain;
@@ -227,7 +259,7 @@ class Model {
     }
     for (std::size_t c = 0; c < h_.containers.size(); ++c) {
       int k = h_.containers[c].keyplace;
-      if (suffix_weight_[c][progress[c]] > 0 || progress[c] < static_cast<int>(h_.containers[c].objects.size())) {
+      if (suffix_weight_[c][progress[c]] > 0 || has_work(c, progress[c])) {
         container_of[k] = static_cast<int>(c);
         if (k != at) pending |= std::uint64_t{1} << k;
       }
@@ -304,8 +336,93 @@ class Model {
   }
 
  private:
+  /// Tables of a flat container over its removed sets: revealed weight,
+  /// objects worth picking, shortest free grasps, and the blocks its bounds
+  /// use. Those come from a relaxed container without alternatives: each
+  /// object's pick lasts its shortest grasp and needs only the objects
+  /// blocking every grasp; each group is seen once the objects common to
+  /// all its views are gone. Every real order is an order of the relaxed
+  /// container, no slower and revealing no later, so the relaxed
+  /// container's optimal order from the removed set (dynamic programming
+  /// over the 2^n sets), cut into Sidney blocks, bounds it as a container
+  /// plan's blocks do: its first block's ratio is at least that of any
+  /// prefix of real picks (stay dominance), and merged with the other
+  /// chains by ratio it is the free-travel relaxation's optimum.
+  void build_flat(std::size_t c) {
+    const ContainerPlan& plan = h_.containers[c];
+    const dogar::SubProblem& sub = plan.sub;
+    const int n = sub.size();
+    const std::size_t masks = std::size_t{1} << n;
+    FlatTables& f = flat_[c];
+    f.revealed.assign(masks, 0.0);
+    f.relevant.assign(masks, 0);
+    f.done.assign(masks, 0);
+    f.pick.assign(masks * n, -1.0);
+    blocks_[c].assign(masks, {});
+    suffix_weight_[c].assign(masks, 0.0);
+    for (std::size_t mask = 0; mask < masks; ++mask) {
+      const dogar::Mask removed = mask;
+      bool done = true;
+      for (int g = 0; g < static_cast<int>(sub.groups.size()); ++g) {
+        if (sub.revealed(g, removed)) f.revealed[mask] += sub.groups[g].weight;
+        else done = false;
+      }
+      f.done[mask] = done;
+      f.relevant[mask] = sub.relevant(removed);
+      for (int o = 0; o < n; ++o)
+        if (!(removed >> o & 1)) f.pick[mask * n + o] = sub.pick_time(o, removed);
+      suffix_weight_[c][mask] = std::max(0.0, plan.weight - f.revealed[mask]);
+    }
+    // The relaxed container.
+    std::vector<dogar::Mask> needs(n, ~dogar::Mask{0});
+    for (int o = 0; o < n; ++o)
+      for (const dogar::LocalGrasp& g : sub.grasps[o]) needs[o] &= g.blocked_by;
+    std::vector<std::pair<dogar::Mask, double>> groups;
+    for (const dogar::LocalGroup& g : sub.groups) {
+      dogar::Mask common = ~dogar::Mask{0};
+      for (dogar::Mask v : g.views) common &= v;
+      groups.emplace_back(common, g.weight);
+    }
+    auto hidden = [&](dogar::Mask removed) {
+      double w = 0;
+      for (const auto& [m, wt] : groups)
+        if (m & ~removed) w += wt;
+      return w;
+    };
+    std::vector<double> best(masks, 0.0), left(masks);
+    std::vector<int> next(masks, -1);
+    for (std::size_t mask = masks; mask-- > 0;) {
+      left[mask] = hidden(mask);
+      if (!(left[mask] > 0)) continue;
+      best[mask] = kInf;
+      for (int o = 0; o < n; ++o) {
+        if ((mask >> o & 1) || (needs[o] & ~mask)) continue;
+        const double v = left[mask] * sub.min_time[o] + best[mask | (std::size_t{1} << o)];
+        if (v < best[mask]) best[mask] = v, next[mask] = o;
+      }
+    }
+    std::vector<double> gain, time;
+    for (std::size_t mask = 0; mask < masks; ++mask) {
+      gain.clear();
+      time.clear();
+      for (std::size_t m = mask; next[m] >= 0; m |= std::size_t{1} << next[m]) {
+        const std::size_t after = m | (std::size_t{1} << next[m]);
+        gain.push_back(left[m] - left[after]);
+        time.push_back(sub.min_time[next[m]]);
+      }
+      blocks_[c][mask] = sidney_blocks(gain.data(), time.data(), static_cast<int>(gain.size()));
+    }
+  }
+
+  struct FlatTables {
+    std::vector<double> revealed, pick;
+    std::vector<std::uint64_t> relevant;
+    std::vector<char> done;
+  };
+
   const Hierarchy& h_;
   NavBound nav_;
+  std::vector<FlatTables> flat_;  ///< per container; empty unless flat
   std::vector<std::vector<int>> nav_of_kp_;
   std::vector<std::vector<double>> nav_dist_;
   std::vector<std::vector<std::vector<Block>>> blocks_;
@@ -341,6 +458,7 @@ struct HAction {
   std::int16_t kind = 0;   ///< 0 visit, 1 container step
   std::int16_t index = 0;  ///< key-place (visit) or container (step)
   std::int16_t count = 0;  ///< objects picked by a container step
+  std::int16_t object = -1;  ///< flat container: the local object picked
 };
 
 class HierarchicalDomain {
@@ -358,11 +476,13 @@ class HierarchicalDomain {
   int forced_container(const State& s) const {
     int c = -1;
     for (std::size_t i = 0; i < h_.containers.size(); ++i)
-      if (h_.containers[i].keyplace == s.at && s.progress[i] < h_.containers[i].objects.size()) c = static_cast<int>(i);
-    if (c < 0) return -1;
+      if (h_.containers[i].keyplace == s.at && m_.has_work(i, s.progress[i])) c = static_cast<int>(i);
+    // A flat container here has no next block to take; another one's first
+    // relaxed block bounds the ratio of any of its prefixes (build_flat).
+    if (c < 0 || h_.containers[c].flat) return -1;
     const double mine = m_.block_ratio(c, s.progress[c]);
     for (std::size_t i = 0; i < h_.containers.size(); ++i)
-      if (static_cast<int>(i) != c && s.progress[i] < h_.containers[i].objects.size() &&
+      if (static_cast<int>(i) != c && m_.has_work(i, s.progress[i]) &&
           m_.block_ratio(i, s.progress[i]) > mine)
         return -1;
     double open[64] = {0};
@@ -387,7 +507,11 @@ class HierarchicalDomain {
     for (std::size_t c = 0; c < h_.containers.size(); ++c) {
       const ContainerPlan& plan = h_.containers[c];
       double left = plan.weight;
-      for (int i = 0; i < s.progress[c]; ++i) left -= plan.gain[i];
+      if (plan.flat) {
+        left -= m_.flat_revealed(c, s.progress[c]);
+      } else {
+        for (int i = 0; i < s.progress[c]; ++i) left -= plan.gain[i];
+      }
       w += std::max(0.0, left);
     }
     return w;
@@ -395,7 +519,7 @@ class HierarchicalDomain {
   bool is_goal(const State& s) const {
     if (s.done != m_.all_done()) return false;
     for (std::size_t c = 0; c < h_.containers.size(); ++c)
-      if (s.progress[c] < h_.containers[c].objects.size()) return false;
+      if (m_.has_work(c, s.progress[c])) return false;
     return true;
   }
   double heuristic(const State& s) const {
@@ -433,8 +557,25 @@ class HierarchicalDomain {
     for (std::size_t c = 0; c < h_.containers.size(); ++c) {
       const ContainerPlan& plan = h_.containers[c];
       int p = s.progress[c];
-      if (p >= static_cast<int>(plan.objects.size())) continue;
+      if (!m_.has_work(c, p)) continue;
       if (forced >= 0 && static_cast<int>(c) != forced) continue;
+      if (plan.flat) {
+        // Any object worth picking now, one at a time.
+        for (std::uint64_t b = m_.flat_relevant(c, p) & ~static_cast<std::uint64_t>(p); b; b &= b - 1) {
+          const int o = __builtin_ctzll(b);
+          const double tp = m_.flat_pick(c, p, o);
+          if (tp < 0) continue;
+          double cost = 0;
+          State t = plan.keyplace == s.at ? s : arrive(s, plan.keyplace, cost);
+          cost += t.unrevealed * tp;
+          const int q = p | (1 << o);
+          t.unrevealed -= m_.flat_revealed(c, q) - m_.flat_revealed(c, p);
+          t.progress[c] = static_cast<std::uint8_t>(q);
+          if (is_goal(t)) t.unrevealed = 0;
+          emit(t, HAction{1, static_cast<std::int16_t>(c), 1, static_cast<std::int16_t>(o)}, cost);
+        }
+        continue;
+      }
       // Whole Sidney blocks: leaving a container inside one is never needed
       // (docs/omega2.md has the exchange argument).
       const int count = whole_blocks_ ? m_.block_steps(c, p) : 1;
@@ -465,7 +606,9 @@ std::vector<Step> to_steps(const Hierarchy& h, const std::vector<HAction>& actio
     int k = a.kind == 0 ? a.index : h.containers[a.index].keyplace;
     if (k != at) steps.push_back(Step::move(k));
     at = k;
-    if (a.kind == 1)
+    if (a.kind == 1 && h.containers[a.index].flat)
+      steps.push_back(Step::pick(h.containers[a.index].sub.objects[a.object]));
+    else if (a.kind == 1)
       for (int i = 0; i < a.count; ++i) steps.push_back(Step::pick(h.containers[a.index].objects[progress[a.index]++]));
   }
   return steps;
@@ -503,7 +646,7 @@ HierarchicalProbe make_probe(const Problem& problem, const HierarchicalSettings&
   impl->cp = compile(problem);
   Assumptions a = check_assumptions(problem, impl->cp);
   if (!a.hold()) throw Error("Omega^2 probe: assumptions broken: " + a.summary());
-  impl->h = build_hierarchy(problem, impl->cp, settings.intra, Termination{});
+  impl->h = build_hierarchy(problem, impl->cp, settings.intra, Termination{}, settings.exact_containers);
   impl->model = std::make_unique<Model>(impl->h, settings.nav, settings.max_tour_keyplaces);
   impl->domain = std::make_unique<HierarchicalDomain>(*impl->model, settings.whole_blocks, settings.stay_dominance);
   HierarchicalProbe probe;
@@ -538,7 +681,7 @@ bool HierarchicalProbe::is_goal(const State& s) const {
 Plan hierarchical_plan(const Problem& problem, const CompiledProblem& cp, const HierarchicalSettings& settings,
                        const Termination& termination, const ImprovementCallback& on_improvement) {
   Plan plan;
-  Hierarchy h = build_hierarchy(problem, cp, settings.intra, termination);
+  Hierarchy h = build_hierarchy(problem, cp, settings.intra, termination, settings.exact_containers);
   SearchResult<HAction> r;
   if (settings.anytime) {
     // A first solution fast: weighted A* at the first epsilon with the
@@ -590,9 +733,11 @@ Plan hierarchical_plan(const Problem& problem, const CompiledProblem& cp, const 
   plan.steps = to_steps(h, r.solution.actions);
   plan.cost = r.solution.cost;
   // What is proven: the cost is within hierarchy_bound of the best plan that
-  // takes each container's objects in that container's own optimal order.
-  // Cho et al.'s theorem says no better plan exists, but its proof assumes
-  // what Dogar's Theorem 3 assumes, and it fails with alternative views
+  // takes the objects of each container without alternatives in that
+  // container's own optimal order (containers with alternatives, the cases
+  // where Cho et al.'s theorem fails, are searched object by object unless
+  // exact_containers is off or they are too big). The theorem says no
+  // better plan exists; its proof assumes what Dogar's Theorem 3 assumes
   // (docs/omega2.md). So the status claims feasibility, and lower_bound is
   // the flat heuristic at the start, a bound valid for every problem.
   plan.status = Status::feasible;
@@ -600,10 +745,23 @@ Plan hierarchical_plan(const Problem& problem, const CompiledProblem& cp, const 
   plan.stats.extra["hierarchy_lower_bound"] = r.solution.lower_bound;
   plan.stats.lower_bound = std::min(plan.cost, flat::flat_heuristic(problem, flat::FlatHeuristic::general,
                                                                      problem.start, {}, {}));
-  const bool intra_optimal = std::all_of(h.containers.begin(), h.containers.end(),
-                                         [](const ContainerPlan& c) { return c.optimal; });
+  int flat_containers = 0, chains_with_alternatives = 0;
+  bool intra_optimal = true;
+  for (const ContainerPlan& c : h.containers) {
+    flat_containers += c.flat;
+    if (!c.flat) {
+      intra_optimal = intra_optimal && c.optimal;
+      chains_with_alternatives += has_alternatives(c.sub);
+    }
+  }
+  plan.stats.extra["flat_containers"] = flat_containers;
   plan.message = std::string(r.stop == StopReason::none && r.solution.bound <= 1.0 ? "optimal" : "bounded") +
-                 " among plans that follow each container's own optimal order" +
+                 " among plans that take each container without alternatives in its own optimal order" +
+                 (flat_containers ? " (" + std::to_string(flat_containers) + " with alternatives searched object by object)"
+                                  : std::string()) +
+                 (chains_with_alternatives ? "; " + std::to_string(chains_with_alternatives) +
+                                                 " container(s) with alternatives follow their own order"
+                                           : std::string()) +
                  (intra_optimal ? "" : " (some container plans were cut short)") +
                  "; not proven optimal overall (docs/omega2.md)" +
                  (r.stop != StopReason::none ? std::string("; stopped by ") + to_string(r.stop) : std::string());

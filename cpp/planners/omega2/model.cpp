@@ -47,8 +47,16 @@ Assumptions check_assumptions(const Problem& p, const CompiledProblem& cp) {
   return a;
 }
 
+bool has_alternatives(const dogar::SubProblem& sub) {
+  for (const auto& grasps : sub.grasps)
+    if (grasps.size() > 1) return true;
+  for (const dogar::LocalGroup& g : sub.groups)
+    if (g.views.size() > 1) return true;
+  return false;
+}
+
 Hierarchy build_hierarchy(const Problem& p, const CompiledProblem& cp, const dogar::AStarSettings& settings,
-                          const Termination& termination) {
+                          const Termination& termination, bool flat_alternatives) {
   Hierarchy h;
   h.num_keyplaces = cp.num_keyplaces;
   h.start = cp.start;
@@ -86,6 +94,8 @@ Hierarchy build_hierarchy(const Problem& p, const CompiledProblem& cp, const dog
       plan.gain.push_back(sub.gain(o, removed));
       removed |= dogar::bit(o);
     }
+    plan.flat = flat_alternatives && sub.size() <= kMaxFlatObjects && has_alternatives(sub);
+    plan.sub = std::move(sub);
     h.containers.push_back(std::move(plan));
   }
   return h;

@@ -32,6 +32,12 @@ struct HierarchicalSettings {
   /// Largest tour table (2^n x n entries): above it the tables keep the
   /// heaviest n key-places and leave the rest to direct travel.
   int max_tour_keyplaces = 20;
+  /// Containers whose own best order may not be the best inside a whole
+  /// plan (an object with alternative grasps, a cell with alternative
+  /// views; up to kMaxFlatObjects objects) are searched object by object
+  /// instead of along their plan (docs/omega2.md). Off: the paper's
+  /// hierarchy, every container along its own plan.
+  bool exact_containers = true;
   dogar::AStarSettings intra;  ///< for each container's plan
 };
 

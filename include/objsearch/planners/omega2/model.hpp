@@ -41,6 +41,11 @@ struct ContainerPlan {
   std::vector<double> gain;  ///< container weight revealed by each step
   double weight = 0.0;       ///< container weight (cells behind its objects)
   bool optimal = true;       ///< the container's A* finished
+  /// Searched object by object instead of along `objects` (alternative
+  /// grasps or views make the best order depend on what else waits;
+  /// docs/omega2.md).
+  bool flat = false;
+  dogar::SubProblem sub;  ///< the container's objects and groups (local bits)
 };
 
 struct NavGroup {
@@ -58,9 +63,20 @@ struct Hierarchy {
   long long intra_expansions = 0;
 };
 
+/// At most this many objects in a container searched object by object (the
+/// search state keeps its removed set in a byte).
+inline constexpr int kMaxFlatObjects = 8;
+
+/// Whether a container's own optimal order may not be the best inside a
+/// whole plan: an object with two grasps or a cell with two views.
+bool has_alternatives(const dogar::SubProblem& sub);
+
 /// Requires the assumptions to hold; each container's plan is optimal for
-/// that container alone (Dogar's astar).
+/// that container alone (Dogar's astar). With `flat_alternatives`,
+/// containers with alternatives and at most kMaxFlatObjects objects are
+/// marked `flat`.
 Hierarchy build_hierarchy(const Problem& problem, const CompiledProblem& cp,
-                          const dogar::AStarSettings& settings, const Termination& termination);
+                          const dogar::AStarSettings& settings, const Termination& termination,
+                          bool flat_alternatives = false);
 
 }  // namespace objsearch::omega2
