@@ -6,9 +6,10 @@ Prints (and writes to bench/out/omega2_homes_3d.md):
 
 - per home, the problem each seed built (containers, viewpoints, objects
   kept) next to the paper's;
-- the optimum: flat-astar's cost when it proved optimality (status
-  optimal), else the seed has no reference and is left out of the ratios
-  (counted in the table);
+- the optimum: the cost of a planner that proved optimality (status
+  optimal: flat-astar, or omega2-astar when every container was searched
+  object by object); two proofs that disagree are reported; a seed without
+  one is left out of the ratios (counted in the table);
 - Table II: per planner and home, cost / optimum (mean over seeds, 95% CI
   = 1.96 standard errors) and T(best), the time at which the planner found
   the plan it ended with (anytime planners: the first improvement reaching
@@ -93,13 +94,18 @@ def main():
     homes = sorted({int(r["n"]) for r in rows})
     seeds = sorted({int(r["seed"]) for r in rows})
     planners = [p for p in bench.HOMES_PLANNERS if any(r["planner"] == p for r in rows)]
-    optimum = {}
+    optimum, disagreements = {}, []
     for n in homes:
         for s in seeds:
-            r = by.get((n, s, "flat-astar"))
-            if r and r["status"] == "optimal":
-                optimum[(n, s)] = float(r["cost"])
+            proofs = [float(by[(n, s, p)]["cost"]) for p in ("flat-astar", "omega2-astar")
+                      if (n, s, p) in by and by[(n, s, p)]["status"] == "optimal"]
+            if proofs:
+                optimum[(n, s)] = min(proofs)
+                if max(proofs) > min(proofs) * (1 + TOL):
+                    disagreements.append(f"{bench.HOMES[n]} seed {s}: {proofs}")
     lines = [f"{len(rows)} rows: {len(homes)} homes x {len(seeds)} seeds x {len(planners)} planners", ""]
+    if disagreements:
+        lines += ["PROOFS DISAGREE: " + "; ".join(disagreements), ""]
 
     lines += ["Problems built (median over seeds; paper's in brackets):", "",
               "| home | containers | viewpoints | objects kept (of the scene's) | build s | seeds with a proven optimum |",
@@ -140,7 +146,8 @@ def main():
         lines.append(f"| {pl} | " + " | ".join(cells) + " |")
 
     lines += ["", "Omega^2-A* against the proven optimum (the issue's target: optimal on every home, median < 2 s):", "",
-              "| home | optimal on | median planning s | max s | flat-astar median s | status |", "|---|---|---|---|---|---|"]
+              "| home | equal to the optimum | median planning s | max s | flat-astar median s | statuses |",
+              "|---|---|---|---|---|---|"]
     for n in homes:
         rs = [(s, by.get((n, s, "omega2-astar"))) for s in seeds]
         rs = [(s, r) for s, r in rs if r is not None]

@@ -208,7 +208,11 @@ def _dogar_sec62(task: Task) -> List[Dict[str, object]]:
 HOMES = ("pomaria2", "merom0", "benevolence2", "merom1")
 HOMES_COLUMNS = ("keyplaces", "viewpoints", "containers", "hierarchy_bound", "lower_bound", "trace")
 #: every Omega^2 planner and baseline; flat-astar proves the optimum the ratios are taken to
-HOMES_PLANNERS = ("omega2-astar", "omega2-arastar", "flat-omega2", "lin", "dogar-greedy", "dogar-tsp", "flat-astar")
+HOMES_PLANNERS = ("omega2-astar", "omega2-astar-paper", "omega2-arastar", "flat-omega2", "lin", "dogar-greedy",
+                  "dogar-tsp", "flat-astar")
+#: row names that are a planner with settings: the paper's hierarchy (every
+#: container along its own plan) next to ours (docs/omega2.md)
+PLANNER_VARIANTS = {"omega2-astar-paper": ("omega2-astar", {"exact_containers": 0})}
 HOMES_MEMORY_MB = 6000.0  # per planner run; a search that needs more stops with status memory
 
 
@@ -228,8 +232,10 @@ def _omega2_homes(task: Task) -> List[Dict[str, object]]:
     kinds = [kind for _, kind in problem.keyplaces]
     rows = []
     for planner in task.planners:
+        name, settings = PLANNER_VARIANTS.get(planner, (planner, {}))
         try:
-            plan = objsearch.plan(problem, planner, time_limit=task.time_limit, memory_limit_mb=HOMES_MEMORY_MB)
+            plan = objsearch.plan(problem, name, time_limit=task.time_limit, memory_limit_mb=HOMES_MEMORY_MB,
+                                  **settings)
         except objsearch.Error as e:  # a baseline that refuses this problem (assumptions broken)
             rows.append({"planner": planner, "status": "refused", "message": str(e), "build_s": f"{build_s:.4f}"})
             continue

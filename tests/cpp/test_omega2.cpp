@@ -75,24 +75,33 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     REQUIRE(rel_equal(po.cost, a.cost));
     const bool alt = has_alternatives(p);
     altviews += alt;
-    // With containers that have alternatives searched object by object
-    // (the default), Omega^2 is optimal unless such a container is too big
-    // to be (none is here: checked).
-    const omega2::Hierarchy hier = omega2::build_hierarchy(p, compile(p), {}, Termination{}, true);
+    // Every container searched object by object (the default; none has
+    // more than 8 objects here): a proof, and it agrees with exact.
+    REQUIRE(a.status == Status::optimal);
+    REQUIRE(ara.status == Status::optimal);
+    REQUIRE(rel_equal(a.cost, e.cost));
+    // Only the containers with alternatives object by object: checked, not
+    // proven (the others follow their own plan, Cho et al.'s theorem).
+    const omega2::Hierarchy hier =
+        omega2::build_hierarchy(p, compile(p), {}, Termination{}, omega2::FlatContainers::alternatives);
     bool chain_with_alternatives = false;
     for (const omega2::ContainerPlan& c : hier.containers) {
       flat_containers += c.flat;
       chain_with_alternatives = chain_with_alternatives || (!c.flat && omega2::has_alternatives(c.sub));
     }
     CHECK(!chain_with_alternatives);
-    if (rel_equal(a.cost, e.cost)) ++omega2_optimal;
-    else WARN("omega2 not optimal on " << p.name << ": " << a.cost << " vs " << e.cost);
-    CHECK(rel_equal(a.cost, e.cost));
+    omega2::HierarchicalSettings alternatives_only;
+    alternatives_only.exact_containers = omega2::FlatContainers::alternatives;
+    Plan ao = omega2::hierarchical_plan(p, compile(p), alternatives_only, Termination{}, {});
+    REQUIRE((ao.status == Status::feasible || ao.status == Status::optimal));  // optimal: no chain with a choice left
+    if (rel_equal(ao.cost, e.cost)) ++omega2_optimal;
+    else WARN("omega2 (alternatives only) not optimal on " << p.name << ": " << ao.cost << " vs " << e.cost);
+    CHECK(rel_equal(ao.cost, e.cost));
     // The paper's hierarchy (every container along its own plan): Cho et
     // al.'s theorem fails only where a container has alternative occluded
     // views or alternative grasps (docs/omega2.md).
     omega2::HierarchicalSettings paper_hierarchy;
-    paper_hierarchy.exact_containers = false;
+    paper_hierarchy.exact_containers = omega2::FlatContainers::none;
     Plan ph = omega2::hierarchical_plan(p, compile(p), paper_hierarchy, Termination{}, {});
     REQUIRE(ph.cost >= e.cost * (1 - 1e-9));
     if (rel_equal(ph.cost, e.cost)) {
@@ -108,8 +117,9 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     }
   }
   WARN("omega2 agreement: " << total << " problems (" << altviews << " with alternative views or grasps, "
-                            << flat_containers << " containers searched object by object); omega2 optimal on "
-                            << omega2_optimal << ", the paper's hierarchy on " << paper_optimal << "; worst dogar-greedy "
+                            << flat_containers << " containers object by object with exact_containers=1); "
+                            << "omega2 proven optimal on all, with exact_containers=1 optimal on " << omega2_optimal
+                            << ", the paper's hierarchy on " << paper_optimal << "; worst dogar-greedy "
                             << worst["dogar-greedy"] << ", dogar-tsp " << worst["dogar-tsp"]);
   CHECK(total >= 1000);
   CHECK(paper_optimal < total);  // the paper's hierarchy does lose on some: the comparison has teeth

@@ -198,6 +198,7 @@ def test_omega2_homes_rows_and_the_optimum(tmp_path):
     assert flat["scene"] == "omega2-homes/pomaria2/s1" and flat["status"] == "optimal"
     assert int(flat["containers"]) == 3 and 1 <= int(flat["viewpoints"]) <= 12
     assert int(flat["keyplaces"]) == int(flat["containers"]) + int(flat["viewpoints"]) + 1  # and the start
-    assert omega["status"] == "feasible" and float(omega["hierarchy_bound"]) == 1.0
+    # Every container searched object by object: a finished search is a proof.
+    assert omega["status"] == "optimal" and float(omega["hierarchy_bound"]) == 1.0
     assert float(omega["cost"]) == pytest.approx(float(flat["cost"]), rel=1e-9)
     assert float(omega["lower_bound"]) <= float(flat["cost"]) * (1 + 1e-12)

@@ -733,37 +733,43 @@ Plan hierarchical_plan(const Problem& problem, const CompiledProblem& cp, const 
   plan.steps = to_steps(h, r.solution.actions);
   plan.cost = r.solution.cost;
   // What is proven: the cost is within hierarchy_bound of the best plan that
-  // takes the objects of each container without alternatives in that
-  // container's own optimal order (containers with alternatives, the cases
-  // where Cho et al.'s theorem fails, are searched object by object unless
-  // exact_containers is off or they are too big). The theorem says no
-  // better plan exists; its proof assumes what Dogar's Theorem 3 assumes
-  // (docs/omega2.md). So the status claims feasibility, and lower_bound is
-  // the flat heuristic at the start, a bound valid for every problem.
-  plan.status = Status::feasible;
-  plan.stats.extra["hierarchy_bound"] = r.solution.bound;
-  plan.stats.extra["hierarchy_lower_bound"] = r.solution.lower_bound;
-  plan.stats.lower_bound = std::min(plan.cost, flat::flat_heuristic(problem, flat::FlatHeuristic::general,
-                                                                     problem.start, {}, {}));
+  // takes the objects of each chain container (not flat) in that
+  // container's own optimal order. Cho et al.'s theorem says no better plan
+  // exists; its proof assumes what Dogar's Theorem 3 assumes, it fails with
+  // alternatives (which is why those containers are flat by default), and
+  // it is unproven here without them (docs/omega2.md). When no chain has a
+  // choice of order (every container flat, or with one object), the search
+  // covered every plan: a finished A* is optimal. Otherwise the status
+  // claims feasibility, and lower_bound is the flat heuristic at the
+  // start, a bound valid for every problem.
   int flat_containers = 0, chains_with_alternatives = 0;
-  bool intra_optimal = true;
+  bool intra_optimal = true, every_plan = true;
   for (const ContainerPlan& c : h.containers) {
     flat_containers += c.flat;
     if (!c.flat) {
       intra_optimal = intra_optimal && c.optimal;
       chains_with_alternatives += has_alternatives(c.sub);
+      every_plan = every_plan && c.sub.size() <= 1;
     }
   }
+  const bool finished = r.stop == StopReason::none && r.solution.bound <= 1.0;
+  plan.status = !every_plan ? Status::feasible : finished ? Status::optimal : Status::bounded;
+  plan.stats.extra["hierarchy_bound"] = r.solution.bound;
+  plan.stats.extra["hierarchy_lower_bound"] = r.solution.lower_bound;
+  plan.stats.lower_bound = every_plan ? r.solution.lower_bound
+                                      : std::min(plan.cost, flat::flat_heuristic(problem, flat::FlatHeuristic::general,
+                                                                                 problem.start, {}, {}));
   plan.stats.extra["flat_containers"] = flat_containers;
-  plan.message = std::string(r.stop == StopReason::none && r.solution.bound <= 1.0 ? "optimal" : "bounded") +
-                 " among plans that take each container without alternatives in its own optimal order" +
+  plan.message = std::string(finished ? "optimal" : "bounded") +
+                 (every_plan ? std::string(" over every plan (every container searched object by object)")
+                             : std::string(" among plans that take each chain container in its own optimal order")) +
                  (flat_containers ? " (" + std::to_string(flat_containers) + " with alternatives searched object by object)"
                                   : std::string()) +
                  (chains_with_alternatives ? "; " + std::to_string(chains_with_alternatives) +
                                                  " container(s) with alternatives follow their own order"
                                            : std::string()) +
                  (intra_optimal ? "" : " (some container plans were cut short)") +
-                 "; not proven optimal overall (docs/omega2.md)" +
+                 (every_plan ? "" : "; not proven optimal overall (docs/omega2.md)") +
                  (r.stop != StopReason::none ? std::string("; stopped by ") + to_string(r.stop) : std::string());
   return plan;
 }

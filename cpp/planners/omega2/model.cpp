@@ -56,7 +56,7 @@ bool has_alternatives(const dogar::SubProblem& sub) {
 }
 
 Hierarchy build_hierarchy(const Problem& p, const CompiledProblem& cp, const dogar::AStarSettings& settings,
-                          const Termination& termination, bool flat_alternatives) {
+                          const Termination& termination, FlatContainers flat) {
   Hierarchy h;
   h.num_keyplaces = cp.num_keyplaces;
   h.start = cp.start;
@@ -94,7 +94,8 @@ Hierarchy build_hierarchy(const Problem& p, const CompiledProblem& cp, const dog
       plan.gain.push_back(sub.gain(o, removed));
       removed |= dogar::bit(o);
     }
-    plan.flat = flat_alternatives && sub.size() <= kMaxFlatObjects && has_alternatives(sub);
+    plan.flat = sub.size() <= kMaxFlatObjects &&
+                (flat == FlatContainers::all || (flat == FlatContainers::alternatives && has_alternatives(sub)));
     plan.sub = std::move(sub);
     h.containers.push_back(std::move(plan));
   }

@@ -32,12 +32,14 @@ struct HierarchicalSettings {
   /// Largest tour table (2^n x n entries): above it the tables keep the
   /// heaviest n key-places and leave the rest to direct travel.
   int max_tour_keyplaces = 20;
-  /// Containers whose own best order may not be the best inside a whole
-  /// plan (an object with alternative grasps, a cell with alternative
-  /// views; up to kMaxFlatObjects objects) are searched object by object
-  /// instead of along their plan (docs/omega2.md). Off: the paper's
-  /// hierarchy, every container along its own plan.
-  bool exact_containers = true;
+  /// Which containers (of up to kMaxFlatObjects objects) are searched
+  /// object by object instead of along their own plan (docs/omega2.md).
+  /// `all` (the default): when every container is flat (or has one object)
+  /// the search covers every plan and a finished A* is optimal (status
+  /// optimal). `alternatives`: only those whose own best order may not be
+  /// the best inside a whole plan (an object with alternative grasps, a cell
+  /// with alternative views). `none`: the paper's hierarchy.
+  FlatContainers exact_containers = FlatContainers::all;
   dogar::AStarSettings intra;  ///< for each container's plan
 };
 

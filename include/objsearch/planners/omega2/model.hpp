@@ -67,16 +67,22 @@ struct Hierarchy {
 /// search state keeps its removed set in a byte).
 inline constexpr int kMaxFlatObjects = 8;
 
+/// Which containers are searched object by object.
+enum class FlatContainers {
+  none,          ///< the paper's hierarchy: every container along its own plan
+  alternatives,  ///< those with alternative grasps or views
+  all,           ///< every one: with all flat, the search is over the whole space
+};
+
 /// Whether a container's own optimal order may not be the best inside a
 /// whole plan: an object with two grasps or a cell with two views.
 bool has_alternatives(const dogar::SubProblem& sub);
 
 /// Requires the assumptions to hold; each container's plan is optimal for
-/// that container alone (Dogar's astar). With `flat_alternatives`,
-/// containers with alternatives and at most kMaxFlatObjects objects are
-/// marked `flat`.
+/// that container alone (Dogar's astar). Containers of at most
+/// kMaxFlatObjects objects are marked `flat` as `flat` says.
 Hierarchy build_hierarchy(const Problem& problem, const CompiledProblem& cp,
                           const dogar::AStarSettings& settings, const Termination& termination,
-                          bool flat_alternatives = false);
+                          FlatContainers flat = FlatContainers::none);
 
 }  // namespace objsearch::omega2
