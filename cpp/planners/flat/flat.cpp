@@ -7,6 +7,7 @@
 #include "objsearch/error.hpp"
 #include "objsearch/planners/detail/search_result.hpp"
 #include "objsearch/search/astar.hpp"
+#include "../tour_bound.hpp"
 
 namespace objsearch::flat {
 namespace {
@@ -91,7 +92,10 @@ class FlatModel {
       for (std::size_t g = 0; g < groups_.size(); ++g)
         for (const auto& [kp, occ] : groups_[g].views) nav_dist_[a][g] = std::min(nav_dist_[a][g], travel_[a][kp]);
     weight_.assign(n_, 0.0);
+    if (heuristic_ == FlatHeuristic::general && K_ <= 64) build_tour();
   }
+  FlatModel(const FlatModel&) = delete;  // tour_ points into travel_
+  FlatModel& operator=(const FlatModel&) = delete;
 
   int n_, K_, start_;
   std::vector<std::vector<double>> travel_;
@@ -112,22 +116,54 @@ class FlatModel {
   }
 
   /// h at a state; `is_revealed(g)` answers for each group.
+  ///
+  /// Every unrevealed group's reveal time is the travel before it plus the
+  /// manipulation before it, so the cost-to-go is the sum of a travel share
+  /// and a manipulation share per group. general = h_pick + L: h_pick (the
+  /// Smith bound, travel free) bounds the manipulation shares; L the travel
+  /// shares, per group one of
+  ///  - T, the joint travel tour (tour_bound.hpp) over the open groups it
+  ///    covers whose key-places are all outside `done` (tour_done),
+  ///  - for a group with one occluded view (its pick job j is h_pick's):
+  ///    the legs into the arrivals still due, with the pick-arrival pairs X
+  ///    (job_travel),
+  ///  - for any other group: direct travel to its nearest view.
+  /// The shares are of disjoint groups, and X's other branch charges open
+  /// groups for pick time, which neither h_pick nor L counts. Without the
+  /// tour (more than 64 key-places) L is direct travel for every group.
+  /// manip = h_pick alone.
   template <class Revealed>
   double heuristic(int at, u128 removed, Revealed&& is_revealed) const {
-    double nav = 0.0, extra = 0.0;
+    const bool general = heuristic_ == FlatHeuristic::general;
+    const bool split = general && tour_ok_;
+    const std::uint64_t done = split ? tour_done(at, is_revealed) : 0;
+    double travel = 0.0, extra = 0.0;
     u128 jobs = 0;
+    double exclusive[64];     // s_v: unrevealed weight seen only from v, free now
+    std::uint64_t due = 0;    // arrivals still due: v != at seen alone by an unrevealed group
+    if (split) std::fill(exclusive, exclusive + K_, 0.0);
+    n_job_groups_ = 0;
     for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
       if (is_revealed(gi)) continue;
       const FGroup& g = groups_[gi];
-      if (heuristic_ == FlatHeuristic::general) nav += g.weight * nav_dist_[at][gi];
       bool free_view = false;
       for (const auto& [kp, occ] : g.views) free_view = free_view || (occ & ~removed) == 0;
-      if (free_view) continue;  // no pick needed before it is seen
+      const int only = split ? single_kp_[gi] : -1;
+      if (only >= 0 && only != at) due |= std::uint64_t{1} << only;
+      if (free_view) {  // no pick needed before it is seen
+        if (only >= 0 && only != at) exclusive[only] += g.weight;
+        // Tour groups have an unoccluded view, so they all pass here.
+        const bool in_tour = split && in_tour_[gi] && !(mask_[gi] & done);
+        if (general && !in_tour) travel += g.weight * nav_dist_[at][gi];
+        continue;
+      }
+      int job = -1;
       if (g.views.size() == 1) {
         for (int o : g.ranked)
           if (!(removed & obit(o))) {
             weight_[o] += g.weight;
             jobs |= obit(o);
+            job = o;
             break;
           }
       } else {
@@ -135,6 +171,13 @@ class FlatModel {
         for_bits(g.objects & ~removed, [&](int o) { tmin = std::min(tmin, objects_[o].min_time); });
         extra += g.weight * tmin;
       }
+      if (!general) continue;
+      if (split && job >= 0) job_group_[n_job_groups_++] = JobGroup{static_cast<int>(gi), job, only};
+      else travel += g.weight * nav_dist_[at][gi];
+    }
+    if (split) {
+      if (tour_.active()) travel += tour_.value(at, done);
+      if (n_job_groups_ > 0) travel += job_travel(at, due, exclusive);
     }
     int k = 0;
     int job[kMaxObjects];
@@ -142,7 +185,7 @@ class FlatModel {
     std::sort(job, job + k, [&](int a, int b) {
       return weight_[a] * objects_[b].min_time > weight_[b] * objects_[a].min_time;
     });
-    double t = 0.0, h = extra + nav;
+    double t = 0.0, h = extra + travel;
     for (int i = 0; i < k; ++i) {
       t += objects_[job[i]].min_time;
       h += weight_[job[i]] * t;
@@ -152,8 +195,189 @@ class FlatModel {
   }
 
  private:
+  /// The tour table over the open groups (those with an unoccluded view,
+  /// revealed on the first arrival at any of their key-places) whose being
+  /// revealed tour_done can read off the state: groups seen from one
+  /// key-place, and groups seen from several each of which has a witness
+  /// (a group seen only from there with no occluder). Groups with the same
+  /// key-places are merged; if they use more than kMaxTour key-places, the
+  /// ones with most weight of their own are kept and the groups reaching
+  /// beyond them are left to direct travel.
+  void build_tour() {
+    tour_ok_ = true;
+    const int G = static_cast<int>(groups_.size());
+    mask_.assign(G, 0);
+    single_kp_.assign(G, -1);
+    in_tour_.assign(G, 0);
+    visit_marks_.assign(K_, {});
+    std::vector<char> witness(K_, 0), open(G, 0);
+    std::vector<double> own(K_, 0.0);
+    for (int g = 0; g < G; ++g) {
+      for (const auto& [kp, occ] : groups_[g].views) {
+        mask_[g] |= std::uint64_t{1} << kp;
+        open[g] = open[g] || occ == 0;
+      }
+      if (__builtin_popcountll(mask_[g]) != 1) continue;
+      const int v = __builtin_ctzll(mask_[g]);
+      single_kp_[g] = v;
+      own[v] += groups_[g].weight;
+      if (open[g] && !witness[v]) {
+        witness[v] = 1;
+        visit_marks_[v] = {g};  // revealed exactly once the robot has stood at v
+      }
+    }
+    for (int g = 0; g < G; ++g)
+      if (single_kp_[g] >= 0 && !witness[single_kp_[g]]) visit_marks_[single_kp_[g]].push_back(g);
+    std::uint64_t used = 0;
+    for (int g = 0; g < G; ++g) {
+      bool ok = open[g];
+      if (ok && single_kp_[g] < 0)
+        for (std::uint64_t b = mask_[g]; b; b &= b - 1) ok = ok && witness[__builtin_ctzll(b)];
+      in_tour_[g] = ok;
+      if (ok) used |= mask_[g];
+    }
+    std::uint64_t allowed = used;
+    if (__builtin_popcountll(used) > kMaxTour) {
+      std::vector<int> kps;
+      for (std::uint64_t b = used; b; b &= b - 1) kps.push_back(__builtin_ctzll(b));
+      std::stable_sort(kps.begin(), kps.end(), [&](int a, int b) { return own[a] > own[b]; });
+      allowed = 0;
+      for (int i = 0; i < kMaxTour; ++i) allowed |= std::uint64_t{1} << kps[i];
+    }
+    std::vector<search_bounds::TourGroup> merged;
+    for (int g = 0; g < G; ++g) {
+      if (!in_tour_[g]) continue;
+      if (mask_[g] & ~allowed) {
+        in_tour_[g] = 0;
+        continue;
+      }
+      auto it = std::find_if(merged.begin(), merged.end(),
+                             [&](const search_bounds::TourGroup& m) { return m.keyplaces == mask_[g]; });
+      if (it == merged.end()) merged.push_back({mask_[g], groups_[g].weight});
+      else it->weight += groups_[g].weight;
+    }
+    if (!tour_.build(K_, travel_, merged, allowed, kMaxTour)) std::fill(in_tour_.begin(), in_tour_.end(), 0);
+    job_group_.assign(G, JobGroup{0, 0, 0});
+  }
+
+  /// The tour's `done` set at a state: `at` and every key-place v with a
+  /// revealed group seen only from v.
+  ///  - A bound: TourBound::value needs every covered group with no
+  ///    key-place in `done` to be unrevealed. A revealed group seen only
+  ///    from v was revealed with the robot at v, so v is in `done`; a
+  ///    covered group seen from several was revealed with the robot at one
+  ///    of them, whose witness was revealed on that arrival, so that
+  ///    key-place is in `done`. The groups the table then counts need the
+  ///    robot to arrive at one of their key-places (none is `at`), and their
+  ///    travel before it is no less than the table's route.
+  ///  - Consistent: along an edge ending at k, `done` loses at most the old
+  ///    `at` and gains at most k (a pick at `at` reveals only groups seen
+  ///    from `at`), so the new value is at least the table's value at k
+  ///    with `done` + k, which is at least the old value minus the counted
+  ///    weight times the leg (the table's recursion); that weight is
+  ///    unrevealed, so the leg's cost pays for it. Groups leaving the count
+  ///    (their key-place joins `done`) go to direct travel, which the table
+  ///    never undercuts.
+  template <class Revealed>
+  std::uint64_t tour_done(int at, Revealed&& is_revealed) const {
+    std::uint64_t done = std::uint64_t{1} << at;
+    for (int v = 0; v < K_; ++v)
+      for (int g : visit_marks_[v])
+        if (is_revealed(static_cast<std::size_t>(g))) {
+          done |= std::uint64_t{1} << v;
+          break;
+        }
+    return done;
+  }
+
+  /// The travel share of the job groups (one occluded view, at key-place c;
+  /// pick job j, min pick time p_j), with the pairs X (docs/omega2.md).
+  /// Events: the first arrivals at the key-places still due (E: v != at
+  /// seen alone by an unrevealed group; the robot must get there). Between
+  /// consecutive events the robot travels at least the entry leg
+  /// e_v = min over u in E + at, u != v, of travel(u, v), and these
+  /// stretches are disjoint. A group of job j is revealed after j's pick at
+  /// c, so its travel share is at least the legs of the arrivals before
+  /// j's pick plus the stretch into c from the last event: e_c when c is
+  /// in E (that arrival precedes the reveal), else
+  /// f(c) = min over u in E + at of travel(u, c). For each arrival v with
+  /// s_v > 0 (weight seen only from v with a free view: revealed on that
+  /// arrival, outside h_pick) either v comes before j's pick (j's groups
+  /// not at v wait e_v) or after (s_v waits the pick, at least p_j,
+  /// manipulation time h_pick does not charge to s_v): min of the two.
+  /// Pairs of distinct (j, v) charge distinct stretches or picks to
+  /// distinct groups. Per job the larger of that and direct travel.
+  /// Taking E as every arrival still due (not just those with s_v > 0)
+  /// keeps it consistent: a pick never adds to E (only a free view would,
+  /// and the brute force in tests/cpp/test_omega2.cpp catches that one).
+  double job_travel(int at, std::uint64_t due, const double* exclusive) const {
+    double entry[64], into[64];
+    const std::uint64_t from = due | (std::uint64_t{1} << at);
+    for (std::uint64_t b = due; b; b &= b - 1) {
+      const int v = __builtin_ctzll(b);
+      double e = kInf;
+      for (std::uint64_t u = from & ~(std::uint64_t{1} << v); u; u &= u - 1) e = std::min(e, travel_[__builtin_ctzll(u)][v]);
+      entry[v] = e;
+    }
+    std::sort(job_group_.begin(), job_group_.begin() + n_job_groups_, [](const JobGroup& x, const JobGroup& y) {
+      return x.job != y.job ? x.job < y.job : x.keyplace < y.keyplace;
+    });
+    std::uint64_t into_known = 0;
+    double total = 0.0;
+    for (int i = 0; i < n_job_groups_;) {
+      const int o = job_group_[i].job;
+      double w = 0.0, direct = 0.0, least = 0.0;
+      double own[64];  // weight of o's groups at each arrival due (their own leg is in `least`)
+      std::uint64_t touched = 0;
+      for (; i < n_job_groups_ && job_group_[i].job == o; ++i) {
+        const int gi = job_group_[i].group, c = job_group_[i].keyplace;
+        const double gw = groups_[gi].weight;
+        if (!(into_known >> c & 1)) {
+          into_known |= std::uint64_t{1} << c;
+          if (due >> c & 1) {
+            into[c] = entry[c];
+          } else {
+            double f = travel_[at][c];
+            for (std::uint64_t u = due; u; u &= u - 1) f = std::min(f, travel_[__builtin_ctzll(u)][c]);
+            into[c] = f;
+          }
+        }
+        w += gw;
+        direct += gw * nav_dist_[at][gi];
+        least += gw * into[c];
+        if (due >> c & 1) {
+          if (!(touched >> c & 1)) own[c] = 0.0;
+          touched |= std::uint64_t{1} << c;
+          own[c] += gw;
+        }
+      }
+      const double p = objects_[o].min_time;
+      double pairs = least;
+      for (std::uint64_t b = due; b; b &= b - 1) {
+        const int v = __builtin_ctzll(b);
+        if (!(exclusive[v] > 0)) continue;
+        const double waiting = (touched >> v & 1) ? w - own[v] : w;
+        pairs += std::min(waiting * entry[v], exclusive[v] * p);
+      }
+      total += std::max(direct, pairs);
+    }
+    return total;
+  }
+
+  struct JobGroup {
+    int group, job, keyplace;
+  };
+  static constexpr int kMaxTour = 20;  ///< key-places of the tour table (2^20 x 20 entries at most)
   FlatHeuristic heuristic_;
   mutable std::vector<double> weight_;
+  bool tour_ok_ = false;                       ///< the general heuristic with at most 64 key-places
+  std::vector<std::uint64_t> mask_;            ///< per group: its key-places
+  std::vector<int> single_kp_;                 ///< per group: its only key-place, or -1
+  std::vector<char> in_tour_;                  ///< per group: counted by the tour table
+  std::vector<std::vector<int>> visit_marks_;  ///< per key-place: groups whose reveal puts it in `done`
+  search_bounds::TourBound tour_;              ///< points into travel_: the model is not copied
+  mutable std::vector<JobGroup> job_group_;    ///< scratch: the job groups of one state
+  mutable int n_job_groups_ = 0;
 };
 
 struct FAction {

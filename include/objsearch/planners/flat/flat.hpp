@@ -6,11 +6,14 @@
 // containers is needed.
 //
 // Heuristics (both admissible and consistent; docs/omega2.md):
-//  - general = h_pick + h_nav: h_pick is the Smith-rule bound of Dogar's
-//    astar over every remaining object (travel free); h_nav is every
-//    unrevealed group's weight times the direct travel to its nearest
-//    viewing key-place. The two bound the pick and the travel parts of the
-//    cost, which are sums over different steps.
+//  - general = h_pick + L: h_pick is the Smith-rule bound of Dogar's astar
+//    over every remaining object (travel free); L bounds each unrevealed
+//    group's travel before its reveal: the joint travel tour (minimum
+//    latency over the key-places, tour_bound.hpp) for the open groups whose
+//    key-places are all still to visit, the legs into the arrivals still due
+//    plus the pick-arrival pairs X for the groups behind objects, direct
+//    travel for the rest. Manipulation and travel shares are sums over
+//    different steps.
 //  - manip = h_pick alone (Lin et al.'s heuristic ignores navigation).
 #include <functional>
 
