@@ -119,6 +119,7 @@ const keyplaces::KeyplaceSet& ProblemBuilder::keyplaces() {
     report_.seconds_rays = seconds_since(t0);
     t0 = Clock::now();
     keyplaces::KeyplaceOptions o = options_.keyplaces;
+    o.open_min_gain = scene_.open_space.viewpoint_min_gain;
     o.threads = options_.threads;
     o.seed = options_.seed;
     if (!o.progress && options_.progress)

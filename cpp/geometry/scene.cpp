@@ -164,6 +164,10 @@ void validate_scene(const Scene& scene, const Where& where) {
   for (size_t j = 0; j < scene.open_space.regions.size(); ++j) c.box(at("open_space.regions", j), scene.open_space.regions[j]);
   c.positive("open_space.voxel_size", scene.open_space.voxel_size);
   c.at_least("open_space.prior", scene.open_space.prior, 0.0);
+  c.at_least("open_space.viewpoint_min_gain", scene.open_space.viewpoint_min_gain, 0.0);
+  if (scene.open_space.viewpoint_min_gain > 1)
+    c.fail("open_space.viewpoint_min_gain", "is a share of the open voxels, at most 1, got " +
+                                                fmt(scene.open_space.viewpoint_min_gain));
 
   for (size_t i = 0; i < scene.prior_bumps.size(); ++i) {
     const PriorBump& b = scene.prior_bumps[i];

@@ -364,10 +364,11 @@ Scene Reader::scene(const Node& root) {
     if (Node v = opt(n, "samples_per_edge"); v.IsDefined()) s.cells.samples_per_edge = integer(v, "cells.samples_per_edge");
   }
   if (Node n = opt(root, "open_space"); n.IsDefined()) {
-    map(n, "open_space", {"regions", "voxel_size", "prior"});
+    map(n, "open_space", {"regions", "voxel_size", "prior", "viewpoint_min_gain"});
     if (Node r = opt(n, "regions"); r.IsDefined()) s.open_space.regions = boxes(r, "open_space.regions");
     number(n, "open_space", "voxel_size", s.open_space.voxel_size);
     number(n, "open_space", "prior", s.open_space.prior);
+    number(n, "open_space", "viewpoint_min_gain", s.open_space.viewpoint_min_gain);
   }
   if (Node n = opt(root, "prior_bumps"); n.IsDefined()) {
     for (size_t i = 0; i < list(n, "prior_bumps").size(); ++i) {
@@ -611,6 +612,8 @@ std::string Writer::scene(const Scene& s) {
   e_ << num(s.open_space.voxel_size);
   key("prior");
   e_ << num(s.open_space.prior);
+  key("viewpoint_min_gain");
+  e_ << num(s.open_space.viewpoint_min_gain);
   e_ << YAML::EndMap;
 
   key("prior_bumps");

@@ -170,7 +170,10 @@ TEST_CASE("plan_picks: an object on a table", "[arm_motion]") {
   CHECK(stats.grasps == 9);  // 7 side + 2 top
 }
 
-TEST_CASE("plan_picks: inside a shelf; nothing inside a closed box", "[arm_motion]") {
+// No ';' in test names: CMake's list separator cut this one in two for
+// ctest, which then ran a filter matching nothing (and passed) until the
+// expectations below went stale unnoticed (max_grasps became 3).
+TEST_CASE("plan_picks: inside a shelf, nothing inside a closed box", "[arm_motion]") {
   const auto robot = robot::RobotModel::default_robot();
   const Eigen::Vector3d base(0, 0, 0);
   const geometry::Shape object = geometry::Shape::box(Vec3(0.05, 0.05, 0.12));
@@ -183,10 +186,11 @@ TEST_CASE("plan_picks: inside a shelf; nothing inside a closed box", "[arm_motio
                  << stats.planned << " failed " << stats.plan_failed << " pruned " << stats.pruned << " states "
                  << stats.states_checked << " ik s " << stats.seconds_ik << " ompl s " << stats.seconds_ompl
                  << " total s " << stats.seconds_total);
-  REQUIRE(motions.size() == 1);
+  REQUIRE(!motions.empty());
+  CHECK(motions.size() <= static_cast<std::size_t>(options.max_grasps));
   check_motions(robot, shelf, base, object_pose, motions, options);
-  // The grasp is a side grasp: there is no room above the object for a top one.
-  CHECK(std::abs(robot.tool_pose(base, motions[0].approach.back()).linear().col(2).z()) < 1e-3);
+  // Every grasp is a side grasp: there is no room above the object for a top one.
+  for (const auto& m : motions) CHECK(std::abs(robot.tool_pose(base, m.approach.back()).linear().col(2).z()) < 1e-3);
 
   const geometry::Scene closed = shelf_scene(true);
   CHECK(motion::plan_picks(robot, motion::StaticWorld(closed), base, object, object_pose, options).empty());

@@ -73,6 +73,7 @@ open_space:
     - {pose: {xyz: [0, 0, 0.5]}, size: [4, 4, 1]}
   voxel_size: 0.2
   prior: 0.05
+  viewpoint_min_gain: 0.005
 prior_bumps:
   - {object: cereal, sigma: 0.15, amplitude: 3}
 floor:
@@ -189,6 +190,7 @@ void check_same(const Scene& a, const Scene& b) {
   check_all(a.open_space.regions, b.open_space.regions);
   CHECK(a.open_space.voxel_size == b.open_space.voxel_size);
   CHECK(a.open_space.prior == b.open_space.prior);
+  CHECK(a.open_space.viewpoint_min_gain == b.open_space.viewpoint_min_gain);
   REQUIRE(a.prior_bumps.size() == b.prior_bumps.size());
   for (size_t i = 0; i < a.prior_bumps.size(); ++i) {
     CHECK(a.prior_bumps[i].object == b.prior_bumps[i].object);
@@ -261,6 +263,7 @@ TEST_CASE("a scene file reads with units converted and URDF parts expanded", "[s
   CHECK(near(s.objects[0].pose, make_pose(Vec3(1.1, 2.0, 0.96), r)));
   CHECK(s.objects[1].shape.kind == Shape::Kind::Cylinder);
   CHECK(s.objects[2].shape.radius == 0.05);
+  CHECK(s.open_space.viewpoint_min_gain == 0.005);  // the example's, not the default 0.01
   CHECK(near(s.objects[3].shape.mesh.bounds().lo, Vec3(-0.04, -0.04, -0.05), 1e-7));
   // Intrinsics: fov = 2 atan(size / 2f).
   CHECK(s.camera.horizontal_fov == Approx(2 * std::atan(320.0 / 525)));
@@ -377,6 +380,7 @@ TEST_CASE("every kind of mistake names the file, the line and the field", "[scen
        {"must be greater than min_range"}},
       {replaced(small, "voxel_size: 0.05", "voxel_size: 0"), "voxel_size", "cells.voxel_size", {"must be positive"}},
       {small + "open_space: {prior: -1}\n", "open_space", "open_space.prior", {"must be >= 0"}},
+      {small + "open_space: {viewpoint_min_gain: 1.5}\n", "open_space", "open_space.viewpoint_min_gain", {"at most 1"}},
       {small + "prior_bumps:\n  - {object: ghost}\n", "ghost", "prior_bumps[0].object", {"'ghost' is not an object id"}},
       {replaced(small, "camera: {horizontal_fov: 60,", "camera: {intrinsics: {fx: 1, fy: 1, width: 2, height: 2}, horizontal_fov: 60,"),
        "intrinsics", "camera.intrinsics", {"not both"}},

@@ -75,6 +75,9 @@ struct OpenSpace {
   std::vector<OrientedBox> regions;
   double voxel_size = 0.1;
   double prior = 0.01;  ///< density multiplier of open-space cells
+  /// A viewpoint is kept only if it sees at least this share of the open
+  /// voxels anew (docs/perception.md, "How many viewpoints"); 0: a full cover.
+  double viewpoint_min_gain = 0.01;
 };
 
 /// Dogar Section 8: prior density near a named object,

@@ -53,7 +53,8 @@ struct KeyplaceOptions {
   /// cover each show a sliver (on Pomaria2 the 13th to 27th add < 0.3% of
   /// the open space each) and make the key-place tour, which every planner
   /// must order, grow from about 10 to 27 stops. 1% gives counts near
-  /// Omega^2's (docs/perception.md); what is left unseen is reported.
+  /// Omega^2's (docs/perception.md); what is left unseen is reported. The
+  /// builder takes it from the scene (open_space.viewpoint_min_gain).
   double open_min_gain = 0.01;
   std::uint64_t seed = 1;
   int threads = 0;
