@@ -15,6 +15,7 @@ import pathlib
 import time
 
 import objsearch
+from report_tools import write_report
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 DEFAULT = ["tabletop:simple", "tabletop:default", "shelf:simple", "home-pomaria2:default", "home-merom0:default", "home-merom1:default"]
@@ -52,10 +53,7 @@ def main():
                      + " | ".join(f"{s[k]:.2f}" for k in STAGES)
                      + f" | {total:.2f} | {base_total:.2f} | {base_total / total:.2f} | {same} |")
         print(lines[-1], flush=True)
-    text = "\n".join(lines) + "\n"
-    pathlib.Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    pathlib.Path(args.out).write_text(text)
-    print(text)
+    write_report(args.out, lines)
 
 
 if __name__ == "__main__":

@@ -25,6 +25,7 @@ import math
 import pathlib
 
 from objsearch import bench
+from report_tools import median, write_report
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PAPER = {"shelf": (132.7, 16.1, 116.6), "cabinet": (94.6, 26.1, 68.5), "fridge": (242.0, 16.7, 225.3)}  # total, plan, exec
@@ -40,12 +41,6 @@ def pooled(rows):
     mean = sum(k * m for k, m in zip(ns, ms)) / n
     ss = sum((k - 1) * s * s + k * (m - mean) ** 2 for k, m, s in zip(ns, ms, sds))
     return mean, 1.96 * math.sqrt(ss / (n - 1)) / math.sqrt(n), n
-
-
-def median(xs):
-    xs = sorted(xs)
-    k = len(xs) // 2
-    return xs[k] if len(xs) % 2 else (xs[k - 1] + xs[k]) / 2
 
 
 def main():
@@ -93,10 +88,7 @@ def main():
             et = sum(float(r["expected_time"]) for r in rs) / len(rs)
             cells.append(f"{et:.2f} | {mean:.2f} ({ci:.2f}) | {1e3 * median(float(r['planning_s']) for r in rs):.3f}")
         lines.append(f"| {bench.SEC62_SCENES[n]} | " + " | ".join(cells) + " |")
-    text = "\n".join(lines) + "\n"
-    pathlib.Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    pathlib.Path(args.out).write_text(text)
-    print(text)
+    write_report(args.out, lines)
 
 
 if __name__ == "__main__":

@@ -28,14 +28,9 @@ import os
 import pathlib
 
 from objsearch import bench
+from report_tools import mean_ci, write_report
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-
-
-def _mean_ci(xs):
-    mean = sum(xs) / len(xs)
-    sd = math.sqrt(sum((x - mean) ** 2 for x in xs) / max(1, len(xs) - 1))
-    return mean, 1.96 * sd / math.sqrt(len(xs))
 
 
 def _nearest_rank(xs, q):
@@ -58,7 +53,7 @@ def _fig7a(scenes, planners, ns, lines):
         ratio = {seed: float(v["greedy"]["expected_time"]) / float(v["astar"]["expected_time"]) for seed, v in vs.items()}
         ranked = sorted(ratio, key=lambda seed: (-ratio[seed], seed))
         worst = ranked[:math.ceil(0.05 * len(ranked))]
-        et = {p: _mean_ci([float(vs[seed][p]["expected_time"]) for seed in worst]) for p in planners}
+        et = {p: mean_ci([float(vs[seed][p]["expected_time"]) for seed in worst]) for p in planners}
         p95 = {p: _nearest_rank([float(v[p]["expected_time"]) for v in vs.values()], 0.95) for p in planners}
         out[n] = dict(et=et, p95=p95, ratio_p95=_nearest_rank(ratio.values(), 0.95), ratio_max=ratio[ranked[0]])
         everywhere += [(ratio[seed], n, seed) for seed in ranked[:2]]
@@ -132,10 +127,7 @@ def main():
         comp = sorted(int(v["connected-components"]["largest_component"]) for v in vs)
         lines.append(f"| {n} | {len(vs)} | " + " | ".join(cells) + f" | {med} | {comp[len(comp) // 2]} |")
     worst5 = _fig7a(scenes, planners, ns, lines)
-    text = "\n".join(lines) + "\n"
-    pathlib.Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    pathlib.Path(args.out).write_text(text)
-    print(text)
+    write_report(args.out, lines)
     try:
         import matplotlib
 

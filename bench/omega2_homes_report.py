@@ -28,6 +28,7 @@ import math
 import pathlib
 
 from objsearch import bench
+from report_tools import mean_ci, median, write_report
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 #: Cho et al. Sec. V-A: containers, viewpoints, objects; Table II
@@ -43,23 +44,6 @@ PAPER = {
 }
 ANYTIME = ("omega2-arastar", "flat-omega2", "lin")
 TOL = 1e-9  # relative: a cost equal to the optimum up to float summation
-
-
-def mean_ci(xs):
-    xs = list(xs)
-    if not xs:
-        return float("nan"), float("nan")
-    m = sum(xs) / len(xs)
-    if len(xs) < 2:
-        return m, 0.0
-    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1))
-    return m, 1.96 * sd / math.sqrt(len(xs))
-
-
-def median(xs):
-    xs = sorted(xs)
-    k = len(xs) // 2
-    return xs[k] if len(xs) % 2 else (xs[k - 1] + xs[k]) / 2
 
 
 def trace(row):
@@ -160,10 +144,7 @@ def main():
         lines.append(f"| {bench.HOMES[n]} | {hits}/{ref} | {median(ts):.3f} | {max(ts):.3f} | "
                      f"{median(fa):.3f} | {dict(statuses)} |")
 
-    text = "\n".join(lines) + "\n"
-    print(text)
-    pathlib.Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    pathlib.Path(args.out).write_text(text)
+    write_report(args.out, lines)
     figure4(by, homes, seeds, optimum, pathlib.Path(args.img) / "omega2_fig4_3d.png")
 
 

@@ -11,6 +11,7 @@ import pathlib
 import time
 
 import objsearch
+from report_tools import write_report
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 DEFAULT = ["tabletop", "shelf", "cabinet", "fridge", "home-pomaria2", "home-merom0", "home-benevolence2", "home-merom1"]
@@ -47,10 +48,7 @@ def main():
                      f"| {r['segments']:,} | {s['cells']:.2f} | {s['keyplaces']:.2f} | {s['views']:.2f} ({s['trace']:.2f}) "
                      f"| {total:.2f} | {ptotal:.2f} | {ptotal / total:.2f}{'' if same else ' (PROBLEMS DIFFER)'} |")
         print(lines[-1], flush=True)
-    text = "\n".join(lines) + "\n"
-    pathlib.Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    pathlib.Path(args.out).write_text(text)
-    print(text)
+    write_report(args.out, lines)
 
 
 if __name__ == "__main__":
