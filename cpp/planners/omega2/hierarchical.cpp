@@ -763,8 +763,9 @@ Plan hierarchical_plan(const Problem& problem, const CompiledProblem& cp, const 
   plan.message = std::string(finished ? "optimal" : "bounded") +
                  (every_plan ? std::string(" over every plan (every container searched object by object)")
                              : std::string(" among plans that take each chain container in its own optimal order")) +
-                 (flat_containers ? " (" + std::to_string(flat_containers) + " with alternatives searched object by object)"
-                                  : std::string()) +
+                 (flat_containers && !every_plan
+                      ? " (" + std::to_string(flat_containers) + " containers searched object by object)"
+                      : std::string()) +
                  (chains_with_alternatives ? "; " + std::to_string(chains_with_alternatives) +
                                                  " container(s) with alternatives follow their own order"
                                            : std::string()) +
