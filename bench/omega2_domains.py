@@ -26,7 +26,7 @@ PLANNERS = [
     # (row name, planner, settings, time-limit key)
     ("omega2-astar", "omega2-astar", {}, "search"),
     ("omega2-arastar", "omega2-arastar", {}, "search"),
-    ("omega2-astar-paper", "omega2-astar", {"nav_bound": "paper", "whole_blocks": 0}, "search"),
+    ("omega2-astar-paper", "omega2-astar", {"nav_bound": "paper", "whole_blocks": 0, "exact_containers": 0}, "search"),
     ("flat-omega2", "flat-omega2", {}, "flat"),
     ("lin", "lin", {}, "flat"),
     ("dogar-greedy", "dogar-greedy", {}, "search"),

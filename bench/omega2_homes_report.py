@@ -7,9 +7,9 @@ Prints (and writes to bench/out/omega2_homes_3d.md):
 - per home, the problem each seed built (containers, viewpoints, objects
   kept) next to the paper's;
 - the optimum: the cost of a planner that proved optimality (status
-  optimal: flat-astar, or omega2-astar when every container was searched
-  object by object); two proofs that disagree are reported; a seed without
-  one is left out of the ratios (counted in the table);
+  optimal: flat-astar, omega2-astar-proof, or omega2-astar when no chain
+  container had a choice); two proofs that disagree are reported; a seed
+  without one is left out of the ratios (counted in the table);
 - Table II: per planner and home, cost / optimum (mean over seeds, 95% CI
   = 1.96 standard errors) and T(best), the time at which the planner found
   the plan it ended with (anytime planners: the first improvement reaching
@@ -81,7 +81,7 @@ def main():
     optimum, disagreements = {}, []
     for n in homes:
         for s in seeds:
-            proofs = [float(by[(n, s, p)]["cost"]) for p in ("flat-astar", "omega2-astar")
+            proofs = [float(by[(n, s, p)]["cost"]) for p in ("flat-astar", "omega2-astar-proof", "omega2-astar")
                       if (n, s, p) in by and by[(n, s, p)]["status"] == "optimal"]
             if proofs:
                 optimum[(n, s)] = min(proofs)
@@ -130,19 +130,22 @@ def main():
         lines.append(f"| {pl} | " + " | ".join(cells) + " |")
 
     lines += ["", "Omega^2-A* against the proven optimum (the issue's target: optimal on every home, median < 2 s):", "",
-              "| home | equal to the optimum | median planning s | max s | flat-astar median s | statuses |",
-              "|---|---|---|---|---|---|"]
-    for n in homes:
-        rs = [(s, by.get((n, s, "omega2-astar"))) for s in seeds]
-        rs = [(s, r) for s, r in rs if r is not None]
-        hits = sum(1 for s, r in rs if (n, s) in optimum and solved(r)
-                   and float(r["cost"]) <= optimum[(n, s)] * (1 + TOL))
-        ref = sum(1 for s, _ in rs if (n, s) in optimum)
-        ts = [float(r["planning_s"]) for _, r in rs]
-        fa = [float(by[(n, s, "flat-astar")]["planning_s"]) for s, _ in rs if (n, s, "flat-astar") in by]
-        statuses = collections.Counter(r["status"] for _, r in rs)
-        lines.append(f"| {bench.HOMES[n]} | {hits}/{ref} | {median(ts):.3f} | {max(ts):.3f} | "
-                     f"{median(fa):.3f} | {dict(statuses)} |")
+              "| planner | home | equal to the optimum | median planning s | max s | flat-astar median s | statuses |",
+              "|---|---|---|---|---|---|---|"]
+    for pl in ("omega2-astar", "omega2-astar-proof"):
+        for n in homes:
+            rs = [(s, by.get((n, s, pl))) for s in seeds]
+            rs = [(s, r) for s, r in rs if r is not None]
+            if not rs:
+                continue
+            hits = sum(1 for s, r in rs if (n, s) in optimum and solved(r)
+                       and float(r["cost"]) <= optimum[(n, s)] * (1 + TOL))
+            ref = sum(1 for s, _ in rs if (n, s) in optimum)
+            ts = [float(r["planning_s"]) for _, r in rs]
+            fa = [float(by[(n, s, "flat-astar")]["planning_s"]) for s, _ in rs if (n, s, "flat-astar") in by]
+            statuses = collections.Counter(r["status"] for _, r in rs)
+            lines.append(f"| {pl} | {bench.HOMES[n]} | {hits}/{ref} | {median(ts):.3f} | {max(ts):.3f} | "
+                         f"{median(fa):.3f} | {dict(statuses)} |")
 
     write_report(args.out, lines)
     figure4(by, homes, seeds, optimum, pathlib.Path(args.img) / "omega2_fig4_3d.png")

@@ -35,21 +35,21 @@ const std::vector<PlannerInfo>& planner_list() {
        false, true, {{"max_states", "4000000", "state budget; past it the status is out_of_memory"}}},
       {"omega2-astar",
        "Cho et al.: A* over key-places with the containers' own plans, h = h_nav + h_manip; falls back to "
-       "flat-astar when containers are not independent; containers of up to 8 objects searched object by object, "
-       "with bounds from their own plans (exact_containers); optimal when every container is",
+       "flat-astar when containers are not independent; containers with alternative grasps or views searched object by "
+       "object (exact_containers); optimal among plans that take the others in their own order",
        false, false,
        {{"nav_bound", "tight", "'tight' or 'paper' (Sec. IV-B)"},
         {"whole_blocks", "1", "1: a container advances a whole Sidney block per step; 0: one object (the paper)"},
         {"max_tour_keyplaces", "20", "largest tour table of the tight bound (2^n x n entries; 2..24)"},
-        {"exact_containers", "2",
-         "containers searched object by object: 2 all (up to 8 objects each; then a finished search proves "
-         "optimality), 1 those with alternative grasps or views, 0 none (the paper's hierarchy)"}}},
+        {"exact_containers", "1",
+         "containers searched object by object (up to 8 objects each): 1 those with alternative grasps or views, "
+         "2 all (then a finished search proves optimality), 0 none (the paper's hierarchy)"}}},
       {"omega2-arastar", "Cho et al.: anytime ARA* over key-places, each improvement with its proven bound", false,
        false,
        {{"nav_bound", "tight", "'tight' or 'paper' (Sec. IV-B)"},
         {"whole_blocks", "1", "as for omega2-astar"},
         {"max_tour_keyplaces", "20", "as for omega2-astar"},
-        {"exact_containers", "2", "as for omega2-astar"},
+        {"exact_containers", "1", "as for omega2-astar"},
         {"initial_epsilon", "4", "ARA*'s first inflation"},
         {"epsilon_step", "0.2", "how much epsilon drops per iteration"}}},
       {"flat-omega2", "Cho et al.'s FLAT baseline: ARA* over objects and viewpoints, navigation-aware heuristic",
@@ -162,7 +162,7 @@ Plan plan(const Problem& problem, const std::string& planner, const Settings& se
       throw Error("planner '" + planner + "': setting 'max_tour_keyplaces' must be an integer in 2..24, not " +
                   std::to_string(tour));
     hs.max_tour_keyplaces = static_cast<int>(tour);
-    const double exact = read.number("exact_containers", 2.0);
+    const double exact = read.number("exact_containers", 1.0);
     if (exact != 0 && exact != 1 && exact != 2)
       throw Error("planner '" + planner + "': setting 'exact_containers' must be 0, 1 or 2, not " + std::to_string(exact));
     hs.exact_containers = exact == 0   ? omega2::FlatContainers::none

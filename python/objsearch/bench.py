@@ -208,11 +208,13 @@ def _dogar_sec62(task: Task) -> List[Dict[str, object]]:
 HOMES = ("pomaria2", "merom0", "benevolence2", "merom1")
 HOMES_COLUMNS = ("keyplaces", "viewpoints", "containers", "hierarchy_bound", "lower_bound", "trace")
 #: every Omega^2 planner and baseline; flat-astar proves the optimum the ratios are taken to
-HOMES_PLANNERS = ("omega2-astar", "omega2-astar-paper", "omega2-arastar", "flat-omega2", "lin", "dogar-greedy",
-                  "dogar-tsp", "flat-astar")
-#: row names that are a planner with settings: the paper's hierarchy (every
-#: container along its own plan) next to ours (docs/omega2.md)
-PLANNER_VARIANTS = {"omega2-astar-paper": ("omega2-astar", {"exact_containers": 0})}
+HOMES_PLANNERS = ("omega2-astar", "omega2-astar-proof", "omega2-astar-paper", "omega2-arastar", "flat-omega2", "lin",
+                  "dogar-greedy", "dogar-tsp", "flat-astar")
+#: row names that are a planner with settings (docs/omega2.md): every
+#: container object by object (a proof), the paper's hierarchy (every
+#: container along its own plan)
+PLANNER_VARIANTS = {"omega2-astar-proof": ("omega2-astar", {"exact_containers": 2}),
+                    "omega2-astar-paper": ("omega2-astar", {"exact_containers": 0})}
 HOMES_MEMORY_MB = 6000.0  # per planner run; a search that needs more stops with status memory
 
 

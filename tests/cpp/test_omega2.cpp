@@ -75,11 +75,14 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     REQUIRE(rel_equal(po.cost, a.cost));
     const bool alt = has_alternatives(p);
     altviews += alt;
-    // Every container searched object by object (the default; none has
-    // more than 8 objects here): a proof, and it agrees with exact.
-    REQUIRE(a.status == Status::optimal);
-    REQUIRE(ara.status == Status::optimal);
-    REQUIRE(rel_equal(a.cost, e.cost));
+    // Every container searched object by object (exact_containers=2; none
+    // has more than 8 objects here): a proof, and it agrees with exact.
+    Plan proof = objsearch::plan(p, "omega2-astar", {{"exact_containers", 2.0}});
+    Plan proof_ara = objsearch::plan(p, "omega2-arastar", {{"exact_containers", 2.0}});
+    REQUIRE(proof.status == Status::optimal);
+    REQUIRE(proof_ara.status == Status::optimal);
+    REQUIRE(rel_equal(proof.cost, e.cost));
+    REQUIRE(rel_equal(proof_ara.cost, e.cost));
     // Only the containers with alternatives object by object: checked, not
     // proven (the others follow their own plan, Cho et al.'s theorem).
     const omega2::Hierarchy hier =
@@ -90,13 +93,11 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
       chain_with_alternatives = chain_with_alternatives || (!c.flat && omega2::has_alternatives(c.sub));
     }
     CHECK(!chain_with_alternatives);
-    omega2::HierarchicalSettings alternatives_only;
-    alternatives_only.exact_containers = omega2::FlatContainers::alternatives;
-    Plan ao = omega2::hierarchical_plan(p, compile(p), alternatives_only, Termination{}, {});
-    REQUIRE((ao.status == Status::feasible || ao.status == Status::optimal));  // optimal: no chain with a choice left
-    if (rel_equal(ao.cost, e.cost)) ++omega2_optimal;
-    else WARN("omega2 (alternatives only) not optimal on " << p.name << ": " << ao.cost << " vs " << e.cost);
-    CHECK(rel_equal(ao.cost, e.cost));
+    // The default (exact_containers=1): a is that.
+    REQUIRE((a.status == Status::feasible || a.status == Status::optimal));  // optimal: no chain with a choice left
+    if (rel_equal(a.cost, e.cost)) ++omega2_optimal;
+    else WARN("omega2 (alternatives only) not optimal on " << p.name << ": " << a.cost << " vs " << e.cost);
+    CHECK(rel_equal(a.cost, e.cost));
     // The paper's hierarchy (every container along its own plan): Cho et
     // al.'s theorem fails only where a container has alternative occluded
     // views or alternative grasps (docs/omega2.md).

@@ -189,16 +189,18 @@ def test_omega2_homes_rows_and_the_optimum(tmp_path):
     # rows say which key-places the build made, and Omega^2-A*'s cost is the
     # optimum flat-astar proves (an independent search of the flat space).
     out = str(tmp_path / "homes.csv")
-    counts = bench.run("omega2-homes", out, workers=1, ns=(0,), seeds=1, planners=("omega2-astar", "flat-astar"),
-                       progress=False)
-    assert counts == {"tasks": 1, "run": 1, "skipped": 0, "rows": 2}
+    counts = bench.run("omega2-homes", out, workers=1, ns=(0,), seeds=1,
+                       planners=("omega2-astar", "omega2-astar-proof", "flat-astar"), progress=False)
+    assert counts == {"tasks": 1, "run": 1, "skipped": 0, "rows": 3}
     rows = {r["planner"]: r for r in bench.read_rows(out)}
     assert set(bench.COLUMNS + list(bench.HOMES_COLUMNS)) <= set(rows["flat-astar"])
     flat, omega = rows["flat-astar"], rows["omega2-astar"]
     assert flat["scene"] == "omega2-homes/pomaria2/s1" and flat["status"] == "optimal"
     assert int(flat["containers"]) == 3 and 1 <= int(flat["viewpoints"]) <= 12
     assert int(flat["keyplaces"]) == int(flat["containers"]) + int(flat["viewpoints"]) + 1  # and the start
-    # Every container searched object by object: a finished search is a proof.
-    assert omega["status"] == "optimal" and float(omega["hierarchy_bound"]) == 1.0
+    assert float(omega["hierarchy_bound"]) == 1.0
     assert float(omega["cost"]) == pytest.approx(float(flat["cost"]), rel=1e-9)
+    # Every container searched object by object: a finished search is a proof.
+    proof = rows["omega2-astar-proof"]
+    assert proof["status"] == "optimal" and float(proof["cost"]) == pytest.approx(float(flat["cost"]), rel=1e-9)
     assert float(omega["lower_bound"]) <= float(flat["cost"]) * (1 + 1e-12)

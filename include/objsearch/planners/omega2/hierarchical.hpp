@@ -34,12 +34,13 @@ struct HierarchicalSettings {
   int max_tour_keyplaces = 20;
   /// Which containers (of up to kMaxFlatObjects objects) are searched
   /// object by object instead of along their own plan (docs/omega2.md).
-  /// `all` (the default): when every container is flat (or has one object)
-  /// the search covers every plan and a finished A* is optimal (status
-  /// optimal). `alternatives`: only those whose own best order may not be
+  /// `alternatives` (the default): those whose own best order may not be
   /// the best inside a whole plan (an object with alternative grasps, a cell
-  /// with alternative views). `none`: the paper's hierarchy.
-  FlatContainers exact_containers = FlatContainers::all;
+  /// with alternative views). `all`: every one; then the search covers
+  /// every plan and a finished A* is optimal (status optimal), at a price
+  /// where containers are big and alternative-free. `none`: the paper's
+  /// hierarchy.
+  FlatContainers exact_containers = FlatContainers::alternatives;
   dogar::AStarSettings intra;  ///< for each container's plan
 };
 
