@@ -559,7 +559,11 @@ Plan flat_plan(const Problem& problem, const CompiledProblem& cp, const FlatSett
 
 double flat_heuristic(const Problem& problem, FlatHeuristic heuristic, int at, const std::vector<int>& removed,
                       const std::vector<int>& revealed_groups) {
-  CompiledProblem cp = compile(problem);
+  return flat_heuristic(compile(problem), heuristic, at, removed, revealed_groups);
+}
+
+double flat_heuristic(const CompiledProblem& cp, FlatHeuristic heuristic, int at, const std::vector<int>& removed,
+                      const std::vector<int>& revealed_groups) {
   FlatModel model(cp, heuristic);
   u128 r = 0;
   for (int o : removed) r |= obit(o);

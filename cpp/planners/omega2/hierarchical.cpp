@@ -55,6 +55,13 @@ std::vector<Block> sidney_blocks(const double* gain, const double* time, int m) 
   return blocks;
 }
 
+/// A tour table of the tight bound and the open groups seen from several
+/// key-places that it does not cover (every one when it is not built).
+struct Tour {
+  search_bounds::TourBound table;
+  std::vector<int> uncovered;  ///< left to direct travel (M)
+};
+
 /// The precomputed model the search and its heuristic share.
 class Model {
  public:
@@ -104,15 +111,15 @@ class Model {
       // Above max_tour_ key-places, the tables keep the heaviest (containers
       // first for the joint one) and leave the rest to direct travel.
       using search_bounds::choose_keyplaces;
-      viewpoint_tour_.build(K, h.travel, groups, choose_keyplaces(K, groups, all & ~containers, 0, max_tour_), max_tour_);
+      viewpoint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all & ~containers, 0, max_tour_),
+                                  max_tour_);
       // The joint tour: every open group, containers' key-places included
       // (a container's inside seen on arrival is most of a home's weight).
-      joint_tour_.build(K, h.travel, groups, choose_keyplaces(K, groups, all, containers, max_tour_), max_tour_);
-      for (int g : multi_open_) {
-        if (!viewpoint_tour_.covers(g)) viewpoint_uncovered_.push_back(g);
-        if (!joint_tour_.covers(g)) joint_uncovered_.push_back(g);
-      }
+      joint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all, containers, max_tour_), max_tour_);
     }
+    for (Tour* tour : {&viewpoint_tour_, &joint_tour_})
+      for (int g : multi_open_)
+        if (!tour->table.covers(g)) tour->uncovered.push_back(g);
     entry_.assign(K, kInf);
     for (int k = 0; k < K; ++k)
       for (int u = 0; u < K; ++u)
@@ -238,7 +245,7 @@ class Model {
     const double base = h_manip(progress) + h_nav(at, done, progress);
     if (nav_ == NavBound::paper) return base;
     double best = std::max(base, relaxed(at, done, progress, viewpoint_tour_));
-    if (joint_tour_.active()) best = std::max(best, relaxed(at, done, progress, joint_tour_));
+    if (joint_tour_.table.active()) best = std::max(best, relaxed(at, done, progress, joint_tour_));
     return best;
   }
 
@@ -246,7 +253,8 @@ class Model {
   /// go to it, the other open weight rides on the chains' entry legs (seen
   /// only from one key-place) or on direct travel (M).
   template <class Progress>
-  double relaxed(int at, std::uint64_t done, const Progress& progress, const search_bounds::TourBound& tour) const {
+  double relaxed(int at, std::uint64_t done, const Progress& progress, const Tour& with) const {
+    const search_bounds::TourBound& tour = with.table;
     // Key-places with weight of their own still to show.
     int container_of[64];
     double open[64];
@@ -316,7 +324,7 @@ class Model {
       t += order[i]->time;
     }
     // Open groups seen from several key-places: direct travel to the nearest.
-    for (int g : tour.active() ? uncovered_multi(tour) : multi_open_)
+    for (int g : with.uncovered)
       if (!(h_.nav[g].keyplaces & done)) relaxed += h_.nav[g].weight * nav_dist_[at][g];
     if (tour.active()) relaxed += tour.value(at, done);
     // Blocks against the tour's own key-places (docs/omega2.md, "X"): the
@@ -431,11 +439,7 @@ class Model {
   // groups seen only from non-container key-places, the joint tour every
   // open group; above max_tour_ key-places each keeps the heaviest.
   int max_tour_;
-  search_bounds::TourBound viewpoint_tour_, joint_tour_;
-  std::vector<int> viewpoint_uncovered_, joint_uncovered_;  ///< multi-key-place groups each tour leaves to M
-  const std::vector<int>& uncovered_multi(const search_bounds::TourBound& tour) const {
-    return &tour == &joint_tour_ ? joint_uncovered_ : viewpoint_uncovered_;
-  }
+  Tour viewpoint_tour_, joint_tour_;
   std::vector<double> entry_;        ///< shortest way into each key-place
   std::vector<double> single_open_;  ///< open weight seen only from each key-place
   std::vector<int> multi_open_;      ///< open groups seen from several key-places
@@ -757,8 +761,8 @@ Plan hierarchical_plan(const Problem& problem, const CompiledProblem& cp, const 
   plan.stats.extra["hierarchy_bound"] = r.solution.bound;
   plan.stats.extra["hierarchy_lower_bound"] = r.solution.lower_bound;
   plan.stats.lower_bound = every_plan ? r.solution.lower_bound
-                                      : std::min(plan.cost, flat::flat_heuristic(problem, flat::FlatHeuristic::general,
-                                                                                 problem.start, {}, {}));
+                                      : std::min(plan.cost, flat::flat_heuristic(cp, flat::FlatHeuristic::general,
+                                                                                 cp.start, {}, {}));
   plan.stats.extra["flat_containers"] = flat_containers;
   plan.message = std::string(finished ? "optimal" : "bounded") +
                  (every_plan ? std::string(" over every plan (every container searched object by object)")

@@ -39,9 +39,14 @@ struct FlatSettings {
 Plan flat_plan(const Problem& problem, const CompiledProblem& cp, const FlatSettings& settings,
                const Termination& termination, const omega2::ImprovementCallback& on_improvement);
 
-/// For the tests: the heuristic at a state given by the removed objects,
-/// the revealed cell groups (CompiledProblem order) and the key-place.
+/// The heuristic at a state given by the removed objects, the revealed cell
+/// groups (CompiledProblem order) and the key-place (the tests, and a lower
+/// bound for other planners' results).
 double flat_heuristic(const Problem& problem, FlatHeuristic heuristic, int at, const std::vector<int>& removed,
+                      const std::vector<int>& revealed_groups);
+/// The same on an already compiled problem (compiling a home's cells again
+/// costs as much as the search).
+double flat_heuristic(const CompiledProblem& cp, FlatHeuristic heuristic, int at, const std::vector<int>& removed,
                       const std::vector<int>& revealed_groups);
 
 }  // namespace objsearch::flat
