@@ -84,6 +84,16 @@ class Experiment:
     columns: Tuple[str, ...] = ()
 
 
+def _plan_row(planner: str, plan, problem, build_s: float) -> Dict[str, object]:
+    """The COLUMNS of one plan's row (an experiment adds its own columns)."""
+    st = plan.stats
+    return {"status": plan.status, "cost": repr(plan.cost), "expected_time": repr(plan.expected_time),
+            "expanded": int(st.get("expanded", 0)), "largest_component": int(st.get("largest_component", -1)),
+            "objects": len(problem.object_ids), "cells": problem.num_cells, "groups": problem.num_groups,
+            "build_s": f"{build_s:.4f}", "planning_s": f"{st.get('planning_time_s', 0.0):.6f}",
+            "message": plan.message, "planner": planner}
+
+
 def _dogar_sec6(task: Task) -> List[Dict[str, object]]:
     import objsearch
 
@@ -94,12 +104,7 @@ def _dogar_sec6(task: Task) -> List[Dict[str, object]]:
     rows = []
     for planner in task.planners:
         plan = objsearch.plan(problem, planner, time_limit=task.time_limit)
-        st = plan.stats
-        rows.append({"status": plan.status, "cost": repr(plan.cost), "expected_time": repr(plan.expected_time),
-                     "expanded": int(st.get("expanded", 0)), "largest_component": int(st.get("largest_component", -1)),
-                     "objects": len(problem.object_ids), "cells": problem.num_cells, "groups": problem.num_groups,
-                     "build_s": f"{build_s:.4f}", "planning_s": f"{st.get('planning_time_s', 0.0):.6f}",
-                     "message": plan.message, "planner": planner})
+        rows.append(_plan_row(planner, plan, problem, build_s))
     return rows
 
 
@@ -190,13 +195,7 @@ def _dogar_sec62(task: Task) -> List[Dict[str, object]]:
     for planner in task.planners:
         settings = {"seed": task.seed} if planner == "random" else {}
         plan = objsearch.plan(problem, planner, time_limit=task.time_limit, **settings)
-        st = plan.stats
-        row: Dict[str, object] = {
-            "status": plan.status, "cost": repr(plan.cost), "expected_time": repr(plan.expected_time),
-            "expanded": int(st.get("expanded", 0)), "largest_component": int(st.get("largest_component", -1)),
-            "objects": len(problem.object_ids), "cells": problem.num_cells, "groups": problem.num_groups,
-            "build_s": f"{build_s:.4f}", "planning_s": f"{st.get('planning_time_s', 0.0):.6f}",
-            "message": plan.message, "planner": planner}
+        row = _plan_row(planner, plan, problem, build_s)
         if plan.steps:
             sim = simulate_execution(weights, reveal_times(data, plan.step_pairs()), SEC62_DRAWS, task.seed)
             row.update(sim_draws=sim["draws"], sim_mean=repr(sim["mean"]), sim_sd=repr(sim["sd"]),
@@ -243,15 +242,13 @@ def _omega2_homes(task: Task) -> List[Dict[str, object]]:
             continue
         st = plan.stats
         trace = ";".join(f"{i['time_s']:.6f}:{i['cost']!r}:{i['bound']!r}" for i in plan.improvements)
-        rows.append({"status": plan.status, "cost": repr(plan.cost), "expected_time": repr(plan.expected_time),
-                     "expanded": int(st.get("expanded", 0)), "largest_component": -1,
-                     "objects": len(problem.object_ids), "cells": problem.num_cells, "groups": problem.num_groups,
-                     "build_s": f"{build_s:.4f}", "planning_s": f"{st.get('planning_time_s', 0.0):.6f}",
-                     "message": plan.message, "planner": planner, "keyplaces": len(kinds),
+        row = _plan_row(planner, plan, problem, build_s)
+        row.update({"keyplaces": len(kinds),
                      "viewpoints": kinds.count("viewpoint"), "containers": kinds.count("container"),
                      "hierarchy_bound": repr(st["hierarchy_bound"]) if "hierarchy_bound" in st else "",
                      "lower_bound": repr(st["lower_bound"]) if "lower_bound" in st else "",
                      "trace": trace})
+        rows.append(row)
     return rows
 
 
