@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.20)
 # CXX must be enabled before any find_package: the multiarch library folder
-# is only searched once a language is on (see shared/setup-notes.md).
+# is only searched once a language is on.
 project(objsearch VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -18,14 +18,14 @@ include(CMakePackageConfigHelpers)
 
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
-# Geometry and perception (shared/setup-notes.md has how each is found).
+# Geometry, perception, robots and motions (objsearch::scene).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(embree 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(fcl REQUIRED)
-# OMPL has no imported target: variables only (shared/setup-notes.md).
+# OMPL has no imported target: variables only.
 find_package(ompl REQUIRED)
 
 configure_file(cmake/version.hpp.in
@@ -37,15 +37,22 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/robots/objsearch_mm.urdf OBJSEARCH_DE
 configure_file(cmake/default_robot_urdf.cpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_robot_urdf.cpp @ONLY)
 
-# Sources are listed, never globbed.
-add_library(objsearch STATIC
+# Two libraries. objsearch::core: the problem, the search engine, the
+# planners and the problem generators; it needs only nlohmann-json (private,
+# header-only) and threads, so a planner of a user's own links it alone.
+# objsearch::scene: geometry, perception, key-places, robots, motions and the
+# builder, on Embree, FCL, OMPL, assimp, urdfdom, yaml-cpp and Eigen.
+# objsearch::objsearch is both. Sources are listed, never globbed.
+add_library(objsearch_core STATIC
   cpp/search/termination.cpp
+  cpp/search/run_context.cpp
   cpp/problem/problem.cpp
   cpp/problem/json.cpp
   cpp/problem/validate.cpp
   cpp/problem/compiled.cpp
   cpp/problem/evaluate.cpp
   cpp/problem/plan.cpp
+  cpp/planners/parameters.cpp
   cpp/planners/registry.cpp
   cpp/planners/dogar/single_keyplace.cpp
   cpp/planners/dogar/random.cpp
@@ -54,12 +61,17 @@ add_library(objsearch STATIC
   cpp/planners/dogar/connected_components.cpp
   cpp/planners/exact/exact.cpp
   cpp/planners/flat/flat.cpp
-  cpp/planners/omega2/model.cpp
+  cpp/planners/omega2/hierarchy.cpp
+  cpp/planners/omega2/sidney.cpp
+  cpp/planners/omega2/bounds.cpp
+  cpp/planners/omega2/domain.cpp
   cpp/planners/omega2/hierarchical.cpp
   cpp/planners/omega2/baselines.cpp
   cpp/generators/random_structured.cpp
   cpp/generators/tabletop.cpp
   cpp/generators/multi_container.cpp
+)
+add_library(objsearch_scene STATIC
   cpp/generators/scenes.cpp
   cpp/geometry/mesh.cpp
   cpp/geometry/shape.cpp
@@ -72,11 +84,8 @@ add_library(objsearch STATIC
   cpp/perception/camera.cpp
   cpp/perception/cells.cpp
   cpp/perception/occlusion.cpp
-  cpp/keyplaces/keyplaces.cpp
-  cpp/builder/problem_builder.cpp
-  cpp/builder/simple_manipulator.cpp
-  cpp/builder/robot_picks.cpp
   cpp/perception/ray_scene.cpp
+  cpp/keyplaces/keyplaces.cpp
   cpp/robot/robot_model.cpp
   cpp/robot/urdf_robot.cpp
   cpp/robot/inverse_kinematics.cpp
@@ -85,31 +94,51 @@ add_library(objsearch STATIC
   cpp/motion/arm_motion.cpp
   cpp/motion/swept_volume.cpp
   cpp/motion/base_motion.cpp
+  cpp/builder/problem_builder.cpp
+  cpp/builder/simple_manipulator.cpp
+  cpp/builder/robot_picks.cpp
 )
-add_library(objsearch::objsearch ALIAS objsearch)
-set_target_properties(objsearch PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(objsearch PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(objsearch
-  PUBLIC Threads::Threads Eigen3::Eigen
+foreach(lib objsearch_core objsearch_scene)
+  set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${lib} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_options(${lib} PRIVATE -Wall -Wextra)
+endforeach()
+set_target_properties(objsearch_core PROPERTIES EXPORT_NAME core)
+set_target_properties(objsearch_scene PROPERTIES EXPORT_NAME scene)
+target_link_libraries(objsearch_core
+  PUBLIC Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(objsearch_scene
+  PUBLIC objsearch_core Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json embree yaml-cpp assimp::assimp urdfdom::urdfdom_model fcl)
-target_include_directories(objsearch SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(objsearch PRIVATE ${OMPL_LIBRARIES})
-target_compile_options(objsearch PRIVATE -Wall -Wextra)
+target_include_directories(objsearch_scene SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(objsearch_scene PRIVATE ${OMPL_LIBRARIES})
+add_library(objsearch INTERFACE)
+set_target_properties(objsearch PROPERTIES EXPORT_NAME objsearch)
+target_link_libraries(objsearch INTERFACE objsearch_core objsearch_scene)
+add_library(objsearch::core ALIAS objsearch_core)
+add_library(objsearch::scene ALIAS objsearch_scene)
+add_library(objsearch::objsearch ALIAS objsearch)
 
 # ---- install and export: find_package(objsearch) from an install ----------
 set(OBJSEARCH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/objsearch)
-install(TARGETS objsearch EXPORT objsearchTargets
+# One export set per library, so that find_package(objsearch COMPONENTS core)
+# loads the core's targets and dependencies only.
+install(TARGETS objsearch_core EXPORT objsearchCoreTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS objsearch_scene objsearch EXPORT objsearchSceneTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/objsearch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/objsearch/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/objsearch)
-install(EXPORT objsearchTargets NAMESPACE objsearch::
-  DESTINATION ${OBJSEARCH_CMAKE_DIR})
+foreach(set Core Scene)
+  install(EXPORT objsearch${set}Targets NAMESPACE objsearch:: DESTINATION ${OBJSEARCH_CMAKE_DIR})
+endforeach()
 configure_package_config_file(cmake/objsearchConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/objsearchConfig.cmake
   INSTALL_DESTINATION ${OBJSEARCH_CMAKE_DIR})
@@ -121,8 +150,10 @@ install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/objsearchConfigVersion.cmake
   DESTINATION ${OBJSEARCH_CMAKE_DIR})
 # ... and from the build tree (objsearch_DIR=<build dir>).
-export(EXPORT objsearchTargets NAMESPACE objsearch::
-  FILE ${CMAKE_CURRENT_BINARY_DIR}/objsearchTargets.cmake)
+foreach(set Core Scene)
+  export(EXPORT objsearch${set}Targets NAMESPACE objsearch::
+    FILE ${CMAKE_CURRENT_BINARY_DIR}/objsearch${set}Targets.cmake)
+endforeach()
 
 # ---- Python extension ------------------------------------------------------
 if(OBJSEARCH_BUILD_PYTHON)
@@ -135,8 +166,9 @@ if(OBJSEARCH_BUILD_PYTHON)
     bindings/generators.cpp
     bindings/perception.cpp
     bindings/scene.cpp
+    bindings/builder.cpp
     bindings/robot.cpp)
-  target_link_libraries(_core PRIVATE objsearch)
+  target_link_libraries(_core PRIVATE objsearch::objsearch)
   target_compile_definitions(_core PRIVATE OBJSEARCH_VERSION_STRING="${PROJECT_VERSION}")
   install(TARGETS _core DESTINATION objsearch)
 endif()
@@ -151,5 +183,5 @@ endif()
 option(OBJSEARCH_BUILD_BENCH "Build the C++ benchmark programs in bench/cpp" OFF)
 if(OBJSEARCH_BUILD_BENCH)
   add_executable(raycast_bench bench/cpp/raycast_bench.cpp)
-  target_link_libraries(raycast_bench PRIVATE objsearch)
+  target_link_libraries(raycast_bench PRIVATE objsearch::objsearch)
 endif()

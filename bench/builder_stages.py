@@ -48,8 +48,8 @@ def main():
         else:
             base_total, base_problem, _ = build(scene, robot or "scene", 1)
             same = "yes" if base_problem.to_json() == problem.to_json() else "NO"
-        s = r["seconds"]
-        lines.append(f"| {name} | {robot} | {r['cells']} | {len(problem.keyplaces)} | {len(problem.object_ids)} ({r['grasps']}) | "
+        s = r.seconds
+        lines.append(f"| {name} | {robot} | {r.cells} | {len(problem.keyplaces)} | {len(problem.object_ids)} ({r.grasps}) | "
                      + " | ".join(f"{s[k]:.2f}" for k in STAGES)
                      + f" | {total:.2f} | {base_total:.2f} | {base_total / total:.2f} | {same} |")
         print(lines[-1], flush=True)

@@ -45,7 +45,7 @@ def run(problem, key, time_limit):
     name, settings = PLANNERS[key]
     plan = objsearch.plan(problem, name, time_limit=time_limit, **settings)
     # The C++ clock: compile + plan + evaluate, without Python's call overhead.
-    return plan, plan.stats["planning_time_s"]
+    return plan, plan.stats.planning_time_s
 
 
 def fmt_time(s: float) -> str:
@@ -73,7 +73,7 @@ def scaling_table(family, ns, seeds, time_limit, out):
                 plan, wall = run(p, key, time_limit)
                 capped |= plan.status in ("timeout", "out_of_memory") or (key == "astar-dogar" and plan.status == "bounded")
                 times.append(wall)
-                exps.append(plan.stats.get("expanded", 0))
+                exps.append(plan.stats.expanded)
             med[key] = statistics.median(times)
             cells.append(f"{'>' if capped else ''}{fmt_time(med[key]).strip()} ({int(statistics.median(exps))})")
         ratio = med["astar-dogar"] / med["astar"] if med.get("astar") else float("nan")
@@ -116,11 +116,11 @@ def targets(seeds, out):
             plan, wall = run(p, "astar", 60)
             assert plan.status == "optimal", plan.status
             ours.append(wall)
-            mem.append(plan.stats["memory_bytes"])
-            our_exp.append(plan.stats["expanded"])
+            mem.append(plan.stats.memory_bytes)
+            our_exp.append(plan.stats.expanded)
             bplan, bwall = run(p, "astar-dogar", 60)
             base.append(bwall)
-            base_exp.append(bplan.stats["expanded"])
+            base_exp.append(bplan.stats.expanded)
             assert abs(bplan.cost - plan.cost) <= 1e-9 * plan.cost
         print(f"- astar, 20 objects, {family}, {seeds} seeds: median {fmt_time(statistics.median(ours)).strip()}, "
               f"max {fmt_time(max(ours)).strip()}, peak search memory {max(mem) / 2**20:.1f} MiB "
@@ -134,9 +134,9 @@ def targets(seeds, out):
         p = gen.side_by_side(shelves, f"six-shelves-{seed}")
         plan, wall = run(p, "cc", 60)
         cc_t.append(wall)
-        comps.append(plan.stats["largest_component"])
+        comps.append(plan.stats.counters["largest_component"])
         bplan = objsearch.plan(p, "connected-components", time_limit=60, **BASELINE)
-        base_t.append(bplan.stats["planning_time_s"])
+        base_t.append(bplan.stats.planning_time_s)
         assert abs(bplan.cost - plan.cost) <= 1e-9 * plan.cost
     print(f"- connected-components, six shelves x 10 objects (60), {seeds} seeds: median "
           f"{fmt_time(statistics.median(cc_t)).strip()}, max {fmt_time(max(cc_t)).strip()} (target < 100 ms); "
@@ -155,7 +155,7 @@ def targets(seeds, out):
                 continue
             plan, wall = run(p, "cc", 10)
             ts.append(wall if plan.status == "feasible" else float("inf"))
-            largest.append(plan.stats.get("largest_component", 0))
+            largest.append(plan.stats.counters.get("largest_component", 0))
         if ts:
             print(f"  - n = {n}: {len(ts)} scenes (no room for {fails} more), median {fmt_time(statistics.median(ts)).strip()}, "
                   f"max {fmt_time(max(ts)).strip()}, largest component median {statistics.median(largest):.0f}",

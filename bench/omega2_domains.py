@@ -26,7 +26,7 @@ PLANNERS = [
     # (row name, planner, settings, time-limit key)
     ("omega2-astar", "omega2-astar", {}, "search"),
     ("omega2-arastar", "omega2-arastar", {}, "search"),
-    ("omega2-astar-paper", "omega2-astar", {"nav_bound": "paper", "whole_blocks": 0, "exact_containers": 0}, "search"),
+    ("omega2-astar-paper", "omega2-astar", {"nav_bound": "paper", "whole_blocks": False, "exact_containers": "none"}, "search"),
     ("flat-omega2", "flat-omega2", {}, "flat"),
     ("lin", "lin", {}, "flat"),
     ("dogar-greedy", "dogar-greedy", {}, "search"),
@@ -51,14 +51,14 @@ def run_one(problem, planner, settings, limit):
     plan = objsearch.plan(problem, planner, time_limit=limit, memory_limit_mb=MEMORY_MB, **settings)
     wall = time.perf_counter() - t0
     if plan.improvements:
-        curve = [(i["time_s"], i["cost"]) for i in plan.improvements]
+        curve = [(i.time_s, i.cost) for i in plan.improvements]
         best_time = next(t for t, c in curve if c <= plan.cost * (1 + 1e-12))
     else:
-        curve = [(plan.stats["planning_time_s"], plan.cost)] if plan.steps else []
-        best_time = plan.stats["planning_time_s"]
+        curve = [(plan.stats.planning_time_s, plan.cost)] if plan.steps else []
+        best_time = plan.stats.planning_time_s
     return {"plan": plan, "wall": wall, "curve": curve, "best_time": best_time,
-            "finished": bool(plan.steps) and "stopped" not in plan.message and plan.status != "timeout"
-                        and plan.stats.get("hierarchy_bound", plan.stats.get("bound", 1.0)) <= 1.0}
+            "finished": bool(plan.steps) and plan.stop_reason == "none" and plan.status != "timeout"
+                        and (plan.space_bound if plan.space_bound is not None else (plan.bound or 1.0)) <= 1.0}
 
 
 def plot(domain, results, best, out_dir):
@@ -101,8 +101,8 @@ def first_solution(args) -> int:
         for seed in range(args.seeds):
             p = objsearch.generators.omega2_domain(domain, seed)
             plan = objsearch.plan(p, "omega2-arastar", time_limit=1.0, memory_limit_mb=MEMORY_MB)
-            firsts.append(plan.improvements[0]["time_s"])
-            ratios.append(plan.improvements[0]["cost"] / plan.cost)
+            firsts.append(plan.improvements[0].time_s)
+            ratios.append(plan.improvements[0].cost / plan.cost)
         print(f"| {domain} | {statistics.median(firsts) * 1e3:.2f} ms | {max(firsts) * 1e3:.2f} ms | "
               f"{statistics.median(ratios):.3f} |", flush=True)
     return 0
@@ -148,11 +148,11 @@ def main(argv=None) -> int:
             table[domain][name] = (ratios, times, done)
         a = [results[s]["omega2-astar"] for s in results]
         print(f"- {domain}: omega2-astar finished {sum(r['finished'] for r in a)}/{len(a)}, median "
-              f"{statistics.median(r['plan'].stats['planning_time_s'] for r in a):.3f} s, median expansions "
-              f"{statistics.median(r['plan'].stats['expanded'] for r in a):.0f}; the straightforward port "
+              f"{statistics.median(r['plan'].stats.planning_time_s for r in a):.3f} s, median expansions "
+              f"{statistics.median(r['plan'].stats.expanded for r in a):.0f}; the straightforward port "
               f"(omega2-astar-paper): median "
-              f"{statistics.median(results[s]['omega2-astar-paper']['plan'].stats['planning_time_s'] for s in results):.3f} s, "
-              f"median expansions {statistics.median(results[s]['omega2-astar-paper']['plan'].stats['expanded'] for s in results):.0f}"
+              f"{statistics.median(results[s]['omega2-astar-paper']['plan'].stats.planning_time_s for s in results):.3f} s, "
+              f"median expansions {statistics.median(results[s]['omega2-astar-paper']['plan'].stats.expanded for s in results):.0f}"
               + (f"; plot {png}" if png else ""), flush=True)
     print("\n| planner | " + " | ".join(f"{d}: cost ratio | {d}: time to best (s) | {d}: finished" for d in domains) + " |")
     print("|---|" + "---|---|---|" * len(domains))

@@ -5,7 +5,7 @@ The viewpoint set cover stops at the first viewpoint that adds less than
 "How many viewpoints"; default 1%). This script builds one home with
 several values (a scene copy with the field set), then plans each problem
 with Omega^2-A* (every container object by object: a proof), the paper's
-hierarchy (``exact_containers=0``) and flat-astar, and prints viewpoints,
+hierarchy (``exact_containers=none``) and flat-astar, and prints viewpoints,
 open space left unseen, planning time, expansions and status.
 
     python bench/omega2_viewpoints.py [--home pomaria2] [--seeds 1 2 3] [--time-limit 30]
@@ -23,7 +23,7 @@ from report_tools import write_report
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 GAINS = (0.02, 0.01, 0.005, 0.0025, 0.001, 0.0)
-PLANNERS = (("omega2-astar", {}), ("omega2-astar", {"exact_containers": 0}), ("flat-astar", {}))
+PLANNERS = (("omega2-astar", {}), ("omega2-astar", {"exact_containers": "none"}), ("flat-astar", {}))
 
 
 def scene_with_gain(path: pathlib.Path, gain: float) -> str:
@@ -78,7 +78,7 @@ def main():
                     cells.append(f"refused: {p}")
                     continue
                 extra = p.status if not settings else (f"{p.cost / best:.6f}" if best == best else p.status)
-                cells.append(f"{p.stats.get('planning_time_s', 0.0):.3f} ({int(p.stats.get('expanded', 0))}, {extra})")
+                cells.append(f"{p.stats.planning_time_s:.3f} ({p.stats.expanded}, {extra})")
             lines.append(f"| {gain:g} | {seed} | {kinds.count('viewpoint')} | "
                          f"{problem.meta.get('open_space_uncovered', float('nan')):.3f} | " + " | ".join(cells) + " |")
             print(lines[-1], flush=True)

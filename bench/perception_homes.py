@@ -43,9 +43,9 @@ def main():
         total, problem, r = run(scene, "coherent", args.repeat)
         ptotal, pproblem, pr = run(scene, "plain", 1)
         same = problem.to_json() == pproblem.to_json()
-        s = r["seconds"]
-        lines.append(f"| {name} | {r['cells']} | {r['cells_unseen']} | {len(problem.keyplaces)} ({r['container_keyplaces']} + {r['viewpoints']}) "
-                     f"| {r['segments']:,} | {s['cells']:.2f} | {s['keyplaces']:.2f} | {s['views']:.2f} ({s['trace']:.2f}) "
+        s = r.seconds
+        lines.append(f"| {name} | {r.cells} | {r.cells_unseen} | {len(problem.keyplaces)} ({r.container_keyplaces} + {r.viewpoints}) "
+                     f"| {r.segments:,} | {s['cells']:.2f} | {s['keyplaces']:.2f} | {s['views']:.2f} ({s['trace']:.2f}) "
                      f"| {total:.2f} | {ptotal:.2f} | {ptotal / total:.2f}{'' if same else ' (PROBLEMS DIFFER)'} |")
         print(lines[-1], flush=True)
     write_report(args.out, lines)

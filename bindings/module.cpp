@@ -2,6 +2,7 @@
 #include <pybind11/pybind11.h>
 
 #include "objsearch/error.hpp"
+#include "objsearch/search/termination.hpp"
 
 namespace py = pybind11;
 
@@ -11,17 +12,22 @@ void init_generators(py::module_& m);
 void init_perception(py::module_& m);
 void init_scene(py::module_& m);
 void init_robot(py::module_& m);
+void init_builder(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "objsearch's C++ core (private: use the objsearch package)";
   m.attr("__version__") = OBJSEARCH_VERSION_STRING;
   // Bad input and misuse: a ValueError whose message names file, field, rule.
   static py::exception<objsearch::Error> error(m, "Error", PyExc_ValueError);
+  // Work that was told to stop (a build's cancel flag or time limit).
+  static py::exception<objsearch::Stopped> stopped(m, "Stopped", PyExc_RuntimeError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const objsearch::Error& e) {
       py::set_error(error, e.what());
+    } catch (const objsearch::Stopped& e) {
+      py::set_error(stopped, e.what());
     }
   });
   init_problem(m);
@@ -30,4 +36,5 @@ PYBIND11_MODULE(_core, m) {
   init_perception(m);
   init_scene(m);
   init_robot(m);
+  init_builder(m);
 }

@@ -76,10 +76,9 @@ void init_perception(py::module_& m) {
         perception::TraceResult r;
         perception::TraceOptions opt;
         opt.method = method_from(method);
-        opt.threads = threads;
         {
           py::gil_scoped_release release;
-          scene.trace(o, no, e, ne, r, opt);
+          scene.trace(o, no, e, ne, r, opt, threads);
         }
         const std::size_t n = r.size();
         py::array_t<std::int64_t> offsets(n + 1);

@@ -1,28 +1,49 @@
-// Planning from Python: the GIL is released while C++ plans, and Ctrl-C
-// stops the search through the termination condition's cancel flag.
+// Planning from Python: typed plans, the planners' typed parameters, and
+// plan() with the GIL released and Ctrl-C stopping the search.
+#include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <exception>
-#include <future>
-#include <thread>
 
+#include "interruptible.hpp"
 #include "objsearch/error.hpp"
 #include "objsearch/planners/planner.hpp"
 #include "objsearch/problem/json.hpp"
+#include "plan_types.hpp"
 
 namespace py = pybind11;
 using namespace objsearch;
-
-py::list steps_to_python(const Problem& p, const std::vector<Step>& steps);
+using objsearch::bindings::PlanView;
+using objsearch::bindings::StepView;
 
 namespace {
 
-Settings settings_from_python(const py::dict& d) {
-  Settings s;
+/// An enum whose members print as their names and compare equal to them,
+/// so that `plan.status == "optimal"` reads as it should.
+template <class E>
+void named_like_strings(py::enum_<E>& e) {
+  e.attr("__str__") = py::cpp_function([](E v) { return std::string(to_string(v)); }, py::is_method(e));
+  e.attr("__eq__") = py::cpp_function(
+      [](E v, const py::object& other) -> py::object {
+        if (py::isinstance<py::str>(other)) return py::bool_(other.cast<std::string>() == to_string(v));
+        if (py::isinstance<E>(other)) return py::bool_(other.cast<E>() == v);
+        return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+      },
+      py::is_method(e));
+  e.attr("__ne__") = py::cpp_function(
+      [](const py::object& self, const py::object& other) -> py::object {
+        py::object eq = self.attr("__eq__")(other);
+        if (eq.is(py::reinterpret_borrow<py::object>(Py_NotImplemented))) return eq;
+        return py::bool_(!eq.cast<bool>());
+      },
+      py::is_method(e));
+  e.attr("__hash__") =
+      py::cpp_function([](E v) { return py::hash(py::str(to_string(v))); }, py::is_method(e));
+}
+
+ParameterValues values_from_python(const py::dict& d) {
+  ParameterValues s;
   for (auto [k, v] : d) {
     std::string key = py::str(k);
     if (py::isinstance<py::bool_>(v)) s[key] = v.cast<bool>() ? 1.0 : 0.0;
@@ -33,137 +54,168 @@ Settings settings_from_python(const py::dict& d) {
   return s;
 }
 
-py::dict improvement_dict(const Improvement& i) {
-  py::dict d;
-  d["time_s"] = i.time_s;
-  d["cost"] = i.cost;
-  d["bound"] = i.bound;
-  d["epsilon"] = i.epsilon;
-  d["expanded"] = i.expanded;
-  return d;
+py::object optional_number(double v, bool present) { return present ? py::cast(v) : py::none(); }
+
+void bind_enums(py::module_& m) {
+  py::enum_<Status> status(m, "Status", "What a plan is: proven optimal, bounded, feasible, or why there is none");
+  for (Status s : {Status::optimal, Status::bounded, Status::feasible, Status::timeout, Status::infeasible,
+                   Status::out_of_memory, Status::cancelled})
+    status.value(to_string(s), s);
+  named_like_strings(status);
+  py::enum_<StopReason> stop(m, "StopReason", "Why a planner stopped before it finished (none: it finished)");
+  for (StopReason r : {StopReason::none, StopReason::time, StopReason::expansions, StopReason::memory,
+                       StopReason::cancelled})
+    stop.value(to_string(r), r);
+  named_like_strings(stop);
 }
 
-py::dict plan_to_python(const Problem& p, const Plan& plan) {
-  py::dict d;
-  d["planner"] = plan.planner;
-  d["status"] = to_string(plan.status);
-  d["steps"] = steps_to_python(p, plan.steps);
-  d["cost"] = plan.cost;
-  d["expected_time"] = plan.expected_time;
-  py::dict stats;
-  stats["planning_time_s"] = plan.stats.planning_time_s;
-  stats["expanded"] = plan.stats.expanded;
-  stats["generated"] = plan.stats.generated;
-  if (plan.stats.lower_bound >= 0) stats["lower_bound"] = plan.stats.lower_bound;
-  for (const auto& [k, v] : plan.stats.extra) stats[k.c_str()] = v;
-  d["stats"] = stats;
-  d["message"] = plan.message;
-  py::list improvements;
-  for (const Improvement& i : plan.improvements) improvements.append(improvement_dict(i));
-  d["improvements"] = improvements;
-  d["json"] = plan_to_json(p, plan);
-  return d;
+void bind_plan(py::module_& m) {
+  py::class_<Improvement>(m, "Improvement", "An improved solution of an anytime planner")
+      .def_readonly("time_s", &Improvement::time_s)
+      .def_readonly("cost", &Improvement::cost)
+      .def_readonly("bound", &Improvement::bound, "proven: cost <= bound x the optimum of the searched space")
+      .def_readonly("epsilon", &Improvement::epsilon, "ARA*'s inflation when it was found")
+      .def_readonly("expanded", &Improvement::expanded)
+      .def("__eq__", [](const Improvement& a, const Improvement& b) {
+        return a.time_s == b.time_s && a.cost == b.cost && a.bound == b.bound && a.epsilon == b.epsilon &&
+               a.expanded == b.expanded;
+      })
+      .def("__repr__", [](const Improvement& i) {
+        return "Improvement(time_s=" + std::to_string(i.time_s) + ", cost=" + std::to_string(i.cost) +
+               ", bound=" + std::to_string(i.bound) + ", epsilon=" + std::to_string(i.epsilon) + ")";
+      });
+  py::class_<StepView>(m, "Step", "One step of a plan")
+      .def_readonly("action", &StepView::action, "'move' or 'pick'")
+      .def_readonly("target", &StepView::target, "key-place id for a move, object id for a pick")
+      .def_readonly("duration", &StepView::duration, "seconds")
+      .def_readonly("revealed", &StepView::revealed, "weight revealed at the end of the step")
+      .def("__str__", [](const StepView& s) { return s.action + " " + s.target; })
+      .def("__repr__", [](const StepView& s) { return "Step('" + s.action + "', '" + s.target + "')"; })
+      .def("__eq__", [](const StepView& a, const StepView& b) {
+        return a.action == b.action && a.target == b.target && a.duration == b.duration && a.revealed == b.revealed;
+      });
+  py::class_<PlanStats>(m, "PlanStats", "What the search spent (no claim rests on these)")
+      .def_readonly("planning_time_s", &PlanStats::planning_time_s)
+      .def_readonly("expanded", &PlanStats::expanded)
+      .def_readonly("generated", &PlanStats::generated)
+      .def_readonly("nodes", &PlanStats::nodes)
+      .def_readonly("memory_bytes", &PlanStats::memory_bytes)
+      .def_readonly("counters", &PlanStats::counters, "planner-specific counts (components, containers, ...)");
+  py::class_<PlanView>(m, "Plan", "A plan: its steps, cost, and what the planner proved")
+      .def_property_readonly("planner", [](const PlanView& v) { return v.plan.planner; })
+      .def_property_readonly("status", [](const PlanView& v) { return v.plan.status; })
+      .def_property_readonly("steps", [](const PlanView& v) { return bindings::step_views(v.source(), v.plan.steps); })
+      .def_property_readonly("cost", [](const PlanView& v) { return v.plan.cost; })
+      .def_property_readonly("expected_time", [](const PlanView& v) { return v.plan.expected_time; },
+                             "expected time to find the target (cost / total weight)")
+      .def_property_readonly("lower_bound", [](const PlanView& v) {
+        return optional_number(v.plan.lower_bound, v.plan.lower_bound >= 0);
+      }, "proven lower bound on the optimal cost, or None")
+      .def_property_readonly("bound", [](const PlanView& v) {
+        return optional_number(v.plan.bound, std::isfinite(v.plan.bound));
+      }, "proven: cost <= bound x the optimum (1 when optimal), or None")
+      .def_property_readonly("space_bound", [](const PlanView& v) {
+        return optional_number(v.plan.space_bound, std::isfinite(v.plan.space_bound));
+      }, "Omega^2: the proven factor within the plans its hierarchy searches, or None")
+      .def_property_readonly("stop_reason", [](const PlanView& v) { return v.plan.stop_reason; })
+      .def_property_readonly("fallback", [](const PlanView& v) -> py::object {
+        return v.plan.fallback.empty() ? py::none() : py::cast(v.plan.fallback);
+      }, "the planner this one handed the problem to, or None")
+      .def_property_readonly("fallback_reason", [](const PlanView& v) { return v.plan.fallback_reason; })
+      .def_property_readonly("stats", [](const PlanView& v) { return v.plan.stats; })
+      .def_property_readonly("message", [](const PlanView& v) { return v.plan.message; })
+      .def_property_readonly("improvements", [](const PlanView& v) { return v.plan.improvements; },
+                             "anytime planners: every improved solution, in order")
+      .def("step_pairs", [](const PlanView& v) {
+        std::vector<std::pair<std::string, std::string>> out;
+        for (const StepView& s : bindings::step_views(v.source(), v.plan.steps)) out.emplace_back(s.action, s.target);
+        return out;
+      }, "the steps as (action, id) pairs")
+      .def("to_json", [](const PlanView& v, int indent) { return plan_to_json(v.source(), v.plan, indent); },
+           py::arg("indent") = 1, "objsearch.plan/1 text")
+      .def("to_dict", [](const PlanView& v) {
+        return py::module_::import("json").attr("loads")(plan_to_json(v.source(), v.plan, -1));
+      }, "the dict form of the objsearch.plan/1 JSON")
+      .def("__repr__", [](const PlanView& v) {
+        return "<objsearch.Plan by " + v.plan.planner + ": " + to_string(v.plan.status) + ", " +
+               std::to_string(v.plan.steps.size()) + " steps, expected time " + std::to_string(v.plan.expected_time) +
+               " s>";
+      });
+}
+
+void bind_planner_info(py::module_& m) {
+  py::class_<ParameterInfo>(m, "ParameterInfo", "A planner's setting")
+      .def_readonly("name", &ParameterInfo::name)
+      .def_property_readonly("type", [](const ParameterInfo& p) { return std::string(to_string(p.type)); })
+      .def_readonly("default", &ParameterInfo::default_value)
+      .def_readonly("choices", &ParameterInfo::choices)
+      .def_readonly("doc", &ParameterInfo::doc)
+      .def_property_readonly("range", &ParameterInfo::range, "the rule a value must meet, in words")
+      .def("to_dict", [](const ParameterInfo& p) {
+        py::dict d;
+        d["name"] = p.name;
+        d["type"] = to_string(p.type);
+        d["default"] = p.default_value;
+        d["range"] = p.range();
+        d["doc"] = p.doc;
+        if (p.type == ParameterType::choice) d["choices"] = p.choices;
+        return d;
+      });
+  py::class_<PlannerInfo>(m, "PlannerInfo", "A registered planner")
+      .def_readonly("name", &PlannerInfo::name)
+      .def_readonly("description", &PlannerInfo::description)
+      .def_readonly("single_keyplace_only", &PlannerInfo::single_keyplace_only)
+      .def_readonly("proves_optimality", &PlannerInfo::proves_optimality)
+      .def_readonly("anytime", &PlannerInfo::anytime)
+      .def_readonly("parameters", &PlannerInfo::parameters)
+      .def("to_dict", [](const py::object& self) {
+        const PlannerInfo& i = self.cast<const PlannerInfo&>();
+        py::dict d;
+        d["name"] = i.name;
+        d["description"] = i.description;
+        d["single_keyplace_only"] = i.single_keyplace_only;
+        d["proves_optimality"] = i.proves_optimality;
+        d["anytime"] = i.anytime;
+        py::list params;
+        for (py::handle p : self.attr("parameters")) params.append(p.attr("to_dict")());
+        d["parameters"] = params;
+        return d;
+      });
 }
 
 }  // namespace
 
 void init_planners(py::module_& m) {
-  m.def("planners", [] {
-    py::list out;
-    for (const PlannerInfo& info : planner_list()) {
-      py::dict d;
-      d["name"] = info.name;
-      d["description"] = info.description;
-      d["single_keyplace_only"] = info.single_keyplace_only;
-      d["proves_optimality"] = info.proves_optimality;
-      py::list settings;
-      for (const PlannerSetting& s : info.settings) {
-        py::dict sd;
-        sd["name"] = s.name;
-        sd["default"] = s.default_value;
-        sd["description"] = s.description;
-        settings.append(sd);
-      }
-      d["settings"] = settings;
-      out.append(d);
-    }
-    return out;
-  });
+  bind_enums(m);
+  bind_plan(m);
+  bind_planner_info(m);
+  m.def("planners", &planner_list, "Every planner, in a fixed order");
 
-  m.def("plan", [](const Problem& problem, const std::string& planner, const py::dict& settings_dict,
-                   py::object time_limit, long long max_expansions, double memory_limit_mb,
-                   py::object on_improvement) {
-    Settings settings = settings_from_python(settings_dict);
-    std::atomic<bool> cancel{false};
-    Termination term;
+  m.def("plan", [](py::object problem, const std::string& planner, const py::dict& settings, py::object time_limit,
+                   long long max_expansions, double memory_limit_mb, std::uint64_t seed, py::object on_improvement) {
+    const Problem& p = problem.cast<const Problem&>();
+    const ParameterValues values = values_from_python(settings);
+    bindings::Interruptible run;
+    RunContext ctx;
+    ctx.seed = seed;
     if (!time_limit.is_none()) {
-      term.time_limit_s = time_limit.cast<double>();
-      if (!(term.time_limit_s >= 0)) throw Error("time_limit must be a non-negative number of seconds");
+      ctx.termination.time_limit_s = time_limit.cast<double>();
+      if (!(ctx.termination.time_limit_s >= 0)) throw Error("time_limit must be a non-negative number of seconds");
     }
-    term.max_expansions = max_expansions;
-    if (memory_limit_mb > 0) term.memory_limit_bytes = static_cast<std::size_t>(memory_limit_mb * 1048576.0);
-    term.cancel = &cancel;
+    ctx.termination.max_expansions = max_expansions;
+    if (memory_limit_mb < 0) throw Error("memory_limit_mb must be >= 0 (0: no limit)");
+    if (memory_limit_mb > 0)
+      ctx.termination.memory_limit_bytes = std::max<std::size_t>(1, static_cast<std::size_t>(memory_limit_mb * 1048576.0));
+    ctx.termination.cancel = &run.cancel();
+    ctx.on_improvement = run.callback<const Improvement&>(on_improvement);
+    Plan plan = run.run([&] { return objsearch::plan(p, planner, values, ctx); });
+    return PlanView{std::move(plan), problem};
+  }, py::arg("problem"), py::arg("planner"), py::kw_only(), py::arg("settings") = py::dict(),
+     py::arg("time_limit") = py::none(), py::arg("max_expansions") = -1, py::arg("memory_limit_mb") = 0.0,
+     py::arg("seed") = 1, py::arg("on_improvement") = py::none(),
+     "Plan with the named planner; the GIL is released and Ctrl-C stops it (KeyboardInterrupt)");
 
-    // Plan on a worker thread; this thread keeps the GIL only to look for
-    // signals every 20 ms, and on Ctrl-C sets the cancel flag and waits.
-    // An anytime planner's reports go to the Python callback, under the GIL;
-    // an exception there cancels the search and is raised afterwards.
-    py::object callback_error;
-    ImprovementCallback report;
-    if (!on_improvement.is_none())
-      report = [&](const Improvement& i) {
-        py::gil_scoped_acquire gil;
-        if (callback_error) return;
-        try {
-          on_improvement(improvement_dict(i));
-        } catch (py::error_already_set& e) {
-          callback_error = py::reinterpret_borrow<py::object>(e.value());
-          cancel = true;
-        }
-      };
-    std::promise<Plan> promise;
-    std::future<Plan> result = promise.get_future();
-    std::thread worker([&] {
-      try {
-        promise.set_value(objsearch::plan(problem, planner, settings, term, report));
-      } catch (...) {
-        promise.set_exception(std::current_exception());
-      }
-    });
-    bool interrupted = false;
-    for (;;) {
-      bool ready;
-      {
-        py::gil_scoped_release release;
-        ready = result.wait_for(std::chrono::milliseconds(20)) == std::future_status::ready;
-      }
-      if (ready) break;
-      if (PyErr_CheckSignals() != 0) {
-        interrupted = true;
-        cancel = true;
-        py::gil_scoped_release release;
-        result.wait();
-        break;
-      }
-    }
-    worker.join();
-    if (interrupted) throw py::error_already_set();
-    if (callback_error) {
-      PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(callback_error.ptr())), callback_error.ptr());
-      throw py::error_already_set();
-    }
-    Plan plan = result.get();  // rethrows the planner's Error
-    return plan_to_python(problem, plan);
-  }, py::arg("problem"), py::arg("planner"), py::arg("settings") = py::dict(), py::arg("time_limit") = py::none(),
-     py::arg("max_expansions") = -1, py::arg("memory_limit_mb") = 0.0,
-     py::arg("on_improvement") = py::none());
-
-  m.def("load_plan_steps", [](const Problem& problem, const std::string& path) {
-    Plan plan = read_plan_file(problem, path);
-    std::vector<std::pair<std::string, std::string>> out;
-    for (const Step& s : plan.steps)
-      out.emplace_back(s.action == Step::Action::Move ? "move" : "pick",
-                       s.action == Step::Action::Move ? problem.keyplaces.at(s.target).id : problem.objects.at(s.target).id);
-    return out;
-  }, py::arg("problem"), py::arg("path"), "The steps of an objsearch.plan/1 file, as (action, id)");
+  m.def("load_plan", [](py::object problem, const std::string& path) {
+    return PlanView{read_plan_file(problem.cast<const Problem&>(), path), problem};
+  }, py::arg("problem"), py::arg("path"), "An objsearch.plan/1 file, its steps resolved against the problem");
 }

@@ -8,14 +8,15 @@
 #include "objsearch/problem/evaluate.hpp"
 #include "objsearch/problem/json.hpp"
 #include "objsearch/problem/validate.hpp"
+#include "paths.hpp"
+#include "plan_types.hpp"
 
 namespace py = pybind11;
 using namespace objsearch;
 
-namespace {
+namespace objsearch::bindings {
 
-/// Steps from Python: (action, id) pairs, action "move" or "pick".
-std::vector<Step> steps_from_python(const Problem& p, const std::vector<std::pair<std::string, std::string>>& items) {
+std::vector<Step> steps_from_pairs(const Problem& p, const std::vector<std::pair<std::string, std::string>>& items) {
   std::vector<Step> steps;
   for (std::size_t i = 0; i < items.size(); ++i) {
     const auto& [action, id] = items[i];
@@ -35,29 +36,49 @@ std::vector<Step> steps_from_python(const Problem& p, const std::vector<std::pai
   return steps;
 }
 
-py::dict step_dict(const Problem& p, const Step& s) {
+std::vector<StepView> step_views(const Problem& p, const std::vector<Step>& steps) {
+  std::vector<StepView> out;
+  for (const Step& s : steps) {
+    const bool move = s.action == Step::Action::Move;
+    out.push_back({move ? "move" : "pick", move ? p.keyplaces.at(s.target).id : p.objects.at(s.target).id,
+                   s.duration, s.revealed});
+  }
+  return out;
+}
+
+}  // namespace objsearch::bindings
+
+namespace {
+
+py::dict evaluation_dict(const Problem& p, const Evaluation& ev) {
   py::dict d;
-  bool move = s.action == Step::Action::Move;
-  d["action"] = move ? "move" : "pick";
-  d[move ? "keyplace" : "object"] = move ? p.keyplaces.at(s.target).id : p.objects.at(s.target).id;
-  d["duration"] = s.duration;
-  d["revealed"] = s.revealed;
+  d["cost"] = ev.cost;
+  d["expected_time"] = ev.expected_time;
+  d["total_weight"] = ev.total_weight;
+  d["steps"] = bindings::step_views(p, ev.steps);
+  d["reveal_time"] = py::array_t<double>(ev.reveal_time.size(), ev.reveal_time.data());
+  d["complete_after"] = ev.complete_after;
   return d;
 }
 
-}  // namespace
+py::object json_module() { return py::module_::import("json"); }
 
-py::list steps_to_python(const Problem& p, const std::vector<Step>& steps) {
-  py::list out;
-  for (const Step& s : steps) out.append(step_dict(p, s));
-  return out;
-}
+}  // namespace
 
 void init_problem(py::module_& m) {
   py::class_<Problem>(m, "Problem", "A search problem (objsearch.problem/1), validated")
       .def_static("from_json", &problem_from_json, py::arg("text"), py::arg("source") = "<problem>",
                   "Parse and validate a problem from JSON text")
       .def("to_json", &problem_to_json, py::arg("indent") = 1)
+      .def_static("from_dict", [](const py::object& data) {
+        return problem_from_json(json_module().attr("dumps")(data).cast<std::string>(), "<dict>");
+      }, py::arg("data"), "A problem from the dict form of its JSON (validated)")
+      .def("to_dict", [](const Problem& p) { return json_module().attr("loads")(problem_to_json(p, -1)); },
+           "The dict form of the problem's JSON (objsearch.problem/1)")
+      .def_property_readonly("meta", [](const Problem& p) -> py::object {
+        py::dict extra = json_module().attr("loads")(p.extra_json);
+        return extra.contains("meta") ? py::object(extra["meta"]) : py::object(py::dict());
+      }, "The file's `meta` object (what the builder recorded), {} when absent")
       .def_readonly("name", &Problem::name)
       .def_readonly("extra_json", &Problem::extra_json,
                     "The file's unknown top-level keys (meta, ...) as JSON object text")
@@ -109,18 +130,16 @@ void init_problem(py::module_& m) {
                std::to_string(p.objects.size()) + " objects, " + std::to_string(p.cells.size()) + " cells>";
       });
 
-  m.def("load_problem", &read_problem_file, py::arg("path"), "Read and validate a problem file");
-  m.def("save_problem", &write_problem_file, py::arg("problem"), py::arg("path"),
-        "Write a problem file (atomically: never half-written)");
+  m.def("load_problem", [](const py::object& path) { return read_problem_file(bindings::path_of(path)); },
+        py::arg("path"), "Read and validate a problem file");
+  m.def("save_problem", [](const Problem& p, const py::object& path) { write_problem_file(p, bindings::path_of(path)); },
+        py::arg("problem"), py::arg("path"), "Write a problem file (atomically: never half-written)");
+  m.def("evaluate", [](const Problem& p, const bindings::PlanView& plan) {
+    return evaluation_dict(p, evaluate(p, plan.plan.steps));
+  }, py::arg("problem"), py::arg("plan"));
   m.def("evaluate", [](const Problem& p, const std::vector<std::pair<std::string, std::string>>& items) {
-    Evaluation ev = evaluate(p, steps_from_python(p, items));
-    py::dict d;
-    d["cost"] = ev.cost;
-    d["expected_time"] = ev.expected_time;
-    d["total_weight"] = ev.total_weight;
-    d["steps"] = steps_to_python(p, ev.steps);
-    d["reveal_time"] = py::array_t<double>(ev.reveal_time.size(), ev.reveal_time.data());
-    d["complete_after"] = ev.complete_after;
-    return d;
-  }, py::arg("problem"), py::arg("steps"), "Evaluate (action, id) steps; illegal or incomplete plans raise Error");
+    return evaluation_dict(p, evaluate(p, bindings::steps_from_pairs(p, items)));
+  }, py::arg("problem"), py::arg("steps"),
+     "Cost, expected time, per-step durations and per-cell reveal times (numpy) of a Plan or of (action, id) "
+     "steps; illegal or incomplete plans raise Error");
 }

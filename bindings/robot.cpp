@@ -169,12 +169,11 @@ void init_robot(py::module_& m) {
         const geometry::Pose t = pose_of(target, "solve_ik target");
         const Eigen::VectorXd start = seed_q.is_none() ? r.rest() : configuration(r, seed_q.cast<F64>(), "solve_ik seed_q");
         robot::IkOptions o;
-        o.seed = seed;
         o.restarts = restarts;
         std::optional<Eigen::VectorXd> q;
         {
           py::gil_scoped_release release;
-          q = robot::solve_ik(r, t, start, o);
+          q = robot::solve_ik(r, t, start, o, seed);
         }
         if (!q) return py::none();
         return py::cast(*q);

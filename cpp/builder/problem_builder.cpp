@@ -22,7 +22,7 @@ std::string where(const geometry::Scene& s) { return s.source.empty() ? s.name :
 /// The problem's key-places in order, with their floor positions: the start,
 /// then the key-places, except in Dogar's setting (one container key-place
 /// and nothing else), where the robot starts at that key-place and never
-/// drives (shared/problem-format.md). `offset` maps a key-place set index
+/// drives (docs/problem-format.md). `offset` maps a key-place set index
 /// to a problem index.
 struct ProblemKeyplaces {
   std::vector<Keyplace> keyplaces;
@@ -63,8 +63,8 @@ struct ProblemBuilder::Cache {
   std::optional<Problem> problem;
 };
 
-ProblemBuilder::ProblemBuilder(geometry::Scene scene, BuildOptions options)
-    : scene_(std::move(scene)), options_(std::move(options)), cache_(std::make_unique<Cache>()) {
+ProblemBuilder::ProblemBuilder(geometry::Scene scene, BuildOptions options, RunContext ctx)
+    : scene_(std::move(scene)), options_(std::move(options)), ctx_(std::move(ctx)), cache_(std::make_unique<Cache>()) {
   geometry::validate_scene(scene_);
   // The robot's camera link sets the lens height perception uses (its
   // height with the arm at rest and the base on the floor).
@@ -78,7 +78,7 @@ ProblemBuilder::ProblemBuilder(geometry::Scene scene, BuildOptions options)
 ProblemBuilder::~ProblemBuilder() = default;
 
 void ProblemBuilder::set_pick_options(const motion::PickOptions& picks, const motion::SweptOptions& swept,
-                                      const SimpleManipulator& simple) {
+                                      const SimpleManipulatorOptions& simple) {
   options_.picks = picks;
   options_.swept = swept;
   options_.simple = simple;
@@ -92,21 +92,19 @@ void ProblemBuilder::set_base_options(const motion::BaseOptions& base) {
   cache_->problem.reset();
 }
 
-void ProblemBuilder::set_progress(std::function<void(const std::string&, double)> progress) {
-  options_.progress = std::move(progress);
-}
+void ProblemBuilder::set_progress(ProgressCallback progress) { ctx_.progress = std::move(progress); }
+
+void ProblemBuilder::set_termination(const Termination& termination) { ctx_.termination = termination; }
 
 const perception::CellSet& ProblemBuilder::cells() {
   if (!cache_->cells) {
     const auto t0 = Clock::now();
-    if (options_.progress) options_.progress("cells", 0);
-    perception::CellOptions o = options_.cells;
-    o.threads = options_.threads;
-    cache_->cells = perception::make_cells(scene_, o);
+    ctx_.report("cells", 0, 1);
+    cache_->cells = perception::make_cells(scene_, options_.cells, ctx_);
     report_.seconds_cells = seconds_since(t0);
     report_.cells_dropped_colliding = cache_->cells->dropped_colliding;
     stages_run_.push_back("cells");
-    if (options_.progress) options_.progress("cells", 1);
+    ctx_.report("cells", 1, 1);
   }
   return *cache_->cells;
 }
@@ -120,12 +118,6 @@ const keyplaces::KeyplaceSet& ProblemBuilder::keyplaces() {
     t0 = Clock::now();
     keyplaces::KeyplaceOptions o = options_.keyplaces;
     o.open_min_gain = scene_.open_space.viewpoint_min_gain;
-    o.threads = options_.threads;
-    o.seed = options_.seed;
-    if (!o.progress && options_.progress)
-      o.progress = [this](const char* stage, std::size_t done, std::size_t total) {
-        options_.progress(stage, total ? static_cast<double>(done) / total : 1.0);
-      };
     if (options_.robot && !o.reach_score) {
       // Real reachability: the share of the container's objects with a grasp
       // that IK reaches from (x, y), facing the container.
@@ -145,7 +137,7 @@ const keyplaces::KeyplaceSet& ProblemBuilder::keyplaces() {
         return total ? static_cast<double>(ok) / total : 1.0;
       };
     }
-    cache_->keyplaces = keyplaces::compute_keyplaces(scene_, c, *cache_->rays, o);
+    cache_->keyplaces = keyplaces::compute_keyplaces(scene_, c, *cache_->rays, o, ctx_);
     report_.seconds_keyplaces = seconds_since(t0);
     report_.viewpoint_samples = cache_->keyplaces->viewpoint_samples;
     report_.open_uncovered = cache_->keyplaces->open_uncovered;
@@ -160,14 +152,9 @@ const std::vector<std::vector<perception::CellView>>& ProblemBuilder::views() {
   if (!cache_->views) {
     const keyplaces::KeyplaceSet& kps = keyplaces();
     const auto t0 = Clock::now();
-    perception::OcclusionOptions occ = options_.occlusion;
-    occ.trace.threads = options_.threads;
-    if (!occ.progress && options_.progress)
-      occ.progress = [this](std::size_t done, std::size_t total) {
-        options_.progress("occlusion", static_cast<double>(done) / total);
-      };
     perception::OcclusionStats stats;
-    cache_->views = perception::compute_views(scene_, *cache_->cells, kps.keyplaces, *cache_->rays, occ, &stats);
+    cache_->views =
+        perception::compute_views(scene_, *cache_->cells, kps.keyplaces, *cache_->rays, options_.occlusion, ctx_, &stats);
     report_.seconds_views = seconds_since(t0);
     report_.seconds_trace = stats.trace_seconds;
     report_.segments = stats.segments;
@@ -184,11 +171,11 @@ const std::vector<ObjectPicks>& ProblemBuilder::picks() {
     report_.seconds_swept = 0;
     cache_->picks = options_.robot
                         ? detail::robot_picks(scene_, *options_.robot, *cache_->static_world(scene_), cells(), kps, v,
-                                              options_, report_)
+                                              options_, ctx_, report_)
                         : detail::simple_manipulator_picks(scene_, kps, options_.simple);
     report_.seconds_picks = seconds_since(t0);
     stages_run_.push_back("picks");
-    if (options_.progress) options_.progress("pick motions", 1);
+    if (!options_.robot) ctx_.report("pick motions", 1, 1);
   }
   return *cache_->picks;
 }
@@ -200,13 +187,7 @@ const motion::BaseMotions& ProblemBuilder::base_motions() {
     const ProblemKeyplaces pk = problem_keyplaces(scene_, kps);
     std::vector<std::string> names;
     for (const Keyplace& k : pk.keyplaces) names.push_back(k.id);
-    motion::BaseOptions o = options_.base;
-    o.seed = options_.seed;
-    if (!o.progress && options_.progress)
-      o.progress = [this](std::size_t done, std::size_t total) {
-        options_.progress("base motions", total ? static_cast<double>(done) / total : 1.0);
-      };
-    cache_->base = motion::plan_base_motions(scene_, pk.positions, names, o);
+    cache_->base = motion::plan_base_motions(scene_, pk.positions, names, options_.base, ctx_);
     report_.seconds_base = seconds_since(t0);
     report_.base_closures = cache_->base->closures;
     stages_run_.push_back("base");
@@ -216,28 +197,45 @@ const motion::BaseMotions& ProblemBuilder::base_motions() {
 
 const Problem& ProblemBuilder::problem() {
   if (cache_->problem) return *cache_->problem;
-  const perception::CellSet& cells_ = cells();
   const auto& kps = keyplaces().keyplaces;
-  const auto& views_ = views();
-  const auto& picks_ = picks();
+  views();
+  picks();
   const auto& base = base_motions();
+  ctx_.throw_if_stopped("problem");
   const auto t0 = Clock::now();
   const std::string source = where(scene_);
 
   Problem p;
   p.name = scene_.name;
   const ProblemKeyplaces pk = problem_keyplaces(scene_, kps);
-  const int offset = pk.offset;
   p.keyplaces = pk.keyplaces;
   p.start = 0;
   p.travel_time = base.times;
+  std::vector<int> remap;
+  assemble_objects(p, remap);
+  assemble_cells(p, remap, pk.offset);
+  if (p.cells.empty())
+    throw Error(source + ": every cell is unseen from every key-place, in plain view at the start, or behind "
+                         "objects that cannot be picked: nothing to search");
+  report_.keyplace_positions = pk.positions;
+  p.extra_json = meta_json(pk.positions);
+  validate(p, source);
+  report_.seconds_assemble = seconds_since(t0);
+  stages_run_.push_back("problem");
+  ctx_.report("done", 1, 1);
+  cache_->problem = std::move(p);
+  return *cache_->problem;
+}
 
-  // Objects that can never be picked leave the problem; views that need
-  // one of them are impossible (the object stays where it is, like the
-  // static world), and a cell left without views cannot be searched.
+/// Objects that can never be picked leave the problem (remap[i] = -1); the
+/// others keep their possible grasps (a grasp waiting on a stuck object is
+/// impossible).
+void ProblemBuilder::assemble_objects(Problem& p, std::vector<int>& remap) {
+  const auto& picks_ = *cache_->picks;
   const std::vector<bool> stuck = detail::unpickable_objects(picks_);
   const std::size_t n = scene_.objects.size();
-  std::vector<int> remap(n, -1);
+  const int offset = problem_keyplaces(scene_, cache_->keyplaces->keyplaces).offset;
+  remap.assign(n, -1);
   report_.objects_unpickable.clear();
   for (std::size_t i = 0; i < n; ++i) {
     if (stuck[i]) {
@@ -267,7 +265,15 @@ const Problem& ProblemBuilder::problem() {
     o.has_grasp_list = o.grasps.size() > 1;
     report_.grasps += o.grasps.size();
   }
-  // Cells that some key-place sees.
+}
+
+/// Cells that some key-place sees, with the views that remain possible
+/// (those needing a stuck object go, like the static world they are part
+/// of now). A cell in plain view at the start cannot hide the target; one
+/// left without views cannot be searched. Both are counted, not kept.
+void ProblemBuilder::assemble_cells(Problem& p, const std::vector<int>& remap, int offset) {
+  const perception::CellSet& cells_ = *cache_->cells;
+  const auto& views_ = *cache_->views;
   report_.weight_total = report_.weight_unseen = report_.weight_seen_at_start = report_.weight_unreachable = 0;
   report_.cells_unseen = report_.cells_seen_at_start = report_.cells_unreachable = 0;
   report_.cell_centres.clear();
@@ -294,7 +300,7 @@ const Problem& ProblemBuilder::problem() {
       seen_at_start = seen_at_start || (view.keyplace == p.start && view.occluders.empty());
       c.views.push_back(std::move(view));
     }
-    if (seen_at_start) {  // in plain view before any step: cannot hide the target
+    if (seen_at_start) {
       ++report_.cells_seen_at_start;
       report_.weight_seen_at_start += w;
       continue;
@@ -312,12 +318,12 @@ const Problem& ProblemBuilder::problem() {
   }
   report_.weight_total += cells_.dropped_colliding_weight;
   report_.cells = p.cells.size();
-  if (p.cells.empty())
-    throw Error(source + ": every cell is unseen from every key-place, in plain view at the start, or behind "
-                         "objects that cannot be picked: nothing to search");
+}
 
+/// The problem's `meta`: what it was built from and what was left out.
+std::string ProblemBuilder::meta_json(const std::vector<Eigen::Vector2d>& positions) const {
   nlohmann::json meta = {
-      {"built_from", source},
+      {"built_from", where(scene_)},
       {"cell_model", scene_.cells.kind == geometry::CellModel::Kind::Voxels ? "voxels" : "poses"},
       {"cells", report_.cells},
       {"cells_dropped_colliding", report_.cells_dropped_colliding},
@@ -329,20 +335,14 @@ const Problem& ProblemBuilder::problem() {
       {"weight_unreachable", report_.weight_unreachable},
       {"objects_unpickable", report_.objects_unpickable},
       {"open_space_uncovered", report_.open_uncovered},
-      {"seed", options_.seed},
+      {"seed", ctx_.seed},
       {"robot", options_.robot ? options_.robot->name() : std::string("simple-manipulator")},
       {"motion_model", options_.robot ? "OMPL pick motions (RRTConnect + simplification), certified swept-volume "
                                         "accessibility, OMPL base motions"
                                       : "simple manipulator (straight gripper), OMPL base motions"},
       {"keyplace_positions", nlohmann::json::array()}};
-  for (const auto& q : pk.positions) meta["keyplace_positions"].push_back({q.x(), q.y()});
-  p.extra_json = nlohmann::json{{"meta", meta}}.dump();
-  validate(p, source);
-  report_.seconds_assemble = seconds_since(t0);
-  stages_run_.push_back("problem");
-  if (options_.progress) options_.progress("done", 1);
-  cache_->problem = std::move(p);
-  return *cache_->problem;
+  for (const auto& q : positions) meta["keyplace_positions"].push_back({q.x(), q.y()});
+  return nlohmann::json{{"meta", meta}}.dump();
 }
 
 std::shared_ptr<const robot::RobotModel> robot_for(const geometry::RobotSpec& spec,
@@ -362,8 +362,19 @@ std::shared_ptr<const robot::RobotModel> robot_for(const geometry::RobotSpec& sp
   return nullptr;
 }
 
-Problem build_problem(const geometry::Scene& scene, const BuildOptions& options, BuildReport* report) {
-  ProblemBuilder b(scene, options);
+std::shared_ptr<const robot::RobotModel> robot_named(const std::string& name, const geometry::Scene& scene,
+                                                     const std::vector<std::string>& search_paths) {
+  geometry::RobotSpec spec = scene.robot;
+  if (name == "simple") spec.kind = geometry::RobotSpec::Kind::Simple;
+  else if (name == "default") spec.kind = geometry::RobotSpec::Kind::Default;
+  else if (name.empty()) throw Error("robot: the name is empty (scene, default, simple or a URDF file)");
+  else if (name != "scene") spec = {geometry::RobotSpec::Kind::Urdf, name, "", "", ""};
+  return robot_for(spec, search_paths);
+}
+
+Problem build_problem(const geometry::Scene& scene, const BuildOptions& options, const RunContext& ctx,
+                      BuildReport* report) {
+  ProblemBuilder b(scene, options, ctx);
   Problem p = b.problem();
   if (report) *report = b.report();
   return p;

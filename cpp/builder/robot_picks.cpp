@@ -7,14 +7,13 @@
 // occluded cell hit (the cell's smallest occluder set from this key-place:
 // removing it is enough to see the cell; docs/motion.md).
 #include <algorithm>
-#include <atomic>
-#include <mutex>
 #include <chrono>
 #include <cmath>
 #include <map>
 
 #include "objsearch/geometry/collision.hpp"
 #include "objsearch/motion/static_world.hpp"
+#include "objsearch/random.hpp"
 #include "../detail/parallel.hpp"
 #include "stages.hpp"
 
@@ -31,13 +30,8 @@ Eigen::Vector3d keyplace_base(const geometry::Scene& scene, const perception::Ke
 
 namespace {
 
-/// splitmix64: independent, reproducible seeds per (object, key-place).
-std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  std::uint64_t z = a * 0x9E3779B97F4A7C15ull + b + 0x632BE59BD9B4E019ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+/// Independent, reproducible seeds per (object, key-place).
+std::uint64_t mix(std::uint64_t a, std::uint64_t b) { return mix64(a * kGoldenGamma + b + 0x632BE59BD9B4E019ull); }
 
 /// The cells still occluded from key-place k, as swept obstacles tagged
 /// n_objects + g, where g indexes `groups` (each a smallest occluder set).
@@ -78,7 +72,7 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
                                      const motion::StaticWorld& world, const perception::CellSet& cells,
                                      const std::vector<perception::KeyplaceCamera>& kps,
                                      const std::vector<std::vector<perception::CellView>>& views,
-                                     const BuildOptions& options, BuildReport& report) {
+                                     const BuildOptions& options, const RunContext& ctx, BuildReport& report) {
   using Clock = std::chrono::steady_clock;
   const int n = static_cast<int>(scene.objects.size());
   std::vector<geometry::CollisionShape> object_shapes;
@@ -94,21 +88,20 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
   const motion::SweptRobot swept_robot(robot);
   std::vector<ObjectPicks> out(n);
   std::vector<double> swept_seconds(n, 0.0);
-  std::atomic<int> done{0};
-  std::mutex progress_mutex;
+  ProgressCounter progress(ctx, "pick motions", static_cast<std::size_t>(n));
   // Objects are independent and every OMPL query is seeded from (seed,
   // object, key-place) alone, so the result does not depend on the threads.
-  objsearch::detail::parallel_chunks(static_cast<std::size_t>(n), 1, options.threads, [] {}, [&](std::size_t b, std::size_t e) {
+  objsearch::detail::parallel_chunks(static_cast<std::size_t>(n), 1, ctx.threads, [] {}, [&](std::size_t b, std::size_t e) {
     for (std::size_t ii = b; ii < e; ++ii) {
       const int i = static_cast<int>(ii);
       const auto& obj = scene.objects[i];
       const int ci = scene.container_index(obj.container);
       for (std::size_t k = 0; k < kps.size() && out[i].keyplace < 0; ++k) {
         if (kps[k].container != ci) continue;
-        motion::PickOptions po = options.picks;
-        po.seed = mix(options.seed, static_cast<std::uint64_t>(i) * 1000003u + k);
+        const RunContext object_ctx = ctx.with_seed(mix(ctx.seed, static_cast<std::uint64_t>(i) * 1000003u + k));
         const Eigen::Vector3d base = keyplace_base(scene, kps[k]);
-        std::vector<motion::PickMotion> motions = motion::plan_picks(robot, world, base, obj.shape, obj.pose, po);
+        std::vector<motion::PickMotion> motions =
+            motion::plan_picks(robot, world, base, obj.shape, obj.pose, options.picks, object_ctx);
         if (motions.empty()) continue;
         out[i].keyplace = static_cast<int>(k);
         const OccludedCells& oc = occluded[k];
@@ -154,11 +147,7 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
         out[i].grasps = std::move(kept);
         out[i].motions = std::move(kept_motions);
       }
-      const int finished = ++done;
-      if (options.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        options.progress("pick motions", static_cast<double>(finished) / n);
-      }
+      progress.step();
     }
   });
   for (double t : swept_seconds) report.seconds_swept += t;

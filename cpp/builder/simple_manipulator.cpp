@@ -35,7 +35,7 @@ double footprint_exit(const geometry::OrientedBox& box, const Vec3& c, const Vec
 
 std::vector<ObjectPicks> simple_manipulator_picks(const geometry::Scene& scene,
                                                   const std::vector<perception::KeyplaceCamera>& kps,
-                                                  const SimpleManipulator& model) {
+                                                  const SimpleManipulatorOptions& model) {
   std::vector<geometry::CollisionShape> shapes;
   for (const auto& obj : scene.objects) shapes.emplace_back(obj.shape);
   std::vector<ObjectPicks> out(scene.objects.size());

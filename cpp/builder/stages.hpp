@@ -12,7 +12,7 @@ namespace objsearch::builder::detail {
 /// key-places (simple manipulator), or per robot picks.
 std::vector<ObjectPicks> simple_manipulator_picks(const geometry::Scene& scene,
                                                   const std::vector<perception::KeyplaceCamera>& kps,
-                                                  const SimpleManipulator& model);
+                                                  const SimpleManipulatorOptions& model);
 
 /// Robot picks: OMPL pick motions from each object's container key-places
 /// (first that works), swept-volume accessibility against the other objects
@@ -21,7 +21,7 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
                                      const motion::StaticWorld& world, const perception::CellSet& cells,
                                      const std::vector<perception::KeyplaceCamera>& kps,
                                      const std::vector<std::vector<perception::CellView>>& views,
-                                     const BuildOptions& options, BuildReport& report);
+                                     const BuildOptions& options, const RunContext& ctx, BuildReport& report);
 
 /// Base pose (x, y, yaw) at a key-place: facing its container's centre, or
 /// the world's +x at a viewpoint.

@@ -9,16 +9,6 @@
 
 namespace objsearch::generators {
 
-std::uint64_t Rng::next() {
-  std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-double Rng::uniform() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
-double Rng::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-int Rng::below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
-
 Problem random_structured(std::uint64_t seed, const RandomStructuredOptions& opt) {
   if (opt.num_objects < 1 || opt.num_objects > 64) throw Error("random_structured: num_objects must be in 1..64");
   if (!(opt.min_time > 0) || !(opt.max_time >= opt.min_time))

@@ -37,10 +37,8 @@ Bits seen_ignoring_objects(const geometry::Scene& scene, const CellSet& set, con
     if (ok[j]) perception::append_facing_samples(set, c, cam.position, ends);
   }
   first[cell_ids.size()] = static_cast<std::uint32_t>(ends.size());
-  perception::TraceOptions opt;
-  opt.threads = threads;
   perception::TraceResult r;
-  rays.trace(&cam.position, 1, ends.data(), ends.size(), r, opt);
+  rays.trace(&cam.position, 1, ends.data(), ends.size(), r, {}, threads);
   Bits seen((cell_ids.size() + 63) / 64, 0);
   for (std::size_t j = 0; j < cell_ids.size(); ++j) {
     if (!ok[j]) continue;
@@ -60,7 +58,7 @@ std::string where(const geometry::Scene& scene) {
 /// (then grid order), the first whose reach score is 1, else the best
 /// score among the first `reach_tests` with any new coverage. Scores are
 /// cached in `scores` (-1: not computed).
-std::size_t reachable_choice(const KeyplaceOptions& options, int ci, const std::vector<KeyplaceCamera>& cand,
+std::size_t reachable_choice(const KeyplaceOptions& options, const RunContext& ctx, int ci, const std::vector<KeyplaceCamera>& cand,
                              const std::vector<Bits>& seen, const Bits& covered, const geometry::Vec3& centre,
                              std::vector<double>& scores) {
   // Reach comes first (Omega^2: every object reachable): candidates that see
@@ -86,10 +84,10 @@ std::size_t reachable_choice(const KeyplaceOptions& options, int ci, const std::
   const std::size_t tests = std::min<std::size_t>(order.size(), static_cast<std::size_t>(std::max(0, options.reach_tests)));
   // Scores are computed a batch at a time in parallel (one per thread), then
   // read in order, so the choice does not depend on the thread count.
-  const std::size_t batch = static_cast<std::size_t>(objsearch::detail::resolve_threads(options.threads));
+  const std::size_t batch = static_cast<std::size_t>(objsearch::detail::resolve_threads(ctx.threads));
   for (std::size_t r0 = 0; r0 < tests; r0 += batch) {
     const std::size_t r1 = std::min(tests, r0 + batch);
-    objsearch::detail::parallel_chunks(r1 - r0, 1, options.threads, [] {}, [&](std::size_t b, std::size_t e) {
+    objsearch::detail::parallel_chunks(r1 - r0, 1, ctx.threads, [] {}, [&](std::size_t b, std::size_t e) {
       for (std::size_t r = r0 + b; r < r0 + e; ++r) {
         const std::size_t i = order[r];
         if (scores[i] < 0) scores[i] = options.reach_score(ci, cand[i].x, cand[i].y);
@@ -132,12 +130,14 @@ bool FreeFloor::free(double x, double y) const {
 }
 
 std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, const CellSet& cells,
-                                                const RayScene& rays, const KeyplaceOptions& options) {
+                                                const RayScene& rays, const KeyplaceOptions& options,
+                                                const RunContext& ctx) {
   const FreeFloor floor(scene);
   std::vector<KeyplaceCamera> out;
   for (std::size_t ci = 0; ci < scene.containers.size(); ++ci) {
     const auto& container = scene.containers[ci];
-    if (options.progress) options.progress("container key-places", ci, scene.containers.size());
+    ctx.throw_if_stopped("container key-places");
+    ctx.report("container key-places", ci, scene.containers.size());
     // Cells to score by: every cell of the container, or an even stride.
     std::vector<std::size_t> mine;
     for (std::size_t i = 0; i < cells.cells.size(); ++i)
@@ -181,7 +181,7 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
       continue;
     }
     std::vector<Bits> seen(cand.size());
-    objsearch::detail::parallel_chunks(cand.size(), 1, options.threads, [] {}, [&](std::size_t b, std::size_t e) {
+    objsearch::detail::parallel_chunks(cand.size(), 1, ctx.threads, [] {}, [&](std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i) seen[i] = seen_ignoring_objects(scene, cells, sample, cand[i], rays, 1);
     });
     // Greedy cover of the sampled cells; ties go to the position nearest
@@ -205,7 +205,7 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
       if (best == cand.size()) break;
       if (added > 0 && best_gain < options.container_min_gain * sample.size()) break;
       if (options.reach_score) {
-        best = reachable_choice(options, static_cast<int>(ci), cand, seen, covered, centre, reach_scores);
+        best = reachable_choice(options, ctx, static_cast<int>(ci), cand, seen, covered, centre, reach_scores);
         if (best == cand.size()) break;
       }
       KeyplaceCamera kp = cand[best];
@@ -223,9 +223,9 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
 }
 
 KeyplaceSet compute_keyplaces(const geometry::Scene& scene, const CellSet& cells, const RayScene& rays,
-                              const KeyplaceOptions& options) {
+                              const KeyplaceOptions& options, const RunContext& ctx) {
   KeyplaceSet result;
-  result.keyplaces = container_keyplaces(scene, cells, rays, options);
+  result.keyplaces = container_keyplaces(scene, cells, rays, options, ctx);
   std::vector<std::size_t> open;
   for (std::size_t i = 0; i < cells.cells.size(); ++i)
     if (cells.cells[i].container < 0) open.push_back(i);
@@ -235,13 +235,13 @@ KeyplaceSet compute_keyplaces(const geometry::Scene& scene, const CellSet& cells
   // What container key-places already see of the open space.
   Bits base(words, 0);
   for (const auto& kp : result.keyplaces) {
-    Bits s = seen_ignoring_objects(scene, cells, open, kp, rays, options.threads);
+    Bits s = seen_ignoring_objects(scene, cells, open, kp, rays, ctx.threads);
     for (std::size_t w = 0; w < words; ++w) base[w] |= s[w];
   }
   // Dual sampling: draw an uncovered voxel, sample base positions in range
   // that see it, keep the one that sees the most uncovered voxels.
   const FreeFloor floor(scene);
-  std::mt19937_64 rng(options.seed);
+  std::mt19937_64 rng(ctx.seed);
   Bits covered = base, hopeless(words, 0);
   std::vector<KeyplaceCamera> samples;
   std::vector<Bits> sample_seen;
@@ -251,7 +251,8 @@ KeyplaceSet compute_keyplaces(const geometry::Scene& scene, const CellSet& cells
     for (std::size_t j = 0; j < open.size(); ++j)
       if (!bit(covered, j) && !bit(hopeless, j)) pool.push_back(j);
     const double uncovered = static_cast<double>(open.size() - count(covered)) / open.size();
-    if (options.progress) options.progress("viewpoint sampling", static_cast<std::size_t>((1 - uncovered) * 1000), 1000);
+    ctx.throw_if_stopped("viewpoint sampling");
+    ctx.report("viewpoint sampling", static_cast<std::size_t>((1 - uncovered) * 1000), 1000);
     if (pool.empty() || 1 - uncovered >= options.open_coverage) break;
     const std::size_t target = pool[std::uniform_int_distribution<std::size_t>(0, pool.size() - 1)(rng)];
     const geometry::Vec3 p = cells.cells[open[target]].centre;
@@ -274,11 +275,11 @@ KeyplaceSet compute_keyplaces(const geometry::Scene& scene, const CellSet& cells
     std::vector<std::size_t> uncovered_cells;
     for (std::size_t j : pool) uncovered_cells.push_back(open[j]);
     std::vector<std::size_t> gains(cand.size());
-    objsearch::detail::parallel_chunks(cand.size(), 1, options.threads, [] {}, [&](std::size_t b, std::size_t e) {
+    objsearch::detail::parallel_chunks(cand.size(), 1, ctx.threads, [] {}, [&](std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i) gains[i] = count(seen_ignoring_objects(scene, cells, uncovered_cells, cand[i], rays, 1));
     });
     const std::size_t best = static_cast<std::size_t>(std::max_element(gains.begin(), gains.end()) - gains.begin());
-    Bits full = seen_ignoring_objects(scene, cells, open, cand[best], rays, options.threads);
+    Bits full = seen_ignoring_objects(scene, cells, open, cand[best], rays, ctx.threads);
     for (std::size_t w = 0; w < words; ++w) covered[w] |= full[w];
     samples.push_back(cand[best]);
     sample_seen.push_back(std::move(full));

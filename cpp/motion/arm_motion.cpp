@@ -295,7 +295,8 @@ class ArmMotionValidator : public ob::MotionValidator {
 /// rest -> goal: straight when valid, else RRTConnect and simplification.
 /// Empty when no path is found within plan_time.
 JointPath plan_arm(const robot::RobotModel& robot, ArmChecker& checker, const Eigen::VectorXd& start,
-                   const Eigen::VectorXd& goal, const PickOptions& options, std::uint64_t seed, PickStats& stats) {
+                   const Eigen::VectorXd& goal, const PickOptions& options, std::uint64_t seed,
+                   const RunContext& ctx, PickStats& stats) {
   if (checker.segment_free(start, goal)) {
     ++stats.straight;
     return {start, goal};
@@ -308,7 +309,7 @@ JointPath plan_arm(const robot::RobotModel& robot, ArmChecker& checker, const Ei
   const Eigen::VectorXd lo = robot.lower(), hi = robot.upper();
   for (int i = 0; i < n; ++i) bounds.setLow(i, lo[i]), bounds.setHigh(i, hi[i]);
   space->setBounds(bounds);
-  detail::seed_samplers(*space, detail::mix_seed(seed, 0));
+  detail::seed_samplers(*space, stream_seed(seed, 0));
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker([&checker, n](const ob::State* s) { return checker.state_free(to_vector(s, n)); });
   si->setMotionValidator(std::make_shared<ArmMotionValidator>(si, checker, n));
@@ -322,9 +323,9 @@ JointPath plan_arm(const robot::RobotModel& robot, ArmChecker& checker, const Ei
   planner.setNearestNeighbors<ompl::NearestNeighborsLinear>();  // see ompl_support.hpp
   planner.setRange(kArmRange);
   JointPath out;
-  if (planner.solve(ob::timedPlannerTerminationCondition(options.plan_time)) == ob::PlannerStatus::EXACT_SOLUTION) {
+  if (planner.solve(detail::termination(options.plan_time, ctx)) == ob::PlannerStatus::EXACT_SOLUTION) {
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
-    detail::SeededSimplifier simplifier(si, detail::mix_seed(seed, 1));
+    detail::SeededSimplifier simplifier(si, stream_seed(seed, 1));
     // Short-cuts are certified motion checks, the bulk of a query's cost:
     // 10 tries a round, 2 rounds (100 x 5 rounds took 5x longer for paths
     // within a few percent of the same time).
@@ -333,6 +334,7 @@ JointPath plan_arm(const robot::RobotModel& robot, ArmChecker& checker, const Ei
     out.front() = start;  // exact ends (the simplifier keeps them; no round trip through doubles' copies)
     out.back() = goal;
   } else {
+    ctx.throw_if_stopped("pick motions");
     ++stats.plan_failed;
   }
   stats.seconds_ompl += seconds_since(t0);
@@ -409,7 +411,7 @@ std::vector<GraspPose> grasp_poses(const Eigen::Vector3d& base, const geometry::
 std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticWorld& world,
                                    const Eigen::Vector3d& base, const geometry::Shape& object,
                                    const geometry::Pose& object_pose, const PickOptions& options,
-                                   PickStats* stats_out) {
+                                   const RunContext& ctx, PickStats* stats_out) {
   check_options(options);
   if (robot.dof() == 0) throw Error("plan_picks: robot '" + robot.name() + "' has no arm joints");
   const auto t_start = Clock::now();
@@ -431,14 +433,11 @@ std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticW
     for (std::size_t i = 0; i < grasps.size(); ++i) {
       ++stats.grasps;
       const auto t0 = Clock::now();
-      robot::IkOptions ik = options.ik;
-      ik.seed = detail::mix_seed(options.seed, 2 * i);
-      const auto pre = robot::solve_ik(robot, to_arm * grasps[i].pregrasp, rest, ik);
+      const auto pre = robot::solve_ik(robot, to_arm * grasps[i].pregrasp, rest, options.ik, stream_seed(ctx.seed, 2 * i));
       stats.seconds_ik += seconds_since(t0);
       if (!pre || !checker.state_free(*pre)) continue;
       const auto t1 = Clock::now();
-      ik.seed = detail::mix_seed(options.seed, 2 * i + 1);
-      const auto at = robot::solve_ik(robot, to_arm * grasps[i].tool, *pre, ik);
+      const auto at = robot::solve_ik(robot, to_arm * grasps[i].tool, *pre, options.ik, stream_seed(ctx.seed, 2 * i + 1));
       stats.seconds_ik += seconds_since(t1);
       if (!at || !checker.state_free(*at) || !checker.segment_free(*pre, *at)) continue;
       ++stats.ik_solved;
@@ -455,7 +454,7 @@ std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticW
       ++stats.pruned;
       continue;
     }
-    JointPath path = plan_arm(robot, checker, rest, c.pre, options, detail::mix_seed(options.seed, 1000 + c.index),
+    JointPath path = plan_arm(robot, checker, rest, c.pre, options, stream_seed(ctx.seed, 1000 + c.index), ctx,
                               stats);
     if (path.empty()) continue;
     path.push_back(c.grasp);

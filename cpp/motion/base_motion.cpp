@@ -146,7 +146,7 @@ void relax_band(const keyplaces::FreeFloor& floor, std::vector<Vec2>& path, int 
 /// RRTConnect then simplification from a to b; empty when no path is found
 /// within `plan_time`.
 std::vector<Vec2> plan_pair(const keyplaces::FreeFloor& floor, double robot_radius, const Vec2& a, const Vec2& b,
-                            const BaseOptions& options, std::uint64_t seed) {
+                            const BaseOptions& options, std::uint64_t seed, const RunContext& ctx) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, floor.bounds().lo.x());
@@ -154,7 +154,7 @@ std::vector<Vec2> plan_pair(const keyplaces::FreeFloor& floor, double robot_radi
   bounds.setLow(1, floor.bounds().lo.y());
   bounds.setHigh(1, floor.bounds().hi.y());
   space->setBounds(bounds);
-  detail::seed_samplers(*space, detail::mix_seed(seed, 0));
+  detail::seed_samplers(*space, stream_seed(seed, 0));
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker([&floor](const ob::State* s) {
     const Vec2 p = point_of(s);
@@ -171,11 +171,12 @@ std::vector<Vec2> plan_pair(const keyplaces::FreeFloor& floor, double robot_radi
   og::RRTConnect planner(si);
   planner.setProblemDefinition(pdef);
   planner.setNearestNeighbors<ompl::NearestNeighborsLinear>();  // see ompl_support.hpp
-  if (planner.solve(ob::timedPlannerTerminationCondition(options.plan_time)) !=
-      ob::PlannerStatus::EXACT_SOLUTION)
+  if (planner.solve(detail::termination(options.plan_time, ctx)) != ob::PlannerStatus::EXACT_SOLUTION) {
+    ctx.throw_if_stopped("base motions");
     return {};
+  }
   og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
-  detail::SeededSimplifier simplifier(si, detail::mix_seed(seed, 1));
+  detail::SeededSimplifier simplifier(si, stream_seed(seed, 1));
   // Fixed work, no clock (ompl_support.hpp): OMPL's short-cuts take the
   // path into the right corridor; random short-cuts then stall a few percent
   // above the shortest (RRTConnect's vertices stay where they were), so the
@@ -214,7 +215,8 @@ std::string where(const geometry::Scene& scene) {
 }  // namespace
 
 BaseMotions plan_base_motions(const geometry::Scene& scene, const std::vector<Eigen::Vector2d>& points,
-                              const std::vector<std::string>& names, const BaseOptions& options) {
+                              const std::vector<std::string>& names, const BaseOptions& options,
+                              const RunContext& ctx) {
   const std::size_t n = points.size();
   if (names.size() != n)
     throw Error("plan_base_motions: " + std::to_string(n) + " points but " + std::to_string(names.size()) +
@@ -241,10 +243,9 @@ BaseMotions plan_base_motions(const geometry::Scene& scene, const std::vector<Ei
   std::vector<std::uint8_t> kind(pairs.size(), 0);  // 1 straight, 2 planned, 3 planning failed
 
   const detail::QuietOmpl quiet;
-  std::mutex progress_mutex;
-  std::size_t done = 0;
+  ProgressCounter progress(ctx, "base motions", pairs.size());
   objsearch::detail::parallel_chunks(
-      pairs.size(), 1, options.threads, [] {},
+      pairs.size(), 1, ctx.threads, [] {},
       [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
           const auto [a, b] = pairs[k];
@@ -255,16 +256,14 @@ BaseMotions plan_base_motions(const geometry::Scene& scene, const std::vector<Ei
           } else {
             // Each pair its own seed: the result does not depend on the
             // order pairs are planned in, nor on the thread count.
-            path = plan_pair(floor, scene.floor.robot_radius, points[a], points[b], options, detail::mix_seed(options.seed, k));
+            path = plan_pair(floor, scene.floor.robot_radius, points[a], points[b], options, stream_seed(ctx.seed, k),
+                             ctx);
             kind[k] = path.empty() ? 3 : 2;
           }
           const double length = path.empty() ? inf : polyline_length(path);
           out.lengths[a][b] = out.lengths[b][a] = length;
           out.paths[a * n + b] = std::move(path);
-          if (options.progress) {
-            std::lock_guard<std::mutex> lock(progress_mutex);
-            options.progress(++done, pairs.size());
-          }
+          progress.step();
         }
       });
   for (auto k : kind) {

@@ -26,6 +26,10 @@
 #include <memory>
 #include <mutex>
 
+#include "objsearch/random.hpp"
+#include "objsearch/run_context.hpp"
+
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/StateSpace.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -33,12 +37,13 @@
 
 namespace objsearch::motion::detail {
 
-/// SplitMix64: a well-mixed 64-bit value from a seed and a stream index.
-inline std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+/// An OMPL query stops after `seconds`, or when the run is cancelled or
+/// past its time limit.
+inline ompl::base::PlannerTerminationCondition termination(double seconds, const RunContext& ctx) {
+  return ompl::base::plannerOrTerminationCondition(
+      ompl::base::timedPlannerTerminationCondition(seconds),
+      ompl::base::PlannerTerminationCondition(
+          [&ctx] { return ctx.termination.time_or_cancel() != StopReason::none; }));
 }
 
 /// OMPL seeds are 32-bit in effect (std::mt19937); 0 is avoided.
@@ -56,12 +61,12 @@ class SeededSampler : public ompl::base::RealVectorStateSampler {
 };
 
 /// Makes `space` allocate SeededSamplers: the k-th allocation of this space
-/// gets mix_seed(seed, k). Allocation order is fixed by the algorithm, so the
+/// gets stream_seed(seed, k). Allocation order is fixed by the algorithm, so the
 /// seeds are too.
 inline void seed_samplers(ompl::base::StateSpace& space, std::uint64_t seed) {
   auto count = std::make_shared<std::uint64_t>(0);
   space.setStateSamplerAllocator([seed, count](const ompl::base::StateSpace* s) -> ompl::base::StateSamplerPtr {
-    return std::make_shared<SeededSampler>(s, mix_seed(seed, (*count)++));
+    return std::make_shared<SeededSampler>(s, stream_seed(seed, (*count)++));
   });
 }
 

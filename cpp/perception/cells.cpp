@@ -190,7 +190,7 @@ void target_samples(const Shape& target, int per_edge, std::vector<Vec3>& points
   }
 }
 
-CellSet make_cells(const geometry::Scene& scene, const CellOptions& options) {
+CellSet make_cells(const geometry::Scene& scene, const CellOptions& options, const RunContext& ctx) {
   CellSet set;
   set.kind = scene.cells.kind;
   const Obstacles obstacles(scene);
@@ -204,8 +204,9 @@ CellSet make_cells(const geometry::Scene& scene, const CellOptions& options) {
   if (scene.cells.kind == geometry::CellModel::Kind::Voxels) {
     for (std::size_t ci = 0; ci < scene.containers.size(); ++ci) {
       const auto& c = scene.containers[ci];
+      ctx.throw_if_stopped("cells");
       add_voxels(set, c.regions, scene.cells.voxel_size, static_cast<int>(ci), c.prior, obstacles, bumps,
-                 options.threads, [](const Vec3&) { return true; });
+                 ctx.threads, [](const Vec3&) { return true; });
     }
   } else {
     std::vector<Vec3> local_points, local_normals;
@@ -217,6 +218,7 @@ CellSet make_cells(const geometry::Scene& scene, const CellOptions& options) {
     const double area = step * step / yaws;
     for (std::size_t ci = 0; ci < scene.containers.size(); ++ci) {
       const auto& c = scene.containers[ci];
+      ctx.throw_if_stopped("cells");
       for (const auto& surface : c.surfaces) {
         const int nx = static_cast<int>(std::floor(surface.size.x() / step + 1e-9));
         const int ny = static_cast<int>(std::floor(surface.size.y() / step + 1e-9));
@@ -237,7 +239,7 @@ CellSet make_cells(const geometry::Scene& scene, const CellOptions& options) {
         const std::vector<int> near = obstacles.near(all);
         std::vector<std::uint8_t> ok(cand.size(), 0);
         const Vec3 up = surface.pose.linear().col(2) * options.support_clearance;
-        objsearch::detail::parallel_chunks(cand.size(), 256, options.threads, [] {}, [&](std::size_t b, std::size_t e) {
+        objsearch::detail::parallel_chunks(cand.size(), 256, ctx.threads, [] {}, [&](std::size_t b, std::size_t e) {
           for (std::size_t i = b; i < e; ++i) {
             bool in = false;
             for (const auto& r : c.regions) in = in || r.contains(cand[i].centre);
@@ -274,7 +276,7 @@ CellSet make_cells(const geometry::Scene& scene, const CellOptions& options) {
   // Open space: voxels outside every container region.
   if (!scene.open_space.regions.empty())
     add_voxels(set, scene.open_space.regions, scene.open_space.voxel_size, -1, scene.open_space.prior, obstacles,
-               bumps, options.threads, [&](const Vec3& p) { return !inside_container(p); });
+               bumps, ctx.threads, [&](const Vec3& p) { return !inside_container(p); });
   return set;
 }
 

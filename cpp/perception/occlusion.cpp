@@ -52,7 +52,7 @@ RayScene make_ray_scene(const geometry::Scene& scene) {
 std::vector<std::vector<CellView>> compute_views(const geometry::Scene& scene, const CellSet& set,
                                                  const std::vector<KeyplaceCamera>& keyplaces,
                                                  const RayScene& rays, const OcclusionOptions& options,
-                                                 OcclusionStats* stats) {
+                                                 const RunContext& ctx, OcclusionStats* stats) {
   const std::size_t n = set.cells.size();
   std::vector<std::vector<CellView>> views(n);
   std::vector<std::uint8_t> candidate(n);
@@ -74,6 +74,7 @@ std::vector<std::vector<CellView>> compute_views(const geometry::Scene& scene, c
   }
   for (std::size_t k = 0; k < keyplaces.size(); ++k) {
     const KeyplaceCamera& kp = keyplaces[k];
+    ctx.throw_if_stopped("occlusion");
     if (kp.container >= static_cast<int>(scene.containers.size()))
       throw Error("compute_views: key-place '" + kp.id + "' names container " + std::to_string(kp.container));
     const CameraPlacement cam = camera_at(scene, kp);
@@ -89,7 +90,7 @@ std::vector<std::vector<CellView>> compute_views(const geometry::Scene& scene, c
       ranges.push_back({0, n});
     }
     for (const auto& range : ranges)
-      objsearch::detail::parallel_chunks(range.second - range.first, 2048, options.trace.threads, [] {},
+      objsearch::detail::parallel_chunks(range.second - range.first, 2048, ctx.threads, [] {},
                                          [&](std::size_t b, std::size_t e) {
         for (std::size_t i = range.first + b; i < range.first + e; ++i)
           candidate[i] = cell_in_view(scene.camera, cam, set, set.cells[i]) ? 1 : 0;
@@ -102,7 +103,7 @@ std::vector<std::vector<CellView>> compute_views(const geometry::Scene& scene, c
     }
     first_segment[n] = static_cast<std::uint32_t>(ends.size());
     const auto t0 = std::chrono::steady_clock::now();
-    rays.trace(&cam.position, 1, ends.data(), ends.size(), traced, options.trace);
+    rays.trace(&cam.position, 1, ends.data(), ends.size(), traced, options.trace, ctx.threads);
     if (stats) {
       stats->segments += ends.size();
       stats->trace_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -127,7 +128,7 @@ std::vector<std::vector<CellView>> compute_views(const geometry::Scene& scene, c
         for (std::uint64_t bits = mask[w]; bits; bits &= bits - 1) v.occluders.push_back(w * 64 + __builtin_ctzll(bits));
       views[i].push_back(std::move(v));
     }
-    if (options.progress) options.progress(k + 1, keyplaces.size());
+    ctx.report("occlusion", k + 1, keyplaces.size());
   }
   return views;
 }

@@ -149,14 +149,15 @@ RayScene& RayScene::operator=(RayScene&&) noexcept = default;
 
 int RayScene::num_objects() const { return impl_->num_objects; }
 
-TraceResult RayScene::trace(const Vec3& origin, const std::vector<Vec3>& ends, const TraceOptions& options) const {
+TraceResult RayScene::trace(const Vec3& origin, const std::vector<Vec3>& ends, const TraceOptions& options,
+                            int threads) const {
   TraceResult out;
-  trace(&origin, 1, ends.data(), ends.size(), out, options);
+  trace(&origin, 1, ends.data(), ends.size(), out, options, threads);
   return out;
 }
 
 void RayScene::trace(const Vec3* origins, std::size_t num_origins, const Vec3* ends, std::size_t n,
-                     TraceResult& out, const TraceOptions& options) const {
+                     TraceResult& out, const TraceOptions& options, int threads) const {
   if (num_origins != 1 && num_origins != n)
     throw Error("RayScene::trace: " + std::to_string(num_origins) + " origins for " + std::to_string(n) +
                 " segment ends (give one origin, or one per end)");
@@ -178,7 +179,7 @@ void RayScene::trace(const Vec3* origins, std::size_t num_origins, const Vec3* e
 
   if (options.method == TraceMethod::Plain) {
     proto.stop_at_static = false;
-    objsearch::detail::parallel_chunks(n, 4096, options.threads, detail::set_flush_to_zero, [&](std::size_t b, std::size_t e) {
+    objsearch::detail::parallel_chunks(n, 4096, threads, detail::set_flush_to_zero, [&](std::size_t b, std::size_t e) {
       HitContext ctx = proto;
       for (std::size_t i = b; i < e; ++i) {
         const Vec3& o = origin(i);
@@ -208,14 +209,14 @@ void RayScene::trace(const Vec3* origins, std::size_t num_origins, const Vec3* e
     // segments actually span (from one key-place that is a small patch of
     // the sphere; coarse bins there would leave packets incoherent).
     std::vector<Eigen::Vector2d> uv(n);
-    objsearch::detail::parallel_chunks(n, 1 << 16, options.threads, [] {}, [&](std::size_t b, std::size_t e) {
+    objsearch::detail::parallel_chunks(n, 1 << 16, threads, [] {}, [&](std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i) uv[i] = octahedral(ends[i] - origin(i));
     });
     Eigen::Vector2d lo = uv[0], hi = uv[0];
     for (const auto& q : uv) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
     const Eigen::Vector2d scale = (hi - lo).cwiseMax(Eigen::Vector2d::Constant(1e-300)).cwiseInverse() * 65535.0;
     std::vector<std::uint32_t> keys(n);
-    objsearch::detail::parallel_chunks(n, 1 << 16, options.threads, [] {}, [&](std::size_t b, std::size_t e) {
+    objsearch::detail::parallel_chunks(n, 1 << 16, threads, [] {}, [&](std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i) {
         const Eigen::Vector2d q = (uv[i] - lo).cwiseProduct(scale);
         keys[i] = interleave16(static_cast<std::uint32_t>(q.x()), static_cast<std::uint32_t>(q.y()));
@@ -224,7 +225,7 @@ void RayScene::trace(const Vec3* origins, std::size_t num_origins, const Vec3* e
     const std::vector<std::uint32_t> order = sort_by_key(keys);
     // Chunks are whole packets of the global order, so packets (and thus
     // results) are the same for every thread count.
-    objsearch::detail::parallel_chunks(n, 16 * 256, options.threads, detail::set_flush_to_zero, [&](std::size_t b, std::size_t e) {
+    objsearch::detail::parallel_chunks(n, 16 * 256, threads, detail::set_flush_to_zero, [&](std::size_t b, std::size_t e) {
       HitContext ctx = proto;
       alignas(64) RTCRayHit16 rh;
       alignas(64) int valid[16];

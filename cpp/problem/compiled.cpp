@@ -14,6 +14,7 @@ double CompiledProblem::pick_time(int o, const Bitset& removed) const {
 
 CompiledProblem compile(const Problem& p) {
   CompiledProblem cp;
+  cp.source = &p;
   const int n = static_cast<int>(p.objects.size());
   cp.num_objects = n;
   cp.num_keyplaces = static_cast<int>(p.keyplaces.size());

@@ -315,10 +315,16 @@ std::string plan_to_json(const Problem& p, const Plan& plan, int indent) {
   root["expected_time"] = plan.expected_time;
   json stats = {{"planning_time_s", plan.stats.planning_time_s},
                 {"expanded", plan.stats.expanded},
-                {"generated", plan.stats.generated}};
-  if (plan.stats.lower_bound >= 0) stats["lower_bound"] = plan.stats.lower_bound;
-  for (const auto& [k, v] : plan.stats.extra) stats[k] = v;
+                {"generated", plan.stats.generated},
+                {"nodes", plan.stats.nodes},
+                {"memory_bytes", plan.stats.memory_bytes}};
+  if (plan.lower_bound >= 0) stats["lower_bound"] = plan.lower_bound;
+  if (std::isfinite(plan.bound)) stats["bound"] = plan.bound;
+  if (std::isfinite(plan.space_bound)) stats["space_bound"] = plan.space_bound;
+  for (const auto& [k, v] : plan.stats.counters) stats[k] = v;
   root["stats"] = stats;
+  if (plan.stop_reason != StopReason::none) root["stop_reason"] = to_string(plan.stop_reason);
+  if (!plan.fallback.empty()) root["fallback"] = {{"planner", plan.fallback}, {"reason", plan.fallback_reason}};
   if (!plan.message.empty()) root["message"] = plan.message;
   return root.dump(indent);
 }

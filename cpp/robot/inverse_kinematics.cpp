@@ -24,7 +24,8 @@ Eigen::Matrix<double, 6, 1> pose_error(const Pose& target, const Pose& current) 
 }  // namespace
 
 std::optional<Eigen::VectorXd> solve_ik(const RobotModel& robot, const Pose& target_in_arm_base,
-                                        const Eigen::VectorXd& seed_q, const IkOptions& options) {
+                                        const Eigen::VectorXd& seed_q, const IkOptions& options,
+                                        std::uint64_t rng_seed) {
   const int n = robot.dof();
   if (n == 0) return std::nullopt;
   const Eigen::VectorXd lo = robot.lower(), hi = robot.upper();
@@ -39,7 +40,7 @@ std::optional<Eigen::VectorXd> solve_ik(const RobotModel& robot, const Pose& tar
   };
   auto cost = [&](const Eigen::Matrix<double, 6, 1>& e) { return e.cwiseProduct(w).squaredNorm(); };
 
-  std::mt19937_64 rng(options.seed);
+  std::mt19937_64 rng(rng_seed);
   Eigen::VectorXd q = robot.clamp(seed_q.size() == n ? seed_q : robot.rest());
   for (int attempt = 0; attempt <= options.restarts; ++attempt) {
     if (attempt > 0)

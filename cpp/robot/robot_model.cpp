@@ -138,17 +138,36 @@ void RobotModel::set_rest(const Eigen::VectorXd& q) {
 // ---- structure --------------------------------------------------------------
 
 void RobotModel::finish(const RobotOptions& options, const std::string& source) {
-  const int nl = static_cast<int>(links_.size()), nj = static_cast<int>(joints_.size());
-  auto fail = [&](const std::string& what) { throw Error(source + ": " + what); };
+  const std::vector<std::vector<int>> children = order_tree(source);
+  for (RobotLink& link : links_) {
+    link.radius = 0.0;
+    for (size_t i = 0; i < link.shapes.size(); ++i)
+      link.radius = std::max(link.radius, shape_reach(link.shapes[i], link.shape_poses[i]));
+  }
+  // The base: the first planar or floating joint from the root, if any.
+  base_joint_ = -1;
+  for (int j : order_)
+    if (joints_[j].type == JointType::Planar || joints_[j].type == JointType::Floating) {
+      base_joint_ = j;
+      break;
+    }
+  choose_frames(options, children, source);
+  build_chain(source);
+  resolve_joint_values();
+  build_reach_tables();
+  rest_ = clamp(Eigen::VectorXd::Zero(dof()));
+}
 
-  // Root and tree order (joints parent before child).
+std::vector<std::vector<int>> RobotModel::order_tree(const std::string& source) {
+  const int nl = static_cast<int>(links_.size()), nj = static_cast<int>(joints_.size());
   root_link_ = -1;
   for (int l = 0; l < nl; ++l)
     if (links_[l].parent_joint < 0) {
-      if (root_link_ >= 0) fail("more than one root link ('" + links_[root_link_].name + "', '" + links_[l].name + "')");
+      if (root_link_ >= 0)
+        throw Error(source + ": more than one root link ('" + links_[root_link_].name + "', '" + links_[l].name + "')");
       root_link_ = l;
     }
-  if (root_link_ < 0) fail("no root link");
+  if (root_link_ < 0) throw Error(source + ": no root link");
   std::vector<std::vector<int>> children(nl);
   for (int j = 0; j < nj; ++j) children[joints_[j].parent_link].push_back(j);
   order_.clear();
@@ -158,35 +177,25 @@ void RobotModel::finish(const RobotOptions& options, const std::string& source) 
       order_.push_back(j);
       frontier.push_back(joints_[j].child_link);
     }
-  if (static_cast<int>(order_.size()) != nj) fail("the joints do not form one tree");
+  if (static_cast<int>(order_.size()) != nj) throw Error(source + ": the joints do not form one tree");
+  return children;
+}
 
-  // Link balls.
-  for (RobotLink& link : links_) {
-    link.radius = 0.0;
-    for (size_t i = 0; i < link.shapes.size(); ++i)
-      link.radius = std::max(link.radius, shape_reach(link.shapes[i], link.shape_poses[i]));
+bool RobotModel::is_ancestor(int above, int link) const {
+  for (int cur = link;; cur = joints_[links_[cur].parent_joint].parent_link) {
+    if (cur == above) return true;
+    if (links_[cur].parent_joint < 0) return false;
   }
+}
 
-  // The base: the first planar or floating joint from the root, if any.
-  base_joint_ = -1;
-  for (int j : order_)
-    if (joints_[j].type == JointType::Planar || joints_[j].type == JointType::Floating) {
-      base_joint_ = j;
-      break;
-    }
-
+void RobotModel::choose_frames(const RobotOptions& options, const std::vector<std::vector<int>>& children,
+                               const std::string& source) {
+  auto fail = [&](const std::string& what) { throw Error(source + ": " + what); };
   auto find_link = [&](const std::string& name, const std::string& what) {
     const int l = link_index(name);
     if (l < 0) fail(what + " '" + name + "' is not a link of the URDF; its links: " + join(link_names()));
     return l;
   };
-  auto is_ancestor = [&](int above, int l) {
-    for (int cur = l;; cur = joints_[links_[cur].parent_joint].parent_link) {
-      if (cur == above) return true;
-      if (links_[cur].parent_joint < 0) return false;
-    }
-  };
-
   if (!options.base_link.empty())
     arm_base_link_ = find_link(options.base_link, "base link");
   else
@@ -194,12 +203,11 @@ void RobotModel::finish(const RobotOptions& options, const std::string& source) 
   if (base_joint_ >= 0 && !is_ancestor(joints_[base_joint_].child_link, arm_base_link_))
     fail("base link '" + links_[arm_base_link_].name + "' is above the base joint '" + joints_[base_joint_].name +
          "'; pick a link at or below '" + links_[joints_[base_joint_].child_link].name + "'");
-
   if (!options.tool_frame.empty()) {
     tool_link_ = find_link(options.tool_frame, "tool frame");
   } else {
     std::vector<std::string> leaves;
-    for (int l = 0; l < nl; ++l)
+    for (int l = 0; l < static_cast<int>(links_.size()); ++l)
       if (children[l].empty() && is_ancestor(arm_base_link_, l)) leaves.push_back(links_[l].name);
     if (leaves.size() != 1)
       fail("no tool frame given and the links below '" + links_[arm_base_link_].name + "' end in " +
@@ -208,29 +216,31 @@ void RobotModel::finish(const RobotOptions& options, const std::string& source) 
   }
   if (!is_ancestor(arm_base_link_, tool_link_))
     fail("tool frame '" + links_[tool_link_].name + "' is not below the base link '" + links_[arm_base_link_].name + "'");
-
   if (!options.camera_link.empty()) {
     camera_link_ = find_link(options.camera_link, "camera link");
   } else {
+    // The one link with "camera" in its name, if exactly one has.
     camera_link_ = -1;
     int found = 0;
-    for (int l = 0; l < nl; ++l)
+    for (int l = 0; l < static_cast<int>(links_.size()); ++l)
       if (contains_camera(links_[l].name)) {
         camera_link_ = l;
         ++found;
       }
     if (found != 1) camera_link_ = -1;
   }
+}
 
+void RobotModel::build_chain(const std::string& source) {
+  const int nj = static_cast<int>(joints_.size());
   // Mimic joints: resolve to their master (in chains too), reject cycles.
   for (int j = 0; j < nj; ++j) {
     int cur = j, steps = 0;
     while (joints_[cur].mimic_joint >= 0) {
       cur = joints_[cur].mimic_joint;
-      if (++steps > nj) fail("joint '" + joints_[j].name + "': mimic joints form a cycle");
+      if (++steps > nj) throw Error(source + ": joint '" + joints_[j].name + "': mimic joints form a cycle");
     }
   }
-
   // The arm chain: every joint from the arm base to the tool; its movable
   // joints that mimic no other are the arm's degrees of freedom.
   chain_.clear();
@@ -239,8 +249,8 @@ void RobotModel::finish(const RobotOptions& options, const std::string& source) 
   std::reverse(chain_.begin(), chain_.end());
   for (int j : chain_)
     if (joints_[j].type == JointType::Planar || joints_[j].type == JointType::Floating)
-      fail("joint '" + joints_[j].name + "' on the arm chain is " +
-           (joints_[j].type == JointType::Planar ? "planar" : "floating") + ": only the base may be");
+      throw Error(source + ": joint '" + joints_[j].name + "' on the arm chain is " +
+                  (joints_[j].type == JointType::Planar ? "planar" : "floating") + ": only the base may be");
   arm_joints_.clear();
   arm_index_.assign(nj, -1);
   for (int j : chain_)
@@ -248,8 +258,11 @@ void RobotModel::finish(const RobotOptions& options, const std::string& source) 
       arm_index_[j] = static_cast<int>(arm_joints_.size());
       arm_joints_.push_back(j);
     }
+}
 
-  // Joint values: arm joints from q; other movable joints at 0 clamped into
+void RobotModel::resolve_joint_values() {
+  const int nl = static_cast<int>(links_.size()), nj = static_cast<int>(joints_.size());
+  // Arm joints come from q; other movable joints stay at 0 clamped into
   // their limits; mimic joints follow their master.
   fixed_value_.assign(nj, 0.0);
   for (int j = 0; j < nj; ++j) {
@@ -279,7 +292,6 @@ void RobotModel::finish(const RobotOptions& options, const std::string& source) 
   for (int j = 0; j < nj; ++j) held_values[j] = held(j);
   for (int j = 0; j < nj; ++j)
     if (driver_[j] < 0) fixed_value_[j] = held_values[j];
-
   // Arm links: links below a joint some arm joint drives.
   arm_links_.clear();
   for (int l = 0; l < nl; ++l) {
@@ -288,26 +300,30 @@ void RobotModel::finish(const RobotOptions& options, const std::string& source) 
       moved = driver_[links_[cur].parent_joint] >= 0;
     if (moved) arm_links_.push_back(l);
   }
+}
 
-  // Reach tables. For a driven joint d and a link l below it, the distance
-  // from d's origin (on its axis) to any point of l is at most the sum of
-  // the joint-origin translations from d's child down to l, plus the travel
-  // of prismatic joints on the way, plus l's ball.
-  auto travel = [&](int k) {
-    const RobotJoint& jt = joints_[k];
-    if (jt.type != JointType::Prismatic) return 0.0;
-    if (driver_[k] < 0) return std::abs(fixed_value_[k]);
-    const RobotJoint& master = joints_[arm_joints_[driver_[k]]];
-    double lo = master.lower, hi = master.upper;
-    if (jt.mimic_joint >= 0) {
-      // An affine function of the master: extreme at the ends of its range.
-      Eigen::VectorXd q_lo = Eigen::VectorXd::Zero(dof()), q_hi = q_lo;
-      q_lo[driver_[k]] = lo;
-      q_hi[driver_[k]] = hi;
-      return std::max(std::abs(joint_value(k, q_lo)), std::abs(joint_value(k, q_hi)));
-    }
-    return std::max(std::abs(lo), std::abs(hi));
-  };
+double RobotModel::joint_travel(int k) const {
+  const RobotJoint& jt = joints_[k];
+  if (jt.type != JointType::Prismatic) return 0.0;
+  if (driver_[k] < 0) return std::abs(fixed_value_[k]);
+  const RobotJoint& master = joints_[arm_joints_[driver_[k]]];
+  const double lo = master.lower, hi = master.upper;
+  if (jt.mimic_joint >= 0) {
+    // An affine function of the master: extreme at the ends of its range.
+    Eigen::VectorXd q_lo = Eigen::VectorXd::Zero(dof()), q_hi = q_lo;
+    q_lo[driver_[k]] = lo;
+    q_hi[driver_[k]] = hi;
+    return std::max(std::abs(joint_value(k, q_lo)), std::abs(joint_value(k, q_hi)));
+  }
+  return std::max(std::abs(lo), std::abs(hi));
+}
+
+void RobotModel::build_reach_tables() {
+  // For a driven joint d and a link l below it, the distance from d's
+  // origin (on its axis) to any point of l is at most the sum of the
+  // joint-origin translations from d's child down to l, plus the travel of
+  // prismatic joints on the way, plus l's ball.
+  const int nl = static_cast<int>(links_.size());
   chain_reach_.assign(dof(), std::vector<double>(nl, 0.0));
   ball_weight_.assign(dof(), std::vector<double>(nl, 0.0));
   slide_weight_.assign(dof(), std::vector<double>(nl, 0.0));
@@ -327,12 +343,10 @@ void RobotModel::finish(const RobotOptions& options, const std::string& source) 
           ball_weight_[a][l] += f;
         }
       }
-      lever += joints_[k].origin.translation().norm() + travel(k);
+      lever += joints_[k].origin.translation().norm() + joint_travel(k);
       cur = joints_[k].parent_link;
     }
   }
-
-  rest_ = clamp(Eigen::VectorXd::Zero(dof()));
 }
 
 // ---- kinematics ---------------------------------------------------------------

@@ -9,48 +9,32 @@ The C++ core does the work; this package adds what is natural in Python::
 """
 from __future__ import annotations
 
-import json as _json
 import os
-from typing import Any, Callable, Dict, List, Optional
+from typing import Any, Callable, List, Optional, Sequence, Tuple, Union
 
 from . import _core
-from ._core import (Error, Problem, RayScene, RobotModel, Scene, generators, load_problem, load_scene, save_problem,
-                    save_scene)
-from ._plan import Plan, Step
+from ._core import (BaseOptions, BuildOptions, BuildReport, CellOptions, Error, Improvement, KeyplaceOptions,
+                    OcclusionOptions, ParameterInfo, PickOptions, Plan, PlannerInfo, PlanStats, Problem, RayScene,
+                    RobotModel, Scene, SimpleManipulatorOptions, Status, Step, Stopped, StopReason, SweptOptions,
+                    evaluate, generators, load_plan, load_problem, load_scene, save_problem, save_scene)
+from ._progress import ProgressBar
 
 __version__: str = _core.__version__
 
 __all__ = [
-    "Error", "Problem", "Plan", "Step", "load_problem", "save_problem", "plan",
-    "planners", "evaluate", "generators", "__version__",
-    "Scene", "RayScene", "load_scene", "save_scene", "build_problem", "RobotModel",
+    "Error", "Stopped", "Problem", "Plan", "Step", "Status", "StopReason", "Improvement", "PlanStats",
+    "PlannerInfo", "ParameterInfo", "load_problem", "save_problem", "load_plan", "plan", "planners",
+    "default_planner", "evaluate", "generators", "__version__", "Scene", "RayScene", "load_scene", "save_scene",
+    "build_problem", "BuildOptions", "BuildReport", "CellOptions", "KeyplaceOptions", "OcclusionOptions",
+    "PickOptions", "SweptOptions", "BaseOptions", "SimpleManipulatorOptions", "RobotModel", "ProgressBar",
 ]
 
-
-def _problem_from_dict(data: Dict[str, Any]) -> Problem:
-    """A problem from the dict form of its JSON (validated)."""
-    return Problem.from_json(_json.dumps(data), "<dict>")
+PathLike = Union[str, "os.PathLike[str]"]
 
 
-def _problem_to_dict(self: Problem) -> Dict[str, Any]:
-    """The dict form of the problem's JSON (objsearch.problem/1)."""
-    return _json.loads(self.to_json())
-
-
-def _problem_meta(self: Problem) -> Dict[str, Any]:
-    """The file's `meta` object (what the builder recorded), {} when absent;
-    read without serialising the whole problem."""
-    return _json.loads(self.extra_json).get("meta", {})
-
-
-Problem.from_dict = staticmethod(_problem_from_dict)  # type: ignore[attr-defined]
-Problem.to_dict = _problem_to_dict  # type: ignore[attr-defined]
-Problem.meta = property(_problem_meta)  # type: ignore[attr-defined]
-
-
-def planners() -> List[Dict[str, Any]]:
+def planners() -> List[PlannerInfo]:
     """Every planner: name, description, whether it takes one key-place only,
-    whether it proves optimality, and its settings with their defaults."""
+    whether it proves optimality, and its typed parameters with defaults."""
     return _core.planners()
 
 
@@ -62,67 +46,40 @@ def default_planner(problem: Problem) -> str:
     return "connected-components" if problem.single_keyplace else "omega2-arastar"
 
 
-def plan(problem: Problem, planner: Optional[str] = None, time_limit: Optional[float] = None,
-         max_expansions: int = -1, memory_limit_mb: float = 0.0,
-         on_improvement: Optional[Callable[[Dict[str, Any]], None]] = None, **settings: Any) -> Plan:
-    """Plan with a named planner (see planners()); settings are the planner's.
+def plan(problem: Problem, planner: Optional[str] = None, *, time_limit: Optional[float] = None,
+         max_expansions: int = -1, memory_limit_mb: float = 0.0, seed: int = 1,
+         on_improvement: Optional[Callable[[Improvement], None]] = None, **settings: Any) -> Plan:
+    """Plan with a named planner (see planners()); ``settings`` are the
+    planner's parameters (numbers, booleans, or names for choices).
 
-    Anytime planners (omega2-arastar, flat-omega2, lin) call
-    ``on_improvement(dict(time_s, cost, bound, epsilon, expanded))`` for
-    every improved solution, and list them in ``Plan.improvements``.
-    The GIL is released while planning and Ctrl-C stops it cleanly
+    ``seed`` seeds the randomised planners (random). Anytime planners
+    (omega2-arastar, flat-omega2, lin) call ``on_improvement(Improvement)``
+    for every improved solution and list them in ``Plan.improvements``. The
+    GIL is released while planning and Ctrl-C stops it cleanly
     (KeyboardInterrupt). Bad input raises objsearch.Error (a ValueError).
     """
     name = planner or default_planner(problem)
-    raw = _core.plan(problem, name, settings, time_limit, max_expansions, memory_limit_mb, on_improvement)
-    return Plan._from_core(raw)
+    return _core.plan(problem, name, settings=settings, time_limit=time_limit, max_expansions=max_expansions,
+                      memory_limit_mb=memory_limit_mb, seed=seed, on_improvement=on_improvement)
 
 
-def evaluate(problem: Problem, plan_or_steps: Any) -> Dict[str, Any]:
-    """Cost, expected time, per-step durations and per-cell reveal times of a
-    plan (a Plan, or (action, id) pairs). Illegal steps raise Error."""
-    steps = plan_or_steps.step_pairs() if isinstance(plan_or_steps, Plan) else list(plan_or_steps)
-    return _core.evaluate(problem, steps)
-
-
-class _ProgressBar:
-    """One line on stderr, redrawn in place: stage, bar, percent."""
-
-    def __init__(self, stream=None):
-        import sys
-
-        self.stream = stream or sys.stderr
-        self.last = None
-
-    def __call__(self, stage: str, fraction: float) -> None:
-        pct = int(round(100 * max(0.0, min(1.0, fraction))))
-        if (stage, pct) == self.last:
-            return
-        self.last = (stage, pct)
-        filled = pct * 30 // 100
-        self.stream.write(f"\r{stage:<22s} [{'#' * filled}{'.' * (30 - filled)}] {pct:3d}%")
-        if stage == "done":
-            self.stream.write("\n")
-        self.stream.flush()
-
-
-def build_problem(scene: Any, threads: int = 0, seed: int = 1, progress: Any = False, method: str = "coherent",
-                  robot: Any = "scene", search_paths: Any = ()):
-    """Scene (a Scene or a YAML path) -> (Problem, report dict).
+def build_problem(scene: Union[Scene, PathLike], *, options: Optional[BuildOptions] = None,
+                  robot: Union[str, PathLike, RobotModel] = "scene", seed: int = 1, threads: int = 0,
+                  progress: Union[bool, Callable[[str, int, int], None], None] = False, method: str = "coherent",
+                  search_paths: Sequence[PathLike] = ()) -> Tuple[Problem, BuildReport]:
+    """Scene (a Scene or a YAML path) -> (Problem, BuildReport).
 
     Cells, key-places, occluder sets (Embree), pick motions with their
-    swept-volume accessibility and base motions (OMPL, FCL); the report has
-    counts, dropped weight, seconds per stage and ``cell_centres`` (an
-    (n, 3) array, problem order). ``robot``: "scene" (what the scene names),
-    "default", "simple", a URDF path, or a RobotModel. Deterministic for a
-    seed. ``progress=True`` draws a bar on stderr; a callable gets (stage,
-    fraction). Ctrl-C stops the build (KeyboardInterrupt). ``method="plain"``
-    traces one ray at a time (the benchmark's baseline); results are the same.
+    swept-volume accessibility and base motions (OMPL, FCL). ``robot``:
+    "scene" (what the scene names), "default", "simple", a URDF path, or a
+    RobotModel. Deterministic for a seed whatever ``threads``.
+    ``progress=True`` draws a bar on stderr; a callable gets (stage, done,
+    total). Ctrl-C stops the build (KeyboardInterrupt). ``method="plain"``
+    traces one ray at a time (the benchmark's baseline); results are the
+    same. ``options`` holds every stage's parameters (BuildOptions).
     """
-    search_paths = [str(p) for p in search_paths]
-    if isinstance(scene, str) or hasattr(scene, "__fspath__"):
-        scene = load_scene(str(scene), search_paths)
-    callback = _ProgressBar() if progress is True else (progress or None)
-    if isinstance(robot, (str, os.PathLike)):
-        return _core.build_problem(scene, threads, seed, callback, method, str(robot), None, search_paths)
-    return _core.build_problem(scene, threads, seed, callback, method, "scene", robot, search_paths)
+    if not isinstance(scene, Scene):
+        scene = load_scene(scene, list(search_paths))
+    callback = ProgressBar() if progress is True else (progress or None)
+    return _core.build_problem(scene, options=options, robot=robot, seed=seed, threads=threads, progress=callback,
+                               search_paths=list(search_paths), method=method)

@@ -62,33 +62,46 @@ def _atomic_write(path: Path, data: bytes) -> None:
         raise
 
 
+ARRAYS = ("cell_centres", "cell_occluded", "keyplace_positions")
+
+
+def _load_entry(problem_file: Path, report_file: Path) -> Tuple[Any, Any]:
+    problem = _core.load_problem(problem_file)
+    with np.load(report_file, allow_pickle=False) as z:
+        data = json.loads(str(z["report"]))
+        for name in ARRAYS:
+            data[name] = z[name]
+    return problem, _core.BuildReport.from_dict(data)
+
+
+def _save_entry(problem_file: Path, report_file: Path, problem: Any, report: Any) -> None:
+    import io
+
+    data = report.to_dict()
+    plain = {k: v for k, v in data.items() if k not in ARRAYS}
+    buf = io.BytesIO()
+    np.savez(buf, report=np.array(json.dumps(plain)), **{name: np.asarray(data[name]) for name in ARRAYS})
+    _atomic_write(report_file, buf.getvalue())
+    _atomic_write(problem_file, problem.to_json().encode())
+
+
 def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: int = 0, progress: Any = None,
-                 search_paths: Optional[list] = None, cache: bool = True) -> Tuple[Any, Dict[str, Any], bool]:
-    """(problem, report, from_cache). The report of a cached build is the one
-    saved with it (its seconds are those of the original build)."""
+                 search_paths: Optional[list] = None, cache: bool = True) -> Tuple[Any, Any, bool]:
+    """(problem, BuildReport, from_cache). The report of a cached build is
+    the one saved with it (its seconds are those of the original build)."""
     search_paths = list(search_paths or [])
     key = cache_key(scene_path, robot, seed, {"search_paths": search_paths})
     entry = cache_dir() / "problems" / key
     problem_file, report_file = entry.with_suffix(".json"), entry.with_suffix(".report.npz")
     if cache and problem_file.is_file() and report_file.is_file():
         try:
-            problem = _core.load_problem(str(problem_file))
-            with np.load(report_file, allow_pickle=False) as z:
-                report = json.loads(str(z["report"]))
-                report["cell_centres"] = z["cell_centres"]
-                report["cell_occluded"] = z["cell_occluded"]
+            problem, report = _load_entry(problem_file, report_file)
             return problem, report, True
-        except (OSError, ValueError, KeyError):
+        except (OSError, ValueError, KeyError, RuntimeError):
             pass  # a damaged entry is rebuilt and overwritten
     scene = _core.load_scene(scene_path, search_paths)
-    problem, report = _core.build_problem(scene, threads, seed, progress, "coherent", robot, None, search_paths)
+    problem, report = _core.build_problem(scene, robot=robot, seed=seed, threads=threads, progress=progress,
+                                          search_paths=search_paths)
     if cache:
-        import io
-
-        plain = {k: v for k, v in report.items() if k not in ("cell_centres", "cell_occluded")}
-        buf = io.BytesIO()
-        np.savez(buf, report=np.array(json.dumps(plain)), cell_centres=np.asarray(report["cell_centres"]),
-                 cell_occluded=np.asarray(report["cell_occluded"]))
-        _atomic_write(report_file, buf.getvalue())
-        _atomic_write(problem_file, problem.to_json().encode())
+        _save_entry(problem_file, report_file, problem, report)
     return problem, report, False

@@ -87,10 +87,10 @@ class Experiment:
 def _plan_row(planner: str, plan, problem, build_s: float) -> Dict[str, object]:
     """The COLUMNS of one plan's row (an experiment adds its own columns)."""
     st = plan.stats
-    return {"status": plan.status, "cost": repr(plan.cost), "expected_time": repr(plan.expected_time),
-            "expanded": int(st.get("expanded", 0)), "largest_component": int(st.get("largest_component", -1)),
+    return {"status": str(plan.status), "cost": repr(plan.cost), "expected_time": repr(plan.expected_time),
+            "expanded": st.expanded, "largest_component": int(st.counters.get("largest_component", -1)),
             "objects": len(problem.object_ids), "cells": problem.num_cells, "groups": problem.num_groups,
-            "build_s": f"{build_s:.4f}", "planning_s": f"{st.get('planning_time_s', 0.0):.6f}",
+            "build_s": f"{build_s:.4f}", "planning_s": f"{st.planning_time_s:.6f}",
             "message": plan.message, "planner": planner}
 
 
@@ -103,7 +103,8 @@ def _dogar_sec6(task: Task) -> List[Dict[str, object]]:
     build_s = time.perf_counter() - t0
     rows = []
     for planner in task.planners:
-        plan = objsearch.plan(problem, planner, time_limit=task.time_limit)
+        # seed 0: the random planner's seed in the published sweep (docs/results.md)
+        plan = objsearch.plan(problem, planner, time_limit=task.time_limit, seed=0)
         rows.append(_plan_row(planner, plan, problem, build_s))
     return rows
 
@@ -193,8 +194,7 @@ def _dogar_sec62(task: Task) -> List[Dict[str, object]]:
     weights = [c["weight"] for c in data["cells"]]
     rows = []
     for planner in task.planners:
-        settings = {"seed": task.seed} if planner == "random" else {}
-        plan = objsearch.plan(problem, planner, time_limit=task.time_limit, **settings)
+        plan = objsearch.plan(problem, planner, time_limit=task.time_limit, seed=task.seed)
         row = _plan_row(planner, plan, problem, build_s)
         if plan.steps:
             sim = simulate_execution(weights, reveal_times(data, plan.step_pairs()), SEC62_DRAWS, task.seed)
@@ -212,8 +212,8 @@ HOMES_PLANNERS = ("omega2-astar", "omega2-astar-proof", "omega2-astar-paper", "o
 #: row names that are a planner with settings (docs/omega2.md): every
 #: container object by object (a proof), the paper's hierarchy (every
 #: container along its own plan)
-PLANNER_VARIANTS = {"omega2-astar-proof": ("omega2-astar", {"exact_containers": 2}),
-                    "omega2-astar-paper": ("omega2-astar", {"exact_containers": 0})}
+PLANNER_VARIANTS = {"omega2-astar-proof": ("omega2-astar", {"exact_containers": "all"}),
+                    "omega2-astar-paper": ("omega2-astar", {"exact_containers": "none"})}
 HOMES_MEMORY_MB = 6000.0  # per planner run; a search that needs more stops with status memory
 
 
@@ -240,13 +240,12 @@ def _omega2_homes(task: Task) -> List[Dict[str, object]]:
         except objsearch.Error as e:  # a baseline that refuses this problem (assumptions broken)
             rows.append({"planner": planner, "status": "refused", "message": str(e), "build_s": f"{build_s:.4f}"})
             continue
-        st = plan.stats
-        trace = ";".join(f"{i['time_s']:.6f}:{i['cost']!r}:{i['bound']!r}" for i in plan.improvements)
+        trace = ";".join(f"{i.time_s:.6f}:{i.cost!r}:{i.bound!r}" for i in plan.improvements)
         row = _plan_row(planner, plan, problem, build_s)
         row.update({"keyplaces": len(kinds),
                      "viewpoints": kinds.count("viewpoint"), "containers": kinds.count("container"),
-                     "hierarchy_bound": repr(st["hierarchy_bound"]) if "hierarchy_bound" in st else "",
-                     "lower_bound": repr(st["lower_bound"]) if "lower_bound" in st else "",
+                     "hierarchy_bound": repr(plan.space_bound) if plan.space_bound is not None else "",
+                     "lower_bound": repr(plan.lower_bound) if plan.lower_bound is not None else "",
                      "trace": trace})
         rows.append(row)
     return rows

@@ -31,11 +31,16 @@ def _print_plan(problem, plan) -> None:
         print(f"  {i:3d}. {s.action:4s} {s.target:<{width}s}  {s.duration:9.3f} s   revealed {s.revealed:.6g}")
     st = plan.stats
     print(f"expected time to find the target: {plan.expected_time:.6g} s   (cost {plan.cost:.6g})")
-    print(f"planning: {st.get('planning_time_s', 0.0) * 1e3:.3f} ms, {int(st.get('expanded', 0))} expansions")
+    proof = f"proven within {plan.bound:.4g} of the optimum" if plan.bound is not None else "no bound proven"
+    print(f"planning: {st.planning_time_s * 1e3:.3f} ms, {st.expanded} expansions; {proof}")
+    if plan.stop_reason != "none":
+        print(f"stopped by: {plan.stop_reason}")
+    if plan.fallback:
+        print(f"fell back to {plan.fallback}: {plan.fallback_reason}")
     if plan.improvements:
         last = plan.improvements[-1]
-        print(f"anytime: {len(plan.improvements)} improvements; last at {last['time_s'] * 1e3:.3f} ms, "
-              f"epsilon {last['epsilon']:g}, proven bound {last['bound']:.4g}")
+        print(f"anytime: {len(plan.improvements)} improvements; last at {last.time_s * 1e3:.3f} ms, "
+              f"epsilon {last.epsilon:g}, proven bound {last.bound:.4g}")
     if plan.message:
         print(f"note: {plan.message}")
 
@@ -45,16 +50,15 @@ def _is_scene(path: str) -> bool:
 
 
 def _build_report_line(path: str, report, from_cache: bool) -> str:
-    secs = report["seconds"]
-    total = sum(v for k, v in secs.items() if k not in ("trace", "swept"))
+    total = sum(v for k, v in report.seconds.items() if k not in ("trace", "swept"))
     how = "from the cache (--rebuild to redo)" if from_cache else f"built in {total:.1f} s"
-    line = (f"{path}: {report['cells']} cells, {report['container_keyplaces']} container key-places, "
-            f"{report['viewpoints']} viewpoints, {report['grasps']} grasps; {how}")
-    if report["cells_unseen"] or report.get("cells_unreachable"):
-        line += (f"; {report['cells_unseen']} cells no key-place sees, {report.get('cells_unreachable', 0)} "
+    line = (f"{path}: {report.cells} cells, {report.container_keyplaces} container key-places, "
+            f"{report.viewpoints} viewpoints, {report.grasps} grasps; {how}")
+    if report.cells_unseen or report.cells_unreachable:
+        line += (f"; {report.cells_unseen} cells no key-place sees, {report.cells_unreachable} "
                  f"behind objects that cannot be picked")
-    if report.get("objects_unpickable"):
-        line += f"; cannot pick: {', '.join(report['objects_unpickable'])}"
+    if report.objects_unpickable:
+        line += f"; cannot pick: {', '.join(report.objects_unpickable)}"
     return line
 
 
@@ -63,7 +67,7 @@ def _build(args, scene_path: str, quiet: bool):
     import objsearch
     from ._build import build_cached
 
-    progress = None if quiet else objsearch._ProgressBar()
+    progress = None if quiet else objsearch.ProgressBar()
     problem, report, cached = build_cached(scene_path, robot=args.robot, seed=args.seed, threads=args.threads,
                                            progress=progress, search_paths=args.search_path,
                                            cache=not getattr(args, "rebuild", False))
@@ -78,7 +82,7 @@ def _cmd_build(args) -> int:
     problem, report = _build(args, args.scene, quiet=args.quiet)
     objsearch.save_problem(problem, args.output)
     print(f"wrote {args.output}: {len(problem.keyplaces)} key-places, {len(problem.object_ids)} objects, "
-          f"{report['cells']} cells")
+          f"{report.cells} cells")
     return 0
 
 
@@ -92,7 +96,7 @@ def _cmd_plan(args) -> int:
         problem = objsearch.load_problem(args.problem)
     settings = dict(_parse_setting(s) for s in args.set)
     try:
-        plan = objsearch.plan(problem, args.planner, time_limit=args.time_limit, **settings)
+        plan = objsearch.plan(problem, args.planner, time_limit=args.time_limit, seed=args.seed, **settings)
     except objsearch.Error as e:
         raise objsearch.Error(f"{args.problem}: {e}") from None
     if args.json:
@@ -122,18 +126,19 @@ def _cmd_bench(args) -> int:
 
 def _cmd_evaluate(args) -> int:
     import objsearch
-    from . import _core
 
     problem = objsearch.load_problem(args.problem)
-    steps = _core.load_plan_steps(problem, args.plan)
+    plan = objsearch.load_plan(problem, args.plan)
     try:
-        ev = objsearch.evaluate(problem, steps)
+        ev = objsearch.evaluate(problem, plan)
     except objsearch.Error as e:
         raise objsearch.Error(f"{args.plan}: {e}") from None
     if args.json:
-        print(json.dumps({"cost": ev["cost"], "expected_time": ev["expected_time"], "steps": ev["steps"]}))
+        steps = [{"action": s.action, ("keyplace" if s.action == "move" else "object"): s.target,
+                  "duration": s.duration, "revealed": s.revealed} for s in ev["steps"]]
+        print(json.dumps({"cost": ev["cost"], "expected_time": ev["expected_time"], "steps": steps}))
     else:
-        print(f"{args.plan}: legal and complete, {len(steps)} steps")
+        print(f"{args.plan}: legal and complete, {len(plan.steps)} steps")
         print(f"expected time to find the target: {ev['expected_time']:.6g} s   (cost {ev['cost']:.6g})")
     return 0
 
@@ -152,11 +157,12 @@ def _cmd_planners(args) -> int:
     import objsearch
 
     for info in objsearch.planners():
-        scope = "one key-place" if info["single_keyplace_only"] else "any problem"
-        proof = ", proves optimality" if info["proves_optimality"] else ""
-        print(f"{info['name']:22s} {info['description']} ({scope}{proof})")
-        for s in info["settings"]:
-            print(f"{'':24s}--set {s['name']}=  {s['description']} (default {s['default']})")
+        scope = "one key-place" if info.single_keyplace_only else "any problem"
+        proof = ", proves optimality" if info.proves_optimality else ""
+        anytime = ", anytime" if info.anytime else ""
+        print(f"{info.name:22s} {info.description} ({scope}{proof}{anytime})")
+        for s in info.parameters:
+            print(f"{'':24s}--set {s.name}=  {s.doc} ({s.range}; default {s.default})")
     return 0
 
 
@@ -167,7 +173,8 @@ def _robot_arguments(p) -> None:
     p.add_argument("--search-path", action="append", default=[], metavar="DIR",
                    help="folder for package:// URIs of the scene and robot (repeatable)")
     p.add_argument("--threads", type=int, default=0, help="scenes only: build threads (default: all cores)")
-    p.add_argument("--seed", type=int, default=1, help="scenes only: seed of every randomised build stage")
+    p.add_argument("--seed", type=int, default=1,
+                   help="seed of every randomised step: the build's stages and randomised planners (random)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -189,6 +196,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("scene", help="objsearch.scene/1 YAML file")
     b.add_argument("-o", "--output", required=True, help="problem JSON to write (atomically)")
     b.add_argument("--quiet", action="store_true", help="no progress bar")
+    b.add_argument("--rebuild", action="store_true", help="ignore the build cache")
     _robot_arguments(b)
     b.set_defaults(func=_cmd_build)
     be = sub.add_parser("bench", help="run a named experiment over seeded scenes into a CSV file (resumable)")

@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import os
 import tempfile
-from typing import Any, Dict, Optional
+from typing import Any, Optional
 
 import numpy as np
 
 
-def draw_plan(scene: Any, problem: Any, plan: Any, report: Dict[str, Any], path: str,
+def draw_plan(scene: Any, problem: Any, plan: Any, report: Any, path: str,
               title: Optional[str] = None) -> None:
     """Write the picture to ``path`` (PNG, SVG or PDF by its suffix), atomically."""
     import matplotlib
@@ -42,8 +42,8 @@ def draw_plan(scene: Any, problem: Any, plan: Any, report: Dict[str, Any], path:
             ax.text(c[0], c[1], cid, color="#1f5fbf", fontsize=7, ha="center", va="center", zorder=6)
     # The hidden cells: behind objects in every view, coloured by weight
     # (the open space and plain-view cells would bury them).
-    centres = np.asarray(report.get("cell_centres", np.zeros((0, 3))))
-    hidden = np.asarray(report.get("cell_occluded", np.ones(len(centres), dtype=bool)), dtype=bool)
+    centres = np.asarray(report.cell_centres)
+    hidden = np.asarray(report.cell_occluded, dtype=bool)
     if len(centres) and hidden.any():
         weights = np.asarray(problem.cell_weights)
         keep = np.flatnonzero(hidden)
@@ -61,8 +61,7 @@ def draw_plan(scene: Any, problem: Any, plan: Any, report: Dict[str, Any], path:
         if picked:
             c = np.mean(corners, axis=0)
             ax.text(c[0], c[1], str(order[oid]), fontsize=7, ha="center", va="center", weight="bold", zorder=7)
-    meta = problem.meta
-    pos = meta.get("keyplace_positions", [])
+    pos = [tuple(p) for p in np.asarray(report.keyplace_positions)]
     ids = [k for k, _ in problem.keyplaces]
     where = {ids[i]: pos[i] for i in range(min(len(ids), len(pos)))}
     for kid, (x, y) in where.items():

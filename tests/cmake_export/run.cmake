@@ -4,12 +4,17 @@
 #   cmake -DSOURCE_DIR=<repo root> -DBUILD_DIR=<main build tree>
 #         -DWORK_DIR=<scratch dir> -P tests/cmake_export/run.cmake
 #
-# (i)  cmake --install BUILD_DIR into WORK_DIR/prefix, build the consumer
-#      in tests/cmake_export against it (CMAKE_PREFIX_PATH) and run it;
-# (ii) build the consumer against the build tree (objsearch_DIR=BUILD_DIR)
-#      and run it.
-# The consumer runs on SOURCE_DIR/data/problems/default.json; its output must
-# name the version in CMakeLists.txt's project() and contain "cost".
+# (i)  cmake --install BUILD_DIR into WORK_DIR/prefix, build the consumers
+#      against it (CMAKE_PREFIX_PATH) and run them;
+# (ii) build them against the build tree (objsearch_DIR=BUILD_DIR) and run
+#      them.
+# Two consumers: tests/cmake_export links objsearch::objsearch (both
+# libraries); tests/cmake_export/core links objsearch::core alone, found
+# with COMPONENTS core, and its link line must name none of the scene
+# libraries (Embree, FCL, OMPL, assimp, urdfdom, yaml-cpp, libccd) nor
+# objsearch_scene. They run on SOURCE_DIR/data/problems/default.json; their
+# output must name the version in CMakeLists.txt's project() and contain
+# "cost".
 cmake_minimum_required(VERSION 3.20)
 
 foreach(var SOURCE_DIR BUILD_DIR WORK_DIR)
@@ -61,13 +66,29 @@ function(run_step what)
   endif()
 endfunction()
 
-# Configure, build and run the consumer in WORK_DIR/<name>; objsearch must be
-# found in expected_dir.
-function(check_consumer name expected_dir)
+# The command that links the consumer in `bin`.
+function(link_line bin out)
+  if(EXISTS "${bin}/CMakeFiles/consumer.dir/link.txt")  # Makefile generators
+    file(READ "${bin}/CMakeFiles/consumer.dir/link.txt" line)
+  else()  # Ninja: the last command of the target is its link
+    execute_process(COMMAND "${main_CMAKE_MAKE_PROGRAM}" -C "${bin}" -t commands consumer
+      RESULT_VARIABLE rc OUTPUT_VARIABLE commands)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "cmake_export: cannot list the commands of ${bin}")
+    endif()
+    string(STRIP "${commands}" commands)
+    string(REGEX REPLACE ".*\n" "" line "${commands}")
+  endif()
+  set(${out} "${line}" PARENT_SCOPE)
+endfunction()
+
+# Configure, build and run the consumer of `src` in WORK_DIR/<name>;
+# objsearch must be found in expected_dir.
+function(check_consumer name src expected_dir)
   set(bin "${WORK_DIR}/${name}")
   file(REMOVE_RECURSE "${bin}")  # fresh cache: no stale objsearch_DIR
   run_step("${name}: configure consumer"
-    "${CMAKE_COMMAND}" -S "${consumer_src}" -B "${bin}" ${common_args} ${ARGN})
+    "${CMAKE_COMMAND}" -S "${src}" -B "${bin}" ${common_args} ${ARGN})
   load_cache("${bin}" READ_WITH_PREFIX consumer_ objsearch_DIR)
   get_filename_component(found "${consumer_objsearch_DIR}" REALPATH)
   get_filename_component(expected "${expected_dir}" REALPATH)
@@ -94,6 +115,22 @@ function(check_consumer name expected_dir)
     message(FATAL_ERROR "cmake_export: ${name}: the consumer does not report "
       "version ${expected_version}:\n${out}")
   endif()
+  if(src STREQUAL "${consumer_src}/core")
+    link_line("${bin}" line)
+    if(line STREQUAL "")
+      message(FATAL_ERROR "cmake_export: ${name}: no link line found")
+    endif()
+    string(TOLOWER "${line}" lower)
+    foreach(lib embree fcl ompl assimp urdfdom yaml-cpp ccd objsearch_scene)
+      if(lower MATCHES "${lib}")
+        message(FATAL_ERROR "cmake_export: ${name}: the core consumer's link line names ${lib}:\n${line}")
+      endif()
+    endforeach()
+    if(NOT lower MATCHES "objsearch_core")
+      message(FATAL_ERROR "cmake_export: ${name}: the core consumer does not link objsearch_core:\n${line}")
+    endif()
+    message(STATUS "cmake_export: ${name}: link line: ${line}")
+  endif()
   string(STRIP "${out}" out)
   message(STATUS "cmake_export: ${name}: ok: ${out}")
 endfunction()
@@ -109,7 +146,9 @@ if(NOT n EQUAL 1)
   message(FATAL_ERROR "cmake_export: expected one objsearchConfig.cmake under ${prefix}, found: ${installed_config}")
 endif()
 get_filename_component(installed_config_dir "${installed_config}" DIRECTORY)
-check_consumer(install "${installed_config_dir}" "-DCMAKE_PREFIX_PATH=${prefix}")
+check_consumer(install "${consumer_src}" "${installed_config_dir}" "-DCMAKE_PREFIX_PATH=${prefix}")
+check_consumer(install-core "${consumer_src}/core" "${installed_config_dir}" "-DCMAKE_PREFIX_PATH=${prefix}")
 
 # (ii) against the build tree
-check_consumer(build-tree "${BUILD_DIR}" "-Dobjsearch_DIR=${BUILD_DIR}")
+check_consumer(build-tree "${consumer_src}" "${BUILD_DIR}" "-Dobjsearch_DIR=${BUILD_DIR}")
+check_consumer(build-tree-core "${consumer_src}/core" "${BUILD_DIR}" "-Dobjsearch_DIR=${BUILD_DIR}")

@@ -6,6 +6,7 @@ add_executable(objsearch_tests
   test_validation.cpp
   test_search.cpp
   test_planners.cpp
+  test_planner_registry.cpp
   test_heuristic.cpp
   test_omega2.cpp
   test_scene_io.cpp
@@ -18,6 +19,8 @@ add_executable(objsearch_tests
   test_builder.cpp)
 target_link_libraries(objsearch_tests PRIVATE objsearch::objsearch Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
 # Test data is found through these definitions, never through the current directory.
+# The tests walk internal planner structures (cpp/planners/omega2/domain.hpp).
+target_include_directories(objsearch_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp)
 target_compile_definitions(objsearch_tests PRIVATE
   OBJSEARCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 catch_discover_tests(objsearch_tests)

@@ -158,7 +158,7 @@ TEST_CASE("plan_picks: an object on a table", "[arm_motion]") {
   motion::PickOptions options;
   options.max_grasps = 3;
   motion::PickStats stats;
-  const auto motions = motion::plan_picks(robot, world, base, object, object_pose, options, &stats);
+  const auto motions = motion::plan_picks(robot, world, base, object, object_pose, options, {}, &stats);
   INFO("grasps " << stats.grasps << " ik " << stats.ik_solved << " straight " << stats.straight << " planned "
                  << stats.planned << " failed " << stats.plan_failed << " pruned " << stats.pruned << " states "
                  << stats.states_checked << " ik s " << stats.seconds_ik << " ompl s " << stats.seconds_ompl
@@ -181,7 +181,8 @@ TEST_CASE("plan_picks: inside a shelf, nothing inside a closed box", "[arm_motio
   motion::PickOptions options;
   const geometry::Scene shelf = shelf_scene();
   motion::PickStats stats;
-  const auto motions = motion::plan_picks(robot, motion::StaticWorld(shelf), base, object, object_pose, options, &stats);
+  const auto motions =
+      motion::plan_picks(robot, motion::StaticWorld(shelf), base, object, object_pose, options, {}, &stats);
   INFO("grasps " << stats.grasps << " ik " << stats.ik_solved << " straight " << stats.straight << " planned "
                  << stats.planned << " failed " << stats.plan_failed << " pruned " << stats.pruned << " states "
                  << stats.states_checked << " ik s " << stats.seconds_ik << " ompl s " << stats.seconds_ompl
@@ -204,15 +205,14 @@ TEST_CASE("plan_picks is deterministic: repeated, with other calls in between", 
   const geometry::Shape object = geometry::Shape::box(Vec3(0.05, 0.05, 0.12));
   motion::PickOptions options;
   options.max_grasps = 2;
-  options.seed = 9;
+  RunContext ctx;
+  ctx.seed = 9;
   const Pose pose = at(Vec3(0.65, 0.1, 0.81));
   motion::PickStats stats;
-  const auto first = motion::plan_picks(robot, world, base, object, pose, options, &stats);
+  const auto first = motion::plan_picks(robot, world, base, object, pose, options, ctx, &stats);
   CHECK(stats.planned > 0);
-  motion::PickOptions other = options;
-  other.seed = 3;
-  (void)motion::plan_picks(robot, world, base, object, at(Vec3(0.6, -0.1, 0.81)), other);
-  const auto second = motion::plan_picks(robot, world, base, object, pose, options);
+  (void)motion::plan_picks(robot, world, base, object, at(Vec3(0.6, -0.1, 0.81)), options, ctx.with_seed(3));
+  const auto second = motion::plan_picks(robot, world, base, object, pose, options, ctx);
   REQUIRE(!first.empty());
   REQUIRE(first.size() == second.size());
   for (std::size_t i = 0; i < first.size(); ++i) {

@@ -141,12 +141,14 @@ TEST_CASE("base motions on random home points: metric, symmetric, no shorter tha
   const auto points = random_free_points(scene, 9, 7);
   std::size_t calls = 0;
   motion::BaseOptions options;
-  options.progress = [&](std::size_t done, std::size_t total) {
+  RunContext ctx;
+  ctx.progress = [&](const std::string& stage, std::size_t done, std::size_t total) {
     ++calls;
+    CHECK(stage == "base motions");
     CHECK(done <= total);
     CHECK(total == 36);
   };
-  const auto m = motion::plan_base_motions(scene, points, names_for(points.size()), options);
+  const auto m = motion::plan_base_motions(scene, points, names_for(points.size()), options, ctx);
   CHECK(calls == 36);
   const std::size_t n = points.size();
   for (std::size_t a = 0; a < n; ++a) {
@@ -168,14 +170,14 @@ TEST_CASE("base motions are deterministic: repeated calls, calls in between, thr
   const auto points = random_free_points(scene, 6, 3);
   const auto names = names_for(points.size());
   motion::BaseOptions options;
-  options.seed = 42;
-  const auto first = motion::plan_base_motions(scene, points, names, options);
-  const auto second = motion::plan_base_motions(scene, points, names, options);
-  motion::BaseOptions other = options;
-  other.seed = 5;
-  (void)motion::plan_base_motions(scene, random_free_points(scene, 5, 11), names_for(5), other);
-  options.threads = 1;
-  const auto third = motion::plan_base_motions(scene, points, names, options);
+  RunContext ctx;
+  ctx.seed = 42;
+  const auto first = motion::plan_base_motions(scene, points, names, options, ctx);
+  const auto second = motion::plan_base_motions(scene, points, names, options, ctx);
+  (void)motion::plan_base_motions(scene, random_free_points(scene, 5, 11), names_for(5), options, ctx.with_seed(5));
+  RunContext one_thread = ctx;
+  one_thread.threads = 1;
+  const auto third = motion::plan_base_motions(scene, points, names, options, one_thread);
   REQUIRE(first.planned > 0);
   for (const auto* m : {&second, &third}) {
     CHECK(m->lengths == first.lengths);  // bit for bit

@@ -55,8 +55,13 @@ geometry::Scene table_scene(const std::vector<std::pair<std::string, std::pair<V
 builder::BuildOptions robot_options() {
   builder::BuildOptions o;
   o.robot = std::make_shared<const robot::RobotModel>(robot::RobotModel::default_robot());
-  o.threads = 2;
   return o;
+}
+
+RunContext two_threads() {
+  RunContext ctx;
+  ctx.threads = 2;
+  return ctx;
 }
 
 }  // namespace
@@ -67,7 +72,7 @@ TEST_CASE("with the default robot, a small box in front of a large one blocks it
   // large one: reaching the large one passes through it.
   const geometry::Scene s = table_scene({{"large", {Vec3(-0.12, 0.0, 0.75), Vec3(0.12, 0.2, 1.0)}},
                                          {"small", {Vec3(-0.04, -0.16, 0.75), Vec3(0.04, -0.08, 0.87)}}});
-  builder::ProblemBuilder b(s, robot_options());
+  builder::ProblemBuilder b(s, robot_options(), two_threads());
   const Problem& p = b.problem();
   REQUIRE_NOTHROW(validate(p));
   const int large = p.object_index("large"), small = p.object_index("small");
@@ -89,7 +94,7 @@ TEST_CASE("with the default robot, a small box in front of a large one blocks it
 TEST_CASE("the builder reuses finished stages and is deterministic", "[builder]") {
   const geometry::Scene s = table_scene({{"a", {Vec3(-0.3, -0.1, 0.75), Vec3(-0.2, 0.0, 0.9)}},
                                          {"b", {Vec3(0.1, 0.05, 0.75), Vec3(0.2, 0.15, 0.95)}}});
-  builder::ProblemBuilder b(s, robot_options());
+  builder::ProblemBuilder b(s, robot_options(), two_threads());
   const std::string first = problem_to_json(b.problem());
   REQUIRE(b.stages_run() == std::vector<std::string>{"cells", "keyplaces", "views", "picks", "base", "problem"});
   // Asking again computes nothing.
@@ -116,9 +121,9 @@ TEST_CASE("the builder reuses finished stages and is deterministic", "[builder]"
   for (std::size_t i = 0; i < r.objects.size(); ++i)
     REQUIRE(r.objects[i].grasps[0].time == Approx(p1.objects[i].grasps[0].time + 1.0).margin(1e-9));
   // A fresh builder with the same seed gives the same bytes, on one thread too.
-  builder::BuildOptions one = robot_options();
+  RunContext one = two_threads();
   one.threads = 1;
-  builder::ProblemBuilder again(s, one);
+  builder::ProblemBuilder again(s, robot_options(), one);
   REQUIRE(problem_to_json(again.problem()) == first);
 }
 
@@ -174,7 +179,7 @@ TEST_CASE("built travel times obey the triangle inequality", "[builder]") {
   s.floor.areas[0].pose.translation() = Vec3(1.25, -1.2, 0);
   s.floor.areas[0].size = Vec3(5.5, 1.6, 0.01);
   s.start = Eigen::Vector3d(1.25, -1.85, M_PI / 2);
-  builder::ProblemBuilder b(s, robot_options());
+  builder::ProblemBuilder b(s, robot_options(), two_threads());
   const Problem& p = b.problem();
   const std::size_t n = p.travel_time.size();
   REQUIRE(n == 3);

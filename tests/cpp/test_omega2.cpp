@@ -5,6 +5,7 @@
 #include <map>
 
 #include "objsearch/objsearch.hpp"
+#include "omega2_probe.hpp"
 #include "plan_checks.hpp"
 
 using namespace objsearch;
@@ -39,12 +40,12 @@ Problem small_problem(std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the assumptions", "[omega2][agreement]") {
-  int total = 0, omega2_optimal = 0, paper_optimal = 0, altviews = 0, flat_containers = 0;
+  int total = 0, omega2_optimal = 0, paper_optimal = 0, altviews = 0, by_object_containers = 0;
   std::map<std::string, double> worst;
   for (std::uint64_t seed = 0; seed < 1200; ++seed) {
     Problem p = small_problem(seed);
     INFO(p.name);
-    REQUIRE(omega2::check_assumptions(p, compile(p)).hold());
+    REQUIRE(omega2::check_assumptions(compile(p)).hold());
     ++total;
     Plan e = objsearch::plan(p, "exact");
     REQUIRE(e.status == Status::optimal);
@@ -59,26 +60,26 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     Plan ara = objsearch::plan(p, "omega2-arastar");
     check_plan(p, a);
     check_plan(p, ara);
-    REQUIRE(a.stats.extra.at("assumptions_hold") == 1.0);
-    REQUIRE(a.stats.extra.at("hierarchy_bound") == 1.0);
+    REQUIRE(a.fallback.empty());
+    REQUIRE(a.space_bound == 1.0);
     REQUIRE(rel_equal(a.cost, ara.cost));  // both optimal in the hierarchy
     REQUIRE(a.cost >= e.cost * (1 - 1e-9));
-    REQUIRE(a.stats.lower_bound <= e.cost * (1 + 1e-9));  // a proven bound on the true optimum
+    REQUIRE(a.lower_bound <= e.cost * (1 + 1e-9));  // a proven bound on the true optimum
     // Whole Sidney blocks and the stay dominance lose nothing within the
     // hierarchy: the plain search (one object per step, no pruning, the
     // paper's h_nav) reaches the same cost.
-    omega2::HierarchicalSettings plain;
+    omega2::HierarchicalOptions plain;
     plain.whole_blocks = false;
     plain.stay_dominance = false;
     plain.nav = omega2::NavBound::paper;
-    Plan po = omega2::hierarchical_plan(p, compile(p), plain, Termination{}, {});
+    Plan po = omega2::hierarchical_plan(compile(p), plain, {});
     REQUIRE(rel_equal(po.cost, a.cost));
     const bool alt = has_alternatives(p);
     altviews += alt;
-    // Every container searched object by object (exact_containers=2; none
-    // has more than 8 objects here): a proof, and it agrees with exact.
-    Plan proof = objsearch::plan(p, "omega2-astar", {{"exact_containers", 2.0}});
-    Plan proof_ara = objsearch::plan(p, "omega2-arastar", {{"exact_containers", 2.0}});
+    // Every container searched object by object (exact_containers=all;
+    // none has more than 8 objects here): a proof, and it agrees with exact.
+    Plan proof = objsearch::plan(p, "omega2-astar", {{"exact_containers", std::string("all")}});
+    Plan proof_ara = objsearch::plan(p, "omega2-arastar", {{"exact_containers", std::string("all")}});
     REQUIRE(proof.status == Status::optimal);
     REQUIRE(proof_ara.status == Status::optimal);
     REQUIRE(rel_equal(proof.cost, e.cost));
@@ -86,14 +87,14 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     // Only the containers with alternatives object by object: checked, not
     // proven (the others follow their own plan, Cho et al.'s theorem).
     const omega2::Hierarchy hier =
-        omega2::build_hierarchy(p, compile(p), {}, Termination{}, omega2::FlatContainers::alternatives);
+        omega2::build_hierarchy(compile(p), {}, Termination{}, omega2::ExactContainers::alternatives);
     bool chain_with_alternatives = false;
     for (const omega2::ContainerPlan& c : hier.containers) {
-      flat_containers += c.flat;
-      chain_with_alternatives = chain_with_alternatives || (!c.flat && omega2::has_alternatives(c.sub));
+      by_object_containers += c.by_object;
+      chain_with_alternatives = chain_with_alternatives || (!c.by_object && omega2::has_alternatives(c.sub));
     }
     CHECK(!chain_with_alternatives);
-    // The default (exact_containers=1): a is that.
+    // The default (exact_containers=alternatives): a is that.
     REQUIRE((a.status == Status::feasible || a.status == Status::optimal));  // optimal: no chain with a choice left
     if (rel_equal(a.cost, e.cost)) ++omega2_optimal;
     else WARN("omega2 (alternatives only) not optimal on " << p.name << ": " << a.cost << " vs " << e.cost);
@@ -101,9 +102,9 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     // The paper's hierarchy (every container along its own plan): Cho et
     // al.'s theorem fails only where a container has alternative occluded
     // views or alternative grasps (docs/omega2.md).
-    omega2::HierarchicalSettings paper_hierarchy;
-    paper_hierarchy.exact_containers = omega2::FlatContainers::none;
-    Plan ph = omega2::hierarchical_plan(p, compile(p), paper_hierarchy, Termination{}, {});
+    omega2::HierarchicalOptions paper_hierarchy;
+    paper_hierarchy.exact_containers = omega2::ExactContainers::none;
+    Plan ph = omega2::hierarchical_plan(compile(p), paper_hierarchy, {});
     REQUIRE(ph.cost >= e.cost * (1 - 1e-9));
     if (rel_equal(ph.cost, e.cost)) {
       ++paper_optimal;
@@ -118,8 +119,8 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     }
   }
   WARN("omega2 agreement: " << total << " problems (" << altviews << " with alternative views or grasps, "
-                            << flat_containers << " containers object by object with exact_containers=1); "
-                            << "omega2 proven optimal on all, with exact_containers=1 optimal on " << omega2_optimal
+                            << by_object_containers << " containers object by object with exact_containers=alternatives); "
+                            << "omega2 proven optimal on all, with exact_containers=alternatives optimal on " << omega2_optimal
                             << ", the paper's hierarchy on " << paper_optimal << "; worst dogar-greedy "
                             << worst["dogar-greedy"] << ", dogar-tsp " << worst["dogar-tsp"]);
   CHECK(total >= 1000);
@@ -138,7 +139,7 @@ TEST_CASE("problems breaking the assumptions: flat-astar is optimal, Omega^2 say
     o.shared_container_cells = seed % 3 == 2;
     Problem p = generators::multi_container(seed, o);
     INFO(p.name);
-    omega2::Assumptions a = omega2::check_assumptions(p, compile(p));
+    omega2::Assumptions a = omega2::check_assumptions(compile(p));
     if (a.hold()) continue;
     ++total;
     const std::string broke = seed % 3 == 0 ? "blocking across containers"
@@ -153,7 +154,8 @@ TEST_CASE("problems breaking the assumptions: flat-astar is optimal, Omega^2 say
     Plan w = objsearch::plan(p, "omega2-astar");
     check_plan(p, w);
     CHECK(w.message.find(broke) != std::string::npos);
-    CHECK(w.stats.extra.at("assumptions_hold") == 0.0);
+    CHECK(w.fallback == "flat-astar");
+    CHECK(w.fallback_reason.find(broke) != std::string::npos);
     omega2_matched += rel_equal(w.cost, e.cost);
     CHECK_THROWS_WITH(objsearch::plan(p, "dogar-greedy"), Catch::Matchers::Contains("needs independent containers"));
   }
@@ -173,13 +175,13 @@ TEST_CASE("the hierarchical heuristic is admissible and consistent at every reac
     for (int variant = 0; variant < 3; ++variant) {
       for (bool blocks : {true, false}) {
         if (variant == 2 && !blocks) continue;
-        omega2::HierarchicalSettings s;
+        omega2::HierarchicalOptions s;
         s.nav = variant == 1 ? omega2::NavBound::paper : omega2::NavBound::tight;
         s.whole_blocks = blocks;
         if (variant == 2) s.max_tour_keyplaces = 2;
-        omega2::HierarchicalProbe probe = omega2::make_probe(p, s);
+        const testing::HierarchicalProbe probe(p, s);
         // Exact cost-to-go of the hierarchical space by memoised recursion.
-        using State = omega2::HierarchicalProbe::State;
+        using State = testing::HierarchicalProbe::State;
         auto key = [](const State& st) {
           std::string k = std::to_string(st.at) + ":" + std::to_string(st.done);
           for (int x : st.progress) k += "," + std::to_string(x);
@@ -302,7 +304,7 @@ TEST_CASE("the flat heuristic is admissible and consistent at every reachable st
         if (s.removed >> j & 1) removed.push_back(j);
       for (int g = 0; g < G; ++g)
         if (s.rev[g]) revealed.push_back(g);
-      return flat::flat_heuristic(p, kind, s.at, removed, revealed);
+      return flat::heuristic_at(compile(p), kind, s.at, removed, revealed);
     };
     S start{cp.start, 0, std::vector<char>(G, 0)};
     reveal(start);
@@ -338,8 +340,9 @@ TEST_CASE("ARA*: reported costs never rise, bounds hold, epsilon 1 is optimal", 
     const double opt = objsearch::plan(p, "exact").cost;
     for (const char* name : {"omega2-arastar", "flat-omega2", "lin"}) {
       std::vector<Improvement> seen;
-      Plan r = objsearch::plan(p, name, {{"initial_epsilon", 3.0}, {"epsilon_step", 0.5}}, Termination{},
-                               [&](const Improvement& i) { seen.push_back(i); });
+      RunContext ctx;
+      ctx.on_improvement = [&](const Improvement& i) { seen.push_back(i); };
+      Plan r = objsearch::plan(p, name, {{"initial_epsilon", 3.0}, {"epsilon_step", 0.5}}, ctx);
       INFO(name);
       REQUIRE(!seen.empty());
       REQUIRE(seen.size() == r.improvements.size());
@@ -381,7 +384,7 @@ TEST_CASE("the four domain generators have the paper's shapes", "[omega2][domain
     std::map<int, int> per;
     for (const Object& o : p.objects) ++per[o.keyplace];
     for (const auto& [kp, count] : per) CHECK(count <= 8);
-    CHECK(omega2::check_assumptions(p, compile(p)).hold());
+    CHECK(omega2::check_assumptions(compile(p)).hold());
     // 0.2 m/s over rooms of 5 m: neighbouring key-places are seconds to a minute apart.
     CHECK(p.travel_time[0][1] > 1.0);
   }

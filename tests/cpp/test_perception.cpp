@@ -55,8 +55,7 @@ TEST_CASE("all-hits segments match a brute force on random scenes", "[perception
         perception::TraceResult res;
         perception::TraceOptions opt;
         opt.method = method;
-        opt.threads = threads;
-        scene.trace(origins.data(), origins.size(), ends.data(), ends.size(), res, opt);
+        scene.trace(origins.data(), origins.size(), ends.data(), ends.size(), res, opt, threads);
         for (int r = 0; r < rays; ++r) {
           testing::BruteHits bf = testing::brute_force_segment(objects, statics, origins[r], ends[r]);
           if (bf.ambiguous) {
@@ -316,7 +315,7 @@ TEST_CASE("tabletop scenes build into problems the core planners solve", "[perce
     o.xy_step = 0.04;
     const geometry::Scene scene = generators::tabletop_scene(seed, o);
     builder::BuildReport report;
-    const Problem p = builder::build_problem(scene, {}, &report);
+    const Problem p = builder::build_problem(scene, {}, {}, &report);
     INFO("seed " << seed << " cells " << report.cells);
     REQUIRE_NOTHROW(validate(p));
     REQUIRE(p.single_keyplace());  // Dogar's setting: the table's key-place is the start

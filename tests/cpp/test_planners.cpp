@@ -152,7 +152,9 @@ TEST_CASE("astar, connected-components and exact agree on 2,000 random problems"
         ++theorem1;
         REQUIRE(rel_equal(g.cost, e.cost));
       }
-      Plan r = objsearch::plan(p, "random", {{"seed", static_cast<double>(seed)}});
+      RunContext seeded;
+      seeded.seed = seed;
+      Plan r = objsearch::plan(p, "random", {}, seeded);
       check_plan(p, r);
       REQUIRE(r.cost >= e.cost * (1 - 1e-9));
     }

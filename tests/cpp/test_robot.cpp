@@ -282,10 +282,8 @@ TEST_CASE("IK finds nothing for a pose out of reach and is deterministic", "[rob
   CHECK_FALSE(solve_ik(r, far, r.rest()).has_value());
   // The same seed gives the same answer.
   const Pose target = r.arm_fk(vec({0.3, -0.5, 1.0, 0.2, -0.7, 0.4}));
-  IkOptions o;
-  o.seed = 5;
-  const auto a = solve_ik(r, target, vec({2.5, 2.0, -2.0, 0, 0, 0}), o);
-  const auto b = solve_ik(r, target, vec({2.5, 2.0, -2.0, 0, 0, 0}), o);
+  const auto a = solve_ik(r, target, vec({2.5, 2.0, -2.0, 0, 0, 0}), {}, 5);
+  const auto b = solve_ik(r, target, vec({2.5, 2.0, -2.0, 0, 0, 0}), {}, 5);
   REQUIRE(a.has_value());
   REQUIRE(b.has_value());
   CHECK(*a == *b);
@@ -447,9 +445,8 @@ int free_low_shelf_grasps(const RobotModel& r, const RobotShapes& shapes, const 
   for (int yaw = -30; yaw <= 30; yaw += 10)
     for (int flipped = 0; flipped < 2; ++flipped)
       for (int seed = 1; seed <= seeds; ++seed) {
-        IkOptions o;
-        o.seed = static_cast<std::uint64_t>(seed);
-        const auto q = solve_ik(r, to_arm * side_grasp(d, 0.0, z, yaw * kDeg, flipped != 0), r.rest(), o);
+        const auto q = solve_ik(r, to_arm * side_grasp(d, 0.0, z, yaw * kDeg, flipped != 0), r.rest(), {},
+                                static_cast<std::uint64_t>(seed));
         if (q && !shapes.self_collides(*q) && !shapes.hits(*q, cabinet.boxes, cabinet.poses)) ++found;
       }
   return found;

@@ -30,7 +30,7 @@ struct Grid {
     // Manhattan distance times the cheapest step: admissible and consistent.
     return (std::abs(s.cell % w - goal % w) + std::abs(s.cell / w - goal / w)) * 1.0;
   }
-  std::uint64_t hash(const State& s) const { return detail::mix64(static_cast<std::uint64_t>(s.cell)); }
+  std::uint64_t hash(const State& s) const { return mix64(static_cast<std::uint64_t>(s.cell)); }
   template <class Emit>
   void successors(const State& s, Emit&& emit) const {
     const int x = s.cell % w, y = s.cell / w;
@@ -43,11 +43,6 @@ struct Grid {
       emit(State{c}, c, cost[c]);
     }
   }
-};
-
-/// The same domain with lazy heuristic evaluation (its heuristic is consistent).
-struct LazyGrid : Grid {
-  static constexpr bool kLazyHeuristic = true;
 };
 
 Grid make_grid(std::uint64_t seed, int w, int h) {
@@ -93,11 +88,7 @@ TEST_CASE("A* and weighted A* match Dijkstra on random grids", "[search]") {
     double best = dijkstra(g);
     Termination term;
     auto r = astar(g, term);
-    auto lazy = astar(LazyGrid{g}, term);
     INFO("seed " << seed);
-    CHECK(lazy.solution.found == r.solution.found);
-    if (lazy.solution.found) CHECK(lazy.solution.cost == Approx(r.solution.cost));
-    CHECK(lazy.stats.evaluated <= r.stats.evaluated);
     if (std::isinf(best)) {
       CHECK_FALSE(r.solution.found);
       CHECK(r.stop == StopReason::none);
@@ -126,12 +117,7 @@ TEST_CASE("ARA*: costs never rise, bounds hold, epsilon 1 is optimal", "[search]
     if (std::isinf(best)) continue;
     std::vector<AraStarIteration<int>> its;
     Termination term;
-    auto r = arastar(g, AraStarSettings{3.0, 0.5}, term, [&](const AraStarIteration<int>& it) { its.push_back(it); });
-    std::vector<AraStarIteration<int>> lazy_its;
-    auto lazy = arastar(LazyGrid{g}, AraStarSettings{3.0, 0.5}, term,
-                        [&](const AraStarIteration<int>& it) { lazy_its.push_back(it); });
-    CHECK(lazy.solution.cost == Approx(best));
-    for (std::size_t i = 0; i < lazy_its.size(); ++i) CHECK(lazy_its[i].cost <= lazy_its[i].bound * best + 1e-9);
+    auto r = arastar(g, AraStarOptions{3.0, 0.5}, term, [&](const AraStarIteration<int>& it) { its.push_back(it); });
     INFO("seed " << seed);
     REQUIRE(!its.empty());
     for (std::size_t i = 0; i < its.size(); ++i) {

@@ -487,7 +487,7 @@ TEST_CASE("swept: speed on planned picks", "[.][swept-bench]") {
   for (std::size_t target = 0; target < objects.size(); ++target) {
     motion::PickStats pick_stats;
     const auto motions = motion::plan_picks(robot, world, Eigen::Vector3d::Zero(), object_shape,
-                                            pose_at(objects[target]), pick, &pick_stats);
+                                            pose_at(objects[target]), pick, {}, &pick_stats);
     if (motions.empty()) {
       std::cout << "[swept-bench] no pick for object " << target << ": " << pick_stats.grasps << " grasps, "
                 << pick_stats.ik_solved << " IK solved\n";

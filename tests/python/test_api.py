@@ -26,7 +26,7 @@ def test_load_plan_and_evaluate(problems_dir):
     assert [str(s) for s in plan.steps] == ["move shelf_a", "pick bottle", "pick box"]
     assert plan.cost == pytest.approx(6.75)
     assert plan.expected_time == pytest.approx(18.75)
-    assert plan.stats["lower_bound"] == pytest.approx(6.75)
+    assert plan.lower_bound == pytest.approx(6.75)
     ev = objsearch.evaluate(p, plan)
     assert ev["cost"] == pytest.approx(plan.cost)
     assert list(ev["reveal_time"]) == [19.0, 19.0, 10.0]
@@ -75,7 +75,7 @@ def test_planners_agree_with_exact_on_generated_problems():
 
 
 def test_planner_list_and_errors(problems_dir):
-    names = [info["name"] for info in objsearch.planners()]
+    names = [info.name for info in objsearch.planners()]
     assert names[:5] == ["random", "greedy", "astar", "connected-components", "exact"]
     assert {"omega2-astar", "omega2-arastar", "flat-omega2", "lin", "dogar-greedy", "dogar-tsp", "flat-astar"} <= set(names)
     p = objsearch.load_problem(str(problems_dir / "two-shelves.json"))
@@ -86,7 +86,7 @@ def test_planner_list_and_errors(problems_dir):
     q = objsearch.load_problem(str(problems_dir / "default.json"))
     with pytest.raises(objsearch.Error, match="has no setting 'depth'"):
         objsearch.plan(q, "astar", depth=3)
-    with pytest.raises(objsearch.Error, match="heuristic must be 'smith' or 'dogar'"):
+    with pytest.raises(objsearch.Error, match="setting 'heuristic' must be one of smith, dogar"):
         objsearch.plan(q, "astar", heuristic="manhattan")
     assert objsearch.plan(q, "random", seed=5).steps == objsearch.plan(q, "random", seed=5).steps
 
@@ -129,7 +129,7 @@ def test_planning_releases_the_gil():
 def test_memory_limit_stops_cleanly():
     plan = objsearch.plan(hard_problem(), "astar", memory_limit_mb=1, heuristic="dogar", prune_irrelevant=False)
     assert plan.status in ("out_of_memory", "bounded")
-    assert not math.isnan(plan.stats["planning_time_s"])
+    assert not math.isnan(plan.stats.planning_time_s)
 
 
 def test_omega2_from_python_with_improvements():
@@ -137,9 +137,9 @@ def test_omega2_from_python_with_improvements():
     seen = []
     plan = objsearch.plan(p, "omega2-arastar", on_improvement=seen.append)
     assert seen and seen == plan.improvements
-    costs = [i["cost"] for i in seen]
+    costs = [i.cost for i in seen]
     assert costs == sorted(costs, reverse=True)
-    assert seen[-1]["epsilon"] == 1.0 and seen[-1]["bound"] == pytest.approx(1.0)
+    assert seen[-1].epsilon == 1.0 and seen[-1].bound == pytest.approx(1.0)
     best = objsearch.plan(p, "omega2-astar")
     assert plan.cost == pytest.approx(best.cost, rel=1e-9)
     assert objsearch.evaluate(p, plan)["cost"] == pytest.approx(plan.cost, rel=1e-9)
@@ -165,5 +165,6 @@ def test_general_planner_on_a_problem_breaking_the_assumptions():
     assert flat.status == "optimal" and flat.cost == pytest.approx(exact.cost, rel=1e-9)
     omega = objsearch.plan(p, "omega2-astar")
     assert "blocking across containers" in omega.message
+    assert omega.fallback == "flat-astar" and "blocking across containers" in omega.fallback_reason
     with pytest.raises(objsearch.Error, match="needs independent containers"):
         objsearch.plan(p, "dogar-tsp")

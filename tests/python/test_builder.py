@@ -41,7 +41,7 @@ def test_the_scene_names_its_robot_and_the_caller_may_override(data_dir):
     robot, r2 = objsearch.build_problem(path, robot="default")
     meta = robot.to_dict()["meta"]
     assert meta["robot"] == "objsearch_mm"
-    assert r2["grasps"] >= 1 and r2["seconds"]["picks"] > 0
+    assert r2.grasps >= 1 and r2.seconds["picks"] > 0
     # A robot pick is there and back at 30 deg/s plus 2 s to grasp and place.
     times = [g["time"] for o in robot.to_dict()["objects"] for g in o.get("grasps", [{"time": o.get("pick_time")}])]
     assert min(times) > 2.0

@@ -38,7 +38,7 @@ def test_all_hits_counts_every_object_along_a_segment():
 def test_tabletop_scene_builds_and_plans(data_dir):
     problem, report = objsearch.build_problem(data_dir / "scenes" / "tabletop.yaml")
     assert problem.single_keyplace
-    assert len(problem.object_ids) == 6 and report["cells"] == problem.num_cells > 100
+    assert len(problem.object_ids) == 6 and report.cells == problem.num_cells > 100
     exact = objsearch.plan(problem, "exact")
     astar = objsearch.plan(problem, "astar")
     assert exact.status == "optimal"
@@ -52,9 +52,10 @@ def test_tabletop_scene_builds_and_plans(data_dir):
 def test_progress_reaches_done():
     seen = []
     scene = objsearch.generators.tabletop_scene(3, 4)
-    objsearch.build_problem(scene, progress=lambda stage, f: seen.append((stage, f)))
-    assert seen[-1] == ("done", 1.0)
-    assert {"cells", "occlusion"} <= {s for s, _ in seen}
+    objsearch.build_problem(scene, progress=lambda stage, done, total: seen.append((stage, done, total)))
+    assert seen[-1] == ("done", 1, 1)
+    assert {"cells", "occlusion"} <= {s for s, _, _ in seen}
+    assert all(0 <= done <= total for _, done, total in seen)
 
 
 def test_cli_build_writes_a_problem(tmp_path, data_dir):

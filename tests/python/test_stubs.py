@@ -6,7 +6,6 @@ import objsearch
 from objsearch import _core
 
 TYPE_HINTS_FILE = pathlib.Path(objsearch.__file__).with_name("_core.pyi")
-ADDED_IN_PYTHON = {"from_dict", "to_dict", "meta"}
 
 
 def stub_names():
@@ -19,6 +18,7 @@ def stub_names():
             top.add(node.target.id)
         if isinstance(node, ast.ClassDef):
             members[node.name] = {n.name for n in node.body if isinstance(n, ast.FunctionDef) and not n.name.startswith("_")}
+            members[node.name] |= {n.target.id for n in node.body if isinstance(n, ast.AnnAssign)}
     return top, members
 
 
@@ -30,5 +30,5 @@ def test_stub_is_shipped_and_true():
     assert top == public
     for cls, names in members.items():
         actual = {n for n in vars(getattr(_core, cls)) if not n.startswith("_")}  # own members, not inherited
-        assert names - ADDED_IN_PYTHON <= actual, (cls, names - actual)
+        assert names <= actual, (cls, names - actual)
         assert actual <= names, (cls, actual - names)

@@ -5,15 +5,10 @@
 
 #include "objsearch/error.hpp"
 #include "objsearch/planners/detail/search_result.hpp"
+#include "objsearch/random.hpp"
 #include "objsearch/search/astar.hpp"
 
 namespace objsearch::dogar {
-
-Heuristic heuristic_from_string(const std::string& name) {
-  if (name == "smith") return Heuristic::smith;
-  if (name == "dogar") return Heuristic::dogar;
-  throw Error("heuristic must be 'smith' or 'dogar', not '" + name + "'");
-}
 
 namespace {
 
@@ -107,12 +102,12 @@ class PickDomain {
   };
   using Action = int;
 
-  PickDomain(const SubProblem& sub, const AStarSettings& s) : sub_(sub), settings_(s), h_(sub, s.heuristic) {}
+  PickDomain(const SubProblem& sub, const AStarOptions& s) : sub_(sub), settings_(s), h_(sub, s.heuristic) {}
 
   State start() const { return State{0, sub_.weight, static_cast<int>(sub_.groups.size())}; }
   bool is_goal(const State& s) const { return s.left == 0; }
   double heuristic(const State& s) const { return h_(s.removed); }
-  std::uint64_t hash(const State& s) const { return detail::mix64(s.removed); }
+  std::uint64_t hash(const State& s) const { return mix64(s.removed); }
 
   template <class Emit>
   void successors(const State& s, Emit&& emit) const {
@@ -134,7 +129,7 @@ class PickDomain {
 
  private:
   const SubProblem& sub_;
-  AStarSettings settings_;
+  AStarOptions settings_;
   HeuristicModel h_;
 };
 
@@ -144,7 +139,7 @@ double heuristic_value(const SubProblem& sub, Heuristic heuristic, Mask removed)
   return HeuristicModel(sub, heuristic)(removed);
 }
 
-Arrangement solve_subproblem(const SubProblem& sub, const AStarSettings& settings, const Termination& termination) {
+Arrangement solve_subproblem(const SubProblem& sub, const AStarOptions& settings, const Termination& termination) {
   PickDomain domain(sub, settings);
   auto r = objsearch::astar(domain, termination, settings.weight);
   Arrangement a;
@@ -157,32 +152,47 @@ Arrangement solve_subproblem(const SubProblem& sub, const AStarSettings& setting
   return a;
 }
 
-Plan astar(const Problem& problem, const CompiledProblem& cp, const AStarSettings& settings,
-           const Termination& termination) {
-  require_single_keyplace(problem, "astar");
+Plan astar(const CompiledProblem& cp, const AStarOptions& options, const RunContext& ctx) {
+  require_single_keyplace(cp, "astar");
   SubProblem sub = whole_problem(cp, "astar");
-  Arrangement a = solve_subproblem(sub, settings, termination);
+  Arrangement a = solve_subproblem(sub, options, ctx.termination);
   Plan plan;
   detail::record_search_stats(plan, a.stats);
-  plan.stats.lower_bound = a.lower_bound;
+  plan.lower_bound = a.lower_bound;
+  plan.stop_reason = a.stop;
   if (!a.found) {
     plan.status = detail::status_without_solution(a.stop);
-    if (a.stop != StopReason::none) plan.message = std::string("stopped by ") + to_string(a.stop) + " before any solution";
+    if (a.stop != StopReason::none) plan.message = "no solution before the stop";
     return plan;
   }
-  if (a.stop == StopReason::none && settings.weight == 1.0) {
+  if (a.stop == StopReason::none && options.weight == 1.0) {
     plan.status = Status::optimal;
+    plan.bound = 1.0;
   } else {
     // Weighted A*, or stopped with an incumbent: the bound is what is proven.
     plan.status = Status::bounded;
-    double bound = a.lower_bound > 0 ? a.cost / a.lower_bound : std::numeric_limits<double>::infinity();
-    if (a.stop == StopReason::none) bound = std::min(bound, settings.weight);
-    plan.stats.extra["bound"] = std::max(1.0, bound);
-    if (a.stop != StopReason::none) plan.message = std::string("stopped by ") + to_string(a.stop) + "; best plan found so far";
+    double bound = a.lower_bound > 0 ? a.cost / a.lower_bound : Plan::kNoBound;
+    if (a.stop == StopReason::none) bound = std::min(bound, options.weight);
+    plan.bound = std::max(1.0, bound);
+    if (a.stop != StopReason::none) plan.message = "the best plan found before the stop";
   }
   for (int o : a.order) plan.steps.push_back(Step::pick(sub.objects[o]));
   plan.cost = a.cost;
   return plan;
+}
+
+const Planner& astar_planner() {
+  static const PlannerEntry<AStarOptions> entry(
+      {"astar", "Dogar et al. Sec. 4: A* over removed sets; optimal", true, true},
+      [] {
+        ParameterSet<AStarOptions> p;
+        declare_astar_parameters(p, [](AStarOptions& o) -> AStarOptions& { return o; });
+        p.number("weight", &AStarOptions::weight, 1.0, Plan::kNoBound,
+                 "heuristic weight; > 1 gives weighted A* (bounded suboptimal)");
+        return p;
+      }(),
+      &astar);
+  return entry;
 }
 
 }  // namespace objsearch::dogar

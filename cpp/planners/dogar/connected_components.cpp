@@ -57,19 +57,19 @@ bool wins_tie(const ComponentOrder& ca, std::size_t la, const ComponentOrder& cb
 
 }  // namespace
 
-Plan connected_components_plan(const Problem& problem, const CompiledProblem& cp,
-                               const ComponentsSettings& settings, const Termination& termination) {
-  require_single_keyplace(problem, "connected-components");
+Plan connected_components_plan(const CompiledProblem& cp, const ComponentsOptions& options, const RunContext& ctx) {
+  require_single_keyplace(cp, "connected-components");
   std::vector<SubProblem> subs = connected_components(cp, "connected-components");
   Plan plan;
   std::vector<ComponentOrder> orders;
   std::size_t largest = 0;
   for (const SubProblem& sub : subs) {
     largest = std::max<std::size_t>(largest, sub.objects.size());
-    Arrangement a = solve_subproblem(sub, settings.astar, termination);
+    Arrangement a = solve_subproblem(sub, options.astar, ctx.termination);
     detail::record_search_stats(plan, a.stats);
     if (a.stop != StopReason::none || !a.found) {
       plan.status = detail::status_without_solution(a.stop);
+      plan.stop_reason = a.stop;
       plan.message = "a component of " + std::to_string(sub.objects.size()) + " objects was not solved";
       return plan;
     }
@@ -83,8 +83,8 @@ Plan connected_components_plan(const Problem& problem, const CompiledProblem& cp
     }
     orders.push_back(std::move(c));
   }
-  plan.stats.extra["components"] = static_cast<double>(subs.size());
-  plan.stats.extra["largest_component"] = static_cast<double>(largest);
+  plan.stats.counters["components"] = static_cast<double>(subs.size());
+  plan.stats.counters["largest_component"] = static_cast<double>(largest);
 
   double unrevealed = cp.total_weight;
   for (;;) {
@@ -120,8 +120,20 @@ Plan connected_components_plan(const Problem& problem, const CompiledProblem& cp
   // unproven step), so the result claims no more than feasibility.
   plan.status = Status::feasible;
   plan.message = "not proven optimal: Dogar et al.'s Theorem 3 is a partial proof (docs/planners.md has what the tests found)";
-  plan.stats.lower_bound = -1.0;
   return plan;
+}
+
+const Planner& connected_components_planner() {
+  static const PlannerEntry<ComponentsOptions> entry(
+      {"connected-components",
+       "Dogar et al. Sec. 5, Algorithm 1: A* per connected component, merged by collective utility"},
+      [] {
+        ParameterSet<ComponentsOptions> p;
+        declare_astar_parameters(p, [](ComponentsOptions& o) -> AStarOptions& { return o.astar; });
+        return p;
+      }(),
+      &connected_components_plan);
+  return entry;
 }
 
 }  // namespace objsearch::dogar

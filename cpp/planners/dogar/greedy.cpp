@@ -2,19 +2,15 @@
 
 namespace objsearch::dogar {
 
-Plan greedy(const Problem& problem, const CompiledProblem& cp, const Termination& termination) {
-  require_single_keyplace(problem, "greedy");
+Plan greedy(const CompiledProblem& cp, const NoOptions&, const RunContext& ctx) {
+  require_single_keyplace(cp, "greedy");
   SubProblem sub = whole_problem(cp, "greedy");
   Plan plan;
   Mask removed = 0;
   double unrevealed = sub.weight;
   std::size_t left = sub.groups.size();
   while (left > 0) {
-    if (termination.check(plan.stats.expanded, 0) != StopReason::none) {
-      plan.status = Status::cancelled;
-      plan.steps.clear();
-      return plan;
-    }
+    if (stop_requested(plan, ctx)) return plan;
     int best = -1;
     double best_u = -1.0, best_v = -1.0, best_t = 0.0;
     for (Mask b = sub.relevant(removed); b; b &= b - 1) {
@@ -39,6 +35,12 @@ Plan greedy(const Problem& problem, const CompiledProblem& cp, const Termination
   }
   plan.status = Status::feasible;
   return plan;
+}
+
+const Planner& greedy_planner() {
+  static const PlannerEntry<NoOptions> entry(
+      {"greedy", "Dogar et al. Sec. 3: largest utility V/T first (Definition 5)"}, ParameterSet<NoOptions>{}, &greedy);
+  return entry;
 }
 
 }  // namespace objsearch::dogar

@@ -1,36 +1,19 @@
 #include "objsearch/planners/dogar/random.hpp"
 
+#include "objsearch/random.hpp"
+
 namespace objsearch::dogar {
-namespace {
 
-/// splitmix64: a small, portable generator.
-struct SplitMix {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-};
-
-}  // namespace
-
-Plan random_plan(const Problem& problem, const CompiledProblem& cp, const RandomSettings& settings,
-                 const Termination& termination) {
-  require_single_keyplace(problem, "random");
+Plan random_plan(const CompiledProblem& cp, const NoOptions&, const RunContext& ctx) {
+  require_single_keyplace(cp, "random");
   SubProblem sub = whole_problem(cp, "random");
-  SplitMix rng{settings.seed};
+  SplitMix64 rng{ctx.seed};
   Plan plan;
   Mask removed = 0;
   double unrevealed = sub.weight;
   std::size_t left = sub.groups.size();
   while (left > 0) {
-    if (termination.check(plan.stats.expanded, 0) != StopReason::none) {
-      plan.status = Status::cancelled;
-      plan.steps.clear();
-      return plan;
-    }
+    if (stop_requested(plan, ctx)) return plan;
     int accessible[64], k = 0;
     for (Mask b = sub.all() & ~removed; b; b &= b - 1) {
       int o = __builtin_ctzll(b);
@@ -50,6 +33,13 @@ Plan random_plan(const Problem& problem, const CompiledProblem& cp, const Random
   }
   plan.status = Status::feasible;
   return plan;
+}
+
+const Planner& random_planner() {
+  static const PlannerEntry<NoOptions> entry(
+      {"random", "Dogar et al.'s baseline: a seeded random accessible object at each step (the run's seed)"},
+      ParameterSet<NoOptions>{}, &random_plan);
+  return entry;
 }
 
 }  // namespace objsearch::dogar

@@ -4,7 +4,7 @@
 #include <numeric>
 
 #include "objsearch/error.hpp"
-#include "objsearch/planners/planner.hpp"
+#include "objsearch/planners/detail/search_result.hpp"
 
 namespace objsearch::dogar {
 
@@ -45,14 +45,19 @@ Mask SubProblem::relevant(Mask removed) const {
   return need;
 }
 
-void require_single_keyplace(const Problem& problem, const std::string& planner) {
-  if (problem.single_keyplace()) return;
-  std::string multi;
-  for (const PlannerInfo& info : planner_list())
-    if (!info.single_keyplace_only) multi += (multi.empty() ? "" : ", ") + info.name;
+void require_single_keyplace(const CompiledProblem& cp, const std::string& planner) {
+  if (cp.num_keyplaces == 1) return;
   throw Error("planner '" + planner + "' takes problems with one key-place (Dogar et al.'s setting); '" +
-              problem.name + "' has " + std::to_string(problem.keyplaces.size()) +
-              " key-places: use one of " + multi);
+              cp.problem().name + "' has " + std::to_string(cp.num_keyplaces) + " key-places");
+}
+
+bool stop_requested(Plan& plan, const RunContext& ctx) {
+  const StopReason stop = ctx.termination.check(plan.stats.expanded, 0);
+  if (stop == StopReason::none) return false;
+  plan.status = objsearch::detail::status_without_solution(stop);
+  plan.stop_reason = stop;
+  plan.steps.clear();
+  return true;
 }
 
 SubProblem make_subproblem(const CompiledProblem& cp, const std::vector<int>& objects,

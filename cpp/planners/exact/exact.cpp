@@ -22,7 +22,7 @@ struct Memo {
 
 class Solver {
  public:
-  Solver(const Problem& p, const ExactSettings& s, const Termination& t)
+  Solver(const Problem& p, const ExactOptions& s, const Termination& t)
       : p_(p), settings_(s), term_(t), n_(static_cast<int>(p.objects.size())),
         words_((p.cells.size() + 63) / 64) {}
 
@@ -87,14 +87,16 @@ class Solver {
   }
 
   /// Minimum cost from s to completion; the step costs use the unrevealed
-  /// weight at the start of each step, exactly as problem-format.md defines.
+  /// weight at the start of each step, exactly as docs/problem-format.md
+  /// defines. Once stopped() (state budget, time, cancel) the value is
+  /// meaningless and the recursion unwinds.
   double solve(const State& s) {
     if (complete(s)) return 0.0;
     std::string k = key(s);
     if (auto it = memo_.find(k); it != memo_.end()) return it->second.cost_to_go;
-    if (memo_.size() >= settings_.max_states) throw StopReason::memory;
-    StopReason stop = term_.check(static_cast<long long>(memo_.size()), 0);
-    if (stop != StopReason::none) throw stop;
+    if (memo_.size() >= settings_.max_states) stop_ = StopReason::memory;
+    else stop_ = term_.check(static_cast<long long>(memo_.size()), 0);
+    if (stopped()) return kInf;
     const double w = unrevealed(s);
     Memo best{kInf, 0};
     // Visit: drive to k and reveal something by arriving.
@@ -104,6 +106,7 @@ class Solver {
       t.at = kp;
       if (reveal(t) <= 0.0) continue;
       double c = w * p_.travel_time[s.at][kp] + solve(t);
+      if (stopped()) return kInf;
       if (c < best.cost_to_go) best = Memo{c, -(kp + 1)};
     }
     // Pick: drive to the object's key-place when elsewhere, then pick it.
@@ -122,6 +125,7 @@ class Solver {
       t.removed |= std::uint32_t{1} << o;
       reveal(t);
       c += solve(t);
+      if (stopped()) return kInf;
       if (c < best.cost_to_go) best = Memo{c, o};
     }
     memo_[k] = best;
@@ -153,11 +157,14 @@ class Solver {
   }
 
   std::size_t states() const { return memo_.size(); }
+  bool stopped() const { return stop_ != StopReason::none; }
+  StopReason stop() const { return stop_; }
 
  private:
   const Problem& p_;
-  ExactSettings settings_;
+  ExactOptions settings_;
   const Termination& term_;
+  StopReason stop_ = StopReason::none;
   int n_;
   std::size_t words_;
   std::unordered_map<std::string, Memo> memo_;
@@ -165,32 +172,43 @@ class Solver {
 
 }  // namespace
 
-Plan solve(const Problem& problem, const ExactSettings& settings, const Termination& termination) {
+Plan solve(const CompiledProblem& cp, const ExactOptions& options, const RunContext& ctx) {
+  const Problem& problem = cp.problem();
   if (static_cast<int>(problem.objects.size()) > kMaxObjects ||
       static_cast<int>(problem.keyplaces.size()) > kMaxKeyplaces)
     throw Error("planner 'exact': '" + problem.name + "' has " + std::to_string(problem.objects.size()) +
                 " objects and " + std::to_string(problem.keyplaces.size()) + " key-places; exact solves at most " +
                 std::to_string(kMaxObjects) + " objects and " + std::to_string(kMaxKeyplaces) +
                 " key-places (its state space grows as 2^objects x key-places x revealed sets)");
-  Solver solver(problem, settings, termination);
+  Solver solver(problem, options, ctx.termination);
   Plan plan;
   Solver::State s = solver.start();
-  try {
-    plan.cost = solver.solve(s);
-  } catch (StopReason stop) {
-    plan.status = detail::status_without_solution(stop);
-    plan.message = stop == StopReason::memory
-                       ? "exact: state budget of " + std::to_string(settings.max_states) + " states exhausted"
-                       : std::string("exact: stopped by ") + to_string(stop);
-    plan.cost = 0.0;
-    plan.stats.expanded = static_cast<long long>(solver.states());
+  const double cost = solver.solve(s);
+  plan.stats.expanded = static_cast<long long>(solver.states());
+  if (solver.stopped()) {
+    plan.status = detail::status_without_solution(solver.stop());
+    plan.stop_reason = solver.stop();
+    if (solver.stop() == StopReason::memory)
+      plan.message = "exact: state budget of " + std::to_string(options.max_states) + " states exhausted";
     return plan;
   }
+  plan.cost = cost;
   plan.steps = solver.extract(s);
   plan.status = Status::optimal;
-  plan.stats.expanded = static_cast<long long>(solver.states());
-  plan.stats.lower_bound = plan.cost;
+  plan.lower_bound = plan.cost;
+  plan.bound = 1.0;
   return plan;
+}
+
+const Planner& exact_planner() {
+  static const PlannerEntry<ExactOptions> entry(
+      {"exact",
+       "exhaustive memoised search for any problem (every key-place); at most 20 objects and 16 key-places", false,
+       true},
+      ParameterSet<ExactOptions>{}.integer("max_states", &ExactOptions::max_states, 1, 1'000'000'000'000LL,
+                                           "state budget; past it the status is out_of_memory"),
+      &solve);
+  return entry;
 }
 
 }  // namespace objsearch::exact

@@ -5,7 +5,9 @@
 #include <limits>
 
 #include "objsearch/error.hpp"
+#include "objsearch/planners/detail/arastar_parameters.hpp"
 #include "objsearch/planners/detail/search_result.hpp"
+#include "objsearch/random.hpp"
 #include "objsearch/search/astar.hpp"
 #include "../tour_bound.hpp"
 
@@ -423,8 +425,8 @@ class FlatDomain {
     return m_.heuristic(s.at, s.removed(), [&](std::size_t g) { return s.revealed(g); });
   }
   std::uint64_t hash(const State& s) const {
-    std::uint64_t h = detail::mix64(static_cast<std::uint64_t>(s.at) + 0x9e37);
-    for (int i = 0; i < W; ++i) h = detail::mix64(h ^ s.words[i]);
+    std::uint64_t h = mix64(static_cast<std::uint64_t>(s.at) + 0x9e37);
+    for (int i = 0; i < W; ++i) h = mix64(h ^ s.words[i]);
     return h;
   }
 
@@ -507,69 +509,104 @@ std::vector<Step> to_steps(const FlatModel& m, const std::vector<FAction>& actio
 }
 
 template <int W>
-Plan run(const FlatModel& model, const FlatSettings& settings, const Termination& termination,
-         const omega2::ImprovementCallback& on_improvement) {
+Plan run(const FlatModel& model, const FlatOptions& options, const RunContext& ctx) {
   FlatDomain<W> domain(model);
   SearchResult<FAction> r;
-  if (settings.anytime) {
-    r = arastar(domain, settings.arastar, termination, [&](const AraStarIteration<FAction>& it) {
-      if (on_improvement) on_improvement(omega2::Improvement{it.time_s, it.cost, it.bound, it.epsilon, it.expanded});
+  if (options.anytime) {
+    r = arastar(domain, options.arastar, ctx.termination, [&](const AraStarIteration<FAction>& it) {
+      ctx.improved(Improvement{it.time_s, it.cost, it.bound, it.epsilon, it.expanded});
     });
   } else {
-    r = astar(domain, termination);
+    r = astar(domain, ctx.termination);
   }
   Plan plan;
   detail::record_search_stats(plan, r.stats);
+  plan.stop_reason = r.stop;
   if (!r.solution.found) {
     plan.status = detail::status_without_solution(r.stop);
     return plan;
   }
   plan.steps = to_steps(model, r.solution.actions);
   plan.cost = r.solution.cost;
-  plan.stats.lower_bound = r.solution.lower_bound;
+  plan.lower_bound = r.solution.lower_bound;
   if (r.stop == StopReason::none && r.solution.bound <= 1.0) {
     plan.status = Status::optimal;
+    plan.bound = 1.0;
   } else {
     plan.status = Status::bounded;
-    plan.stats.extra["bound"] = r.solution.bound;
-    if (r.stop != StopReason::none) plan.message = std::string("stopped by ") + to_string(r.stop);
+    plan.bound = r.solution.bound;
   }
   return plan;
 }
 
 }  // namespace
 
-Plan flat_plan(const Problem& problem, const CompiledProblem& cp, const FlatSettings& settings,
-               const Termination& termination, const omega2::ImprovementCallback& on_improvement) {
+Plan flat_search(const CompiledProblem& cp, const FlatOptions& options, const RunContext& ctx) {
   if (cp.num_objects > kMaxObjects)
-    throw Error("planner '" + settings.planner + "': " + std::to_string(cp.num_objects) +
-                " objects; the flat search takes at most " + std::to_string(kMaxObjects));
+    throw Error("the flat search takes at most " + std::to_string(kMaxObjects) + " objects; this problem has " +
+                std::to_string(cp.num_objects));
   const std::size_t G = cp.groups.size();
   if (G > static_cast<std::size_t>(kMaxGroups))
-    throw Error("planner '" + settings.planner + "': " + std::to_string(G) + " cell groups; at most " +
-                std::to_string(kMaxGroups));
-  (void)problem;
-  FlatModel model(cp, settings.heuristic);
+    throw Error("the flat search takes at most " + std::to_string(kMaxGroups) + " cell groups; this problem has " +
+                std::to_string(G));
+  FlatModel model(cp, options.heuristic);
   const std::size_t words = 2 + (G + 63) / 64;
-  if (words <= 4) return run<4>(model, settings, termination, on_improvement);
-  if (words <= 8) return run<8>(model, settings, termination, on_improvement);
-  if (words <= 16) return run<16>(model, settings, termination, on_improvement);
-  return run<32>(model, settings, termination, on_improvement);
+  if (words <= 4) return run<4>(model, options, ctx);
+  if (words <= 8) return run<8>(model, options, ctx);
+  if (words <= 16) return run<16>(model, options, ctx);
+  return run<32>(model, options, ctx);
 }
 
-double flat_heuristic(const Problem& problem, FlatHeuristic heuristic, int at, const std::vector<int>& removed,
-                      const std::vector<int>& revealed_groups) {
-  return flat_heuristic(compile(problem), heuristic, at, removed, revealed_groups);
-}
-
-double flat_heuristic(const CompiledProblem& cp, FlatHeuristic heuristic, int at, const std::vector<int>& removed,
-                      const std::vector<int>& revealed_groups) {
+double heuristic_at(const CompiledProblem& cp, FlatHeuristic heuristic, int at, const std::vector<int>& removed,
+                    const std::vector<int>& revealed_groups) {
   FlatModel model(cp, heuristic);
   u128 r = 0;
   for (int o : removed) r |= obit(o);
   std::vector<char> rev(cp.groups.size(), 0);
   for (int g : revealed_groups) rev[g] = 1;
   return model.heuristic(at, r, [&](std::size_t g) { return rev[g] != 0; });
+}
+
+namespace {
+
+ParameterSet<FlatOptions> anytime_parameters() {
+  ParameterSet<FlatOptions> p;
+  detail::declare_arastar_parameters(p, [](FlatOptions& o) -> AraStarOptions& { return o.arastar; });
+  return p;
+}
+
+FlatOptions preset(bool anytime, FlatHeuristic heuristic) {
+  FlatOptions o;
+  o.anytime = anytime;
+  o.heuristic = heuristic;
+  return o;
+}
+
+}  // namespace
+
+const Planner& flat_astar_planner() {
+  static const PlannerEntry<FlatOptions> entry(
+      {"flat-astar",
+       "A* over objects and key-places with an admissible heuristic valid for every problem of the format", false,
+       true},
+      ParameterSet<FlatOptions>{}, &flat_search, preset(false, FlatHeuristic::general));
+  return entry;
+}
+
+const Planner& flat_omega2_planner() {
+  static const PlannerEntry<FlatOptions> entry(
+      {"flat-omega2", "Cho et al.'s FLAT baseline: ARA* over objects and viewpoints, navigation-aware heuristic",
+       false, true, true},
+      anytime_parameters(), &flat_search, preset(true, FlatHeuristic::general));
+  return entry;
+}
+
+const Planner& lin_planner() {
+  static const PlannerEntry<FlatOptions> entry(
+      {"lin", "Lin et al. as in Cho et al.: ARA* over objects and viewpoints, heuristic ignoring navigation", false,
+       true, true},
+      anytime_parameters(), &flat_search, preset(true, FlatHeuristic::manip));
+  return entry;
 }
 
 }  // namespace objsearch::flat

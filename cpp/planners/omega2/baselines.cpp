@@ -11,13 +11,12 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Hierarchy require_hierarchy(const Problem& p, const CompiledProblem& cp, const std::string& planner,
-                            const Termination& termination) {
-  Assumptions a = check_assumptions(p, cp);
+Hierarchy require_hierarchy(const CompiledProblem& cp, const std::string& planner, const Termination& termination) {
+  Assumptions a = check_assumptions(cp);
   if (!a.hold())
-    throw Error("planner '" + planner + "' needs independent containers; '" + p.name + "' breaks: " + a.summary() +
-                " (flat-astar and exact take any problem)");
-  return build_hierarchy(p, cp, dogar::AStarSettings{}, termination);
+    throw Error("planner '" + planner + "' needs independent containers; '" + cp.problem().name +
+                "' breaks: " + a.summary() + " (flat-astar and exact take any problem)");
+  return build_hierarchy(cp, dogar::AStarOptions{}, termination);
 }
 
 /// Where the robot is and what it has seen, stepping through a hierarchy.
@@ -142,8 +141,8 @@ std::vector<int> heuristic_tour(const std::vector<std::vector<double>>& d, int f
 
 }  // namespace
 
-Plan dogar_greedy(const Problem& p, const CompiledProblem& cp, const Termination& termination) {
-  Hierarchy h = require_hierarchy(p, cp, "dogar-greedy", termination);
+Plan dogar_greedy(const CompiledProblem& cp, const NoOptions&, const RunContext& ctx) {
+  Hierarchy h = require_hierarchy(cp, "dogar-greedy", ctx.termination);
   Walk w(h);
   while (!w.done()) {
     double best_u = -1;
@@ -169,13 +168,13 @@ Plan dogar_greedy(const Problem& p, const CompiledProblem& cp, const Termination
     if (best_c >= 0) w.take(best_c, best_len);
     else w.go(best_kp);
   }
-  Plan plan = finish(p, w.steps);
+  Plan plan = finish(cp.problem(), w.steps);
   plan.stats.expanded = static_cast<long long>(w.steps.size());
   return plan;
 }
 
-Plan dogar_tsp(const Problem& p, const CompiledProblem& cp, const Termination& termination) {
-  Hierarchy h = require_hierarchy(p, cp, "dogar-tsp", termination);
+Plan dogar_tsp(const CompiledProblem& cp, const NoOptions&, const RunContext& ctx) {
+  Hierarchy h = require_hierarchy(cp, "dogar-tsp", ctx.termination);
   std::vector<int> targets;
   std::uint64_t seen = 0;
   for (const ContainerPlan& c : h.containers) seen |= std::uint64_t{1} << c.keyplace;
@@ -187,6 +186,10 @@ Plan dogar_tsp(const Problem& p, const CompiledProblem& cp, const Termination& t
                           : exact         ? exact_tour(h.travel, h.start, targets)
                                           : heuristic_tour(h.travel, h.start, targets);
   Walk w(h);
+  // A container at the start is finished first (Dogar's setting: the only
+  // key-place is the start, and the tour is empty).
+  for (std::size_t c = 0; c < h.containers.size(); ++c)
+    if (h.containers[c].keyplace == h.start) w.take(c, static_cast<int>(h.containers[c].objects.size()));
   for (int k : tour) {
     if (w.done()) break;
     bool container = false;
@@ -197,11 +200,31 @@ Plan dogar_tsp(const Problem& p, const CompiledProblem& cp, const Termination& t
       }
     if (!container && w.open_gain(k) > 0) w.go(k);
   }
-  Plan plan = finish(p, w.steps);
-  plan.stats.extra["tour_length_s"] = path_length(h.travel, h.start, tour);
-  plan.stats.extra["tour_exact"] = exact ? 1.0 : 0.0;
+  Plan plan = finish(cp.problem(), w.steps);
+  plan.stats.counters["tour_length_s"] = path_length(h.travel, h.start, tour);
+  plan.stats.counters["tour_exact"] = exact ? 1.0 : 0.0;
   plan.message = exact ? "exact least-time tour (Held-Karp)" : "heuristic tour: nearest neighbour + 2-opt";
   return plan;
+}
+
+const Planner& dogar_greedy_planner() {
+  static const PlannerEntry<NoOptions> entry(
+      {"dogar-greedy",
+       "Cho et al.'s baseline: Dogar's greedy merge of container plans with travel time added (independent "
+       "containers)",
+       false},
+      ParameterSet<NoOptions>{}, &dogar_greedy);
+  return entry;
+}
+
+const Planner& dogar_tsp_planner() {
+  static const PlannerEntry<NoOptions> entry(
+      {"dogar-tsp",
+       "Cho et al.'s baseline: least-time tour of the key-places, each container finished on arrival (independent "
+       "containers)",
+       false},
+      ParameterSet<NoOptions>{}, &dogar_tsp);
+  return entry;
 }
 
 }  // namespace objsearch::omega2

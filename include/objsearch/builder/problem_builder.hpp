@@ -5,7 +5,8 @@
 // key-places (OMPL), then the problem. ProblemBuilder keeps each finished
 // stage, so changing only what a later stage reads (pick or base settings)
 // recomputes only that stage and what follows. docs/motion.md says what
-// each number is.
+// each number is. Every stage runs with the builder's RunContext: its seed
+// (each stage derives its own streams), threads, progress and stop.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -20,31 +21,30 @@
 #include "objsearch/perception/occlusion.hpp"
 #include "objsearch/problem/problem.hpp"
 #include "objsearch/robot/robot_model.hpp"
+#include "objsearch/run_context.hpp"
 
 namespace objsearch::builder {
 
 /// Dogar Sec. 6's simple manipulator: a gripper that slides the object
 /// straight out, parallel to the support, toward the robot.
-struct SimpleManipulator {
+struct SimpleManipulatorOptions {
   double gripper_speed = 0.1;    ///< m/s
   double grasp_time = 0.0;       ///< s added to every pick
   double gripper_margin = 0.01;  ///< m on each side of the swept object
 };
 
+/// What to build: each stage's physical and method parameters. (The seed,
+/// threads, progress and stop are the RunContext's.)
 struct BuildOptions {
   perception::CellOptions cells;
   keyplaces::KeyplaceOptions keyplaces;
   perception::OcclusionOptions occlusion;
   /// The robot whose arm picks. Empty: the simple manipulator.
   std::shared_ptr<const robot::RobotModel> robot;
-  SimpleManipulator simple;
+  SimpleManipulatorOptions simple;
   motion::PickOptions picks;    ///< with a robot
   motion::SweptOptions swept;   ///< with a robot
   motion::BaseOptions base;     ///< base motions (any arm)
-  std::uint64_t seed = 1;       ///< every randomised stage derives its seed from it
-  int threads = 0;              ///< for every stage; 0: all cores
-  /// Called with a stage name and its completed fraction.
-  std::function<void(const std::string& stage, double fraction)> progress;
 };
 
 struct BuildReport {
@@ -72,6 +72,9 @@ struct BuildReport {
   std::vector<geometry::Vec3> cell_centres;
   /// Per problem cell: is it hidden behind objects in every view?
   std::vector<bool> cell_occluded;
+  /// Where the base stands at each of the problem's key-places (x, y), in
+  /// problem order.
+  std::vector<Eigen::Vector2d> keyplace_positions;
 };
 
 /// The pick motions of one object at its key-place (index into the
@@ -84,17 +87,21 @@ struct ObjectPicks {
 
 class ProblemBuilder {
  public:
-  ProblemBuilder(geometry::Scene scene, BuildOptions options = {});
+  ProblemBuilder(geometry::Scene scene, BuildOptions options = {}, RunContext ctx = {});
   ~ProblemBuilder();
 
   const geometry::Scene& scene() const { return scene_; }
   const BuildOptions& options() const { return options_; }
+  const RunContext& context() const { return ctx_; }
   /// New pick (and swept, simple-manipulator) settings: the pick stage and what follows are redone.
   void set_pick_options(const motion::PickOptions& picks, const motion::SweptOptions& swept,
-                        const SimpleManipulator& simple);
+                        const SimpleManipulatorOptions& simple);
   /// New base settings: only base motions and the problem are redone.
   void set_base_options(const motion::BaseOptions& base);
-  void set_progress(std::function<void(const std::string&, double)> progress);
+  /// Where progress goes, and the stop, for the stages still to run (the
+  /// seed and threads stay: finished stages were built with them).
+  void set_progress(ProgressCallback progress);
+  void set_termination(const Termination& termination);
 
   const perception::CellSet& cells();
   const keyplaces::KeyplaceSet& keyplaces();
@@ -109,8 +116,13 @@ class ProblemBuilder {
 
  private:
   struct Cache;
+  void assemble_objects(Problem& p, std::vector<int>& remap);
+  void assemble_cells(Problem& p, const std::vector<int>& remap, int offset);
+  std::string meta_json(const std::vector<Eigen::Vector2d>& positions) const;
+
   geometry::Scene scene_;
   BuildOptions options_;
+  RunContext ctx_;
   BuildReport report_;
   std::vector<std::string> stages_run_;
   std::unique_ptr<Cache> cache_;
@@ -122,7 +134,14 @@ class ProblemBuilder {
 std::shared_ptr<const robot::RobotModel> robot_for(const geometry::RobotSpec& spec,
                                                    const std::vector<std::string>& search_paths = {});
 
-/// One-shot: ProblemBuilder(scene, options).problem().
-Problem build_problem(const geometry::Scene& scene, const BuildOptions& options = {}, BuildReport* report = nullptr);
+/// The robot a user names: "scene" (what the scene says), "default" (our
+/// mobile manipulator), "simple" (Dogar's straight-line gripper), or a URDF
+/// file (its chain found by RobotModel's rule). The CLI and Python use it.
+std::shared_ptr<const robot::RobotModel> robot_named(const std::string& name, const geometry::Scene& scene,
+                                                     const std::vector<std::string>& search_paths = {});
+
+/// One-shot: ProblemBuilder(scene, options, ctx).problem().
+Problem build_problem(const geometry::Scene& scene, const BuildOptions& options = {}, const RunContext& ctx = {},
+                      BuildReport* report = nullptr);
 
 }  // namespace objsearch::builder

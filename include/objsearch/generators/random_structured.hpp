@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "objsearch/problem/problem.hpp"
+#include "objsearch/random.hpp"
 
 namespace objsearch::generators {
 
@@ -28,18 +29,7 @@ Problem random_structured(std::uint64_t seed, const RandomStructuredOptions& opt
 /// objects renamed with a prefix "s<i>_"), e.g. shelves seen from one place.
 Problem side_by_side(const std::vector<Problem>& parts, const std::string& name);
 
-/// A small portable generator (splitmix64) shared by the generators.
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next();
-  double uniform();                      ///< [0, 1)
-  double uniform(double lo, double hi);  ///< [lo, hi)
-  int below(int n);                      ///< [0, n)
-  bool chance(double p) { return uniform() < p; }
-
- private:
-  std::uint64_t state_;
-};
+/// The generators' random numbers (portable: the same on every platform).
+using Rng = SplitMix64;
 
 }  // namespace objsearch::generators

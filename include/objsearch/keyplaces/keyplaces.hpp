@@ -56,9 +56,6 @@ struct KeyplaceOptions {
   /// Omega^2's (docs/perception.md); what is left unseen is reported. The
   /// builder takes it from the scene (open_space.viewpoint_min_gain).
   double open_min_gain = 0.01;
-  std::uint64_t seed = 1;
-  int threads = 0;
-  std::function<void(const char* stage, std::size_t done, std::size_t total)> progress;
 };
 
 /// Where the robot's base may stand: a disc of the robot's radius inside a
@@ -85,14 +82,18 @@ struct KeyplaceSet {
 
 /// Container key-places (one or more per container, in container order;
 /// ids "<container>" or "<container>#2"...). Throws when a container has no
-/// free base position within reach.
+/// free base position within reach. Progress: "container key-places".
 std::vector<perception::KeyplaceCamera> container_keyplaces(const geometry::Scene& scene,
                                                             const perception::CellSet& cells,
                                                             const perception::RayScene& rays,
-                                                            const KeyplaceOptions& options);
+                                                            const KeyplaceOptions& options,
+                                                            const RunContext& ctx = {});
 
-/// Container key-places plus viewpoints covering the open-space cells.
+/// Container key-places plus viewpoints covering the open-space cells (their
+/// sampling seeded by ctx.seed). Progress: "container key-places", then
+/// "viewpoint sampling" (covered share, in thousandths).
 KeyplaceSet compute_keyplaces(const geometry::Scene& scene, const perception::CellSet& cells,
-                              const perception::RayScene& rays, const KeyplaceOptions& options = {});
+                              const perception::RayScene& rays, const KeyplaceOptions& options = {},
+                              const RunContext& ctx = {});
 
 }  // namespace objsearch::keyplaces

@@ -15,6 +15,7 @@
 #include "objsearch/motion/static_world.hpp"
 #include "objsearch/robot/inverse_kinematics.hpp"
 #include "objsearch/robot/robot_model.hpp"
+#include "objsearch/run_context.hpp"
 
 namespace objsearch::motion {
 
@@ -36,7 +37,6 @@ struct PickOptions {
   double plan_time = 0.5;           ///< s per OMPL query
   double check_resolution = 0.005;  ///< m: arm_motion_valid's resolution (a piece of motion this short not cleared is a contact)
   robot::IkOptions ik;
-  std::uint64_t seed = 1;
 };
 
 /// Where the tool goes to grasp: its world pose at the grasp (tool at the
@@ -106,9 +106,11 @@ bool arm_motion_valid(const robot::RobotModel& robot, const StaticWorld& world, 
 /// the bound cannot beat them. time = 2 path_time(approach) +
 /// grasp_and_place_time. The carried object is not checked here (the
 /// swept-volume check is).
+/// IK restarts and OMPL queries are seeded from ctx.seed; a cancel or time
+/// limit in ctx throws Stopped.
 std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticWorld& world,
                                    const Eigen::Vector3d& base, const geometry::Shape& object,
                                    const geometry::Pose& object_pose, const PickOptions& options,
-                                   PickStats* stats = nullptr);
+                                   const RunContext& ctx = {}, PickStats* stats = nullptr);
 
 }  // namespace objsearch::motion

@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "objsearch/geometry/scene.hpp"
+#include "objsearch/run_context.hpp"
 
 namespace objsearch::motion {
 
@@ -30,10 +31,6 @@ struct BaseOptions {
   double speed = 0.2;        ///< m/s
   double plan_time = 0.2;    ///< s per OMPL query
   double check_resolution = 0.02;  ///< m between checked positions
-  std::uint64_t seed = 1;
-  int threads = 0;  ///< pairs planned in parallel (0: all cores); results do not depend on it
-  /// After each pair; called from worker threads, one call at a time.
-  std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
 struct BaseMotions {
@@ -53,7 +50,10 @@ struct BaseMotions {
 
 /// Throws objsearch::Error naming the points when one is not on the free
 /// floor or a pair cannot be connected (directly or through other points).
+/// Pairs are planned on ctx.threads threads, each seeded from ctx.seed and
+/// its index; progress: "base motions", one item per pair.
 BaseMotions plan_base_motions(const geometry::Scene& scene, const std::vector<Eigen::Vector2d>& points,
-                              const std::vector<std::string>& names, const BaseOptions& options = {});
+                              const std::vector<std::string>& names, const BaseOptions& options = {},
+                              const RunContext& ctx = {});
 
 }  // namespace objsearch::motion

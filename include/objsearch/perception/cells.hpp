@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "objsearch/geometry/scene.hpp"
+#include "objsearch/run_context.hpp"
 
 namespace objsearch::perception {
 
@@ -37,13 +38,13 @@ struct CellSet {
 };
 
 struct CellOptions {
-  int threads = 0;
   /// A pose is tested for collision lifted by this much, so that resting on
   /// its support surface does not count as meeting it.
   double support_clearance = 1e-3;
 };
 
-CellSet make_cells(const geometry::Scene& scene, const CellOptions& options = {});
+/// Uses ctx.threads; throws Stopped when ctx says stop.
+CellSet make_cells(const geometry::Scene& scene, const CellOptions& options = {}, const RunContext& ctx = {});
 
 /// The target's surface samples in its own frame (bottom face excluded: it
 /// rests on the surface), with outward normals.

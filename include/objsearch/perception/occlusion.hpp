@@ -43,8 +43,6 @@ struct OcclusionOptions {
   /// key-places alike, which broke every Omega^2 assumption at once); a cell
   /// left with no view is unseen and reported. Off: such views are kept.
   bool open_cells_unoccluded_only = true;
-  /// Called after each key-place with (done, total).
-  std::function<void(std::size_t, std::size_t)> progress;
 };
 
 struct OcclusionStats {
@@ -64,11 +62,12 @@ bool cell_in_view(const geometry::Camera& camera, const CameraPlacement& placeme
 void append_facing_samples(const CellSet& set, const Cell& cell, const Vec3& camera, std::vector<Vec3>& ends);
 
 /// views[cell] lists the key-places (by index into `keyplaces`) that can
-/// see it, each with its occluders, in key-place order.
+/// see it, each with its occluders, in key-place order. Progress: stage
+/// "occlusion", one item per key-place.
 std::vector<std::vector<CellView>> compute_views(const geometry::Scene& scene, const CellSet& cells,
                                                  const std::vector<KeyplaceCamera>& keyplaces,
                                                  const RayScene& rays, const OcclusionOptions& options = {},
-                                                 OcclusionStats* stats = nullptr);
+                                                 const RunContext& ctx = {}, OcclusionStats* stats = nullptr);
 
 /// The camera at a key-place (aimed at its container's centre, or turning).
 CameraPlacement camera_at(const geometry::Scene& scene, const KeyplaceCamera& keyplace);

@@ -26,7 +26,6 @@ enum class TraceMethod {
 
 struct TraceOptions {
   TraceMethod method = TraceMethod::Coherent;
-  int threads = 0;  ///< 0: all hardware threads. Results do not depend on it.
 };
 
 /// Per segment: a bit per movable object hit before the end, and whether
@@ -58,10 +57,12 @@ class RayScene {
   int num_objects() const;
 
   /// Segments origins[i] -> ends[i]; `num_origins` is 1 (one origin for all,
-  /// as at a key-place) or `num_ends`. Deterministic for any thread count.
+  /// as at a key-place) or `num_ends`. On `threads` threads (0: all
+  /// hardware threads); the result does not depend on it.
   void trace(const Vec3* origins, std::size_t num_origins, const Vec3* ends, std::size_t num_ends,
-             TraceResult& out, const TraceOptions& options = {}) const;
-  TraceResult trace(const Vec3& origin, const std::vector<Vec3>& ends, const TraceOptions& options = {}) const;
+             TraceResult& out, const TraceOptions& options = {}, int threads = 0) const;
+  TraceResult trace(const Vec3& origin, const std::vector<Vec3>& ends, const TraceOptions& options = {},
+                    int threads = 0) const;
 
  private:
   struct Impl;

@@ -34,6 +34,7 @@ struct CompiledObject {
   double min_time = 0.0;
 };
 
+/// Refers to the Problem it was compiled from, which must outlive it.
 struct CompiledProblem {
   int num_objects = 0;
   int num_keyplaces = 0;
@@ -46,6 +47,10 @@ struct CompiledProblem {
   /// The duration of picking `o` once `removed` are gone: the shortest free
   /// grasp, or a negative number when every grasp is blocked.
   double pick_time(int o, const Bitset& removed) const;
+  /// The problem as written: ids for messages, raw cells for the referee.
+  const Problem& problem() const { return *source; }
+
+  const Problem* source = nullptr;
 };
 
 /// Expects a valid problem (see validate()).

@@ -1,16 +1,20 @@
 #pragma once
-// A plan (objsearch.plan/1): the steps a planner chose and what they cost.
+// A plan (objsearch.plan/1): the steps a planner chose, what they cost and
+// what the planner proved about them.
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "objsearch/search/termination.hpp"
 
 namespace objsearch {
 
 enum class Status {
   optimal,        ///< proven minimum cost
-  bounded,        ///< cost within a proven factor (stats.bound) of the optimum
+  bounded,        ///< cost within a proven factor (Plan::bound) of the optimum
   feasible,       ///< a complete plan without an optimality claim
-  timeout,        ///< stopped by the termination condition; plan may be empty
+  timeout,        ///< stopped by the time or expansion limit; plan may be empty
   infeasible,     ///< no complete plan exists
   out_of_memory,  ///< stopped by the memory budget
   cancelled,      ///< stopped by the cancel flag (Ctrl-C)
@@ -28,13 +32,15 @@ struct Step {
   static Step pick(int object) { return Step{Action::Pick, object, 0.0, 0.0}; }
 };
 
+/// What the search spent (informational: no claim rests on these).
 struct PlanStats {
   double planning_time_s = 0.0;
   long long expanded = 0;
   long long generated = 0;
-  double lower_bound = -1.0;  ///< negative when the planner proves none
-  /// Further numbers a planner reports (peak_nodes, bound, components, ...).
-  std::map<std::string, double> extra;
+  std::size_t nodes = 0;         ///< search states stored
+  std::size_t memory_bytes = 0;  ///< the searches' estimate of their pools, tables and heaps
+  /// Planner-specific counts (components, containers, tour_length_s, ...).
+  std::map<std::string, double> counters;
 };
 
 /// An improved solution reported by an anytime planner.
@@ -47,13 +53,29 @@ struct Improvement {
 };
 
 struct Plan {
+  static constexpr double kNoBound = std::numeric_limits<double>::infinity();
+
   std::string planner;
   Status status = Status::feasible;
   std::vector<Step> steps;
   double cost = 0.0;
   double expected_time = 0.0;
+  /// Proven lower bound on the optimal cost over every plan; negative: none.
+  double lower_bound = -1.0;
+  /// Proven: cost <= bound x the optimum over every plan (1 when optimal);
+  /// kNoBound when nothing is proven.
+  double bound = kNoBound;
+  /// For a planner whose search covers a narrower set of plans (Omega^2's
+  /// hierarchy: plans taking each chain container in its own order): cost
+  /// <= space_bound x the best plan of that set. kNoBound for the others.
+  double space_bound = kNoBound;
+  /// Why the planner stopped before it finished (none: it finished).
+  StopReason stop_reason = StopReason::none;
+  /// A planner that handed the problem to another names it here, and why.
+  std::string fallback;
+  std::string fallback_reason;
   PlanStats stats;
-  std::string message;  ///< why a plan is missing or what was assumed
+  std::string message;  ///< for people: what was assumed, why a plan is missing
   std::vector<Improvement> improvements;  ///< anytime planners: every improved solution, in order
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// The search problem of shared/problem-format.md (objsearch.problem/1) as
+// The search problem of docs/problem-format.md (objsearch.problem/1) as
 // plain C++ data. Names are resolved to indices at load; the JSON layer maps
 // them back on write.
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// Every rule of shared/problem-format.md, checked on the C++ type. The error
+// Every rule of docs/problem-format.md, checked on the C++ type. The error
 // names the field, the index and the rule, e.g.
 //   "objects[2].blocked_by[0]: an object never blocks itself ('box')".
 #include <string>

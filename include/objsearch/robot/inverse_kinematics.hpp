@@ -15,12 +15,13 @@ struct IkOptions {
   double position_tolerance = 1e-4;   ///< m
   double orientation_tolerance = 1e-3;  ///< rad
   double damping = 0.05;
-  std::uint64_t seed = 1;
 };
 
 /// A configuration within the limits whose tool pose (in the arm base link
-/// frame) matches `target`, or nothing.
+/// frame) matches `target`, or nothing. The first attempt starts at
+/// `seed_q`; the restarts are drawn from `rng_seed`.
 std::optional<Eigen::VectorXd> solve_ik(const RobotModel& robot, const Pose& target_in_arm_base,
-                                        const Eigen::VectorXd& seed_q, const IkOptions& options = {});
+                                        const Eigen::VectorXd& seed_q, const IkOptions& options = {},
+                                        std::uint64_t rng_seed = 1);
 
 }  // namespace objsearch::robot

@@ -132,6 +132,15 @@ class RobotModel {
   /// base joint, arm chain, camera, rest and the reach tables. Throws Error
   /// prefixed with `source`.
   void finish(const RobotOptions& options, const std::string& source);
+  // The steps of finish(), in order.
+  std::vector<std::vector<int>> order_tree(const std::string& source);  ///< root, order_; returns child joints per link
+  void choose_frames(const RobotOptions& options, const std::vector<std::vector<int>>& children,
+                     const std::string& source);  ///< arm base, tool and camera links
+  void build_chain(const std::string& source);    ///< chain_, arm_joints_, arm_index_
+  void resolve_joint_values();                    ///< fixed_value_, driver_, drive_factor_, arm_links_
+  void build_reach_tables();                      ///< chain_reach_, ball_weight_, slide_weight_
+  bool is_ancestor(int above, int link) const;
+  double joint_travel(int joint) const;  ///< largest |value| of a prismatic joint (0 otherwise)
   std::string name_;
   std::vector<RobotLink> links_;
   std::vector<RobotJoint> joints_;

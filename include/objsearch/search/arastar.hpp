@@ -9,7 +9,7 @@
 
 namespace objsearch {
 
-struct AraStarSettings {
+struct AraStarOptions {
   double initial_epsilon = 4.0;
   double epsilon_step = 0.2;
 };
@@ -31,7 +31,7 @@ struct AraStarIteration {
 /// bounds are proven for any admissible heuristic (lb = min over OPEN and
 /// INCONS of g + h); with a consistent one the epsilon-1 solution is optimal.
 template <class Domain, class OnSolution>
-SearchResult<typename Domain::Action> arastar(const Domain& domain, const AraStarSettings& settings,
+SearchResult<typename Domain::Action> arastar(const Domain& domain, const AraStarOptions& settings,
                                               const Termination& termination, OnSolution&& on_solution) {
   using Action = typename Domain::Action;
   BestFirstSearch<Domain> search(domain, termination);

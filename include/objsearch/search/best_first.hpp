@@ -15,18 +15,10 @@
 // (g + eps*h, larger g first); a hash table maps states to node indices.
 // improve(eps) is ARA*'s ImprovePath (Likhachev, Gordon, Thrun 2003): with
 // reopen=false a closed node whose g improves goes to INCONS instead of OPEN.
-//
-// A domain whose heuristic is consistent may declare
-//   static constexpr bool kLazyHeuristic = true;
-// then a generated node is queued with the bound h(parent) - cost <= h(node)
-// (consistency) and its heuristic is computed only when it reaches the top
-// of OPEN: most generated nodes are never expanded, so most evaluations are
-// saved. Keys stay lower bounds of the true keys, so nothing else changes.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <type_traits>
 #include <vector>
 
 #include "objsearch/search/indexed_heap.hpp"
@@ -35,11 +27,6 @@
 #include "objsearch/search/termination.hpp"
 
 namespace objsearch {
-
-template <class D, class = void>
-struct lazy_heuristic : std::false_type {};
-template <class D>
-struct lazy_heuristic<D, std::void_t<decltype(D::kLazyHeuristic)>> : std::bool_constant<D::kLazyHeuristic> {};
 
 template <class Action>
 struct SearchSolution {
@@ -68,9 +55,7 @@ class BestFirstSearch {
     Action action;
     bool closed;
     bool incons;
-    bool h_known;  ///< false: h is only the lower bound h(parent) - cost
   };
-  static constexpr bool kLazy = lazy_heuristic<Domain>::value;
 
   BestFirstSearch(const Domain& domain, const Termination& termination)
       : domain_(domain), term_(termination) {
@@ -78,7 +63,6 @@ class BestFirstSearch {
     std::int32_t n = add_node(s, domain_.hash(s));
     nodes_[n].g = 0.0;
     nodes_[n].h = domain_.heuristic(s);
-    nodes_[n].h_known = true;
     if (domain_.is_goal(s)) goal_ = n;
     open_.push_or_update(n, Key{eps_ * nodes_[n].h, 0.0});
   }
@@ -92,25 +76,11 @@ class BestFirstSearch {
       StopReason stop = term_.check(stats_.expanded, memory_bytes());
       if (stop != StopReason::none) return stop;
       std::int32_t n = open_.pop();
-      if (kLazy && !nodes_[n].h_known) {
-        // Evaluate now and queue again under the true key.
-        Node& node = nodes_[n];
-        node.h = std::max(node.h, domain_.heuristic(node.state));
-        node.h_known = true;
-        ++stats_.evaluated;
-        if (node.h == kInf) {
-          node.closed = true;
-          continue;
-        }
-        open_.push_or_update(n, Key{node.g + eps_ * node.h, node.g});
-        continue;
-      }
       nodes_[n].closed = true;
       if (domain_.is_goal(nodes_[n].state)) continue;
       ++stats_.expanded;
       const State s = nodes_[n].state;
       const double gs = nodes_[n].g;
-      const double hs = nodes_[n].h;
       domain_.successors(s, [&](const State& t, const Action& a, double cost) {
         ++stats_.generated;
         const double gt = gs + cost;
@@ -119,13 +89,8 @@ class BestFirstSearch {
         std::int32_t m = table_.find(hash, [&](std::int32_t k) { return nodes_[k].state == t; });
         if (m == detail::StateTable::kEmpty) {
           m = add_node(t, hash);
-          if (kLazy) {
-            nodes_[m].h = std::max(0.0, hs - cost);
-            nodes_[m].h_known = false;
-          } else {
-            nodes_[m].h = domain_.heuristic(t);
-            ++stats_.evaluated;
-          }
+          nodes_[m].h = domain_.heuristic(t);
+          ++stats_.evaluated;
         } else if (!(gt < nodes_[m].g)) {
           return;
         }
@@ -138,7 +103,6 @@ class BestFirstSearch {
           if (goal_ < 0 || gt < nodes_[goal_].g) goal_ = m;
           node.closed = true;  // goals are never expanded
           node.h = 0.0;
-          node.h_known = true;
           return;
         }
         if (node.h == kInf) return;  // dead end
@@ -218,7 +182,7 @@ class BestFirstSearch {
 
   std::int32_t add_node(const State& s, std::uint64_t hash) {
     std::int32_t n = static_cast<std::int32_t>(nodes_.size());
-    nodes_.push_back(Node{s, kInf, 0.0, 0.0, -1, Action{}, false, false, true});
+    nodes_.push_back(Node{s, kInf, 0.0, 0.0, -1, Action{}, false, false});
     table_.insert(hash, n, [&](std::int32_t k) { return domain_.hash(nodes_[k].state); });
     return n;
   }

@@ -62,14 +62,4 @@ class StateTable {
   std::size_t size_ = 0;
 };
 
-/// A strong 64-bit mixer (splitmix64's finaliser) for packed states.
-inline std::uint64_t mix64(std::uint64_t x) {
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ULL;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebULL;
-  x ^= x >> 31;
-  return x;
-}
-
 }  // namespace objsearch::detail

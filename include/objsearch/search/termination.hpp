@@ -1,44 +1,62 @@
 #pragma once
-// When a search must stop: time, expansions, memory, or a cancel flag that
+// When work must stop: time, expansions, memory, or a cancel flag that
 // another thread (Python's Ctrl-C handler) sets.
 #include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace objsearch {
 
 enum class StopReason { none, time, expansions, memory, cancelled };
 const char* to_string(StopReason reason);
+StopReason stop_reason_from_string(const std::string& text);  ///< throws Error
 
 class Termination {
  public:
   using Clock = std::chrono::steady_clock;
 
   double time_limit_s = std::numeric_limits<double>::infinity();
-  long long max_expansions = -1;     ///< negative: no limit
+  long long max_expansions = -1;       ///< negative: no limit
   std::size_t memory_limit_bytes = 0;  ///< 0: no limit
   const std::atomic<bool>* cancel = nullptr;
 
   Termination() : start_(Clock::now()) {}
-  /// Restarts the clock (a planner calls this when it starts).
+  /// Restarts the clock (plan() does when a planner starts).
   void restart() { start_ = Clock::now(); }
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
-  /// Cheap enough to call at every expansion: the clock is read every 256 calls.
+  /// For a search, cheap enough at every expansion: the clock and the flag
+  /// are read every 256 calls. Not for several threads at once.
   StopReason check(long long expansions, std::size_t memory_bytes) const {
     if (max_expansions >= 0 && expansions >= max_expansions) return StopReason::expansions;
     if (memory_limit_bytes && memory_bytes > memory_limit_bytes) return StopReason::memory;
-    if ((++calls_ & 255) == 0 || expansions == 0) {
-      if (cancel && cancel->load(std::memory_order_relaxed)) return StopReason::cancelled;
-      if (elapsed_s() > time_limit_s) return StopReason::time;
-    }
+    if ((++calls_ & 255) == 0 || expansions == 0) return time_or_cancel();
+    return StopReason::none;
+  }
+  /// The cancel flag and the clock only, read now; safe from any thread.
+  StopReason time_or_cancel() const {
+    if (cancel && cancel->load(std::memory_order_relaxed)) return StopReason::cancelled;
+    if (elapsed_s() > time_limit_s) return StopReason::time;
     return StopReason::none;
   }
 
  private:
   Clock::time_point start_;
   mutable unsigned calls_ = 0;
+};
+
+/// Thrown by work that cannot return a partial result (a build stage) when
+/// its termination says stop.
+class Stopped : public std::runtime_error {
+ public:
+  Stopped(StopReason reason, const std::string& what) : std::runtime_error(what), reason_(reason) {}
+  StopReason reason() const { return reason_; }
+
+ private:
+  StopReason reason_;
 };
 
 }  // namespace objsearch

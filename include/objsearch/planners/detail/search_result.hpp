@@ -22,8 +22,8 @@ inline Status status_without_solution(StopReason stop) {
 inline void record_search_stats(Plan& plan, const SearchStats& stats) {
   plan.stats.expanded += stats.expanded;
   plan.stats.generated += stats.generated;
-  plan.stats.extra["nodes"] += static_cast<double>(stats.nodes);
-  plan.stats.extra["memory_bytes"] += static_cast<double>(stats.memory_bytes);
+  plan.stats.nodes += stats.nodes;
+  plan.stats.memory_bytes += stats.memory_bytes;
 }
 
 }  // namespace objsearch::detail

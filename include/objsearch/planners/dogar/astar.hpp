@@ -16,16 +16,14 @@
 #include <vector>
 
 #include "objsearch/planners/dogar/single_keyplace.hpp"
-#include "objsearch/problem/plan.hpp"
+#include "objsearch/planners/planner.hpp"
 #include "objsearch/search/stats.hpp"
-#include "objsearch/search/termination.hpp"
 
 namespace objsearch::dogar {
 
 enum class Heuristic { dogar, smith };
-Heuristic heuristic_from_string(const std::string& name);  ///< throws Error
 
-struct AStarSettings {
+struct AStarOptions {
   Heuristic heuristic = Heuristic::smith;
   /// Skip picks of objects that neither occlude an unrevealed cell nor block
   /// such an object (never part of an optimal plan). Off for a faithful port.
@@ -43,14 +41,28 @@ struct Arrangement {
   SearchStats stats;
 };
 
-Arrangement solve_subproblem(const SubProblem& sub, const AStarSettings& settings,
-                             const Termination& termination);
+Arrangement solve_subproblem(const SubProblem& sub, const AStarOptions& options, const Termination& termination);
 
 /// The heuristic value at a removed set (exposed for the admissibility and
 /// consistency tests).
 double heuristic_value(const SubProblem& sub, Heuristic heuristic, Mask removed);
 
-Plan astar(const Problem& problem, const CompiledProblem& cp, const AStarSettings& settings,
-           const Termination& termination);
+/// The heuristic and pruning parameters, shared with connected-components
+/// (which runs this A* on each component). `access` maps the planner's
+/// options to its AStarOptions.
+template <class Options, class Access>
+void declare_astar_parameters(ParameterSet<Options>& params, Access access) {
+  params
+      .choice(
+          "heuristic", [access](Options& o) -> Heuristic& { return access(o).heuristic; },
+          std::vector<std::pair<std::string, Heuristic>>{{"smith", Heuristic::smith}, {"dogar", Heuristic::dogar}},
+          "'smith' (tighter, consistent) or 'dogar' (Sec. 4.2)")
+      .boolean(
+          "prune_irrelevant", [access](Options& o) -> bool& { return access(o).prune_irrelevant; },
+          "never pick objects that hide and block nothing still needed");
+}
+
+Plan astar(const CompiledProblem& problem, const AStarOptions& options, const RunContext& ctx);
+const Planner& astar_planner();
 
 }  // namespace objsearch::dogar

@@ -15,11 +15,11 @@
 
 namespace objsearch::dogar {
 
-struct ComponentsSettings {
-  AStarSettings astar;  ///< for each component
+struct ComponentsOptions {
+  AStarOptions astar;  ///< for each component
 };
 
-Plan connected_components_plan(const Problem& problem, const CompiledProblem& cp,
-                               const ComponentsSettings& settings, const Termination& termination);
+Plan connected_components_plan(const CompiledProblem& problem, const ComponentsOptions& options, const RunContext& ctx);
+const Planner& connected_components_planner();
 
 }  // namespace objsearch::dogar

@@ -4,11 +4,11 @@
 // pick time now. Ties: larger V, then lower index. Only relevant objects are
 // considered (the others have V = 0 and are never needed).
 #include "objsearch/planners/dogar/single_keyplace.hpp"
-#include "objsearch/problem/plan.hpp"
-#include "objsearch/search/termination.hpp"
+#include "objsearch/planners/planner.hpp"
 
 namespace objsearch::dogar {
 
-Plan greedy(const Problem& problem, const CompiledProblem& cp, const Termination& termination);
+Plan greedy(const CompiledProblem& problem, const NoOptions& options, const RunContext& ctx);
+const Planner& greedy_planner();
 
 }  // namespace objsearch::dogar

@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "objsearch/problem/compiled.hpp"
+#include "objsearch/problem/plan.hpp"
 #include "objsearch/problem/problem.hpp"
+#include "objsearch/run_context.hpp"
 
 namespace objsearch::dogar {
 
@@ -47,8 +49,14 @@ struct SubProblem {
   Mask relevant(Mask removed) const;
 };
 
-/// Throws Error naming the planners that take multi-key-place problems.
-void require_single_keyplace(const Problem& problem, const std::string& planner);
+/// Throws Error unless the problem has one key-place. (plan() checks it
+/// first, with the list of planners that take the problem.)
+void require_single_keyplace(const CompiledProblem& problem, const std::string& planner);
+
+/// For planners that build a removal order one pick at a time: true, with
+/// the plan emptied and its status and stop reason set, once the run's
+/// termination says stop.
+bool stop_requested(Plan& plan, const RunContext& ctx);
 
 /// The given global objects and groups (every occluder and blocker of them
 /// among the objects); throws Error past 64 objects.

@@ -1,7 +1,7 @@
 #pragma once
 // An exhaustive solver for any problem of the format (every key-place, every
 // rule), for checking the other planners. It shares no code with them: it
-// reads the Problem's cells directly.
+// reads the Problem's cells directly (CompiledProblem::problem()).
 //
 // Method: memoised recursion over states (key-place, removed objects,
 // revealed cells) with two macro-actions: "visit k" (drive to k, whose
@@ -17,19 +17,18 @@
 // million states) stops it with status out_of_memory.
 #include <cstddef>
 
-#include "objsearch/problem/plan.hpp"
-#include "objsearch/problem/problem.hpp"
-#include "objsearch/search/termination.hpp"
+#include "objsearch/planners/planner.hpp"
 
 namespace objsearch::exact {
 
 inline constexpr int kMaxObjects = 20;
 inline constexpr int kMaxKeyplaces = 16;
 
-struct ExactSettings {
-  std::size_t max_states = 4'000'000;
+struct ExactOptions {
+  std::size_t max_states = 4'000'000;  ///< memoised states; past it the status is out_of_memory
 };
 
-Plan solve(const Problem& problem, const ExactSettings& settings, const Termination& termination);
+Plan solve(const CompiledProblem& problem, const ExactOptions& options, const RunContext& ctx);
+const Planner& exact_planner();
 
 }  // namespace objsearch::exact

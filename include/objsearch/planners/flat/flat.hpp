@@ -1,9 +1,11 @@
 #pragma once
-// Search over the flat action space of any problem of the format: visit a
-// key-place whose arrival reveals something, or pick an object (driving to
-// its key-place first when elsewhere). The state is the robot's key-place,
-// the removed objects and the revealed cell groups, so no assumption about
-// containers is needed.
+// The flat search: over the action space of any problem of the format,
+// with no hierarchy: visit a key-place whose arrival reveals something, or
+// pick an object (driving to its key-place first when elsewhere). The
+// state is the robot's key-place, the removed objects and the revealed cell
+// groups, so no assumption about containers is needed. Cho et al.'s FLAT
+// baseline (flat-omega2), Lin et al.'s planner (lin) and flat-astar are
+// this search with another heuristic or A* instead of ARA*.
 //
 // Heuristics (both admissible and consistent; docs/omega2.md):
 //  - general = h_pick + L: h_pick is the Smith-rule bound of Dogar's astar
@@ -15,11 +17,9 @@
 //    travel for the rest. Manipulation and travel shares are sums over
 //    different steps.
 //  - manip = h_pick alone (Lin et al.'s heuristic ignores navigation).
-#include <functional>
+#include <vector>
 
-#include "objsearch/planners/omega2/hierarchical.hpp"
-#include "objsearch/problem/compiled.hpp"
-#include "objsearch/problem/plan.hpp"
+#include "objsearch/planners/planner.hpp"
 #include "objsearch/search/arastar.hpp"
 
 namespace objsearch::flat {
@@ -29,24 +29,22 @@ inline constexpr int kMaxGroups = 64 * 30;
 
 enum class FlatHeuristic { general, manip };
 
-struct FlatSettings {
+struct FlatOptions {
   bool anytime = false;  ///< ARA* instead of A*
-  AraStarSettings arastar;
+  AraStarOptions arastar;
   FlatHeuristic heuristic = FlatHeuristic::general;
-  std::string planner = "flat-astar";  ///< for messages
 };
 
-Plan flat_plan(const Problem& problem, const CompiledProblem& cp, const FlatSettings& settings,
-               const Termination& termination, const omega2::ImprovementCallback& on_improvement);
+Plan flat_search(const CompiledProblem& problem, const FlatOptions& options, const RunContext& ctx);
 
 /// The heuristic at a state given by the removed objects, the revealed cell
 /// groups (CompiledProblem order) and the key-place (the tests, and a lower
-/// bound for other planners' results).
-double flat_heuristic(const Problem& problem, FlatHeuristic heuristic, int at, const std::vector<int>& removed,
-                      const std::vector<int>& revealed_groups);
-/// The same on an already compiled problem (compiling a home's cells again
-/// costs as much as the search).
-double flat_heuristic(const CompiledProblem& cp, FlatHeuristic heuristic, int at, const std::vector<int>& removed,
-                      const std::vector<int>& revealed_groups);
+/// bound other planners report).
+double heuristic_at(const CompiledProblem& problem, FlatHeuristic heuristic, int at, const std::vector<int>& removed,
+                    const std::vector<int>& revealed_groups);
+
+const Planner& flat_astar_planner();   ///< A*, general heuristic: optimal for every problem
+const Planner& flat_omega2_planner();  ///< Cho et al.'s FLAT baseline: ARA*, general heuristic
+const Planner& lin_planner();          ///< Lin et al. as in Cho et al.: ARA*, manipulation-only heuristic
 
 }  // namespace objsearch::flat

@@ -1,27 +1,24 @@
 #pragma once
 // Omega^2-A* and Omega^2-ARA* (Cho et al. Sec. IV): a search whose actions
 // are key-places (visit a viewpoint; go to a container and take the next
-// object of its plan) with h = h_nav + h_manip.
-#include <functional>
-#include <memory>
-
-#include "objsearch/planners/omega2/model.hpp"
-#include "objsearch/problem/plan.hpp"
+// object of its plan) with h = h_nav + h_manip. When the problem breaks the
+// hierarchy's assumptions (check_assumptions), the planner hands it to the
+// flat search (flat-astar, or flat-omega2 when anytime) and says so in
+// Plan::fallback.
+#include "objsearch/planners/omega2/hierarchy.hpp"
+#include "objsearch/planners/planner.hpp"
 #include "objsearch/search/arastar.hpp"
 
 namespace objsearch::omega2 {
-
-using objsearch::Improvement;
-using ImprovementCallback = std::function<void(const Improvement&)>;
 
 enum class NavBound {
   paper,  ///< Sec. IV-B: each unrevealed weight x direct travel to its nearest revealing key-place
   tight,  ///< also a lower bound on the latency of the tour (see docs/omega2.md); never below paper
 };
 
-struct HierarchicalSettings {
+struct HierarchicalOptions {
   bool anytime = false;  ///< ARA* instead of A*
-  AraStarSettings arastar;
+  AraStarOptions arastar;
   NavBound nav = NavBound::tight;
   /// Take a container's plan a whole Sidney block at a time (a dominance:
   /// an optimal plan never leaves a container inside a block).
@@ -32,7 +29,7 @@ struct HierarchicalSettings {
   /// Largest tour table (2^n x n entries): above it the tables keep the
   /// heaviest n key-places and leave the rest to direct travel.
   int max_tour_keyplaces = 20;
-  /// Which containers (of up to kMaxFlatObjects objects) are searched
+  /// Which containers (of up to kMaxByObjectContainer objects) are searched
   /// object by object instead of along their own plan (docs/omega2.md).
   /// `alternatives` (the default): those whose own best order may not be
   /// the best inside a whole plan (an object with alternative grasps, a cell
@@ -40,27 +37,13 @@ struct HierarchicalSettings {
   /// every plan and a finished A* is optimal (status optimal), at a price
   /// where containers are big and alternative-free. `none`: the paper's
   /// hierarchy.
-  FlatContainers exact_containers = FlatContainers::alternatives;
-  dogar::AStarSettings intra;  ///< for each container's plan
+  ExactContainers exact_containers = ExactContainers::alternatives;
+  dogar::AStarOptions intra;  ///< for each container's plan
 };
 
-/// The heuristic at the start state and along a path: exposed for the tests.
-struct HierarchicalProbe {
-  struct State {
-    int at;
-    std::uint64_t done;             ///< key-places with all open volume seen
-    std::vector<int> progress;      ///< per container: steps taken
-  };
-  double heuristic(const State& s) const;
-  /// Successors with their edge costs (same order as the search).
-  std::vector<std::pair<State, double>> successors(const State& s) const;
-  State start() const;
-  bool is_goal(const State& s) const;
-  std::shared_ptr<void> impl;
-};
-HierarchicalProbe make_probe(const Problem& problem, const HierarchicalSettings& settings);
+Plan hierarchical_plan(const CompiledProblem& problem, const HierarchicalOptions& options, const RunContext& ctx);
 
-Plan hierarchical_plan(const Problem& problem, const CompiledProblem& cp, const HierarchicalSettings& settings,
-                       const Termination& termination, const ImprovementCallback& on_improvement);
+const Planner& omega2_astar_planner();
+const Planner& omega2_arastar_planner();
 
 }  // namespace objsearch::omega2

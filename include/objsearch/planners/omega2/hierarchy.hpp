@@ -9,7 +9,6 @@
 
 #include "objsearch/planners/dogar/astar.hpp"
 #include "objsearch/problem/compiled.hpp"
-#include "objsearch/problem/problem.hpp"
 #include "objsearch/search/termination.hpp"
 
 namespace objsearch::omega2 {
@@ -32,7 +31,7 @@ struct Assumptions {
 ///   everywhere it is seen ("cell both open and occluded");
 /// - no object is blocked by an object of another container
 ///   ("blocking across containers").
-Assumptions check_assumptions(const Problem& problem, const CompiledProblem& cp);
+Assumptions check_assumptions(const CompiledProblem& problem);
 
 struct ContainerPlan {
   int keyplace = -1;
@@ -44,7 +43,7 @@ struct ContainerPlan {
   /// Searched object by object instead of along `objects` (alternative
   /// grasps or views make the best order depend on what else waits;
   /// docs/omega2.md).
-  bool flat = false;
+  bool by_object = false;
   dogar::SubProblem sub;  ///< the container's objects and groups (local bits)
 };
 
@@ -65,13 +64,14 @@ struct Hierarchy {
 
 /// At most this many objects in a container searched object by object (the
 /// search state keeps its removed set in a byte).
-inline constexpr int kMaxFlatObjects = 8;
+inline constexpr int kMaxByObjectContainer = 8;
 
-/// Which containers are searched object by object.
-enum class FlatContainers {
+/// Which containers are searched object by object (the setting
+/// exact_containers).
+enum class ExactContainers {
   none,          ///< the paper's hierarchy: every container along its own plan
   alternatives,  ///< those with alternative grasps or views
-  all,           ///< every one: with all flat, the search is over the whole space
+  all,           ///< every one: then the search is over the whole space
 };
 
 /// Whether a container's own optimal order may not be the best inside a
@@ -80,9 +80,8 @@ bool has_alternatives(const dogar::SubProblem& sub);
 
 /// Requires the assumptions to hold; each container's plan is optimal for
 /// that container alone (Dogar's astar). Containers of at most
-/// kMaxFlatObjects objects are marked `flat` as `flat` says.
-Hierarchy build_hierarchy(const Problem& problem, const CompiledProblem& cp,
-                          const dogar::AStarSettings& settings, const Termination& termination,
-                          FlatContainers flat = FlatContainers::none);
+/// kMaxByObjectContainer objects are marked `by_object` as `exact` says.
+Hierarchy build_hierarchy(const CompiledProblem& problem, const dogar::AStarOptions& options,
+                          const Termination& termination, ExactContainers exact = ExactContainers::none);
 
 }  // namespace objsearch::omega2

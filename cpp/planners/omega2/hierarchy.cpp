@@ -1,4 +1,4 @@
-#include "objsearch/planners/omega2/model.hpp"
+#include "objsearch/planners/omega2/hierarchy.hpp"
 
 #include <set>
 
@@ -12,7 +12,8 @@ std::string Assumptions::summary() const {
   return s;
 }
 
-Assumptions check_assumptions(const Problem& p, const CompiledProblem& cp) {
+Assumptions check_assumptions(const CompiledProblem& cp) {
+  const Problem& p = cp.problem();
   Assumptions a;
   std::set<std::string> seen;  // one line per kind of break
   auto broke = [&](const std::string& kind, const std::string& detail) {
@@ -55,8 +56,9 @@ bool has_alternatives(const dogar::SubProblem& sub) {
   return false;
 }
 
-Hierarchy build_hierarchy(const Problem& p, const CompiledProblem& cp, const dogar::AStarSettings& settings,
-                          const Termination& termination, FlatContainers flat) {
+Hierarchy build_hierarchy(const CompiledProblem& cp, const dogar::AStarOptions& options,
+                          const Termination& termination, ExactContainers exact) {
+  const Problem& p = cp.problem();
   Hierarchy h;
   h.num_keyplaces = cp.num_keyplaces;
   h.start = cp.start;
@@ -80,7 +82,7 @@ Hierarchy build_hierarchy(const Problem& p, const CompiledProblem& cp, const dog
     if (++containers > kMaxContainers)
       throw Error("Omega^2: more than " + std::to_string(kMaxContainers) + " containers with hidden cells");
     dogar::SubProblem sub = dogar::make_subproblem(cp, objects[k], groups[k], "omega2");
-    dogar::Arrangement a = dogar::solve_subproblem(sub, settings, termination);
+    dogar::Arrangement a = dogar::solve_subproblem(sub, options, termination);
     h.intra_expansions += a.stats.expanded;
     if (!a.found) throw Error("Omega^2: the plan of container '" + p.keyplaces[k].id + "' was not found in time");
     ContainerPlan plan;
@@ -94,8 +96,9 @@ Hierarchy build_hierarchy(const Problem& p, const CompiledProblem& cp, const dog
       plan.gain.push_back(sub.gain(o, removed));
       removed |= dogar::bit(o);
     }
-    plan.flat = sub.size() <= kMaxFlatObjects &&
-                (flat == FlatContainers::all || (flat == FlatContainers::alternatives && has_alternatives(sub)));
+    plan.by_object = sub.size() <= kMaxByObjectContainer &&
+                     (exact == ExactContainers::all ||
+                      (exact == ExactContainers::alternatives && has_alternatives(sub)));
     plan.sub = std::move(sub);
     h.containers.push_back(std::move(plan));
   }

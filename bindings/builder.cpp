@@ -1,0 +1,222 @@
+// The scene -> problem builder: its options and report as classes, and
+// build_problem with the GIL released and Ctrl-C stopping the build.
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "interruptible.hpp"
+#include "objsearch/builder/problem_builder.hpp"
+#include "objsearch/error.hpp"
+#include "paths.hpp"
+
+namespace py = pybind11;
+using namespace objsearch;
+using builder::BuildOptions;
+using builder::BuildReport;
+
+namespace {
+
+void bind_stage_options(py::module_& m) {
+  py::class_<perception::CellOptions>(m, "CellOptions", "Cells: where the target may be")
+      .def(py::init<>())
+      .def_readwrite("support_clearance", &perception::CellOptions::support_clearance);
+  py::class_<keyplaces::KeyplaceOptions>(m, "KeyplaceOptions", "Container key-places and viewpoints")
+      .def(py::init<>())
+      .def_readwrite("reach", &keyplaces::KeyplaceOptions::reach)
+      .def_readwrite("reach_tests", &keyplaces::KeyplaceOptions::reach_tests)
+      .def_readwrite("grid_step", &keyplaces::KeyplaceOptions::grid_step)
+      .def_readwrite("score_samples", &keyplaces::KeyplaceOptions::score_samples)
+      .def_readwrite("container_coverage", &keyplaces::KeyplaceOptions::container_coverage)
+      .def_readwrite("container_min_gain", &keyplaces::KeyplaceOptions::container_min_gain)
+      .def_readwrite("max_per_container", &keyplaces::KeyplaceOptions::max_per_container)
+      .def_readwrite("candidates_per_voxel", &keyplaces::KeyplaceOptions::candidates_per_voxel)
+      .def_readwrite("max_rounds", &keyplaces::KeyplaceOptions::max_rounds)
+      .def_readwrite("open_coverage", &keyplaces::KeyplaceOptions::open_coverage);
+  py::class_<perception::OcclusionOptions>(m, "OcclusionOptions", "Occluder sets")
+      .def(py::init<>())
+      .def_property(
+          "trace_method",
+          [](const perception::OcclusionOptions& o) {
+            return std::string(o.trace.method == perception::TraceMethod::Plain ? "plain" : "coherent");
+          },
+          [](perception::OcclusionOptions& o, const std::string& method) {
+            if (method == "plain") o.trace.method = perception::TraceMethod::Plain;
+            else if (method == "coherent") o.trace.method = perception::TraceMethod::Coherent;
+            else throw Error("trace_method must be 'coherent' or 'plain', not '" + method + "'");
+          },
+          "'coherent' (packets, the default) or 'plain' (one ray at a time: the baseline); same results")
+      .def_readwrite("container_cells_from_own_keyplaces",
+                     &perception::OcclusionOptions::container_cells_from_own_keyplaces)
+      .def_readwrite("open_cells_unoccluded_only", &perception::OcclusionOptions::open_cells_unoccluded_only);
+  py::class_<motion::PickOptions>(m, "PickOptions", "Pick motions of a robot arm")
+      .def(py::init<>())
+      .def_readwrite("joint_speed", &motion::PickOptions::joint_speed)
+      .def_readwrite("grasp_and_place_time", &motion::PickOptions::grasp_and_place_time)
+      .def_readwrite("grasp_yaws", &motion::PickOptions::grasp_yaws)
+      .def_readwrite("grasp_yaw_spread", &motion::PickOptions::grasp_yaw_spread)
+      .def_readwrite("top_grasps", &motion::PickOptions::top_grasps)
+      .def_readwrite("pregrasp_distance", &motion::PickOptions::pregrasp_distance)
+      .def_readwrite("max_grasps", &motion::PickOptions::max_grasps)
+      .def_readwrite("plan_time", &motion::PickOptions::plan_time)
+      .def_readwrite("check_resolution", &motion::PickOptions::check_resolution);
+  py::class_<motion::SweptOptions>(m, "SweptOptions", "Swept-volume accessibility")
+      .def(py::init<>())
+      .def_readwrite("tolerance", &motion::SweptOptions::tolerance)
+      .def_readwrite("distance_slack", &motion::SweptOptions::distance_slack);
+  py::class_<motion::BaseOptions>(m, "BaseOptions", "Base motions between key-places")
+      .def(py::init<>())
+      .def_readwrite("speed", &motion::BaseOptions::speed)
+      .def_readwrite("plan_time", &motion::BaseOptions::plan_time)
+      .def_readwrite("check_resolution", &motion::BaseOptions::check_resolution);
+  py::class_<builder::SimpleManipulatorOptions>(m, "SimpleManipulatorOptions", "Dogar Sec. 6's straight gripper")
+      .def(py::init<>())
+      .def_readwrite("gripper_speed", &builder::SimpleManipulatorOptions::gripper_speed)
+      .def_readwrite("grasp_time", &builder::SimpleManipulatorOptions::grasp_time)
+      .def_readwrite("gripper_margin", &builder::SimpleManipulatorOptions::gripper_margin);
+  py::class_<BuildOptions>(m, "BuildOptions", "What to build from a scene: each stage's parameters")
+      .def(py::init<>())
+      .def_readwrite("cells", &BuildOptions::cells)
+      .def_readwrite("keyplaces", &BuildOptions::keyplaces)
+      .def_readwrite("occlusion", &BuildOptions::occlusion)
+      .def_readwrite("simple", &BuildOptions::simple)
+      .def_readwrite("picks", &BuildOptions::picks)
+      .def_readwrite("swept", &BuildOptions::swept)
+      .def_readwrite("base", &BuildOptions::base);
+}
+
+py::array_t<double> points_array(const std::vector<geometry::Vec3>& points) {
+  py::array_t<double> a({static_cast<py::ssize_t>(points.size()), py::ssize_t{3}});
+  auto v = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int k = 0; k < 3; ++k) v(static_cast<py::ssize_t>(i), k) = points[i][k];
+  return a;
+}
+
+py::array_t<double> positions_array(const std::vector<Eigen::Vector2d>& points) {
+  py::array_t<double> a({static_cast<py::ssize_t>(points.size()), py::ssize_t{2}});
+  auto v = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int k = 0; k < 2; ++k) v(static_cast<py::ssize_t>(i), k) = points[i][k];
+  return a;
+}
+
+/// The report's plain fields, by name: one list for the class's attributes
+/// and its dict form (the build cache stores that).
+template <class F>
+void for_each_count(F&& f) {
+  f("cells", &BuildReport::cells);
+  f("cells_dropped_colliding", &BuildReport::cells_dropped_colliding);
+  f("cells_unseen", &BuildReport::cells_unseen);
+  f("cells_seen_at_start", &BuildReport::cells_seen_at_start);
+  f("cells_unreachable", &BuildReport::cells_unreachable);
+  f("container_keyplaces", &BuildReport::container_keyplaces);
+  f("viewpoints", &BuildReport::viewpoints);
+  f("viewpoint_samples", &BuildReport::viewpoint_samples);
+  f("segments", &BuildReport::segments);
+  f("grasps", &BuildReport::grasps);
+  f("base_closures", &BuildReport::base_closures);
+}
+template <class F>
+void for_each_weight(F&& f) {
+  f("weight_total", &BuildReport::weight_total);
+  f("weight_unseen", &BuildReport::weight_unseen);
+  f("weight_seen_at_start", &BuildReport::weight_seen_at_start);
+  f("weight_unreachable", &BuildReport::weight_unreachable);
+  f("open_uncovered", &BuildReport::open_uncovered);
+}
+template <class F>
+void for_each_second(F&& f) {
+  f("cells", &BuildReport::seconds_cells);
+  f("ray_scene", &BuildReport::seconds_rays);
+  f("keyplaces", &BuildReport::seconds_keyplaces);
+  f("views", &BuildReport::seconds_views);
+  f("trace", &BuildReport::seconds_trace);
+  f("picks", &BuildReport::seconds_picks);
+  f("swept", &BuildReport::seconds_swept);
+  f("base", &BuildReport::seconds_base);
+  f("assemble", &BuildReport::seconds_assemble);
+}
+
+py::dict report_dict(const BuildReport& r) {
+  py::dict d;
+  for_each_count([&](const char* name, std::size_t BuildReport::*f) { d[name] = r.*f; });
+  for_each_weight([&](const char* name, double BuildReport::*f) { d[name] = r.*f; });
+  py::dict seconds;
+  for_each_second([&](const char* name, double BuildReport::*f) { seconds[name] = r.*f; });
+  d["seconds"] = seconds;
+  d["objects_unpickable"] = r.objects_unpickable;
+  d["cell_centres"] = points_array(r.cell_centres);
+  d["cell_occluded"] = py::array_t<bool>(py::cast(r.cell_occluded));
+  d["keyplace_positions"] = positions_array(r.keyplace_positions);
+  return d;
+}
+
+BuildReport report_from_dict(const py::dict& d) {
+  BuildReport r;
+  for_each_count([&](const char* name, std::size_t BuildReport::*f) { r.*f = d[name].cast<std::size_t>(); });
+  for_each_weight([&](const char* name, double BuildReport::*f) { r.*f = d[name].cast<double>(); });
+  py::dict seconds = d["seconds"];
+  for_each_second([&](const char* name, double BuildReport::*f) { r.*f = seconds[name].cast<double>(); });
+  r.objects_unpickable = d["objects_unpickable"].cast<std::vector<std::string>>();
+  auto centres = d["cell_centres"].cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+  for (py::ssize_t i = 0; i < centres.shape(0); ++i) r.cell_centres.emplace_back(centres.at(i, 0), centres.at(i, 1), centres.at(i, 2));
+  for (py::handle b : d["cell_occluded"]) r.cell_occluded.push_back(b.cast<bool>());
+  auto kp = d["keyplace_positions"].cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+  for (py::ssize_t i = 0; i < kp.shape(0); ++i) r.keyplace_positions.emplace_back(kp.at(i, 0), kp.at(i, 1));
+  return r;
+}
+
+void bind_report(py::module_& m) {
+  py::class_<BuildReport> c(m, "BuildReport", "What a build made and what it left out, and its seconds per stage");
+  for_each_count([&](const char* name, std::size_t BuildReport::*f) { c.def_readonly(name, f); });
+  for_each_weight([&](const char* name, double BuildReport::*f) { c.def_readonly(name, f); });
+  c.def_readonly("objects_unpickable", &BuildReport::objects_unpickable)
+      .def_property_readonly("seconds", [](const BuildReport& r) {
+        py::dict s;
+        for_each_second([&](const char* name, double BuildReport::*f) { s[name] = r.*f; });
+        return s;
+      }, "seconds per stage (trace is inside views, swept inside picks)")
+      .def_property_readonly("cell_centres", [](const BuildReport& r) { return points_array(r.cell_centres); },
+                             "(n, 3): each problem cell's centre, in problem order")
+      .def_property_readonly("cell_occluded", [](const BuildReport& r) {
+        return py::array_t<bool>(py::cast(r.cell_occluded));
+      }, "(n,): is the cell behind objects in every view")
+      .def_property_readonly("keyplace_positions", [](const BuildReport& r) { return positions_array(r.keyplace_positions); },
+                             "(K, 2): where the base stands at each key-place, in problem order")
+      .def("to_dict", &report_dict)
+      .def_static("from_dict", &report_from_dict, py::arg("data"));
+}
+
+}  // namespace
+
+void init_builder(py::module_& m) {
+  bind_stage_options(m);
+  bind_report(m);
+  m.def("build_problem", [](const geometry::Scene& scene, const py::object& options, const py::object& robot,
+                            std::uint64_t seed, int threads, const py::object& progress,
+                            const std::vector<py::object>& search_paths, const std::string& method) {
+    BuildOptions o = options.is_none() ? BuildOptions{} : options.cast<BuildOptions>();  // a copy
+    if (method == "plain") o.occlusion.trace.method = perception::TraceMethod::Plain;
+    else if (method != "coherent") throw Error("build_problem: method '" + method + "' is not one of coherent, plain");
+    std::vector<std::string> paths;
+    for (const py::object& p : search_paths) paths.push_back(bindings::path_of(p));
+    if (py::isinstance<robot::RobotModel>(robot))
+      o.robot = std::make_shared<const robot::RobotModel>(robot.cast<const robot::RobotModel&>());
+    else
+      o.robot = builder::robot_named(bindings::path_of(robot), scene, paths);
+    bindings::Interruptible run;
+    RunContext ctx;
+    ctx.seed = seed;
+    ctx.threads = threads;
+    ctx.termination.cancel = &run.cancel();
+    ctx.progress = run.callback<const std::string&, std::size_t, std::size_t>(progress);
+    BuildReport report;
+    Problem p = run.run([&] { return builder::build_problem(scene, o, ctx, &report); });
+    return py::make_tuple(std::move(p), std::move(report));
+  }, py::arg("scene"), py::kw_only(), py::arg("options") = py::none(), py::arg("robot") = "scene",
+     py::arg("seed") = 1, py::arg("threads") = 0, py::arg("progress") = py::none(),
+     py::arg("search_paths") = std::vector<py::object>{}, py::arg("method") = "coherent",
+     "Scene -> (Problem, BuildReport): cells, key-places, occluder sets, pick and base motions. robot: 'scene', "
+     "'default', 'simple', a URDF file or a RobotModel; progress(stage, done, total)");
+}

@@ -1,0 +1,150 @@
+#include "bounds.hpp"
+
+namespace objsearch::omega2::detail {
+
+HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour)
+    : h_(h), nav_(nav), max_tour_(max_tour) {
+  const int K = h.num_keyplaces;
+  nav_of_kp_.assign(K, {});
+  for (int g = 0; g < static_cast<int>(h.nav.size()); ++g)
+    for (int k = 0; k < K; ++k)
+      if (h.nav[g].keyplaces >> k & 1) nav_of_kp_[k].push_back(g);
+  // Nearest revealing key-place of each open group, from every key-place.
+  nav_dist_.assign(K, std::vector<double>(h.nav.size(), 0.0));
+  for (int a = 0; a < K; ++a)
+    for (std::size_t g = 0; g < h.nav.size(); ++g) {
+      double d = kInf;
+      for (int k = 0; k < K; ++k)
+        if (h.nav[g].keyplaces >> k & 1) d = std::min(d, h.travel[a][k]);
+      nav_dist_[a][g] = d;
+    }
+  // Sidney blocks of every suffix of every container plan.
+  blocks_.resize(h.containers.size());
+  suffix_weight_.resize(h.containers.size());
+  by_object_.resize(h.containers.size());
+  for (std::size_t c = 0; c < h.containers.size(); ++c) {
+    const ContainerPlan& plan = h.containers[c];
+    if (plan.by_object) {
+      build_by_object(c);
+      continue;
+    }
+    const int m = static_cast<int>(plan.objects.size());
+    blocks_[c].resize(m + 1);
+    suffix_weight_[c].assign(m + 1, 0.0);
+    for (int p = m - 1; p >= 0; --p) suffix_weight_[c][p] = suffix_weight_[c][p + 1] + plan.gain[p];
+    for (int p = 0; p < m; ++p) blocks_[c][p] = sidney_blocks(plan.gain.data() + p, plan.time.data() + p, m - p);
+  }
+  single_open_.assign(K, 0.0);
+  for (int g = 0; g < static_cast<int>(h.nav.size()); ++g) {
+    if (__builtin_popcountll(h.nav[g].keyplaces) == 1) single_open_[__builtin_ctzll(h.nav[g].keyplaces)] += h.nav[g].weight;
+    else multi_open_.push_back(g);
+  }
+  if (nav == NavBound::tight) {
+    // The viewpoint tour: groups seen only from non-container key-places.
+    std::uint64_t containers = 0;
+    for (const ContainerPlan& c : h.containers) containers |= std::uint64_t{1} << c.keyplace;
+    const std::uint64_t all = K == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << K) - 1;
+    std::vector<search_bounds::TourGroup> groups;
+    for (const NavGroup& g : h.nav) groups.push_back({g.keyplaces, g.weight});
+    // Above max_tour_ key-places, the tables keep the heaviest (containers
+    // first for the joint one) and leave the rest to direct travel.
+    using search_bounds::choose_keyplaces;
+    viewpoint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all & ~containers, 0, max_tour_),
+                                max_tour_);
+    // The joint tour: every open group, containers' key-places included
+    // (a container's inside seen on arrival is most of a home's weight).
+    joint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all, containers, max_tour_), max_tour_);
+  }
+  for (Tour* tour : {&viewpoint_tour_, &joint_tour_})
+    for (int g : multi_open_)
+      if (!tour->table.covers(g)) tour->uncovered.push_back(g);
+  entry_.assign(K, kInf);
+  for (int k = 0; k < K; ++k)
+    for (int u = 0; u < K; ++u)
+      if (u != k) entry_[k] = std::min(entry_[k], h.travel[u][k]);
+  // Key-places whose open volume is all seen from the start.
+  initial_done_ = 0;
+  for (int k = 0; k < K; ++k)
+    if (nav_of_kp_[k].empty()) initial_done_ |= std::uint64_t{1} << k;
+  all_done_ = K == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << K) - 1;
+}
+
+/// Tables of a by-object container over its removed sets: revealed weight,
+/// objects worth picking, shortest free grasps, and the blocks its bounds
+/// use. Those come from a relaxed container without alternatives: each
+/// object's pick lasts its shortest grasp and needs only the objects
+/// blocking every grasp; each group is seen once the objects common to
+/// all its views are gone. Every real order is an order of the relaxed
+/// container, no slower and revealing no later, so the relaxed
+/// container's optimal order from the removed set (dynamic programming
+/// over the 2^n sets), cut into Sidney blocks, bounds it as a container
+/// plan's blocks do: its first block's ratio is at least that of any
+/// prefix of real picks (stay dominance), and merged with the other
+/// chains by ratio it is the free-travel relaxation's optimum.
+void HierarchyBounds::build_by_object(std::size_t c) {
+  const ContainerPlan& plan = h_.containers[c];
+  const dogar::SubProblem& sub = plan.sub;
+  const int n = sub.size();
+  const std::size_t masks = std::size_t{1} << n;
+  ObjectTables& f = by_object_[c];
+  f.revealed.assign(masks, 0.0);
+  f.relevant.assign(masks, 0);
+  f.done.assign(masks, 0);
+  f.pick.assign(masks * n, -1.0);
+  blocks_[c].assign(masks, {});
+  suffix_weight_[c].assign(masks, 0.0);
+  for (std::size_t mask = 0; mask < masks; ++mask) {
+    const dogar::Mask removed = mask;
+    bool done = true;
+    for (int g = 0; g < static_cast<int>(sub.groups.size()); ++g) {
+      if (sub.revealed(g, removed)) f.revealed[mask] += sub.groups[g].weight;
+      else done = false;
+    }
+    f.done[mask] = done;
+    f.relevant[mask] = sub.relevant(removed);
+    for (int o = 0; o < n; ++o)
+      if (!(removed >> o & 1)) f.pick[mask * n + o] = sub.pick_time(o, removed);
+    suffix_weight_[c][mask] = std::max(0.0, plan.weight - f.revealed[mask]);
+  }
+  // The relaxed container.
+  std::vector<dogar::Mask> needs(n, ~dogar::Mask{0});
+  for (int o = 0; o < n; ++o)
+    for (const dogar::LocalGrasp& g : sub.grasps[o]) needs[o] &= g.blocked_by;
+  std::vector<std::pair<dogar::Mask, double>> groups;
+  for (const dogar::LocalGroup& g : sub.groups) {
+    dogar::Mask common = ~dogar::Mask{0};
+    for (dogar::Mask v : g.views) common &= v;
+    groups.emplace_back(common, g.weight);
+  }
+  auto hidden = [&](dogar::Mask removed) {
+    double w = 0;
+    for (const auto& [m, wt] : groups)
+      if (m & ~removed) w += wt;
+    return w;
+  };
+  std::vector<double> best(masks, 0.0), left(masks);
+  std::vector<int> next(masks, -1);
+  for (std::size_t mask = masks; mask-- > 0;) {
+    left[mask] = hidden(mask);
+    if (!(left[mask] > 0)) continue;
+    best[mask] = kInf;
+    for (int o = 0; o < n; ++o) {
+      if ((mask >> o & 1) || (needs[o] & ~mask)) continue;
+      const double v = left[mask] * sub.min_time[o] + best[mask | (std::size_t{1} << o)];
+      if (v < best[mask]) best[mask] = v, next[mask] = o;
+    }
+  }
+  std::vector<double> gain, time;
+  for (std::size_t mask = 0; mask < masks; ++mask) {
+    gain.clear();
+    time.clear();
+    for (std::size_t m = mask; next[m] >= 0; m |= std::size_t{1} << next[m]) {
+      const std::size_t after = m | (std::size_t{1} << next[m]);
+      gain.push_back(left[m] - left[after]);
+      time.push_back(sub.min_time[next[m]]);
+    }
+    blocks_[c][mask] = sidney_blocks(gain.data(), time.data(), static_cast<int>(gain.size()));
+  }
+}
+
+}  // namespace objsearch::omega2::detail

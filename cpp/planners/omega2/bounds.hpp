@@ -1,0 +1,272 @@
+#pragma once
+// Omega^2's admissible heuristic over a Hierarchy (docs/omega2.md has the
+// proofs): h_manip (the containers' Sidney blocks merged by ratio), h_nav
+// (each unrevealed weight times the direct travel to it), and the tight
+// relaxation R + L + M + X with the tour tables. Precomputed once per
+// search; the search domain (domain.hpp) reads it. Internal to Omega^2.
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "objsearch/planners/omega2/hierarchical.hpp"
+#include "sidney.hpp"
+#include "../tour_bound.hpp"
+
+namespace objsearch::omega2::detail {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// A tour table of the tight bound and the open groups seen from several
+/// key-places that it does not cover (every one when it is not built).
+struct Tour {
+  search_bounds::TourBound table;
+  std::vector<int> uncovered;  ///< left to direct travel (M)
+};
+
+/// The tables the search and its heuristic share, built once per search.
+class HierarchyBounds {
+ public:
+  HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour = 20);
+
+  const Hierarchy& h() const { return h_; }
+  /// Ratio of the next Sidney block of container c after p picks.
+  double block_ratio(std::size_t c, int p) const {
+    return blocks_[c][p].empty() ? kInf : blocks_[c][p].front().ratio;  // empty: a by-object container's relaxation shows nothing
+  }
+  /// The shortest way into k from any other key-place.
+  double entry(int k) const { return entry_[k]; }
+
+  /// Objects in the next Sidney block of container c after p picks.
+  int block_steps(std::size_t c, int p) const { return blocks_[c][p].front().steps; }
+
+  /// Whether container c still has weight to show at progress p (a plan
+  /// index, or the removed set of a by-object container).
+  bool has_work(std::size_t c, int p) const {
+    const ContainerPlan& plan = h_.containers[c];
+    return plan.by_object ? !by_object_[c].done[p] : p < static_cast<int>(plan.objects.size());
+  }
+  /// By-object container c with removed set `mask`: revealed weight, objects
+  /// worth picking, shortest free grasp of local object o (negative: blocked).
+  double object_revealed(std::size_t c, int mask) const { return by_object_[c].revealed[mask]; }
+  std::uint64_t object_relevant(std::size_t c, int mask) const { return by_object_[c].relevant[mask]; }
+  double object_pick(std::size_t c, int mask, int o) const {
+    return by_object_[c].pick[static_cast<std::size_t>(mask) * h_.containers[c].sub.size() + o];
+  }
+
+  /// Key-places all of whose open groups are seen once `visited` were.
+  std::uint64_t close(std::uint64_t visited) const {
+    std::uint64_t done = visited | initial_done_;
+    for (int k = 0; k < h_.num_keyplaces; ++k) {
+      if (done >> k & 1) continue;
+      bool all = true;
+      for (int g : nav_of_kp_[k])
+        if (!(h_.nav[g].keyplaces & visited)) {
+          all = false;
+          break;
+        }
+      if (all) done |= std::uint64_t{1} << k;
+    }
+    return done;
+  }
+  /// Open weight seen once `done` grows to `later` (groups newly covered):
+  /// only groups of the new key-places, each counted at the lowest of them.
+  double nav_revealed(std::uint64_t done, std::uint64_t later) const {
+    double w = 0;
+    const std::uint64_t fresh = later & ~done;
+    for (std::uint64_t b = fresh; b; b &= b - 1) {
+      const int k = __builtin_ctzll(b);
+      const std::uint64_t lower = fresh & ((std::uint64_t{1} << k) - 1);
+      for (int g : nav_of_kp_[k]) {
+        const std::uint64_t kps = h_.nav[g].keyplaces;
+        if (!(kps & done) && !(kps & lower)) w += h_.nav[g].weight;
+      }
+    }
+    return w;
+  }
+  double nav_unrevealed(std::uint64_t done) const {
+    double w = 0;
+    for (const NavGroup& g : h_.nav)
+      if (!(g.keyplaces & done)) w += g.weight;
+    return w;
+  }
+  std::uint64_t initial_done() const { return initial_done_; }
+  std::uint64_t all_done() const { return all_done_; }
+
+  /// h_manip: the optimal interleaving of the remaining container plans as
+  /// chains with free travel: their Sidney blocks merged by ratio.
+  template <class Progress>
+  double h_manip(const Progress& progress) const {
+    const Block* list[512];
+    int n = 0;
+    double w = 0;
+    double cost = 0;
+    for (std::size_t c = 0; c < h_.containers.size(); ++c) {
+      int p = progress[c];
+      // A by-object container's blocks carry its relaxed weight (see build_by_object).
+      if (h_.containers[c].by_object) {
+        for (const Block& b : blocks_[c][p]) w += b.gain;
+      } else {
+        w += suffix_weight_[c][p];
+      }
+      for (const Block& b : blocks_[c][p])
+        if (n < 512) list[n++] = &b;
+    }
+    std::sort(list, list + n, [](const Block* a, const Block* b) { return a->ratio > b->ratio; });
+    for (int i = 0; i < n; ++i) {
+      cost += list[i]->internal + (w - list[i]->gain) * list[i]->time;
+      w -= list[i]->gain;
+    }
+    return cost;
+  }
+
+  /// h_nav (Sec. IV-B): every unrevealed weight times the direct travel to
+  /// its nearest revealing key-place.
+  template <class Progress>
+  double h_nav(int at, std::uint64_t done, const Progress& progress) const {
+    double paper = 0;
+    for (std::size_t g = 0; g < h_.nav.size(); ++g)
+      if (!(h_.nav[g].keyplaces & done)) paper += h_.nav[g].weight * nav_dist_[at][g];
+    for (std::size_t c = 0; c < h_.containers.size(); ++c)
+      paper += suffix_weight_[c][progress[c]] * h_.travel[at][h_.containers[c].keyplace];
+    return paper;
+  }
+
+  /// The heuristic: h_manip + h_nav, or (tight) also the one-machine
+  /// relaxation in which every key-place still to be reached is a chain:
+  /// an entry leg (no shorter than the shortest way into it from the robot
+  /// or another such key-place, carrying the open weight seen on arrival)
+  /// followed by its container's remaining Sidney blocks. The chains' Sidney
+  /// blocks merged by ratio give that relaxation's optimum (docs/omega2.md).
+  template <class Progress>
+  double heuristic(int at, std::uint64_t done, const Progress& progress) const {
+    const double base = h_manip(progress) + h_nav(at, done, progress);
+    if (nav_ == NavBound::paper) return base;
+    double best = std::max(base, relaxed(at, done, progress, viewpoint_tour_));
+    if (joint_tour_.table.active()) best = std::max(best, relaxed(at, done, progress, joint_tour_));
+    return best;
+  }
+
+  /// R + L + M (docs/omega2.md) with `tour` as L: the open groups it covers
+  /// go to it, the other open weight rides on the chains' entry legs (seen
+  /// only from one key-place) or on direct travel (M).
+  template <class Progress>
+  double relaxed(int at, std::uint64_t done, const Progress& progress, const Tour& with) const {
+    const search_bounds::TourBound& tour = with.table;
+    // Key-places with weight of their own still to show.
+    int container_of[64];
+    double open[64];
+    std::fill(container_of, container_of + 64, -1);
+    std::uint64_t pending = 0;
+    for (int k = 0; k < h_.num_keyplaces; ++k) {
+      open[k] = (done >> k & 1) ? 0.0 : single_open_[k];
+      if (open[k] > 0 && k != at) pending |= std::uint64_t{1} << k;  // a predecessor of entry legs either way
+      if (tour.bit(k) >= 0) open[k] = 0.0;                             // its weight goes to the tour bound
+    }
+    for (std::size_t c = 0; c < h_.containers.size(); ++c) {
+      int k = h_.containers[c].keyplace;
+      if (suffix_weight_[c][progress[c]] > 0 || has_work(c, progress[c])) {
+        container_of[k] = static_cast<int>(c);
+        if (k != at) pending |= std::uint64_t{1} << k;
+      }
+    }
+    Block heads[64];  // one entry leg per chain
+    const Block* order[600];
+    int nb = 0, nh = 0;
+    // The shortest way into k from the robot or another pending key-place:
+    // no route reaches its next pending key-place faster.
+    auto entry_leg = [&](int k) {
+      double e = h_.travel[at][k];
+      for (std::uint64_t u = pending; u; u &= u - 1) {
+        int j = __builtin_ctzll(u);
+        if (j != k) e = std::min(e, h_.travel[j][k]);
+      }
+      return e;
+    };
+    auto push_chain = [&](int k) {
+      Block head{0, 0, 0, 0, 0};
+      bool has_head = false;
+      if (k != at) {
+        const double e = entry_leg(k);
+        head = Block{0, e, open[k], open[k] * e, 0};
+        has_head = true;
+      }
+      const int c = container_of[k];
+      const std::vector<Block>* tail = c >= 0 ? &blocks_[c][progress[c]] : nullptr;
+      std::size_t i = 0;
+      if (has_head) {
+        // Merge the entry with the blocks after it while that raises its ratio.
+        auto ratio = [](const Block& b) { return b.time > 0 ? b.gain / b.time : std::numeric_limits<double>::infinity(); };
+        while (tail && i < tail->size() && ratio(head) <= ratio((*tail)[i])) {
+          const Block& b = (*tail)[i++];
+          head.internal += b.internal + head.time * b.gain;
+          head.time += b.time;
+          head.gain += b.gain;
+        }
+        head.ratio = ratio(head);
+        heads[nh] = head;
+        order[nb++] = &heads[nh++];
+      }
+      if (tail)
+        for (; i < tail->size() && nb < 600; ++i) order[nb++] = &(*tail)[i];
+    };
+    for (std::uint64_t u = pending; u; u &= u - 1) {
+      int k = __builtin_ctzll(u);
+      if (!(tour.bit(k) >= 0 && container_of[k] < 0)) push_chain(k);
+    }
+    if (container_of[at] >= 0) push_chain(at);
+    std::sort(order, order + nb, [](const Block* a, const Block* b) { return a->ratio > b->ratio; });
+    double relaxed = 0, t = 0;
+    for (int i = 0; i < nb; ++i) {
+      relaxed += t * order[i]->gain + order[i]->internal;
+      t += order[i]->time;
+    }
+    // Open groups seen from several key-places: direct travel to the nearest.
+    for (int g : with.uncovered)
+      if (!(h_.nav[g].keyplaces & done)) relaxed += h_.nav[g].weight * nav_dist_[at][g];
+    if (tour.active()) relaxed += tour.value(at, done);
+    // Blocks against the tour's own key-places (docs/omega2.md, "X"): the
+    // tour bound counts travel only and the chains skip those key-places'
+    // legs, so for a container block b and a key-place v outside the
+    // chains whose exclusive weight s_v is unrevealed, either v comes
+    // first (b's weight waits at least v's entry leg) or b does (s_v waits
+    // b's manipulation time); each pair costs at least the smaller.
+    for (std::uint64_t u = pending; u; u &= u - 1) {
+      const int v = __builtin_ctzll(u);
+      if (!(tour.bit(v) >= 0 && container_of[v] < 0) || !(single_open_[v] > 0)) continue;
+      const double e = entry_leg(v), sv = single_open_[v];
+      for (std::size_t c = 0; c < h_.containers.size(); ++c)
+        for (const Block& b : blocks_[c][progress[c]]) relaxed += std::min(b.gain * e, sv * b.time);
+    }
+    return relaxed;
+  }
+
+ private:
+  /// The tables of by-object container c (bounds.cpp says why they bound it).
+  void build_by_object(std::size_t c);
+
+  struct ObjectTables {
+    std::vector<double> revealed, pick;
+    std::vector<std::uint64_t> relevant;
+    std::vector<char> done;
+  };
+
+  const Hierarchy& h_;
+  NavBound nav_;
+  std::vector<ObjectTables> by_object_;  ///< per container; empty unless searched object by object
+  std::vector<std::vector<int>> nav_of_kp_;
+  std::vector<std::vector<double>> nav_dist_;
+  std::vector<std::vector<std::vector<Block>>> blocks_;
+  std::vector<std::vector<double>> suffix_weight_;
+  // The tour bounds (tour_bound.hpp): the viewpoint tour covers the open
+  // groups seen only from non-container key-places, the joint tour every
+  // open group; above max_tour_ key-places each keeps the heaviest.
+  int max_tour_;
+  Tour viewpoint_tour_, joint_tour_;
+  std::vector<double> entry_;        ///< shortest way into each key-place
+  std::vector<double> single_open_;  ///< open weight seen only from each key-place
+  std::vector<int> multi_open_;      ///< open groups seen from several key-places
+  std::uint64_t initial_done_ = 0, all_done_ = 0;
+};
+
+}  // namespace objsearch::omega2::detail
