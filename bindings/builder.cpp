@@ -58,7 +58,8 @@ void bind_stage_options(py::module_& m) {
       .def_readwrite("top_grasps", &motion::PickOptions::top_grasps)
       .def_readwrite("pregrasp_distance", &motion::PickOptions::pregrasp_distance)
       .def_readwrite("max_grasps", &motion::PickOptions::max_grasps)
-      .def_readwrite("plan_time", &motion::PickOptions::plan_time)
+      .def_readwrite("plan_iterations", &motion::PickOptions::plan_iterations)
+      .def_readwrite("plan_safety_time", &motion::PickOptions::plan_safety_time)
       .def_readwrite("check_resolution", &motion::PickOptions::check_resolution);
   py::class_<motion::SweptOptions>(m, "SweptOptions", "Swept-volume accessibility")
       .def(py::init<>())
@@ -67,7 +68,8 @@ void bind_stage_options(py::module_& m) {
   py::class_<motion::BaseOptions>(m, "BaseOptions", "Base motions between key-places")
       .def(py::init<>())
       .def_readwrite("speed", &motion::BaseOptions::speed)
-      .def_readwrite("plan_time", &motion::BaseOptions::plan_time)
+      .def_readwrite("plan_iterations", &motion::BaseOptions::plan_iterations)
+      .def_readwrite("plan_safety_time", &motion::BaseOptions::plan_safety_time)
       .def_readwrite("check_resolution", &motion::BaseOptions::check_resolution);
   py::class_<builder::SimpleManipulatorOptions>(m, "SimpleManipulatorOptions", "Dogar Sec. 6's straight gripper")
       .def(py::init<>())
@@ -146,6 +148,7 @@ py::dict report_dict(const BuildReport& r) {
   for_each_second([&](const char* name, double BuildReport::*f) { seconds[name] = r.*f; });
   d["seconds"] = seconds;
   d["objects_unpickable"] = r.objects_unpickable;
+  d["unpickable_reasons"] = r.unpickable_reasons;
   d["cell_centres"] = points_array(r.cell_centres);
   d["cell_occluded"] = py::array_t<bool>(py::cast(r.cell_occluded));
   d["keyplace_positions"] = positions_array(r.keyplace_positions);
@@ -159,6 +162,7 @@ BuildReport report_from_dict(const py::dict& d) {
   py::dict seconds = d["seconds"];
   for_each_second([&](const char* name, double BuildReport::*f) { r.*f = seconds[name].cast<double>(); });
   r.objects_unpickable = d["objects_unpickable"].cast<std::vector<std::string>>();
+  r.unpickable_reasons = d["unpickable_reasons"].cast<std::vector<std::string>>();
   auto centres = d["cell_centres"].cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
   for (py::ssize_t i = 0; i < centres.shape(0); ++i) r.cell_centres.emplace_back(centres.at(i, 0), centres.at(i, 1), centres.at(i, 2));
   for (py::handle b : d["cell_occluded"]) r.cell_occluded.push_back(b.cast<bool>());
@@ -172,6 +176,7 @@ void bind_report(py::module_& m) {
   for_each_count([&](const char* name, std::size_t BuildReport::*f) { c.def_readonly(name, f); });
   for_each_weight([&](const char* name, double BuildReport::*f) { c.def_readonly(name, f); });
   c.def_readonly("objects_unpickable", &BuildReport::objects_unpickable)
+      .def_readonly("unpickable_reasons", &BuildReport::unpickable_reasons, "why, for each of objects_unpickable")
       .def_property_readonly("seconds", [](const BuildReport& r) {
         py::dict s;
         for_each_second([&](const char* name, double BuildReport::*f) { s[name] = r.*f; });

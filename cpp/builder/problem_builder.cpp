@@ -237,9 +237,14 @@ void ProblemBuilder::assemble_objects(Problem& p, std::vector<int>& remap) {
   const int offset = problem_keyplaces(scene_, cache_->keyplaces->keyplaces).offset;
   remap.assign(n, -1);
   report_.objects_unpickable.clear();
+  report_.unpickable_reasons.clear();
   for (std::size_t i = 0; i < n; ++i) {
     if (stuck[i]) {
       report_.objects_unpickable.push_back(scene_.objects[i].id);
+      report_.unpickable_reasons.push_back(picks_[i].keyplace >= 0 ? "blocked by objects that cannot be picked"
+                                           : picks_[i].failure != motion::PickFailure::none
+                                               ? to_string(picks_[i].failure)
+                                               : "no pick from its container's key-places");
       continue;
     }
     remap[i] = static_cast<int>(p.objects.size());

@@ -100,9 +100,13 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
         if (kps[k].container != ci) continue;
         const RunContext object_ctx = ctx.with_seed(mix(ctx.seed, static_cast<std::uint64_t>(i) * 1000003u + k));
         const Eigen::Vector3d base = keyplace_base(scene, kps[k]);
+        motion::PickStats stats;
         std::vector<motion::PickMotion> motions =
-            motion::plan_picks(robot, world, base, obj.shape, obj.pose, options.picks, object_ctx);
+            motion::plan_picks(robot, world, base, obj.shape, obj.pose, options.picks, object_ctx, &stats);
+        // The most advanced failure over the key-places tried.
+        out[i].failure = std::max(out[i].failure, stats.failure);
         if (motions.empty()) continue;
+        out[i].failure = motion::PickFailure::none;
         out[i].keyplace = static_cast<int>(k);
         const OccludedCells& oc = occluded[k];
         // Obstacles: every other object (tag j), the occluded cells whose

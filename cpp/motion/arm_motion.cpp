@@ -293,7 +293,7 @@ class ArmMotionValidator : public ob::MotionValidator {
 };
 
 /// rest -> goal: straight when valid, else RRTConnect and simplification.
-/// Empty when no path is found within plan_time.
+/// Empty when no path is found within plan_iterations.
 JointPath plan_arm(const robot::RobotModel& robot, ArmChecker& checker, const Eigen::VectorXd& start,
                    const Eigen::VectorXd& goal, const PickOptions& options, std::uint64_t seed,
                    const RunContext& ctx, PickStats& stats) {
@@ -323,7 +323,13 @@ JointPath plan_arm(const robot::RobotModel& robot, ArmChecker& checker, const Ei
   planner.setNearestNeighbors<ompl::NearestNeighborsLinear>();  // see ompl_support.hpp
   planner.setRange(kArmRange);
   JointPath out;
-  if (planner.solve(detail::termination(options.plan_time, ctx)) == ob::PlannerStatus::EXACT_SOLUTION) {
+  detail::BoundedQuery query(options.plan_iterations, options.plan_safety_time, ctx);
+  const bool solved = planner.solve(query.condition()) == ob::PlannerStatus::EXACT_SOLUTION;
+  if (query.safety_tripped())
+    throw Error("plan_picks: an OMPL arm query ran past the safety limit of " + std::to_string(options.plan_safety_time) +
+                " s before its " + std::to_string(options.plan_iterations) +
+                " iterations (a result cut by the clock would depend on the machine): raise plan_safety_time");
+  if (solved) {
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
     detail::SeededSimplifier simplifier(si, stream_seed(seed, 1));
     // Short-cuts are certified motion checks, the bulk of a query's cost:
@@ -347,11 +353,23 @@ void check_options(const PickOptions& o) {
   if (!(o.grasp_yaw_spread >= 0)) throw Error("plan_picks: grasp_yaw_spread must be >= 0");
   if (!(o.pregrasp_distance >= 0)) throw Error("plan_picks: pregrasp_distance must be >= 0");
   if (o.max_grasps < 1) throw Error("plan_picks: max_grasps must be >= 1");
-  if (!(o.plan_time > 0)) throw Error("plan_picks: plan_time must be positive");
+  if (o.plan_iterations < 1) throw Error("plan_picks: plan_iterations must be >= 1");
+  if (!(o.plan_safety_time > 0)) throw Error("plan_picks: plan_safety_time must be positive");
   if (!(o.check_resolution > 0)) throw Error("plan_picks: check_resolution must be positive");
 }
 
 }  // namespace
+
+const char* to_string(PickFailure failure) {
+  switch (failure) {
+    case PickFailure::none: return "none";
+    case PickFailure::rest_collides: return "rest pose collides";
+    case PickFailure::no_ik: return "no IK solution";
+    case PickFailure::no_free_grasp: return "no collision-free grasp";
+    case PickFailure::no_motion: return "no motion found";
+  }
+  return "?";
+}
 
 double path_time(const JointPath& path, double joint_speed) {
   if (!(joint_speed > 0)) throw Error("path_time: joint_speed must be positive");
@@ -435,11 +453,13 @@ std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticW
       const auto t0 = Clock::now();
       const auto pre = robot::solve_ik(robot, to_arm * grasps[i].pregrasp, rest, options.ik, stream_seed(ctx.seed, 2 * i));
       stats.seconds_ik += seconds_since(t0);
-      if (!pre || !checker.state_free(*pre)) continue;
+      if (!pre) continue;
       const auto t1 = Clock::now();
       const auto at = robot::solve_ik(robot, to_arm * grasps[i].tool, *pre, options.ik, stream_seed(ctx.seed, 2 * i + 1));
       stats.seconds_ik += seconds_since(t1);
-      if (!at || !checker.state_free(*at) || !checker.segment_free(*pre, *at)) continue;
+      if (!at) continue;
+      ++stats.ik_found;
+      if (!checker.state_free(*pre) || !checker.state_free(*at) || !checker.segment_free(*pre, *at)) continue;
       ++stats.ik_solved;
       const double bound = path_time({rest, *pre, *at}, options.joint_speed);
       candidates.push_back({i, *pre, *at, bound});
@@ -470,7 +490,14 @@ std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticW
   }
   stats.states_checked = checker.states_checked;
   stats.seconds_total = seconds_since(t_start);
+  stats.failure = !out.empty()               ? PickFailure::none
+                  : !checker.state_free(rest) ? PickFailure::rest_collides
+                  : stats.ik_found == 0       ? PickFailure::no_ik
+                  : stats.ik_solved == 0      ? PickFailure::no_free_grasp
+                                              : PickFailure::no_motion;
   if (stats_out) {
+    stats_out->failure = stats.failure;
+    stats_out->ik_found += stats.ik_found;
     stats_out->grasps += stats.grasps;
     stats_out->ik_solved += stats.ik_solved;
     stats_out->straight += stats.straight;

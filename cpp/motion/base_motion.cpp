@@ -144,7 +144,7 @@ void relax_band(const keyplaces::FreeFloor& floor, std::vector<Vec2>& path, int 
 }
 
 /// RRTConnect then simplification from a to b; empty when no path is found
-/// within `plan_time`.
+/// within `plan_iterations`.
 std::vector<Vec2> plan_pair(const keyplaces::FreeFloor& floor, double robot_radius, const Vec2& a, const Vec2& b,
                             const BaseOptions& options, std::uint64_t seed, const RunContext& ctx) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
@@ -171,7 +171,13 @@ std::vector<Vec2> plan_pair(const keyplaces::FreeFloor& floor, double robot_radi
   og::RRTConnect planner(si);
   planner.setProblemDefinition(pdef);
   planner.setNearestNeighbors<ompl::NearestNeighborsLinear>();  // see ompl_support.hpp
-  if (planner.solve(detail::termination(options.plan_time, ctx)) != ob::PlannerStatus::EXACT_SOLUTION) {
+  detail::BoundedQuery query(options.plan_iterations, options.plan_safety_time, ctx);
+  const bool solved = planner.solve(query.condition()) == ob::PlannerStatus::EXACT_SOLUTION;
+  if (query.safety_tripped())
+    throw Error("plan_base_motions: an OMPL query ran past the safety limit of " +
+                std::to_string(options.plan_safety_time) + " s before its " + std::to_string(options.plan_iterations) +
+                " iterations (a result cut by the clock would depend on the machine): raise plan_safety_time");
+  if (!solved) {
     ctx.throw_if_stopped("base motions");
     return {};
   }
@@ -221,8 +227,9 @@ BaseMotions plan_base_motions(const geometry::Scene& scene, const std::vector<Ei
   if (names.size() != n)
     throw Error("plan_base_motions: " + std::to_string(n) + " points but " + std::to_string(names.size()) +
                 " names");
-  if (!(options.speed > 0) || !(options.plan_time > 0) || !(options.check_resolution > 0))
-    throw Error("plan_base_motions: speed, plan_time and check_resolution must be positive");
+  if (!(options.speed > 0) || !(options.plan_safety_time > 0) || !(options.check_resolution > 0) ||
+      options.plan_iterations < 1)
+    throw Error("plan_base_motions: speed, plan_iterations, plan_safety_time and check_resolution must be positive");
   const keyplaces::FreeFloor floor(scene);
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(points[i].x()) || !std::isfinite(points[i].y()) || !floor.free(points[i].x(), points[i].y())) {
@@ -282,8 +289,8 @@ BaseMotions plan_base_motions(const geometry::Scene& scene, const std::vector<Ei
     for (std::size_t b = a + 1; b < n; ++b) {
       if (closed[a][b] == inf)
         throw Error("plan_base_motions: no base motion between key-places '" + names[a] + "' and '" + names[b] +
-                    "' in " + where(scene) + " (RRTConnect found none within plan_time " +
-                    std::to_string(options.plan_time) + " s, nor does a path through other key-places exist)");
+                    "' in " + where(scene) + " (RRTConnect found none within " +
+                    std::to_string(options.plan_iterations) + " iterations, nor does a path through other key-places exist)");
       // Rounding can shave an ulp off a collinear detour; count real ones.
       if (closed[a][b] < out.lengths[a][b] * (1.0 - 1e-9)) ++out.closures;
     }

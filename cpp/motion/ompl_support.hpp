@@ -22,6 +22,7 @@
 // user's when the last concurrent QuietOmpl ends, so callers' own OMPL
 // logging is not muted afterwards. (OMPL messages of other threads are muted
 // while a planning call runs.)
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -37,14 +38,39 @@
 
 namespace objsearch::motion::detail {
 
-/// An OMPL query stops after `seconds`, or when the run is cancelled or
-/// past its time limit.
-inline ompl::base::PlannerTerminationCondition termination(double seconds, const RunContext& ctx) {
-  return ompl::base::plannerOrTerminationCondition(
-      ompl::base::timedPlannerTerminationCondition(seconds),
-      ompl::base::PlannerTerminationCondition(
-          [&ctx] { return ctx.termination.time_or_cancel() != StopReason::none; }));
-}
+/// An OMPL query bounded by work, not by the clock, so that its outcome is
+/// the same on any machine under any load: it stops after `iterations`
+/// calls of its termination condition (RRTConnect asks once per
+/// iteration), or when the run is cancelled or past its time limit. The
+/// clock is only a safety net: a query still running after `safety_s`
+/// stops and safety_tripped() says so, and the caller fails loudly
+/// (finishing it would make the build depend on the machine's speed).
+class BoundedQuery {
+ public:
+  BoundedQuery(long long iterations, double safety_s, const RunContext& ctx)
+      : iterations_(iterations), safety_s_(safety_s), ctx_(ctx), start_(std::chrono::steady_clock::now()) {}
+  ompl::base::PlannerTerminationCondition condition() {
+    return ompl::base::PlannerTerminationCondition([this] {
+      if (++calls_ > iterations_) return true;
+      if ((calls_ & 63) == 0) {
+        if (ctx_.termination.time_or_cancel() != StopReason::none) return true;
+        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > safety_s_)
+          return safety_tripped_ = true;
+      }
+      return false;
+    });
+  }
+  bool safety_tripped() const { return safety_tripped_; }
+  long long calls() const { return calls_; }
+
+ private:
+  long long iterations_;
+  double safety_s_;
+  const RunContext& ctx_;
+  std::chrono::steady_clock::time_point start_;
+  long long calls_ = 0;
+  bool safety_tripped_ = false;
+};
 
 /// OMPL seeds are 32-bit in effect (std::mt19937); 0 is avoided.
 inline std::uint_fast32_t ompl_seed(std::uint64_t seed) {

@@ -271,7 +271,8 @@ class PickOptions:
     top_grasps: bool
     pregrasp_distance: float
     max_grasps: int
-    plan_time: float
+    plan_iterations: int
+    plan_safety_time: float
     check_resolution: float
 
 class SweptOptions:
@@ -282,7 +283,8 @@ class SweptOptions:
 class BaseOptions:
     def __init__(self) -> None: ...
     speed: float
-    plan_time: float
+    plan_iterations: int
+    plan_safety_time: float
     check_resolution: float
 
 class SimpleManipulatorOptions:
@@ -336,6 +338,8 @@ class BuildReport:
     def open_uncovered(self) -> float: ...
     @property
     def objects_unpickable(self) -> List[str]: ...
+    @property
+    def unpickable_reasons(self) -> List[str]: ...
     @property
     def seconds(self) -> Dict[str, float]: ...
     @property

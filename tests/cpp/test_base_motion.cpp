@@ -196,7 +196,7 @@ TEST_CASE("base motion errors name the key-places", "[base_motion]") {
   CHECK_THROWS_AS(motion::plan_base_motions(scene, {{-2, 0}}, {"a", "b"}), Error);
   // Two rooms with no door: no motion, however long RRTConnect tries.
   motion::BaseOptions quick;
-  quick.plan_time = 0.05;
+  quick.plan_iterations = 2000;
   CHECK_THROWS_WITH(motion::plan_base_motions(door_scene(false), {{-2, 0}, {2, 0}}, {"west", "east"}, quick),
                     Contains("'west'") && Contains("'east'"));
   // One point, no pairs; a point twice is a zero-length motion.

@@ -72,3 +72,19 @@ def test_picture_needs_a_scene(tmp_path, problems_dir):
     r = run("plan", problems_dir / "default.json", "--picture", tmp_path / "x.png")
     assert r.returncode == 2 and "--picture needs a scene" in r.stderr
     assert not (tmp_path / "x.png").exists()
+
+
+def test_a_busy_machine_builds_the_same_bytes(data_dir):
+    # OMPL queries are bounded by work, not by the clock: two busy processes
+    # beside the build (both cores) change nothing. (With the former 0.5 s
+    # clock limit, loaded builds of the homes lost grasps and differed.)
+    path = data_dir / "scenes" / "home-pomaria2.yaml"
+    quiet, _ = objsearch.build_problem(path, threads=1, seed=3)
+    busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
+    try:
+        loaded, _ = objsearch.build_problem(path, threads=1, seed=3)
+    finally:
+        for p in busy:
+            p.kill()
+            p.wait()
+    assert loaded.to_json() == quiet.to_json()

@@ -58,6 +58,9 @@ struct BuildReport {
   std::size_t cells_unreachable = 0;    ///< every view needs an object that cannot be picked
   double weight_unreachable = 0.0;
   std::vector<std::string> objects_unpickable;  ///< no grasp, or blocked for ever
+  /// Why, for each of objects_unpickable: a PickFailure's text, or "blocked by
+  /// objects that cannot be picked".
+  std::vector<std::string> unpickable_reasons;
   std::size_t container_keyplaces = 0, viewpoints = 0, viewpoint_samples = 0;
   double open_uncovered = 0.0;
   std::size_t segments = 0;
@@ -83,6 +86,7 @@ struct ObjectPicks {
   int keyplace = -1;  ///< -1: not pickable from any key-place of its container
   std::vector<Grasp> grasps;  ///< blocked_by: scene object indices
   std::vector<motion::PickMotion> motions;  ///< with a robot, one per grasp
+  motion::PickFailure failure = motion::PickFailure::none;  ///< with a robot and no motion: why
 };
 
 class ProblemBuilder {

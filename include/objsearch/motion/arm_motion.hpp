@@ -34,7 +34,12 @@ struct PickOptions {
   /// Merom0, 3 keep 18 objects pickable where 1 keeps 9 (the others wait
   /// for ever on blocked neighbours).
   int max_grasps = 3;
-  double plan_time = 0.5;           ///< s per OMPL query
+  /// Work per OMPL query (RRTConnect iterations), not time, so that a build
+  /// is the same on any machine under any load. On the four homes the
+  /// longest successful query took 1,271 (0.43 s here); a query past
+  /// `plan_safety_time` fails the build instead of depending on the clock.
+  long long plan_iterations = 4000;
+  double plan_safety_time = 60.0;   ///< s
   double check_resolution = 0.005;  ///< m: arm_motion_valid's resolution (a piece of motion this short not cleared is a contact)
   robot::IkOptions ik;
 };
@@ -57,16 +62,30 @@ struct GraspPose {
 std::vector<GraspPose> grasp_poses(const Eigen::Vector3d& base, const geometry::Shape& object,
                                    const geometry::Pose& object_pose, const PickOptions& options);
 
+/// Why an object has no pick motion, the first obstacle in plan_picks'
+/// order (docs/motion.md says what to change for each).
+enum class PickFailure {
+  none,          ///< it has one
+  rest_collides, ///< the arm's rest pose meets the world here, so no motion can start
+  no_ik,         ///< no grasp pose has an IK solution within the joint limits
+  no_free_grasp, ///< IK solutions exist, but each meets the world or the robot (at pre-grasp, grasp or between)
+  no_motion,     ///< collision-free grasps exist, but no path from rest to them was found
+};
+const char* to_string(PickFailure failure);
+
 /// What plan_picks spent (summed over calls when the same struct is passed).
 struct PickStats {
   std::size_t grasps = 0;          ///< grasp poses tried
+  std::size_t ik_found = 0;        ///< with IK solutions for the pre-grasp and the grasp (collisions not checked)
   std::size_t ik_solved = 0;       ///< with both IK solutions collision-free and the straight final move valid
   std::size_t straight = 0;        ///< approaches where rest -> pre-grasp was straight (no OMPL)
   std::size_t planned = 0;         ///< RRTConnect queries
-  std::size_t plan_failed = 0;     ///< of those, none found within plan_time
+  std::size_t plan_failed = 0;     ///< of those, none found within plan_iterations
   std::size_t pruned = 0;          ///< grasps not planned: their lower bound could not beat the kept ones
   std::size_t states_checked = 0;  ///< configurations checked for collision (with or without distance)
   double seconds_ik = 0.0, seconds_ompl = 0.0, seconds_total = 0.0;
+  /// The last call's outcome: why it found no motion (none when it found one).
+  PickFailure failure = PickFailure::none;
 };
 
 /// One way to pick an object: the arm goes rest -> pre-grasp -> grasp along

@@ -29,7 +29,11 @@ namespace objsearch::motion {
 
 struct BaseOptions {
   double speed = 0.2;        ///< m/s
-  double plan_time = 0.2;    ///< s per OMPL query
+  /// Work per OMPL query (RRTConnect iterations; the longest on the four
+  /// homes took 1,415, 6 ms here), and the safety net past which the build
+  /// fails rather than depend on the clock.
+  long long plan_iterations = 20000;
+  double plan_safety_time = 30.0;  ///< s
   double check_resolution = 0.02;  ///< m between checked positions
 };
 
@@ -45,7 +49,7 @@ struct BaseMotions {
   std::size_t closures = 0;  ///< pairs shortened by going through another point
   std::size_t straight = 0;  ///< pairs joined by their straight segment
   std::size_t planned = 0;   ///< pairs RRTConnect was run on
-  std::size_t failed = 0;    ///< of those, pairs it found no path for in plan_time
+  std::size_t failed = 0;    ///< of those, pairs it found no path for in plan_iterations
 };
 
 /// Throws objsearch::Error naming the points when one is not on the free
