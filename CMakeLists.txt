@@ -27,6 +27,9 @@ find_package(urdfdom REQUIRED)
 find_package(fcl REQUIRED)
 # OMPL has no imported target: variables only.
 find_package(ompl REQUIRED)
+# SRDF files are read with tinyxml2; robot meshes collide as Qhull hulls.
+find_package(tinyxml2 REQUIRED)
+find_package(Qhull REQUIRED)
 
 configure_file(cmake/version.hpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/objsearch/version.hpp @ONLY)
@@ -80,15 +83,19 @@ add_library(objsearch_scene STATIC
   cpp/geometry/mesh_io.cpp
   cpp/geometry/urdf_static.cpp
   cpp/geometry/collision.cpp
+  cpp/geometry/convex_hull.cpp
   cpp/perception/embree_device.cpp
   cpp/perception/camera.cpp
   cpp/perception/cells.cpp
   cpp/perception/occlusion.cpp
+  cpp/perception/scan.cpp
   cpp/perception/ray_scene.cpp
   cpp/keyplaces/keyplaces.cpp
   cpp/robot/robot_model.cpp
   cpp/robot/urdf_robot.cpp
   cpp/robot/inverse_kinematics.cpp
+  cpp/robot/srdf.cpp
+  cpp/robot/robot_file.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_robot_urdf.cpp
   cpp/motion/static_world.cpp
   cpp/motion/arm_motion.cpp
@@ -97,6 +104,7 @@ add_library(objsearch_scene STATIC
   cpp/builder/problem_builder.cpp
   cpp/builder/simple_manipulator.cpp
   cpp/builder/robot_picks.cpp
+  cpp/builder/camera_rig.cpp
 )
 foreach(lib objsearch_core objsearch_scene)
   set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -113,7 +121,7 @@ target_link_libraries(objsearch_core
   PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(objsearch_scene
   PUBLIC objsearch_core Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json embree yaml-cpp assimp::assimp urdfdom::urdfdom_model fcl)
+  PRIVATE nlohmann_json::nlohmann_json embree yaml-cpp assimp::assimp urdfdom::urdfdom_model fcl tinyxml2::tinyxml2 Qhull::qhull_r)
 target_include_directories(objsearch_scene SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(objsearch_scene PRIVATE ${OMPL_LIBRARIES})
 add_library(objsearch INTERFACE)

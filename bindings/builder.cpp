@@ -52,11 +52,15 @@ void bind_stage_options(py::module_& m) {
   py::class_<motion::PickOptions>(m, "PickOptions", "Pick motions of a robot arm")
       .def(py::init<>())
       .def_readwrite("joint_speed", &motion::PickOptions::joint_speed)
+      .def_readwrite("prismatic_speed", &motion::PickOptions::prismatic_speed)
       .def_readwrite("grasp_and_place_time", &motion::PickOptions::grasp_and_place_time)
       .def_readwrite("grasp_yaws", &motion::PickOptions::grasp_yaws)
       .def_readwrite("grasp_yaw_spread", &motion::PickOptions::grasp_yaw_spread)
       .def_readwrite("top_grasps", &motion::PickOptions::top_grasps)
       .def_readwrite("pregrasp_distance", &motion::PickOptions::pregrasp_distance)
+      .def_readwrite("grasp_top_margin", &motion::PickOptions::grasp_top_margin)
+      .def_readwrite("finger_clearance", &motion::PickOptions::finger_clearance)
+      .def_readwrite("carry_lift", &motion::PickOptions::carry_lift)
       .def_readwrite("max_grasps", &motion::PickOptions::max_grasps)
       .def_readwrite("plan_iterations", &motion::PickOptions::plan_iterations)
       .def_readwrite("plan_safety_time", &motion::PickOptions::plan_safety_time)
@@ -140,6 +144,14 @@ void for_each_second(F&& f) {
   f("assemble", &BuildReport::seconds_assemble);
 }
 
+py::list containers_list(const BuildReport& r) {
+  py::list out;
+  for (const auto& c : r.containers)
+    out.append(py::dict(py::arg("id") = c.id, py::arg("total") = c.total, py::arg("unseen") = c.unseen,
+                        py::arg("unreachable") = c.unreachable));
+  return out;
+}
+
 py::dict report_dict(const BuildReport& r) {
   py::dict d;
   for_each_count([&](const char* name, std::size_t BuildReport::*f) { d[name] = r.*f; });
@@ -152,6 +164,8 @@ py::dict report_dict(const BuildReport& r) {
   d["cell_centres"] = points_array(r.cell_centres);
   d["cell_occluded"] = py::array_t<bool>(py::cast(r.cell_occluded));
   d["keyplace_positions"] = positions_array(r.keyplace_positions);
+  d["scan_seconds"] = r.scan_seconds;
+  d["containers"] = containers_list(r);
   return d;
 }
 
@@ -168,6 +182,12 @@ BuildReport report_from_dict(const py::dict& d) {
   for (py::handle b : d["cell_occluded"]) r.cell_occluded.push_back(b.cast<bool>());
   auto kp = d["keyplace_positions"].cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
   for (py::ssize_t i = 0; i < kp.shape(0); ++i) r.keyplace_positions.emplace_back(kp.at(i, 0), kp.at(i, 1));
+  r.scan_seconds = d["scan_seconds"].cast<std::vector<double>>();
+  for (py::handle h : d["containers"]) {
+    const py::dict c = h.cast<py::dict>();
+    r.containers.push_back({c["id"].cast<std::string>(), c["total"].cast<double>(), c["unseen"].cast<double>(),
+                            c["unreachable"].cast<double>()});
+  }
   return r;
 }
 
@@ -187,6 +207,8 @@ void bind_report(py::module_& m) {
       .def_property_readonly("cell_occluded", [](const BuildReport& r) {
         return py::array_t<bool>(py::cast(r.cell_occluded));
       }, "(n,): is the cell behind objects in every view")
+      .def_readonly("scan_seconds", &BuildReport::scan_seconds, "seconds each key-place's scan takes (in its travel times)")
+      .def_property_readonly("containers", &containers_list, "per container (then the open space): weight total, unseen, behind objects that cannot be picked")
       .def_property_readonly("keyplace_positions", [](const BuildReport& r) { return positions_array(r.keyplace_positions); },
                              "(K, 2): where the base stands at each key-place, in problem order")
       .def("to_dict", &report_dict)

@@ -7,6 +7,7 @@
 #include "objsearch/error.hpp"
 #include "objsearch/motion/static_world.hpp"
 #include "objsearch/problem/validate.hpp"
+#include "objsearch/robot/robot_file.hpp"
 #include "stages.hpp"
 
 namespace objsearch::builder {
@@ -66,12 +67,24 @@ struct ProblemBuilder::Cache {
 ProblemBuilder::ProblemBuilder(geometry::Scene scene, BuildOptions options, RunContext ctx)
     : scene_(std::move(scene)), options_(std::move(options)), ctx_(std::move(ctx)), cache_(std::make_unique<Cache>()) {
   geometry::validate_scene(scene_);
+  if (!options_.robot) return;
+  const robot::RobotModel& robot = *options_.robot;
+  // The base drives as a disc: the scene's, or the robot's own footprint
+  // when that is wider.
+  scene_.floor.robot_radius = std::max(scene_.floor.robot_radius, detail::footprint_radius(robot));
   // The robot's camera link sets the lens height perception uses (its
-  // height with the arm at rest and the base on the floor).
-  if (options_.robot && options_.robot->camera_link() >= 0) {
-    std::vector<geometry::Pose> poses;
-    options_.robot->link_poses(Eigen::Vector3d::Zero(), options_.robot->rest(), poses);
-    scene_.camera.height = poses[options_.robot->camera_link()].translation().z();
+  // height with the arm at rest and the base on the floor); a head or a
+  // torso makes it scan each container (perception/scan.hpp).
+  if (robot.camera_link() >= 0) {
+    const perception::CameraRig rig = detail::camera_rig(robot);
+    scene_.camera.height = rig.rest_height;
+    if (rig.scans()) options_.occlusion.rig = options_.keyplaces.rig = rig;
+  }
+  // A robot description's own speeds over the builder's defaults.
+  if (robot.speeds().given) {
+    options_.picks.joint_speed = robot.speeds().joint;
+    options_.picks.prismatic_speed = robot.speeds().prismatic;
+    options_.base.speed = robot.speeds().base;
   }
 }
 
@@ -211,6 +224,7 @@ const Problem& ProblemBuilder::problem() {
   p.keyplaces = pk.keyplaces;
   p.start = 0;
   p.travel_time = base.times;
+  add_scan_times(p, kps, pk.offset);
   std::vector<int> remap;
   assemble_objects(p, remap);
   assemble_cells(p, remap, pk.offset);
@@ -225,6 +239,22 @@ const Problem& ProblemBuilder::problem() {
   ctx_.report("done", 1, 1);
   cache_->problem = std::move(p);
   return *cache_->problem;
+}
+
+/// Scanning a container on arrival (perception/scan.hpp) takes time: it is
+/// added to every drive into its key-place. (The triangle inequality still
+/// holds: a detour through another key-place pays that one's scan too.)
+void ProblemBuilder::add_scan_times(Problem& p, const std::vector<perception::KeyplaceCamera>& kps, int offset) {
+  report_.scan_seconds.assign(p.keyplaces.size(), 0.0);
+  for (std::size_t k = 0; k < kps.size(); ++k) {
+    const double t =
+        perception::scan_time(perception::scan_placements(scene_, kps[k], options_.occlusion.rig), options_.occlusion.rig);
+    const std::size_t to = k + offset;
+    report_.scan_seconds[to] = t;
+    if (t <= 0) continue;
+    for (std::size_t from = 0; from < p.keyplaces.size(); ++from)
+      if (from != to) p.travel_time[from][to] += t;
+  }
 }
 
 /// Objects that can never be picked leave the problem (remap[i] = -1); the
@@ -283,12 +313,19 @@ void ProblemBuilder::assemble_cells(Problem& p, const std::vector<int>& remap, i
   report_.cells_unseen = report_.cells_seen_at_start = report_.cells_unreachable = 0;
   report_.cell_centres.clear();
   report_.cell_occluded.clear();
+  report_.containers.assign(scene_.containers.size() + 1, {});
+  for (std::size_t c = 0; c < scene_.containers.size(); ++c) report_.containers[c].id = scene_.containers[c].id;
+  report_.containers.back().id = "open space";
   for (std::size_t i = 0; i < cells_.cells.size(); ++i) {
     const double w = cells_.cells[i].weight;
+    const int ci = cells_.cells[i].container;
+    BuildReport::ContainerWeights& where = report_.containers[ci < 0 ? scene_.containers.size() : ci];
     report_.weight_total += w;
+    where.total += w;
     if (views_[i].empty()) {
       ++report_.cells_unseen;
       report_.weight_unseen += w;
+      where.unseen += w;
       continue;
     }
     Cell c;
@@ -313,6 +350,7 @@ void ProblemBuilder::assemble_cells(Problem& p, const std::vector<int>& remap, i
     if (c.views.empty()) {
       ++report_.cells_unreachable;
       report_.weight_unreachable += w;
+      where.unreachable += w;
       continue;
     }
     p.cells.push_back(std::move(c));
@@ -355,6 +393,8 @@ std::shared_ptr<const robot::RobotModel> robot_for(const geometry::RobotSpec& sp
   switch (spec.kind) {
     case geometry::RobotSpec::Kind::Simple: return nullptr;
     case geometry::RobotSpec::Kind::Default: return std::make_shared<const robot::RobotModel>(robot::RobotModel::default_robot());
+    case geometry::RobotSpec::Kind::File:
+      return std::make_shared<const robot::RobotModel>(robot::load_robot(robot::read_robot_file(spec.urdf, search_paths)));
     case geometry::RobotSpec::Kind::Urdf: {
       robot::RobotOptions o;
       o.base_link = spec.base_link;
@@ -373,7 +413,8 @@ std::shared_ptr<const robot::RobotModel> robot_named(const std::string& name, co
   if (name == "simple") spec.kind = geometry::RobotSpec::Kind::Simple;
   else if (name == "default") spec.kind = geometry::RobotSpec::Kind::Default;
   else if (name.empty()) throw Error("robot: the name is empty (scene, default, simple or a URDF file)");
-  else if (name != "scene") spec = {geometry::RobotSpec::Kind::Urdf, name, "", "", ""};
+  else if (name != "scene")
+    spec = {robot::is_robot_file(name) ? geometry::RobotSpec::Kind::File : geometry::RobotSpec::Kind::Urdf, name, "", "", ""};
   return robot_for(spec, search_paths);
 }
 

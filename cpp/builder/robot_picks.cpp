@@ -39,6 +39,10 @@ struct OccludedCells {
   std::vector<Pose> poses;
   std::vector<std::vector<int>> groups;
   std::vector<int> group_of;  ///< per pose
+  /// Per pose: an object that alone hides the cell in one of its views
+  /// there (-1: none). Picking that object reveals the cell as its gripper
+  /// gets there (a scan gives a cell several views).
+  std::vector<int> alone;
 };
 
 OccludedCells occluded_cells(const perception::CellSet& cells,
@@ -48,9 +52,11 @@ OccludedCells occluded_cells(const perception::CellSet& cells,
   for (std::size_t c = 0; c < cells.cells.size(); ++c) {
     const std::vector<int>* best = nullptr;
     bool plain = false;
+    int alone = -1;
     for (const auto& v : views[c]) {
       if (v.keyplace != k) continue;
       if (v.occluders.empty()) plain = true;
+      if (v.occluders.size() == 1 && alone < 0) alone = v.occluders[0];
       if (!best || v.occluders.size() < best->size() || (v.occluders.size() == best->size() && v.occluders < *best))
         best = &v.occluders;
     }
@@ -62,6 +68,7 @@ OccludedCells occluded_cells(const perception::CellSet& cells,
     p.linear() = Eigen::AngleAxisd(cells.cells[c].yaw, Vec3::UnitZ()).toRotationMatrix();
     out.poses.push_back(p);
     out.group_of.push_back(it->second);
+    out.alone.push_back(alone);
   }
   return out;
 }
@@ -116,17 +123,17 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
         for (int j = 0; j < n; ++j)
           if (j != i) obstacles.push_back({&object_shapes[j], scene.objects[j].pose, j});
         for (std::size_t c = 0; c < oc.poses.size(); ++c) {
-          const auto& g = oc.groups[oc.group_of[c]];
-          if (g.size() == 1 && g[0] == i) continue;
+          if (oc.alone[c] == i) continue;
           obstacles.push_back({&cell_shape, oc.poses[c], n + oc.group_of[c]});
         }
         for (auto& m : motions) {
           const auto t0 = Clock::now();
-          // One call covers both ways: the path and its reverse sweep the
-          // same volume, and the carried object is included throughout.
-          const std::vector<int> hits = motion::swept_hits(swept_robot, base, m.approach, obstacles,
-                                                           motion::Carried{&object_shapes[i], m.object_in_tool},
-                                                           options.swept);
+          // The way in and the way out (with the object; the way in is
+          // checked with it too, which can only add hits).
+          const motion::Carried carried{&object_shapes[i], m.object_in_tool};
+          std::vector<int> hits = motion::swept_hits(swept_robot, base, m.approach, obstacles, carried, options.swept);
+          for (int h : motion::swept_hits(swept_robot, base, m.retreat, obstacles, carried, options.swept))
+            hits.push_back(h);
           swept_seconds[i] += std::chrono::duration<double>(Clock::now() - t0).count();
           Grasp g;
           g.time = m.time;
@@ -221,17 +228,15 @@ double horizontal_reach(const robot::RobotModel& robot) {
 bool grasp_reachable(const robot::RobotModel& robot, const motion::StaticWorld& world, const Eigen::Vector3d& base,
                      const geometry::Shape& object, const geometry::Pose& object_pose,
                      const motion::PickOptions& options, double reach) {
+  // Farther than the arm ever gets: no IK needed.
   const geometry::Pose to_arm = robot.arm_base_pose(base).inverse();
-  robot::IkOptions ik = options.ik;
-  ik.restarts = std::min(ik.restarts, 2);  // a screening test: plan_picks tries harder
-  for (const auto& g : motion::grasp_poses(base, object, object_pose, options)) {
-    const geometry::Pose target = to_arm * g.tool;
-    if (target.translation().norm() > reach) continue;  // farther than the arm ever gets
-    const auto q = robot::solve_ik(robot, target, robot.rest(), ik);
-    // The arm at the grasp must be clear of the static world and itself.
-    if (q && motion::arm_motion_valid(robot, world, base, *q, *q, options.check_resolution)) return true;
-  }
-  return false;
+  bool near = false;
+  for (const auto& g : motion::grasp_poses(robot, base, object, object_pose, options))
+    near = near || (to_arm * g.tool).translation().norm() <= reach;
+  if (!near) return false;
+  motion::PickOptions screen = options;
+  screen.ik.restarts = std::min(screen.ik.restarts, 4);  // a screening test: plan_picks tries harder
+  return motion::has_free_grasp(robot, world, base, object, object_pose, screen);
 }
 
 }  // namespace objsearch::builder::detail

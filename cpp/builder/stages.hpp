@@ -8,6 +8,16 @@
 
 namespace objsearch::builder::detail {
 
+using geometry::Vec3;
+
+/// What the robot can do with its camera: lens heights (a torso lift),
+/// elevations (a head tilt), speeds. A robot without either scans nothing.
+perception::CameraRig camera_rig(const robot::RobotModel& robot);
+
+/// The robot's footprint: the farthest point of its geometry at rest from
+/// the base's vertical axis.
+double footprint_radius(const robot::RobotModel& robot);
+
 /// Container key-place of each object: the first of its container's
 /// key-places (simple manipulator), or per robot picks.
 std::vector<ObjectPicks> simple_manipulator_picks(const geometry::Scene& scene,

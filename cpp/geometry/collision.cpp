@@ -2,6 +2,7 @@
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
@@ -22,6 +23,14 @@ CollisionShape::CollisionShape(const Shape& shape) : impl_(std::make_unique<Impl
     case Shape::Kind::Sphere: impl_->geometry = std::make_shared<fcl::Sphered>(shape.radius); break;
     case Shape::Kind::Mesh: {
       if (shape.mesh.empty()) throw Error("CollisionShape: mesh '" + shape.mesh_path + "' has no triangles");
+      if (shape.convex) {
+        auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(shape.mesh.vertices.begin(), shape.mesh.vertices.end());
+        auto faces = std::make_shared<std::vector<int>>();
+        for (const auto& t : shape.mesh.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+        impl_->geometry =
+            std::make_shared<fcl::Convexd>(vertices, static_cast<int>(shape.mesh.triangles.size()), faces);
+        break;
+      }
       auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
       std::vector<fcl::Triangle> tris;
       tris.reserve(shape.mesh.triangles.size());

@@ -17,6 +17,7 @@
 
 #include "objsearch/error.hpp"
 #include "objsearch/geometry/scene_io.hpp"
+#include "yaml_reader.hpp"
 
 namespace objsearch::geometry {
 
@@ -25,167 +26,28 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kFormat = "objsearch.scene/1";
-constexpr double kDeg = M_PI / 180.0;
+using namespace yaml_detail;
 
-using YAML::Node;
-using Keys = std::initializer_list<const char*>;
-
-std::string item(const std::string& list, size_t i) { return list + "[" + std::to_string(i) + "]"; }
-std::string field(const std::string& map, const std::string& key) { return map.empty() ? key : map + "." + key; }
-
-std::string describe(const Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsMap()) return "a map";
-  if (n.IsSequence()) return "a list of " + std::to_string(n.size());
-  const std::string& v = n.Scalar();  // a pasted mesh file should not fill the screen
-  return "'" + (v.size() > 40 ? v.substr(0, 37) + "..." : v) + "'";
-}
-
-// ---- reading ---------------------------------------------------------------
-
-class Reader {
+class Reader : public yaml_detail::YamlReader {
  public:
   Reader(std::string source, std::string base_dir, const SceneLoadOptions& options)
-      : source_(std::move(source)), base_dir_(std::move(base_dir)), search_paths_(options.search_paths) {}
+      : YamlReader(std::move(source), std::move(base_dir), options.search_paths) {}
 
   Scene scene(const Node& root);
   /// Where a field came from, for validate_scene's messages.
   std::string where(const std::string& path) const;
 
  private:
-  std::string source_, base_dir_;
-  std::vector<std::string> search_paths_;
-  std::map<std::string, int> lines_;        // field path (as in the file) -> 1-based line
   std::map<std::string, int> scene_lines_;  // statics renumbered as in Scene::statics
 
-  static int line(const Node& n) {
-    if (!n.IsDefined()) return 0;
-    const YAML::Mark m = n.Mark();
-    return m.is_null() ? 0 : m.line + 1;
-  }
-  std::string at(int line) const { return line > 0 ? source_ + ":" + std::to_string(line) : source_; }
-  [[noreturn]] void fail(const Node& n, const std::string& path, const std::string& what) const {
-    throw Error(at(line(n)) + ": " + (path.empty() ? "" : path + ": ") + what);
-  }
-  void seen(const Node& n, const std::string& path) { lines_[path] = line(n); }
-
-  // `n` must be a map whose keys are all in `allowed`, none twice.
-  void map(const Node& n, const std::string& path, Keys allowed) {
-    if (!n.IsMap()) fail(n, path, "expected a map, got " + describe(n));
-    seen(n, path);
-    std::vector<std::string> keys;
-    for (const auto& kv : n) {
-      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : describe(kv.first);
-      bool ok = false;
-      for (const char* a : allowed) ok = ok || key == a;
-      if (!ok) {
-        std::string list;
-        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(kv.first, field(path, key), "unknown key; allowed here: " + list);
-      }
-      for (const std::string& k : keys)
-        if (k == key) fail(kv.first, field(path, key), "key given twice");
-      keys.push_back(key);
-    }
-  }
-  static Node opt(const Node& map, const char* key) { return map[key]; }
-  Node req(const Node& map, const std::string& path, const char* key) const {
-    Node n = map[key];
-    if (!n.IsDefined()) fail(map, path, std::string("missing required key '") + key + "'");
-    return n;
-  }
-  const Node& list(const Node& n, const std::string& path) {
-    if (!n.IsSequence()) fail(n, path, "expected a list, got " + describe(n));
-    seen(n, path);
-    return n;
-  }
-
-  double number(const Node& n, const std::string& path) {
-    seen(n, path);
-    if (n.IsScalar()) {
-      try {
-        return n.as<double>();
-      } catch (const YAML::Exception&) {
-      }
-    }
-    fail(n, path, "expected a number, got " + describe(n));
-  }
-  void number(const Node& map, const std::string& path, const char* key, double& out, double unit = 1.0) {
-    const Node n = opt(map, key);
-    if (n.IsDefined()) out = number(n, field(path, key)) * unit;
-  }
-  int integer(const Node& n, const std::string& path) {
-    seen(n, path);
-    if (n.IsScalar()) {
-      try {
-        return n.as<int>();
-      } catch (const YAML::Exception&) {
-      }
-    }
-    fail(n, path, "expected a whole number, got " + describe(n));
-  }
-  std::string text(const Node& n, const std::string& path) {
-    seen(n, path);
-    if (!n.IsScalar()) fail(n, path, "expected a string, got " + describe(n));
-    return n.Scalar();
-  }
-  std::vector<double> numbers(const Node& n, const std::string& path, size_t count) {
-    if (!n.IsSequence() || n.size() != count)
-      fail(n, path, "expected a list of " + std::to_string(count) + " numbers, got " + describe(n));
-    seen(n, path);
-    std::vector<double> out;
-    for (size_t i = 0; i < count; ++i) out.push_back(number(n[i], item(path, i)));
-    return out;
-  }
-  Vec3 vec3(const Node& n, const std::string& path) {
-    const auto v = numbers(n, path, 3);
-    return Vec3(v[0], v[1], v[2]);
-  }
-
-  Pose pose(const Node& n, const std::string& path);
   Shape shape(const Node& n, const std::string& path);
   OrientedBox box(const Node& n, const std::string& path);
   std::vector<OrientedBox> boxes(const Node& n, const std::string& path);
-  std::string resolve(const Node& n, const std::string& path, const std::string& uri, const char* what);
   void statics(const Node& n, Scene& s);
   Container container(const Node& n, const std::string& path);
   MovableObject object(const Node& n, const std::string& path);
   Camera camera(const Node& n);
 };
-
-Pose Reader::pose(const Node& n, const std::string& path) {
-  map(n, path, {"xyz", "rpy", "quat"});
-  Pose p = Pose::Identity();
-  if (Node xyz = opt(n, "xyz"); xyz.IsDefined()) p.translation() = vec3(xyz, field(path, "xyz"));
-  const Node rpy = opt(n, "rpy"), quat = opt(n, "quat");
-  if (rpy.IsDefined() && quat.IsDefined()) fail(n, path, "give rpy or quat, not both");
-  if (rpy.IsDefined()) {
-    // URDF convention: roll about x, then pitch about y, then yaw about z (fixed axes).
-    const Vec3 a = vec3(rpy, field(path, "rpy")) * kDeg;
-    p.linear() = (Eigen::AngleAxisd(a.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(a.y(), Vec3::UnitY()) *
-                  Eigen::AngleAxisd(a.x(), Vec3::UnitX()))
-                     .toRotationMatrix();
-  }
-  if (quat.IsDefined()) {
-    const auto q = numbers(quat, field(path, "quat"), 4);
-    const Eigen::Quaterniond e(q[0], q[1], q[2], q[3]);
-    if (!(e.norm() > 1e-9)) fail(quat, field(path, "quat"), "expected a non-zero quaternion [w, x, y, z]");
-    p.linear() = e.normalized().toRotationMatrix();
-  }
-  return p;
-}
-
-std::string Reader::resolve(const Node& n, const std::string& path, const std::string& uri, const char* what) {
-  std::vector<std::string> tried;
-  std::vector<std::string> dirs = search_paths_;
-  const std::string found = resolve_resource(uri, base_dir_, dirs, &tried);
-  if (found.empty()) {
-    std::string list;
-    for (const std::string& t : tried) list += (list.empty() ? "" : ", ") + t;
-    fail(n, path, std::string(what) + " '" + uri + "' not found; tried: " + (list.empty() ? "(no folder to look in)" : list));
-  }
-  return found;
-}
 
 Shape Reader::shape(const Node& n, const std::string& path) {
   map(n, path, {"box", "cylinder", "sphere", "mesh", "scale"});
@@ -396,7 +258,11 @@ Scene Reader::scene(const Node& root) {
       const std::string k = text(n, "robot");
       if (k == "default") s.robot.kind = RobotSpec::Kind::Default;
       else if (k == "simple") s.robot.kind = RobotSpec::Kind::Simple;
-      else fail(n, "robot", "expected default, simple, or a map {urdf, base_link, tool_frame, camera_link}; got '" + k + "'");
+      else fail(n, "robot", "expected default, simple, or a map {file} or {urdf, base_link, tool_frame, camera_link}; got '" + k + "'");
+    } else if (Node f = opt(n, "file"); f.IsDefined()) {
+      map(n, "robot", {"file"});
+      s.robot.kind = RobotSpec::Kind::File;
+      s.robot.urdf = resolve(f, "robot.file", text(f, "robot.file"), "robot file");
     } else {
       map(n, "robot", {"urdf", "base_link", "tool_frame", "camera_link"});
       s.robot.kind = RobotSpec::Kind::Urdf;
@@ -651,6 +517,11 @@ std::string Writer::scene(const Scene& s) {
     if (!s.robot.base_link.empty()) key("base_link"), str(s.robot.base_link);
     if (!s.robot.tool_frame.empty()) key("tool_frame"), str(s.robot.tool_frame);
     if (!s.robot.camera_link.empty()) key("camera_link"), str(s.robot.camera_link);
+    e_ << YAML::EndMap;
+  } else if (s.robot.kind == RobotSpec::Kind::File) {
+    e_ << YAML::BeginMap;
+    key("file");
+    str(s.robot.urdf);
     e_ << YAML::EndMap;
   } else {
     e_ << (s.robot.kind == RobotSpec::Kind::Simple ? "simple" : "default");

@@ -1,6 +1,7 @@
 // Static furniture from URDF: the link tree with every joint at zero, one
 // StaticPart per collision geometry. Also the resource lookup that scene
 // files and URDFs share (relative paths and package:// URIs).
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,24 @@
 namespace objsearch::geometry {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+/// The folders of a ':'-separated environment variable (none when unset).
+std::vector<fs::path> environment_paths(const char* name) {
+  std::vector<fs::path> out;
+  const char* value = std::getenv(name);
+  if (!value) return out;
+  std::string text(value);
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t end = std::min(text.find(':', start), text.size());
+    if (end > start) out.emplace_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string resolve_resource(const std::string& uri, const std::string& base_dir,
                              const std::vector<std::string>& search_paths, std::vector<std::string>* tried) {
@@ -41,6 +60,11 @@ std::string resolve_resource(const std::string& uri, const std::string& base_dir
       candidates.push_back(d / pkg / rest);
       if (!rest.empty()) candidates.push_back(d / rest);
     }
+    // Where ROS puts packages: ROS_PACKAGE_PATH entries hold package
+    // folders (ROS 1), AMENT_PREFIX_PATH entries are install prefixes with
+    // share/<package> (ROS 2).
+    for (const fs::path& d : environment_paths("ROS_PACKAGE_PATH")) candidates.push_back(d / pkg / rest);
+    for (const fs::path& d : environment_paths("AMENT_PREFIX_PATH")) candidates.push_back(d / "share" / pkg / rest);
   } else {
     const fs::path p(uri.rfind(file, 0) == 0 ? uri.substr(file.size()) : uri);
     if (p.is_absolute()) {

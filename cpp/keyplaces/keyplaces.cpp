@@ -22,29 +22,33 @@ std::size_t count(const Bits& b) {
   return n;
 }
 
-/// Which of `cell_ids` the camera at `kp` sees with only static geometry in
-/// the way (objects are what the robot removes; they do not limit coverage).
+/// Which of `cell_ids` the camera at `kp` sees, in any placement of the
+/// rig's scan, with only static geometry in the way (objects are what the
+/// robot removes; they do not limit coverage).
 Bits seen_ignoring_objects(const geometry::Scene& scene, const CellSet& set, const std::vector<std::size_t>& cell_ids,
-                           const KeyplaceCamera& kp, const RayScene& rays, int threads) {
-  const perception::CameraPlacement cam = perception::camera_at(scene, kp);
+                           const KeyplaceCamera& kp, const RayScene& rays, int threads,
+                           const perception::CameraRig& rig) {
+  Bits seen((cell_ids.size() + 63) / 64, 0);
   std::vector<geometry::Vec3> ends;
   std::vector<std::uint32_t> first(cell_ids.size() + 1);
   std::vector<std::uint8_t> ok(cell_ids.size(), 0);
-  for (std::size_t j = 0; j < cell_ids.size(); ++j) {
-    first[j] = static_cast<std::uint32_t>(ends.size());
-    const perception::Cell& c = set.cells[cell_ids[j]];
-    ok[j] = perception::cell_in_view(scene.camera, cam, set, c);
-    if (ok[j]) perception::append_facing_samples(set, c, cam.position, ends);
-  }
-  first[cell_ids.size()] = static_cast<std::uint32_t>(ends.size());
-  perception::TraceResult r;
-  rays.trace(&cam.position, 1, ends.data(), ends.size(), r, {}, threads);
-  Bits seen((cell_ids.size() + 63) / 64, 0);
-  for (std::size_t j = 0; j < cell_ids.size(); ++j) {
-    if (!ok[j]) continue;
-    bool blocked = false;
-    for (std::uint32_t s = first[j]; s < first[j + 1]; ++s) blocked = blocked || r.blocked[s];
-    if (!blocked) seen[j / 64] |= std::uint64_t{1} << (j % 64);
+  for (const perception::CameraPlacement& cam : perception::scan_placements(scene, kp, rig)) {
+    ends.clear();
+    for (std::size_t j = 0; j < cell_ids.size(); ++j) {
+      first[j] = static_cast<std::uint32_t>(ends.size());
+      const perception::Cell& c = set.cells[cell_ids[j]];
+      ok[j] = !(seen[j / 64] >> (j % 64) & 1) && perception::cell_in_view(scene.camera, cam, set, c);
+      if (ok[j]) perception::append_facing_samples(set, c, cam.position, ends);
+    }
+    first[cell_ids.size()] = static_cast<std::uint32_t>(ends.size());
+    perception::TraceResult r;
+    rays.trace(&cam.position, 1, ends.data(), ends.size(), r, {}, threads);
+    for (std::size_t j = 0; j < cell_ids.size(); ++j) {
+      if (!ok[j]) continue;
+      bool blocked = false;
+      for (std::uint32_t s = first[j]; s < first[j + 1]; ++s) blocked = blocked || r.blocked[s];
+      if (!blocked) seen[j / 64] |= std::uint64_t{1} << (j % 64);
+    }
   }
   return seen;
 }
@@ -63,7 +67,7 @@ std::size_t reachable_choice(const KeyplaceOptions& options, const RunContext& c
                              std::vector<double>& scores) {
   // Reach comes first (Omega^2: every object reachable): candidates that see
   // at least half the best new coverage are tried nearest the container
-  // first (where an arm reaches best), by coverage among equals.
+  // first, by coverage among equals.
   std::vector<std::pair<double, double>> key(cand.size());  // (gain, distance)
   std::vector<std::size_t> order;
   double max_gain = 0;
@@ -79,9 +83,18 @@ std::size_t reachable_choice(const KeyplaceOptions& options, const RunContext& c
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return key[a].second != key[b].second ? key[a].second < key[b].second : key[a].first > key[b].first;
   });
+  // At most reach_tests of them, spread evenly from the nearest to the
+  // farthest (an arm reaches some objects only from further back than
+  // others: the nearest band alone can miss every position that reaches
+  // them all).
+  const std::size_t tests = std::min<std::size_t>(order.size(), static_cast<std::size_t>(std::max(0, options.reach_tests)));
+  if (tests >= 2 && order.size() > tests) {
+    std::vector<std::size_t> spread;
+    for (std::size_t j = 0; j < tests; ++j) spread.push_back(order[j * (order.size() - 1) / (tests - 1)]);
+    order = std::move(spread);
+  }
   std::size_t best = cand.size();
   double best_score = -1;
-  const std::size_t tests = std::min<std::size_t>(order.size(), static_cast<std::size_t>(std::max(0, options.reach_tests)));
   // Scores are computed a batch at a time in parallel (one per thread), then
   // read in order, so the choice does not depend on the thread count.
   const std::size_t batch = static_cast<std::size_t>(objsearch::detail::resolve_threads(ctx.threads));
@@ -182,7 +195,7 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
     }
     std::vector<Bits> seen(cand.size());
     objsearch::detail::parallel_chunks(cand.size(), 1, ctx.threads, [] {}, [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) seen[i] = seen_ignoring_objects(scene, cells, sample, cand[i], rays, 1);
+      for (std::size_t i = b; i < e; ++i) seen[i] = seen_ignoring_objects(scene, cells, sample, cand[i], rays, 1, options.rig);
     });
     // Greedy cover of the sampled cells; ties go to the position nearest
     // the container's centre, then grid order.
@@ -235,7 +248,7 @@ KeyplaceSet compute_keyplaces(const geometry::Scene& scene, const CellSet& cells
   // What container key-places already see of the open space.
   Bits base(words, 0);
   for (const auto& kp : result.keyplaces) {
-    Bits s = seen_ignoring_objects(scene, cells, open, kp, rays, ctx.threads);
+    Bits s = seen_ignoring_objects(scene, cells, open, kp, rays, ctx.threads, options.rig);
     for (std::size_t w = 0; w < words; ++w) base[w] |= s[w];
   }
   // Dual sampling: draw an uncovered voxel, sample base positions in range
@@ -264,7 +277,7 @@ KeyplaceSet compute_keyplaces(const geometry::Scene& scene, const CellSet& cells
       const double x = p.x() + r * std::cos(a), y = p.y() + r * std::sin(a);
       if (!floor.free(x, y)) continue;
       KeyplaceCamera kp{"viewpoint", x, y, -1};
-      if (bit(seen_ignoring_objects(scene, cells, {open[target]}, kp, rays, 1), 0)) cand.push_back(kp);
+      if (bit(seen_ignoring_objects(scene, cells, {open[target]}, kp, rays, 1, options.rig), 0)) cand.push_back(kp);
     }
     if (cand.empty()) {
       hopeless[target / 64] |= std::uint64_t{1} << (target % 64);
@@ -276,10 +289,10 @@ KeyplaceSet compute_keyplaces(const geometry::Scene& scene, const CellSet& cells
     for (std::size_t j : pool) uncovered_cells.push_back(open[j]);
     std::vector<std::size_t> gains(cand.size());
     objsearch::detail::parallel_chunks(cand.size(), 1, ctx.threads, [] {}, [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) gains[i] = count(seen_ignoring_objects(scene, cells, uncovered_cells, cand[i], rays, 1));
+      for (std::size_t i = b; i < e; ++i) gains[i] = count(seen_ignoring_objects(scene, cells, uncovered_cells, cand[i], rays, 1, options.rig));
     });
     const std::size_t best = static_cast<std::size_t>(std::max_element(gains.begin(), gains.end()) - gains.begin());
-    Bits full = seen_ignoring_objects(scene, cells, open, cand[best], rays, ctx.threads);
+    Bits full = seen_ignoring_objects(scene, cells, open, cand[best], rays, ctx.threads, options.rig);
     for (std::size_t w = 0; w < words; ++w) covered[w] |= full[w];
     samples.push_back(cand[best]);
     sample_seen.push_back(std::move(full));

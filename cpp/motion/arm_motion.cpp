@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -40,8 +41,11 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 /// is one of those pairs with its own clearance and displacement bound.
 class ArmChecker {
  public:
+  /// With `carried`: the object held in the tool frame at `carried_in_tool`
+  /// is one more arm body, checked against the static world only.
   ArmChecker(const robot::RobotModel& robot, const StaticWorld& world, const Eigen::Vector3d& base,
-             double resolution)
+             double resolution, const geometry::Shape* carried = nullptr,
+             const Pose& carried_in_tool = Pose::Identity())
       : robot_(robot), world_(world), base_(base), resolution_(resolution) {
     const auto& links = robot.links();
     std::vector<char> moves(links.size(), 0);
@@ -81,12 +85,37 @@ class ArmChecker {
     // links of a real arm are modelled with that overlap too), so they are
     // skipped like joined ones; the joint limits keep them apart.
     auto near = [&](int a, int b) { return joined(a, b) || parent(parent(a)) == b || parent(parent(b)) == a; };
+    // With an SRDF, exactly its disabled pairs are skipped; without one the
+    // guess above decides.
+    const auto& disabled = robot.disabled_collisions();
+    auto srdf_skips = [&](int a, int b) {
+      return std::binary_search(disabled.begin(), disabled.end(), std::make_pair(std::min(a, b), std::max(a, b)));
+    };
+    const bool srdf = robot.has_srdf();
     for (int i = 0; i < static_cast<int>(arm_.size()); ++i) {
       checks_.push_back({Check::World, i, -1});
-      for (int f = 0; f < static_cast<int>(fixed_.size()); ++f)
-        if (!joined(arm_[i].link, fixed_[f].link) && !touching(arm_[i], fixed_[f])) checks_.push_back({Check::Fixed, i, f});
-      for (int j = i + 1; j < static_cast<int>(arm_.size()); ++j)
-        if (!near(arm_[i].link, arm_[j].link) && !touching(arm_[i], arm_[j])) checks_.push_back({Check::Arm, i, j});
+      for (int f = 0; f < static_cast<int>(fixed_.size()); ++f) {
+        const int a = arm_[i].link, b = fixed_[f].link;
+        if (srdf ? !srdf_skips(a, b) : !joined(a, b) && !touching(arm_[i], fixed_[f])) checks_.push_back({Check::Fixed, i, f});
+      }
+      for (int j = i + 1; j < static_cast<int>(arm_.size()); ++j) {
+        const int a = arm_[i].link, b = arm_[j].link;
+        // Carried together (a torso lifting an arm and the head): their
+        // distance never changes, so nothing to check.
+        if (!robot.moves_relative(a, b)) continue;
+        if (srdf ? !srdf_skips(a, b) : !near(a, b) && !touching(arm_[i], arm_[j])) checks_.push_back({Check::Arm, i, j});
+      }
+    }
+    if (carried) {
+      Body b;
+      b.link = robot.tool_link();
+      b.shapes.emplace_back(*carried);
+      b.in_link.push_back(carried_in_tool);
+      // Its farthest point from the tool frame's origin widens the tool's ball.
+      const geometry::Aabb box = carried->local_bounds();
+      b.extra_radius = carried_in_tool.translation().norm() + 0.5 * (box.hi - box.lo).norm();
+      checks_.push_back({Check::World, static_cast<int>(arm_.size()), -1});
+      arm_.push_back(std::move(b));
     }
   }
 
@@ -107,7 +136,7 @@ class ArmChecker {
     // positive bound to clear anything).
     if (dq.cwiseAbs().maxCoeff() == 0.0) return state_free(a);
     std::vector<double> bound(arm_.size());
-    for (std::size_t i = 0; i < arm_.size(); ++i) bound[i] = robot_.displacement_bound(arm_[i].link, dq);
+    for (std::size_t i = 0; i < arm_.size(); ++i) bound[i] = robot_.displacement_bound(arm_[i].link, dq, arm_[i].extra_radius);
     std::vector<double> full(checks_.size());
     std::vector<int> active(checks_.size());
     for (std::size_t k = 0; k < checks_.size(); ++k) {
@@ -140,6 +169,7 @@ class ArmChecker {
  private:
   struct Body {
     int link = -1;
+    double extra_radius = 0.0;  ///< a carried object: its reach beyond the link's ball
     std::vector<geometry::CollisionShape> shapes;
     std::vector<Pose> in_link, world;  // world: for fixed links; for arm links, refreshed by place()
   };
@@ -222,8 +252,10 @@ class ArmChecker {
                   std::vector<double>& out) {
     place(q);
     for (int k : active) {
+      // A zero bound proves nothing, even where nothing moves (needed 0):
+      // the configuration itself must still be clear.
       const double bound = clearance_bound(checks_[k]);
-      out[k] = bound >= needed[k] ? bound : clearance(checks_[k]);
+      out[k] = bound > 0.0 && bound >= needed[k] ? bound : clearance(checks_[k]);
       if (out[k] <= 0.0) return false;
     }
     return true;
@@ -347,8 +379,31 @@ JointPath plan_arm(const robot::RobotModel& robot, ArmChecker& checker, const Ei
   return out;
 }
 
+/// The rest configuration with a torso lift in the arm chain moved so that
+/// the next joint above it (the shoulder) stands kShoulderAbove over the
+/// grasp height: a seed from which IK reaches low and high shelves with the
+/// forearm near horizontal. Without such a torso: rest.
+Eigen::VectorXd torso_seed(const robot::RobotModel& robot, const Eigen::VectorXd& rest, double grasp_z) {
+  constexpr double kShoulderAbove = 0.3;  // m
+  const int torso = robot.torso_joint();
+  Eigen::VectorXd q = rest;
+  const auto& arm = robot.arm_joints();
+  const auto it = std::find(arm.begin(), arm.end(), torso);
+  if (torso < 0 || it == arm.end() || it + 1 == arm.end()) return q;
+  const int index = static_cast<int>(it - arm.begin());
+  std::vector<Pose> poses;
+  robot.link_poses(Eigen::Vector3d::Zero(), rest, poses);
+  const robot::RobotJoint& shoulder = robot.joints()[*(it + 1)];
+  const double shoulder_z = (poses[shoulder.parent_link] * shoulder.origin).translation().z();
+  const robot::RobotJoint& t = robot.joints()[torso];
+  const double up = ((poses[t.parent_link] * t.origin).linear() * t.axis).z();
+  if (std::abs(up) < 1e-6) return q;
+  q[index] = std::clamp(rest[index] + (grasp_z + kShoulderAbove - shoulder_z) / up, t.lower, t.upper);
+  return q;
+}
+
 void check_options(const PickOptions& o) {
-  if (!(o.joint_speed > 0)) throw Error("plan_picks: joint_speed must be positive");
+  if (!(o.joint_speed > 0) || !(o.prismatic_speed > 0)) throw Error("plan_picks: joint speeds must be positive");
   if (o.grasp_yaws < 0) throw Error("plan_picks: grasp_yaws must be >= 0");
   if (!(o.grasp_yaw_spread >= 0)) throw Error("plan_picks: grasp_yaw_spread must be >= 0");
   if (!(o.pregrasp_distance >= 0)) throw Error("plan_picks: pregrasp_distance must be >= 0");
@@ -364,11 +419,34 @@ const char* to_string(PickFailure failure) {
   switch (failure) {
     case PickFailure::none: return "none";
     case PickFailure::rest_collides: return "rest pose collides";
+    case PickFailure::too_wide: return "wider than the gripper opens";
     case PickFailure::no_ik: return "no IK solution";
     case PickFailure::no_free_grasp: return "no collision-free grasp";
     case PickFailure::no_motion: return "no motion found";
+    case PickFailure::carried_collides: return "carried object meets the furniture";
   }
   return "?";
+}
+
+double path_time(const JointPath& path, const Eigen::VectorXd& speeds) {
+  if (!((speeds.array() > 0).all())) throw Error("path_time: every joint speed must be positive");
+  double t = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (path[i].size() != path[i - 1].size() || path[i].size() != speeds.size())
+      throw Error("path_time: waypoint " + std::to_string(i) + " has " + std::to_string(path[i].size()) +
+                  " joints, the one before " + std::to_string(path[i - 1].size()) + ", speeds " +
+                  std::to_string(speeds.size()));
+    t += ((path[i] - path[i - 1]).cwiseAbs().array() / speeds.array()).maxCoeff();
+  }
+  return t;
+}
+
+Eigen::VectorXd arm_speeds(const robot::RobotModel& robot, const PickOptions& options) {
+  Eigen::VectorXd v(robot.dof());
+  for (int i = 0; i < robot.dof(); ++i)
+    v[i] = robot.joints()[robot.arm_joints()[i]].type == robot::JointType::Prismatic ? options.prismatic_speed
+                                                                                      : options.joint_speed;
+  return v;
 }
 
 double path_time(const JointPath& path, double joint_speed) {
@@ -393,16 +471,29 @@ bool arm_motion_valid(const robot::RobotModel& robot, const StaticWorld& world, 
 }
 
 std::vector<GraspPose> grasp_poses(const Eigen::Vector3d& base, const geometry::Shape& object,
-                                   const geometry::Pose& object_pose, const PickOptions& options) {
+                                   const geometry::Pose& object_pose, const PickOptions& options,
+                                   const Vec3& approach_axis, const Vec3& closing_axis) {
   const geometry::Aabb local = object.local_bounds();
   const Vec3 centre = object_pose * (0.5 * (local.lo + local.hi));
   const double facing = std::atan2(centre.y() - base.y(), centre.x() - base.x());
-  auto grasp = [&](const Vec3& approach, const Vec3& across, bool top) {
+  // The object's top, and a side grasp's height near it: a low or flat
+  // object is grasped high, where the wrist clears its support.
+  const double top_z = geometry::transformed_bounds(local, object_pose).hi.z();
+  const double high_z = top_z - options.grasp_top_margin;
+  // The tool frame's own approach and closing axes (the tool's z and y by
+  // default): the grasp's rotation maps them onto the world's.
+  Eigen::Matrix3d tool_axes;
+  tool_axes.col(0) = closing_axis.cross(approach_axis);
+  tool_axes.col(1) = closing_axis;
+  tool_axes.col(2) = approach_axis;
+  auto grasp = [&](const Vec3& approach, const Vec3& across, bool top, double z) {
     GraspPose g;
-    g.tool.linear().col(0) = across.cross(approach);
-    g.tool.linear().col(1) = across;
-    g.tool.linear().col(2) = approach;
-    g.tool.translation() = centre;
+    Eigen::Matrix3d world_axes;
+    world_axes.col(0) = across.cross(approach);
+    world_axes.col(1) = across;
+    world_axes.col(2) = approach;
+    g.tool.linear() = world_axes * tool_axes.transpose();
+    g.tool.translation() = Vec3(centre.x(), centre.y(), z);
     g.pregrasp = g.tool;
     g.pregrasp.translation() -= options.pregrasp_distance * approach;
     g.top = top;
@@ -415,15 +506,115 @@ std::vector<GraspPose> grasp_poses(const Eigen::Vector3d& base, const geometry::
     offsets.push_back(options.grasp_yaws == 1 ? 0.0
                                               : options.grasp_yaw_spread * (2.0 * k / (options.grasp_yaws - 1) - 1.0));
   std::stable_sort(offsets.begin(), offsets.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
-  std::vector<GraspPose> out;
-  for (double offset : offsets) {
-    const double yaw = facing + offset;
-    out.push_back(grasp(Vec3(std::cos(yaw), std::sin(yaw), 0), Vec3(-std::sin(yaw), std::cos(yaw), 0), false));
+  // Square to the object's faces: the approaches along its own horizontal
+  // axes that lie within the spread (a long box fits the fingers only
+  // across its narrow side).
+  const Vec3 ox = object_pose.linear().col(0);
+  const double object_yaw = std::atan2(ox.y(), ox.x());
+  std::vector<double> square;
+  for (int k = 0; k < 4; ++k) {
+    const double off = std::remainder(object_yaw + k * kHalfPi - facing, 2 * M_PI);
+    const bool repeated = std::any_of(offsets.begin(), offsets.end(), [&](double o) { return std::abs(o - off) < 1e-3; });
+    if (std::abs(off) <= options.grasp_yaw_spread + 1e-9 && !repeated) square.push_back(off);
   }
-  if (options.top_grasps)
-    for (double yaw : {facing, facing + kHalfPi})
-      out.push_back(grasp(Vec3(0, 0, -1), Vec3(-std::sin(yaw), std::cos(yaw), 0), true));
+  std::stable_sort(square.begin(), square.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+  std::vector<GraspPose> out;
+  auto side = [&](double offset, double z) {
+    const double yaw = facing + offset;
+    out.push_back(grasp(Vec3(std::cos(yaw), std::sin(yaw), 0), Vec3(-std::sin(yaw), std::cos(yaw), 0), false, z));
+  };
+  for (double offset : offsets) side(offset, centre.z());
+  if (high_z > centre.z() + 1e-3)
+    for (double offset : offsets) side(offset, high_z);
+  for (double offset : square) {
+    side(offset, centre.z());
+    if (high_z > centre.z() + 1e-3) side(offset, high_z);
+  }
+  if (options.top_grasps) {
+    std::vector<double> yaws{facing, facing + kHalfPi};
+    for (double yaw : {object_yaw, object_yaw + kHalfPi}) {
+      const bool repeated = std::any_of(yaws.begin(), yaws.end(), [&](double y) {
+        return std::abs(std::remainder(y - yaw, M_PI)) < 1e-3;
+      });
+      if (!repeated) yaws.push_back(yaw);
+    }
+    for (double yaw : yaws)
+      out.push_back(grasp(Vec3(0, 0, -1), Vec3(-std::sin(yaw), std::cos(yaw), 0), true, std::max(centre.z(), high_z)));
+  }
   return out;
+}
+
+std::vector<GraspPose> grasp_poses(const robot::RobotModel& robot, const Eigen::Vector3d& base,
+                                   const geometry::Shape& object, const geometry::Pose& object_pose,
+                                   const PickOptions& options) {
+  std::vector<GraspPose> all =
+      grasp_poses(base, object, object_pose, options, robot.approach_axis(), robot.closing_axis());
+  const double opening = robot.gripper_opening();
+  if (!(opening > 0)) return all;
+  // The fingers must open wider than the object across them.
+  const geometry::Aabb local = object.local_bounds();
+  const Vec3 half = 0.5 * (local.hi - local.lo);
+  std::vector<GraspPose> out;
+  for (const GraspPose& g : all) {
+    const Vec3 across = g.tool.linear() * robot.closing_axis();
+    double width = 0.0;
+    for (int i = 0; i < 3; ++i) width += 2.0 * half[i] * std::abs(across.dot(object_pose.linear().col(i)));
+    if (width <= opening - options.finger_clearance) out.push_back(g);
+  }
+  return out;
+}
+
+namespace {
+
+struct Candidate {
+  std::size_t index;
+  Eigen::VectorXd pre, grasp;
+  double bound;  // time of the straight joint path rest -> pre -> grasp
+};
+
+/// The grasps with collision-free pre-grasp and grasp configurations and a
+/// valid straight move between them, in grasp order; stops after
+/// `max_found` (0: all). Collision-aware IK: a solution that meets the
+/// world or the robot sends the solver to its next restart (another
+/// branch), so a grasp fails only when no branch tried is free.
+std::vector<Candidate> free_grasps(const robot::RobotModel& robot, ArmChecker& checker, const Eigen::Vector3d& base,
+                                   const std::vector<GraspPose>& grasps, const PickOptions& options,
+                                   const Eigen::VectorXd& speeds, std::uint64_t seed, std::size_t max_found,
+                                   PickStats& stats) {
+  std::vector<Candidate> out;
+  const Pose to_arm = robot.arm_base_pose(base).inverse();
+  const Eigen::VectorXd& rest = robot.rest();
+  const auto free = [&checker](const Eigen::VectorXd& q) { return checker.state_free(q); };
+  if (!checker.state_free(rest)) return out;
+  for (std::size_t i = 0; i < grasps.size() && (max_found == 0 || out.size() < max_found); ++i) {
+    ++stats.grasps;
+    const auto t0 = Clock::now();
+    robot::IkStats ik_pre, ik_at;
+    const Eigen::VectorXd start = torso_seed(robot, rest, grasps[i].pregrasp.translation().z());
+    const auto pre =
+        robot::solve_ik(robot, to_arm * grasps[i].pregrasp, start, options.ik, stream_seed(seed, 2 * i), free, &ik_pre);
+    std::optional<Eigen::VectorXd> at;
+    if (pre)
+      at = robot::solve_ik(robot, to_arm * grasps[i].tool, *pre, options.ik, stream_seed(seed, 2 * i + 1), free, &ik_at);
+    stats.seconds_ik += seconds_since(t0);
+    if (ik_pre.converged > 0 && (!pre || ik_at.converged > 0)) ++stats.ik_found;
+    if (!pre || !at || !checker.segment_free(*pre, *at)) continue;
+    ++stats.ik_solved;
+    out.push_back({i, *pre, *at, path_time({rest, *pre, *at}, speeds)});
+  }
+  return out;
+}
+
+}  // namespace
+
+bool has_free_grasp(const robot::RobotModel& robot, const StaticWorld& world, const Eigen::Vector3d& base,
+                    const geometry::Shape& object, const geometry::Pose& object_pose, const PickOptions& options) {
+  check_options(options);
+  ArmChecker checker(robot, world, base, options.check_resolution);
+  PickStats stats;
+  return !free_grasps(robot, checker, base, grasp_poses(robot, base, object, object_pose, options), options,
+                      arm_speeds(robot, options), 1, 1, stats)
+              .empty();
 }
 
 std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticWorld& world,
@@ -436,41 +627,19 @@ std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticW
   PickStats stats;
   const detail::QuietOmpl quiet;
   ArmChecker checker(robot, world, base, options.check_resolution);
-  const Pose to_arm = robot.arm_base_pose(base).inverse();
   const Eigen::VectorXd& rest = robot.rest();
+  const Eigen::VectorXd speeds = arm_speeds(robot, options);
   std::vector<PickMotion> out;
-
-  struct Candidate {
-    std::size_t index;
-    Eigen::VectorXd pre, grasp;
-    double bound;  // time of the straight joint path rest -> pre -> grasp
-  };
-  std::vector<Candidate> candidates;
-  const std::vector<GraspPose> grasps = grasp_poses(base, object, object_pose, options);
-  if (checker.state_free(rest)) {
-    for (std::size_t i = 0; i < grasps.size(); ++i) {
-      ++stats.grasps;
-      const auto t0 = Clock::now();
-      const auto pre = robot::solve_ik(robot, to_arm * grasps[i].pregrasp, rest, options.ik, stream_seed(ctx.seed, 2 * i));
-      stats.seconds_ik += seconds_since(t0);
-      if (!pre) continue;
-      const auto t1 = Clock::now();
-      const auto at = robot::solve_ik(robot, to_arm * grasps[i].tool, *pre, options.ik, stream_seed(ctx.seed, 2 * i + 1));
-      stats.seconds_ik += seconds_since(t1);
-      if (!at) continue;
-      ++stats.ik_found;
-      if (!checker.state_free(*pre) || !checker.state_free(*at) || !checker.segment_free(*pre, *at)) continue;
-      ++stats.ik_solved;
-      const double bound = path_time({rest, *pre, *at}, options.joint_speed);
-      candidates.push_back({i, *pre, *at, bound});
-    }
-  }
+  std::vector<Candidate> candidates = free_grasps(robot, checker, base, grasp_poses(robot, base, object, object_pose, options),
+                                                  options, speeds, ctx.seed, 0, stats);
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; });
 
   for (const Candidate& c : candidates) {
+    // A lower bound on this grasp's time: straight there through the
+    // pre-grasp, and straight back (the retreat need not pass it).
     if (static_cast<int>(out.size()) >= options.max_grasps &&
-        2 * c.bound + options.grasp_and_place_time >= out.back().time) {
+        c.bound + path_time({c.grasp, rest}, speeds) + options.grasp_and_place_time >= out.back().time) {
       ++stats.pruned;
       continue;
     }
@@ -478,8 +647,27 @@ std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticW
                               stats);
     if (path.empty()) continue;
     path.push_back(c.grasp);
+    // Out again with the object, lifted off its support: the approach
+    // reversed when the object clears the static world along it, else a
+    // path of its own planned with the object as part of the arm.
+    Pose lifted = object_pose;
+    lifted.translation().z() += options.carry_lift;
+    ArmChecker carrier(robot, world, base, options.check_resolution, &object,
+                       robot.tool_pose(base, c.grasp).inverse() * lifted);
+    JointPath retreat(path.rbegin(), path.rend());
+    bool clear = true;
+    for (std::size_t k = 1; k < retreat.size() && clear; ++k) clear = carrier.segment_free(retreat[k - 1], retreat[k]);
+    if (!clear)
+      retreat = carrier.state_free(c.grasp) ? plan_arm(robot, carrier, c.grasp, rest, options,
+                                                        stream_seed(ctx.seed, 2000 + c.index), ctx, stats)
+                                            : JointPath{};
+    if (retreat.empty()) {
+      ++stats.carry_blocked;
+      continue;
+    }
     PickMotion m;
-    m.time = 2 * path_time(path, options.joint_speed) + options.grasp_and_place_time;
+    m.time = path_time(path, speeds) + path_time(retreat, speeds) + options.grasp_and_place_time;
+    m.retreat = std::move(retreat);
     m.object_in_tool = robot.tool_pose(base, c.grasp).inverse() * object_pose;
     m.approach = std::move(path);
     // Keep the fastest, ties to the earlier grasp (stable insertion).
@@ -490,12 +678,15 @@ std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticW
   }
   stats.states_checked = checker.states_checked;
   stats.seconds_total = seconds_since(t_start);
-  stats.failure = !out.empty()               ? PickFailure::none
-                  : !checker.state_free(rest) ? PickFailure::rest_collides
-                  : stats.ik_found == 0       ? PickFailure::no_ik
-                  : stats.ik_solved == 0      ? PickFailure::no_free_grasp
-                                              : PickFailure::no_motion;
+  stats.failure = !out.empty()                ? PickFailure::none
+                  : !checker.state_free(rest)  ? PickFailure::rest_collides
+                  : stats.grasps == 0          ? PickFailure::too_wide
+                  : stats.ik_found == 0        ? PickFailure::no_ik
+                  : stats.ik_solved == 0       ? PickFailure::no_free_grasp
+                  : stats.carry_blocked > 0    ? PickFailure::carried_collides
+                                               : PickFailure::no_motion;
   if (stats_out) {
+    stats_out->carry_blocked += stats.carry_blocked;
     stats_out->failure = stats.failure;
     stats_out->ik_found += stats.ik_found;
     stats_out->grasps += stats.grasps;

@@ -14,11 +14,6 @@ Vec3 container_centre(const geometry::Scene& scene, int container) {
   return (b.lo + b.hi) / 2;
 }
 
-CameraPlacement camera_at(const geometry::Scene& scene, const KeyplaceCamera& kp) {
-  if (kp.container < 0) return turning_camera(scene.camera, kp.x, kp.y);
-  return aimed_camera(scene.camera, kp.x, kp.y, container_centre(scene, kp.container));
-}
-
 bool faces_camera(const CellSet& set, std::uint32_t s, const Vec3& camera) {
   const Vec3& nrm = set.normals[s];
   return nrm.isZero() || nrm.dot(camera - set.samples[s]) > 0;
@@ -49,85 +44,140 @@ RayScene make_ray_scene(const geometry::Scene& scene) {
   return RayScene(objects, statics);
 }
 
+namespace {
+
+/// Index ranges of each container's cells and of the open space, checking
+/// that cells come grouped that way (make_cells writes them so).
+struct CellRanges {
+  std::vector<std::pair<std::size_t, std::size_t>> container;
+  std::pair<std::size_t, std::size_t> open;
+  CellRanges(const geometry::Scene& scene, const CellSet& set) : container(scene.containers.size(), {0, 0}) {
+    const std::size_t n = set.cells.size();
+    open = {n, n};
+    for (std::size_t i = 0; i < n;) {
+      std::size_t j = i;
+      const int c = set.cells[i].container;
+      while (j < n && set.cells[j].container == c) ++j;
+      auto& r = c < 0 ? open : container.at(c);
+      if (r.second != r.first) throw Error("compute_views: cells of a container are not contiguous");
+      r = {i, j};
+      i = j;
+    }
+  }
+};
+
+/// The views one camera placement at key-place k gives: for each cell it
+/// sees (`seen`), its occluders (`occluders`, scene object indices).
+class PlacementTracer {
+ public:
+  PlacementTracer(const geometry::Scene& scene, const CellSet& set, const RayScene& rays,
+                  const OcclusionOptions& options, const RunContext& ctx, const CellRanges& ranges)
+      : scene_(scene), set_(set), rays_(rays), options_(options), ctx_(ctx), ranges_(ranges),
+        candidate_(set.cells.size()), first_segment_(set.cells.size() + 1) {}
+
+  /// Calls add(cell, occluders) for every cell the placement sees.
+  template <class Add>
+  void trace(const KeyplaceCamera& kp, const CameraPlacement& cam, OcclusionStats* stats, Add&& add) {
+    const std::size_t n = set_.cells.size();
+    // Which cells can this camera see at all (policy, field of view, range)?
+    // Under the own-key-place policy only its container's cells and the open
+    // space are tested (cells come grouped by container, open space last).
+    std::fill(candidate_.begin(), candidate_.end(), 0);
+    std::vector<std::pair<std::size_t, std::size_t>> tested;
+    if (options_.container_cells_from_own_keyplaces) {
+      if (kp.container >= 0) tested.push_back(ranges_.container[kp.container]);
+      tested.push_back(ranges_.open);
+    } else {
+      tested.push_back({0, n});
+    }
+    for (const auto& range : tested)
+      objsearch::detail::parallel_chunks(range.second - range.first, 2048, ctx_.threads, [] {},
+                                         [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = range.first + b; i < range.first + e; ++i)
+          candidate_[i] = cell_in_view(scene_.camera, cam, set_, set_.cells[i]) ? 1 : 0;
+      });
+    // Segments to the facing samples of every candidate, in cell order.
+    ends_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      first_segment_[i] = static_cast<std::uint32_t>(ends_.size());
+      if (candidate_[i]) append_facing_samples(set_, set_.cells[i], cam.position, ends_);
+    }
+    first_segment_[n] = static_cast<std::uint32_t>(ends_.size());
+    const auto t0 = std::chrono::steady_clock::now();
+    rays_.trace(&cam.position, 1, ends_.data(), ends_.size(), traced_, options_.trace, ctx_.threads);
+    if (stats) {
+      stats->segments += ends_.size();
+      stats->trace_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    std::vector<std::uint64_t> mask(traced_.words);
+    std::vector<int> occluders;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!candidate_[i]) continue;
+      std::fill(mask.begin(), mask.end(), 0);
+      bool blocked = false;
+      for (std::uint32_t s = first_segment_[i]; s < first_segment_[i + 1] && !blocked; ++s) {
+        blocked = traced_.blocked[s] != 0;
+        const std::uint64_t* m = traced_.mask(s);
+        for (int w = 0; w < traced_.words; ++w) mask[w] |= m[w];
+      }
+      if (blocked) continue;
+      if (options_.open_cells_unoccluded_only && set_.cells[i].container < 0 &&
+          std::any_of(mask.begin(), mask.end(), [](std::uint64_t w) { return w != 0; }))
+        continue;
+      occluders.clear();
+      for (int w = 0; w < traced_.words; ++w)
+        for (std::uint64_t bits = mask[w]; bits; bits &= bits - 1) occluders.push_back(w * 64 + __builtin_ctzll(bits));
+      add(i, occluders);
+    }
+  }
+
+ private:
+  const geometry::Scene& scene_;
+  const CellSet& set_;
+  const RayScene& rays_;
+  const OcclusionOptions& options_;
+  const RunContext& ctx_;
+  const CellRanges& ranges_;
+  std::vector<std::uint8_t> candidate_;
+  std::vector<std::uint32_t> first_segment_;
+  std::vector<Vec3> ends_;
+  TraceResult traced_;
+};
+
+/// Adds a view of key-place k unless one at k needs a subset of its
+/// occluders (that one is never revealed later); drops the views at k it
+/// makes redundant.
+void add_view(std::vector<CellView>& views, int k, const std::vector<int>& occluders) {
+  for (const CellView& v : views)
+    if (v.keyplace == k && std::includes(occluders.begin(), occluders.end(), v.occluders.begin(), v.occluders.end()))
+      return;
+  views.erase(std::remove_if(views.begin(), views.end(),
+                             [&](const CellView& v) {
+                               return v.keyplace == k && std::includes(v.occluders.begin(), v.occluders.end(),
+                                                                       occluders.begin(), occluders.end());
+                             }),
+              views.end());
+  views.push_back({k, occluders});
+}
+
+}  // namespace
+
 std::vector<std::vector<CellView>> compute_views(const geometry::Scene& scene, const CellSet& set,
                                                  const std::vector<KeyplaceCamera>& keyplaces,
                                                  const RayScene& rays, const OcclusionOptions& options,
                                                  const RunContext& ctx, OcclusionStats* stats) {
-  const std::size_t n = set.cells.size();
-  std::vector<std::vector<CellView>> views(n);
-  std::vector<std::uint8_t> candidate(n);
-  std::vector<std::uint32_t> first_segment(n + 1);
-  std::vector<Vec3> ends;
-  TraceResult traced;
-  // Index ranges of each container's cells and of the open space, checking
-  // that cells come grouped that way (make_cells writes them so).
-  std::vector<std::pair<std::size_t, std::size_t>> container_range(scene.containers.size(), {0, 0});
-  std::pair<std::size_t, std::size_t> open_range{n, n};
-  for (std::size_t i = 0; i < n;) {
-    std::size_t j = i;
-    const int c = set.cells[i].container;
-    while (j < n && set.cells[j].container == c) ++j;
-    auto& r = c < 0 ? open_range : container_range.at(c);
-    if (r.second != r.first) throw Error("compute_views: cells of a container are not contiguous");
-    r = {i, j};
-    i = j;
-  }
+  std::vector<std::vector<CellView>> views(set.cells.size());
+  const CellRanges ranges(scene, set);
+  PlacementTracer tracer(scene, set, rays, options, ctx, ranges);
   for (std::size_t k = 0; k < keyplaces.size(); ++k) {
     const KeyplaceCamera& kp = keyplaces[k];
     ctx.throw_if_stopped("occlusion");
     if (kp.container >= static_cast<int>(scene.containers.size()))
       throw Error("compute_views: key-place '" + kp.id + "' names container " + std::to_string(kp.container));
-    const CameraPlacement cam = camera_at(scene, kp);
-    // Which cells can this camera see at all (policy, field of view, range)?
-    // Under the own-key-place policy only its container's cells and the open
-    // space are tested (cells come grouped by container, open space last).
-    std::fill(candidate.begin(), candidate.end(), 0);
-    std::vector<std::pair<std::size_t, std::size_t>> ranges;
-    if (options.container_cells_from_own_keyplaces) {
-      if (kp.container >= 0) ranges.push_back(container_range[kp.container]);
-      ranges.push_back(open_range);
-    } else {
-      ranges.push_back({0, n});
-    }
-    for (const auto& range : ranges)
-      objsearch::detail::parallel_chunks(range.second - range.first, 2048, ctx.threads, [] {},
-                                         [&](std::size_t b, std::size_t e) {
-        for (std::size_t i = range.first + b; i < range.first + e; ++i)
-          candidate[i] = cell_in_view(scene.camera, cam, set, set.cells[i]) ? 1 : 0;
+    for (const CameraPlacement& cam : scan_placements(scene, kp, options.rig))
+      tracer.trace(kp, cam, stats, [&](std::size_t cell, const std::vector<int>& occluders) {
+        add_view(views[cell], static_cast<int>(k), occluders);
       });
-    // Segments to the facing samples of every candidate, in cell order.
-    ends.clear();
-    for (std::size_t i = 0; i < n; ++i) {
-      first_segment[i] = static_cast<std::uint32_t>(ends.size());
-      if (candidate[i]) append_facing_samples(set, set.cells[i], cam.position, ends);
-    }
-    first_segment[n] = static_cast<std::uint32_t>(ends.size());
-    const auto t0 = std::chrono::steady_clock::now();
-    rays.trace(&cam.position, 1, ends.data(), ends.size(), traced, options.trace, ctx.threads);
-    if (stats) {
-      stats->segments += ends.size();
-      stats->trace_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    }
-    std::vector<std::uint64_t> mask(traced.words);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!candidate[i]) continue;
-      std::fill(mask.begin(), mask.end(), 0);
-      bool blocked = false;
-      for (std::uint32_t s = first_segment[i]; s < first_segment[i + 1] && !blocked; ++s) {
-        blocked = traced.blocked[s] != 0;
-        const std::uint64_t* m = traced.mask(s);
-        for (int w = 0; w < traced.words; ++w) mask[w] |= m[w];
-      }
-      if (blocked) continue;
-      if (options.open_cells_unoccluded_only && set.cells[i].container < 0 &&
-          std::any_of(mask.begin(), mask.end(), [](std::uint64_t w) { return w != 0; }))
-        continue;
-      CellView v;
-      v.keyplace = static_cast<int>(k);
-      for (int w = 0; w < traced.words; ++w)
-        for (std::uint64_t bits = mask[w]; bits; bits &= bits - 1) v.occluders.push_back(w * 64 + __builtin_ctzll(bits));
-      views[i].push_back(std::move(v));
-    }
     ctx.report("occlusion", k + 1, keyplaces.size());
   }
   return views;

@@ -25,7 +25,8 @@ Eigen::Matrix<double, 6, 1> pose_error(const Pose& target, const Pose& current) 
 
 std::optional<Eigen::VectorXd> solve_ik(const RobotModel& robot, const Pose& target_in_arm_base,
                                         const Eigen::VectorXd& seed_q, const IkOptions& options,
-                                        std::uint64_t rng_seed) {
+                                        std::uint64_t rng_seed,
+                                        const std::function<bool(const Eigen::VectorXd&)>& accept, IkStats* stats) {
   const int n = robot.dof();
   if (n == 0) return std::nullopt;
   const Eigen::VectorXd lo = robot.lower(), hi = robot.upper();
@@ -39,6 +40,14 @@ std::optional<Eigen::VectorXd> solve_ik(const RobotModel& robot, const Pose& tar
     return e.head<3>().norm() <= options.position_tolerance && e.tail<3>().norm() <= options.orientation_tolerance;
   };
   auto cost = [&](const Eigen::Matrix<double, 6, 1>& e) { return e.cwiseProduct(w).squaredNorm(); };
+  // A converged q the caller takes ends the search; one it refuses ends
+  // this attempt.
+  auto take = [&](const Eigen::VectorXd& q) {
+    if (stats) ++stats->converged;
+    if (!accept || accept(q)) return true;
+    if (stats) ++stats->rejected;
+    return false;
+  };
 
   std::mt19937_64 rng(rng_seed);
   Eigen::VectorXd q = robot.clamp(seed_q.size() == n ? seed_q : robot.rest());
@@ -48,8 +57,13 @@ std::optional<Eigen::VectorXd> solve_ik(const RobotModel& robot, const Pose& tar
     Eigen::Matrix<double, 6, 1> e = pose_error(target_in_arm_base, robot.arm_fk(q));
     double c = cost(e);
     double lambda = options.damping;
-    for (int it = 0; it < options.iterations; ++it) {
-      if (converged(e)) return q;
+    bool done = false;
+    for (int it = 0; it < options.iterations && !done; ++it) {
+      if (converged(e)) {
+        if (take(q)) return q;
+        done = true;
+        break;
+      }
       const Eigen::Matrix<double, 6, Eigen::Dynamic> jw = w.asDiagonal() * robot.arm_jacobian(q);
       const Eigen::MatrixXd jtj = jw.transpose() * jw;
       const Eigen::VectorXd g = jw.transpose() * e.cwiseProduct(w);
@@ -74,7 +88,7 @@ std::optional<Eigen::VectorXd> solve_ik(const RobotModel& robot, const Pose& tar
       }
       if (!improved) break;  // stalled (a local minimum or a limit): restart
     }
-    if (converged(e)) return q;
+    if (!done && converged(e) && take(q)) return q;
   }
   return std::nullopt;
 }

@@ -8,6 +8,7 @@
 
 #include "objsearch/error.hpp"
 #include "objsearch/robot/robot_model.hpp"
+#include "objsearch/robot/srdf.hpp"
 
 namespace objsearch::robot {
 
@@ -137,7 +138,53 @@ void RobotModel::set_rest(const Eigen::VectorXd& q) {
 
 // ---- structure --------------------------------------------------------------
 
-void RobotModel::finish(const RobotOptions& options, const std::string& source) {
+namespace {
+
+/// The options with what the SRDF says filled in where the caller said
+/// nothing: the group's chain, the end effector as the tool frame, the
+/// rest state's joint values.
+RobotOptions with_srdf(const RobotOptions& options, const Srdf& srdf) {
+  RobotOptions o = options;
+  if (!o.group.empty()) {
+    const Srdf::Group* g = srdf.group(o.group);
+    if (!g) {
+      std::vector<std::string> names;
+      for (const auto& x : srdf.groups) names.push_back(x.name);
+      throw Error(srdf.source + ": no group '" + o.group + "' (groups: " + (names.empty() ? "none" : join(names)) + ")");
+    }
+    if (o.base_link.empty()) o.base_link = g->base_link;
+    if (o.tool_frame.empty()) {
+      for (const auto& ee : srdf.end_effectors)
+        if (ee.group == o.group || ee.parent_group == o.group) o.tool_frame = ee.parent_link;
+      if (o.tool_frame.empty()) o.tool_frame = g->tip_link;
+    }
+  }
+  if (!o.rest_state.empty()) {
+    const Srdf::GroupState* st = srdf.state(o.rest_state);
+    if (!st) {
+      std::vector<std::string> names;
+      for (const auto& x : srdf.group_states) names.push_back(x.name);
+      throw Error(srdf.source + ": no group_state '" + o.rest_state + "' (states: " +
+                  (names.empty() ? "none" : join(names)) + ")");
+    }
+    for (const auto& [joint, value] : st->values) o.joint_values.emplace(joint, value);  // explicit values win
+  }
+  return o;
+}
+
+}  // namespace
+
+void RobotModel::finish(const RobotOptions& options_in, const std::string& source) {
+  RobotOptions options = options_in;
+  Srdf srdf;
+  if (!options.srdf.empty()) {
+    srdf = read_srdf(options.srdf);
+    options = with_srdf(options, srdf);
+    srdf_source_ = options.srdf;
+  } else if (!options.group.empty() || !options.rest_state.empty()) {
+    throw Error(source + ": a group or rest state needs an SRDF");
+  }
+  if (!options.tool_offset.isApprox(Pose::Identity())) add_tool_offset(options, source);
   const std::vector<std::vector<int>> children = order_tree(source);
   for (RobotLink& link : links_) {
     link.radius = 0.0;
@@ -153,9 +200,112 @@ void RobotModel::finish(const RobotOptions& options, const std::string& source) 
     }
   choose_frames(options, children, source);
   build_chain(source);
-  resolve_joint_values();
+  resolve_joint_values(options.joint_values, source);
   build_reach_tables();
   rest_ = clamp(Eigen::VectorXd::Zero(dof()));
+  for (int i = 0; i < dof(); ++i) {
+    auto it = options.joint_values.find(joints_[arm_joints_[i]].name);
+    if (it != options.joint_values.end()) rest_[i] = it->second;
+  }
+  set_rest(rest_);  // checks the limits
+  apply_description(options, source);
+  if (!srdf_source_.empty()) apply_srdf(srdf, source);
+}
+
+void RobotModel::add_tool_offset(RobotOptions& options, const std::string& source) {
+  const int parent = link_index(options.tool_frame);
+  if (parent < 0)
+    throw Error(source + ": tool frame '" + options.tool_frame + "' (for the tool offset) is not a link of the URDF");
+  RobotLink tcp;
+  tcp.name = options.tool_frame + "_objsearch_tool";
+  RobotJoint joint;
+  joint.name = tcp.name + "_joint";
+  joint.type = JointType::Fixed;
+  joint.parent_link = parent;
+  joint.child_link = static_cast<int>(links_.size());
+  joint.origin = options.tool_offset;
+  tcp.parent_joint = static_cast<int>(joints_.size());
+  links_.push_back(tcp);
+  joints_.push_back(joint);
+  options.tool_frame = tcp.name;
+}
+
+void RobotModel::apply_description(const RobotOptions& options, const std::string& source) {
+  auto joint_named = [&](const std::string& name, const std::string& what, bool prismatic) {
+    if (name.empty()) return -1;
+    const int j = joint_index(name);
+    if (j < 0) throw Error(source + ": " + what + " '" + name + "' is not a joint of the URDF");
+    const JointType t = joints_[j].type;
+    if (prismatic ? t != JointType::Prismatic : (t != JointType::Revolute && t != JointType::Continuous))
+      throw Error(source + ": " + what + " '" + name + "' must be a " + (prismatic ? "prismatic" : "revolute") +
+                  " joint");
+    return j;
+  };
+  head_pan_joint_ = joint_named(options.head_pan_joint, "head pan joint", false);
+  head_tilt_joint_ = joint_named(options.head_tilt_joint, "head tilt joint", false);
+  torso_joint_ = joint_named(options.torso_joint, "torso joint", true);
+  auto unit = [&](const Vec3& v, const std::string& what) {
+    if (!(v.norm() > 1e-9) || !v.allFinite()) throw Error(source + ": " + what + " must be a non-zero vector");
+    return Vec3(v.normalized());
+  };
+  camera_axis_ = unit(options.camera_axis, "camera axis");
+  approach_axis_ = unit(options.approach_axis, "approach axis");
+  closing_axis_ = unit(options.closing_axis, "closing axis");
+  if (std::abs(approach_axis_.dot(closing_axis_)) > 1e-6)
+    throw Error(source + ": the approach and closing axes must be at right angles");
+  if (!(options.gripper_opening >= 0) || !std::isfinite(options.gripper_opening))
+    throw Error(source + ": gripper opening must be a non-negative number of metres");
+  gripper_opening_ = options.gripper_opening;
+  const RobotSpeeds& v = options.speeds;
+  for (double x : {v.joint, v.prismatic, v.base, v.head, v.torso})
+    if (!(x > 0) || !std::isfinite(x)) throw Error(source + ": every speed must be a positive number");
+  speeds_ = v;
+}
+
+void RobotModel::apply_srdf(const Srdf& srdf, const std::string& source) {
+  (void)source;
+  for (const auto& v : srdf.virtual_joints) {
+    if (v.type == "fixed") {
+      fixed_base_ = true;
+    } else if (link_index(v.child_link) != root_link_) {
+      throw Error(srdf.source + ": virtual joint '" + v.name + "' moves '" + v.child_link +
+                  "', not the root link '" + links_[root_link_].name + "' (the base must be the root)");
+    }
+  }
+  disabled_collisions_.clear();
+  for (const auto& d : srdf.disabled_collisions) {
+    const int a = link_index(d.link1), b = link_index(d.link2);
+    if (a < 0 || b < 0)
+      throw Error(srdf.source + ": disable_collisions names link '" + (a < 0 ? d.link1 : d.link2) +
+                  "', which the URDF does not have");
+    disabled_collisions_.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(disabled_collisions_.begin(), disabled_collisions_.end());
+  disabled_collisions_.erase(std::unique(disabled_collisions_.begin(), disabled_collisions_.end()),
+                             disabled_collisions_.end());
+}
+
+bool RobotModel::moves_relative(int a, int b) const {
+  // Joints from each link up to the root; the path between the two is the
+  // joints one of them has and the other does not.
+  auto up = [&](int l) {
+    std::vector<int> joints;
+    for (; links_[l].parent_joint >= 0; l = joints_[links_[l].parent_joint].parent_link) joints.push_back(links_[l].parent_joint);
+    return joints;
+  };
+  const std::vector<int> ja = up(a), jb = up(b);
+  for (int j : ja)
+    if (driven(j) && std::find(jb.begin(), jb.end(), j) == jb.end()) return true;
+  for (int j : jb)
+    if (driven(j) && std::find(ja.begin(), ja.end(), j) == ja.end()) return true;
+  return false;
+}
+
+std::string RobotModel::self_collision_rule() const {
+  if (has_srdf())
+    return "SRDF " + srdf_source_ + ": " + std::to_string(disabled_collisions_.size()) + " disabled pairs";
+  return "guessed (no SRDF): pairs joined by a joint, arm links one link apart, and pairs touching at rest or at "
+         "zero are skipped";
 }
 
 std::vector<std::vector<int>> RobotModel::order_tree(const std::string& source) {
@@ -260,14 +410,24 @@ void RobotModel::build_chain(const std::string& source) {
     }
 }
 
-void RobotModel::resolve_joint_values() {
+void RobotModel::resolve_joint_values(const std::map<std::string, double>& values, const std::string& source) {
   const int nl = static_cast<int>(links_.size()), nj = static_cast<int>(joints_.size());
-  // Arm joints come from q; other movable joints stay at 0 clamped into
-  // their limits; mimic joints follow their master.
+  // Arm joints come from q; other movable joints stay at their given value,
+  // else at 0 clamped into their limits; mimic joints follow their master.
   fixed_value_.assign(nj, 0.0);
   for (int j = 0; j < nj; ++j) {
     const RobotJoint& jt = joints_[j];
     if (jt.movable() && jt.lower <= jt.upper) fixed_value_[j] = std::min(std::max(0.0, jt.lower), jt.upper);
+  }
+  for (const auto& [name, value] : values) {
+    const int j = joint_index(name);
+    if (j < 0) throw Error(source + ": joint value for '" + name + "', which is not a joint of the URDF");
+    const RobotJoint& jt = joints_[j];
+    if (!jt.movable()) throw Error(source + ": joint value for '" + name + "', which is fixed");
+    if (!std::isfinite(value) || value < jt.lower - 1e-9 || value > jt.upper + 1e-9)
+      throw Error(source + ": joint value " + std::to_string(value) + " of '" + name + "' is outside its limits [" +
+                  std::to_string(jt.lower) + ", " + std::to_string(jt.upper) + "]");
+    if (arm_index_[j] < 0) fixed_value_[j] = std::min(std::max(value, jt.lower), jt.upper);
   }
   driver_.assign(nj, -1);
   drive_factor_.assign(nj, 0.0);

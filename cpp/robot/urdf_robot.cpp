@@ -12,6 +12,8 @@
 #include "../geometry/urdf_common.hpp"
 #include "objsearch/error.hpp"
 #include "objsearch/robot/robot_model.hpp"
+#include "objsearch/robot/srdf.hpp"
+#include "objsearch/geometry/convex_hull.hpp"
 
 namespace objsearch::robot {
 
@@ -66,7 +68,12 @@ RobotModel RobotModel::from_string(const std::string& urdf_xml, const std::strin
     link.name = ul->name;
     for (const auto& element : geometry::urdf_detail::collision_geometry(*ul)) {
       if (!options.load_meshes && element.geometry->type == urdf::Geometry::MESH) continue;
-      link.shapes.push_back(geometry::urdf_detail::to_shape(*element.geometry, source, ul->name, dir, options.search_paths));
+      geometry::Shape shape = geometry::urdf_detail::to_shape(*element.geometry, source, ul->name, dir, options.search_paths);
+      if (options.convex_meshes && shape.kind == geometry::Shape::Kind::Mesh) {
+        shape.mesh = geometry::convex_hull(shape.mesh, source + ": link '" + ul->name + "' mesh " + shape.mesh_path);
+        shape.convex = true;
+      }
+      link.shapes.push_back(std::move(shape));
       link.shape_poses.push_back(to_pose(element.origin));
     }
     robot.links_.push_back(std::move(link));
@@ -129,23 +136,47 @@ RobotModel RobotModel::load(const std::string& urdf_path, const RobotOptions& op
   return from_string(text.str(), dir.empty() ? "." : dir, options, urdf_path);
 }
 
-RobotModel RobotModel::default_robot() {
-  RobotOptions options;
-  options.base_link = "arm_base_link";
-  options.tool_frame = "tool";
-  options.camera_link = "head_camera";
-  RobotModel robot = from_string(detail::default_robot_urdf, "", options, "objsearch_mm.urdf (built in)");
-  // Tucked (data/robots/objsearch_mm.urdf): upper arm up, forearm folded
-  // down in front of it, the hand turned sideways to the right; clear of
-  // the base and mast by 1 cm or more, inside the footprint radius. The
-  // elbow-up fold makes IK from rest prefer elbow-up solutions (forearm
-  // hanging down in front of a shelf), and unfolding goes forward, away
-  // from the mast.
+namespace {
+
+/// What data/robots/objsearch_mm.yaml says, for the built-in copy.
+RobotOptions default_robot_options() {
   const double deg = kPi / 180.0;
-  Eigen::VectorXd rest(6);
-  rest << 0.0, -95.0 * deg, 165.0 * deg, 20.0 * deg, -90.0 * deg, 0.0;
-  robot.set_rest(rest);
-  return robot;
+  RobotOptions o;
+  o.tool_frame = "tool";
+  o.camera_link = "head_camera";
+  o.head_pan_joint = "head_pan_joint";
+  o.head_tilt_joint = "head_tilt_joint";
+  o.torso_joint = "torso_lift_joint";
+  // Torso up, head 20 deg down; the arm tucked: upper arm up, forearm
+  // folded down in front of it, the hand turned sideways to the right;
+  // clear of the base, mast and head by 1 cm or more, inside the footprint
+  // radius. The elbow-up fold makes IK from rest prefer elbow-up solutions
+  // (forearm hanging down in front of a shelf).
+  o.joint_values = {{"torso_lift_joint", 0.85},        {"head_pan_joint", 0.0},
+                    {"head_tilt_joint", 20.0 * deg},   {"shoulder_pan_joint", 0.0},
+                    {"shoulder_lift_joint", -95.0 * deg}, {"elbow_joint", 165.0 * deg},
+                    {"wrist_1_joint", 20.0 * deg},     {"wrist_2_joint", -90.0 * deg},
+                    {"wrist_3_joint", 0.0}};
+  o.gripper_opening = 0.18;
+  o.speeds.given = true;
+  o.speeds.joint = 30.0 * deg;
+  o.speeds.prismatic = 0.15;
+  o.speeds.torso = 0.15;
+  o.speeds.head = 1.0;
+  o.speeds.base = 0.2;
+  return o;
+}
+
+}  // namespace
+
+RobotModel RobotModel::default_robot() {
+  return from_string(detail::default_robot_urdf, "", default_robot_options(), "objsearch_mm.urdf (built in)");
+}
+
+RobotModel RobotModel::default_arm() {
+  RobotOptions o = default_robot_options();
+  o.base_link = "arm_base_link";
+  return from_string(detail::default_robot_urdf, "", o, "objsearch_mm.urdf (built in)");
 }
 
 }  // namespace objsearch::robot

@@ -3,27 +3,38 @@
   objsearch_mm: the default mobile manipulator of objsearch. Primitive
   collision geometry only (no meshes), so it is built into the library
   (RobotModel::default_robot()) and needs no files at run time.
+  data/robots/objsearch_mm.yaml describes it as a robot file
+  (objsearch.robot/1): chain, camera, head, torso, gripper, rest, speeds.
 
   Frames (metres, radians; "world" below = base_footprint at base (0, 0, 0)):
   - base_footprint: the root, on the floor at the base centre, x forward.
     No planar joint: the base is virtual (RobotModel moves the root by
     (x, y, yaw)).
-  - base_link: cylinder radius 0.25, z 0.02 .. 0.35 (2 cm floor clearance).
+  - base_link: cylinder radius 0.25, z 0.02 .. 0.22 (2 cm floor clearance),
+    low so that the arm's shoulder comes down to 0.47 m.
   - mast_link: a thin box at the back edge, x -0.245 .. -0.175, y +-0.05,
-    z 0.35 .. 1.15, and the head box x -0.22 .. -0.06, y +-0.10,
-    z 1.15 .. 1.25 (one rigid link). The mast stays 0.175 m behind the
-    base centre so that the shoulder and a vertical upper arm clear it at
-    any pan angle.
-  - head_camera: at (-0.055, 0, 1.20), just in front of the head. Its frame
-    is x forward (the optical axis, along the base's +x), y left, z up: the
-    columns (forward, left, up) of perception::CameraPlacement::frame. It is
-    NOT the ROS optical frame (z forward, x right, y down).
-  - arm_base_link: the arm's pedestal on the base top at (0.05, 0, 0.35),
-    axes as base_footprint; a cylinder radius 0.065, z 0.35 .. 0.53.
-  - A UR-like 6R arm, mounted low so that side grasps (tool z horizontal)
-    reach from the bottom shelf of a cabinet (z 0.08) to the top shelves
-    (z 1.15). At q = 0 it is stretched horizontally along +x:
-      shoulder_pan  (z) at arm base + (0, 0, 0.25)  (z = 0.60 m)
+    z 0.22 .. 1.40, fixed; the torso carriage rides up and down in front of it.
+  - torso_lift_joint: prismatic along z, 0 .. 0.85 m (0.15 m/s): it lifts
+    torso_link, which carries the arm's pedestal and the head. The arm at
+    torso 0 has its shoulder_lift axis at 0.47 m (objects on a cabinet's
+    bottom board at 0.08 m are reached with the forearm horizontal under
+    the board above), at 0.85 at 1.32 m (the top shelves).
+  - the head: head_pan_joint (z, +-2.5 rad) on the carriage at
+    (-0.10, -0.12, 0.07) above the carriage's origin (low on the right, out
+    of the folded arm's way; high enough that the head box clears the base
+    top at any tilt with the torso down), then head_tilt_joint (y,
+    -0.6 .. 1.2 rad: positive looks down), then head_camera at (0.05, 0, 0):
+    the lens 0.29 m above the floor with the torso down and the head level
+    (it looks straight into a cabinet's bottom level, under the board
+    above), 1.14 m with the torso up. Its frame is x forward (the optical
+    axis), y left, z up, NOT the ROS optical frame. The head box
+    (0.08 x 0.12 x 0.08) is on the tilt link.
+  - arm_base_link: the arm's pedestal on the carriage at (0.05, 0, 0)
+    (z = 0.22 + torso), axes as base_footprint; a cylinder radius 0.065,
+    z +0.01 .. +0.18 (1 cm above the base top with the torso down).
+  - A UR-like 6R arm (unchanged from the first objsearch_mm, relative to
+    arm_base_link). At q = 0 it is stretched horizontally along +x:
+      shoulder_pan  (z) at arm base + (0, 0, 0.25)
       shoulder_lift (y) + (0, 0.14, 0)     upper arm 0.40 along x
       elbow         (y) + (0.40, -0.14, 0) forearm 0.48 along x
       wrist_1       (y) + (0.48, 0, 0)
@@ -37,26 +48,22 @@
     forearm cylinder stops 6 cm short of wrist_1, so that the folded
     forearm passes the shoulder and the wrist can pitch +-90 deg without
     its housing meeting the forearm.
-    Why these lengths: for an object on a low shelf 0.1 m behind a shelf
-    front 0.5 m out, the hand goes in horizontally and the forearm hangs
-    nearly vertical just in front of the shelf board; that needs the upper
-    arm about as long as the elbow's distance ahead of the shoulder
-    (0.40, nearly horizontal at 0.60 m).
     Positive shoulder_lift turns the arm down (rotation about +y).
     Reach: 0.40 + 0.48 + 0.20 = 1.08 from the shoulder_pan axis (0.05 m
-    ahead of the base centre), shoulder_lift axis at 0.60 m height.
+    ahead of the base centre).
   - tool: the grasp point between the fingertips' inner faces, 2 cm behind
     the tips. z = the approach direction (like ROS tool0), y = across the
     fingers (the closing direction), x = y cross z.
   - wrist_3_link carries the gripper: flange, palm box, two finger boxes
-    fixed open 0.12 m (inner faces at y = +-0.06), 0.05 long.
+    fixed open 0.18 m (inner faces at y = +-0.09), 0.05 long.
   Joint limits: +-170 deg (elbow too); velocity 2.0 rad/s (shoulder),
   2.5 (elbow), 3.0 (wrist).
-  The rest (tucked) configuration is set by RobotModel::default_robot(), not
-  here: (0, -95 deg, 165 deg, 20 deg, -90 deg, 0): upper arm up (leaning
-  back 5 deg), forearm folded down in front of it, the hand turned
-  sideways to the right (-y) at z ~0.48; inside the footprint radius
-  (0.243 m), at least 1 cm from every other link, above the base top.
+  The rest configuration is set by the robot's description
+  (RobotModel::default_robot(), objsearch_mm.yaml), not here: torso up
+  (0.85), head tilted 20 deg down, and the arm tucked (0, -95 deg, 165 deg,
+  20 deg, -90 deg, 0): upper arm up (leaning back 5 deg), forearm folded
+  down in front of it, the hand turned sideways to the right (-y); inside
+  the footprint radius, clear of every other link.
 -->
 <robot name="objsearch_mm">
   <link name="base_footprint"/>
@@ -68,43 +75,69 @@
   </joint>
   <link name="base_link">
     <collision>
-      <origin xyz="0 0 0.185" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.25" length="0.33"/></geometry>
+      <origin xyz="0 0 0.12" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.25" length="0.20"/></geometry>
     </collision>
   </link>
 
   <joint name="mast_joint" type="fixed">
     <parent link="base_link"/>
     <child link="mast_link"/>
-    <origin xyz="-0.21 0 0.35" rpy="0 0 0"/>
+    <origin xyz="-0.21 0 0.22" rpy="0 0 0"/>
   </joint>
   <link name="mast_link">
     <collision>
-      <origin xyz="0 0 0.40" rpy="0 0 0"/>
-      <geometry><box size="0.07 0.10 0.80"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.07 0 0.85" rpy="0 0 0"/>
-      <geometry><box size="0.16 0.20 0.10"/></geometry>
+      <origin xyz="0 0 0.59" rpy="0 0 0"/>
+      <geometry><box size="0.07 0.10 1.18"/></geometry>
     </collision>
   </link>
 
+  <joint name="torso_lift_joint" type="prismatic">
+    <parent link="base_link"/>
+    <child link="torso_link"/>
+    <origin xyz="0 0 0.22" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="0" upper="0.85" effort="500" velocity="0.15"/>
+  </joint>
+  <link name="torso_link"/>
+
+  <joint name="head_pan_joint" type="revolute">
+    <parent link="torso_link"/>
+    <child link="head_pan_link"/>
+    <origin xyz="-0.10 -0.12 0.07" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-2.5" upper="2.5" effort="10" velocity="2.0"/>
+  </joint>
+  <link name="head_pan_link"/>
+  <joint name="head_tilt_joint" type="revolute">
+    <parent link="head_pan_link"/>
+    <child link="head_tilt_link"/>
+    <origin xyz="0 0 0.0" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-0.6" upper="1.2" effort="10" velocity="2.0"/>
+  </joint>
+  <link name="head_tilt_link">
+    <collision>
+      <origin xyz="0.01 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.12 0.08"/></geometry>
+    </collision>
+  </link>
   <joint name="head_camera_joint" type="fixed">
-    <parent link="mast_link"/>
+    <parent link="head_tilt_link"/>
     <child link="head_camera"/>
-    <origin xyz="0.155 0 0.85" rpy="0 0 0"/>
+    <origin xyz="0.05 0 0" rpy="0 0 0"/>
   </joint>
   <link name="head_camera"/>
 
   <joint name="arm_mount_joint" type="fixed">
-    <parent link="base_link"/>
+    <parent link="torso_link"/>
     <child link="arm_base_link"/>
-    <origin xyz="0.05 0 0.35" rpy="0 0 0"/>
+    <origin xyz="0.05 0 0" rpy="0 0 0"/>
   </joint>
   <link name="arm_base_link">
     <collision>
-      <origin xyz="0 0 0.09" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.065" length="0.18"/></geometry>
+      <origin xyz="0 0 0.095" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.065" length="0.17"/></geometry>
     </collision>
   </link>
 
@@ -206,15 +239,15 @@
     <!-- palm -->
     <collision>
       <origin xyz="0.035 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.16 0.06"/></geometry>
+      <geometry><box size="0.03 0.22 0.06"/></geometry>
     </collision>
-    <!-- fingers, fixed open: inner faces at y = +-0.06 -->
+    <!-- fingers, fixed open: inner faces at y = +-0.09 -->
     <collision>
-      <origin xyz="0.075 0.0675 0" rpy="0 0 0"/>
+      <origin xyz="0.075 0.0975 0" rpy="0 0 0"/>
       <geometry><box size="0.05 0.015 0.025"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.075 -0.0675 0" rpy="0 0 0"/>
+      <origin xyz="0.075 -0.0975 0" rpy="0 0 0"/>
       <geometry><box size="0.05 0.015 0.025"/></geometry>
     </collision>
   </link>

@@ -17,6 +17,7 @@ from ._core import (BaseOptions, BuildOptions, BuildReport, CellOptions, Error, 
                     OcclusionOptions, ParameterInfo, PickOptions, Plan, PlannerInfo, PlanStats, Problem, RayScene,
                     RobotModel, Scene, SimpleManipulatorOptions, Status, Step, Stopped, StopReason, SweptOptions,
                     evaluate, generators, load_plan, load_problem, load_scene, save_problem, save_scene)
+from ._paths import robot_data_paths, with_robot_data
 from ._progress import ProgressBar
 
 __version__: str = _core.__version__
@@ -27,6 +28,7 @@ __all__ = [
     "default_planner", "evaluate", "generators", "__version__", "Scene", "RayScene", "load_scene", "save_scene",
     "build_problem", "BuildOptions", "BuildReport", "CellOptions", "KeyplaceOptions", "OcclusionOptions",
     "PickOptions", "SweptOptions", "BaseOptions", "SimpleManipulatorOptions", "RobotModel", "ProgressBar",
+    "robot_data_paths",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -77,9 +79,12 @@ def build_problem(scene: Union[Scene, PathLike], *, options: Optional[BuildOptio
     total). Ctrl-C stops the build (KeyboardInterrupt). ``method="plain"``
     traces one ray at a time (the benchmark's baseline); results are the
     same. ``options`` holds every stage's parameters (BuildOptions).
+    ``search_paths`` resolve package:// URIs (then robot_data_paths():
+    example-robot-data's robots are found without them).
     """
+    search_paths = with_robot_data(search_paths)
     if not isinstance(scene, Scene):
-        scene = load_scene(scene, list(search_paths))
+        scene = load_scene(scene, search_paths)
     callback = ProgressBar() if progress is True else (progress or None)
     return _core.build_problem(scene, options=options, robot=robot, seed=seed, threads=threads, progress=callback,
-                               search_paths=list(search_paths), method=method)
+                               search_paths=search_paths, method=method)

@@ -89,7 +89,9 @@ def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: 
                  search_paths: Optional[list] = None, cache: bool = True) -> Tuple[Any, Any, bool]:
     """(problem, BuildReport, from_cache). The report of a cached build is
     the one saved with it (its seconds are those of the original build)."""
-    search_paths = list(search_paths or [])
+    from ._paths import with_robot_data
+
+    search_paths = with_robot_data(search_paths or [])
     key = cache_key(scene_path, robot, seed, {"search_paths": search_paths})
     entry = cache_dir() / "problems" / key
     problem_file, report_file = entry.with_suffix(".json"), entry.with_suffix(".report.npz")

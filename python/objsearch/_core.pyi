@@ -265,11 +265,15 @@ class OcclusionOptions:
 class PickOptions:
     def __init__(self) -> None: ...
     joint_speed: float
+    prismatic_speed: float
     grasp_and_place_time: float
     grasp_yaws: int
     grasp_yaw_spread: float
     top_grasps: bool
     pregrasp_distance: float
+    grasp_top_margin: float
+    finger_clearance: float
+    carry_lift: float
     max_grasps: int
     plan_iterations: int
     plan_safety_time: float
@@ -348,6 +352,10 @@ class BuildReport:
     def cell_occluded(self) -> npt.NDArray[np.bool_]: ...
     @property
     def keyplace_positions(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def scan_seconds(self) -> List[float]: ...
+    @property
+    def containers(self) -> List[Dict[str, Any]]: ...
     def to_dict(self) -> Dict[str, Any]: ...
     @staticmethod
     def from_dict(data: Dict[str, Any]) -> BuildReport: ...

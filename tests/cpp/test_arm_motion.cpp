@@ -56,6 +56,21 @@ geometry::Scene shelf_scene(bool closed = false) {
   return s;
 }
 
+/// The bottom of a cabinet 0.5 m ahead: base board (top z 0.08), a board
+/// above it (z 0.38 .. 0.40) and the top (0.70 .. 0.72), 0.4 m deep, sides
+/// at y +-0.3. The hand goes in under the board.
+geometry::Scene cabinet_scene() {
+  geometry::Scene s;
+  s.statics.push_back(slab("floor", Vec3(-2, -2, -0.02), Vec3(2, 2, 0)));
+  s.statics.push_back(slab("base", Vec3(0.5, -0.3, 0.0), Vec3(0.9, 0.3, 0.08)));
+  s.statics.push_back(slab("board", Vec3(0.5, -0.3, 0.38), Vec3(0.9, 0.3, 0.40)));
+  s.statics.push_back(slab("top", Vec3(0.5, -0.3, 0.70), Vec3(0.9, 0.3, 0.72)));
+  s.statics.push_back(slab("back", Vec3(0.88, -0.3, 0.08), Vec3(0.9, 0.3, 0.70)));
+  s.statics.push_back(slab("left", Vec3(0.5, 0.28, 0.08), Vec3(0.88, 0.3, 0.70)));
+  s.statics.push_back(slab("right", Vec3(0.5, -0.3, 0.08), Vec3(0.88, -0.28, 0.70)));
+  return s;
+}
+
 /// Independent dense check: every joint moves at most `step` rad between
 /// checked configurations; arm links against every static part and against
 /// the robot's base and mast.
@@ -91,24 +106,65 @@ bool dense_free(const robot::RobotModel& robot, const geometry::Scene& scene, co
   return true;
 }
 
+/// A grasp's tool point: above the object's centre, at the centre's
+/// height or grasp_top_margin under its top.
+bool at_grasp_point(const Vec3& tool, const geometry::Shape& object, const Pose& object_pose,
+                    const motion::PickOptions& options) {
+  const geometry::Aabb box = geometry::transformed_bounds(object.local_bounds(), object_pose);
+  const Vec3 centre = 0.5 * (box.lo + box.hi);
+  if ((tool - centre).head<2>().norm() > 1e-3) return false;
+  return std::abs(tool.z() - centre.z()) < 1e-3 || std::abs(tool.z() - (box.hi.z() - options.grasp_top_margin)) < 1e-3;
+}
+
+/// Does the carried object, held where the retreat's first configuration
+/// holds it and lifted carry_lift, stay clear of every static part at
+/// every `step` rad along the retreat?
+bool carried_free(const robot::RobotModel& robot, const geometry::Scene& scene, const Eigen::Vector3d& base,
+                  const geometry::Shape& object, const Pose& object_pose, const motion::PickMotion& m,
+                  const motion::PickOptions& options, double step) {
+  Pose lifted = object_pose;
+  lifted.translation().z() += options.carry_lift;
+  const Pose in_tool = robot.tool_pose(base, m.retreat.front()).inverse() * lifted;
+  const geometry::CollisionShape held(object);
+  for (std::size_t i = 1; i < m.retreat.size(); ++i) {
+    const Eigen::VectorXd& a = m.retreat[i - 1];
+    const Eigen::VectorXd& b = m.retreat[i];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / step)));
+    for (int k = 0; k <= n; ++k) {
+      const Pose at_k = robot.tool_pose(base, a + (b - a) * (static_cast<double>(k) / n)) * in_tool;
+      for (const auto& part : scene.statics)
+        if (geometry::shapes_meet(held, at_k, geometry::CollisionShape(part.shape), part.pose)) return false;
+    }
+  }
+  return true;
+}
+
 void check_motions(const robot::RobotModel& robot, const geometry::Scene& scene, const Eigen::Vector3d& base,
-                   const Pose& object_pose, const std::vector<motion::PickMotion>& motions,
-                   const motion::PickOptions& options) {
+                   const geometry::Shape& object, const Pose& object_pose,
+                   const std::vector<motion::PickMotion>& motions, const motion::PickOptions& options) {
+  const Eigen::VectorXd speeds = motion::arm_speeds(robot, options);
   for (const auto& m : motions) {
     REQUIRE(m.approach.size() >= 2);
+    REQUIRE(m.retreat.size() >= 2);
     CHECK(m.approach.front() == robot.rest());
+    CHECK(m.retreat.front() == m.approach.back());
+    CHECK(m.retreat.back() == robot.rest());
     const Pose tool = robot.tool_pose(base, m.approach.back());
-    CHECK((tool.translation() - object_pose.translation()).norm() < 1e-3);
-    const Vec3 approach = tool.linear().col(2);
+    CHECK(at_grasp_point(tool.translation(), object, object_pose, options));
+    const Vec3 approach = tool.linear() * robot.approach_axis();
     CHECK((std::abs(approach.z()) < 1e-3 || approach.z() < -1 + 1e-3));
-    CHECK(m.time == Approx(2 * motion::path_time(m.approach, options.joint_speed) + options.grasp_and_place_time));
+    CHECK(m.time == Approx(motion::path_time(m.approach, speeds) + motion::path_time(m.retreat, speeds) +
+                           options.grasp_and_place_time));
     // The carried object sits in the tool frame where it is now.
     CHECK((tool * m.object_in_tool).isApprox(object_pose, 1e-9));
-    for (const auto& q : m.approach) {
-      CHECK((q.array() >= robot.lower().array() - 1e-12).all());
-      CHECK((q.array() <= robot.upper().array() + 1e-12).all());
-    }
+    for (const motion::JointPath* path : {&m.approach, &m.retreat})
+      for (const auto& q : *path) {
+        CHECK((q.array() >= robot.lower().array() - 1e-12).all());
+        CHECK((q.array() <= robot.upper().array() + 1e-12).all());
+      }
     CHECK(dense_free(robot, scene, base, m.approach, 1e-3));
+    CHECK(dense_free(robot, scene, base, m.retreat, 1e-3));
+    CHECK(carried_free(robot, scene, base, object, object_pose, m, options, 1e-3));
   }
 }
 
@@ -128,18 +184,22 @@ TEST_CASE("path_time: the joint that moves most sets the pace", "[arm_motion]") 
 TEST_CASE("arm_motion_valid: a sweep through a post is caught, the same sweep without it passes", "[arm_motion]") {
   const auto robot = robot::RobotModel::default_robot();
   const Eigen::Vector3d base = Eigen::Vector3d::Zero();
-  // At q = 0 the arm is stretched along +x at 1 m height, the forearm on
-  // the pan axis' line; panning from -1.2 to 0.2 rad sweeps it across the
-  // direction -0.5 rad. (Panning further toward +y would put the upper
-  // arm, offset to the left, into the mast.)
+  // Torso at 0.3, the arm at 0 stretched along +x at 0.77 m height, the
+  // forearm on the pan axis' line; panning from -1.2 to 0.2 rad sweeps it
+  // across the direction -0.5 rad. (Panning further toward +y would put
+  // the upper arm, offset to the left, into the mast.)
   Eigen::VectorXd a = Eigen::VectorXd::Zero(robot.dof()), b = a;
-  a[0] = -1.2;
-  b[0] = 0.2;
+  a[0] = b[0] = 0.3;
+  a[1] = -1.2;
+  b[1] = 0.2;
   geometry::Scene open;
   geometry::Scene post;
   const Vec3 c(0.8 * std::cos(-0.5), 0.8 * std::sin(-0.5), 1.0);
   post.statics.push_back(slab("post", c - Vec3(0.02, 0.02, 0.5), c + Vec3(0.02, 0.02, 0.5)));
   const motion::StaticWorld open_world(open), post_world(post);
+  // The pedestal does not move here and its ball overlaps the base's: the
+  // check must still clear it (a zero clearance bound once counted as a
+  // contact, so every motion without the torso failed).
   CHECK(dense_free(robot, post, base, {a}, 1e-3));  // both ends clear of the post ...
   CHECK(dense_free(robot, post, base, {b}, 1e-3));
   CHECK_FALSE(dense_free(robot, post, base, {a, b}, 1e-3));  // ... the middle is not
@@ -166,8 +226,12 @@ TEST_CASE("plan_picks: an object on a table", "[arm_motion]") {
   REQUIRE(!motions.empty());
   CHECK(motions.size() <= 3);
   for (std::size_t i = 1; i < motions.size(); ++i) CHECK(motions[i - 1].time <= motions[i].time);
-  check_motions(robot, scene, base, object_pose, motions, options);
-  CHECK(stats.grasps == 9);  // 7 side + 2 top
+  check_motions(robot, scene, base, object, object_pose, motions, options);
+  // 7 side grasps at the centre's height and 7 under the top; square to
+  // the box's faces, the one face within the spread (8.7 deg off facing),
+  // at both heights; 4 top grasps (fingers across and along facing, and
+  // along the box's two axes). The fingers open 0.18 m: all fit.
+  CHECK(stats.grasps == 20);
 }
 
 // No ';' in test names: CMake's list separator cut this one in two for
@@ -189,7 +253,7 @@ TEST_CASE("plan_picks: inside a shelf, nothing inside a closed box", "[arm_motio
                  << " total s " << stats.seconds_total);
   REQUIRE(!motions.empty());
   CHECK(motions.size() <= static_cast<std::size_t>(options.max_grasps));
-  check_motions(robot, shelf, base, object_pose, motions, options);
+  check_motions(robot, shelf, base, object, object_pose, motions, options);
   // Every grasp is a side grasp: there is no room above the object for a top one.
   for (const auto& m : motions) CHECK(std::abs(robot.tool_pose(base, m.approach.back()).linear().col(2).z()) < 1e-3);
 
@@ -197,9 +261,29 @@ TEST_CASE("plan_picks: inside a shelf, nothing inside a closed box", "[arm_motio
   CHECK(motion::plan_picks(robot, motion::StaticWorld(closed), base, object, object_pose, options).empty());
 }
 
+TEST_CASE("plan_picks: under a cabinet's board, the torso down", "[arm_motion]") {
+  const auto robot = robot::RobotModel::default_robot();
+  const geometry::Scene scene = cabinet_scene();
+  const motion::StaticWorld world(scene);
+  const Eigen::Vector3d base(0, 0, 0);
+  const geometry::Shape object = geometry::Shape::box(Vec3(0.05, 0.05, 0.12));
+  const Pose object_pose = at(Vec3(0.62, 0.0, 0.08 + 0.06));
+  motion::PickOptions options;
+  motion::PickStats stats;
+  const auto motions = motion::plan_picks(robot, world, base, object, object_pose, options, {}, &stats);
+  INFO("grasps " << stats.grasps << " ik " << stats.ik_solved << " straight " << stats.straight << " planned "
+                 << stats.planned << " failed " << stats.plan_failed << " carry blocked " << stats.carry_blocked);
+  REQUIRE(!motions.empty());
+  check_motions(robot, scene, base, object, object_pose, motions, options);
+  // The torso came down from the rest's 0.85 m (at rest height the
+  // shoulder is 1.32 m up: 1.18 m above the object, more than the arm's
+  // 1.08 m reach).
+  for (const auto& m : motions) CHECK(m.approach.back()[0] < robot.rest()[0] - 0.2);
+}
+
 TEST_CASE("plan_picks is deterministic: repeated, with other calls in between", "[arm_motion]") {
   const auto robot = robot::RobotModel::default_robot();
-  const geometry::Scene scene = table_scene();  // here the approaches need RRTConnect
+  const geometry::Scene scene = cabinet_scene();  // here the approaches need RRTConnect
   const motion::StaticWorld world(scene);
   const Eigen::Vector3d base(0, 0, 0);
   const geometry::Shape object = geometry::Shape::box(Vec3(0.05, 0.05, 0.12));
@@ -207,40 +291,93 @@ TEST_CASE("plan_picks is deterministic: repeated, with other calls in between", 
   options.max_grasps = 2;
   RunContext ctx;
   ctx.seed = 9;
-  const Pose pose = at(Vec3(0.65, 0.1, 0.81));
+  const Pose pose = at(Vec3(0.62, 0.0, 0.14));
   motion::PickStats stats;
   const auto first = motion::plan_picks(robot, world, base, object, pose, options, ctx, &stats);
   CHECK(stats.planned > 0);
-  (void)motion::plan_picks(robot, world, base, object, at(Vec3(0.6, -0.1, 0.81)), options, ctx.with_seed(3));
+  (void)motion::plan_picks(robot, world, base, object, at(Vec3(0.6, -0.1, 0.14)), options, ctx.with_seed(3));
   const auto second = motion::plan_picks(robot, world, base, object, pose, options, ctx);
   REQUIRE(!first.empty());
   REQUIRE(first.size() == second.size());
   for (std::size_t i = 0; i < first.size(); ++i) {
     CHECK(first[i].time == second[i].time);
     CHECK(first[i].approach == second[i].approach);  // bit for bit
+    CHECK(first[i].retreat == second[i].retreat);
   }
 }
 
 TEST_CASE("grasp_poses: side grasps face the object from the base's side, top grasps point down", "[arm_motion]") {
   motion::PickOptions options;
   const Pose pose = at(Vec3(1.0, 1.0, 0.8));
-  const auto grasps = motion::grasp_poses(Eigen::Vector3d(0, 0, 0.3), geometry::Shape::box(Vec3(0.04, 0.04, 0.1)),
-                                          pose, options);
-  REQUIRE(grasps.size() == 9);
+  const geometry::Shape box = geometry::Shape::box(Vec3(0.04, 0.04, 0.1));
+  const auto grasps = motion::grasp_poses(Eigen::Vector3d(0, 0, 0.3), box, pose, options);
+  // Facing the box is 45 deg. 7 side grasps at its centre's height (0.80)
+  // and 7 at 0.85 - 0.02; square to its faces (0 and 90 deg, both 45 deg
+  // off facing, within the 60 deg spread) at both heights: 4; top grasps
+  // with the fingers across and along facing and along the box's axes: 4.
+  REQUIRE(grasps.size() == 22);
   const Vec3 facing = Vec3(1, 1, 0).normalized();
+  int top = 0, high = 0, square = 0;
   for (const auto& g : grasps) {
-    CHECK(g.tool.translation().isApprox(pose.translation()));
+    CHECK(g.tool.translation().head<2>().isApprox(pose.translation().head<2>()));
+    const double z = g.tool.translation().z();
+    CHECK((z == Approx(0.80) || z == Approx(0.83)));
+    high += z > 0.81;
     CHECK(g.tool.linear().isUnitary(1e-12));
     CHECK(g.tool.linear().determinant() == Approx(1.0));
     CHECK(std::abs(g.tool.linear().col(1).z()) < 1e-12);  // fingers close horizontally
-    const Vec3 z = g.tool.linear().col(2);
-    CHECK((g.pregrasp.translation() - (g.tool.translation() - options.pregrasp_distance * z)).norm() < 1e-12);
+    const Vec3 approach = g.tool.linear().col(2);
+    CHECK((g.pregrasp.translation() - (g.tool.translation() - options.pregrasp_distance * approach)).norm() < 1e-12);
     if (g.top) {
-      CHECK(z.isApprox(Vec3(0, 0, -1)));
+      ++top;
+      CHECK(approach.isApprox(Vec3(0, 0, -1)));
+      CHECK(z == Approx(0.83));
     } else {
-      CHECK(std::abs(z.z()) < 1e-12);
-      CHECK(std::acos(std::min(1.0, z.dot(facing))) <= options.grasp_yaw_spread + 1e-9);
+      CHECK(std::abs(approach.z()) < 1e-12);
+      CHECK(std::acos(std::min(1.0, approach.dot(facing))) <= options.grasp_yaw_spread + 1e-9);
+      square += std::abs(approach.x()) > 1 - 1e-9 || std::abs(approach.y()) > 1 - 1e-9;
     }
   }
+  CHECK(top == 4);
+  CHECK(square == 4);
+  CHECK(high == 7 + 2 + 4);
   CHECK(grasps[0].tool.linear().col(2).isApprox(facing));  // facing first
+
+  // A robot's tool axes: approach along its x, closing along its z (as some
+  // grippers' frames are); the fingers' opening drops grasps across a wide
+  // side.
+  const Vec3 ax = Vec3::UnitX(), cl = Vec3::UnitZ();
+  const auto turned = motion::grasp_poses(Eigen::Vector3d(0, 0, 0.3), box, pose, options, ax, cl);
+  REQUIRE(turned.size() == grasps.size());
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    CHECK((turned[i].tool.linear() * ax).isApprox(grasps[i].tool.linear().col(2)));
+    CHECK((turned[i].tool.linear() * cl).isApprox(grasps[i].tool.linear().col(1)));
+  }
+}
+
+TEST_CASE("grasp_poses with a robot: the fingers must open wider than the object across them", "[arm_motion]") {
+  const auto robot = robot::RobotModel::default_robot();  // open 0.18 m
+  motion::PickOptions options;                            // clearance 0.01 m
+  const Pose pose = at(Vec3(0.7, 0.0, 0.8));
+  // 0.16 x 0.30 x 0.2, facing along x: across the fingers (y) a facing
+  // grasp meets 0.30 m; square to the faces, approaching along y is 90 deg
+  // off facing (outside the spread); within +-60 deg of facing a side
+  // grasp's width is 0.16 |sin| + 0.30 |cos| >= 0.289. Only the top grasps
+  // with the fingers across x (0.16) fit.
+  const geometry::Shape wide = geometry::Shape::box(Vec3(0.16, 0.30, 0.2));
+  const auto narrow = motion::grasp_poses(robot, Eigen::Vector3d::Zero(), wide, pose, options);
+  REQUIRE(!narrow.empty());
+  for (const auto& g : narrow) {
+    CHECK(g.top);
+    CHECK(std::abs(g.tool.linear().col(1).x()) == Approx(1.0));
+  }
+  // The same box turned 90 deg fits facing grasps (0.16 across) and top grasps.
+  Pose turned = pose;
+  turned.linear() = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+  const auto fits = motion::grasp_poses(robot, Eigen::Vector3d::Zero(), wide, turned, options);
+  REQUIRE(!fits.empty());
+  CHECK(fits[0].tool.linear().col(2).isApprox(Vec3::UnitX()));
+  // 0.2 m wide every way: nothing fits.
+  CHECK(motion::grasp_poses(robot, Eigen::Vector3d::Zero(), geometry::Shape::box(Vec3(0.2, 0.2, 0.2)), pose, options)
+            .empty());
 }

@@ -69,8 +69,9 @@ RunContext two_threads() {
 TEST_CASE("with the default robot, a small box in front of a large one blocks it (Dogar Fig. 1/3 in 3D)",
           "[builder]") {
   // From the robot's side (-y) the small box stands right in front of the
-  // large one: reaching the large one passes through it.
-  const geometry::Scene s = table_scene({{"large", {Vec3(-0.12, 0.0, 0.75), Vec3(0.12, 0.2, 1.0)}},
+  // large one: reaching the large one passes through it. The large one is
+  // 0.16 m across (the fingers open 0.18 m).
+  const geometry::Scene s = table_scene({{"large", {Vec3(-0.08, 0.0, 0.75), Vec3(0.08, 0.2, 1.0)}},
                                          {"small", {Vec3(-0.04, -0.16, 0.75), Vec3(0.04, -0.08, 0.87)}}});
   builder::ProblemBuilder b(s, robot_options(), two_threads());
   const Problem& p = b.problem();
@@ -183,9 +184,14 @@ TEST_CASE("built travel times obey the triangle inequality", "[builder]") {
   const Problem& p = b.problem();
   const std::size_t n = p.travel_time.size();
   REQUIRE(n == 3);
+  // Arriving at a key-place includes its scan: the drives themselves are
+  // symmetric.
+  const std::vector<double>& scan = b.report().scan_seconds;
+  REQUIRE(scan.size() == n);
+  CHECK(scan[0] == 0.0);  // the start scans nothing
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t c = 0; c < n; ++c) {
-      REQUIRE(p.travel_time[a][c] == Approx(p.travel_time[c][a]).margin(1e-12));
+      if (a != c) REQUIRE(p.travel_time[a][c] - scan[c] == Approx(p.travel_time[c][a] - scan[a]).margin(1e-12));
       for (std::size_t m = 0; m < n; ++m) REQUIRE(p.travel_time[a][c] <= p.travel_time[a][m] + p.travel_time[m][c] + 1e-9);
     }
 }

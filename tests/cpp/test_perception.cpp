@@ -290,7 +290,7 @@ TEST_CASE("open-space cells behind an object get no view by default", "[percepti
       ++behind;
       // Independent check of the kept view's occluder: the centre's segment
       // from that camera crosses the box.
-      const Vec3 cam = perception::camera_at(s, kps[v.keyplace]).position;
+      const Vec3 cam = perception::scan_placements(s, kps[v.keyplace], {}).front().position;
       CHECK(segment_crosses_box(cam, cells.cells[i].centre, lo, hi));
     }
     unseen_now += !all[i].empty() && open_only[i].empty();
@@ -398,7 +398,7 @@ TEST_CASE("occluder sets match a brute force for every cell and key-place of ran
       std::vector<perception::CellView> expect;
       bool skip = false;
       for (std::size_t k = 0; k < kps.size() && !skip; ++k) {
-        const perception::CameraPlacement cam = perception::camera_at(s, kps[k]);
+        const perception::CameraPlacement cam = perception::scan_placements(s, kps[k], {}).front();
         bool visible = true;
         int facing = 0;
         std::set<int> occ;

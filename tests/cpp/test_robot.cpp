@@ -146,41 +146,62 @@ const char* kPlanarPrismatic = R"(<?xml version="1.0"?>
 TEST_CASE("the default robot has the documented structure", "[robot]") {
   const RobotModel r = RobotModel::default_robot();
   CHECK(r.name() == "objsearch_mm");
-  REQUIRE(r.dof() == 6);
-  CHECK(r.arm_joint_names() == std::vector<std::string>{"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-                                                        "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"});
+  // The chain from the floor: the torso lift, then the 6R arm.
+  REQUIRE(r.dof() == 7);
+  CHECK(r.arm_joint_names() == std::vector<std::string>{"torso_lift_joint", "shoulder_pan_joint",
+                                                        "shoulder_lift_joint", "elbow_joint", "wrist_1_joint",
+                                                        "wrist_2_joint", "wrist_3_joint"});
   CHECK_FALSE(r.has_base_joint());
   CHECK(r.links()[r.root_link()].name == "base_footprint");
-  CHECK(r.links()[r.arm_base_link()].name == "arm_base_link");
+  CHECK(r.links()[r.arm_base_link()].name == "base_footprint");
   CHECK(r.links()[r.tool_link()].name == "tool");
   REQUIRE(r.camera_link() >= 0);
   CHECK(r.links()[r.camera_link()].name == "head_camera");
-  CHECK(r.lower()[0] == Approx(-170 * kDeg).epsilon(1e-6));
-  CHECK(r.upper()[2] == Approx(170 * kDeg).epsilon(1e-6));
-  CHECK(r.velocity_limits()[0] == 2.0);
-  CHECK(r.velocity_limits()[5] == 3.0);
-  // The arm links: everything below the shoulder pan joint.
+  REQUIRE(r.head_pan_joint() >= 0);
+  REQUIRE(r.head_tilt_joint() >= 0);
+  REQUIRE(r.torso_joint() >= 0);
+  CHECK(r.joints()[r.head_pan_joint()].name == "head_pan_joint");
+  CHECK(r.joints()[r.head_tilt_joint()].name == "head_tilt_joint");
+  CHECK(r.joints()[r.torso_joint()].name == "torso_lift_joint");
+  CHECK(r.lower()[0] == 0.0);
+  CHECK(r.upper()[0] == Approx(0.85));
+  CHECK(r.lower()[1] == Approx(-170 * kDeg).epsilon(1e-6));
+  CHECK(r.upper()[3] == Approx(170 * kDeg).epsilon(1e-6));
+  CHECK(r.velocity_limits()[0] == Approx(0.15));
+  CHECK(r.velocity_limits()[1] == 2.0);
+  CHECK(r.velocity_limits()[6] == 3.0);
+  // Rest: torso up, the arm tucked; the head held 20 deg down.
+  CHECK(r.rest()[0] == Approx(0.85));
+  CHECK(r.rest()[2] == Approx(-95 * kDeg));
+  CHECK(r.joint_value_at(r.head_tilt_joint(), r.rest()) == Approx(20 * kDeg));
+  // The arm links: everything the torso lift carries (the head too).
   std::set<std::string> arm;
   for (int l : r.arm_links()) arm.insert(r.links()[l].name);
-  CHECK(arm == std::set<std::string>{"shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link",
-                                     "wrist_2_link", "wrist_3_link", "tool"});
-  // The base cylinder: radius 0.25 m, 2 cm above the floor, 0.35 m tall.
+  CHECK(arm == std::set<std::string>{"torso_link", "head_pan_link", "head_tilt_link", "head_camera",
+                                     "arm_base_link", "shoulder_link", "upper_arm_link", "forearm_link",
+                                     "wrist_1_link", "wrist_2_link", "wrist_3_link", "tool"});
+  // The base cylinder: radius 0.25 m, 2 cm above the floor, 0.22 m tall.
   const RobotLink& base = r.links()[r.link_index("base_link")];
   REQUIRE(base.shapes.size() == 1);
   CHECK(base.shapes[0].kind == geometry::Shape::Kind::Cylinder);
   CHECK(base.shapes[0].radius == 0.25);
-  // Ball about the frame: the farthest rim point at z = 0.35.
-  CHECK(base.radius == Approx(std::hypot(0.25, 0.35)));
-  // The gripper: two fingers open 0.12 m.
+  // Ball about the frame: the farthest rim point at z = 0.22.
+  CHECK(base.radius == Approx(std::hypot(0.25, 0.22)));
+  // The gripper: two fingers open 0.18 m, and the robot knows it.
   const RobotLink& hand = r.links()[r.link_index("wrist_3_link")];
   REQUIRE(hand.shapes.size() == 4);
-  CHECK(hand.shape_poses[2].translation().y() - 0.5 * hand.shapes[2].size.y() ==
-        Approx(0.06));
-  CHECK(hand.shape_poses[3].translation().y() + 0.5 * hand.shapes[3].size.y() == Approx(-0.06));
+  CHECK(hand.shape_poses[2].translation().y() - 0.5 * hand.shapes[2].size.y() == Approx(0.09));
+  CHECK(hand.shape_poses[3].translation().y() + 0.5 * hand.shapes[3].size.y() == Approx(-0.09));
+  CHECK(r.gripper_opening() == Approx(0.18));
+  // The arm alone: the same six joints from the pedestal.
+  const RobotModel arm6 = RobotModel::default_arm();
+  REQUIRE(arm6.dof() == 6);
+  CHECK(arm6.links()[arm6.arm_base_link()].name == "arm_base_link");
+  CHECK(arm6.arm_joint_names().front() == "shoulder_pan_joint");
 }
 
 TEST_CASE("default robot forward kinematics matches poses composed by hand", "[robot]") {
-  const RobotModel r = RobotModel::default_robot();
+  const RobotModel r = RobotModel::default_arm();
   // Chain (URDF): pan T(0,0,.25)Rz, lift T(0,.14,0)Ry, elbow T(.40,-.14,0)Ry,
   // wrist_1 T(.48,0,0)Ry, wrist_2 T(.07,0,0)Rz, wrist_3 T(.05,0,0)Rx,
   // tool T(.08,0,0)Ry(pi/2). Ry(pi/2) = [0 0 1; 0 1 0; -1 0 0].
@@ -209,27 +230,32 @@ TEST_CASE("default robot forward kinematics matches poses composed by hand", "[r
       0, 1, 0, 0.25;
   check_pose(r.arm_fk(vec({0, 0, 0, 0, kPi / 2, kPi / 2})), pose_from(m));
 
-  // In the world with the base at (1, 2, 90 deg): the arm base (the
-  // pedestal) is at (0.05, 0, 0.35) in the base frame, so 0.05 along world
-  // +y; the tool at q = 0 is 0.05 + 1.08 out along world +y and 0.35 + 0.25
-  // up.
+  // The whole robot in the world with the base at (1, 2, 90 deg) and the
+  // torso at 0.3: the pedestal is at (0.05, 0, 0.22 + 0.3) in the base
+  // frame, so 0.05 along world +y; the tool at arm q = 0 is 0.05 + 1.08 out
+  // along world +y and 0.52 + 0.25 up.
+  const RobotModel full = RobotModel::default_robot();
   const Eigen::Vector3d base(1.0, 2.0, kPi / 2);
+  const Eigen::VectorXd q = vec({0.3, 0, 0, 0, 0, 0, 0});
+  std::vector<Pose> poses;
+  full.link_poses(base, q, poses);
   m << 0, -1, 0, 1,  //
       1, 0, 0, 2.05,  //
-      0, 0, 1, 0.35;
-  check_pose(r.arm_base_pose(base), pose_from(m));
+      0, 0, 1, 0.52;
+  check_pose(poses[full.link_index("arm_base_link")], pose_from(m));
   m << 0, -1, 0, 1,  //
       0, 0, 1, 3.13,  //
-      -1, 0, 0, 0.60;
-  check_pose(r.tool_pose(base, vec({0, 0, 0, 0, 0, 0})), pose_from(m));
-  std::vector<Pose> poses;
-  r.link_poses(base, vec({0, 0, 0, 0, 0, 0}), poses);
-  check_pose(poses[r.tool_link()], pose_from(m));
-  // The camera: (-0.055, 0, 1.20) in the base frame, looking along its +x.
-  m << 0, -1, 0, 1,  //
-      1, 0, 0, 2 - 0.055,  //
-      0, 0, 1, 1.20;
-  check_pose(poses[r.camera_link()], pose_from(m));
+      -1, 0, 0, 0.77;
+  check_pose(full.tool_pose(base, q), pose_from(m));
+  check_pose(poses[full.tool_link()], pose_from(m));
+  // The camera: the head at (-0.10, -0.12, 0.52 + 0.07) in the base frame,
+  // tilted down by its held 20 deg (Ry(20)), the lens 0.05 along the
+  // tilted x; in the world base x is +y and base y is -x.
+  const double c = std::cos(20 * kDeg), s = std::sin(20 * kDeg);
+  m << 0, -1, 0, 1 + 0.12,            //
+      c, 0, s, 2 - 0.10 + 0.05 * c,   //
+      -s, 0, c, 0.59 - 0.05 * s;
+  check_pose(poses[full.camera_link()], pose_from(m));
 }
 
 TEST_CASE("the Jacobian matches finite differences of forward kinematics", "[robot]") {
@@ -265,7 +291,7 @@ TEST_CASE("IK recovers random reachable poses within the limits", "[robot]") {
     const auto sol = solve_ik(r, target, r.rest(), options);
     if (!sol) continue;
     ++solved;
-    REQUIRE(sol->size() == 6);
+    REQUIRE(sol->size() == r.dof());
     CHECK(((sol->array() >= r.lower().array()) && (sol->array() <= r.upper().array())).all());
     const Pose got = r.arm_fk(*sol);
     CHECK((got.translation() - target.translation()).norm() <= options.position_tolerance * 1.0001);
@@ -281,9 +307,9 @@ TEST_CASE("IK finds nothing for a pose out of reach and is deterministic", "[rob
   far.translation() += Vec3(2.0, 0, 0);
   CHECK_FALSE(solve_ik(r, far, r.rest()).has_value());
   // The same seed gives the same answer.
-  const Pose target = r.arm_fk(vec({0.3, -0.5, 1.0, 0.2, -0.7, 0.4}));
-  const auto a = solve_ik(r, target, vec({2.5, 2.0, -2.0, 0, 0, 0}), {}, 5);
-  const auto b = solve_ik(r, target, vec({2.5, 2.0, -2.0, 0, 0, 0}), {}, 5);
+  const Pose target = r.arm_fk(vec({0.4, 0.3, -0.5, 1.0, 0.2, -0.7, 0.4}));
+  const auto a = solve_ik(r, target, vec({0.0, 2.5, 2.0, -2.0, 0, 0, 0}), {}, 5);
+  const auto b = solve_ik(r, target, vec({0.0, 2.5, 2.0, -2.0, 0, 0, 0}), {}, 5);
   REQUIRE(a.has_value());
   REQUIRE(b.has_value());
   CHECK(*a == *b);
@@ -302,9 +328,9 @@ TEST_CASE("the displacement bound holds along sampled motions", "[robot]") {
   // One joint alone: the bound is the lever arm times the angle and not
   // much more (the test must be able to fail: shrink it and it does).
   const int tool = r.tool_link();
-  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(6);
-  Eigen::VectorXd dq = Eigen::VectorXd::Zero(6);
-  dq[0] = 0.1;
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(r.dof());
+  Eigen::VectorXd dq = Eigen::VectorXd::Zero(r.dof());
+  dq[1] = 0.1;  // shoulder pan
   // Stretched out, the tool point is 1.08 m from the pan axis.
   CHECK(r.displacement_bound(tool, dq) >= 0.1 * 1.08);
   CHECK(r.displacement_bound(tool, dq) <= 0.1 * 1.6);
@@ -345,11 +371,11 @@ TEST_CASE("the rest pose is clear of the robot itself and inside the footprint",
       lowest = std::min(lowest, w.z());
     }
   CHECK(widest <= 0.25);
-  CHECK(lowest > 0.35);  // above the base top
+  CHECK(lowest > 0.22);  // above the base top
   // The check can fail: with the arm straight down the forearm goes into
   // the base.
   const int forearm = r.link_index("forearm_link"), base_link = r.link_index("base_link");
-  r.link_poses(Eigen::Vector3d::Zero(), vec({0, kPi / 2, 0, 0, 0, 0}), poses);
+  r.link_poses(Eigen::Vector3d::Zero(), vec({0, 0, kPi / 2, 0, 0, 0, 0}), poses);
   bool hit = false;
   for (size_t i = 0; i < shapes[forearm].size(); ++i)
     hit = hit || geometry::shapes_meet(shapes[forearm][i], poses[forearm] * links[forearm].shape_poses[i],
@@ -446,7 +472,8 @@ int free_low_shelf_grasps(const RobotModel& r, const RobotShapes& shapes, const 
     for (int flipped = 0; flipped < 2; ++flipped)
       for (int seed = 1; seed <= seeds; ++seed) {
         const auto q = solve_ik(r, to_arm * side_grasp(d, 0.0, z, yaw * kDeg, flipped != 0), r.rest(), {},
-                                static_cast<std::uint64_t>(seed));
+                                static_cast<std::uint64_t>(seed),
+                                [&](const Eigen::VectorXd& c) { return !shapes.self_collides(c); });
         if (q && !shapes.self_collides(*q) && !shapes.hits(*q, cabinet.boxes, cabinet.poses)) ++found;
       }
   return found;
@@ -459,13 +486,14 @@ TEST_CASE("the default robot reaches side grasps from the bottom shelf to the to
   const RobotShapes shapes(r);
   const Pose to_arm = r.arm_base_pose(Eigen::Vector3d::Zero()).inverse();
   // A few points of the design range (z 0.08 .. 1.15, 0.45 .. 0.85 m out,
-  // +-45 deg): IK from rest finds a side grasp, and it is clear of the
-  // robot itself.
+  // +-45 deg): IK from rest that refuses self-collisions (as the pick
+  // planner's does) finds a side grasp, and it is clear of the robot itself.
+  const auto clear = [&](const Eigen::VectorXd& q) { return !shapes.self_collides(q); };
   for (const Eigen::Vector3d& c : {Eigen::Vector3d(0.6, 0.0, 0.15), Eigen::Vector3d(0.85, 45.0, 0.3),
                                    Eigen::Vector3d(0.7, -30.0, 0.75), Eigen::Vector3d(0.8, 20.0, 1.15),
                                    Eigen::Vector3d(0.55, 0.0, 1.15)}) {
     INFO("object " << c.x() << " m out at " << c.y() << " deg, z " << c.z());
-    const auto q = solve_ik(r, to_arm * side_grasp(c.x(), c.y() * kDeg, c.z()), r.rest());
+    const auto q = solve_ik(r, to_arm * side_grasp(c.x(), c.y() * kDeg, c.z()), r.rest(), {}, 1, clear);
     REQUIRE(q.has_value());
     const Pose tool = r.tool_pose(Eigen::Vector3d::Zero(), *q);
     CHECK(std::abs(tool.linear().col(2).z()) < 1e-3);  // horizontal approach
@@ -630,7 +658,8 @@ TEST_CASE("robot errors name the file and what is wrong", "[robot]") {
   std::remove(bad.c_str());
   // A rest outside the limits.
   RobotModel r = RobotModel::default_robot();
-  CHECK_THROWS_WITH(r.set_rest(vec({0, 0, 3.0, 0, 0, 0})), Catch::Contains("elbow_joint"));
+  CHECK_THROWS_WITH(r.set_rest(vec({0.5, 0, 0, 3.0, 0, 0, 0})), Catch::Contains("elbow_joint"));
+  CHECK_THROWS_WITH(r.set_rest(vec({0.9, 0, 0, 0, 0, 0, 0})), Catch::Contains("torso_lift_joint"));
 }
 
 TEST_CASE("IK timing on the default robot", "[.robot_bench]") {
@@ -660,14 +689,22 @@ TEST_CASE("options left empty pick the root, the one camera, and demand a tool a
   CHECK(r.links()[r.arm_base_link()].name == "base_footprint");
   REQUIRE(r.camera_link() >= 0);
   CHECK(r.links()[r.camera_link()].name == "head_camera");
-  // The same arm, now seen from the floor: the pedestal at (0.05, 0, 0.35).
-  const RobotModel d = RobotModel::default_robot();
+  // The same arm, now seen from the floor through the torso lift: the
+  // pedestal at (0.05, 0, 0.22 + torso).
+  const RobotModel d = RobotModel::default_arm();
   const Eigen::VectorXd q = vec({0.4, -0.3, 1.1, 0.2, -0.5, 0.9});
+  Eigen::VectorXd with_torso(7);
+  with_torso << 0.3, q;
   Pose up = Pose::Identity();
-  up.translation() = Vec3(0.05, 0, 0.35);
-  check_pose(r.arm_fk(q), up * d.arm_fk(q));
+  up.translation() = Vec3(0.05, 0, 0.52);
+  check_pose(r.arm_fk(with_torso), up * d.arm_fk(q));
+  // Nothing described: no head or torso joints, no gripper opening.
+  CHECK(r.head_pan_joint() == -1);
+  CHECK(r.torso_joint() == -1);
+  CHECK(r.gripper_opening() == 0.0);
   CHECK_THROWS_WITH(RobotModel::load(path), Catch::Contains(path) && Catch::Contains("head_camera") &&
-                                                Catch::Contains("tool") && Catch::Contains("2 leaves"));
+                                                Catch::Contains("tool") && Catch::Contains("mast_link") &&
+                                                Catch::Contains("3 leaves"));
   o.camera_link = "eye";
   CHECK_THROWS_WITH(RobotModel::load(path, o), Catch::Contains("camera link 'eye'") && Catch::Contains("mast_link"));
 }

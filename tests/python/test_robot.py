@@ -221,19 +221,24 @@ def test_panda_ik_round_trip(panda):
 
 def test_default_robot_from_python():
     r = RobotModel.default_robot()
-    assert r.name == "objsearch_mm" and r.dof == 6 and r.camera_link == "head_camera"
-    np.testing.assert_allclose(r.rest, np.radians([0, -95, 165, 20, -90, 0]))
+    # The torso lift, then the 6R arm.
+    assert r.name == "objsearch_mm" and r.dof == 7 and r.camera_link == "head_camera"
+    np.testing.assert_allclose(r.rest, np.concatenate([[0.85], np.radians([0, -95, 165, 20, -90, 0])]))
     base = np.array([1.0, 2.0, math.pi / 2])
-    # q = 0: the tool 0.05 + 1.08 m out along the base's x (here world +y), 0.60 m up,
-    # approach (tool z) along it too.
-    t = r.tool_pose(base, np.zeros(6))
-    np.testing.assert_allclose(t[:3, 3], [1.0, 3.13, 0.60], atol=1e-9)
+    # Torso 0, arm q = 0: the tool 0.05 + 1.08 m out along the base's x (here world +y),
+    # 0.22 + 0.25 m up, approach (tool z) along it too.
+    q0 = np.zeros(7)
+    t = r.tool_pose(base, q0)
+    np.testing.assert_allclose(t[:3, 3], [1.0, 3.13, 0.47], atol=1e-9)
     np.testing.assert_allclose(t[:3, 2], [0, 1, 0], atol=1e-9)
-    np.testing.assert_allclose(r.link_poses(base, np.zeros(6))["tool"], t)
+    np.testing.assert_allclose(r.link_poses(base, q0)["tool"], t)
+    # The torso lifts the tool straight up.
+    q0[0] = 0.4
+    np.testing.assert_allclose(r.tool_pose(base, q0)[:3, 3], [1.0, 3.13, 0.87], atol=1e-9)
     assert r.solve_ik(trans(3, 0, 0)) is None
-    q = r.solve_ik(r.arm_fk(np.array([0.3, 0.2, 0.5, -0.4, 0.6, 0.1])), seed_q=r.rest)
+    q = r.solve_ik(r.arm_fk(np.array([0.3, 0.3, 0.2, 0.5, -0.4, 0.6, 0.1])), seed_q=r.rest)
     assert q is not None
-    assert r.arm_jacobian(q).shape == (6, 6)
+    assert r.arm_jacobian(q).shape == (6, 7)
 
 
 def test_robot_errors_name_what_is_wrong(tmp_path):
@@ -247,5 +252,5 @@ def test_robot_errors_name_what_is_wrong(tmp_path):
             '<mesh filename="package://nowhere/x.stl"/></geometry></collision></link></robot>')
     with pytest.raises(_core.Error, match=f"link 'a'.*not found; tried: .*{tmp_path}/nowhere/x.stl"):
         RobotModel.from_string(urdf, search_paths=[str(tmp_path)])
-    with pytest.raises(_core.Error, match="expected 6 joint values"):
+    with pytest.raises(_core.Error, match="expected 7 joint values"):
         RobotModel.default_robot().arm_fk(np.zeros(5))

@@ -78,6 +78,16 @@ struct BuildReport {
   /// Where the base stands at each of the problem's key-places (x, y), in
   /// problem order.
   std::vector<Eigen::Vector2d> keyplace_positions;
+  /// Seconds a scan of each key-place takes (problem order; 0: one view),
+  /// included in the travel times into it.
+  std::vector<double> scan_seconds;
+  /// Per scene container (then "open space"): weight in the prior, unseen
+  /// from every key-place, and behind objects that cannot be picked.
+  struct ContainerWeights {
+    std::string id;
+    double total = 0.0, unseen = 0.0, unreachable = 0.0;
+  };
+  std::vector<ContainerWeights> containers;
 };
 
 /// The pick motions of one object at its key-place (index into the
@@ -120,6 +130,7 @@ class ProblemBuilder {
 
  private:
   struct Cache;
+  void add_scan_times(Problem& p, const std::vector<perception::KeyplaceCamera>& kps, int offset);
   void assemble_objects(Problem& p, std::vector<int>& remap);
   void assemble_cells(Problem& p, const std::vector<int>& remap, int offset);
   std::string meta_json(const std::vector<Eigen::Vector2d>& positions) const;

@@ -99,9 +99,9 @@ struct Floor {
 
 /// Which robot searches the scene (docs/scene-format.md).
 struct RobotSpec {
-  enum class Kind { Default, Simple, Urdf };
-  Kind kind = Kind::Default;  ///< our mobile manipulator, Dogar's simple manipulator, or a URDF
-  std::string urdf;           ///< Urdf: the file (resolved when read from a scene file)
+  enum class Kind { Default, Simple, Urdf, File };
+  Kind kind = Kind::Default;  ///< our mobile manipulator, Dogar's simple manipulator, a URDF, or a robot file
+  std::string urdf;           ///< Urdf: the file; File: the robot file (resolved when read from a scene file)
   std::string base_link, tool_frame, camera_link;  ///< Urdf: its arm chain ("" : the model's rule)
 };
 

@@ -16,6 +16,7 @@ struct Shape {
   std::string mesh_path;           ///< Mesh: resolved absolute path
   Vec3 scale = Vec3::Ones();       ///< Mesh: per-axis scale
   TriangleMesh mesh;               ///< Mesh: loaded triangles (scale applied)
+  bool convex = false;             ///< Mesh: `mesh` is a convex hull and collides as a solid (FCL Convex)
 
   static Shape box(const Vec3& size);
   static Shape cylinder(double radius, double length);

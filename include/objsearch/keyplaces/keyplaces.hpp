@@ -56,6 +56,9 @@ struct KeyplaceOptions {
   /// Omega^2's (docs/perception.md); what is left unseen is reported. The
   /// builder takes it from the scene (open_space.viewpoint_min_gain).
   double open_min_gain = 0.01;
+  /// How the robot looks at a key-place (perception/scan.hpp): coverage is
+  /// scored over every placement of its scan.
+  perception::CameraRig rig;
 };
 
 /// Where the robot's base may stand: a disc of the robot's radius inside a

@@ -12,6 +12,7 @@
 #include "objsearch/perception/camera.hpp"
 #include "objsearch/perception/cells.hpp"
 #include "objsearch/perception/ray_scene.hpp"
+#include "objsearch/perception/scan.hpp"
 
 namespace objsearch::perception {
 
@@ -31,6 +32,9 @@ struct CellView {
 
 struct OcclusionOptions {
   TraceOptions trace;
+  /// How the robot looks at each key-place (scan.hpp); the builder derives
+  /// it from the robot. The default: the scene's fixed camera, one view.
+  CameraRig rig;
   /// Omega^2's reading (Sec. IV-A): a container's inside is searched from
   /// its own key-places, so only they get views of its cells; viewpoints
   /// and other containers' key-places see the open space. Off: every
@@ -68,9 +72,6 @@ std::vector<std::vector<CellView>> compute_views(const geometry::Scene& scene, c
                                                  const std::vector<KeyplaceCamera>& keyplaces,
                                                  const RayScene& rays, const OcclusionOptions& options = {},
                                                  const RunContext& ctx = {}, OcclusionStats* stats = nullptr);
-
-/// The camera at a key-place (aimed at its container's centre, or turning).
-CameraPlacement camera_at(const geometry::Scene& scene, const KeyplaceCamera& keyplace);
 
 /// The scene's movable objects and static world as ray-casting meshes.
 RayScene make_ray_scene(const geometry::Scene& scene);

@@ -9,7 +9,9 @@
 // floor; arm configurations q are the movable joints of the arm chain, in
 // chain order (root to tool). Joints off the chain stay at 0 (clamped into
 // their limits).
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -22,6 +24,8 @@ using geometry::Pose;
 using geometry::Vec3;
 
 enum class JointType { Fixed, Revolute, Continuous, Prismatic, Planar, Floating };
+
+struct Srdf;
 
 struct RobotJoint {
   std::string name;
@@ -48,14 +52,52 @@ struct RobotLink {
   double radius = 0.0;
 };
 
+/// How fast the robot moves, when its description says (else the builder's
+/// PickOptions and BaseOptions decide).
+struct RobotSpeeds {
+  bool given = false;
+  double joint = 0.5235987755982988;  ///< rad/s, revolute arm joints (the joint that moves most sets the pace)
+  double prismatic = 0.05;            ///< m/s, a torso lift in the arm chain
+  double base = 0.2;                  ///< m/s
+  double head = 1.0;                  ///< rad/s
+  double torso = 0.05;                ///< m/s, moving the camera up and down to scan
+};
+
+/// How a robot is read: its URDF's chain and frames, and what an SRDF or a
+/// robot file (objsearch.robot/1, robot_file.hpp) adds.
 struct RobotOptions {
-  std::string base_link;    ///< root of the arm chain; "" : the root link (or the planar joint's child)
-  std::string tool_frame;   ///< end of the arm chain; required unless the URDF has one leaf chain
+  std::string base_link;    ///< root of the arm chain; "" : the SRDF group's, else the root link (or the planar joint's child)
+  std::string tool_frame;   ///< end of the arm chain; "" : the SRDF end effector's or group's tip, else the one leaf chain
   std::string camera_link;  ///< "" : none, or a link whose name contains "camera" if exactly one does
   /// Folders that package://NAME/... URIs are resolved against (as NAME/...),
-  /// after the URDF's own folder for relative URIs.
+  /// after the URDF's own folder for relative URIs; then ROS_PACKAGE_PATH
+  /// and AMENT_PREFIX_PATH.
   std::vector<std::string> search_paths;
   bool load_meshes = true;  ///< false: skip mesh geometry (kinematics only)
+  /// Meshes collide as their convex hulls (Qhull): they contain the mesh, so
+  /// no contact is missed, at a fraction of the cost for detailed meshes.
+  bool convex_meshes = false;
+
+  /// An SRDF: its group's chain (base_link, tip_link), an end effector's
+  /// parent link as the tool frame, a group_state as the rest pose, a
+  /// virtual joint for the base, and its disabled collision pairs instead
+  /// of guessed ones.
+  std::string srdf;
+  std::string group;       ///< SRDF planning group of the arm ("" : none)
+  std::string rest_state;  ///< SRDF group_state for the rest pose ("" : none)
+  /// Joint values at rest: arm joints start there, joints off the arm chain
+  /// (another arm, fingers, head) are held there. Over rest_state's.
+  std::map<std::string, double> joint_values;
+  /// The tool frame is this pose in the tool_frame link (a grasp point past
+  /// a flange); identity: the link itself.
+  Pose tool_offset = Pose::Identity();
+  /// Joints for seeing and reaching: a pan/tilt head, a torso lift.
+  std::string head_pan_joint, head_tilt_joint, torso_joint;
+  Vec3 camera_axis = Vec3::UnitX();  ///< the optical axis in the camera link frame (UnitZ for a ROS optical frame)
+  Vec3 approach_axis = Vec3::UnitZ();  ///< the grasp's approach direction in the tool frame
+  Vec3 closing_axis = Vec3::UnitY();   ///< the fingers' closing direction in the tool frame
+  double gripper_opening = 0.0;        ///< m between the open fingers' inner faces; 0: not known (no width check)
+  RobotSpeeds speeds;
 };
 
 class RobotModel {
@@ -66,8 +108,11 @@ class RobotModel {
   /// From URDF text; `base_dir` resolves relative mesh URIs.
   static RobotModel from_string(const std::string& urdf_xml, const std::string& base_dir,
                                 const RobotOptions& options = {}, const std::string& source = "<string>");
-  /// Our default mobile manipulator (data/robots/objsearch_mm.urdf, built in).
+  /// Our default mobile manipulator (data/robots/objsearch_mm.urdf, built
+  /// in): the chain from the floor through the torso lift to the tool.
   static RobotModel default_robot();
+  /// Its 6R arm alone: the chain from arm_base_link, the torso held up.
+  static RobotModel default_arm();
 
   const std::string& name() const { return name_; }
   const std::vector<RobotLink>& links() const { return links_; }
@@ -84,6 +129,30 @@ class RobotModel {
   int arm_base_link() const { return arm_base_link_; }
   int tool_link() const { return tool_link_; }
   int camera_link() const { return camera_link_; }  ///< -1: none
+  int head_pan_joint() const { return head_pan_joint_; }    ///< -1: none
+  int head_tilt_joint() const { return head_tilt_joint_; }  ///< -1: none
+  int torso_joint() const { return torso_joint_; }          ///< -1: none
+  const Vec3& camera_axis() const { return camera_axis_; }
+  const Vec3& approach_axis() const { return approach_axis_; }
+  const Vec3& closing_axis() const { return closing_axis_; }
+  double gripper_opening() const { return gripper_opening_; }
+  const RobotSpeeds& speeds() const { return speeds_; }
+  /// The SRDF's virtual joint is fixed: the robot does not drive.
+  bool fixed_base() const { return fixed_base_; }
+  /// Link pairs never checked against each other (from the SRDF), sorted
+  /// (smaller index first); empty: guessed (see self_collision_rule).
+  const std::vector<std::pair<int, int>>& disabled_collisions() const { return disabled_collisions_; }
+  bool has_srdf() const { return !srdf_source_.empty(); }
+  /// Where the self-collision pairs come from, in words (for reports).
+  std::string self_collision_rule() const;
+  /// Value of any joint when the arm is at q (arm joints from q, the others
+  /// held or mimicking).
+  double joint_value_at(int joint, const Eigen::VectorXd& q) const { return joint_value(joint, q); }
+  /// Does the joint move with the arm (an arm joint, or mimicking one)?
+  bool driven(int joint) const { return driver_[joint] >= 0; }
+  /// Does the pose of one link relative to the other depend on the arm
+  /// (some driven joint on the tree path between them)?
+  bool moves_relative(int link_a, int link_b) const;
 
   /// Movable joints of the arm chain (indices into joints()), root to tool.
   const std::vector<int>& arm_joints() const { return arm_joints_; }
@@ -137,14 +206,25 @@ class RobotModel {
   void choose_frames(const RobotOptions& options, const std::vector<std::vector<int>>& children,
                      const std::string& source);  ///< arm base, tool and camera links
   void build_chain(const std::string& source);    ///< chain_, arm_joints_, arm_index_
-  void resolve_joint_values();                    ///< fixed_value_, driver_, drive_factor_, arm_links_
+  /// fixed_value_ (given values for joints off the chain), driver_, drive_factor_, arm_links_
+  void resolve_joint_values(const std::map<std::string, double>& values, const std::string& source);
+  void add_tool_offset(RobotOptions& options, const std::string& source);  ///< a fixed link at tool_offset; tool_frame becomes it
+  void apply_srdf(const Srdf& srdf, const std::string& source);    ///< virtual joint, disabled pairs
   void build_reach_tables();                      ///< chain_reach_, ball_weight_, slide_weight_
+  void apply_description(const RobotOptions& options, const std::string& source);  ///< head, torso, gripper, rest, SRDF pairs
   bool is_ancestor(int above, int link) const;
   double joint_travel(int joint) const;  ///< largest |value| of a prismatic joint (0 otherwise)
   std::string name_;
   std::vector<RobotLink> links_;
   std::vector<RobotJoint> joints_;
   int root_link_ = -1, arm_base_link_ = -1, tool_link_ = -1, camera_link_ = -1, base_joint_ = -1;
+  int head_pan_joint_ = -1, head_tilt_joint_ = -1, torso_joint_ = -1;
+  Vec3 camera_axis_ = Vec3::UnitX(), approach_axis_ = Vec3::UnitZ(), closing_axis_ = Vec3::UnitY();
+  double gripper_opening_ = 0.0;
+  RobotSpeeds speeds_;
+  bool fixed_base_ = false;
+  std::vector<std::pair<int, int>> disabled_collisions_;
+  std::string srdf_source_;
   std::vector<int> arm_joints_;
   std::vector<int> arm_links_;
   Eigen::VectorXd rest_;

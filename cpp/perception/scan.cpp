@@ -1,0 +1,114 @@
+#include "objsearch/perception/scan.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "objsearch/perception/occlusion.hpp"
+
+namespace objsearch::perception {
+
+namespace {
+
+/// A level is looked into from this far under its top: below the lip of
+/// the board above (a rail, a frame), whose height the scene does not say.
+constexpr double kBelowTop = 0.08;  // m
+
+/// The camera at (x, y, z) aimed at `target`, its elevation kept within
+/// the head's range.
+CameraPlacement aimed_from(const geometry::Camera& camera, double x, double y, double z, const Vec3& target,
+                           const CameraRig& rig) {
+  geometry::Camera c = camera;
+  c.height = z;
+  Vec3 t = target;
+  if (rig.scans()) {  // a head reaches its elevations; a fixed camera keeps its own
+    const Vec3 from(x, y, z);
+    Vec3 d = target - from;
+    const double horizontal = std::hypot(d.x(), d.y());
+    const double elevation = std::clamp(std::atan2(d.z(), horizontal), rig.min_elevation, rig.max_elevation);
+    t = from + Vec3(d.x(), d.y(), std::tan(elevation) * horizontal);
+  }
+  return aimed_camera(c, x, y, t);
+}
+
+/// Where to aim at a level: its centre, and with a head, when the level is
+/// wider (as the camera sees it) than the field of view, also the centres
+/// of its left and right parts, so that the views together span it.
+std::vector<Vec3> level_targets(const geometry::Camera& camera, const Vec3& eye, const geometry::OrientedBox& level,
+                                const CameraRig& rig) {
+  const Vec3 centre = level.pose.translation();
+  std::vector<Vec3> out{centre};
+  if (!rig.head) return out;
+  const double facing = std::atan2(centre.y() - eye.y(), centre.x() - eye.x());
+  double lo = 0, hi = 0;  // the corners' bearings relative to the centre's
+  Vec3 lo_corner = centre, hi_corner = centre;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 c = level.pose * Vec3((k & 1 ? 0.5 : -0.5) * level.size.x(), (k & 2 ? 0.5 : -0.5) * level.size.y(),
+                                     (k & 4 ? 0.5 : -0.5) * level.size.z());
+    const double b = std::remainder(std::atan2(c.y() - eye.y(), c.x() - eye.x()) - facing, 2 * M_PI);
+    if (b < lo) lo = b, lo_corner = c;
+    if (b > hi) hi = b, hi_corner = c;
+  }
+  if (hi - lo <= 0.9 * camera.horizontal_fov) return out;
+  // Halfway between the centre and each extreme corner, at the centre's height.
+  for (const Vec3& c : {lo_corner, hi_corner}) {
+    Vec3 t = 0.5 * (centre + c);
+    t.z() = centre.z();
+    out.push_back(t);
+  }
+  return out;
+}
+
+double angle_between(const Vec3& a, const Vec3& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+}
+
+}  // namespace
+
+std::vector<CameraPlacement> scan_placements(const geometry::Scene& scene, const KeyplaceCamera& kp,
+                                             const CameraRig& rig) {
+  // Without a scan the camera is the scene's (its height set by the builder
+  // from the robot's camera link).
+  const double rest = rig.scans() ? rig.rest_height : scene.camera.height;
+  if (kp.container < 0) {
+    geometry::Camera c = scene.camera;
+    c.height = rest;
+    return {turning_camera(c, kp.x, kp.y)};
+  }
+  std::vector<CameraPlacement> out{
+      aimed_from(scene.camera, kp.x, kp.y, rest, container_centre(scene, kp.container), rig)};
+  if (!rig.scans()) return out;
+  // One view per level, top level first: from just under the board above
+  // (kBelowTop under the region's top), aimed at the level's centre (and
+  // its two sides when it is wider than the field of view).
+  std::vector<const geometry::OrientedBox*> levels;
+  for (const auto& r : scene.containers.at(kp.container).regions) levels.push_back(&r);
+  std::stable_sort(levels.begin(), levels.end(), [](const auto* a, const auto* b) {
+    return a->bounds().hi.z() > b->bounds().hi.z();
+  });
+  for (const auto* r : levels) {
+    const double z = std::clamp(r->bounds().hi.z() - kBelowTop, rig.min_height, rig.max_height);
+    for (const Vec3& target : level_targets(scene.camera, Vec3(kp.x, kp.y, z), *r, rig)) {
+      CameraPlacement p = aimed_from(scene.camera, kp.x, kp.y, z, target, rig);
+      const bool repeated = std::any_of(out.begin(), out.end(), [&](const CameraPlacement& q) {
+        return (q.position - p.position).norm() < 1e-9 && (q.frame - p.frame).norm() < 1e-9;
+      });
+      if (!repeated) out.push_back(p);
+    }
+  }
+  return out;
+}
+
+double scan_time(const std::vector<CameraPlacement>& placements, const CameraRig& rig) {
+  if (placements.size() <= 1) return 0.0;
+  double torso = 0.0, head = 0.0;
+  double z = rig.rest_height;
+  for (std::size_t i = 0; i < placements.size(); ++i) {
+    torso += std::abs(placements[i].position.z() - z);
+    z = placements[i].position.z();
+    if (i > 0) head += angle_between(placements[i - 1].frame.col(0), placements[i].frame.col(0));
+  }
+  torso += std::abs(z - rig.rest_height);
+  return torso / rig.torso_speed + head / rig.head_speed + rig.dwell * static_cast<double>(placements.size() - 1);
+}
+
+}  // namespace objsearch::perception
