@@ -33,12 +33,18 @@ find_package(Qhull REQUIRED)
 
 configure_file(cmake/version.hpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/objsearch/version.hpp @ONLY)
-# The default robot's URDF is built into the library, so that it needs no
-# data files at run time; data/robots/objsearch_mm.urdf stays the one source.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/robots/objsearch_mm.urdf)
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/robots/objsearch_mm.urdf OBJSEARCH_DEFAULT_ROBOT_URDF)
-configure_file(cmake/default_robot_urdf.cpp.in
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_robot_urdf.cpp @ONLY)
+# The default robot's URDF, and the mobile base and gripper that robot files
+# can mount other arms on, are built into the library, so that they need no
+# data files at run time; the files in data/robots stay the one source.
+foreach(part IN ITEMS DEFAULT_ROBOT:objsearch_mm MOBILE_BASE:objsearch_base GRIPPER:objsearch_gripper)
+  string(REPLACE ":" ";" part "${part}")
+  list(GET part 0 var)
+  list(GET part 1 file)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/robots/${file}.urdf)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/robots/${file}.urdf OBJSEARCH_${var}_URDF)
+endforeach()
+configure_file(cmake/builtin_urdfs.cpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_urdfs.cpp @ONLY)
 
 # Two libraries. objsearch::core: the problem, the search engine, the
 # planners and the problem generators; it needs only nlohmann-json (private,
@@ -55,6 +61,7 @@ add_library(objsearch_core STATIC
   cpp/problem/compiled.cpp
   cpp/problem/evaluate.cpp
   cpp/problem/plan.cpp
+  cpp/problem/atomic_file.cpp
   cpp/planners/parameters.cpp
   cpp/planners/registry.cpp
   cpp/planners/dogar/single_keyplace.cpp
@@ -96,7 +103,8 @@ add_library(objsearch_scene STATIC
   cpp/robot/inverse_kinematics.cpp
   cpp/robot/srdf.cpp
   cpp/robot/robot_file.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_robot_urdf.cpp
+  cpp/robot/urdf_mount.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_urdfs.cpp
   cpp/motion/static_world.cpp
   cpp/motion/arm_motion.cpp
   cpp/motion/swept_volume.cpp

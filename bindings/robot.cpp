@@ -9,7 +9,9 @@
 
 #include "objsearch/error.hpp"
 #include "objsearch/robot/inverse_kinematics.hpp"
+#include "objsearch/robot/robot_file.hpp"
 #include "objsearch/robot/robot_model.hpp"
+#include "objsearch/robot/srdf.hpp"
 
 namespace py = pybind11;
 using namespace objsearch;
@@ -75,28 +77,71 @@ int link_of(const RobotModel& r, const std::string& name) {
 /// The keyword arguments of load and from_string as RobotOptions.
 robot::RobotOptions robot_options(const std::string& base_link, const std::string& tool_frame,
                                   const std::string& camera_link, const std::vector<std::string>& search_paths,
-                                  bool load_meshes) {
+                                  bool load_meshes, const std::string& srdf = "", const std::string& group = "",
+                                  const std::string& rest_state = "") {
   robot::RobotOptions o;
   o.base_link = base_link;
   o.tool_frame = tool_frame;
   o.camera_link = camera_link;
   o.search_paths = search_paths;
   o.load_meshes = load_meshes;
+  o.srdf = srdf;
+  o.group = group;
+  o.rest_state = rest_state;
   return o;
+}
+
+py::object joint_name_or_none(const RobotModel& r, int j) {
+  if (j < 0) return py::none();
+  return py::str(r.joints()[j].name);
 }
 
 }  // namespace
 
+py::dict srdf_dict(const robot::Srdf& s) {
+  py::list groups, states, effectors, virtuals, pairs;
+  for (const auto& g : s.groups)
+    groups.append(py::dict(py::arg("name") = g.name, py::arg("base_link") = g.base_link, py::arg("tip_link") = g.tip_link,
+                           py::arg("joints") = g.joints, py::arg("links") = g.links, py::arg("subgroups") = g.subgroups));
+  for (const auto& st : s.group_states)
+    states.append(py::dict(py::arg("name") = st.name, py::arg("group") = st.group, py::arg("values") = st.values));
+  for (const auto& e : s.end_effectors)
+    effectors.append(py::dict(py::arg("name") = e.name, py::arg("parent_link") = e.parent_link, py::arg("group") = e.group,
+                              py::arg("parent_group") = e.parent_group));
+  for (const auto& v : s.virtual_joints)
+    virtuals.append(py::dict(py::arg("name") = v.name, py::arg("type") = v.type, py::arg("parent_frame") = v.parent_frame,
+                             py::arg("child_link") = v.child_link));
+  for (const auto& d : s.disabled_collisions)
+    pairs.append(py::make_tuple(d.link1, d.link2, d.reason));
+  return py::dict(py::arg("robot") = s.robot_name, py::arg("groups") = groups, py::arg("group_states") = states,
+                  py::arg("end_effectors") = effectors, py::arg("virtual_joints") = virtuals,
+                  py::arg("disabled_collisions") = pairs);
+}
+
 void init_robot(py::module_& m) {
+  m.def("read_srdf", [](const std::string& path) { return srdf_dict(robot::read_srdf(path)); }, py::arg("path"),
+        "What objsearch reads from an SRDF: groups, group_states, end_effectors, virtual_joints, disabled_collisions "
+        "(link1, link2, reason), in file order");
   py::class_<RobotModel>(m, "RobotModel",
                          "A robot from URDF: links with collision geometry, a mobile base (x, y, yaw), an arm chain")
       .def_static("load", [](const std::string& path, const std::string& base_link, const std::string& tool_frame,
                              const std::string& camera_link, const std::vector<std::string>& search_paths,
-                             bool load_meshes) {
-        return RobotModel::load(path, robot_options(base_link, tool_frame, camera_link, search_paths, load_meshes));
+                             bool load_meshes, const std::string& srdf, const std::string& group,
+                             const std::string& rest_state) {
+        if (robot::is_robot_file(path)) {
+          if (!base_link.empty() || !tool_frame.empty() || !camera_link.empty() || !srdf.empty() || !group.empty() ||
+              !rest_state.empty())
+            throw Error(path + ": a robot file says its links, SRDF, group and rest itself; edit the file instead");
+          return robot::load_robot(robot::read_robot_file(path, search_paths));
+        }
+        return RobotModel::load(path, robot_options(base_link, tool_frame, camera_link, search_paths, load_meshes, srdf,
+                                                    group, rest_state));
       }, py::arg("path"), py::arg("base_link") = "", py::arg("tool_frame") = "", py::arg("camera_link") = "",
-         py::arg("search_paths") = std::vector<std::string>{}, py::arg("load_meshes") = true,
-         "Reads a URDF file; package:// URIs resolve against search_paths")
+         py::arg("search_paths") = std::vector<std::string>{}, py::arg("load_meshes") = true, py::arg("srdf") = "",
+         py::arg("group") = "", py::arg("rest_state") = "",
+         "Reads a URDF file (with an optional SRDF: its group's chain and end effector, a group_state as the rest, its "
+         "disabled collision pairs) or a robot file (objsearch.robot/1, .yaml); package:// URIs resolve against "
+         "search_paths, ROS_PACKAGE_PATH and AMENT_PREFIX_PATH")
       .def_static("from_string", [](const std::string& urdf, const std::string& base_dir, const std::string& base_link,
                                     const std::string& tool_frame, const std::string& camera_link,
                                     const std::vector<std::string>& search_paths, bool load_meshes) {
@@ -107,6 +152,20 @@ void init_robot(py::module_& m) {
          py::arg("load_meshes") = true)
       .def_static("default_robot", &RobotModel::default_robot, "objsearch's mobile manipulator (built in)")
       .def_property_readonly("name", &RobotModel::name)
+      .def_property_readonly("head_pan_joint", [](const RobotModel& r) { return joint_name_or_none(r, r.head_pan_joint()); })
+      .def_property_readonly("head_tilt_joint", [](const RobotModel& r) { return joint_name_or_none(r, r.head_tilt_joint()); })
+      .def_property_readonly("torso_joint", [](const RobotModel& r) { return joint_name_or_none(r, r.torso_joint()); })
+      .def_property_readonly("gripper_opening", &RobotModel::gripper_opening, "m between the open fingers (0: not known)")
+      .def_property_readonly("approach_axis", &RobotModel::approach_axis, "the grasp's approach in the tool frame")
+      .def_property_readonly("closing_axis", &RobotModel::closing_axis, "the fingers' closing direction in the tool frame")
+      .def_property_readonly("has_srdf", &RobotModel::has_srdf)
+      .def_property_readonly("self_collision_rule", &RobotModel::self_collision_rule,
+                             "which self pairs are checked: the SRDF's, or guessed")
+      .def_property_readonly("disabled_collisions", [](const RobotModel& r) {
+        std::vector<std::pair<std::string, std::string>> out;
+        for (const auto& [a, b] : r.disabled_collisions()) out.emplace_back(r.links()[a].name, r.links()[b].name);
+        return out;
+      }, "the SRDF's disabled pairs (link names, sorted by link index)")
       .def_property_readonly("dof", &RobotModel::dof)
       .def_property_readonly("link_names", &RobotModel::link_names)
       .def_property_readonly("joint_names", &RobotModel::arm_joint_names, "the arm joints, in the order of q")

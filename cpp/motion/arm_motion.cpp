@@ -85,25 +85,26 @@ class ArmChecker {
     // links of a real arm are modelled with that overlap too), so they are
     // skipped like joined ones; the joint limits keep them apart.
     auto near = [&](int a, int b) { return joined(a, b) || parent(parent(a)) == b || parent(parent(b)) == a; };
-    // With an SRDF, exactly its disabled pairs are skipped; without one the
-    // guess above decides.
+    // Where the SRDF decides (both links are ones it describes), exactly
+    // its disabled pairs are skipped; elsewhere the guess above decides.
     const auto& disabled = robot.disabled_collisions();
     auto srdf_skips = [&](int a, int b) {
       return std::binary_search(disabled.begin(), disabled.end(), std::make_pair(std::min(a, b), std::max(a, b)));
     };
-    const bool srdf = robot.has_srdf();
     for (int i = 0; i < static_cast<int>(arm_.size()); ++i) {
       checks_.push_back({Check::World, i, -1});
       for (int f = 0; f < static_cast<int>(fixed_.size()); ++f) {
         const int a = arm_[i].link, b = fixed_[f].link;
-        if (srdf ? !srdf_skips(a, b) : !joined(a, b) && !touching(arm_[i], fixed_[f])) checks_.push_back({Check::Fixed, i, f});
+        if (robot.srdf_decides(a, b) ? !srdf_skips(a, b) : !joined(a, b) && !touching(arm_[i], fixed_[f]))
+          checks_.push_back({Check::Fixed, i, f});
       }
       for (int j = i + 1; j < static_cast<int>(arm_.size()); ++j) {
         const int a = arm_[i].link, b = arm_[j].link;
         // Carried together (a torso lifting an arm and the head): their
         // distance never changes, so nothing to check.
         if (!robot.moves_relative(a, b)) continue;
-        if (srdf ? !srdf_skips(a, b) : !near(a, b) && !touching(arm_[i], arm_[j])) checks_.push_back({Check::Arm, i, j});
+        if (robot.srdf_decides(a, b) ? !srdf_skips(a, b) : !near(a, b) && !touching(arm_[i], arm_[j]))
+          checks_.push_back({Check::Arm, i, j});
       }
     }
     if (carried) {

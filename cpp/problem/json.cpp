@@ -269,24 +269,6 @@ std::string problem_to_json(const Problem& p, int indent) {
   return root.dump(indent);
 }
 
-void write_text_file_atomic(const std::string& path, const std::string& text) {
-  std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path + ": cannot write (cannot create " + tmp + ")");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw Error(path + ": write failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot replace file");
-  }
-}
-
 void write_problem_file(const Problem& problem, const std::string& path) {
   write_text_file_atomic(path, problem_to_json(problem) + "\n");
 }

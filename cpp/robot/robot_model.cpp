@@ -209,7 +209,7 @@ void RobotModel::finish(const RobotOptions& options_in, const std::string& sourc
   }
   set_rest(rest_);  // checks the limits
   apply_description(options, source);
-  if (!srdf_source_.empty()) apply_srdf(srdf, source);
+  if (!srdf_source_.empty()) apply_srdf(srdf, options.srdf_links, source);
 }
 
 void RobotModel::add_tool_offset(RobotOptions& options, const std::string& source) {
@@ -262,9 +262,18 @@ void RobotModel::apply_description(const RobotOptions& options, const std::strin
   speeds_ = v;
 }
 
-void RobotModel::apply_srdf(const Srdf& srdf, const std::string& source) {
-  (void)source;
+void RobotModel::apply_srdf(const Srdf& srdf, const std::vector<std::string>& scope, const std::string& source) {
+  srdf_scope_.clear();
+  if (!scope.empty()) {
+    srdf_scope_.assign(links_.size(), 0);
+    for (const std::string& name : scope) {
+      const int l = link_index(name);
+      if (l < 0) throw Error(source + ": the SRDF's link '" + name + "' is not a link of the robot");
+      srdf_scope_[l] = 1;
+    }
+  }
   for (const auto& v : srdf.virtual_joints) {
+    if (!scope.empty()) break;  // a mounted arm: the mount is its base
     if (v.type == "fixed") {
       fixed_base_ = true;
     } else if (link_index(v.child_link) != root_link_) {
@@ -303,7 +312,8 @@ bool RobotModel::moves_relative(int a, int b) const {
 
 std::string RobotModel::self_collision_rule() const {
   if (has_srdf())
-    return "SRDF " + srdf_source_ + ": " + std::to_string(disabled_collisions_.size()) + " disabled pairs";
+    return "SRDF " + srdf_source_ + ": " + std::to_string(disabled_collisions_.size()) + " disabled pairs" +
+           (srdf_scope_.empty() ? "" : " among its own links; pairs with the others guessed");
   return "guessed (no SRDF): pairs joined by a joint, arm links one link apart, and pairs touching at rest or at "
          "zero are skipped";
 }

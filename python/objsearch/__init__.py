@@ -16,9 +16,10 @@ from . import _core
 from ._core import (BaseOptions, BuildOptions, BuildReport, CellOptions, Error, Improvement, KeyplaceOptions,
                     OcclusionOptions, ParameterInfo, PickOptions, Plan, PlannerInfo, PlanStats, Problem, RayScene,
                     RobotModel, Scene, SimpleManipulatorOptions, Status, Step, Stopped, StopReason, SweptOptions,
-                    evaluate, generators, load_plan, load_problem, load_scene, save_problem, save_scene)
+                    evaluate, generators, load_plan, load_problem, load_scene, read_srdf, save_problem, save_scene)
 from ._paths import robot_data_paths, with_robot_data
 from ._progress import ProgressBar
+
 
 __version__: str = _core.__version__
 
@@ -28,10 +29,22 @@ __all__ = [
     "default_planner", "evaluate", "generators", "__version__", "Scene", "RayScene", "load_scene", "save_scene",
     "build_problem", "BuildOptions", "BuildReport", "CellOptions", "KeyplaceOptions", "OcclusionOptions",
     "PickOptions", "SweptOptions", "BaseOptions", "SimpleManipulatorOptions", "RobotModel", "ProgressBar",
-    "robot_data_paths",
+    "robot_data_paths", "read_srdf",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
+
+_load_robot = RobotModel.load
+
+
+def _load_robot_with_data(path: PathLike, *args: Any, search_paths: Sequence[PathLike] = (), **kwargs: Any) -> RobotModel:
+    return _load_robot(os.fspath(path), *args, search_paths=with_robot_data(search_paths), **kwargs)
+
+
+_load_robot_with_data.__doc__ = (_load_robot.__doc__ or "") + (
+    "\n\nFrom Python, search_paths are followed by robot_data_paths() (example-robot-data's install prefix).")
+# The package's RobotModel.load also finds pip-installed robot descriptions.
+RobotModel.load = staticmethod(_load_robot_with_data)  # type: ignore[method-assign]
 
 
 def planners() -> List[PlannerInfo]:

@@ -13,6 +13,7 @@ add_executable(objsearch_tests
   test_scene_generators.cpp
   test_perception.cpp
   test_robot.cpp
+  test_robot_file.cpp
   test_arm_motion.cpp
   test_swept_volume.cpp
   test_base_motion.cpp

@@ -3,6 +3,8 @@
 // Reading validates: a problem that loads is a problem every planner accepts.
 #include <string>
 
+#include "objsearch/atomic_file.hpp"
+
 #include "objsearch/problem/plan.hpp"
 #include "objsearch/problem/problem.hpp"
 
@@ -25,6 +27,5 @@ std::string plan_to_json(const Problem& problem, const Plan& plan, int indent = 
 Plan plan_from_json(const Problem& problem, const std::string& text,
                     const std::string& source = "<plan>");
 Plan read_plan_file(const Problem& problem, const std::string& path);
-void write_text_file_atomic(const std::string& path, const std::string& text);
 
 }  // namespace objsearch

@@ -83,6 +83,11 @@ struct RobotOptions {
   /// virtual joint for the base, and its disabled collision pairs instead
   /// of guessed ones.
   std::string srdf;
+  /// The links the SRDF was written for (an arm mounted on a base, a
+  /// gripper added: the arm's links); empty: all. Self pairs with another
+  /// link are guessed, and the SRDF's virtual joints are ignored (the mount
+  /// is the base).
+  std::vector<std::string> srdf_links;
   std::string group;       ///< SRDF planning group of the arm ("" : none)
   std::string rest_state;  ///< SRDF group_state for the rest pose ("" : none)
   /// Joint values at rest: arm joints start there, joints off the arm chain
@@ -143,6 +148,11 @@ class RobotModel {
   /// (smaller index first); empty: guessed (see self_collision_rule).
   const std::vector<std::pair<int, int>>& disabled_collisions() const { return disabled_collisions_; }
   bool has_srdf() const { return !srdf_source_.empty(); }
+  /// Does the SRDF decide the self pair (a, b)? Both links are ones it
+  /// describes (RobotOptions::srdf_links).
+  bool srdf_decides(int a, int b) const {
+    return has_srdf() && (srdf_scope_.empty() || (srdf_scope_[a] && srdf_scope_[b]));
+  }
   /// Where the self-collision pairs come from, in words (for reports).
   std::string self_collision_rule() const;
   /// Value of any joint when the arm is at q (arm joints from q, the others
@@ -209,7 +219,7 @@ class RobotModel {
   /// fixed_value_ (given values for joints off the chain), driver_, drive_factor_, arm_links_
   void resolve_joint_values(const std::map<std::string, double>& values, const std::string& source);
   void add_tool_offset(RobotOptions& options, const std::string& source);  ///< a fixed link at tool_offset; tool_frame becomes it
-  void apply_srdf(const Srdf& srdf, const std::string& source);    ///< virtual joint, disabled pairs
+  void apply_srdf(const Srdf& srdf, const std::vector<std::string>& scope, const std::string& source);    ///< virtual joint, disabled pairs
   void build_reach_tables();                      ///< chain_reach_, ball_weight_, slide_weight_
   void apply_description(const RobotOptions& options, const std::string& source);  ///< head, torso, gripper, rest, SRDF pairs
   bool is_ancestor(int above, int link) const;
@@ -225,6 +235,7 @@ class RobotModel {
   bool fixed_base_ = false;
   std::vector<std::pair<int, int>> disabled_collisions_;
   std::string srdf_source_;
+  std::vector<char> srdf_scope_;  ///< per link: described by the SRDF (empty: all)
   std::vector<int> arm_joints_;
   std::vector<int> arm_links_;
   Eigen::VectorXd rest_;
