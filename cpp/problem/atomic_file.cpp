@@ -21,7 +21,8 @@ void write_text_file_atomic(const std::string& path, const std::string& text) {
   const fs::path tmp = dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
                               std::to_string(counter++));
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) throw Error(path + ": cannot create temporary file " + tmp.string() + ": " + std::strerror(errno));
+  if (fd < 0)
+    throw Error(path + ": cannot write: cannot create temporary file " + tmp.string() + ": " + std::strerror(errno));
   auto fail = [&](const std::string& what) {
     const int err = errno;
     ::close(fd);
