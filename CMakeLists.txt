@@ -110,6 +110,7 @@ add_library(objsearch_scene STATIC
   cpp/motion/swept_volume.cpp
   cpp/motion/base_motion.cpp
   cpp/builder/problem_builder.cpp
+  cpp/builder/build_report.cpp
   cpp/builder/simple_manipulator.cpp
   cpp/builder/robot_picks.cpp
   cpp/builder/camera_rig.cpp

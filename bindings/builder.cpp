@@ -62,6 +62,7 @@ void bind_stage_options(py::module_& m) {
       .def_readwrite("finger_clearance", &motion::PickOptions::finger_clearance)
       .def_readwrite("carry_lift", &motion::PickOptions::carry_lift)
       .def_readwrite("max_grasps", &motion::PickOptions::max_grasps)
+      .def_readwrite("retry_grasps", &motion::PickOptions::retry_grasps)
       .def_readwrite("plan_iterations", &motion::PickOptions::plan_iterations)
       .def_readwrite("plan_safety_time", &motion::PickOptions::plan_safety_time)
       .def_readwrite("check_resolution", &motion::PickOptions::check_resolution);
@@ -122,6 +123,8 @@ void for_each_count(F&& f) {
   f("segments", &BuildReport::segments);
   f("grasps", &BuildReport::grasps);
   f("base_closures", &BuildReport::base_closures);
+  f("objects_replanned", &BuildReport::objects_replanned);
+  f("objects", &BuildReport::objects);
 }
 template <class F>
 void for_each_weight(F&& f) {
@@ -140,6 +143,8 @@ void for_each_second(F&& f) {
   f("trace", &BuildReport::seconds_trace);
   f("picks", &BuildReport::seconds_picks);
   f("swept", &BuildReport::seconds_swept);
+  f("pick_ik", &BuildReport::seconds_pick_ik);
+  f("pick_ompl", &BuildReport::seconds_pick_ompl);
   f("base", &BuildReport::seconds_base);
   f("assemble", &BuildReport::seconds_assemble);
 }
@@ -211,6 +216,11 @@ void bind_report(py::module_& m) {
       .def_property_readonly("containers", &containers_list, "per container (then the open space): weight total, unseen, behind objects that cannot be picked")
       .def_property_readonly("keyplace_positions", [](const BuildReport& r) { return positions_array(r.keyplace_positions); },
                              "(K, 2): where the base stands at each key-place, in problem order")
+      .def_property_readonly("share_lost", &BuildReport::share_lost,
+                             "share of the prior's weight no plan can find (unseen or behind unpickable objects)")
+      .def("loss_summary", &BuildReport::loss_summary, "one line: the share lost and the objects that cannot be picked")
+      .def("loss_warning", &BuildReport::loss_warning, py::arg("threshold") = 0.25,
+           "'' unless share_lost > threshold or no object can be picked; else a line naming the main reason")
       .def("to_dict", &report_dict)
       .def_static("from_dict", &report_from_dict, py::arg("data"));
 }

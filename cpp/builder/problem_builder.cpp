@@ -181,7 +181,7 @@ const std::vector<ObjectPicks>& ProblemBuilder::picks() {
     const auto& v = views();
     const auto& kps = keyplaces().keyplaces;
     const auto t0 = Clock::now();
-    report_.seconds_swept = 0;
+    report_.seconds_swept = report_.seconds_pick_ik = report_.seconds_pick_ompl = 0;
     cache_->picks = options_.robot
                         ? detail::robot_picks(scene_, *options_.robot, *cache_->static_world(scene_), cells(), kps, v,
                                               options_, ctx_, report_)
@@ -230,7 +230,8 @@ const Problem& ProblemBuilder::problem() {
   assemble_cells(p, remap, pk.offset);
   if (p.cells.empty())
     throw Error(source + ": every cell is unseen from every key-place, in plain view at the start, or behind "
-                         "objects that cannot be picked: nothing to search");
+                         "objects that cannot be picked: nothing to search (" +
+                report_.loss_summary() + "; " + report_.loss_reasons() + ")");
   report_.keyplace_positions = pk.positions;
   p.extra_json = meta_json(pk.positions);
   validate(p, source);
@@ -266,6 +267,7 @@ void ProblemBuilder::assemble_objects(Problem& p, std::vector<int>& remap) {
   const std::size_t n = scene_.objects.size();
   const int offset = problem_keyplaces(scene_, cache_->keyplaces->keyplaces).offset;
   remap.assign(n, -1);
+  report_.objects = n;
   report_.objects_unpickable.clear();
   report_.unpickable_reasons.clear();
   for (std::size_t i = 0; i < n; ++i) {

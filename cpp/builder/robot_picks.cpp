@@ -94,74 +94,107 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
     if (kps[k].container >= 0) occluded[k] = occluded_cells(cells, views, static_cast<int>(k));
   const motion::SweptRobot swept_robot(robot);
   std::vector<ObjectPicks> out(n);
-  std::vector<double> swept_seconds(n, 0.0);
-  ProgressCounter progress(ctx, "pick motions", static_cast<std::size_t>(n));
+  std::vector<double> swept_seconds(n, 0.0), ik_seconds(n, 0.0), ompl_seconds(n, 0.0);
+
+  // Object i's picks from the first of its container's key-places with a
+  // motion, at most `max_grasps` motions, each swept against the others.
+  auto pick_object = [&](int i, int max_grasps) {
+    ObjectPicks result;
+    const auto& obj = scene.objects[i];
+    const int ci = scene.container_index(obj.container);
+    motion::PickOptions pick_options = options.picks;
+    pick_options.max_grasps = max_grasps;
+    for (std::size_t k = 0; k < kps.size() && result.keyplace < 0; ++k) {
+      if (kps[k].container != ci) continue;
+      const RunContext object_ctx = ctx.with_seed(mix(ctx.seed, static_cast<std::uint64_t>(i) * 1000003u + k));
+      const Eigen::Vector3d base = keyplace_base(scene, kps[k]);
+      motion::PickStats stats;
+      std::vector<motion::PickMotion> motions =
+          motion::plan_picks(robot, world, base, obj.shape, obj.pose, pick_options, object_ctx, &stats);
+      ik_seconds[i] += stats.seconds_ik;
+      ompl_seconds[i] += stats.seconds_ompl;
+      // The most advanced failure over the key-places tried.
+      result.failure = std::max(result.failure, stats.failure);
+      if (motions.empty()) continue;
+      result.failure = motion::PickFailure::none;
+      result.keyplace = static_cast<int>(k);
+      const OccludedCells& oc = occluded[k];
+      // Obstacles: every other object (tag j), the occluded cells whose
+      // occluder set is not just this object (the gripper closing around
+      // it enters only space it alone hides; tag n + group).
+      std::vector<motion::SweptObstacle> obstacles;
+      for (int j = 0; j < n; ++j)
+        if (j != i) obstacles.push_back({&object_shapes[j], scene.objects[j].pose, j});
+      for (std::size_t c = 0; c < oc.poses.size(); ++c) {
+        if (oc.alone[c] == i) continue;
+        obstacles.push_back({&cell_shape, oc.poses[c], n + oc.group_of[c]});
+      }
+      for (auto& m : motions) {
+        const auto t0 = Clock::now();
+        // The way in and the way out (with the object; the way in is
+        // checked with it too, which can only add hits).
+        const motion::Carried carried{&object_shapes[i], m.object_in_tool};
+        std::vector<int> hits = motion::swept_hits(swept_robot, base, m.approach, obstacles, carried, options.swept);
+        for (int h : motion::swept_hits(swept_robot, base, m.retreat, obstacles, carried, options.swept))
+          hits.push_back(h);
+        swept_seconds[i] += std::chrono::duration<double>(Clock::now() - t0).count();
+        Grasp g;
+        g.time = m.time;
+        for (int h : hits) {
+          if (h < n) g.blocked_by.push_back(h);
+          else
+            for (int o : oc.groups[h - n]) g.blocked_by.push_back(o);
+        }
+        std::sort(g.blocked_by.begin(), g.blocked_by.end());
+        g.blocked_by.erase(std::unique(g.blocked_by.begin(), g.blocked_by.end()), g.blocked_by.end());
+        g.blocked_by.erase(std::remove(g.blocked_by.begin(), g.blocked_by.end(), i), g.blocked_by.end());
+        result.grasps.push_back(std::move(g));
+      }
+      const std::vector<bool> dominated = dominated_grasps(result.grasps);
+      std::vector<Grasp> kept;
+      std::vector<motion::PickMotion> kept_motions;
+      for (std::size_t a = 0; a < dominated.size(); ++a)
+        if (!dominated[a]) {
+          kept.push_back(std::move(result.grasps[a]));
+          kept_motions.push_back(std::move(motions[a]));
+        }
+      result.grasps = std::move(kept);
+      result.motions = std::move(kept_motions);
+    }
+    return result;
+  };
+
   // Objects are independent and every OMPL query is seeded from (seed,
   // object, key-place) alone, so the result does not depend on the threads.
-  objsearch::detail::parallel_chunks(static_cast<std::size_t>(n), 1, ctx.threads, [] {}, [&](std::size_t b, std::size_t e) {
-    for (std::size_t ii = b; ii < e; ++ii) {
-      const int i = static_cast<int>(ii);
-      const auto& obj = scene.objects[i];
-      const int ci = scene.container_index(obj.container);
-      for (std::size_t k = 0; k < kps.size() && out[i].keyplace < 0; ++k) {
-        if (kps[k].container != ci) continue;
-        const RunContext object_ctx = ctx.with_seed(mix(ctx.seed, static_cast<std::uint64_t>(i) * 1000003u + k));
-        const Eigen::Vector3d base = keyplace_base(scene, kps[k]);
-        motion::PickStats stats;
-        std::vector<motion::PickMotion> motions =
-            motion::plan_picks(robot, world, base, obj.shape, obj.pose, options.picks, object_ctx, &stats);
-        // The most advanced failure over the key-places tried.
-        out[i].failure = std::max(out[i].failure, stats.failure);
-        if (motions.empty()) continue;
-        out[i].failure = motion::PickFailure::none;
-        out[i].keyplace = static_cast<int>(k);
-        const OccludedCells& oc = occluded[k];
-        // Obstacles: every other object (tag j), the occluded cells whose
-        // occluder set is not just this object (the gripper closing around
-        // it enters only space it alone hides; tag n + group).
-        std::vector<motion::SweptObstacle> obstacles;
-        for (int j = 0; j < n; ++j)
-          if (j != i) obstacles.push_back({&object_shapes[j], scene.objects[j].pose, j});
-        for (std::size_t c = 0; c < oc.poses.size(); ++c) {
-          if (oc.alone[c] == i) continue;
-          obstacles.push_back({&cell_shape, oc.poses[c], n + oc.group_of[c]});
-        }
-        for (auto& m : motions) {
-          const auto t0 = Clock::now();
-          // The way in and the way out (with the object; the way in is
-          // checked with it too, which can only add hits).
-          const motion::Carried carried{&object_shapes[i], m.object_in_tool};
-          std::vector<int> hits = motion::swept_hits(swept_robot, base, m.approach, obstacles, carried, options.swept);
-          for (int h : motion::swept_hits(swept_robot, base, m.retreat, obstacles, carried, options.swept))
-            hits.push_back(h);
-          swept_seconds[i] += std::chrono::duration<double>(Clock::now() - t0).count();
-          Grasp g;
-          g.time = m.time;
-          for (int h : hits) {
-            if (h < n) g.blocked_by.push_back(h);
-            else
-              for (int o : oc.groups[h - n]) g.blocked_by.push_back(o);
-          }
-          std::sort(g.blocked_by.begin(), g.blocked_by.end());
-          g.blocked_by.erase(std::unique(g.blocked_by.begin(), g.blocked_by.end()), g.blocked_by.end());
-          g.blocked_by.erase(std::remove(g.blocked_by.begin(), g.blocked_by.end(), i), g.blocked_by.end());
-          out[i].grasps.push_back(std::move(g));
-        }
-        const std::vector<bool> dominated = dominated_grasps(out[i].grasps);
-        std::vector<Grasp> kept;
-        std::vector<motion::PickMotion> kept_motions;
-        for (std::size_t a = 0; a < dominated.size(); ++a)
-          if (!dominated[a]) {
-            kept.push_back(std::move(out[i].grasps[a]));
-            kept_motions.push_back(std::move(motions[a]));
-          }
-        out[i].grasps = std::move(kept);
-        out[i].motions = std::move(kept_motions);
+  auto pick_all = [&](const std::vector<int>& which, int max_grasps, const char* what) {
+    ProgressCounter progress(ctx, what, which.size());
+    objsearch::detail::parallel_chunks(which.size(), 1, ctx.threads, [] {}, [&](std::size_t b, std::size_t e) {
+      for (std::size_t w = b; w < e; ++w) {
+        out[which[w]] = pick_object(which[w], max_grasps);
+        progress.step();
       }
-      progress.step();
-    }
-  });
-  for (double t : swept_seconds) report.seconds_swept += t;
+    });
+  };
+  std::vector<int> all(n);
+  for (int i = 0; i < n; ++i) all[i] = i;
+  pick_all(all, options.picks.max_grasps, "pick motions");
+  // Objects with motions that wait for ever on each other (every kept
+  // motion passes through a stuck neighbour): plan again keeping more
+  // motions (the same candidates and seeds, so a superset of the first
+  // ones), whose swept volumes may miss the neighbour.
+  if (options.picks.retry_grasps > options.picks.max_grasps) {
+    const std::vector<bool> stuck = unpickable_objects(out);
+    std::vector<int> blocked;
+    for (int i = 0; i < n; ++i)
+      if (stuck[i] && out[i].keyplace >= 0) blocked.push_back(i);
+    report.objects_replanned = blocked.size();
+    if (!blocked.empty()) pick_all(blocked, options.picks.retry_grasps, "pick motions (blocked objects)");
+  }
+  for (int i = 0; i < n; ++i) {
+    report.seconds_swept += swept_seconds[i];
+    report.seconds_pick_ik += ik_seconds[i];
+    report.seconds_pick_ompl += ompl_seconds[i];
+  }
   return out;
 }
 

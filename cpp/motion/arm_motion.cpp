@@ -200,6 +200,8 @@ class ArmChecker {
   }
 
   bool meets(const Check& c) const {
+    // Balls apart (each holds its link's geometry): nothing to test.
+    if (c.kind != Check::World && clearance_bound(c) > 0.0) return false;
     const Body& a = arm_[c.a];
     for (std::size_t i = 0; i < a.shapes.size(); ++i) {
       if (c.kind == Check::World) {

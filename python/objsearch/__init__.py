@@ -10,6 +10,7 @@ The C++ core does the work; this package adds what is natural in Python::
 from __future__ import annotations
 
 import os
+import warnings
 from typing import Any, Callable, List, Optional, Sequence, Tuple, Union
 
 from . import _core
@@ -29,7 +30,7 @@ __all__ = [
     "default_planner", "evaluate", "generators", "__version__", "Scene", "RayScene", "load_scene", "save_scene",
     "build_problem", "BuildOptions", "BuildReport", "CellOptions", "KeyplaceOptions", "OcclusionOptions",
     "PickOptions", "SweptOptions", "BaseOptions", "SimpleManipulatorOptions", "RobotModel", "ProgressBar",
-    "robot_data_paths", "read_srdf",
+    "robot_data_paths", "read_srdf", "LossWarning",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -93,11 +94,21 @@ def build_problem(scene: Union[Scene, PathLike], *, options: Optional[BuildOptio
     traces one ray at a time (the benchmark's baseline); results are the
     same. ``options`` holds every stage's parameters (BuildOptions).
     ``search_paths`` resolve package:// URIs (then robot_data_paths():
-    example-robot-data's robots are found without them).
+    example-robot-data's robots are found without them). When more than
+    25% of the prior cannot be found, or no object can be picked, a
+    LossWarning names the main reason (report.loss_summary() says it always).
     """
     search_paths = with_robot_data(search_paths)
     if not isinstance(scene, Scene):
         scene = load_scene(scene, search_paths)
     callback = ProgressBar() if progress is True else (progress or None)
-    return _core.build_problem(scene, options=options, robot=robot, seed=seed, threads=threads, progress=callback,
-                               search_paths=search_paths, method=method)
+    problem, report = _core.build_problem(scene, options=options, robot=robot, seed=seed, threads=threads,
+                                          progress=callback, search_paths=search_paths, method=method)
+    warning = report.loss_warning()
+    if warning:
+        warnings.warn(f"{scene.name}: {warning}", LossWarning, stacklevel=2)
+    return problem, report
+
+
+class LossWarning(UserWarning):
+    """A build whose problem misses much of the prior (BuildReport.loss_warning)."""

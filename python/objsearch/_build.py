@@ -86,13 +86,20 @@ def _save_entry(problem_file: Path, report_file: Path, problem: Any, report: Any
 
 
 def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: int = 0, progress: Any = None,
-                 search_paths: Optional[list] = None, cache: bool = True) -> Tuple[Any, Any, bool]:
+                 search_paths: Optional[list] = None, cache: bool = True,
+                 robot_options: Optional[Dict[str, str]] = None) -> Tuple[Any, Any, bool]:
     """(problem, BuildReport, from_cache). The report of a cached build is
-    the one saved with it (its seconds are those of the original build)."""
+    the one saved with it (its seconds are those of the original build).
+    ``robot_options`` (srdf, group, base_link, tool_frame, camera_link) load
+    a URDF ``robot`` through RobotModel.load with them."""
     from ._paths import with_robot_data
 
     search_paths = with_robot_data(search_paths or [])
-    key = cache_key(scene_path, robot, seed, {"search_paths": search_paths})
+    robot_options = dict(robot_options or {})
+    settings: Dict[str, Any] = {"search_paths": search_paths, "robot_options": robot_options}
+    if robot_options.get("srdf"):
+        settings["srdf_sha256"] = hashlib.sha256(Path(robot_options["srdf"]).read_bytes()).hexdigest()
+    key = cache_key(scene_path, robot, seed, settings)
     entry = cache_dir() / "problems" / key
     problem_file, report_file = entry.with_suffix(".json"), entry.with_suffix(".report.npz")
     if cache and problem_file.is_file() and report_file.is_file():
@@ -102,7 +109,10 @@ def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: 
         except (OSError, ValueError, KeyError, RuntimeError):
             pass  # a damaged entry is rebuilt and overwritten
     scene = _core.load_scene(scene_path, search_paths)
-    problem, report = _core.build_problem(scene, robot=robot, seed=seed, threads=threads, progress=progress,
+    model: Any = robot
+    if robot_options:
+        model = _core.RobotModel.load(robot, search_paths=search_paths, **robot_options)
+    problem, report = _core.build_problem(scene, robot=model, seed=seed, threads=threads, progress=progress,
                                           search_paths=search_paths)
     if cache:
         _save_entry(problem_file, report_file, problem, report)

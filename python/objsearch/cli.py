@@ -49,17 +49,23 @@ def _is_scene(path: str) -> bool:
     return path.endswith((".yaml", ".yml"))
 
 
-def _build_report_line(path: str, report, from_cache: bool) -> str:
-    total = sum(v for k, v in report.seconds.items() if k not in ("trace", "swept"))
+def _build_report_lines(path: str, report, from_cache: bool) -> List[str]:
+    """What was built, what is lost (always), and a warning when much is."""
+    total = sum(v for k, v in report.seconds.items() if k not in ("trace", "swept", "pick_ik", "pick_ompl"))
     how = "from the cache (--rebuild to redo)" if from_cache else f"built in {total:.1f} s"
-    line = (f"{path}: {report.cells} cells, {report.container_keyplaces} container key-places, "
-            f"{report.viewpoints} viewpoints, {report.grasps} grasps; {how}")
-    if report.cells_unseen or report.cells_unreachable:
-        line += (f"; {report.cells_unseen} cells no key-place sees, {report.cells_unreachable} "
-                 f"behind objects that cannot be picked")
+    lines = [f"{path}: {report.cells} cells, {report.container_keyplaces} container key-places, "
+             f"{report.viewpoints} viewpoints, {report.grasps} grasps; {how}",
+             f"lost: {report.loss_summary()}"]
     if report.objects_unpickable:
-        line += f"; cannot pick: {', '.join(report.objects_unpickable)}"
-    return line
+        lines[-1] += "; cannot pick: " + ", ".join(
+            f"{o} ({why})" for o, why in zip(report.objects_unpickable, report.unpickable_reasons))
+    warning = report.loss_warning()
+    if warning:
+        lines.append(warning + " (see docs/motion.md: why an object cannot be picked)")
+    return lines
+
+
+ROBOT_LINK_OPTIONS = ("srdf", "group", "base_link", "tool_frame", "camera_link")
 
 
 def _build(args, scene_path: str, quiet: bool):
@@ -68,11 +74,16 @@ def _build(args, scene_path: str, quiet: bool):
     from ._build import build_cached
 
     progress = None if quiet else objsearch.ProgressBar()
+    links = {name: getattr(args, name) for name in ROBOT_LINK_OPTIONS if getattr(args, name) is not None}
+    if links and (args.robot in ("scene", "default", "simple") or args.robot.endswith((".yaml", ".yml"))):
+        flags = ", ".join("--" + name.replace("_", "-") for name in links)
+        raise objsearch.Error(f"{flags}: only with --robot URDF (a robot file names them itself; got --robot {args.robot})")
     problem, report, cached = build_cached(scene_path, robot=args.robot, seed=args.seed, threads=args.threads,
                                            progress=progress, search_paths=args.search_path,
-                                           cache=not getattr(args, "rebuild", False))
-    if not quiet:
-        print(_build_report_line(scene_path, report, cached), file=sys.stderr)
+                                           cache=not getattr(args, "rebuild", False), robot_options=links)
+    for line in _build_report_lines(scene_path, report, cached):
+        if not quiet or line.startswith("warning:"):  # a warning is printed even when quiet
+            print(line, file=sys.stderr)
     return problem, report
 
 
@@ -169,7 +180,14 @@ def _cmd_planners(args) -> int:
 def _robot_arguments(p) -> None:
     p.add_argument("--robot", default="scene", metavar="ROBOT",
                    help="scenes only: 'scene' (what the scene names; default), 'default' (our mobile manipulator), "
-                        "'simple' (Dogar's straight-line gripper) or a URDF file")
+                        "'simple' (Dogar's straight-line gripper), a robot file (objsearch.robot/1 YAML) "
+                        "or a URDF file (then --srdf, --group, --base-link, --tool-frame, --camera-link)")
+    p.add_argument("--srdf", metavar="FILE", default=None,
+                   help="with a URDF --robot: its SRDF (self-collision pairs, group, rest state, end effector)")
+    p.add_argument("--group", metavar="NAME", default=None, help="with --srdf: the arm's planning group")
+    p.add_argument("--base-link", metavar="LINK", default=None, help="with a URDF --robot: the mobile base's link")
+    p.add_argument("--tool-frame", metavar="LINK", default=None, help="with a URDF --robot: the tool (grasp) frame")
+    p.add_argument("--camera-link", metavar="LINK", default=None, help="with a URDF --robot: the camera's link")
     p.add_argument("--search-path", action="append", default=[], metavar="DIR",
                    help="folder for package:// URIs of the scene and robot (repeatable)")
     p.add_argument("--threads", type=int, default=0, help="scenes only: build threads (default: all cores)")

@@ -15,6 +15,7 @@ add_executable(objsearch_tests
   test_robot.cpp
   test_robot_file.cpp
   test_arm_motion.cpp
+  test_real_robot_picks.cpp
   test_swept_volume.cpp
   test_base_motion.cpp
   test_builder.cpp)
@@ -22,8 +23,28 @@ target_link_libraries(objsearch_tests PRIVATE objsearch::objsearch Catch2::Catch
 # Test data is found through these definitions, never through the current directory.
 # The tests walk internal planner structures (cpp/planners/omega2/domain.hpp).
 target_include_directories(objsearch_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp)
+# example-robot-data (pip, a test dependency: the UR5, Panda and TIAGo Pro)
+# keeps its robots under <site-packages>/cmeel.prefix/share; ask the Python
+# the tests run with. Not found: the real-robot tests fail saying so.
+set(OBJSEARCH_ROBOT_DATA_DIR "" CACHE PATH "example-robot-data's share folder (found through Python when empty)")
+if(NOT OBJSEARCH_ROBOT_DATA_DIR)
+  find_package(Python 3.8 COMPONENTS Interpreter)
+  if(Python_Interpreter_FOUND)
+    execute_process(
+      COMMAND ${Python_EXECUTABLE} -c "import importlib.metadata as m; print(m.distribution('example-robot-data').locate_file('cmeel.prefix/share'))"
+      OUTPUT_VARIABLE _erd OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _erd_rc ERROR_QUIET)
+    if(_erd_rc EQUAL 0 AND EXISTS "${_erd}/example-robot-data/robots")
+      set(OBJSEARCH_ROBOT_DATA_DIR "${_erd}")
+    endif()
+  endif()
+endif()
+if(NOT OBJSEARCH_ROBOT_DATA_DIR)
+  message(WARNING "example-robot-data not found (pip install example-robot-data, or -DOBJSEARCH_ROBOT_DATA_DIR=...): "
+                  "the real-robot tests will fail")
+endif()
 target_compile_definitions(objsearch_tests PRIVATE
-  OBJSEARCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  OBJSEARCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  OBJSEARCH_ROBOT_DATA_DIR="${OBJSEARCH_ROBOT_DATA_DIR}")
 catch_discover_tests(objsearch_tests)
 
 add_test(NAME cmake_export

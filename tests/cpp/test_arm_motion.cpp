@@ -1,6 +1,6 @@
 // Pick motions with the default robot: every returned motion checked by an
 // independent dense walk (1 mrad joint steps, FK, shapes_meet against each
-// static part and against the robot's base and mast), its ends (rest; the
+// static part and against the robot's other links: pick_checks.hpp), its ends (rest; the
 // tool at the object's centre, approach horizontal or down), its time;
 // nothing for an object in a closed box; determinism; path_time by hand;
 // arm_motion_valid against a post the arm sweeps through.
@@ -12,10 +12,12 @@
 #include "objsearch/geometry/collision.hpp"
 #include "objsearch/motion/arm_motion.hpp"
 #include "objsearch/motion/static_world.hpp"
+#include "pick_checks.hpp"
 
 using namespace objsearch;
 using geometry::Pose;
 using geometry::Vec3;
+using namespace objsearch::test;
 
 namespace {
 
@@ -69,103 +71,6 @@ geometry::Scene cabinet_scene() {
   s.statics.push_back(slab("left", Vec3(0.5, 0.28, 0.08), Vec3(0.88, 0.3, 0.70)));
   s.statics.push_back(slab("right", Vec3(0.5, -0.3, 0.08), Vec3(0.88, -0.28, 0.70)));
   return s;
-}
-
-/// Independent dense check: every joint moves at most `step` rad between
-/// checked configurations; arm links against every static part and against
-/// the robot's base and mast.
-bool dense_free(const robot::RobotModel& robot, const geometry::Scene& scene, const Eigen::Vector3d& base,
-                const motion::JointPath& path, double step) {
-  std::vector<geometry::CollisionShape> statics;
-  for (const auto& p : scene.statics) statics.emplace_back(p.shape);
-  std::vector<int> body;
-  for (const char* name : {"base_link", "mast_link"}) body.push_back(robot.link_index(name));
-  std::vector<std::vector<geometry::CollisionShape>> shapes(robot.links().size());
-  for (std::size_t l = 0; l < robot.links().size(); ++l)
-    for (const auto& s : robot.links()[l].shapes) shapes[l].emplace_back(s);
-  const int shoulder = robot.link_index("shoulder_link");  // mounted on the arm base, not near base or mast
-  std::vector<Pose> poses;
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const int n = std::max(1, static_cast<int>(std::ceil((path[i] - path[i - 1]).cwiseAbs().maxCoeff() / step)));
-    for (int k = 0; k <= n; ++k) {
-      const Eigen::VectorXd q = path[i - 1] + (path[i] - path[i - 1]) * (static_cast<double>(k) / n);
-      robot.link_poses(base, q, poses);
-      for (int l : robot.arm_links())
-        for (std::size_t s = 0; s < shapes[l].size(); ++s) {
-          const Pose ps = poses[l] * robot.links()[l].shape_poses[s];
-          for (std::size_t j = 0; j < statics.size(); ++j)
-            if (geometry::shapes_meet(shapes[l][s], ps, statics[j], scene.statics[j].pose)) return false;
-          if (l == shoulder) continue;
-          for (int b : body)
-            for (std::size_t t = 0; t < shapes[b].size(); ++t)
-              if (geometry::shapes_meet(shapes[l][s], ps, shapes[b][t], poses[b] * robot.links()[b].shape_poses[t]))
-                return false;
-        }
-    }
-  }
-  return true;
-}
-
-/// A grasp's tool point: above the object's centre, at the centre's
-/// height or grasp_top_margin under its top.
-bool at_grasp_point(const Vec3& tool, const geometry::Shape& object, const Pose& object_pose,
-                    const motion::PickOptions& options) {
-  const geometry::Aabb box = geometry::transformed_bounds(object.local_bounds(), object_pose);
-  const Vec3 centre = 0.5 * (box.lo + box.hi);
-  if ((tool - centre).head<2>().norm() > 1e-3) return false;
-  return std::abs(tool.z() - centre.z()) < 1e-3 || std::abs(tool.z() - (box.hi.z() - options.grasp_top_margin)) < 1e-3;
-}
-
-/// Does the carried object, held where the retreat's first configuration
-/// holds it and lifted carry_lift, stay clear of every static part at
-/// every `step` rad along the retreat?
-bool carried_free(const robot::RobotModel& robot, const geometry::Scene& scene, const Eigen::Vector3d& base,
-                  const geometry::Shape& object, const Pose& object_pose, const motion::PickMotion& m,
-                  const motion::PickOptions& options, double step) {
-  Pose lifted = object_pose;
-  lifted.translation().z() += options.carry_lift;
-  const Pose in_tool = robot.tool_pose(base, m.retreat.front()).inverse() * lifted;
-  const geometry::CollisionShape held(object);
-  for (std::size_t i = 1; i < m.retreat.size(); ++i) {
-    const Eigen::VectorXd& a = m.retreat[i - 1];
-    const Eigen::VectorXd& b = m.retreat[i];
-    const int n = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / step)));
-    for (int k = 0; k <= n; ++k) {
-      const Pose at_k = robot.tool_pose(base, a + (b - a) * (static_cast<double>(k) / n)) * in_tool;
-      for (const auto& part : scene.statics)
-        if (geometry::shapes_meet(held, at_k, geometry::CollisionShape(part.shape), part.pose)) return false;
-    }
-  }
-  return true;
-}
-
-void check_motions(const robot::RobotModel& robot, const geometry::Scene& scene, const Eigen::Vector3d& base,
-                   const geometry::Shape& object, const Pose& object_pose,
-                   const std::vector<motion::PickMotion>& motions, const motion::PickOptions& options) {
-  const Eigen::VectorXd speeds = motion::arm_speeds(robot, options);
-  for (const auto& m : motions) {
-    REQUIRE(m.approach.size() >= 2);
-    REQUIRE(m.retreat.size() >= 2);
-    CHECK(m.approach.front() == robot.rest());
-    CHECK(m.retreat.front() == m.approach.back());
-    CHECK(m.retreat.back() == robot.rest());
-    const Pose tool = robot.tool_pose(base, m.approach.back());
-    CHECK(at_grasp_point(tool.translation(), object, object_pose, options));
-    const Vec3 approach = tool.linear() * robot.approach_axis();
-    CHECK((std::abs(approach.z()) < 1e-3 || approach.z() < -1 + 1e-3));
-    CHECK(m.time == Approx(motion::path_time(m.approach, speeds) + motion::path_time(m.retreat, speeds) +
-                           options.grasp_and_place_time));
-    // The carried object sits in the tool frame where it is now.
-    CHECK((tool * m.object_in_tool).isApprox(object_pose, 1e-9));
-    for (const motion::JointPath* path : {&m.approach, &m.retreat})
-      for (const auto& q : *path) {
-        CHECK((q.array() >= robot.lower().array() - 1e-12).all());
-        CHECK((q.array() <= robot.upper().array() + 1e-12).all());
-      }
-    CHECK(dense_free(robot, scene, base, m.approach, 1e-3));
-    CHECK(dense_free(robot, scene, base, m.retreat, 1e-3));
-    CHECK(carried_free(robot, scene, base, object, object_pose, m, options, 1e-3));
-  }
 }
 
 }  // namespace

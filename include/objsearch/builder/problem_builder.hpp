@@ -57,10 +57,14 @@ struct BuildReport {
   double weight_seen_at_start = 0.0;
   std::size_t cells_unreachable = 0;    ///< every view needs an object that cannot be picked
   double weight_unreachable = 0.0;
+  std::size_t objects = 0;          ///< movable objects in the scene
   std::vector<std::string> objects_unpickable;  ///< no grasp, or blocked for ever
   /// Why, for each of objects_unpickable: a PickFailure's text, or "blocked by
   /// objects that cannot be picked".
   std::vector<std::string> unpickable_reasons;
+  /// Objects planned again with PickOptions::retry_grasps motions (blocked
+  /// for ever by their first ones).
+  std::size_t objects_replanned = 0;
   std::size_t container_keyplaces = 0, viewpoints = 0, viewpoint_samples = 0;
   double open_uncovered = 0.0;
   std::size_t segments = 0;
@@ -70,6 +74,9 @@ struct BuildReport {
          seconds_base = 0, seconds_assemble = 0;
   double seconds_trace = 0;          ///< inside seconds_views: Embree only
   double seconds_swept = 0;          ///< inside seconds_picks: swept-volume checks
+  /// Inside seconds_picks, summed over threads: collision-aware IK, OMPL
+  /// queries (CPU seconds: with several threads they can exceed the stage's).
+  double seconds_pick_ik = 0, seconds_pick_ompl = 0;
   /// Where each of the problem's cells is (its centre), in problem order:
   /// for pictures and for tying plans back to the scene.
   std::vector<geometry::Vec3> cell_centres;
@@ -88,6 +95,17 @@ struct BuildReport {
     double total = 0.0, unseen = 0.0, unreachable = 0.0;
   };
   std::vector<ContainerWeights> containers;
+
+  /// (weight_unseen + weight_unreachable) / weight_total: what no plan finds.
+  double share_lost() const;
+  /// One line: that share, split, and how many objects cannot be picked.
+  std::string loss_summary() const;
+  /// Empty unless share_lost() > threshold or no object can be picked; then
+  /// one line naming the main reason (the unseen weight as "camera cannot
+  /// see", else the commonest unpickable reason) with counts, then the rest.
+  std::string loss_warning(double threshold = 0.25) const;
+  /// "main reason: ...; also: ..." (loss_warning's second part).
+  std::string loss_reasons() const;
 };
 
 /// The pick motions of one object at its key-place (index into the

@@ -40,6 +40,9 @@ struct PickOptions {
   /// Merom0, 3 keep 18 objects pickable where 1 keeps 9 (the others wait
   /// for ever on blocked neighbours).
   int max_grasps = 3;
+  /// An object whose kept motions all wait on objects that can never go is
+  /// planned again keeping this many (0 or <= max_grasps: not again).
+  int retry_grasps = 9;
   /// Work per OMPL query (RRTConnect iterations), not time, so that a build
   /// is the same on any machine under any load. On the four homes the
   /// longest successful query took 1,271 (0.43 s here); a query past
@@ -66,8 +69,10 @@ struct GraspPose {
 /// within +-grasp_yaw_spread of "from the base (x, y) toward the object";
 /// the same again grasp_top_margin under the object's top (when that is
 /// above its centre: low and flat objects are grasped where the wrist
-/// clears their support); then (top_grasps) two top grasps, approach down,
-/// fingers across and along that direction, at that height. The tool
+/// clears their support); square to the object's faces (at both heights);
+/// then (top_grasps) top grasps, approach down, the fingers across and
+/// along the facing direction and along the object's own horizontal axes,
+/// at the high height. The tool
 /// frame's `approach_axis` and `closing_axis` (its z and y by default) are
 /// put along the approach and across it.
 std::vector<GraspPose> grasp_poses(const Eigen::Vector3d& base, const geometry::Shape& object,

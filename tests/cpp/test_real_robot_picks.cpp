@@ -1,0 +1,66 @@
+// A pick by the real arms of data/robots/ (example-robot-data's UR5 and
+// Panda on objsearch's mobile base) from a table in front of them: every
+// motion passes the independent dense walk of pick_checks.hpp (1 mrad joint
+// steps, FCL on the links' own shapes), starts and ends at the robot file's
+// rest pose, and closes the gripper around the object at a grasp point.
+// The TIAGo Pro is not here yet: its 4,000-iteration queries find no motion
+// out of its tucked rest pose (docs/robots.md, "TIAGo Pro").
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "objsearch/error.hpp"
+#include "objsearch/motion/arm_motion.hpp"
+#include "objsearch/motion/static_world.hpp"
+#include "objsearch/robot/robot_file.hpp"
+#include "pick_checks.hpp"
+
+using namespace objsearch;
+using namespace objsearch::test;
+
+namespace {
+
+geometry::StaticPart slab(const std::string& name, const Vec3& lo, const Vec3& hi) {
+  geometry::StaticPart p;
+  p.name = name;
+  p.shape = geometry::Shape::box(hi - lo);
+  p.pose = Pose::Identity();
+  p.pose.translation() = 0.5 * (lo + hi);
+  return p;
+}
+
+/// The robot file's robot, its package:// URIs found in example-robot-data.
+robot::RobotModel real_robot(const std::string& file) {
+  const std::string share = OBJSEARCH_ROBOT_DATA_DIR;
+  if (share.empty() || !std::filesystem::is_directory(share + "/example-robot-data/robots"))
+    FAIL("example-robot-data is not installed (pip install example-robot-data, then reconfigure; or "
+         "-DOBJSEARCH_ROBOT_DATA_DIR=<its cmeel.prefix/share>)");
+  return robot::load_robot(robot::read_robot_file(std::string(OBJSEARCH_DATA_DIR) + "/robots/" + file, {share}));
+}
+
+}  // namespace
+
+TEST_CASE("a pick from a table by the UR5 and the Panda passes the dense check", "[arm_motion]") {
+  // A table top (z 0.70 .. 0.75) 0.35 m ahead of the base, a can on it.
+  geometry::Scene scene;
+  scene.statics.push_back(slab("floor", Vec3(-2, -2, -0.02), Vec3(2, 2, 0)));
+  scene.statics.push_back(slab("table", Vec3(0.35, -0.4, 0.70), Vec3(0.95, 0.4, 0.75)));
+  const motion::StaticWorld world(scene);
+  const Eigen::Vector3d base(0, 0, 0);
+  const geometry::Shape object = geometry::Shape::cylinder(0.03, 0.12);  // 6 cm: inside every gripper
+  Pose object_pose = Pose::Identity();
+  object_pose.translation() = Vec3(0.55, 0.0, 0.75 + 0.06);
+  motion::PickOptions options;
+  for (const char* file : {"ur5_mobile.yaml", "panda_mobile.yaml"}) {
+    INFO(file);
+    const robot::RobotModel robot = real_robot(file);
+    motion::PickStats stats;
+    const auto motions = motion::plan_picks(robot, world, base, object, object_pose, options, {}, &stats);
+    INFO("grasps " << stats.grasps << " ik " << stats.ik_found << "/" << stats.ik_solved << " planned "
+                   << stats.planned << " failed " << stats.plan_failed << " reason " << to_string(stats.failure)
+                   << " ompl s " << stats.seconds_ompl << " total s " << stats.seconds_total);
+    REQUIRE(!motions.empty());
+    check_motions(robot, scene, base, object, object_pose, motions, options);
+  }
+}
