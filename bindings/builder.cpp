@@ -1,5 +1,7 @@
 // The scene -> problem builder: its options and report as classes, and
 // build_problem with the GIL released and Ctrl-C stopping the build.
+#include <optional>
+
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -230,6 +232,15 @@ void bind_report(py::module_& m) {
 void init_builder(py::module_& m) {
   bind_stage_options(m);
   bind_report(m);
+  m.def("robot_named", [](const std::string& name, const geometry::Scene& scene,
+                          const std::vector<py::object>& search_paths) -> std::optional<robot::RobotModel> {
+    std::vector<std::string> paths;
+    for (const py::object& p : search_paths) paths.push_back(bindings::path_of(p));
+    const auto robot = builder::robot_named(name, scene, paths);
+    if (!robot) return std::nullopt;
+    return *robot;
+  }, py::arg("name"), py::arg("scene"), py::arg("search_paths") = std::vector<py::object>{},
+        "The robot build_problem uses for `name` (scene, default, simple, a robot file or URDF); None: Dogar's simple manipulator");
   m.def("build_problem", [](const geometry::Scene& scene, const py::object& options, const py::object& robot,
                             std::uint64_t seed, int threads, const py::object& progress,
                             const std::vector<py::object>& search_paths, const std::string& method) {

@@ -159,6 +159,7 @@ void init_robot(py::module_& m) {
       .def_property_readonly("approach_axis", &RobotModel::approach_axis, "the grasp's approach in the tool frame")
       .def_property_readonly("closing_axis", &RobotModel::closing_axis, "the fingers' closing direction in the tool frame")
       .def_property_readonly("has_srdf", &RobotModel::has_srdf)
+      .def_property_readonly("files", &RobotModel::files, "every file read to make it: robot file, URDFs, SRDF, meshes")
       .def_property_readonly("self_collision_rule", &RobotModel::self_collision_rule,
                              "which self pairs are checked: the SRDF's, or guessed")
       .def_property_readonly("disabled_collisions", [](const RobotModel& r) {

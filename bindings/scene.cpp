@@ -56,6 +56,7 @@ void init_scene(py::module_& m) {
   py::class_<geometry::Scene>(m, "Scene", "A 3D scene (docs/scene-format.md)")
       .def_readonly("name", &geometry::Scene::name)
       .def_readonly("source", &geometry::Scene::source)
+      .def_readonly("files", &geometry::Scene::files, "every file read to make it: the scene, its URDFs, meshes")
       .def("footprints", &footprints,
            "Top-down outlines for pictures: dict of lists of (id, (4, 2) corners, z_low, z_high) for "
            "'statics', 'regions' (id: container), 'objects', 'floor'")

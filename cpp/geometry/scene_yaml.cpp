@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <cmath>
@@ -112,6 +113,7 @@ void Reader::statics(const Node& n, Scene& s) {
       if (!base_dir_.empty()) dirs.insert(dirs.begin(), base_dir_);
       try {
         for (StaticPart& part : load_static_urdf(urdf, p, dirs, name)) s.statics.push_back(std::move(part));
+        s.files.push_back(urdf);
       } catch (const Error& err) {
         fail(e["urdf"], f, err.what());
       }
@@ -275,6 +277,15 @@ Scene Reader::scene(const Node& root) {
   }
   for (const auto& [path, l] : lines_)
     if (path.rfind("statics", 0) != 0) scene_lines_[path] = l;
+  s.files.insert(s.files.begin(), source_);
+  auto mesh = [&](const Shape& shape) {
+    if (shape.kind == Shape::Kind::Mesh) s.files.push_back(shape.mesh_path);
+  };
+  for (const auto& part : s.statics) mesh(part.shape);
+  for (const auto& o : s.objects) mesh(o.shape);
+  mesh(s.target);
+  std::sort(s.files.begin() + 1, s.files.end());
+  s.files.erase(std::unique(s.files.begin(), s.files.end()), s.files.end());
   return s;
 }
 

@@ -201,7 +201,14 @@ detail::UrdfText attachment_text(const Attachment& a, const char* builtin, const
 
 RobotModel load_robot(const RobotFile& file) {
   try {
-    if (!file.mount.given() && !file.gripper.given()) return RobotModel::load(file.urdf, file.options);
+    std::vector<std::string> files{file.source, file.urdf};
+    for (const Attachment* a : {&file.mount, &file.gripper})
+      if (a->given() && a->urdf != kBuiltinBase && a->urdf != kBuiltinGripper) files.push_back(a->urdf);
+    if (!file.mount.given() && !file.gripper.given()) {
+      RobotModel model = RobotModel::load(file.urdf, file.options);
+      model.add_source_files(files);
+      return model;
+    }
     detail::UrdfText robot = detail::read_urdf_text(file.urdf);
     RobotOptions o = file.options;
     if (!o.srdf.empty() && o.srdf_links.empty()) o.srdf_links = detail::urdf_link_names(robot);
@@ -213,7 +220,9 @@ RobotModel load_robot(const RobotFile& file) {
     if (file.mount.given())
       robot = detail::mount_urdf(attachment_text(file.mount, kBuiltinBase, detail::mobile_base_urdf), file.mount.at,
                                  robot, file.mount.origin, name);
-    return RobotModel::from_string(robot.xml, robot.dir, o, robot.source);
+    RobotModel model = RobotModel::from_string(robot.xml, robot.dir, o, robot.source);
+    model.add_source_files(files);
+    return model;
   } catch (const Error& e) {
     throw Error(file.source + ": " + e.what());
   }

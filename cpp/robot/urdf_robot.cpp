@@ -1,6 +1,7 @@
 // RobotModel from URDF (urdfdom): links with their collision geometry (the
 // same reading as static furniture: urdf_common.hpp), joints with limits
 // and mimic, then RobotModel::finish for the structure.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -133,7 +134,24 @@ RobotModel RobotModel::load(const std::string& urdf_path, const RobotOptions& op
   std::stringstream text;
   text << in.rdbuf();
   const std::string dir = fs::path(urdf_path).parent_path().string();
-  return from_string(text.str(), dir.empty() ? "." : dir, options, urdf_path);
+  RobotModel robot = from_string(text.str(), dir.empty() ? "." : dir, options, urdf_path);
+  robot.add_source_files({urdf_path});
+  return robot;
+}
+
+void RobotModel::add_source_files(const std::vector<std::string>& files) {
+  source_files_.insert(source_files_.end(), files.begin(), files.end());
+}
+
+std::vector<std::string> RobotModel::files() const {
+  std::vector<std::string> out = source_files_;
+  if (!srdf_source_.empty()) out.push_back(srdf_source_);
+  for (const RobotLink& link : links_)
+    for (const auto& shape : link.shapes)
+      if (shape.kind == geometry::Shape::Kind::Mesh) out.push_back(shape.mesh_path);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 namespace {

@@ -74,7 +74,7 @@ def plan(problem: Problem, planner: Optional[str] = None, *, time_limit: Optiona
     GIL is released while planning and Ctrl-C stops it cleanly
     (KeyboardInterrupt). Bad input raises objsearch.Error (a ValueError).
     """
-    name = planner or default_planner(problem)
+    name = default_planner(problem) if planner is None else planner  # '' is a bad name, not the default
     return _core.plan(problem, name, settings=settings, time_limit=time_limit, max_expansions=max_expansions,
                       memory_limit_mb=memory_limit_mb, seed=seed, on_improvement=on_improvement)
 

@@ -1,13 +1,16 @@
 """Scene -> problem with a disk cache, so that planning a scene again (another
 planner, another time limit) does not rebuild it.
 
-The cache key is the SHA-256 of everything the build reads that a user may
-change: the objsearch version and the compiled extension's bytes (a
-rebuilt library with the same version number is another builder), the scene file's bytes, the robot choice (and
-the URDF's bytes), the seed and the build settings. A mesh or URDF that the
-scene names is not hashed: after editing one, pass ``cache=False`` (CLI:
-``--rebuild``). Entries are written atomically (a temporary file, then
-rename), so an interrupted build leaves nothing half-written.
+The cache key is the SHA-256 of everything the build reads: the objsearch
+version and the compiled extension's bytes (a rebuilt library with the same
+version number is another builder), every file the scene and the robot were
+read from (``Scene.files``, ``RobotModel.files``: the scene, its URDFs and
+meshes, the robot file, URDFs, SRDF and meshes), each by its resolved path
+and its bytes, the robot choice, the seed and the build settings. So two
+identical scene files in different folders (whose relative meshes resolve
+differently) are two entries, and editing a mesh or a URDF rebuilds.
+Entries are written atomically (a temporary file, then rename), so an
+interrupted build leaves nothing half-written.
 """
 from __future__ import annotations
 
@@ -17,7 +20,7 @@ import json
 import os
 import tempfile
 from pathlib import Path
-from typing import Any, Dict, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 
@@ -38,13 +41,14 @@ def _library_digest() -> str:
     return hashlib.sha256(Path(_core.__file__).read_bytes()).hexdigest()
 
 
-def cache_key(scene_path: str, robot: str, seed: int, settings: Dict[str, Any]) -> str:
+def cache_key(files: List[str], robot: str, seed: int, settings: Dict[str, Any]) -> str:
     h = hashlib.sha256()
     h.update(f"objsearch {_core.__version__} {_library_digest()}\n".encode())
-    h.update(Path(scene_path).read_bytes())
+    for f in files:
+        data = Path(f).read_bytes()
+        h.update(f"{os.path.abspath(f)} {len(data)}\n".encode())
+        h.update(data)
     h.update(f"\nrobot={robot}\nseed={seed}\n".encode())
-    if robot not in ("scene", "simple", "default") and os.path.isfile(robot):
-        h.update(Path(robot).read_bytes())
     h.update(json.dumps(settings, sort_keys=True).encode())
     return h.hexdigest()
 
@@ -96,10 +100,16 @@ def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: 
 
     search_paths = with_robot_data(search_paths or [])
     robot_options = dict(robot_options or {})
+    # Reading the scene and the robot is cheap next to a build, and names
+    # every file the build depends on.
+    scene = _core.load_scene(scene_path, search_paths)
+    if robot_options:
+        model = _core.RobotModel.load(robot, search_paths=search_paths, **robot_options)
+    else:
+        model = _core.robot_named(robot, scene, search_paths)
+    files = list(scene.files) + (list(model.files) if model is not None else [])
     settings: Dict[str, Any] = {"search_paths": search_paths, "robot_options": robot_options}
-    if robot_options.get("srdf"):
-        settings["srdf_sha256"] = hashlib.sha256(Path(robot_options["srdf"]).read_bytes()).hexdigest()
-    key = cache_key(scene_path, robot, seed, settings)
+    key = cache_key(files, robot, seed, settings)
     entry = cache_dir() / "problems" / key
     problem_file, report_file = entry.with_suffix(".json"), entry.with_suffix(".report.npz")
     if cache and problem_file.is_file() and report_file.is_file():
@@ -108,12 +118,8 @@ def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: 
             return problem, report, True
         except (OSError, ValueError, KeyError, RuntimeError):
             pass  # a damaged entry is rebuilt and overwritten
-    scene = _core.load_scene(scene_path, search_paths)
-    model: Any = robot
-    if robot_options:
-        model = _core.RobotModel.load(robot, search_paths=search_paths, **robot_options)
-    problem, report = _core.build_problem(scene, robot=model, seed=seed, threads=threads, progress=progress,
-                                          search_paths=search_paths)
+    problem, report = _core.build_problem(scene, robot=model if model is not None else "simple", seed=seed,
+                                          threads=threads, progress=progress, search_paths=search_paths)
     if cache:
         _save_entry(problem_file, report_file, problem, report)
     return problem, report, False

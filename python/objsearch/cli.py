@@ -117,6 +117,10 @@ def _cmd_plan(args) -> int:
     if args.picture:
         if report is None:
             raise objsearch.Error(f"{args.problem}: --picture needs a scene file (.yaml), not a problem file")
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            raise objsearch.Error("--picture needs matplotlib (pip install matplotlib)") from None
         from .picture import draw_plan
 
         draw_plan(objsearch.load_scene(args.problem, args.search_path), problem, plan, report, args.picture)
@@ -167,6 +171,9 @@ def _cmd_validate(args) -> int:
 def _cmd_planners(args) -> int:
     import objsearch
 
+    if args.json:
+        print(json.dumps([info.to_dict() for info in objsearch.planners()], indent=2))
+        return 0
     for info in objsearch.planners():
         scope = "one key-place" if info.single_keyplace_only else "any problem"
         proof = ", proves optimality" if info.proves_optimality else ""
@@ -241,6 +248,7 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("problem")
     v.set_defaults(func=_cmd_validate)
     pl = sub.add_parser("planners", help="list the planners and their settings")
+    pl.add_argument("--json", action="store_true", help="as JSON: each planner's name, flags and typed parameters")
     pl.set_defaults(func=_cmd_planners)
     return parser
 

@@ -107,3 +107,43 @@ def test_ctrl_c_stops_planning_cleanly(tmp_path):
     assert time.monotonic() - start < 5
     assert proc.returncode == 130
     assert "interrupted" in err and "Traceback" not in err
+
+
+def test_planners_as_json_match_the_api():
+    import objsearch
+
+    r = run("planners", "--json")
+    assert r.returncode == 0, r.stderr
+    listed = json.loads(r.stdout)
+    assert [p["name"] for p in listed] == [p.name for p in objsearch.planners()]
+    assert all({"name", "parameters"} <= set(p) for p in listed)
+
+
+def test_an_empty_planner_name_is_an_error_not_the_default(problems_dir):
+    import objsearch
+
+    problem = objsearch.load_problem(problems_dir / "two-shelves.json")
+    with pytest.raises(objsearch.Error, match="planner"):
+        objsearch.plan(problem, "")
+    r = run("plan", problems_dir / "two-shelves.json", "--planner", "")
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr
+
+
+def test_a_string_of_search_paths_is_refused(data_dir):
+    import objsearch
+
+    with pytest.raises(TypeError, match="list of folders"):
+        objsearch.build_problem(data_dir / "scenes" / "tabletop.yaml", search_paths="abc")
+
+
+def test_picture_without_matplotlib_is_one_line(tmp_path, data_dir):
+    # A matplotlib that cannot be imported, first on the path.
+    fake = tmp_path / "fake"
+    (fake / "matplotlib").mkdir(parents=True)
+    (fake / "matplotlib" / "__init__.py").write_text("raise ImportError('no matplotlib here')\n")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(fake)] + [p for p in sys.path if p]))
+    r = subprocess.run(CLI + ["plan", str(data_dir / "scenes" / "tabletop.yaml"), "--picture", str(tmp_path / "p.png")],
+                       capture_output=True, text=True, env=env)
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert r.stderr.strip().splitlines()[-1] == "objsearch: error: --picture needs matplotlib (pip install matplotlib)"
+    assert not (tmp_path / "p.png").exists()

@@ -108,6 +108,9 @@ struct RobotSpec {
 struct Scene {
   std::string name;
   std::string source;  ///< file it was read from, for messages
+  /// Every file read to make it, resolved: the scene file, the URDFs its
+  /// statics come from, every mesh (a cache keyed on their bytes is exact).
+  std::vector<std::string> files;
   std::vector<StaticPart> statics;
   std::vector<Container> containers;
   std::vector<MovableObject> objects;

@@ -148,6 +148,11 @@ class RobotModel {
   /// (smaller index first); empty: guessed (see self_collision_rule).
   const std::vector<std::pair<int, int>>& disabled_collisions() const { return disabled_collisions_; }
   bool has_srdf() const { return !srdf_source_.empty(); }
+  /// Every file read to make it, resolved: the robot file, URDFs, the SRDF,
+  /// meshes (none for the built-in robot).
+  std::vector<std::string> files() const;
+  /// Files read before the URDF (a robot file, mounted URDFs): loaders add them.
+  void add_source_files(const std::vector<std::string>& files);
   /// Does the SRDF decide the self pair (a, b)? Both links are ones it
   /// describes (RobotOptions::srdf_links).
   bool srdf_decides(int a, int b) const {
@@ -235,6 +240,7 @@ class RobotModel {
   bool fixed_base_ = false;
   std::vector<std::pair<int, int>> disabled_collisions_;
   std::string srdf_source_;
+  std::vector<std::string> source_files_;  ///< URDFs and robot files read (files() adds the SRDF and meshes)
   std::vector<char> srdf_scope_;  ///< per link: described by the SRDF (empty: all)
   std::vector<int> arm_joints_;
   std::vector<int> arm_links_;
