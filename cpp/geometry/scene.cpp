@@ -96,6 +96,51 @@ class Checker {
 
 std::string at(const std::string& list, size_t i) { return list + "[" + std::to_string(i) + "]"; }
 
+/// RFC 3629: no overlong forms, no surrogates, nothing past U+10FFFF.
+bool valid_utf8(const std::string& s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = p[i];
+    int len = 0;
+    unsigned lo = 0x80, hi = 0xbf;  // the second byte's range
+    if (c < 0x80) len = 1;
+    else if (c >= 0xc2 && c <= 0xdf) len = 2;
+    else if (c >= 0xe0 && c <= 0xef) len = 3, lo = c == 0xe0 ? 0xa0 : 0x80, hi = c == 0xed ? 0x9f : 0xbf;
+    else if (c >= 0xf0 && c <= 0xf4) len = 4, lo = c == 0xf0 ? 0x90 : 0x80, hi = c == 0xf4 ? 0x8f : 0xbf;
+    else return false;
+    if (i + len > n) return false;
+    for (int k = 1; k < len; ++k) {
+      const unsigned b = p[i + k];
+      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xbf)) return false;
+    }
+    i += len;
+  }
+  return true;
+}
+
+double region_cells(const std::vector<OrientedBox>& regions, double step) {
+  double n = 0;
+  for (const auto& r : regions) n += std::ceil(r.size.x() / step) * std::ceil(r.size.y() / step) * std::ceil(r.size.z() / step);
+  return n;
+}
+
+double estimated_cells(const Scene& scene) {
+  double n = 0;
+  for (const auto& k : scene.containers) {
+    if (scene.cells.kind == CellModel::Kind::Voxels) {
+      n += region_cells(k.regions, scene.cells.voxel_size);
+    } else {
+      for (const auto& s : k.surfaces)
+        n += std::floor(s.size.x() / scene.cells.xy_step) * std::floor(s.size.y() / scene.cells.xy_step) *
+             std::max(1, scene.cells.yaw_steps);
+    }
+  }
+  return n;
+}
+
+double estimated_open_voxels(const Scene& scene) { return region_cells(scene.open_space.regions, scene.open_space.voxel_size); }
+
 }  // namespace
 
 void validate_scene(const Scene& scene) {
@@ -105,6 +150,13 @@ void validate_scene(const Scene& scene) {
 
 void validate_scene(const Scene& scene, const Where& where) {
   const Checker c(where);
+  auto text = [&](const std::string& f, const std::string& v) {
+    if (!valid_utf8(v)) c.fail(f, "is not valid UTF-8 text");
+  };
+  text("name", scene.name);
+  for (size_t i = 0; i < scene.statics.size(); ++i) text(at("statics", i) + ".name", scene.statics[i].name);
+  for (size_t i = 0; i < scene.containers.size(); ++i) text(at("containers", i) + ".id", scene.containers[i].id);
+  for (size_t i = 0; i < scene.objects.size(); ++i) text(at("objects", i) + ".id", scene.objects[i].id);
   for (size_t i = 0; i < scene.statics.size(); ++i) {
     // URDF parts have no entry of their own in the file: the name finds them.
     const std::string f = at("statics", i);
@@ -160,9 +212,23 @@ void validate_scene(const Scene& scene, const Where& where) {
   c.positive("cells.xy_step", scene.cells.xy_step);
   c.positive("cells.yaw_steps", scene.cells.yaw_steps);
   c.positive("cells.samples_per_edge", scene.cells.samples_per_edge);
+  if (scene.cells.samples_per_edge > kMaxSamplesPerEdge)
+    c.fail("cells.samples_per_edge", "is " + std::to_string(scene.cells.samples_per_edge) + ", past the limit of " +
+                                         std::to_string(kMaxSamplesPerEdge) + " (each cell checks about 5 x its square points)");
 
   for (size_t j = 0; j < scene.open_space.regions.size(); ++j) c.box(at("open_space.regions", j), scene.open_space.regions[j]);
   c.positive("open_space.voxel_size", scene.open_space.voxel_size);
+  // Refused before anything is allocated: a typo in a step (0.00001 for
+  // 0.01) would otherwise run out of memory minutes later.
+  const double cells = estimated_cells(scene);
+  if (cells > kMaxCells)
+    c.fail(scene.cells.kind == CellModel::Kind::Voxels ? "cells.voxel_size" : "cells.xy_step",
+           "would make about " + fmt(cells) + " cells, past the limit of " + fmt(kMaxCells) +
+               " (a larger step makes fewer)");
+  const double open = estimated_open_voxels(scene);
+  if (open > kMaxCells)
+    c.fail("open_space.voxel_size", "would make about " + fmt(open) + " open-space voxels, past the limit of " +
+                                        fmt(kMaxCells) + " (a larger voxel makes fewer)");
   c.at_least("open_space.prior", scene.open_space.prior, 0.0);
   c.at_least("open_space.viewpoint_min_gain", scene.open_space.viewpoint_min_gain, 0.0);
   if (scene.open_space.viewpoint_min_gain > 1)

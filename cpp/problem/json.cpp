@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -198,9 +199,43 @@ Problem parse_problem(const json& root, const std::string& source) {
   return p;
 }
 
+/// nlohmann's parser recurses once per level: a file nesting 75,000 arrays
+/// overflows the stack. The format needs 5 levels; refuse past kMaxDepth
+/// before parsing (strings skipped, so brackets inside them do not count).
+constexpr int kMaxDepth = 256;
+
+void check_depth(const std::string& text, const std::string& source) {
+  int depth = 0, line = 1;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (ch == '\n') ++line;
+    if (in_string) {
+      if (ch == '\\') ++i;
+      else if (ch == '"') in_string = false;
+      continue;
+    }
+    if (ch == '"') in_string = true;
+    else if (ch == '[' || ch == '{') {
+      if (++depth > kMaxDepth)
+        throw Error(source + ": line " + std::to_string(line) + ": nested deeper than " + std::to_string(kMaxDepth) +
+                    " arrays and objects (the format needs 5)");
+    } else if (ch == ']' || ch == '}') {
+      --depth;
+    }
+  }
+}
+
 json parse_text(const std::string& text, const std::string& source) {
+  check_depth(text, source);
   try {
     return json::parse(text);
+  } catch (const json::out_of_range& e) {
+    // A number past the range of doubles (1e400, a 400-digit integer).
+    std::string what = e.what();
+    auto pos = what.find("] ");
+    throw Error(source + ": not valid here: " + (pos == std::string::npos ? what : what.substr(pos + 2)) +
+                " (past the range of a double)");
   } catch (const json::parse_error& e) {
     // nlohmann's message carries line and column.
     std::string what = e.what();
@@ -210,6 +245,8 @@ json parse_text(const std::string& text, const std::string& source) {
 }
 
 std::string read_text_file(const std::string& path, const char* what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a folder, not a " + std::string(what) + " file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open " + what + " file");
   std::ostringstream ss;

@@ -100,6 +100,22 @@ void validate(const Problem& p, const std::string& source) {
   }
 
   if (p.cells.empty()) fail(source, "cells", "must list at least one cell (there is nothing to search)");
+  // Each value finite is not enough: sums must be too (every weight 1e308
+  // adds up to inf, and an expected time to nan).
+  double total = 0.0;
+  for (const Cell& cell : p.cells) total += std::isfinite(cell.weight) && cell.weight > 0 ? cell.weight : 0.0;
+  if (!std::isfinite(total))
+    fail(source, "cells", "the weights add up past the range of a double; scale them down (only their ratios matter)");
+  double longest = 0.0, picks = 0.0;
+  for (const auto& row : p.travel_time)
+    for (double t : row) longest = std::isfinite(t) ? std::max(longest, t) : longest;
+  for (const Object& o : p.objects) {
+    double slowest = 0.0;
+    for (const Grasp& g : o.grasps) slowest = std::isfinite(g.time) ? std::max(slowest, g.time) : slowest;
+    picks += slowest;
+  }
+  if (!std::isfinite(picks + longest * static_cast<double>(p.objects.size() + K)))
+    fail(source, "travel_time", "a plan's total time (drives and picks) would pass the range of a double; use smaller units");
   for (std::size_t c = 0; c < p.cells.size(); ++c) {
     const Cell& cell = p.cells[c];
     std::string at = idx("cells", c);

@@ -391,6 +391,13 @@ TEST_CASE("every kind of mistake names the file, the line and the field", "[scen
       {replaced(small, "{xyz: [0, 0, 1]}\n    container", "{xyz: [0, 0, 1], quat: [0, 0, 0, 0]}\n    container"),
        "quat", "objects[0].pose.quat", {"non-zero quaternion"}},
       {"- just\n- a list\n", "just", "", {"expected a map, got a list of 2"}},
+      // Limits checked before anything is allocated (a typo in a step).
+      {replaced(small, "voxel_size: 0.05", "voxel_size: 0.00001"), "voxel_size", "cells.voxel_size",
+       {"would make about 9.6e+13 cells, past the limit of 5e+07"}},
+      {replaced(small, "voxel_size: 0.05}", "voxel_size: 0.05, samples_per_edge: 1000000}"), "samples_per_edge",
+       "cells.samples_per_edge", {"past the limit of 64"}},
+      {replaced(small, "id: box", "id: box\xff"), "id: box", "objects[0].id", {"is not valid UTF-8"}},
+      {replaced(small, "id: box", "id: \xed\xa0\x80"), "id: \xed", "objects[0].id", {"is not valid UTF-8"}},  // a surrogate
   };
   SceneLoadOptions options;
   options.search_paths = {"/extra/place"};

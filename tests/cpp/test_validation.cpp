@@ -75,3 +75,15 @@ TEST_CASE("the triangle inequality has 1e-9 relative slack", "[validation]") {
   p.travel_time[0][2] = p.travel_time[2][0] = 7.0 * (1 + 2e-9);
   CHECK_THROWS_WITH(validate(p), Contains("triangle inequality"));
 }
+
+TEST_CASE("deep nesting is refused before the parser recurses, and a folder is not a file", "[validation]") {
+  // 75,000 arrays inside meta crashed the parser (stack overflow).
+  std::string deep = "{\"format\": \"objsearch.problem/1\", \"meta\": ";
+  deep += std::string(75000, '[') + std::string(75000, ']') + "}";
+  CHECK_THROWS_WITH(problem_from_json(deep, "deep.json"),
+                    StartsWith("deep.json: line 1: nested deeper than 256 arrays and objects"));
+  // Brackets inside strings do not count.
+  std::string quoted = "{\"format\": \"" + std::string(1000, '[') + "\"}";
+  CHECK_THROWS_WITH(problem_from_json(quoted, "q.json"), !Contains("nested deeper"));
+  CHECK_THROWS_WITH(read_problem_file(OBJSEARCH_DATA_DIR), Contains(": is a folder, not a problem file"));
+}

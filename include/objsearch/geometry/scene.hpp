@@ -128,8 +128,14 @@ struct Scene {
   int object_index(const std::string& id) const;     ///< -1 when absent
 };
 
+/// Limits validate_scene holds a scene to, so that a typo in a step fails
+/// at once with the number instead of exhausting memory.
+constexpr double kMaxCells = 50e6;  ///< container cells, and open-space voxels (Merom1: 1.75 million)
+constexpr int kMaxSamplesPerEdge = 64;
+
 /// Checks references and values (ids unique, objects name containers,
-/// positive sizes, ...); throws objsearch::Error naming the field.
+/// positive sizes, names valid UTF-8, the cell counts within kMaxCells,
+/// ...); throws objsearch::Error naming the field.
 void validate_scene(const Scene& scene);
 
 }  // namespace objsearch::geometry
