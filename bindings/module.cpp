@@ -1,10 +1,24 @@
 // The private extension objsearch._core: one init_<module> per C++ module.
+#include <cstring>
+
 #include <pybind11/pybind11.h>
 
 #include "objsearch/error.hpp"
 #include "objsearch/search/termination.hpp"
 
 namespace py = pybind11;
+
+namespace {
+
+/// Messages quote the user's bytes (a file name, an id) which need not be
+/// UTF-8: undecodable bytes are shown as \xNN rather than turning the
+/// error into a UnicodeDecodeError about the message itself.
+py::object message(const char* what) {
+  return py::reinterpret_steal<py::object>(
+      PyUnicode_DecodeUTF8(what, static_cast<Py_ssize_t>(std::strlen(what)), "backslashreplace"));
+}
+
+}  // namespace
 
 void init_problem(py::module_& m);
 void init_planners(py::module_& m);
@@ -25,9 +39,9 @@ PYBIND11_MODULE(_core, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const objsearch::Error& e) {
-      py::set_error(error, e.what());
+      py::set_error(error, message(e.what()));
     } catch (const objsearch::Stopped& e) {
-      py::set_error(stopped, e.what());
+      py::set_error(stopped, message(e.what()));
     }
   });
   init_problem(m);

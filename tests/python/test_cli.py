@@ -147,3 +147,19 @@ def test_picture_without_matplotlib_is_one_line(tmp_path, data_dir):
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert r.stderr.strip().splitlines()[-1] == "objsearch: error: --picture needs matplotlib (pip install matplotlib)"
     assert not (tmp_path / "p.png").exists()
+
+
+def test_file_names_with_nul_or_bytes_that_are_not_utf8(tmp_path, problems_dir):
+    import objsearch
+
+    with pytest.raises(objsearch.Error, match="contains a NUL character"):
+        objsearch.load_problem(str(problems_dir / "two-shelves.json") + "\0junk")
+    # A name that is not UTF-8 (argv gives it with surrogate escapes) is
+    # opened as the bytes it is, and named in the error as \xNN.
+    raw = os.fsencode(str(tmp_path)) + b"/caf\xff.json"
+    with open(raw, "wb") as f:
+        f.write((problems_dir / "two-shelves.json").read_bytes())
+    assert objsearch.load_problem(os.fsdecode(raw)).num_cells > 0
+    r = subprocess.run(CLI + ["validate", os.fsdecode(raw + b".missing")], capture_output=True, text=True)
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert "caf\\xff.json.missing" in r.stderr
