@@ -32,4 +32,9 @@ struct GeometryElement {
 };
 std::vector<GeometryElement> collision_geometry(const urdf::Link& link);
 
+/// urdfdom's parse with its console lines caught (they went to stderr ahead
+/// of our error): a URDF it cannot read throws Error naming `source` and
+/// what urdfdom said.
+urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::string& source);
+
 }  // namespace objsearch::geometry::urdf_detail

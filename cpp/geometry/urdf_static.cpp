@@ -4,8 +4,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "objsearch/error.hpp"
@@ -139,6 +141,45 @@ std::vector<GeometryElement> collision_geometry(const urdf::Link& link) {
   return out;
 }
 
+namespace {
+
+/// Collects console_bridge's lines (urdfdom's only channel for its reasons).
+class Collect : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) lines.push_back(text);
+  }
+  std::vector<std::string> lines;
+};
+
+}  // namespace
+
+urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::string& source) {
+  // The handler is process-wide: one parse at a time.
+  static std::mutex mutex;
+  Collect collect;
+  urdf::ModelInterfaceSharedPtr model;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    console_bridge::useOutputHandler(&collect);
+    try {
+      model = urdf::parseURDF(xml);
+    } catch (...) {
+      console_bridge::restorePreviousOutputHandler();
+      throw;
+    }
+    console_bridge::restorePreviousOutputHandler();
+  }
+  if (model && model->getRoot()) return model;
+  std::string why;
+  for (const std::string& line : collect.lines) {
+    std::string one = line;
+    while (!one.empty() && (one.back() == '\n' || one.back() == ' ')) one.pop_back();
+    why += (why.empty() ? "" : "; ") + one;
+  }
+  throw Error(source + ": urdfdom could not parse the URDF" + (why.empty() ? std::string() : ": " + why));
+}
+
 }  // namespace urdf_detail
 
 namespace {
@@ -179,9 +220,7 @@ std::vector<StaticPart> load_static_urdf(const std::string& path, const Pose& po
   if (!in) throw Error(path + ": URDF file not found or not readable");
   std::stringstream text;
   text << in.rdbuf();
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
-  if (!model || !model->getRoot())
-    throw Error(path + ": urdfdom could not parse the URDF (its reason is printed above)");
+  const urdf::ModelInterfaceSharedPtr model = urdf_detail::parse_urdf(text.str(), path);
   Walker w{*model, path, fs::path(path).parent_path().string(), search_paths, name_prefix, {}};
   if (w.dir.empty()) w.dir = ".";
   w.walk(*model->getRoot(), pose);

@@ -46,9 +46,7 @@ JointType joint_type(const urdf::Joint& j, const std::string& source) {
 
 RobotModel RobotModel::from_string(const std::string& urdf_xml, const std::string& base_dir,
                                    const RobotOptions& options, const std::string& source) {
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
-  if (!model || !model->getRoot())
-    throw Error(source + ": urdfdom could not parse the URDF (its reason is printed above)");
+  const urdf::ModelInterfaceSharedPtr model = geometry::urdf_detail::parse_urdf(urdf_xml, source);
 
   RobotModel robot;
   robot.name_ = model->getName();

@@ -88,3 +88,15 @@ def test_a_busy_machine_builds_the_same_bytes(data_dir):
             p.kill()
             p.wait()
     assert loaded.to_json() == quiet.to_json()
+
+
+def test_a_urdf_urdfdom_cannot_read_is_one_line_with_its_reason(tmp_path, data_dir):
+    bad = tmp_path / "bad.urdf"
+    bad.write_text('<robot name="r"><link name="a"/><joint name="j" type="revolute">'
+                   '<parent link="a"/><child link="b"/></joint></robot>')
+    r = run("build", data_dir / "scenes" / "tabletop.yaml", "--robot", bad, "-o", tmp_path / "p.json")
+    assert r.returncode == 2
+    # urdfdom's own line used to be printed ahead of ours ("its reason is printed above").
+    assert r.stderr.strip().splitlines() == [
+        f"objsearch: error: {bad}: urdfdom could not parse the URDF: Joint [j] is of type REVOLUTE but it does "
+        "not specify limits; joint xml is not initialized correctly"]
