@@ -357,8 +357,9 @@ Plan plan_from_json(const Problem& p, const std::string& text, const std::string
   Plan plan;
   if (auto it = root.find("planner"); it != root.end()) plan.planner = get_string(*it, source, "planner");
   if (auto it = root.find("status"); it != root.end()) {
+    const std::string status = get_string(*it, source, "status");  // names source and field itself
     try {
-      plan.status = status_from_string(get_string(*it, source, "status"));
+      plan.status = status_from_string(status);
     } catch (const Error& e) {
       fail(source, "status", e.what());
     }

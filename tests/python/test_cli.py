@@ -163,3 +163,15 @@ def test_file_names_with_nul_or_bytes_that_are_not_utf8(tmp_path, problems_dir):
     r = subprocess.run(CLI + ["validate", os.fsdecode(raw + b".missing")], capture_output=True, text=True)
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert "caf\\xff.json.missing" in r.stderr
+
+
+def test_a_plan_field_error_names_file_and_field_once(tmp_path, problems_dir):
+    plan = tmp_path / "plan.json"
+    made = run("plan", problems_dir / "two-shelves.json", "--json", "--planner", "exact")
+    assert made.returncode == 0, made.stderr
+    data = json.loads(made.stdout)
+    data["status"] = ["optimal"]
+    plan.write_text(json.dumps(data))
+    r = run("evaluate", problems_dir / "two-shelves.json", plan)
+    assert r.returncode == 2
+    assert r.stderr.strip() == f"objsearch: error: {plan}: status: must be a string, not array"
