@@ -1,6 +1,7 @@
 // Static furniture from URDF: the link tree with every joint at zero, one
 // StaticPart per collision geometry. Also the resource lookup that scene
 // files and URDFs share (relative paths and package:// URIs).
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -97,16 +98,25 @@ Pose to_pose(const urdf::Pose& p) {
 
 Shape to_shape(const urdf::Geometry& g, const std::string& source, const std::string& link, const std::string& dir,
                const std::vector<std::string>& search_paths) {
+  // urdfdom reads sizes without checking them: a zero or negative one would
+  // make a shape FCL and the bounds treat as nothing.
+  auto positive = [&](const char* what, double v) {
+    if (!(v > 0) || !std::isfinite(v))
+      throw Error(source + ": link '" + link + "': " + what + " must be positive, got " + std::to_string(v));
+    return v;
+  };
   switch (g.type) {
     case urdf::Geometry::BOX: {
       const auto& b = static_cast<const urdf::Box&>(g);
-      return Shape::box(Vec3(b.dim.x, b.dim.y, b.dim.z));
+      return Shape::box(Vec3(positive("box size x", b.dim.x), positive("box size y", b.dim.y),
+                             positive("box size z", b.dim.z)));
     }
     case urdf::Geometry::CYLINDER: {
       const auto& c = static_cast<const urdf::Cylinder&>(g);
-      return Shape::cylinder(c.radius, c.length);
+      return Shape::cylinder(positive("cylinder radius", c.radius), positive("cylinder length", c.length));
     }
-    case urdf::Geometry::SPHERE: return Shape::sphere(static_cast<const urdf::Sphere&>(g).radius);
+    case urdf::Geometry::SPHERE:
+      return Shape::sphere(positive("sphere radius", static_cast<const urdf::Sphere&>(g).radius));
     case urdf::Geometry::MESH: {
       const auto& m = static_cast<const urdf::Mesh&>(g);
       std::vector<std::string> tried;
@@ -120,6 +130,9 @@ Shape to_shape(const urdf::Geometry& g, const std::string& source, const std::st
       s.kind = Shape::Kind::Mesh;
       s.mesh_path = found;
       s.scale = Vec3(m.scale.x, m.scale.y, m.scale.z);
+      for (int i = 0; i < 3; ++i)  // negative mirrors (left and right parts share a mesh); zero flattens
+        if (!(s.scale[i] != 0) || !std::isfinite(s.scale[i]))
+          throw Error(source + ": link '" + link + "': mesh scale must be non-zero, got " + std::to_string(s.scale[i]));
       s.mesh = load_mesh(found, s.scale);
       return s;
     }

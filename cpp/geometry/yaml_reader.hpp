@@ -87,6 +87,8 @@ class YamlReader {
 
   double number(const Node& n, const std::string& path) {
     seen(n, path);
+    // yaml-cpp converts "0.5" (quoted: a string) as readily as 0.5.
+    if (n.IsScalar() && n.Tag() == "!") fail(n, path, "expected a number, got the quoted string " + describe(n));
     if (n.IsScalar()) {
       try {
         return n.as<double>();

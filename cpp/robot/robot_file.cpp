@@ -85,7 +85,6 @@ class RobotFileReader : public YamlReader {
     }
   }
   double positive(const Node& n, const std::string& path) {
-    if (n.IsScalar() && n.Tag() == "!") fail(n, path, "expected a number, got a quoted string " + describe(n));
     const double v = number(n, path);
     if (!(v > 0) || !std::isfinite(v)) fail(n, path, "must be a positive number");
     return v;

@@ -708,3 +708,24 @@ TEST_CASE("options left empty pick the root, the one camera, and demand a tool a
   o.camera_link = "eye";
   CHECK_THROWS_WITH(RobotModel::load(path, o), Catch::Contains("camera link 'eye'") && Catch::Contains("mast_link"));
 }
+
+TEST_CASE("URDF shapes with a zero or negative size, or a zero mesh scale, are errors naming the link", "[robot]") {
+  auto urdf = [](const std::string& geometry) {
+    return "<robot name=\"r\"><link name=\"a\"><collision><geometry>" + geometry +
+           "</geometry></collision></link></robot>";
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"<box size=\"0.1 0 0.1\"/>", "link 'a': box size y must be positive, got 0"},
+      {"<cylinder radius=\"-0.1\" length=\"1\"/>", "link 'a': cylinder radius must be positive"},
+      {"<sphere radius=\"0\"/>", "link 'a': sphere radius must be positive"},
+      {"<mesh filename=\"cube.obj\" scale=\"1 0 1\"/>", "link 'a': mesh scale must be non-zero"},
+  };
+  for (const auto& [geometry, expect] : cases) {
+    INFO(geometry);
+    CHECK_THROWS_WITH(robot::RobotModel::from_string(urdf(geometry), std::string(OBJSEARCH_DATA_DIR) + "/meshes", {}, "r.urdf"),
+                      Catch::Matchers::Contains("r.urdf: " + expect));
+  }
+  // A mirrored mesh (negative scale) is fine.
+  CHECK_NOTHROW(robot::RobotModel::from_string(urdf("<mesh filename=\"cube.obj\" scale=\"1 -1 1\"/>"),
+                                               std::string(OBJSEARCH_DATA_DIR) + "/meshes", {}, "r.urdf"));
+}

@@ -397,6 +397,8 @@ TEST_CASE("every kind of mistake names the file, the line and the field", "[scen
       {replaced(small, "voxel_size: 0.05}", "voxel_size: 0.05, samples_per_edge: 1000000}"), "samples_per_edge",
        "cells.samples_per_edge", {"past the limit of 64"}},
       {replaced(small, "id: box", "id: box\xff"), "id: box", "objects[0].id", {"is not valid UTF-8"}},
+      {replaced(small, "min_range: 0.1", "min_range: \"0.1\""), "min_range", "camera.min_range",
+       {"expected a number, got the quoted string"}},
       {replaced(small, "id: box", "id: \xed\xa0\x80"), "id: \xed", "objects[0].id", {"is not valid UTF-8"}},  // a surrogate
   };
   SceneLoadOptions options;
