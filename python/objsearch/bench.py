@@ -410,7 +410,8 @@ def run(experiment: str, out: str, workers: int = 0, ns: Optional[Sequence[int]]
             # attempt and resubmitted to a fresh pool (or given worker_died
             # rows after max_attempts).
             lost: List[Task] = []
-            with ProcessPoolExecutor(max_workers=workers) as pool:
+            with ProcessPoolExecutor(max_workers=workers, initializer=_die_with_parent,
+                                     initargs=(os.getpid(),)) as pool:
                 futures = {pool.submit(_run_task, t): t for t in pending}
                 for fut in _as_completed(futures):
                     t = futures[fut]
@@ -430,6 +431,20 @@ def run(experiment: str, out: str, workers: int = 0, ns: Optional[Sequence[int]]
         if progress:
             sys.stderr.write("\n")
     return {"tasks": len(tasks), "run": finished, "skipped": skipped, "rows": written}
+
+
+def _die_with_parent(parent: int) -> None:
+    """Pool workers end when the bench's main process does, even by SIGKILL
+    (which runs no clean-up): Linux sends them SIGTERM (PR_SET_PDEATHSIG)."""
+    if sys.platform.startswith("linux"):
+        import ctypes
+        import signal
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        pr_set_pdeathsig = 1
+        libc.prctl(pr_set_pdeathsig, int(signal.SIGTERM), 0, 0, 0)
+    if os.getppid() != parent:  # the parent died before the flag was set
+        os._exit(1)
 
 
 def _run_on_ray(tasks, record, died, attempts, max_attempts, workers, address) -> None:

@@ -204,3 +204,50 @@ def test_omega2_homes_rows_and_the_optimum(tmp_path):
     proof = rows["omega2-astar-proof"]
     assert proof["status"] == "optimal" and float(proof["cost"]) == pytest.approx(float(flat["cost"]), rel=1e-9)
     assert float(omega["lower_bound"]) <= float(flat["cost"]) * (1 + 1e-12)
+
+
+def _children(pid):
+    out = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/stat") as f:
+                    fields = f.read().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == pid:
+                out.append(int(entry))
+    return out
+
+
+def _alive(pid):
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="PR_SET_PDEATHSIG is Linux's")
+def test_workers_die_with_a_killed_main_process(tmp_path):
+    out = tmp_path / "r.csv"
+    cmd = [sys.executable, "-m", "objsearch", "bench", "dogar-sec6", "-o", str(out), "--n", "4", "--seeds", "200",
+           "--planner", "greedy", "--workers", "2", "--quiet"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        deadline = time.time() + 60
+        while time.time() < deadline and (not out.exists() or out.read_text().count("\n") < 3):
+            time.sleep(0.02)
+        workers = _children(proc.pid)
+        assert workers, "no pool workers found"
+        proc.send_signal(signal.SIGKILL)  # the main process only: no clean-up runs
+        proc.wait()
+        deadline = time.time() + 10
+        while time.time() < deadline and any(_alive(w) for w in workers):
+            time.sleep(0.05)
+        assert not any(_alive(w) for w in workers), "workers outlived the main process"
+    finally:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
