@@ -107,7 +107,8 @@ def _cmd_plan(args) -> int:
         problem = objsearch.load_problem(args.problem)
     settings = dict(_parse_setting(s) for s in args.set)
     try:
-        plan = objsearch.plan(problem, args.planner, time_limit=args.time_limit, seed=args.seed, **settings)
+        plan = objsearch.plan(problem, args.planner, time_limit=args.time_limit, seed=args.seed,
+                              memory_limit_mb=args.memory_limit or 0.0, **settings)
     except objsearch.Error as e:
         raise objsearch.Error(f"{args.problem}: {e}") from None
     if args.json:
@@ -210,6 +211,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("problem", help="objsearch.problem/1 JSON file, or a scene (.yaml) to build first")
     p.add_argument("--planner", default=None, help="planner name (default: connected-components for one key-place, else omega2-arastar)")
     p.add_argument("--time-limit", type=float, default=None, metavar="S", help="planning time budget in seconds")
+    p.add_argument("--memory-limit", type=float, default=None, metavar="MB",
+                   help="memory budget of the search in MB (counted by the planner; default: none)")
     p.add_argument("--json", action="store_true", help="print objsearch.plan/1 JSON on stdout")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a planner setting (repeatable)")
     p.add_argument("--picture", metavar="FILE.png", default=None,

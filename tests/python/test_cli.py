@@ -175,3 +175,13 @@ def test_a_plan_field_error_names_file_and_field_once(tmp_path, problems_dir):
     r = run("evaluate", problems_dir / "two-shelves.json", plan)
     assert r.returncode == 2
     assert r.stderr.strip() == f"objsearch: error: {plan}: status: must be a string, not array"
+
+
+def test_memory_limit_on_the_command_line(problems_dir):
+    tight = run("plan", problems_dir / "mobile-small.json", "--planner", "flat-astar", "--memory-limit", "0.001", "--json")
+    assert tight.returncode == 1, tight.stderr  # no plan
+    assert json.loads(tight.stdout)["status"] == "out_of_memory"
+    roomy = run("plan", problems_dir / "mobile-small.json", "--planner", "flat-astar", "--memory-limit", "1000", "--json")
+    assert json.loads(roomy.stdout)["status"] == "optimal"
+    bad = run("plan", problems_dir / "mobile-small.json", "--memory-limit", "-1")
+    assert bad.returncode == 2 and "memory_limit_mb must be >= 0" in bad.stderr
