@@ -66,9 +66,24 @@ void validate(const Problem& p, const std::string& source) {
       if (i == j && t != 0) fail(source, at, "the diagonal must be zero, not " + std::to_string(t));
     }
   }
+  // K^3 comparisons: j innermost, so both rows are read in order (with k
+  // innermost, travel_time[k][j] walked a column: 2,000 key-places took
+  // 50 s, most of it cache misses).
   for (std::size_t i = 0; i < K; ++i)
-    for (std::size_t j = 0; j < K; ++j)
-      for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t k = 0; k < K; ++k) {
+      const std::vector<double>& from_i = p.travel_time[i];
+      const std::vector<double>& from_k = p.travel_time[k];
+      const double to_k = from_i[k];
+      // Counted, not branched on: the loop vectorises (all values are finite here).
+      int broken = 0;
+      const double* a = from_i.data();
+      const double* b = from_k.data();
+      for (std::size_t j = 0; j < K; ++j) {
+        const double direct = a[j], via = to_k + b[j], larger = direct > via ? direct : via;
+        broken += direct > via + kTriangleSlack * larger;
+      }
+      if (broken == 0) continue;
+      for (std::size_t j = 0; j < K; ++j) {
         double direct = p.travel_time[i][j], via = p.travel_time[i][k] + p.travel_time[k][j];
         if (direct > via + kTriangleSlack * std::max(direct, via))
           fail(source, idx(idx("travel_time", i), j),
@@ -77,6 +92,7 @@ void validate(const Problem& p, const std::string& source) {
                    std::to_string(i) + "][" + std::to_string(k) + "] + travel_time[" +
                    std::to_string(k) + "][" + std::to_string(j) + "])");
       }
+    }
 
   for (int i = 0; i < n; ++i) {
     const Object& o = p.objects[i];
