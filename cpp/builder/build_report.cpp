@@ -1,10 +1,13 @@
 // What a build loses, in words: the share of the prior no plan can find and
-// why (see docs/motion.md, "Why an object cannot be picked").
+// why (docs/motion.md, "What a build loses, and why an object cannot be
+// picked").
 #include "objsearch/builder/problem_builder.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <map>
+
+#include "stages.hpp"
 
 namespace objsearch::builder {
 namespace {
@@ -15,7 +18,7 @@ std::string percent(double part, double whole) {
   return buf;
 }
 
-const char* kBlocked = "blocked by objects that cannot be picked";
+bool nothing_pickable(const BuildReport& r) { return r.objects > 0 && r.objects_unpickable.size() == r.objects; }
 
 }  // namespace
 
@@ -32,7 +35,7 @@ std::string BuildReport::loss_summary() const {
 }
 
 std::string BuildReport::loss_warning(double threshold) const {
-  const bool none_pickable = objects > 0 && objects_unpickable.size() == objects;
+  const bool none_pickable = nothing_pickable(*this);
   if (!(share_lost() > threshold) && !none_pickable) return {};
   return "warning: " +
          (none_pickable ? std::string("no object can be picked")
@@ -42,30 +45,33 @@ std::string BuildReport::loss_warning(double threshold) const {
 }
 
 std::string BuildReport::loss_reasons() const {
-  const bool none_pickable = objects > 0 && objects_unpickable.size() == objects;
   // Reasons by count; "blocked" is a consequence of the others, so it is
   // the main reason only when nothing else is named.
   std::map<std::string, std::size_t> counts;
   for (const auto& r : unpickable_reasons) ++counts[r];
   std::vector<std::pair<std::string, std::size_t>> reasons(counts.begin(), counts.end());
-  std::stable_sort(reasons.begin(), reasons.end(), [](const auto& a, const auto& b) {
-    if ((a.first == kBlocked) != (b.first == kBlocked)) return b.first == kBlocked;
+  const std::string blocked = detail::kBlockedReason;
+  std::stable_sort(reasons.begin(), reasons.end(), [&](const auto& a, const auto& b) {
+    if ((a.first == blocked) != (b.first == blocked)) return b.first == blocked;
     return a.second > b.second;
   });
+  auto counted = [](const std::pair<std::string, std::size_t>& r, const char* unit) {
+    return r.first + " (" + std::to_string(r.second) + unit + ")";
+  };
   const std::string camera = "camera cannot see (" + std::to_string(cells_unseen) + " cells, " +
                              percent(weight_unseen, weight_total) + " of the weight, seen from no key-place)";
-  const bool camera_main = !none_pickable && weight_unseen >= weight_unreachable;
-  std::string main;
+  // The unseen weight is the main loss, or else the commonest pick failure.
+  const bool camera_main = !nothing_pickable(*this) && weight_unseen >= weight_unreachable;
+  std::vector<std::string> others;
+  std::string main = "none found";
   if (camera_main) main = camera;
-  else if (!reasons.empty())
-    main = reasons.front().first + " (" + std::to_string(reasons.front().second) + " objects)";
-  std::string out = "main reason: " + (main.empty() ? std::string("none found") : main);
-  std::string others = !camera_main && cells_unseen > 0 ? camera : "";
-  for (const auto& [why, count] : reasons) {
-    if (main.rfind(why, 0) == 0) continue;
-    others += (others.empty() ? "" : ", ") + why + " (" + std::to_string(count) + ")";
+  else if (cells_unseen > 0) others.push_back(camera);
+  for (std::size_t k = 0; k < reasons.size(); ++k) {
+    if (k == 0 && !camera_main) main = counted(reasons[k], " objects");
+    else others.push_back(counted(reasons[k], ""));
   }
-  if (!others.empty()) out += "; also: " + others;
+  std::string out = "main reason: " + main;
+  for (std::size_t k = 0; k < others.size(); ++k) out += (k == 0 ? "; also: " : ", ") + others[k];
   return out;
 }
 

@@ -273,7 +273,7 @@ void ProblemBuilder::assemble_objects(Problem& p, std::vector<int>& remap) {
   for (std::size_t i = 0; i < n; ++i) {
     if (stuck[i]) {
       report_.objects_unpickable.push_back(scene_.objects[i].id);
-      report_.unpickable_reasons.push_back(picks_[i].keyplace >= 0 ? "blocked by objects that cannot be picked"
+      report_.unpickable_reasons.push_back(picks_[i].keyplace >= 0 ? detail::kBlockedReason
                                            : picks_[i].failure != motion::PickFailure::none
                                                ? to_string(picks_[i].failure)
                                                : "no pick from its container's key-places");

@@ -10,6 +10,10 @@ namespace objsearch::builder::detail {
 
 using geometry::Vec3;
 
+/// The reason given for an object that has motions, each waiting on an
+/// object that can never be picked (BuildReport::unpickable_reasons).
+inline constexpr const char* kBlockedReason = "blocked by objects that cannot be picked";
+
 /// What the robot can do with its camera: lens heights (a torso lift),
 /// elevations (a head tilt), speeds. A robot without either scans nothing.
 perception::CameraRig camera_rig(const robot::RobotModel& robot);

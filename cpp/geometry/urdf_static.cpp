@@ -174,14 +174,11 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::stri
   urdf::ModelInterfaceSharedPtr model;
   {
     const std::lock_guard<std::mutex> lock(mutex);
-    console_bridge::useOutputHandler(&collect);
-    try {
-      model = urdf::parseURDF(xml);
-    } catch (...) {
-      console_bridge::restorePreviousOutputHandler();
-      throw;
-    }
-    console_bridge::restorePreviousOutputHandler();
+    struct Use {  // the previous handler back however the parse ends
+      explicit Use(Collect& c) { console_bridge::useOutputHandler(&c); }
+      ~Use() { console_bridge::restorePreviousOutputHandler(); }
+    } use(collect);
+    model = urdf::parseURDF(xml);
   }
   if (model && model->getRoot()) return model;
   std::string why;

@@ -67,31 +67,27 @@ void validate(const Problem& p, const std::string& source) {
     }
   }
   // K^3 comparisons: j innermost, so both rows are read in order (with k
-  // innermost, travel_time[k][j] walked a column: 2,000 key-places took
-  // 50 s, most of it cache misses).
+  // innermost, travel_time[k][j] walked a column: 1,500 key-places took 22 s
+  // where this takes 6).
+  auto breaks = [](double direct, double via) {
+    const double larger = direct > via ? direct : via;  // std::max, but the loop below vectorises
+    return direct > via + kTriangleSlack * larger;
+  };
   for (std::size_t i = 0; i < K; ++i)
     for (std::size_t k = 0; k < K; ++k) {
-      const std::vector<double>& from_i = p.travel_time[i];
-      const std::vector<double>& from_k = p.travel_time[k];
+      const double* from_i = p.travel_time[i].data();
+      const double* from_k = p.travel_time[k].data();
       const double to_k = from_i[k];
-      // Counted, not branched on: the loop vectorises (all values are finite here).
-      int broken = 0;
-      const double* a = from_i.data();
-      const double* b = from_k.data();
-      for (std::size_t j = 0; j < K; ++j) {
-        const double direct = a[j], via = to_k + b[j], larger = direct > via ? direct : via;
-        broken += direct > via + kTriangleSlack * larger;
-      }
+      int broken = 0;  // counted, not branched on (every value is finite here)
+      for (std::size_t j = 0; j < K; ++j) broken += breaks(from_i[j], to_k + from_k[j]);
       if (broken == 0) continue;
-      for (std::size_t j = 0; j < K; ++j) {
-        double direct = p.travel_time[i][j], via = p.travel_time[i][k] + p.travel_time[k][j];
-        if (direct > via + kTriangleSlack * std::max(direct, via))
+      for (std::size_t j = 0; j < K; ++j)
+        if (breaks(from_i[j], to_k + from_k[j]))
           fail(source, idx(idx("travel_time", i), j),
-               "breaks the triangle inequality: " + std::to_string(direct) + " > " +
-                   std::to_string(via) + " via '" + p.keyplaces[k].id + "' (travel_time[" +
+               "breaks the triangle inequality: " + std::to_string(from_i[j]) + " > " +
+                   std::to_string(to_k + from_k[j]) + " via '" + p.keyplaces[k].id + "' (travel_time[" +
                    std::to_string(i) + "][" + std::to_string(k) + "] + travel_time[" +
                    std::to_string(k) + "][" + std::to_string(j) + "])");
-      }
     }
 
   for (int i = 0; i < n; ++i) {

@@ -45,7 +45,8 @@ def _print_plan(problem, plan) -> None:
         print(f"note: {plan.message}")
 
 
-def _is_scene(path: str) -> bool:
+def _is_yaml(path: str) -> bool:
+    """A scene (for `plan`) or a robot file (for --robot), rather than JSON or URDF."""
     return path.endswith((".yaml", ".yml"))
 
 
@@ -75,7 +76,7 @@ def _build(args, scene_path: str, quiet: bool):
 
     progress = None if quiet else objsearch.ProgressBar()
     links = {name: getattr(args, name) for name in ROBOT_LINK_OPTIONS if getattr(args, name) is not None}
-    if links and (args.robot in ("scene", "default", "simple") or args.robot.endswith((".yaml", ".yml"))):
+    if links and (args.robot in ("scene", "default", "simple") or _is_yaml(args.robot)):
         flags = ", ".join("--" + name.replace("_", "-") for name in links)
         raise objsearch.Error(f"{flags}: only with --robot URDF (a robot file names them itself; got --robot {args.robot})")
     problem, report, cached = build_cached(scene_path, robot=args.robot, seed=args.seed, threads=args.threads,
@@ -101,7 +102,7 @@ def _cmd_plan(args) -> int:
     import objsearch
 
     report = None
-    if _is_scene(args.problem):
+    if _is_yaml(args.problem):
         problem, report = _build(args, args.problem, quiet=args.json)
     else:
         problem = objsearch.load_problem(args.problem)

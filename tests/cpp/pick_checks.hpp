@@ -6,16 +6,45 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "objsearch/geometry/collision.hpp"
 #include "objsearch/motion/arm_motion.hpp"
+#include "objsearch/geometry/scene.hpp"
 #include "objsearch/robot/robot_model.hpp"
 
 namespace objsearch::test {
 
 using geometry::Pose;
 using geometry::Vec3;
+
+/// An axis-aligned box from corner lo to corner hi.
+inline geometry::StaticPart slab(const std::string& name, const Vec3& lo, const Vec3& hi) {
+  geometry::StaticPart p;
+  p.name = name;
+  p.shape = geometry::Shape::box(hi - lo);
+  p.pose = Pose::Identity();
+  p.pose.translation() = 0.5 * (lo + hi);
+  return p;
+}
+
+inline Pose at(const Vec3& t) {
+  Pose p = Pose::Identity();
+  p.translation() = t;
+  return p;
+}
+
+/// plan_picks' counters, for a failed check's message.
+inline std::string describe(const motion::PickStats& s) {
+  std::ostringstream out;
+  out << "grasps " << s.grasps << " ik found " << s.ik_found << " ik solved " << s.ik_solved << " straight "
+      << s.straight << " planned " << s.planned << " failed " << s.plan_failed << " pruned " << s.pruned
+      << " carry blocked " << s.carry_blocked << " states " << s.states_checked << " reason " << to_string(s.failure)
+      << " ik s " << s.seconds_ik << " ompl s " << s.seconds_ompl << " total s " << s.seconds_total;
+  return out.str();
+}
 
 /// Independent dense check: every joint moves at most `step` rad between
 /// checked configurations (FK, then FCL's shapes_meet, no bounds); every

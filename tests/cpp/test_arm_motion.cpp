@@ -21,21 +21,6 @@ using namespace objsearch::test;
 
 namespace {
 
-geometry::StaticPart slab(const std::string& name, const Vec3& lo, const Vec3& hi) {
-  geometry::StaticPart p;
-  p.name = name;
-  p.shape = geometry::Shape::box(hi - lo);
-  p.pose = Pose::Identity();
-  p.pose.translation() = 0.5 * (lo + hi);
-  return p;
-}
-
-Pose at(const Vec3& t) {
-  Pose p = Pose::Identity();
-  p.translation() = t;
-  return p;
-}
-
 /// A table top (z 0.70 .. 0.75) in front of a robot at the origin facing +x.
 geometry::Scene table_scene() {
   geometry::Scene s;
@@ -124,10 +109,7 @@ TEST_CASE("plan_picks: an object on a table", "[arm_motion]") {
   options.max_grasps = 3;
   motion::PickStats stats;
   const auto motions = motion::plan_picks(robot, world, base, object, object_pose, options, {}, &stats);
-  INFO("grasps " << stats.grasps << " ik " << stats.ik_solved << " straight " << stats.straight << " planned "
-                 << stats.planned << " failed " << stats.plan_failed << " pruned " << stats.pruned << " states "
-                 << stats.states_checked << " ik s " << stats.seconds_ik << " ompl s " << stats.seconds_ompl
-                 << " total s " << stats.seconds_total);
+  INFO(describe(stats));
   REQUIRE(!motions.empty());
   CHECK(motions.size() <= 3);
   for (std::size_t i = 1; i < motions.size(); ++i) CHECK(motions[i - 1].time <= motions[i].time);
@@ -152,10 +134,7 @@ TEST_CASE("plan_picks: inside a shelf, nothing inside a closed box", "[arm_motio
   motion::PickStats stats;
   const auto motions =
       motion::plan_picks(robot, motion::StaticWorld(shelf), base, object, object_pose, options, {}, &stats);
-  INFO("grasps " << stats.grasps << " ik " << stats.ik_solved << " straight " << stats.straight << " planned "
-                 << stats.planned << " failed " << stats.plan_failed << " pruned " << stats.pruned << " states "
-                 << stats.states_checked << " ik s " << stats.seconds_ik << " ompl s " << stats.seconds_ompl
-                 << " total s " << stats.seconds_total);
+  INFO(describe(stats));
   REQUIRE(!motions.empty());
   CHECK(motions.size() <= static_cast<std::size_t>(options.max_grasps));
   check_motions(robot, shelf, base, object, object_pose, motions, options);
@@ -176,8 +155,7 @@ TEST_CASE("plan_picks: under a cabinet's board, the torso down", "[arm_motion]")
   motion::PickOptions options;
   motion::PickStats stats;
   const auto motions = motion::plan_picks(robot, world, base, object, object_pose, options, {}, &stats);
-  INFO("grasps " << stats.grasps << " ik " << stats.ik_solved << " straight " << stats.straight << " planned "
-                 << stats.planned << " failed " << stats.plan_failed << " carry blocked " << stats.carry_blocked);
+  INFO(describe(stats));
   REQUIRE(!motions.empty());
   check_motions(robot, scene, base, object, object_pose, motions, options);
   // The torso came down from the rest's 0.85 m (at rest height the

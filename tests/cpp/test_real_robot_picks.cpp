@@ -21,15 +21,6 @@ using namespace objsearch::test;
 
 namespace {
 
-geometry::StaticPart slab(const std::string& name, const Vec3& lo, const Vec3& hi) {
-  geometry::StaticPart p;
-  p.name = name;
-  p.shape = geometry::Shape::box(hi - lo);
-  p.pose = Pose::Identity();
-  p.pose.translation() = 0.5 * (lo + hi);
-  return p;
-}
-
 /// The robot file's robot, its package:// URIs found in example-robot-data.
 robot::RobotModel real_robot(const std::string& file) {
   const std::string share = OBJSEARCH_ROBOT_DATA_DIR;
@@ -57,9 +48,7 @@ TEST_CASE("a pick from a table by the UR5 and the Panda passes the dense check",
     const robot::RobotModel robot = real_robot(file);
     motion::PickStats stats;
     const auto motions = motion::plan_picks(robot, world, base, object, object_pose, options, {}, &stats);
-    INFO("grasps " << stats.grasps << " ik " << stats.ik_found << "/" << stats.ik_solved << " planned "
-                   << stats.planned << " failed " << stats.plan_failed << " reason " << to_string(stats.failure)
-                   << " ompl s " << stats.seconds_ompl << " total s " << stats.seconds_total);
+    INFO(describe(stats));
     REQUIRE(!motions.empty());
     check_motions(robot, scene, base, object, object_pose, motions, options);
   }
