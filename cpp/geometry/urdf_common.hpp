@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <urdf_model/model.h>
+#include <urdf_world/types.h>
 
 #include "objsearch/geometry/shape.hpp"
 

@@ -454,14 +454,7 @@ Eigen::VectorXd arm_speeds(const robot::RobotModel& robot, const PickOptions& op
 
 double path_time(const JointPath& path, double joint_speed) {
   if (!(joint_speed > 0)) throw Error("path_time: joint_speed must be positive");
-  double t = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    if (path[i].size() != path[i - 1].size())
-      throw Error("path_time: waypoint " + std::to_string(i) + " has " + std::to_string(path[i].size()) +
-                  " joints, the one before " + std::to_string(path[i - 1].size()));
-    t += (path[i] - path[i - 1]).cwiseAbs().maxCoeff() / joint_speed;
-  }
-  return t;
+  return path_time(path, Eigen::VectorXd::Constant(path.empty() ? 0 : path.front().size(), joint_speed));
 }
 
 bool arm_motion_valid(const robot::RobotModel& robot, const StaticWorld& world, const Eigen::Vector3d& base,

@@ -116,7 +116,7 @@ std::vector<std::string> urdf_link_names(const UrdfText& urdf) {
 
 UrdfText read_urdf_text(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw Error(path + ": URDF not found or not readable");
+  if (!in) throw Error(path + ": URDF file not found or not readable");
   std::stringstream text;
   text << in.rdbuf();
   const std::string dir = fs::path(path).parent_path().string();

@@ -3,14 +3,10 @@
 // and mimic, then RobotModel::finish for the structure.
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
-
-#include <urdf_parser/urdf_parser.h>
 
 #include "../geometry/urdf_common.hpp"
+#include "urdf_mount.hpp"
 #include "objsearch/error.hpp"
 #include "objsearch/robot/robot_model.hpp"
 #include "objsearch/robot/srdf.hpp"
@@ -24,7 +20,6 @@ extern const char* const default_robot_urdf;  // generated from data/robots/objs
 
 namespace {
 
-namespace fs = std::filesystem;
 using geometry::urdf_detail::to_pose;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -127,12 +122,8 @@ RobotModel RobotModel::from_string(const std::string& urdf_xml, const std::strin
 }
 
 RobotModel RobotModel::load(const std::string& urdf_path, const RobotOptions& options) {
-  std::ifstream in(urdf_path);
-  if (!in) throw Error(urdf_path + ": URDF file not found or not readable");
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string dir = fs::path(urdf_path).parent_path().string();
-  RobotModel robot = from_string(text.str(), dir.empty() ? "." : dir, options, urdf_path);
+  const detail::UrdfText text = detail::read_urdf_text(urdf_path);
+  RobotModel robot = from_string(text.xml, text.dir, options, text.source);
   robot.add_source_files({urdf_path});
   return robot;
 }
