@@ -98,7 +98,7 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
 
   // Object i's picks from the first of its container's key-places with a
   // motion, at most `max_grasps` motions, each swept against the others.
-  auto pick_object = [&](int i, int max_grasps) {
+  auto pick_object = [&](int i, int max_grasps, const motion::StaticWorld& plan_world) {
     ObjectPicks result;
     const auto& obj = scene.objects[i];
     const int ci = scene.container_index(obj.container);
@@ -110,7 +110,7 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
       const Eigen::Vector3d base = keyplace_base(scene, kps[k]);
       motion::PickStats stats;
       std::vector<motion::PickMotion> motions =
-          motion::plan_picks(robot, world, base, obj.shape, obj.pose, pick_options, object_ctx, &stats);
+          motion::plan_picks(robot, plan_world, base, obj.shape, obj.pose, pick_options, object_ctx, &stats);
       ik_seconds[i] += stats.seconds_ik;
       ompl_seconds[i] += stats.seconds_ompl;
       // The most advanced failure over the key-places tried.
@@ -166,29 +166,44 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
 
   // Objects are independent and every OMPL query is seeded from (seed,
   // object, key-place) alone, so the result does not depend on the threads.
-  auto pick_all = [&](const std::vector<int>& which, int max_grasps, const char* what) {
+  // `around`: plan around the objects that cannot be picked (none: the
+  // static world alone).
+  auto pick_all = [&](const std::vector<int>& which, int max_grasps, const std::vector<bool>* around,
+                      const char* what) {
     ProgressCounter progress(ctx, what, which.size());
     objsearch::detail::parallel_chunks(which.size(), 1, ctx.threads, [] {}, [&](std::size_t b, std::size_t e) {
       for (std::size_t w = b; w < e; ++w) {
-        out[which[w]] = pick_object(which[w], max_grasps);
+        const int i = which[w];
+        if (around) {
+          std::vector<int> obstacles;
+          for (int j = 0; j < n; ++j)
+            if (j != i && (*around)[j]) obstacles.push_back(j);
+          ObjectPicks again = pick_object(i, max_grasps, motion::StaticWorld(scene, obstacles));
+          if (again.keyplace >= 0) out[i] = std::move(again);  // else the first round's reason stands
+        } else {
+          out[i] = pick_object(i, max_grasps, world);
+        }
         progress.step();
       }
     });
   };
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
-  pick_all(all, options.picks.max_grasps, "pick motions");
+  pick_all(all, options.picks.max_grasps, nullptr, "pick motions");
   // Objects with motions that wait for ever on each other (every kept
-  // motion passes through a stuck neighbour): plan again keeping more
-  // motions (the same candidates and seeds, so a superset of the first
-  // ones), whose swept volumes may miss the neighbour.
+  // motion passes through a neighbour that cannot be picked): plan again
+  // around every such neighbour, as if it were furniture, keeping more
+  // motions. A motion through one of them could never be taken, so none
+  // is lost; the new motions' swept volumes miss them (the swept check
+  // below still decides what blocks what).
   if (options.picks.retry_grasps > options.picks.max_grasps) {
     const std::vector<bool> stuck = unpickable_objects(out);
     std::vector<int> blocked;
     for (int i = 0; i < n; ++i)
       if (stuck[i] && out[i].keyplace >= 0) blocked.push_back(i);
     report.objects_replanned = blocked.size();
-    if (!blocked.empty()) pick_all(blocked, options.picks.retry_grasps, "pick motions (blocked objects)");
+    if (!blocked.empty())
+      pick_all(blocked, options.picks.retry_grasps, &stuck, "pick motions (blocked objects)");
   }
   for (int i = 0; i < n; ++i) {
     report.seconds_swept += swept_seconds[i];

@@ -414,6 +414,10 @@ void check_options(const PickOptions& o) {
   if (o.plan_iterations < 1) throw Error("plan_picks: plan_iterations must be >= 1");
   if (!(o.plan_safety_time > 0)) throw Error("plan_picks: plan_safety_time must be positive");
   if (!(o.check_resolution > 0)) throw Error("plan_picks: check_resolution must be positive");
+  if (!(o.support_clearance >= 0) || !(o.edge_depth >= 0) || !(o.edge_grasp_max_height >= 0))
+    throw Error("plan_picks: support_clearance, edge_depth and edge_grasp_max_height must be >= 0");
+  for (double p : o.edge_pitches)
+    if (!(p >= 0 && p < kHalfPi)) throw Error("plan_picks: edge_pitches must be in [0, pi/2)");
 }
 
 }  // namespace
@@ -466,23 +470,49 @@ bool arm_motion_valid(const robot::RobotModel& robot, const StaticWorld& world, 
   return checker.segment_free(a, b);
 }
 
-std::vector<GraspPose> grasp_poses(const Eigen::Vector3d& base, const geometry::Shape& object,
-                                   const geometry::Pose& object_pose, const PickOptions& options,
-                                   const Vec3& approach_axis, const Vec3& closing_axis) {
-  const geometry::Aabb local = object.local_bounds();
-  const Vec3 centre = object_pose * (0.5 * (local.lo + local.hi));
-  const double facing = std::atan2(centre.y() - base.y(), centre.x() - base.x());
-  // The object's top, and a side grasp's height near it: a low or flat
-  // object is grasped high, where the wrist clears its support.
-  const double top_z = geometry::transformed_bounds(local, object_pose).hi.z();
-  const double high_z = top_z - options.grasp_top_margin;
-  // The tool frame's own approach and closing axes (the tool's z and y by
-  // default): the grasp's rotation maps them onto the world's.
+namespace {
+
+/// What every grasp of one object shares: where it is, which way the robot
+/// faces it, the tool frame's axes, and the side grasps' yaw offsets.
+struct GraspGeometry {
+  Vec3 centre;
+  double facing, top_z, bottom_z, object_yaw;
   Eigen::Matrix3d tool_axes;
-  tool_axes.col(0) = closing_axis.cross(approach_axis);
-  tool_axes.col(1) = closing_axis;
-  tool_axes.col(2) = approach_axis;
-  auto grasp = [&](const Vec3& approach, const Vec3& across, bool top, double z) {
+  std::vector<double> offsets;  ///< evenly over the spread, facing first
+  std::vector<double> square;   ///< square to the object's faces, within the spread
+
+  GraspGeometry(const Eigen::Vector3d& base, const geometry::Shape& object, const geometry::Pose& object_pose,
+                const PickOptions& options, const Vec3& approach_axis, const Vec3& closing_axis) {
+    const geometry::Aabb local = object.local_bounds();
+    centre = object_pose * (0.5 * (local.lo + local.hi));
+    facing = std::atan2(centre.y() - base.y(), centre.x() - base.x());
+    const geometry::Aabb world = geometry::transformed_bounds(local, object_pose);
+    top_z = world.hi.z();
+    bottom_z = world.lo.z();
+    // The grasp's rotation maps the tool's approach and closing axes onto
+    // the world's.
+    tool_axes.col(0) = closing_axis.cross(approach_axis);
+    tool_axes.col(1) = closing_axis;
+    tool_axes.col(2) = approach_axis;
+    // The likeliest first: plan_picks keeps the earlier of two equally fast.
+    for (int k = 0; k < options.grasp_yaws; ++k)
+      offsets.push_back(options.grasp_yaws == 1 ? 0.0
+                                                : options.grasp_yaw_spread * (2.0 * k / (options.grasp_yaws - 1) - 1.0));
+    std::stable_sort(offsets.begin(), offsets.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+    // A long box fits the fingers only across its narrow side.
+    const Vec3 ox = object_pose.linear().col(0);
+    object_yaw = std::atan2(ox.y(), ox.x());
+    for (int k = 0; k < 4; ++k) {
+      const double off = std::remainder(object_yaw + k * kHalfPi - facing, 2 * M_PI);
+      const bool repeated =
+          std::any_of(offsets.begin(), offsets.end(), [&](double o) { return std::abs(o - off) < 1e-3; });
+      if (std::abs(off) <= options.grasp_yaw_spread + 1e-9 && !repeated) square.push_back(off);
+    }
+    std::stable_sort(square.begin(), square.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+  }
+
+  GraspPose grasp(const Vec3& approach, const Vec3& across, bool top, double z, double pitch,
+                  const PickOptions& options) const {
     GraspPose g;
     Eigen::Matrix3d world_axes;
     world_axes.col(0) = across.cross(approach);
@@ -493,61 +523,24 @@ std::vector<GraspPose> grasp_poses(const Eigen::Vector3d& base, const geometry::
     g.pregrasp = g.tool;
     g.pregrasp.translation() -= options.pregrasp_distance * approach;
     g.top = top;
+    g.pitch = pitch;
     return g;
-  };
-  // Evenly over [-spread, +spread], facing first, then outwards (the
-  // likeliest first: plan_picks keeps the earlier of two equally fast).
-  std::vector<double> offsets;
-  for (int k = 0; k < options.grasp_yaws; ++k)
-    offsets.push_back(options.grasp_yaws == 1 ? 0.0
-                                              : options.grasp_yaw_spread * (2.0 * k / (options.grasp_yaws - 1) - 1.0));
-  std::stable_sort(offsets.begin(), offsets.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
-  // Square to the object's faces: the approaches along its own horizontal
-  // axes that lie within the spread (a long box fits the fingers only
-  // across its narrow side).
-  const Vec3 ox = object_pose.linear().col(0);
-  const double object_yaw = std::atan2(ox.y(), ox.x());
-  std::vector<double> square;
-  for (int k = 0; k < 4; ++k) {
-    const double off = std::remainder(object_yaw + k * kHalfPi - facing, 2 * M_PI);
-    const bool repeated = std::any_of(offsets.begin(), offsets.end(), [&](double o) { return std::abs(o - off) < 1e-3; });
-    if (std::abs(off) <= options.grasp_yaw_spread + 1e-9 && !repeated) square.push_back(off);
   }
-  std::stable_sort(square.begin(), square.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
-  std::vector<GraspPose> out;
-  auto side = [&](double offset, double z) {
-    const double yaw = facing + offset;
-    out.push_back(grasp(Vec3(std::cos(yaw), std::sin(yaw), 0), Vec3(-std::sin(yaw), std::cos(yaw), 0), false, z));
-  };
-  for (double offset : offsets) side(offset, centre.z());
-  if (high_z > centre.z() + 1e-3)
-    for (double offset : offsets) side(offset, high_z);
-  for (double offset : square) {
-    side(offset, centre.z());
-    if (high_z > centre.z() + 1e-3) side(offset, high_z);
-  }
-  if (options.top_grasps) {
-    std::vector<double> yaws{facing, facing + kHalfPi};
-    for (double yaw : {object_yaw, object_yaw + kHalfPi}) {
-      const bool repeated = std::any_of(yaws.begin(), yaws.end(), [&](double y) {
-        return std::abs(std::remainder(y - yaw, M_PI)) < 1e-3;
-      });
-      if (!repeated) yaws.push_back(yaw);
-    }
-    for (double yaw : yaws)
-      out.push_back(grasp(Vec3(0, 0, -1), Vec3(-std::sin(yaw), std::cos(yaw), 0), true, std::max(centre.z(), high_z)));
-  }
-  return out;
-}
 
-std::vector<GraspPose> grasp_poses(const robot::RobotModel& robot, const Eigen::Vector3d& base,
-                                   const geometry::Shape& object, const geometry::Pose& object_pose,
-                                   const PickOptions& options) {
-  std::vector<GraspPose> all =
-      grasp_poses(base, object, object_pose, options, robot.approach_axis(), robot.closing_axis());
+  /// A side grasp from `offset` off facing, its approach pitched down.
+  GraspPose side(double offset, double z, double pitch, const PickOptions& options) const {
+    const double yaw = facing + offset;
+    const Vec3 approach(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch), -std::sin(pitch));
+    return grasp(approach, Vec3(-std::sin(yaw), std::cos(yaw), 0), false, z, pitch, options);
+  }
+};
+
+/// Those of `all` whose fingers open wider than the object across them.
+std::vector<GraspPose> fitting(const robot::RobotModel& robot, std::vector<GraspPose> all,
+                               const geometry::Shape& object, const geometry::Pose& object_pose,
+                               const PickOptions& options) {
   const double opening = robot.gripper_opening();
   if (!(opening > 0)) return all;
-  // The fingers must open wider than the object across them.
   const geometry::Aabb local = object.local_bounds();
   const Vec3 half = 0.5 * (local.hi - local.lo);
   std::vector<GraspPose> out;
@@ -558,6 +551,71 @@ std::vector<GraspPose> grasp_poses(const robot::RobotModel& robot, const Eigen::
     if (width <= opening - options.finger_clearance) out.push_back(g);
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<GraspPose> grasp_poses(const Eigen::Vector3d& base, const geometry::Shape& object,
+                                   const geometry::Pose& object_pose, const PickOptions& options,
+                                   const Vec3& approach_axis, const Vec3& closing_axis, double hand_reach) {
+  const GraspGeometry at(base, object, object_pose, options, approach_axis, closing_axis);
+  const Vec3& centre = at.centre;
+  // A side grasp's height near the top: a low or flat object is grasped
+  // high, where the wrist clears its support.
+  const double high_z = at.top_z - options.grasp_top_margin;
+  std::vector<GraspPose> out;
+  for (double offset : at.offsets) out.push_back(at.side(offset, centre.z(), 0.0, options));
+  if (high_z > centre.z() + 1e-3)
+    for (double offset : at.offsets) out.push_back(at.side(offset, high_z, 0.0, options));
+  for (double offset : at.square) {
+    out.push_back(at.side(offset, centre.z(), 0.0, options));
+    if (high_z > centre.z() + 1e-3) out.push_back(at.side(offset, high_z, 0.0, options));
+  }
+  // From above: the fingertips stay over the support.
+  const double top_z = std::max({centre.z(), high_z, at.bottom_z + hand_reach + options.support_clearance});
+  if (options.top_grasps && top_z < at.top_z) {
+    std::vector<double> yaws{at.facing, at.facing + kHalfPi};
+    for (double yaw : {at.object_yaw, at.object_yaw + kHalfPi}) {
+      const bool repeated = std::any_of(yaws.begin(), yaws.end(), [&](double y) {
+        return std::abs(std::remainder(y - yaw, M_PI)) < 1e-3;
+      });
+      if (!repeated) yaws.push_back(yaw);
+    }
+    for (double yaw : yaws)
+      out.push_back(at.grasp(Vec3(0, 0, -1), Vec3(-std::sin(yaw), std::cos(yaw), 0), true, top_z, 0.0, options));
+  }
+  return out;
+}
+
+std::vector<GraspPose> edge_grasp_poses(const Eigen::Vector3d& base, const geometry::Shape& object,
+                                        const geometry::Pose& object_pose, const PickOptions& options,
+                                        const Vec3& approach_axis, const Vec3& closing_axis) {
+  const GraspGeometry at(base, object, object_pose, options, approach_axis, closing_axis);
+  std::vector<GraspPose> out;
+  const double z = at.top_z - options.edge_depth;
+  if (at.top_z - at.bottom_z > options.edge_grasp_max_height || !(z > at.bottom_z)) return out;
+  for (double pitch : options.edge_pitches) {
+    for (double offset : at.offsets) out.push_back(at.side(offset, z, pitch, options));
+    for (double offset : at.square) out.push_back(at.side(offset, z, pitch, options));
+  }
+  return out;
+}
+
+std::vector<GraspPose> grasp_poses(const robot::RobotModel& robot, const Eigen::Vector3d& base,
+                                   const geometry::Shape& object, const geometry::Pose& object_pose,
+                                   const PickOptions& options) {
+  return fitting(robot,
+                 grasp_poses(base, object, object_pose, options, robot.approach_axis(), robot.closing_axis(),
+                             robot.hand_reach()),
+                 object, object_pose, options);
+}
+
+std::vector<GraspPose> edge_grasp_poses(const robot::RobotModel& robot, const Eigen::Vector3d& base,
+                                        const geometry::Shape& object, const geometry::Pose& object_pose,
+                                        const PickOptions& options) {
+  return fitting(robot,
+                 edge_grasp_poses(base, object, object_pose, options, robot.approach_axis(), robot.closing_axis()),
+                 object, object_pose, options);
 }
 
 namespace {
@@ -574,30 +632,46 @@ struct Candidate {
 /// world or the robot sends the solver to its next restart (another
 /// branch), so a grasp fails only when no branch tried is free.
 std::vector<Candidate> free_grasps(const robot::RobotModel& robot, ArmChecker& checker, const Eigen::Vector3d& base,
-                                   const std::vector<GraspPose>& grasps, const PickOptions& options,
-                                   const Eigen::VectorXd& speeds, std::uint64_t seed, std::size_t max_found,
-                                   PickStats& stats) {
+                                   const std::vector<GraspPose>& grasps, std::size_t first_index,
+                                   const PickOptions& options, const Eigen::VectorXd& speeds, std::uint64_t seed,
+                                   std::size_t max_found, PickStats& stats) {
   std::vector<Candidate> out;
   const Pose to_arm = robot.arm_base_pose(base).inverse();
   const Eigen::VectorXd& rest = robot.rest();
   const auto free = [&checker](const Eigen::VectorXd& q) { return checker.state_free(q); };
   if (!checker.state_free(rest)) return out;
-  for (std::size_t i = 0; i < grasps.size() && (max_found == 0 || out.size() < max_found); ++i) {
+  for (std::size_t k = 0; k < grasps.size() && (max_found == 0 || out.size() < max_found); ++k) {
+    const std::size_t i = first_index + k;  // seeds and OMPL streams per grasp
     ++stats.grasps;
     const auto t0 = Clock::now();
     robot::IkStats ik_pre, ik_at;
-    const Eigen::VectorXd start = torso_seed(robot, rest, grasps[i].pregrasp.translation().z());
+    const Eigen::VectorXd start = torso_seed(robot, rest, grasps[k].pregrasp.translation().z());
     const auto pre =
-        robot::solve_ik(robot, to_arm * grasps[i].pregrasp, start, options.ik, stream_seed(seed, 2 * i), free, &ik_pre);
+        robot::solve_ik(robot, to_arm * grasps[k].pregrasp, start, options.ik, stream_seed(seed, 2 * i), free, &ik_pre);
     std::optional<Eigen::VectorXd> at;
     if (pre)
-      at = robot::solve_ik(robot, to_arm * grasps[i].tool, *pre, options.ik, stream_seed(seed, 2 * i + 1), free, &ik_at);
+      at = robot::solve_ik(robot, to_arm * grasps[k].tool, *pre, options.ik, stream_seed(seed, 2 * i + 1), free, &ik_at);
     stats.seconds_ik += seconds_since(t0);
     if (ik_pre.converged > 0 && (!pre || ik_at.converged > 0)) ++stats.ik_found;
     if (!pre || !at || !checker.segment_free(*pre, *at)) continue;
     ++stats.ik_solved;
     out.push_back({i, *pre, *at, path_time({rest, *pre, *at}, speeds)});
   }
+  return out;
+}
+
+/// The free ordinary grasps; when there are none, the free edge grasps
+/// (a flat object whose support the wrist meets).
+std::vector<Candidate> grasp_candidates(const robot::RobotModel& robot, ArmChecker& checker,
+                                        const Eigen::Vector3d& base, const geometry::Shape& object,
+                                        const geometry::Pose& object_pose, const PickOptions& options,
+                                        const Eigen::VectorXd& speeds, std::uint64_t seed, std::size_t max_found,
+                                        PickStats& stats) {
+  const std::vector<GraspPose> ordinary = grasp_poses(robot, base, object, object_pose, options);
+  std::vector<Candidate> out = free_grasps(robot, checker, base, ordinary, 0, options, speeds, seed, max_found, stats);
+  if (out.empty())
+    out = free_grasps(robot, checker, base, edge_grasp_poses(robot, base, object, object_pose, options),
+                      ordinary.size(), options, speeds, seed, max_found, stats);
   return out;
 }
 
@@ -608,8 +682,7 @@ bool has_free_grasp(const robot::RobotModel& robot, const StaticWorld& world, co
   check_options(options);
   ArmChecker checker(robot, world, base, options.check_resolution);
   PickStats stats;
-  return !free_grasps(robot, checker, base, grasp_poses(robot, base, object, object_pose, options), options,
-                      arm_speeds(robot, options), 1, 1, stats)
+  return !grasp_candidates(robot, checker, base, object, object_pose, options, arm_speeds(robot, options), 1, 1, stats)
               .empty();
 }
 
@@ -626,8 +699,8 @@ std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticW
   const Eigen::VectorXd& rest = robot.rest();
   const Eigen::VectorXd speeds = arm_speeds(robot, options);
   std::vector<PickMotion> out;
-  std::vector<Candidate> candidates = free_grasps(robot, checker, base, grasp_poses(robot, base, object, object_pose, options),
-                                                  options, speeds, ctx.seed, 0, stats);
+  std::vector<Candidate> candidates =
+      grasp_candidates(robot, checker, base, object, object_pose, options, speeds, ctx.seed, 0, stats);
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; });
 

@@ -71,16 +71,25 @@ struct StaticWorld::Impl {
   }
 };
 
-StaticWorld::StaticWorld(const geometry::Scene& scene) : impl_(std::make_unique<Impl>()) {
+StaticWorld::StaticWorld(const geometry::Scene& scene) : StaticWorld(scene, {}) {}
+
+StaticWorld::StaticWorld(const geometry::Scene& scene, const std::vector<int>& objects)
+    : impl_(std::make_unique<Impl>()) {
+  for (const auto& part : scene.statics) add(part.shape, part.pose);
+  for (int o : objects) add(scene.objects.at(o).shape, scene.objects.at(o).pose);
+  finish();
+}
+
+void StaticWorld::add(const geometry::Shape& shape, const geometry::Pose& pose) {
+  impl_->shapes.emplace_back(shape);
+  impl_->poses.push_back(pose);
+  const geometry::Aabb box = geometry::transformed_bounds(impl_->shapes.back().local_bounds(), pose);
+  impl_->proxies.push_back(box_proxy(box, reinterpret_cast<void*>(static_cast<std::uintptr_t>(impl_->shapes.size()))));
+}
+
+void StaticWorld::finish() {
   std::vector<fcl::CollisionObjectd*> objects;
-  for (std::size_t i = 0; i < scene.statics.size(); ++i) {
-    const auto& part = scene.statics[i];
-    impl_->shapes.emplace_back(part.shape);
-    impl_->poses.push_back(part.pose);
-    const geometry::Aabb box = geometry::transformed_bounds(impl_->shapes.back().local_bounds(), part.pose);
-    impl_->proxies.push_back(box_proxy(box, reinterpret_cast<void*>(static_cast<std::uintptr_t>(i + 1))));
-    objects.push_back(impl_->proxies.back().get());
-  }
+  for (const auto& proxy : impl_->proxies) objects.push_back(proxy.get());
   impl_->manager.registerObjects(objects);
   impl_->manager.setup();
 }

@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "objsearch/error.hpp"
+#include "objsearch/geometry/collision.hpp"
 #include "objsearch/robot/robot_model.hpp"
 #include "objsearch/robot/srdf.hpp"
 
@@ -210,6 +211,27 @@ void RobotModel::finish(const RobotOptions& options_in, const std::string& sourc
   set_rest(rest_);  // checks the limits
   apply_description(options, source);
   if (!srdf_source_.empty()) apply_srdf(srdf, options.srdf_links, source);
+  measure_hand();
+}
+
+void RobotModel::measure_hand() {
+  hand_reach_ = 0.0;
+  if (dof() == 0) return;
+  std::vector<Pose> poses;
+  link_poses(Eigen::Vector3d::Zero(), rest_, poses);
+  const Pose to_tool = poses[tool_link_].inverse();
+  for (int l = 0; l < static_cast<int>(links_.size()); ++l) {
+    if (moves_relative(l, tool_link_)) continue;
+    for (std::size_t s = 0; s < links_[l].shapes.size(); ++s) {
+      const geometry::Aabb b = geometry::transformed_bounds(links_[l].shapes[s].local_bounds(),
+                                                            to_tool * poses[l] * links_[l].shape_poses[s]);
+      for (int corner = 0; corner < 8; ++corner) {
+        const Vec3 c((corner & 1) ? b.hi.x() : b.lo.x(), (corner & 2) ? b.hi.y() : b.lo.y(),
+                     (corner & 4) ? b.hi.z() : b.lo.z());
+        hand_reach_ = std::max(hand_reach_, c.dot(approach_axis_));
+      }
+    }
+  }
 }
 
 void RobotModel::add_tool_offset(RobotOptions& options, const std::string& source) {

@@ -275,6 +275,10 @@ class PickOptions:
     pregrasp_distance: float
     grasp_top_margin: float
     finger_clearance: float
+    support_clearance: float
+    edge_grasp_max_height: float
+    edge_depth: float
+    edge_pitches: List[float]
     carry_lift: float
     max_grasps: int
     retry_grasps: int

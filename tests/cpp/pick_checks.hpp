@@ -108,14 +108,30 @@ inline bool dense_free(const robot::RobotModel& robot, const geometry::Scene& sc
   return true;
 }
 
-/// A grasp's tool point: above the object's centre, at the centre's
-/// height or grasp_top_margin under its top.
+/// A grasp's tool point: above the object's centre, inside its height, at
+/// one of the heights the grasps use (the centre, grasp_top_margin or
+/// edge_depth under the top, or the hand's reach plus support_clearance
+/// over the bottom).
 inline bool at_grasp_point(const Vec3& tool, const geometry::Shape& object, const Pose& object_pose,
-                    const motion::PickOptions& options) {
+                           const motion::PickOptions& options, double hand_reach) {
   const geometry::Aabb box = geometry::transformed_bounds(object.local_bounds(), object_pose);
   const Vec3 centre = 0.5 * (box.lo + box.hi);
   if ((tool - centre).head<2>().norm() > 1e-3) return false;
-  return std::abs(tool.z() - centre.z()) < 1e-3 || std::abs(tool.z() - (box.hi.z() - options.grasp_top_margin)) < 1e-3;
+  if (!(tool.z() > box.lo.z() && tool.z() < box.hi.z())) return false;
+  for (double z : {centre.z(), box.hi.z() - options.grasp_top_margin, box.hi.z() - options.edge_depth,
+                   box.lo.z() + hand_reach + options.support_clearance})
+    if (std::abs(tool.z() - z) < 1e-3) return true;
+  return false;
+}
+
+/// The approach is horizontal, straight down, or pitched down by one of
+/// edge_pitches.
+inline bool approach_allowed(const Vec3& approach, const motion::PickOptions& options) {
+  if (approach.z() < -1 + 1e-3) return true;
+  if (std::abs(approach.z()) < 1e-3) return true;
+  for (double p : options.edge_pitches)
+    if (std::abs(approach.z() + std::sin(p)) < 1e-3) return true;
+  return false;
 }
 
 /// Does the carried object, held where the retreat's first configuration
@@ -152,9 +168,8 @@ inline void check_motions(const robot::RobotModel& robot, const geometry::Scene&
     CHECK(m.retreat.front() == m.approach.back());
     CHECK(m.retreat.back() == robot.rest());
     const Pose tool = robot.tool_pose(base, m.approach.back());
-    CHECK(at_grasp_point(tool.translation(), object, object_pose, options));
-    const Vec3 approach = tool.linear() * robot.approach_axis();
-    CHECK((std::abs(approach.z()) < 1e-3 || approach.z() < -1 + 1e-3));
+    CHECK(at_grasp_point(tool.translation(), object, object_pose, options, robot.hand_reach()));
+    CHECK(approach_allowed(tool.linear() * robot.approach_axis(), options));
     CHECK(m.time == Approx(motion::path_time(m.approach, speeds) + motion::path_time(m.retreat, speeds) +
                            options.grasp_and_place_time));
     // The carried object sits in the tool frame where it is now.

@@ -264,3 +264,94 @@ TEST_CASE("grasp_poses with a robot: the fingers must open wider than the object
   CHECK(motion::grasp_poses(robot, Eigen::Vector3d::Zero(), geometry::Shape::box(Vec3(0.2, 0.2, 0.2)), pose, options)
             .empty());
 }
+
+TEST_CASE("hand_reach: the default gripper's fingertips 2 cm past the tool point", "[arm_motion]") {
+  // data/robots/objsearch_mm.urdf: finger boxes 0.05 long centred 0.075 along
+  // wrist_3's x, the tool at 0.08 with its z along that x.
+  CHECK(robot::RobotModel::default_robot().hand_reach() == Approx(0.02).margin(1e-9));
+  CHECK(robot::RobotModel::default_arm().hand_reach() == Approx(0.02).margin(1e-9));
+}
+
+TEST_CASE("plan_picks: a flat box on a table is taken from above with the fingertips over the table", "[arm_motion]") {
+  const auto robot = robot::RobotModel::default_robot();
+  const geometry::Scene scene = table_scene();
+  const Eigen::Vector3d base(0, 0, 0);
+  // 3.5 cm high: the tool at its centre would put the fingertips (2 cm past
+  // it) 0.25 cm into the table.
+  const geometry::Shape object = geometry::Shape::box(Vec3(0.11, 0.09, 0.035));
+  const Pose object_pose = at(Vec3(0.65, 0.1, 0.75 + 0.0175));
+  motion::PickOptions options;
+  options.grasp_yaws = 0;  // no side grasps (but those square to the box's faces)
+  int top = 0;
+  for (const auto& g : motion::grasp_poses(robot, base, object, object_pose, options))
+    if (g.top) {
+      ++top;
+      CHECK(g.tool.translation().z() == Approx(0.75 + 0.02 + options.support_clearance));
+    }
+  CHECK(top == 4);
+  motion::PickStats stats;
+  const auto motions =
+      motion::plan_picks(robot, motion::StaticWorld(scene), base, object, object_pose, options, {}, &stats);
+  INFO(describe(stats));
+  REQUIRE(!motions.empty());
+  check_motions(robot, scene, base, object, object_pose, motions, options);
+  for (const auto& m : motions) CHECK(robot.tool_pose(base, m.approach.back()).linear().col(2).z() < -1 + 1e-3);
+}
+
+TEST_CASE("plan_picks: a flat box on a shelf board needs an edge grasp", "[arm_motion]") {
+  const auto robot = robot::RobotModel::default_robot();
+  const geometry::Scene shelf = shelf_scene();
+  const Eigen::Vector3d base(0, 0, 0);
+  // A pudding box lying on the board, 10 cm in: the wrist under a level
+  // side grasp meets the board, and the top board (30 cm up) leaves no room
+  // for a grasp from above.
+  const geometry::Shape object = geometry::Shape::box(Vec3(0.11, 0.09, 0.035));
+  const Pose object_pose = at(Vec3(0.65, 0.0, 0.80 + 0.0175));
+  motion::PickOptions level = motion::PickOptions();
+  level.edge_pitches.clear();
+  motion::PickStats none;
+  CHECK(motion::plan_picks(robot, motion::StaticWorld(shelf), base, object, object_pose, level, {}, &none).empty());
+  CHECK(none.failure == motion::PickFailure::no_free_grasp);
+  CHECK(none.ik_found > 0);
+
+  const motion::PickOptions options;
+  motion::PickStats stats;
+  const auto motions =
+      motion::plan_picks(robot, motion::StaticWorld(shelf), base, object, object_pose, options, {}, &stats);
+  INFO(describe(stats));
+  REQUIRE(!motions.empty());
+  check_motions(robot, shelf, base, object, object_pose, motions, options);
+  for (const auto& m : motions) {
+    const Pose tool = robot.tool_pose(base, m.approach.back());
+    CHECK(tool.translation().z() == Approx(0.80 + 0.035 - options.edge_depth).margin(1e-3));  // IK tolerance
+  }
+  // Edge grasps are not tried for an object taller than edge_grasp_max_height.
+  const geometry::Shape tall = geometry::Shape::box(Vec3(0.11, 0.09, 0.09));
+  CHECK(motion::edge_grasp_poses(robot, base, tall, at(Vec3(0.65, 0.0, 0.845)), options).empty());
+  CHECK(!motion::edge_grasp_poses(robot, base, object, object_pose, options).empty());
+}
+
+TEST_CASE("plan_picks around a neighbour: the motions miss it (the dense check with it as furniture)", "[arm_motion]") {
+  const auto robot = robot::RobotModel::default_robot();
+  geometry::Scene scene = table_scene();
+  const Eigen::Vector3d base(0, 0, 0);
+  const geometry::Shape object = geometry::Shape::box(Vec3(0.05, 0.05, 0.12));
+  const Pose object_pose = at(Vec3(0.65, 0.1, 0.75 + 0.06));
+  // A tall box 4 cm to the object's right, where the likeliest grasps pass.
+  scene.objects.push_back({"neighbour", geometry::Shape::box(Vec3(0.06, 0.06, 0.30)), at(Vec3(0.65, 0.03, 0.90)), ""});
+  const motion::StaticWorld world(scene, {0});
+  motion::PickOptions options;
+  motion::PickStats stats;
+  const auto motions = motion::plan_picks(robot, world, base, object, object_pose, options, {}, &stats);
+  INFO(describe(stats));
+  REQUIRE(!motions.empty());
+  geometry::Scene furnished = scene;
+  furnished.statics.push_back({"neighbour", scene.objects[0].shape, scene.objects[0].pose});
+  check_motions(robot, furnished, base, object, object_pose, motions, options);
+  // Without it, at least one of the fastest motions goes through it.
+  const auto free = motion::plan_picks(robot, motion::StaticWorld(scene), base, object, object_pose, options);
+  REQUIRE(!free.empty());
+  bool through = false;
+  for (const auto& m : free) through = through || !dense_free(robot, furnished, base, m.approach, 1e-3);
+  CHECK(through);
+}

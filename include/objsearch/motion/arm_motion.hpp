@@ -32,6 +32,16 @@ struct PickOptions {
   double pregrasp_distance = 0.08;  ///< m backed off along the approach
   double grasp_top_margin = 0.02;   ///< m: a high grasp's tool point under the object's top
   double finger_clearance = 0.01;   ///< m the open fingers must exceed the object's width by
+  /// m between the hand and the object's support in a grasp from above
+  /// (the hand reaches RobotModel::hand_reach past the tool point).
+  double support_clearance = 0.005;
+  /// Edge grasps, tried only when no other grasp of an object this low
+  /// (m) is collision-free: side grasps holding its top edge, the tool
+  /// point edge_depth under the top, pitched down by each of edge_pitches
+  /// (rad), so that the wrist clears the support a flat object lies on.
+  double edge_grasp_max_height = 0.08;
+  double edge_depth = 0.01;
+  std::vector<double> edge_pitches{0.0, 0.2617993877991494, 0.5235987755982988};  // 0, 15, 30 deg
   /// m the carried object is lifted off its support before it moves: on the
   /// way out it must clear the static world (checked like the arm).
   double carry_lift = 0.01;
@@ -61,7 +71,8 @@ struct PickOptions {
 struct GraspPose {
   geometry::Pose tool = geometry::Pose::Identity();
   geometry::Pose pregrasp = geometry::Pose::Identity();
-  bool top = false;  ///< approach straight down (else horizontal)
+  bool top = false;  ///< approach straight down (else horizontal, or pitched down by `pitch`)
+  double pitch = 0.0;  ///< rad below the horizontal (edge grasps)
 };
 
 /// The grasps plan_picks tries, in its order: grasp_yaws side grasps with
@@ -72,19 +83,33 @@ struct GraspPose {
 /// clears their support); square to the object's faces (at both heights);
 /// then (top_grasps) top grasps, approach down, the fingers across and
 /// along the facing direction and along the object's own horizontal axes,
-/// at the high height. The tool
+/// at the high height, raised so that the hand (reaching `hand_reach` past
+/// the tool point) stays support_clearance above the object's bottom; none
+/// when that is not under the object's top. The tool
 /// frame's `approach_axis` and `closing_axis` (its z and y by default) are
 /// put along the approach and across it.
 std::vector<GraspPose> grasp_poses(const Eigen::Vector3d& base, const geometry::Shape& object,
                                    const geometry::Pose& object_pose, const PickOptions& options,
                                    const Eigen::Vector3d& approach_axis = Eigen::Vector3d::UnitZ(),
-                                   const Eigen::Vector3d& closing_axis = Eigen::Vector3d::UnitY());
+                                   const Eigen::Vector3d& closing_axis = Eigen::Vector3d::UnitY(),
+                                   double hand_reach = 0.0);
+/// The edge grasps of a flat object (none when it is taller than
+/// edge_grasp_max_height): the side grasps' directions, the tool point
+/// edge_depth under the top, for each of edge_pitches.
+std::vector<GraspPose> edge_grasp_poses(const Eigen::Vector3d& base, const geometry::Shape& object,
+                                        const geometry::Pose& object_pose, const PickOptions& options,
+                                        const Eigen::Vector3d& approach_axis = Eigen::Vector3d::UnitZ(),
+                                        const Eigen::Vector3d& closing_axis = Eigen::Vector3d::UnitY());
 /// The robot's grasps: its tool frame's axes, and only those whose fingers
 /// open (gripper_opening, when the robot says) wider than the object across
 /// them by finger_clearance.
 std::vector<GraspPose> grasp_poses(const robot::RobotModel& robot, const Eigen::Vector3d& base,
                                    const geometry::Shape& object, const geometry::Pose& object_pose,
                                    const PickOptions& options);
+/// The robot's edge grasps, those the fingers open wide enough for.
+std::vector<GraspPose> edge_grasp_poses(const robot::RobotModel& robot, const Eigen::Vector3d& base,
+                                        const geometry::Shape& object, const geometry::Pose& object_pose,
+                                        const PickOptions& options);
 
 /// Why an object has no pick motion, the first obstacle in plan_picks'
 /// order (docs/motion.md says what to change for each).

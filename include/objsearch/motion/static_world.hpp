@@ -12,6 +12,9 @@ namespace objsearch::motion {
 class StaticWorld {
  public:
   explicit StaticWorld(const geometry::Scene& scene);
+  /// The static parts and, as if they were static, the scene's objects
+  /// listed (indices into scene.objects): motions planned around them.
+  StaticWorld(const geometry::Scene& scene, const std::vector<int>& objects);
   ~StaticWorld();
   StaticWorld(StaticWorld&&) noexcept;
   StaticWorld& operator=(StaticWorld&&) noexcept;
@@ -29,6 +32,8 @@ class StaticWorld {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  void add(const geometry::Shape& shape, const geometry::Pose& pose);
+  void finish();
 };
 
 }  // namespace objsearch::motion

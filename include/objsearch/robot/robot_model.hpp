@@ -141,6 +141,11 @@ class RobotModel {
   const Vec3& approach_axis() const { return approach_axis_; }
   const Vec3& closing_axis() const { return closing_axis_; }
   double gripper_opening() const { return gripper_opening_; }
+  /// How far the collision geometry that moves with the tool (hand,
+  /// fingers) reaches past the tool point along the approach axis, m (0
+  /// when none does): a grasp from above holds the tool at least this high
+  /// over the object's support.
+  double hand_reach() const { return hand_reach_; }
   const RobotSpeeds& speeds() const { return speeds_; }
   /// The SRDF's virtual joint is fixed: the robot does not drive.
   bool fixed_base() const { return fixed_base_; }
@@ -227,6 +232,7 @@ class RobotModel {
   void apply_srdf(const Srdf& srdf, const std::vector<std::string>& scope, const std::string& source);    ///< virtual joint, disabled pairs
   void build_reach_tables();                      ///< chain_reach_, ball_weight_, slide_weight_
   void apply_description(const RobotOptions& options, const std::string& source);  ///< head, torso, gripper, rest, SRDF pairs
+  void measure_hand();  ///< hand_reach_
   bool is_ancestor(int above, int link) const;
   double joint_travel(int joint) const;  ///< largest |value| of a prismatic joint (0 otherwise)
   std::string name_;
@@ -235,7 +241,7 @@ class RobotModel {
   int root_link_ = -1, arm_base_link_ = -1, tool_link_ = -1, camera_link_ = -1, base_joint_ = -1;
   int head_pan_joint_ = -1, head_tilt_joint_ = -1, torso_joint_ = -1;
   Vec3 camera_axis_ = Vec3::UnitX(), approach_axis_ = Vec3::UnitZ(), closing_axis_ = Vec3::UnitY();
-  double gripper_opening_ = 0.0;
+  double gripper_opening_ = 0.0, hand_reach_ = 0.0;
   RobotSpeeds speeds_;
   bool fixed_base_ = false;
   std::vector<std::pair<int, int>> disabled_collisions_;
