@@ -165,9 +165,47 @@ class Collect : public console_bridge::OutputHandler {
   std::vector<std::string> lines;
 };
 
+/// urdfdom's TinyXML recurses once per element: a file nesting 100,000
+/// elements overflows the stack. A URDF needs 5 levels; refuse past
+/// kMaxDepth before parsing (comments, declarations, CDATA and quoted
+/// attribute values skipped, so a '<' or '>' inside them does not count).
+constexpr int kMaxDepth = 256;
+
+void check_depth(const std::string& xml, const std::string& source) {
+  int depth = 0, line = 1;
+  auto skip_to = [&](std::size_t& i, const char* end) {
+    const std::size_t at = xml.find(end, i);
+    const std::size_t stop = at == std::string::npos ? xml.size() : at + std::char_traits<char>::length(end);
+    for (; i < stop; ++i) line += xml[i] == '\n';
+    --i;
+  };
+  for (std::size_t i = 0; i < xml.size(); ++i) {
+    if (xml[i] == '\n') ++line;
+    if (xml[i] != '<') continue;
+    if (xml.compare(i, 4, "<!--") == 0) skip_to(i, "-->");
+    else if (xml.compare(i, 9, "<![CDATA[") == 0) skip_to(i, "]]>");
+    else if (xml.compare(i, 2, "<!") == 0 || xml.compare(i, 2, "<?") == 0) skip_to(i, ">");
+    else if (xml.compare(i, 2, "</") == 0) --depth;
+    else {  // a start tag: to its '>', past quoted values; "/>" closes it again
+      char quote = 0;
+      std::size_t j = i + 1;
+      for (; j < xml.size() && (quote || xml[j] != '>'); ++j) {
+        if (xml[j] == '\n') ++line;
+        if (quote) quote = xml[j] == quote ? 0 : quote;
+        else if (xml[j] == '"' || xml[j] == '\'') quote = xml[j];
+      }
+      if (xml[j - 1] != '/' && ++depth > kMaxDepth)
+        throw Error(source + ": line " + std::to_string(line) + ": nested deeper than " + std::to_string(kMaxDepth) +
+                    " XML elements (a URDF needs 5)");
+      i = j;
+    }
+  }
+}
+
 }  // namespace
 
 urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::string& source) {
+  check_depth(xml, source);
   // The handler is process-wide: one parse at a time.
   static std::mutex mutex;
   Collect collect;

@@ -254,3 +254,19 @@ def test_robot_errors_name_what_is_wrong(tmp_path):
         RobotModel.from_string(urdf, search_paths=[str(tmp_path)])
     with pytest.raises(_core.Error, match="expected 7 joint values"):
         RobotModel.default_robot().arm_fk(np.zeros(5))
+
+
+def test_a_deeply_nested_urdf_is_an_error_not_a_crash(tmp_path):
+    # Found by test_fuzz.py: urdfdom's TinyXML recursed once per element and
+    # 100,000 nested elements overflowed the stack (SIGSEGV).
+    n = 100_000
+    urdf = '<robot name="r"><!-- <a> --><link name="a"/>' + "<x>" * n + "</x>" * n + "</robot>"
+    path = tmp_path / "deep.urdf"
+    path.write_text(urdf)
+    with pytest.raises(_core.Error, match=r"deep.urdf: line 1: nested deeper than 256 XML elements"):
+        RobotModel.load(str(path))
+    with pytest.raises(_core.Error, match="nested deeper than 256"):
+        RobotModel.from_string(urdf)
+    # 250 levels of an element urdfdom ignores are still read; self-closed ones and a quoted ">" do not count.
+    ok = '<robot name="r"><link name="a"/>' + '<x v="a>b"/>' * 300 + "<x>" * 250 + "</x>" * 250 + "</robot>"
+    assert RobotModel.from_string(ok).link_names == ["a"]
