@@ -168,3 +168,19 @@ def test_general_planner_on_a_problem_breaking_the_assumptions():
     assert omega.fallback == "flat-astar" and "blocking across containers" in omega.fallback_reason
     with pytest.raises(objsearch.Error, match="needs independent containers"):
         objsearch.plan(p, "dogar-tsp")
+
+
+def test_an_error_quoting_a_newline_or_nul_is_still_one_line(problems_dir):
+    # Found by test_fuzz.py: an id with a newline made the message two lines
+    # (and a NUL cut it short); control characters are written as escapes.
+    import json
+
+    data = json.loads((problems_dir / "two-shelves.json").read_text())
+    data["objects"][0]["blocked_by"] = ["a\nb"]
+    with pytest.raises(objsearch.Error) as e:
+        objsearch.Problem.from_json(json.dumps(data), "F.json")
+    assert str(e.value) == "F.json: objects[0].blocked_by[0]: names no object ('a\\nb')"
+    data["objects"][0]["blocked_by"] = ["a\u0000b\tc"]
+    with pytest.raises(objsearch.Error) as e:
+        objsearch.Problem.from_json(json.dumps(data), "F.json")
+    assert str(e.value) == "F.json: objects[0].blocked_by[0]: names no object ('a\\x00b\\tc')"
