@@ -555,7 +555,7 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw Error(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    throw Error(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + parser_message(e));
   }
   Reader reader(source, base_dir, options);
   Scene scene;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include "objsearch/error.hpp"
@@ -32,6 +33,13 @@ inline std::string describe(const Node& n) {
   return "'" + (v.size() > 40 ? v.substr(0, 37) + "..." : v) + "'";
 }
 
+/// What yaml-cpp's parser says, as ours. It stops past its nesting limit
+/// with the message of an unreadable file ("bad file"): named for what it is.
+inline std::string parser_message(const YAML::ParserException& e) {
+  if (const auto* deep = dynamic_cast<const YAML::DeepRecursion*>(&e))
+    return "nested too deep (yaml-cpp stops at " + std::to_string(deep->depth()) + " levels)";
+  return e.msg;
+}
 
 class YamlReader {
  public:

@@ -182,6 +182,8 @@ RobotFile read_robot_file(const std::string& path, const std::vector<std::string
     root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
     throw Error(path + ": robot file not found or not readable");
+  } catch (const YAML::ParserException& e) {
+    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": not YAML: " + geometry::yaml_detail::parser_message(e));
   } catch (const YAML::Exception& e) {
     throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": not YAML: " + e.msg);
   }

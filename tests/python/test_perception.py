@@ -76,3 +76,17 @@ def test_cli_bad_scene_is_a_one_line_error(tmp_path):
     assert r.returncode == 2
     assert "bad.yaml" in r.stderr and "nowhere" in r.stderr and len(r.stderr.strip().splitlines()) == 1
     assert not out.exists()
+
+
+def test_yaml_nested_past_yaml_cpps_limit_says_so(tmp_path, data_dir):
+    # Found by test_fuzz.py: yaml-cpp stops at its depth limit with the
+    # message of an unreadable file ("not valid YAML: bad file").
+    deep = "zzz: " + "[" * 3000 + "]" * 3000 + "\n"
+    scene = tmp_path / "deep.yaml"
+    scene.write_text((data_dir / "scenes" / "shelf.yaml").read_text() + deep)
+    with pytest.raises(objsearch.Error, match=r"deep.yaml:\d+: not valid YAML: nested too deep \(yaml-cpp stops at \d+ levels\)$"):
+        objsearch.load_scene(scene)
+    robot = tmp_path / "deep_robot.yaml"
+    robot.write_text("format: objsearch.robot/1\nurdf: x.urdf\n" + deep)
+    with pytest.raises(objsearch.Error, match=r"deep_robot.yaml:\d+: not YAML: nested too deep \(yaml-cpp stops at \d+ levels\)$"):
+        objsearch.RobotModel.load(robot)
