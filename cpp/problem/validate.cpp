@@ -126,8 +126,13 @@ void validate(const Problem& p, const std::string& source) {
     for (const Grasp& g : o.grasps) slowest = std::isfinite(g.time) ? std::max(slowest, g.time) : slowest;
     picks += slowest;
   }
-  if (!std::isfinite(picks + longest * static_cast<double>(p.objects.size() + K)))
+  const double time_bound = picks + longest * static_cast<double>(p.objects.size() + K);
+  if (!std::isfinite(time_bound))
     fail(source, "travel_time", "a plan's total time (drives and picks) would pass the range of a double; use smaller units");
+  // And their product: a plan's cost is at most every weight times its whole time.
+  if (!std::isfinite(total * time_bound))
+    fail(source, "cells", "the weights times a plan's total time (its cost) would pass the range of a double; "
+                          "scale the weights down (only their ratios matter)");
   for (std::size_t c = 0; c < p.cells.size(); ++c) {
     const Cell& cell = p.cells[c];
     std::string at = idx("cells", c);

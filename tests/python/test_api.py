@@ -184,3 +184,18 @@ def test_an_error_quoting_a_newline_or_nul_is_still_one_line(problems_dir):
     with pytest.raises(objsearch.Error) as e:
         objsearch.Problem.from_json(json.dumps(data), "F.json")
     assert str(e.value) == "F.json: objects[0].blocked_by[0]: names no object ('a\\x00b\\tc')"
+
+
+def test_weights_times_the_total_time_past_a_double_is_an_error(problems_dir):
+    # Found by test_fuzz.py: a pick of 1e308 s with weights adding up to 17.5
+    # validated (each sum finite), then planned and evaluated to cost inf.
+    import json
+
+    data = json.loads((problems_dir / "dogar-fig4-joint-occlusion.json").read_text())
+    data["objects"][2]["pick_time"] = 1e308
+    with pytest.raises(objsearch.Error, match=r"^F.json: cells: the weights times a plan's total time \(its cost\) "
+                                              r"would pass the range of a double"):
+        objsearch.Problem.from_json(json.dumps(data), "F.json")
+    data["objects"][2]["pick_time"] = 1e306  # 17.5 x ~1e306 is still a double
+    p = objsearch.Problem.from_json(json.dumps(data), "F.json")
+    assert math.isfinite(objsearch.plan(p, "astar").cost)
