@@ -302,8 +302,14 @@ def cli_verdict(case) -> str:
         elif output is not None and output.exists():
             problem = f"failed and wrote {output.name}"
     elif r.returncode in valid:
-        if argv[0] == "plan":
-            json.loads(r.stdout)  # a plan, even without steps
+        if argv[0] == "plan":  # a plan, even without steps (exit 1 then)
+            try:
+                steps = json.loads(r.stdout).get("steps")
+            except ValueError:
+                problem = f"exit {r.returncode} without a JSON plan: {r.stdout[:200]!r}"
+            else:
+                if (r.returncode == 1) != (not steps):
+                    problem = f"exit {r.returncode} with {len(steps or [])} steps"
     else:
         problem = f"exit {r.returncode}: {r.stderr[-300:]!r}"
     left = sorted(p.name for p in path.parent.iterdir() if p != path and p != output)
