@@ -99,6 +99,12 @@ TEST_CASE("illegal and incomplete plans are errors that name the step", "[proble
   CHECK(ev.complete_after == 2);
 }
 
+TEST_CASE("an error quoting control characters is one line", "[problem][json]") {
+  // An id with a newline made the message two lines, a NUL cut it short.
+  const Error e(std::string("F.json: objects[0].blocked_by[0]: names no object ('a\nb") + '\0' + "c\td\x7f')");
+  CHECK(std::string(e.what()) == "F.json: objects[0].blocked_by[0]: names no object ('a\\nb\\x00c\\td\\x7f')");
+}
+
 TEST_CASE("plans round-trip through objsearch.plan/1", "[problem][json]") {
   Problem p = read_problem_file(data("two-shelves.json"));
   Plan plan = objsearch::plan(p, "exact");

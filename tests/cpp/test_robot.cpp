@@ -656,6 +656,12 @@ TEST_CASE("robot errors name the file and what is wrong", "[robot]") {
   CHECK_THROWS_WITH(RobotModel::load(bad), Catch::Contains(bad));
   CHECK_THROWS_WITH(RobotModel::load("/tmp/no_such_robot.urdf"), Catch::Contains("/tmp/no_such_robot.urdf"));
   std::remove(bad.c_str());
+  // Nested past 256 elements: refused before urdfdom's parser recurses (100,000 overflowed its stack).
+  std::string deep = "<robot name='x'><link name='a'/>";
+  for (int i = 0; i < 100000; ++i) deep += "<x>";
+  for (int i = 0; i < 100000; ++i) deep += "</x>";
+  CHECK_THROWS_WITH(RobotModel::from_string(deep + "</robot>", "", RobotOptions{}, "deep.urdf"),
+                    Catch::StartsWith("deep.urdf: line 1: nested deeper than 256 XML elements"));
   // A rest outside the limits.
   RobotModel r = RobotModel::default_robot();
   CHECK_THROWS_WITH(r.set_rest(vec({0.5, 0, 0, 3.0, 0, 0, 0})), Catch::Contains("elbow_joint"));
