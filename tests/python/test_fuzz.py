@@ -8,6 +8,9 @@ signal, a traceback, a hang, or a file left behind by a failed command.
 
 Deterministic: case i of a kind is mutation seed i. A failure lists the
 seeds and what was mutated; tests/python/fuzzing.py holds the mutators.
+OBJSEARCH_FUZZ_SCALE=N runs N times as many in-process cases (a sweep: the
+cost-past-a-double defect showed in 20 of 20,000 problem cases,
+none of the suite's 1,415).
 """
 from __future__ import annotations
 
@@ -33,7 +36,9 @@ DATA = pathlib.Path(__file__).resolve().parents[2] / "data"
 # Problems by cost of a case: the small ones often, the 117 kB default.json rarely.
 PROBLEMS = ["two-shelves", "dogar-fig3-accessibility", "dogar-fig4-joint-occlusion", "dogar-fig12-semantic-prior",
             "cc-counterexample", "grasp-alternatives", "mobile-small"]
-N_PROBLEM, N_DEFAULT, N_PLAN, N_SCENE, N_URDF, N_ROBOT_FILE = 1400, 15, 700, 600, 600, 150
+# OBJSEARCH_FUZZ_SCALE=20 runs 20 times the in-process cases (seeds 0 .. 20 N - 1): a sweep, not for the suite.
+SCALE = int(os.environ.get("OBJSEARCH_FUZZ_SCALE", "1"))
+N_PROBLEM, N_DEFAULT, N_PLAN, N_SCENE, N_URDF, N_ROBOT_FILE = (n * SCALE for n in (1400, 15, 700, 600, 600, 150))
 SCENES = ["shelf", "cabinet", "tabletop", "fridge"]
 # (URDF, the tool frame RobotModel.load needs for it)
 URDFS = [("objsearch_mm.urdf", "tool"), ("objsearch_gripper.urdf", ""), ("objsearch_base.urdf", "mobile_arm_mount")]
