@@ -168,3 +168,34 @@ def test_general_planner_on_a_problem_breaking_the_assumptions():
     assert omega.fallback == "flat-astar" and "blocking across containers" in omega.fallback_reason
     with pytest.raises(objsearch.Error, match="needs independent containers"):
         objsearch.plan(p, "dogar-tsp")
+
+
+def test_an_error_quoting_a_newline_or_nul_is_still_one_line(problems_dir):
+    # Found by test_fuzz.py: an id with a newline made the message two lines
+    # (and a NUL cut it short); control characters are written as escapes.
+    import json
+
+    data = json.loads((problems_dir / "two-shelves.json").read_text())
+    data["objects"][0]["blocked_by"] = ["a\nb"]
+    with pytest.raises(objsearch.Error) as e:
+        objsearch.Problem.from_json(json.dumps(data), "F.json")
+    assert str(e.value) == "F.json: objects[0].blocked_by[0]: names no object ('a\\nb')"
+    data["objects"][0]["blocked_by"] = ["a\u0000b\tc"]
+    with pytest.raises(objsearch.Error) as e:
+        objsearch.Problem.from_json(json.dumps(data), "F.json")
+    assert str(e.value) == "F.json: objects[0].blocked_by[0]: names no object ('a\\x00b\\tc')"
+
+
+def test_weights_times_the_total_time_past_a_double_is_an_error(problems_dir):
+    # Found by test_fuzz.py: a pick of 1e308 s with weights adding up to 17.5
+    # validated (each sum finite), then planned and evaluated to cost inf.
+    import json
+
+    data = json.loads((problems_dir / "dogar-fig4-joint-occlusion.json").read_text())
+    data["objects"][2]["pick_time"] = 1e308
+    with pytest.raises(objsearch.Error, match=r"^F.json: cells: the weights times a plan's total time \(its cost\) "
+                                              r"would pass the range of a double"):
+        objsearch.Problem.from_json(json.dumps(data), "F.json")
+    data["objects"][2]["pick_time"] = 1e306  # 17.5 x ~1e306 is still a double
+    p = objsearch.Problem.from_json(json.dumps(data), "F.json")
+    assert math.isfinite(objsearch.plan(p, "astar").cost)
