@@ -12,6 +12,26 @@ endif()
 
 option(OBJSEARCH_BUILD_PYTHON "Build the pybind11 extension objsearch._core" OFF)
 option(OBJSEARCH_BUILD_TESTS "Build the Catch2 tests" OFF)
+# Sanitizers for everything this project compiles and links (the libraries,
+# the tests, the extension, the benchmarks): a -fsanitize list such as
+# "address,undefined", or ON for exactly that. Any undefined behaviour then
+# aborts (-fno-sanitize-recover) so that a test fails on it. Used by
+# `scripts/test.sh --sanitize` in build/sanitize; see README, "Tests".
+set(OBJSEARCH_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize list, ON = address,undefined; empty: none)")
+set(OBJSEARCH_SANITIZE_FLAGS "")
+if(OBJSEARCH_SANITIZE)
+  set(_san "${OBJSEARCH_SANITIZE}")
+  if(_san STREQUAL "ON" OR _san STREQUAL "1" OR _san STREQUAL "TRUE")
+    set(_san "address,undefined")
+  endif()
+  set(OBJSEARCH_SANITIZE_FLAGS -fsanitize=${_san} -fno-omit-frame-pointer)
+  if(_san MATCHES "undefined")
+    list(APPEND OBJSEARCH_SANITIZE_FLAGS -fno-sanitize-recover=undefined)
+  endif()
+  add_compile_options(${OBJSEARCH_SANITIZE_FLAGS})
+  add_link_options(${OBJSEARCH_SANITIZE_FLAGS})
+  message(STATUS "objsearch: building with ${OBJSEARCH_SANITIZE_FLAGS}")
+endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -2,7 +2,8 @@
 # from an install tree and from the build tree.
 #
 #   cmake -DSOURCE_DIR=<repo root> -DBUILD_DIR=<main build tree>
-#         -DWORK_DIR=<scratch dir> -P tests/cmake_export/run.cmake
+#         -DWORK_DIR=<scratch dir> [-DCONSUMER_FLAGS=<flags>]
+#         -P tests/cmake_export/run.cmake
 #
 # (i)  cmake --install BUILD_DIR into WORK_DIR/prefix, build the consumers
 #      against it (CMAKE_PREFIX_PATH) and run them;
@@ -55,6 +56,12 @@ set(common_args -G "${main_CMAKE_GENERATOR}"
   -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF)
 if(main_CMAKE_MAKE_PROGRAM)
   list(APPEND common_args "-DCMAKE_MAKE_PROGRAM=${main_CMAKE_MAKE_PROGRAM}")
+endif()
+# Compile and link flags the consumers need as well (a sanitized build's
+# libraries call into the sanitizer runtimes).
+if(DEFINED CONSUMER_FLAGS AND NOT CONSUMER_FLAGS STREQUAL "")
+  list(APPEND common_args "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}"
+    "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_FLAGS}")
 endif()
 
 function(run_step what)

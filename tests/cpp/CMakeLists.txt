@@ -47,6 +47,10 @@ target_compile_definitions(objsearch_tests PRIVATE
   OBJSEARCH_ROBOT_DATA_DIR="${OBJSEARCH_ROBOT_DATA_DIR}")
 catch_discover_tests(objsearch_tests)
 
+# A sanitized build's static libraries need the sanitizer runtimes: the
+# consumers are compiled and linked with the same flags.
+list(JOIN OBJSEARCH_SANITIZE_FLAGS " " _consumer_flags)
 add_test(NAME cmake_export
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          "-DCONSUMER_FLAGS=${_consumer_flags}"
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export -P ${PROJECT_SOURCE_DIR}/tests/cmake_export/run.cmake)
