@@ -2,10 +2,29 @@
 # Runs every test: sets up (scripts/setup.sh --no-run), builds the C++ tests in
 # build/tests and runs them with ctest, then runs pytest on tests/python.
 # Both suites run even if the first fails; exits non-zero if either failed.
+#
+# Usage: scripts/test.sh [--sanitize]
+#   --sanitize  instead: build the library and the C++ tests with
+#               AddressSanitizer and UndefinedBehaviorSanitizer
+#               (-DOBJSEARCH_SANITIZE=address,undefined, RelWithDebInfo) in
+#               build/sanitize and run ctest there; a leak, a memory error or
+#               any undefined behaviour fails the test it happens in.
+#               Suppressions for third-party libraries' own defects:
+#               tests/sanitizers/. pytest is not run (the installed
+#               extension is not sanitized).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
+
+SANITIZE=0
+for arg in "$@"; do
+  case "$arg" in
+    --sanitize) SANITIZE=1 ;;
+    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "objsearch test: unknown argument: $arg (try --help)" >&2; exit 2 ;;
+  esac
+done
 
 say() { echo "objsearch test: $*"; }
 
@@ -14,6 +33,33 @@ bash "$ROOT/scripts/setup.sh" --no-run
 PY="$ROOT/.venv/bin/python"
 BUILD="$ROOT/build/tests"
 PYBIND11_DIR="$("$PY" -m pybind11 --cmakedir)"
+
+# ---- --sanitize: C++ suite under ASan + UBSan, nothing else --------------------
+if ((SANITIZE)); then
+  BUILD="$ROOT/build/sanitize"
+  SUPP="$ROOT/tests/sanitizers"
+  if [[ -f "$BUILD/CMakeCache.txt" ]] && ! grep -qx 'CMAKE_GENERATOR:INTERNAL=Ninja' "$BUILD/CMakeCache.txt"; then
+    say "removing $BUILD (configured with another generator)"
+    rm -rf "$BUILD"
+  fi
+  say "configuring $BUILD (AddressSanitizer + UndefinedBehaviorSanitizer)"
+  cmake -S "$ROOT" -B "$BUILD" -G Ninja --no-warn-unused-cli \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DOBJSEARCH_BUILD_TESTS=ON \
+    -DOBJSEARCH_SANITIZE=address,undefined \
+    -Dpybind11_DIR="$PYBIND11_DIR" \
+    -DPython_EXECUTABLE="$PY"
+  say "building $BUILD"
+  cmake --build "$BUILD"
+  export ASAN_OPTIONS="detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1:halt_on_error=1"
+  export LSAN_OPTIONS="suppressions=$SUPP/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$SUPP/ubsan.supp"
+  say "running ctest under ASan + UBSan (several times slower than the plain suite)"
+  rc=0
+  ctest --test-dir "$BUILD" --output-on-failure --no-tests=error -j2 || rc=$?
+  if ((rc == 0)); then say "C++ (ctest, sanitized): ok"; else say "C++ (ctest, sanitized): FAILED (exit $rc)"; fi
+  exit "$rc"
+fi
 
 # A tree configured with another generator cannot be reconfigured with Ninja.
 if [[ -f "$BUILD/CMakeCache.txt" ]] && ! grep -qx 'CMAKE_GENERATOR:INTERNAL=Ninja' "$BUILD/CMakeCache.txt"; then
