@@ -233,7 +233,22 @@ void RayScene::trace(const Vec3* origins, std::size_t num_origins, const Vec3* e
         const unsigned lanes = static_cast<unsigned>(std::min<std::size_t>(16, e - p));
         for (unsigned l = 0; l < 16; ++l) {
           if (l >= lanes) {
+            // An unused lane is still written in full: a lane left as it
+            // was on the stack (every lane of a chunk's first packet shorter
+            // than 16) made Embree assert on its fields and report hits with
+            // a garbage ray id, which record_hits wrote past the end of
+            // masks (ASan, issue 17). Empty (tfar < tnear) and masked out.
             valid[l] = 0;
+            rh.ray.org_x[l] = rh.ray.org_y[l] = rh.ray.org_z[l] = 0.0f;
+            rh.ray.dir_x[l] = rh.ray.dir_y[l] = rh.ray.dir_z[l] = 0.0f;
+            rh.ray.tnear[l] = 0.0f;
+            rh.ray.tfar[l] = -std::numeric_limits<float>::infinity();
+            rh.ray.time[l] = 0.0f;
+            rh.ray.mask[l] = 0u;
+            rh.ray.id[l] = 0u;
+            rh.ray.flags[l] = 0;
+            rh.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID;
+            rh.hit.instID[0][l] = RTC_INVALID_GEOMETRY_ID;
             continue;
           }
           valid[l] = -1;
