@@ -11,10 +11,13 @@
 #include <chrono>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <future>
 #include <memory>
 #include <thread>
 #include <utility>
+
+#include "objsearch/search/termination.hpp"
 
 namespace objsearch::bindings {
 
@@ -87,5 +90,20 @@ class Interruptible {
   std::atomic<bool> cancel_{false};
   std::unique_ptr<py::error_already_set> error_;
 };
+
+/// Work with no Termination of its own (reading, validating a problem) on
+/// a worker thread: its loops poll a StopScope, so Ctrl-C stops it within
+/// milliseconds (KeyboardInterrupt), and so does `time_limit_s` (Stopped).
+template <class Work>
+auto run_polled(Work&& work, double time_limit_s = std::numeric_limits<double>::infinity()) -> decltype(work()) {
+  Interruptible run;
+  Termination termination;
+  termination.cancel = &run.cancel();
+  termination.time_limit_s = time_limit_s;
+  return run.run([&] {
+    const StopScope scope(&termination);
+    return work();
+  });
+}
 
 }  // namespace objsearch::bindings

@@ -1,4 +1,6 @@
 // Problem, Plan, Step and evaluation.
+#include <limits>
+
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -8,6 +10,7 @@
 #include "objsearch/problem/evaluate.hpp"
 #include "objsearch/problem/json.hpp"
 #include "objsearch/problem/validate.hpp"
+#include "interruptible.hpp"
 #include "paths.hpp"
 #include "plan_types.hpp"
 
@@ -67,11 +70,14 @@ py::object json_module() { return py::module_::import("json"); }
 
 void init_problem(py::module_& m) {
   py::class_<Problem>(m, "Problem", "A search problem (objsearch.problem/1), validated")
-      .def_static("from_json", &problem_from_json, py::arg("text"), py::arg("source") = "<problem>",
-                  "Parse and validate a problem from JSON text")
+      .def_static("from_json", [](const std::string& text, const std::string& source) {
+        return bindings::run_polled([&] { return problem_from_json(text, source); });
+      }, py::arg("text"), py::arg("source") = "<problem>",
+                  "Parse and validate a problem from JSON text (Ctrl-C stops it)")
       .def("to_json", &problem_to_json, py::arg("indent") = 1)
       .def_static("from_dict", [](const py::object& data) {
-        return problem_from_json(json_module().attr("dumps")(data).cast<std::string>(), "<dict>");
+        const std::string text = json_module().attr("dumps")(data).cast<std::string>();
+        return bindings::run_polled([&] { return problem_from_json(text, "<dict>"); });
       }, py::arg("data"), "A problem from the dict form of its JSON (validated)")
       .def("to_dict", [](const Problem& p) { return json_module().attr("loads")(problem_to_json(p, -1)); },
            "The dict form of the problem's JSON (objsearch.problem/1)")
@@ -130,8 +136,17 @@ void init_problem(py::module_& m) {
                std::to_string(p.objects.size()) + " objects, " + std::to_string(p.cells.size()) + " cells>";
       });
 
-  m.def("load_problem", [](const py::object& path) { return read_problem_file(bindings::path_of(path)); },
-        py::arg("path"), "Read and validate a problem file");
+  m.def("load_problem", [](const py::object& path, const py::object& time_limit) {
+    const std::string file = bindings::path_of(path);
+    double limit = std::numeric_limits<double>::infinity();
+    if (!time_limit.is_none()) {
+      limit = time_limit.cast<double>();
+      if (!(limit >= 0)) throw Error("time_limit must be a non-negative number of seconds");
+    }
+    return bindings::run_polled([&] { return read_problem_file(file); }, limit);
+  }, py::arg("path"), py::kw_only(), py::arg("time_limit") = py::none(),
+        "Read and validate a problem file; Ctrl-C stops it (KeyboardInterrupt), and so does time_limit "
+        "(seconds: objsearch.Stopped)");
   m.def("save_problem", [](const Problem& p, const py::object& path) { write_problem_file(p, bindings::path_of(path)); },
         py::arg("problem"), py::arg("path"), "Write a problem file (atomically: never half-written)");
   m.def("evaluate", [](const Problem& p, const bindings::PlanView& plan) {

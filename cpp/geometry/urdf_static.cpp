@@ -218,7 +218,17 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::stri
     } use(collect);
     model = urdf::parseURDF(xml);
   }
-  if (model && model->getRoot()) return model;
+  if (model && model->getRoot()) {
+    // urdfdom keeps the last of two joints into one link and drops the
+    // other, which can leave a loop (a -> b -> c -> b) behind a valid root.
+    for (const auto& [name, joint] : model->joints_) {
+      const urdf::LinkConstSharedPtr child = model->getLink(joint->child_link_name);
+      if (child && child->parent_joint && child->parent_joint->name != name)
+        throw Error(source + ": link '" + child->name + "' is the child of two joints ('" + name + "' and '" +
+                    child->parent_joint->name + "'): a URDF is a tree");
+    }
+    return model;
+  }
   std::string why;
   for (const std::string& line : collect.lines) {
     std::string one = line;

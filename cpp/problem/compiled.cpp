@@ -4,6 +4,8 @@
 #include <map>
 #include <utility>
 
+#include "objsearch/search/termination.hpp"
+
 namespace objsearch {
 
 double CompiledProblem::pick_time(int o, const Bitset& removed) const {
@@ -39,6 +41,7 @@ CompiledProblem compile(const Problem& p) {
   using Key = std::vector<std::pair<int, Bitset>>;
   std::map<Key, int> group_of;
   for (std::size_t c = 0; c < p.cells.size(); ++c) {
+    if ((c & 4095) == 0) StopScope::poll("compile");
     Key views;
     for (const View& v : p.cells[c].views) {
       Bitset occ(n);

@@ -11,6 +11,7 @@
 
 #include "objsearch/error.hpp"
 #include "objsearch/problem/validate.hpp"
+#include "objsearch/search/termination.hpp"
 
 namespace objsearch {
 namespace {
@@ -169,6 +170,7 @@ Problem parse_problem(const json& root, const std::string& source) {
   const json& cells = require(root, "cells", source, "cells");
   expect_array(cells, source, "cells");
   for (std::size_t i = 0; i < cells.size(); ++i) {
+    if ((i & 4095) == 0) StopScope::poll(source.c_str());
     std::string at = "cells[" + std::to_string(i) + "]";
     expect_object(cells[i], source, at);
     reject_unknown_keys(cells[i], {"weight", "views"}, source, at);
@@ -229,7 +231,14 @@ void check_depth(const std::string& text, const std::string& source) {
 json parse_text(const std::string& text, const std::string& source) {
   check_depth(text, source);
   try {
-    return json::parse(text);
+    // Ctrl-C and a time limit reach a long parse (a 90 MB problem takes
+    // seconds) through the callback, every 64k elements.
+    std::size_t events = 0;
+    const json::parser_callback_t poll = [&](int, json::parse_event_t, json&) {
+      if ((++events & 0xFFFF) == 0) StopScope::poll(source.c_str());
+      return true;
+    };
+    return json::parse(text, poll);
   } catch (const json::out_of_range& e) {
     // A number past the range of doubles (1e400, a 400-digit integer).
     std::string what = e.what();

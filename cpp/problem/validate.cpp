@@ -6,6 +6,7 @@
 #include <set>
 
 #include "objsearch/error.hpp"
+#include "objsearch/search/termination.hpp"
 
 namespace objsearch {
 namespace {
@@ -73,7 +74,8 @@ void validate(const Problem& p, const std::string& source) {
     const double larger = direct > via ? direct : via;  // std::max, but the loop below vectorises
     return direct > via + kTriangleSlack * larger;
   };
-  for (std::size_t i = 0; i < K; ++i)
+  for (std::size_t i = 0; i < K; ++i) {
+    StopScope::poll(source.c_str());
     for (std::size_t k = 0; k < K; ++k) {
       const double* from_i = p.travel_time[i].data();
       const double* from_k = p.travel_time[k].data();
@@ -89,6 +91,7 @@ void validate(const Problem& p, const std::string& source) {
                    std::to_string(i) + "][" + std::to_string(k) + "] + travel_time[" +
                    std::to_string(k) + "][" + std::to_string(j) + "])");
     }
+  }
 
   for (int i = 0; i < n; ++i) {
     const Object& o = p.objects[i];
@@ -134,6 +137,7 @@ void validate(const Problem& p, const std::string& source) {
     fail(source, "cells", "the weights times a plan's total time (its cost) would pass the range of a double; "
                           "scale the weights down (only their ratios matter)");
   for (std::size_t c = 0; c < p.cells.size(); ++c) {
+    if ((c & 4095) == 0) StopScope::poll(source.c_str());
     const Cell& cell = p.cells[c];
     std::string at = idx("cells", c);
     if (!std::isfinite(cell.weight) || !(cell.weight > 0))
@@ -156,6 +160,7 @@ void validate(const Problem& p, const std::string& source) {
   // key-place). A cell needs a view whose occluders are all removable.
   std::vector<char> removable(n, 0);
   for (bool changed = true; changed;) {
+    StopScope::poll(source.c_str());
     changed = false;
     for (int i = 0; i < n; ++i) {
       if (removable[i]) continue;
@@ -168,6 +173,7 @@ void validate(const Problem& p, const std::string& source) {
     }
   }
   for (std::size_t c = 0; c < p.cells.size(); ++c) {
+    if ((c & 4095) == 0) StopScope::poll(source.c_str());
     bool ok = false;
     for (const View& v : p.cells[c].views)
       ok = ok || std::all_of(v.occluders.begin(), v.occluders.end(), [&](int o) { return removable[o]; });

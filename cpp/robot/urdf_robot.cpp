@@ -100,7 +100,14 @@ RobotModel RobotModel::from_string(const std::string& urdf_xml, const std::strin
         throw Error(source + ": joint '" + uj.name + "': lower limit " + std::to_string(joint.lower) +
                     " above upper limit " + std::to_string(joint.upper));
     }
-    if (uj.limits) joint.velocity = uj.limits->velocity;
+    if (uj.limits) {
+      // 0 is "not given" (CAD exporters write velocity="0"); speeds come from
+      // the robot file or PickOptions.
+      if (!(uj.limits->velocity >= 0) || !std::isfinite(uj.limits->velocity))
+        throw Error(source + ": joint '" + uj.name + "': velocity limit " + std::to_string(uj.limits->velocity) +
+                    " (must be finite and >= 0; 0: not given)");
+      joint.velocity = uj.limits->velocity;
+    }
     robot.links_[joint.child_link].parent_joint = static_cast<int>(robot.joints_.size());
     joint_of[uj.name] = static_cast<int>(robot.joints_.size());
     robot.joints_.push_back(joint);

@@ -7,11 +7,34 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
+import time
 from typing import List, Optional
 
 EXIT_BAD_INPUT = 2
 EXIT_INTERRUPTED = 130
+EXIT_NO_PLAN = 1
+
+
+def _seconds_since_start() -> float:
+    """Wall time since this process started (Linux's /proc; else since
+    this module was imported): --time-limit counts the whole command."""
+    try:
+        with open("/proc/self/stat") as f:
+            start_ticks = int(f.read().rsplit(")", 1)[1].split()[19])
+        with open("/proc/uptime") as f:
+            uptime = float(f.read().split()[0])
+        return max(0.0, uptime - start_ticks / os.sysconf("SC_CLK_TCK"))
+    except (OSError, ValueError, IndexError):
+        return time.monotonic() - _IMPORTED
+
+
+_IMPORTED = time.monotonic()
+
+
+def _time_left(limit: Optional[float]) -> Optional[float]:
+    return None if limit is None else max(0.0, limit - _seconds_since_start())
 
 
 def _parse_setting(text: str):
@@ -105,10 +128,16 @@ def _cmd_plan(args) -> int:
     if _is_yaml(args.problem):
         problem, report = _build(args, args.problem, quiet=args.json)
     else:
-        problem = objsearch.load_problem(args.problem)
+        try:
+            problem = objsearch.load_problem(args.problem, time_limit=_time_left(args.time_limit))
+        except objsearch.Stopped as e:
+            if "time limit" not in str(e):
+                raise
+            raise objsearch.Stopped(f"{args.problem}: the --time-limit of {args.time_limit:g} s passed while "
+                                    "loading and validating it") from None
     settings = dict(_parse_setting(s) for s in args.set)
     try:
-        plan = objsearch.plan(problem, args.planner, time_limit=args.time_limit, seed=args.seed,
+        plan = objsearch.plan(problem, args.planner, time_limit=_time_left(args.time_limit), seed=args.seed,
                               memory_limit_mb=args.memory_limit or 0.0, **settings)
     except objsearch.Error as e:
         raise objsearch.Error(f"{args.problem}: {e}") from None
@@ -211,7 +240,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("plan", help="plan a problem file")
     p.add_argument("problem", help="objsearch.problem/1 JSON file, or a scene (.yaml) to build first")
     p.add_argument("--planner", default=None, help="planner name (default: connected-components for one key-place, else omega2-arastar)")
-    p.add_argument("--time-limit", type=float, default=None, metavar="S", help="planning time budget in seconds")
+    p.add_argument("--time-limit", type=float, default=None, metavar="S", help="time budget in seconds for the whole command (loading and validating included)")
     p.add_argument("--memory-limit", type=float, default=None, metavar="MB",
                    help="memory budget of the search in MB (counted by the planner; default: none)")
     p.add_argument("--json", action="store_true", help="print objsearch.plan/1 JSON on stdout")
@@ -273,6 +302,13 @@ def main(argv: Optional[List[str]] = None) -> int:
     except KeyboardInterrupt:
         print("objsearch: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except RuntimeError as e:  # objsearch.Stopped: a time limit passed before there was a plan
+        from . import _core
+
+        if not isinstance(e, _core.Stopped):
+            raise
+        print(f"objsearch: no plan: {' '.join(str(e).split())}", file=sys.stderr)
+        return EXIT_NO_PLAN
     except (ValueError, OSError) as e:  # objsearch.Error is a ValueError
         message = " ".join(str(e).split())  # one line
         print(f"objsearch: error: {message}", file=sys.stderr)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "objsearch/objsearch.hpp"
@@ -86,4 +87,38 @@ TEST_CASE("deep nesting is refused before the parser recurses, and a folder is n
   std::string quoted = "{\"format\": \"" + std::string(1000, '[') + "\"}";
   CHECK_THROWS_WITH(problem_from_json(quoted, "q.json"), !Contains("nested deeper"));
   CHECK_THROWS_WITH(read_problem_file(OBJSEARCH_DATA_DIR), Contains(": is a folder, not a problem file"));
+}
+
+TEST_CASE("reading, validating and compiling stop at a StopScope's flag or clock, and only then", "[validation]") {
+  const std::string file = std::string(OBJSEARCH_DATA_DIR) + "/problems/default.json";
+  std::atomic<bool> cancel{false};
+  Termination t;
+  t.cancel = &cancel;
+  const Problem p = read_problem_file(file);
+  {
+    const StopScope scope(&t);
+    CHECK_NOTHROW(read_problem_file(file));  // flag down, no clock: as without a scope
+    CHECK_NOTHROW(compile(p));
+    cancel = true;
+    try {
+      validate(p, "F");
+      FAIL("validate ran to the end with the flag up");
+    } catch (const Stopped& e) {
+      CHECK(e.reason() == StopReason::cancelled);
+      CHECK_THAT(e.what(), StartsWith("F: cancelled"));
+    }
+    CHECK_THROWS_AS(read_problem_file(file), Stopped);
+    CHECK_THROWS_AS(compile(p), Stopped);
+  }
+  CHECK_NOTHROW(validate(p));  // the scope is gone
+  Termination clock;
+  clock.time_limit_s = 0.0;
+  std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const StopScope scope(&clock);
+  try {
+    (void)read_problem_file(file);
+    FAIL("read past its time limit");
+  } catch (const Stopped& e) {
+    CHECK(e.reason() == StopReason::time);
+  }
 }

@@ -258,7 +258,7 @@ def cli_cases(folder: pathlib.Path, plans):
         d.mkdir()
         (d / f"{name}.json").write_bytes(data)
         cases.append((seed, f"plan {name}.json: {what}",
-                      ["plan", d / f"{name}.json", "--json", "--time-limit", "0.05"], d / f"{name}.json", None, {0, 1}))
+                      ["plan", d / f"{name}.json", "--json", "--time-limit", "3"], d / f"{name}.json", None, {0, 1}))
     for seed in range(5):
         name, _, text = plans[seed % len(plans)]
         data, what = mutate_json(random.Random(30_000 + seed), text)
@@ -307,7 +307,11 @@ def cli_verdict(case) -> str:
         elif output is not None and output.exists():
             problem = f"failed and wrote {output.name}"
     elif r.returncode in valid:
-        if argv[0] == "plan":  # a plan, even without steps (exit 1 then)
+        if argv[0] == "plan" and r.returncode == 1 and r.stderr.startswith("objsearch: no plan: "):
+            # --time-limit counts the whole command: it can pass while loading.
+            if len(lines) != 1 or "time limit" not in lines[0]:
+                problem = f"exit 1 without a plan, stderr {r.stderr[:300]!r}"
+        elif argv[0] == "plan":  # a plan, even without steps (exit 1 then)
             try:
                 steps = json.loads(r.stdout).get("steps")
             except ValueError:

@@ -270,3 +270,29 @@ def test_a_deeply_nested_urdf_is_an_error_not_a_crash(tmp_path):
     # 250 levels of an element urdfdom ignores are still read; self-closed ones and a quoted ">" do not count.
     ok = '<robot name="r"><link name="a"/>' + '<x v="a>b"/>' * 300 + "<x>" * 250 + "</x>" * 250 + "</robot>"
     assert RobotModel.from_string(ok).link_names == ["a"]
+
+
+def _chain(joints: str) -> str:
+    return ('<robot name="r"><link name="a"/><link name="b"/><link name="c"/>' + joints + "</robot>")
+
+
+def _joint(name, parent, child, velocity="1"):
+    return (f'<joint name="{name}" type="revolute"><parent link="{parent}"/><child link="{child}"/>'
+            f'<origin xyz="0.3 0 0"/><axis xyz="0 0 1"/>'
+            f'<limit lower="-1" upper="1" effort="1" velocity="{velocity}"/></joint>')
+
+
+def test_a_link_with_two_parent_joints_is_an_error_not_a_hang():
+    # a -> b -> c -> b: urdfdom kept one of the joints into b and dropped the
+    # other; the loop left behind ended in std::bad_alloc.
+    loop = _chain(_joint("j1", "a", "b") + _joint("j2", "b", "c") + _joint("j3", "c", "b"))
+    with pytest.raises(_core.Error, match=r"link 'b' is the child of two joints \('j1' and 'j3'\)"):
+        RobotModel.from_string(loop)
+
+
+def test_joint_velocity_limits_zero_means_not_given_negative_is_an_error():
+    zero = RobotModel.from_string(_chain(_joint("j1", "a", "b", "0") + _joint("j2", "b", "c")),
+                                  tool_frame="c")
+    assert list(zero.velocity_limits) == [0.0, 1.0]
+    with pytest.raises(_core.Error, match=r"joint 'j1': velocity limit -1.0+ \(must be finite and >= 0"):
+        RobotModel.from_string(_chain(_joint("j1", "a", "b", "-1") + _joint("j2", "b", "c")))

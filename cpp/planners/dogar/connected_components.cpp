@@ -87,7 +87,28 @@ Plan connected_components_plan(const CompiledProblem& cp, const ComponentsOption
   plan.stats.counters["largest_component"] = static_cast<double>(largest);
 
   double unrevealed = cp.total_weight;
-  for (;;) {
+  auto take = [&](ComponentOrder& c, std::size_t len) {
+    for (std::size_t i = c.next; i < c.next + len; ++i) {
+      plan.cost += unrevealed * c.time[i];
+      unrevealed -= c.gain[i];
+      plan.steps.push_back(Step::pick(c.objects[i]));
+    }
+    c.next += len;
+  };
+  // The merge scans every component per step (quadratic: 20,000 independent
+  // objects take seconds), so it reads the clock too; stopped, it appends
+  // what is left component by component: a complete plan, worse, said so.
+  for (std::size_t merges = 0;; ++merges) {
+    if ((merges & 63) == 63) {
+      if (const StopReason stop = ctx.termination.time_or_cancel(); stop != StopReason::none) {
+        for (ComponentOrder& c : orders) take(c, c.objects.size() - c.next);
+        plan.status = Status::feasible;
+        plan.stop_reason = stop;
+        plan.message = std::string("stopped (") + to_string(stop) + ") while merging the components: the rest " +
+                       "appended in component order, not by utility";
+        return plan;
+      }
+    }
     int best_c = -1;
     std::size_t best_len = 0;
     double best_u = -1.0;
@@ -108,13 +129,7 @@ Plan connected_components_plan(const CompiledProblem& cp, const ComponentsOption
       }
     }
     if (best_c < 0) break;
-    ComponentOrder& c = orders[best_c];
-    for (std::size_t i = c.next; i < c.next + best_len; ++i) {
-      plan.cost += unrevealed * c.time[i];
-      unrevealed -= c.gain[i];
-      plan.steps.push_back(Step::pick(c.objects[i]));
-    }
-    c.next += best_len;
+    take(orders[best_c], best_len);
   }
   // Dogar et al. prove optimality only in part (Theorem 3 rests on an
   // unproven step), so the result claims no more than feasibility.

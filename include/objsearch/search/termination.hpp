@@ -59,4 +59,23 @@ class Stopped : public std::runtime_error {
   StopReason reason_;
 };
 
+/// Work that takes no Termination of its own (reading, validating and
+/// compiling a problem) polls the calling thread's: a StopScope sets it for
+/// its lifetime (the Python bindings do, for Ctrl-C and a whole command's
+/// time limit). Scopes nest; none set: poll() never stops.
+class StopScope {
+ public:
+  explicit StopScope(const Termination* termination);
+  ~StopScope();
+  StopScope(const StopScope&) = delete;
+  StopScope& operator=(const StopScope&) = delete;
+  /// Throws Stopped, naming `what` was stopped, when the current thread's
+  /// termination says stop (its flag or its clock). Reads the clock: call it
+  /// every few thousand steps of a loop, not at each.
+  static void poll(const char* what);
+
+ private:
+  const Termination* previous_;
+};
+
 }  // namespace objsearch
