@@ -81,7 +81,7 @@ def test_time_limit_counts_loading(big_problem):
                        timeout=60)
     took = time.monotonic() - start
     assert r.returncode == 1, r.stderr
-    assert r.stderr.startswith("objsearch: no plan: ") and "time limit" in r.stderr, r.stderr
+    assert r.stderr.startswith("objsearch: no plan: ") and "--time-limit of 1 s passed" in r.stderr, r.stderr
     assert len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr
     assert took < 4.0, f"{took:.2f} s: the limit did not count loading (validation alone takes seconds)"
     # In the API, the same limit on load_problem alone raises Stopped.

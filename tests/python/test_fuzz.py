@@ -309,7 +309,7 @@ def cli_verdict(case) -> str:
     elif r.returncode in valid:
         if argv[0] == "plan" and r.returncode == 1 and r.stderr.startswith("objsearch: no plan: "):
             # --time-limit counts the whole command: it can pass while loading.
-            if len(lines) != 1 or "time limit" not in lines[0]:
+            if len(lines) != 1 or "time-limit" not in lines[0]:
                 problem = f"exit 1 without a plan, stderr {r.stderr[:300]!r}"
         elif argv[0] == "plan":  # a plan, even without steps (exit 1 then)
             try:
