@@ -17,6 +17,7 @@
 #include <thread>
 #include <utility>
 
+#include "objsearch/error.hpp"
 #include "objsearch/search/termination.hpp"
 
 namespace objsearch::bindings {
@@ -90,6 +91,14 @@ class Interruptible {
   std::atomic<bool> cancel_{false};
   std::unique_ptr<py::error_already_set> error_;
 };
+
+/// A Python time limit in seconds: None is no limit; negative is an error.
+inline double time_limit_seconds(const py::object& time_limit) {
+  if (time_limit.is_none()) return std::numeric_limits<double>::infinity();
+  const double s = time_limit.cast<double>();
+  if (!(s >= 0)) throw Error("time_limit must be a non-negative number of seconds");
+  return s;
+}
 
 /// Work with no Termination of its own (reading, validating a problem) on
 /// a worker thread: its loops poll a StopScope, so Ctrl-C stops it within

@@ -198,10 +198,7 @@ void init_planners(py::module_& m) {
     bindings::Interruptible run;
     RunContext ctx;
     ctx.seed = seed;
-    if (!time_limit.is_none()) {
-      ctx.termination.time_limit_s = time_limit.cast<double>();
-      if (!(ctx.termination.time_limit_s >= 0)) throw Error("time_limit must be a non-negative number of seconds");
-    }
+    ctx.termination.time_limit_s = bindings::time_limit_seconds(time_limit);
     ctx.termination.max_expansions = max_expansions;
     if (memory_limit_mb < 0) throw Error("memory_limit_mb must be >= 0 (0: no limit)");
     if (memory_limit_mb > 0)

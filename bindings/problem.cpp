@@ -1,6 +1,4 @@
 // Problem, Plan, Step and evaluation.
-#include <limits>
-
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -138,12 +136,7 @@ void init_problem(py::module_& m) {
 
   m.def("load_problem", [](const py::object& path, const py::object& time_limit) {
     const std::string file = bindings::path_of(path);
-    double limit = std::numeric_limits<double>::infinity();
-    if (!time_limit.is_none()) {
-      limit = time_limit.cast<double>();
-      if (!(limit >= 0)) throw Error("time_limit must be a non-negative number of seconds");
-    }
-    return bindings::run_polled([&] { return read_problem_file(file); }, limit);
+    return bindings::run_polled([&] { return read_problem_file(file); }, bindings::time_limit_seconds(time_limit));
   }, py::arg("path"), py::kw_only(), py::arg("time_limit") = py::none(),
         "Read and validate a problem file; Ctrl-C stops it (KeyboardInterrupt), and so does time_limit "
         "(seconds: objsearch.Stopped)");
