@@ -130,9 +130,7 @@ def _cmd_plan(args) -> int:
     else:
         try:
             problem = objsearch.load_problem(args.problem, time_limit=_time_left(args.time_limit))
-        except objsearch.Stopped as e:
-            if "time limit" not in str(e):
-                raise
+        except objsearch.Stopped:  # its time limit: Ctrl-C arrives as KeyboardInterrupt
             raise objsearch.Stopped(f"{args.problem}: the --time-limit of {args.time_limit:g} s passed while "
                                     "loading and validating it") from None
     settings = dict(_parse_setting(s) for s in args.set)
