@@ -563,13 +563,14 @@ std::vector<GraspPose> grasp_poses(const Eigen::Vector3d& base, const geometry::
   // A side grasp's height near the top: a low or flat object is grasped
   // high, where the wrist clears its support.
   const double high_z = at.top_z - options.grasp_top_margin;
+  const bool high = high_z > centre.z() + 1e-3;
   std::vector<GraspPose> out;
   for (double offset : at.offsets) out.push_back(at.side(offset, centre.z(), 0.0, options));
-  if (high_z > centre.z() + 1e-3)
+  if (high)
     for (double offset : at.offsets) out.push_back(at.side(offset, high_z, 0.0, options));
   for (double offset : at.square) {
     out.push_back(at.side(offset, centre.z(), 0.0, options));
-    if (high_z > centre.z() + 1e-3) out.push_back(at.side(offset, high_z, 0.0, options));
+    if (high) out.push_back(at.side(offset, high_z, 0.0, options));
   }
   // From above: the fingertips stay over the support.
   const double top_z = std::max({centre.z(), high_z, at.bottom_z + hand_reach + options.support_clearance});
