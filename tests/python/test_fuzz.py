@@ -240,25 +240,25 @@ def test_fuzz_robot_files(tmp_path):
 CLI = [sys.executable, "-m", "objsearch"]
 
 
+def _mutated_problem(folder: pathlib.Path, command: str, seed: int, stream: int):
+    """A shipped problem mutated with seed stream + seed, alone in its own folder: (path, what)."""
+    name = PROBLEMS[seed % len(PROBLEMS)]
+    data, what = mutate_json(random.Random(stream + seed), (DATA / "problems" / f"{name}.json").read_bytes())
+    d = folder / f"{command}{seed}"
+    d.mkdir()
+    (d / f"{name}.json").write_bytes(data)
+    return d / f"{name}.json", f"{command} {name}.json: {what}"
+
+
 def cli_cases(folder: pathlib.Path, plans):
     """(seed, what, argv, the mutated file, the output file or None, the exit statuses of a valid result)."""
     cases = []
     for seed in range(8):
-        name = PROBLEMS[seed % len(PROBLEMS)]
-        data, what = mutate_json(random.Random(10_000 + seed), (DATA / "problems" / f"{name}.json").read_bytes())
-        d = folder / f"validate{seed}"
-        d.mkdir()
-        (d / f"{name}.json").write_bytes(data)
-        cases.append((seed, f"validate {name}.json: {what}", ["validate", d / f"{name}.json"], d / f"{name}.json",
-                      None, {0}))
+        f, what = _mutated_problem(folder, "validate", seed, 10_000)
+        cases.append((seed, what, ["validate", f], f, None, {0}))
     for seed in range(6):
-        name = PROBLEMS[seed % len(PROBLEMS)]
-        data, what = mutate_json(random.Random(20_000 + seed), (DATA / "problems" / f"{name}.json").read_bytes())
-        d = folder / f"plan{seed}"
-        d.mkdir()
-        (d / f"{name}.json").write_bytes(data)
-        cases.append((seed, f"plan {name}.json: {what}",
-                      ["plan", d / f"{name}.json", "--json", "--time-limit", "3"], d / f"{name}.json", None, {0, 1}))
+        f, what = _mutated_problem(folder, "plan", seed, 20_000)
+        cases.append((seed, what, ["plan", f, "--json", "--time-limit", "3"], f, None, {0, 1}))
     for seed in range(5):
         name, _, text = plans[seed % len(plans)]
         data, what = mutate_json(random.Random(30_000 + seed), text)
