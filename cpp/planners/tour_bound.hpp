@@ -1,12 +1,32 @@
 #pragma once
 // Private to the planners: an exact minimum-latency table for revealing
 // groups of cells by travel alone (docs/omega2.md, "tight").
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>
 
+#include "objsearch/search/termination.hpp"
+
 namespace objsearch::search_bounds {
+
+/// Bytes a table over m key-places holds while it is built.
+inline std::size_t table_bytes(int m) {
+  return (std::size_t{1} << m) * (static_cast<std::size_t>(m) * sizeof(double) + 2 * sizeof(double) + 2 * sizeof(int));
+}
+
+/// The most key-places (at most `max_size`) a table may use so that
+/// `tables` of them take no more than half the memory limit (the other half
+/// is the search's). Fewer key-places weaken the bound, never its validity.
+inline int table_size_within(const Termination& termination, int max_size, int tables) {
+  if (!termination.memory_limit_bytes) return max_size;
+  int m = max_size;
+  while (m > 0 && static_cast<double>(tables) * static_cast<double>(table_bytes(m)) >
+                      0.5 * static_cast<double>(termination.memory_limit_bytes))
+    --m;
+  return m;
+}
 
 /// An open group for the table: revealed on the first arrival at any
 /// key-place of `keyplaces` (a bit set).
@@ -29,10 +49,11 @@ class TourBound {
  public:
   /// Covers the groups whose key-places are all in `allowed`, with
   /// `travel` (K x K, obeying the triangle inequality) between key-places.
-  /// Returns whether the table was built (false: no such group, or more
-  /// than `max_size` key-places among them).
+  /// Returns whether the table was built (false: no such group, more
+  /// than `max_size` key-places among them, or `stop` said stop while it
+  /// was built: a big table takes a fraction of a second).
   bool build(int K, const std::vector<std::vector<double>>& travel, const std::vector<TourGroup>& groups,
-             std::uint64_t allowed, int max_size) {
+             std::uint64_t allowed, int max_size, const Termination* stop = nullptr) {
     travel_ = &travel;
     std::uint64_t used = 0;
     for (const TourGroup& g : groups)
@@ -47,11 +68,17 @@ class TourBound {
     covers_.assign(groups.size(), 0);
     const int m = static_cast<int>(kps_.size());
     active_ = false;
-    if (m == 0 || m > max_size) {
+    auto give_up = [&] {
       for (int k = 0; k < 64; ++k) bit_[k] = -1;
       kps_.clear();
+      std::fill(covers_.begin(), covers_.end(), 0);
+      std::vector<double>().swap(left_);
+      std::vector<int>().swap(count_);
+      std::vector<double>().swap(cost_);
       return false;
-    }
+    };
+    if (m == 0 || m > max_size) return give_up();
+    if (stop && stop->check_now() != StopReason::none) return give_up();
     active_ = true;
     const std::size_t full = std::size_t{1} << m;
     // Weight and count of the covered groups inside each key-place set; the
@@ -86,6 +113,7 @@ class TourBound {
     std::vector<double> next_cost(m);
     std::vector<int> out(m);
     for (std::size_t set = full; set-- > 0;) {
+      if ((set & 4095) == 0 && stop && stop->check_now() != StopReason::none) return give_up();
       if (count_[set] == 0) continue;
       // The key-places outside the set and the cost-to-go after stepping to
       // each, gathered once per set (not once per (j, k)).

@@ -1,5 +1,10 @@
 #include "objsearch/search/termination.hpp"
 
+#include <malloc.h>
+#include <unistd.h>
+
+#include <cstdio>
+
 #include "objsearch/error.hpp"
 
 namespace objsearch {
@@ -20,6 +25,27 @@ StopReason stop_reason_from_string(const std::string& text) {
                        StopReason::cancelled})
     if (text == to_string(r)) return r;
   throw Error("unknown stop reason '" + text + "'");
+}
+
+std::size_t resident_bytes() {
+  // statm: size resident shared ... in pages; one read(2) of a short line.
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  unsigned long long size = 0, resident = 0;
+  const int got = std::fscanf(f, "%llu %llu", &size, &resident);
+  std::fclose(f);
+  if (got != 2) return 0;
+  static const long page = sysconf(_SC_PAGESIZE);
+  return static_cast<std::size_t>(resident) * static_cast<std::size_t>(page > 0 ? page : 4096);
+}
+
+std::size_t heap_in_use_bytes() {
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
+#else
+  return 0;
+#endif
 }
 
 namespace {

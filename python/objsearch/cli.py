@@ -240,7 +240,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--planner", default=None, help="planner name (default: connected-components for one key-place, else omega2-arastar)")
     p.add_argument("--time-limit", type=float, default=None, metavar="S", help="time budget in seconds for the whole command (loading and validating included)")
     p.add_argument("--memory-limit", type=float, default=None, metavar="MB",
-                   help="memory budget of the search in MB (counted by the planner; default: none)")
+                   help="memory the planning may add, in MB: the search's own count and the process's resident "
+                        "set and heap above what they were when planning started (default: none)")
     p.add_argument("--json", action="store_true", help="print objsearch.plan/1 JSON on stdout")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a planner setting (repeatable)")
     p.add_argument("--picture", metavar="FILE.png", default=None,

@@ -2,12 +2,14 @@
 // obstacles), against Dijkstra written independently here.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <memory>
 #include <queue>
 #include <vector>
 
 #include "objsearch/generators/random_structured.hpp"
 #include "objsearch/search/arastar.hpp"
 #include "objsearch/search/astar.hpp"
+#include "objsearch/search/growth_bytes.hpp"
 
 using namespace objsearch;
 
@@ -154,6 +156,17 @@ TEST_CASE("termination: expansions, memory and the cancel flag stop the search",
     CHECK(astar(g, t).stop == StopReason::memory);
   }
   {
+    // Stopped before a growth passes the limit, not after: the count at
+    // the stop is within it (the check once counted only what was there).
+    Termination t;
+    t.memory_limit_bytes = 300'000;
+    t.restart();
+    auto r = astar(g, t);
+    CHECK(r.stop == StopReason::memory);
+    CHECK(r.stats.memory_bytes > 100'000);
+    CHECK(r.stats.memory_bytes <= t.memory_limit_bytes);
+  }
+  {
     std::atomic<bool> cancel{true};
     Termination t;
     t.cancel = &cancel;
@@ -164,4 +177,40 @@ TEST_CASE("termination: expansions, memory and the cancel flag stop the search",
     t.time_limit_s = 0.0;
     CHECK(astar(g, t).stop == StopReason::time);
   }
+}
+
+TEST_CASE("termination: memory the search does not count stops it too", "[search]") {
+  constexpr std::size_t MiB = std::size_t{1} << 20;
+  Termination t;
+  t.memory_limit_bytes = 32 * MiB;
+  t.restart();
+  CHECK(t.check_now() == StopReason::none);
+  {
+    std::vector<char> held(64 * MiB, 1);  // touched: resident and in use
+    CHECK(t.memory_growth() >= 64 * MiB);
+    CHECK(t.check_now() == StopReason::memory);
+    // A search counting nothing of it is stopped at its next read (every 256 checks).
+    StopReason r = StopReason::none;
+    int calls = 0;
+    while (r == StopReason::none && calls < 1000) r = t.check(++calls, 0);
+    CHECK(r == StopReason::memory);
+    CHECK(calls <= 256);
+  }
+  // Small blocks the heap hands out count while held and not after.
+  const std::size_t before = heap_in_use_bytes();
+  {
+    std::vector<std::unique_ptr<char[]>> blocks;
+    for (int i = 0; i < 100'000; ++i) blocks.emplace_back(new char[100]);
+    CHECK(heap_in_use_bytes() >= before + 100'000 * 100);
+  }
+  CHECK(heap_in_use_bytes() < before + 100'000 * 100);
+}
+
+TEST_CASE("vector_growth_bytes: the copy of a vector about to grow, nothing otherwise", "[search]") {
+  std::vector<double> v;
+  v.reserve(16);
+  v.resize(10);  // 10 + 16/8 < 16
+  CHECK(detail::vector_growth_bytes(v) == 0);
+  v.resize(14);  // 14 + 2 >= 16
+  CHECK(detail::vector_growth_bytes(v) == 16 * sizeof(double));
 }

@@ -47,7 +47,10 @@ struct FObject {
 
 class FlatModel {
  public:
-  FlatModel(const CompiledProblem& cp, FlatHeuristic heuristic) : heuristic_(heuristic) {
+  /// `stop`: the tour table fits its memory limit and is left out if it
+  /// says stop while the table is built.
+  FlatModel(const CompiledProblem& cp, FlatHeuristic heuristic, const Termination* stop = nullptr)
+      : heuristic_(heuristic), max_tour_(stop ? search_bounds::table_size_within(*stop, kMaxTour, 1) : kMaxTour) {
     n_ = cp.num_objects;
     K_ = cp.num_keyplaces;
     travel_ = cp.travel_time;
@@ -94,7 +97,7 @@ class FlatModel {
       for (std::size_t g = 0; g < groups_.size(); ++g)
         for (const auto& [kp, occ] : groups_[g].views) nav_dist_[a][g] = std::min(nav_dist_[a][g], travel_[a][kp]);
     weight_.assign(n_, 0.0);
-    if (heuristic_ == FlatHeuristic::general && K_ <= 64) build_tour();
+    if (heuristic_ == FlatHeuristic::general && K_ <= 64) build_tour(stop);
   }
   FlatModel(const FlatModel&) = delete;  // tour_ points into travel_
   FlatModel& operator=(const FlatModel&) = delete;
@@ -205,7 +208,7 @@ class FlatModel {
   /// key-places are merged; if they use more than kMaxTour key-places, the
   /// ones with most weight of their own are kept and the groups reaching
   /// beyond them are left to direct travel.
-  void build_tour() {
+  void build_tour(const Termination* stop) {
     tour_ok_ = true;
     const int G = static_cast<int>(groups_.size());
     mask_.assign(G, 0);
@@ -239,12 +242,12 @@ class FlatModel {
       if (ok) used |= mask_[g];
     }
     std::uint64_t allowed = used;
-    if (__builtin_popcountll(used) > kMaxTour) {
+    if (__builtin_popcountll(used) > max_tour_) {
       std::vector<int> kps;
       for (std::uint64_t b = used; b; b &= b - 1) kps.push_back(__builtin_ctzll(b));
       std::stable_sort(kps.begin(), kps.end(), [&](int a, int b) { return own[a] > own[b]; });
       allowed = 0;
-      for (int i = 0; i < kMaxTour; ++i) allowed |= std::uint64_t{1} << kps[i];
+      for (int i = 0; i < max_tour_; ++i) allowed |= std::uint64_t{1} << kps[i];
     }
     std::vector<search_bounds::TourGroup> merged;
     for (int g = 0; g < G; ++g) {
@@ -258,7 +261,7 @@ class FlatModel {
       if (it == merged.end()) merged.push_back({mask_[g], groups_[g].weight});
       else it->weight += groups_[g].weight;
     }
-    if (!tour_.build(K_, travel_, merged, allowed, kMaxTour)) std::fill(in_tour_.begin(), in_tour_.end(), 0);
+    if (!tour_.build(K_, travel_, merged, allowed, max_tour_, stop)) std::fill(in_tour_.begin(), in_tour_.end(), 0);
     job_group_.assign(G, JobGroup{0, 0, 0});
   }
 
@@ -371,6 +374,7 @@ class FlatModel {
   };
   static constexpr int kMaxTour = 20;  ///< key-places of the tour table (2^20 x 20 entries at most)
   FlatHeuristic heuristic_;
+  int max_tour_;  ///< kMaxTour, or fewer to fit a memory limit
   mutable std::vector<double> weight_;
   bool tour_ok_ = false;                       ///< the general heuristic with at most 64 key-places
   std::vector<std::uint64_t> mask_;            ///< per group: its key-places
@@ -549,7 +553,7 @@ Plan flat_search(const CompiledProblem& cp, const FlatOptions& options, const Ru
   if (G > static_cast<std::size_t>(kMaxGroups))
     throw Error("the flat search takes at most " + std::to_string(kMaxGroups) + " cell groups; this problem has " +
                 std::to_string(G));
-  FlatModel model(cp, options.heuristic);
+  FlatModel model(cp, options.heuristic, &ctx.termination);
   const std::size_t words = 2 + (G + 63) / 64;
   if (words <= 4) return run<4>(model, options, ctx);
   if (words <= 8) return run<8>(model, options, ctx);
@@ -558,8 +562,8 @@ Plan flat_search(const CompiledProblem& cp, const FlatOptions& options, const Ru
 }
 
 double heuristic_at(const CompiledProblem& cp, FlatHeuristic heuristic, int at, const std::vector<int>& removed,
-                    const std::vector<int>& revealed_groups) {
-  FlatModel model(cp, heuristic);
+                    const std::vector<int>& revealed_groups, const Termination* stop) {
+  FlatModel model(cp, heuristic, stop);
   u128 r = 0;
   for (int o : removed) r |= obit(o);
   std::vector<char> rev(cp.groups.size(), 0);

@@ -2,8 +2,8 @@
 
 namespace objsearch::omega2::detail {
 
-HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour)
-    : h_(h), nav_(nav), max_tour_(max_tour) {
+HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour, const Termination* stop)
+    : h_(h), nav_(nav), max_tour_(stop ? search_bounds::table_size_within(*stop, max_tour, 2) : max_tour) {
   const int K = h.num_keyplaces;
   nav_of_kp_.assign(K, {});
   for (int g = 0; g < static_cast<int>(h.nav.size()); ++g)
@@ -50,10 +50,11 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour)
     // first for the joint one) and leave the rest to direct travel.
     using search_bounds::choose_keyplaces;
     viewpoint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all & ~containers, 0, max_tour_),
-                                max_tour_);
+                                max_tour_, stop);
     // The joint tour: every open group, containers' key-places included
     // (a container's inside seen on arrival is most of a home's weight).
-    joint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all, containers, max_tour_), max_tour_);
+    joint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all, containers, max_tour_), max_tour_,
+                            stop);
   }
   for (Tour* tour : {&viewpoint_tour_, &joint_tour_})
     for (int g : multi_open_)

@@ -27,7 +27,9 @@ struct Tour {
 /// The tables the search and its heuristic share, built once per search.
 class HierarchyBounds {
  public:
-  HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour = 20);
+  /// `stop`: the tour tables shrink to fit its memory limit and are left
+  /// out (direct travel instead) if it says stop while they are built.
+  HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour = 20, const Termination* stop = nullptr);
 
   const Hierarchy& h() const { return h_; }
   /// Ratio of the next Sidney block of container c after p picks.

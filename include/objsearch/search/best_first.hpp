@@ -73,7 +73,7 @@ class BestFirstSearch {
     if (eps != eps_) rekey(eps);
     while (!open_.empty()) {
       if (goal_ >= 0 && !(open_.top_key().f < nodes_[goal_].g)) break;
-      StopReason stop = term_.check(stats_.expanded, memory_bytes());
+      StopReason stop = term_.check(stats_.expanded, memory_bytes(), growth_bytes());
       if (stop != StopReason::none) return stop;
       std::int32_t n = open_.pop();
       nodes_[n].closed = true;
@@ -171,6 +171,11 @@ class BestFirstSearch {
   std::size_t memory_bytes() const {
     return nodes_.capacity() * sizeof(Node) + table_.memory_bytes() + open_.memory_bytes() +
            incons_.capacity() * sizeof(std::int32_t);
+  }
+  /// What the growths that are near would add (growth_bytes.hpp).
+  std::size_t growth_bytes() const {
+    return detail::vector_growth_bytes(nodes_) + table_.growth_bytes() + open_.growth_bytes() +
+           detail::vector_growth_bytes(incons_);
   }
 
  private:

@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "objsearch/search/growth_bytes.hpp"
+
 namespace objsearch::detail {
 
 template <class Key>
@@ -54,6 +56,7 @@ class IndexedHeap {
     return heap_.capacity() * sizeof(std::int32_t) + pos_.capacity() * sizeof(std::int32_t) +
            keys_.capacity() * sizeof(Key);
   }
+  std::size_t growth_bytes() const { return vector_growth_bytes(heap_) + vector_growth_bytes(pos_) + vector_growth_bytes(keys_); }
 
  private:
   void remove_at(std::int32_t i) {

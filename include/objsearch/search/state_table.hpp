@@ -33,6 +33,11 @@ class StateTable {
 
   std::size_t size() const { return size_; }
   std::size_t memory_bytes() const { return slots_.capacity() * (sizeof(std::int32_t) + sizeof(std::uint32_t)); }
+  /// What the next growth would add at its peak (the doubled table beside
+  /// the old one) once it is near: within 1/16 of the slots of growing.
+  std::size_t growth_bytes() const {
+    return (size_ + slots_.size() / 16) * 10 > slots_.size() * 7 ? 2 * memory_bytes() : 0;
+  }
 
  private:
   void reset(std::size_t capacity) {

@@ -1,6 +1,12 @@
 #pragma once
 // When work must stop: time, expansions, memory, or a cancel flag that
 // another thread (Python's Ctrl-C handler) sets.
+//
+// The memory limit bounds what the work adds to the process: its own count
+// (a search's pool, table and heap), and, read every 256 checks, the growth
+// since restart() of the resident set and of the heap in use, since the
+// tables, rehashes and containers the count misses are memory too.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstddef>
@@ -14,6 +20,14 @@ enum class StopReason { none, time, expansions, memory, cancelled };
 const char* to_string(StopReason reason);
 StopReason stop_reason_from_string(const std::string& text);  ///< throws Error
 
+/// This process's resident set now, in bytes (Linux: /proc/self/statm);
+/// 0 where it cannot be read.
+std::size_t resident_bytes();
+/// Bytes the C heap has handed out and not taken back (glibc's
+/// mallinfo2; 0 elsewhere). Unlike the resident set, it grows when freed
+/// memory is reused, as after an earlier plan in the same process.
+std::size_t heap_in_use_bytes();
+
 class Termination {
  public:
   using Clock = std::chrono::steady_clock;
@@ -24,17 +38,47 @@ class Termination {
   const std::atomic<bool>* cancel = nullptr;
 
   Termination() : start_(Clock::now()) {}
-  /// Restarts the clock (plan() does when a planner starts).
-  void restart() { start_ = Clock::now(); }
+  /// Restarts the clock and, with a memory limit, takes the resident set it
+  /// counts from (plan() does both when a planner starts).
+  void restart() {
+    start_ = Clock::now();
+    resident_at_start_ = memory_limit_bytes ? resident_bytes() : 0;
+    heap_at_start_ = memory_limit_bytes ? heap_in_use_bytes() : 0;
+  }
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
-  /// For a search, cheap enough at every expansion: the clock and the flag
-  /// are read every 256 calls. Not for several threads at once.
-  StopReason check(long long expansions, std::size_t memory_bytes) const {
+  /// For a search, cheap enough at every expansion: `memory_bytes` is the
+  /// search's own count, `growth_bytes` what its next growths would add;
+  /// the clock, the flag and the resident set are read every 256 calls, and
+  /// what the process holds beyond the search's count (its tables, the
+  /// compiled problem) is added to the count from then on. Not for several
+  /// threads at once.
+  StopReason check(long long expansions, std::size_t memory_bytes, std::size_t growth_bytes = 0) const {
     if (max_expansions >= 0 && expansions >= max_expansions) return StopReason::expansions;
-    if (memory_limit_bytes && memory_bytes > memory_limit_bytes) return StopReason::memory;
-    if ((++calls_ & 255) == 0 || expansions == 0) return time_or_cancel();
+    if (memory_limit_bytes && memory_bytes + growth_bytes + outside_ > memory_limit_bytes) return StopReason::memory;
+    if ((++calls_ & 255) == 0 || expansions == 0) {
+      if (const StopReason r = time_or_cancel(); r != StopReason::none) return r;
+      if (memory_limit_bytes) {
+        const std::size_t grown = memory_growth();
+        outside_ = grown > memory_bytes ? grown - memory_bytes : 0;
+        if (grown > memory_limit_bytes) return StopReason::memory;
+      }
+    }
     return StopReason::none;
+  }
+  /// The flag, the clock and the resident set, read now (a few microseconds
+  /// with a memory limit): for work that checks every few thousand steps.
+  StopReason check_now() const {
+    if (const StopReason r = time_or_cancel(); r != StopReason::none) return r;
+    if (memory_limit_bytes && memory_growth() > memory_limit_bytes) return StopReason::memory;
+    return StopReason::none;
+  }
+  /// The larger growth since restart(): of the resident set, or of the heap
+  /// in use.
+  std::size_t memory_growth() const {
+    const std::size_t resident = resident_bytes(), heap = heap_in_use_bytes();
+    return std::max(resident > resident_at_start_ ? resident - resident_at_start_ : 0,
+                    heap > heap_at_start_ ? heap - heap_at_start_ : 0);
   }
   /// The cancel flag and the clock only, read now; safe from any thread.
   StopReason time_or_cancel() const {
@@ -45,6 +89,8 @@ class Termination {
 
  private:
   Clock::time_point start_;
+  std::size_t resident_at_start_ = 0, heap_at_start_ = 0;
+  mutable std::size_t outside_ = 0;  ///< resident beyond the search's own count, at the last read
   mutable unsigned calls_ = 0;
 };
 
