@@ -205,12 +205,7 @@ void init_planners(py::module_& m) {
       ctx.termination.memory_limit_bytes = std::max<std::size_t>(1, static_cast<std::size_t>(memory_limit_mb * 1048576.0));
     ctx.termination.cancel = &run.cancel();
     ctx.on_improvement = run.callback<const Improvement&>(on_improvement);
-    Termination cancel_only;  // compiling polls this one: Ctrl-C, not the planner's clock
-    cancel_only.cancel = &run.cancel();
-    Plan plan = run.run([&] {
-      const StopScope scope(&cancel_only);
-      return objsearch::plan(p, planner, values, ctx);
-    });
+    Plan plan = run.run([&] { return objsearch::plan(p, planner, values, ctx); });
     return PlanView{std::move(plan), problem};
   }, py::arg("problem"), py::arg("planner"), py::kw_only(), py::arg("settings") = py::dict(),
      py::arg("time_limit") = py::none(), py::arg("max_expansions") = -1, py::arg("memory_limit_mb") = 0.0,

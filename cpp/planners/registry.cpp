@@ -102,10 +102,21 @@ Plan plan(const Problem& problem, const std::string& name, const ParameterValues
     improvements.push_back(imp);
     ctx_in.improved(imp);
   };
-  const CompiledProblem cp = compile(problem);
+  // Compiling and a planner's own set-up (work with no partial result)
+  // poll this run's clock and flag through the scope: a stop there is a
+  // plan with no steps that says why, like a search stopped before a goal.
   Plan result;
   try {
+    const StopScope scope(&ctx.termination);
+    const CompiledProblem cp = compile(problem);
     result = planner.run(cp, settings, ctx);
+  } catch (const Stopped& stopped) {
+    result = Plan{};
+    result.status = stopped.reason() == StopReason::cancelled ? Status::cancelled
+                    : stopped.reason() == StopReason::memory  ? Status::out_of_memory
+                                                              : Status::timeout;
+    result.stop_reason = stopped.reason();
+    result.message = stopped.what();
   } catch (const Error& e) {
     throw named(name, e);
   }

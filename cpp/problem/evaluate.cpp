@@ -1,6 +1,8 @@
 #include "objsearch/problem/evaluate.hpp"
 
 #include <algorithm>
+#include <utility>
+#include <vector>
 
 #include "objsearch/error.hpp"
 
@@ -16,20 +18,51 @@ Evaluation evaluate(const Problem& p, const std::vector<Step>& steps) {
   double now = 0.0, unrevealed = ev.total_weight;
   std::size_t left = C;
 
-  auto reveal_here = [&]() {
-    double w = 0.0;
-    for (std::size_t c = 0; c < C; ++c) {
-      if (ev.reveal_time[c] >= 0) continue;
-      for (const View& v : p.cells[c].views) {
-        if (v.keyplace != at) continue;
-        if (std::all_of(v.occluders.begin(), v.occluders.end(), [&](int o) { return removed[o]; })) {
-          ev.reveal_time[c] = now;
-          w += p.cells[c].weight;
-          --left;
-          break;
-        }
-      }
+  // A view is ready once its occluders are all removed; a cell is revealed
+  // when the robot stands at a ready view's key-place. Kept incrementally
+  // (each removal readies the views it was the last occluder of) so that a
+  // plan of 20,000 steps over 20,000 cells is not a scan of every cell per
+  // step; the cells revealed in one step are summed in index order, as a
+  // scan would.
+  std::vector<std::pair<int, int>> view_of;  // (cell, view) per view id
+  std::vector<int> missing;                  // occluders not yet removed, per view id
+  std::vector<std::vector<int>> views_with(n), ready(p.keyplaces.size());
+  for (std::size_t c = 0; c < C; ++c)
+    for (std::size_t v = 0; v < p.cells[c].views.size(); ++v) {
+      const View& view = p.cells[c].views[v];
+      const int id = static_cast<int>(view_of.size());
+      view_of.emplace_back(static_cast<int>(c), static_cast<int>(v));
+      std::vector<int> occluders = view.occluders;
+      std::sort(occluders.begin(), occluders.end());
+      occluders.erase(std::unique(occluders.begin(), occluders.end()), occluders.end());
+      for (int o : occluders)
+        if (o >= 0 && static_cast<std::size_t>(o) < n) views_with[o].push_back(id);
+      missing.push_back(static_cast<int>(occluders.size()));
+      if (occluders.empty() && view.keyplace >= 0 && static_cast<std::size_t>(view.keyplace) < ready.size())
+        ready[view.keyplace].push_back(id);
     }
+  auto remove = [&](int o) {
+    removed[o] = 1;
+    for (int id : views_with[o])
+      if (--missing[id] == 0) {
+        const int k = p.cells[view_of[id].first].views[view_of[id].second].keyplace;
+        if (k >= 0 && static_cast<std::size_t>(k) < ready.size()) ready[k].push_back(id);
+      }
+  };
+  std::vector<int> now_revealed;
+  auto reveal_here = [&]() {
+    now_revealed.clear();
+    for (int id : ready[at]) {
+      const int c = view_of[id].first;
+      if (ev.reveal_time[c] >= 0) continue;
+      ev.reveal_time[c] = now;
+      now_revealed.push_back(c);
+    }
+    ready[at].clear();  // each of them has revealed its cell
+    std::sort(now_revealed.begin(), now_revealed.end());
+    double w = 0.0;
+    for (int c : now_revealed) w += p.cells[c].weight;
+    left -= now_revealed.size();
     unrevealed = left == 0 ? 0.0 : unrevealed - w;  // no drift once complete
     return w;
   };
@@ -66,7 +99,7 @@ Evaluation evaluate(const Problem& p, const std::vector<Step>& steps) {
         throw Error(where + ": cannot pick '" + o.id + "': blocked by " + blockers);
       }
       s.duration = best;
-      removed[s.target] = 1;
+      remove(s.target);
     }
     ev.cost += unrevealed * s.duration;
     now += s.duration;

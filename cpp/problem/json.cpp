@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <unordered_map>
 #include <sstream>
 #include <unistd.h>
 
@@ -61,23 +62,43 @@ void reject_unknown_keys(const json& obj, std::initializer_list<const char*> kno
   }
 }
 
-std::vector<int> object_list(const json& j, const Problem& p, const std::string& source,
+/// Id -> index for one read: Problem's own lookups scan, which is quadratic
+/// over a file that names 20,000 objects. The first of equal ids wins, as
+/// in a scan.
+class IdIndex {
+ public:
+  explicit IdIndex(const Problem& p) {
+    for (std::size_t i = 0; i < p.objects.size(); ++i) objects_.emplace(p.objects[i].id, static_cast<int>(i));
+    for (std::size_t i = 0; i < p.keyplaces.size(); ++i) keyplaces_.emplace(p.keyplaces[i].id, static_cast<int>(i));
+  }
+  int object(const std::string& id) const { return find(objects_, id); }
+  int keyplace(const std::string& id) const { return find(keyplaces_, id); }
+
+ private:
+  static int find(const std::unordered_map<std::string, int>& m, const std::string& id) {
+    const auto it = m.find(id);
+    return it == m.end() ? -1 : it->second;
+  }
+  std::unordered_map<std::string, int> objects_, keyplaces_;
+};
+
+std::vector<int> object_list(const json& j, const IdIndex& p, const std::string& source,
                              const std::string& where) {
   expect_array(j, source, where);
   std::vector<int> out;
   for (std::size_t i = 0; i < j.size(); ++i) {
     std::string at = where + "[" + std::to_string(i) + "]";
     std::string id = get_string(j[i], source, at);
-    int o = p.object_index(id);
+    int o = p.object(id);
     if (o < 0) fail(source, at, "names no object ('" + id + "')");
     out.push_back(o);
   }
   return out;
 }
 
-int keyplace_ref(const json& j, const Problem& p, const std::string& source, const std::string& where) {
+int keyplace_ref(const json& j, const IdIndex& p, const std::string& source, const std::string& where) {
   std::string id = get_string(j, source, where);
-  int k = p.keyplace_index(id);
+  int k = p.keyplace(id);
   if (k < 0) fail(source, where, "names no key-place ('" + id + "')");
   return k;
 }
@@ -117,8 +138,9 @@ Problem parse_problem(const json& root, const std::string& source) {
     p.objects.push_back(o);
   }
   validate_ids(p, source);
+  const IdIndex ids(p);
 
-  p.start = keyplace_ref(require(root, "start", source, "start"), p, source, "start");
+  p.start = keyplace_ref(require(root, "start", source, "start"), ids, source, "start");
 
   const json& tt = require(root, "travel_time", source, "travel_time");
   expect_array(tt, source, "travel_time");
@@ -136,7 +158,7 @@ Problem parse_problem(const json& root, const std::string& source) {
     const json& jo = objs[i];
     reject_unknown_keys(jo, {"id", "keyplace", "pick_time", "blocked_by", "grasps"}, source, at);
     Object& o = p.objects[i];
-    o.keyplace = keyplace_ref(require(jo, "keyplace", source, at), p, source, at + ".keyplace");
+    o.keyplace = keyplace_ref(require(jo, "keyplace", source, at), ids, source, at + ".keyplace");
     bool has_pick = jo.contains("pick_time"), has_grasps = jo.contains("grasps");
     if (has_pick && has_grasps)
       fail(source, at, "give either pick_time (with blocked_by) or grasps, not both");
@@ -154,7 +176,7 @@ Problem parse_problem(const json& root, const std::string& source) {
         Grasp grasp;
         grasp.time = get_number(require(gs[g], "time", source, gat), source, gat + ".time");
         if (auto it = gs[g].find("blocked_by"); it != gs[g].end())
-          grasp.blocked_by = object_list(*it, p, source, gat + ".blocked_by");
+          grasp.blocked_by = object_list(*it, ids, source, gat + ".blocked_by");
         o.grasps.push_back(std::move(grasp));
       }
     } else {
@@ -162,7 +184,7 @@ Problem parse_problem(const json& root, const std::string& source) {
       Grasp grasp;
       grasp.time = get_number(jo["pick_time"], source, at + ".pick_time");
       if (auto it = jo.find("blocked_by"); it != jo.end())
-        grasp.blocked_by = object_list(*it, p, source, at + ".blocked_by");
+        grasp.blocked_by = object_list(*it, ids, source, at + ".blocked_by");
       o.grasps.push_back(std::move(grasp));
     }
   }
@@ -183,8 +205,8 @@ Problem parse_problem(const json& root, const std::string& source) {
       expect_object(views[v], source, vat);
       reject_unknown_keys(views[v], {"keyplace", "occluders"}, source, vat);
       View view;
-      view.keyplace = keyplace_ref(require(views[v], "keyplace", source, vat), p, source, vat + ".keyplace");
-      view.occluders = object_list(require(views[v], "occluders", source, vat), p, source, vat + ".occluders");
+      view.keyplace = keyplace_ref(require(views[v], "keyplace", source, vat), ids, source, vat + ".keyplace");
+      view.occluders = object_list(require(views[v], "occluders", source, vat), ids, source, vat + ".occluders");
       c.views.push_back(std::move(view));
     }
     p.cells.push_back(std::move(c));
@@ -375,16 +397,17 @@ Plan plan_from_json(const Problem& p, const std::string& text, const std::string
   }
   const json& steps = require(root, "steps", source, "steps");
   expect_array(steps, source, "steps");
+  const IdIndex ids(p);
   for (std::size_t i = 0; i < steps.size(); ++i) {
     std::string at = "steps[" + std::to_string(i) + "]";
     expect_object(steps[i], source, at);
     std::string action = get_string(require(steps[i], "action", source, at), source, at + ".action");
     if (action == "move") {
-      plan.steps.push_back(Step::move(keyplace_ref(require(steps[i], "keyplace", source, at), p, source, at + ".keyplace")));
+      plan.steps.push_back(Step::move(keyplace_ref(require(steps[i], "keyplace", source, at), ids, source, at + ".keyplace")));
     } else if (action == "pick") {
       std::string at_o = at + ".object";
       std::string id = get_string(require(steps[i], "object", source, at), source, at_o);
-      int o = p.object_index(id);
+      int o = ids.object(id);
       if (o < 0) fail(source, at_o, "names no object ('" + id + "')");
       plan.steps.push_back(Step::pick(o));
     } else {

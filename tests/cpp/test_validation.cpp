@@ -122,3 +122,20 @@ TEST_CASE("reading, validating and compiling stop at a StopScope's flag or clock
     CHECK(e.reason() == StopReason::time);
   }
 }
+
+TEST_CASE("plan(): a stop while compiling is a plan that says so, not an exception", "[validation]") {
+  const Problem p = read_problem_file(std::string(OBJSEARCH_DATA_DIR) + "/problems/default.json");
+  RunContext ctx;
+  ctx.termination.time_limit_s = 0.0;  // passed by the first poll, in compile
+  const Plan timed_out = plan(p, "greedy", {}, ctx);
+  CHECK(timed_out.status == Status::timeout);
+  CHECK(timed_out.stop_reason == StopReason::time);
+  CHECK(timed_out.steps.empty());
+  CHECK_THAT(timed_out.message, StartsWith("compile: stopped at the time limit"));
+  std::atomic<bool> cancel{true};
+  ctx.termination.time_limit_s = 10.0;
+  ctx.termination.cancel = &cancel;
+  CHECK(plan(p, "greedy", {}, ctx).status == Status::cancelled);
+  cancel = false;
+  CHECK_FALSE(plan(p, "greedy", {}, ctx).steps.empty());
+}

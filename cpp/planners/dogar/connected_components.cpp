@@ -100,7 +100,7 @@ Plan connected_components_plan(const CompiledProblem& cp, const ComponentsOption
   // what is left component by component: a complete plan, worse, said so.
   for (std::size_t merges = 0;; ++merges) {
     if ((merges & 63) == 63) {
-      if (const StopReason stop = ctx.termination.time_or_cancel(); stop != StopReason::none) {
+      if (const StopReason stop = ctx.termination.check_now(); stop != StopReason::none) {
         for (ComponentOrder& c : orders) take(c, c.objects.size() - c.next);
         plan.status = Status::feasible;
         plan.stop_reason = stop;

@@ -67,7 +67,16 @@ SubProblem make_subproblem(const CompiledProblem& cp, const std::vector<int>& ob
                 " interacting objects; it searches at most 64 at once");
   SubProblem sp;
   sp.objects = objects;
-  std::vector<int> local(cp.num_objects, -1);
+  // Global -> local index, -1 outside: a scratch kept -1 between calls, so
+  // that 20,000 one-object components do not clear 20,000 entries each.
+  thread_local std::vector<int> local;
+  if (local.size() < static_cast<std::size_t>(cp.num_objects)) local.resize(cp.num_objects, -1);
+  struct Reset {
+    const std::vector<int>& objects;
+    ~Reset() {
+      for (int o : objects) local[o] = -1;
+    }
+  } reset{objects};
   for (std::size_t i = 0; i < objects.size(); ++i) local[objects[i]] = static_cast<int>(i);
   auto to_mask = [&](const Bitset& b) {
     Mask m = 0;
@@ -112,8 +121,11 @@ std::vector<SubProblem> connected_components(const CompiledProblem& cp, const st
     return x;
   };
   auto unite = [&](int a, int b) { parent[find(a)] = find(b); };
-  for (int o = 0; o < n; ++o)
+  // Set-up with no partial result: polls the run's scope (registry.cpp).
+  for (int o = 0; o < n; ++o) {
+    if ((o & 4095) == 4095) StopScope::poll("connected components");
     for (const CompiledGrasp& g : cp.objects[o].grasps) g.blocked_by.for_each([&](int b) { unite(o, b); });
+  }
   for (const CellGroup& g : cp.groups) {
     int first = -1;
     for (const GroupView& v : g.views)
@@ -144,8 +156,10 @@ std::vector<SubProblem> connected_components(const CompiledProblem& cp, const st
     grps[comp_of_root[find(any)]].push_back(g);
   }
   std::vector<SubProblem> out;
-  for (std::size_t c = 0; c < objs.size(); ++c)
+  for (std::size_t c = 0; c < objs.size(); ++c) {
+    if ((c & 4095) == 4095) StopScope::poll("connected components");
     if (!grps[c].empty()) out.push_back(make_subproblem(cp, objs[c], grps[c], planner));
+  }
   return out;
 }
 
