@@ -39,7 +39,7 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
                                q.stats.expanded});
     }
   }
-  HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces);
+  HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination);
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
   SearchResult<HAction> r = arastar(domain, o.arastar, ctx.termination, [&](const AraStarIteration<HAction>& it) {
     if (!(it.cost < reported) && it.epsilon > 1.0) return;
@@ -65,7 +65,8 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
 /// covered every plan: a finished A* is optimal. Otherwise the status
 /// claims feasibility, and lower_bound is the flat search's heuristic at
 /// the start, a bound valid for every problem.
-void report_proof(const CompiledProblem& cp, const Hierarchy& h, const SearchResult<HAction>& r, Plan& plan) {
+void report_proof(const CompiledProblem& cp, const Hierarchy& h, const SearchResult<HAction>& r,
+                  const Termination& termination, Plan& plan) {
   int by_object = 0, chains_with_alternatives = 0;
   bool intra_optimal = true, every_plan = true;
   for (const ContainerPlan& c : h.containers) {
@@ -84,7 +85,7 @@ void report_proof(const CompiledProblem& cp, const Hierarchy& h, const SearchRes
     plan.bound = finished ? 1.0 : r.solution.bound;
   } else {
     plan.lower_bound =
-        std::min(plan.cost, flat::heuristic_at(cp, flat::FlatHeuristic::general, cp.start, {}, {}));
+        std::min(plan.cost, flat::heuristic_at(cp, flat::FlatHeuristic::general, cp.start, {}, {}, &termination));
   }
   plan.stats.counters["containers_by_object"] = by_object;
   plan.message = std::string(finished ? "optimal" : "bounded") +
@@ -127,7 +128,7 @@ Plan hierarchical_plan(const CompiledProblem& cp, const HierarchicalOptions& o, 
   if (o.anytime) {
     r = anytime_search(h, o, ctx, plan);
   } else {
-    HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces);
+    HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination);
     HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
     r = astar(domain, ctx.termination);
   }
@@ -141,7 +142,7 @@ Plan hierarchical_plan(const CompiledProblem& cp, const HierarchicalOptions& o, 
   }
   plan.steps = detail::to_steps(h, r.solution.actions);
   plan.cost = r.solution.cost;
-  report_proof(cp, h, r, plan);
+  report_proof(cp, h, r, ctx.termination, plan);
   return plan;
 }
 
