@@ -9,17 +9,24 @@ The C++ core does the work; this package adds what is natural in Python::
 """
 from __future__ import annotations
 
-import os
-import warnings
-from typing import Any, Callable, List, Optional, Sequence, Tuple, Union
+from . import _quiet_start  # first: Ctrl-C while the rest loads
 
-from . import _core
-from ._core import (BaseOptions, BuildOptions, BuildReport, CellOptions, Error, Improvement, KeyplaceOptions,
-                    OcclusionOptions, ParameterInfo, PickOptions, Plan, PlannerInfo, PlanStats, Problem, RayScene,
-                    RobotModel, Scene, SimpleManipulatorOptions, Status, Step, Stopped, StopReason, SweptOptions,
-                    evaluate, generators, load_plan, load_problem, load_scene, read_srdf, save_problem, save_scene)
-from ._paths import robot_data_paths, with_robot_data
-from ._progress import ProgressBar
+try:
+    import os
+    import warnings
+    from typing import Any, Callable, List, Optional, Sequence, Tuple, Union
+
+    from . import _core
+    from ._core import (BaseOptions, BuildOptions, BuildReport, CellOptions, Error, Improvement, KeyplaceOptions,
+                        OcclusionOptions, ParameterInfo, PickOptions, Plan, PlannerInfo, PlanStats, Problem,
+                        RayScene, RobotModel, Scene, SimpleManipulatorOptions, Status, Step, Stopped, StopReason,
+                        SweptOptions, evaluate, generators, load_plan, load_problem, load_scene, read_srdf,
+                        save_problem, save_scene)
+    from ._paths import robot_data_paths, with_robot_data
+    from ._progress import ProgressBar
+finally:
+    if not _quiet_start.command_line():  # the command line's main() calls it, once its modules are in
+        _quiet_start.finish()
 
 
 __version__: str = _core.__version__

@@ -286,17 +286,20 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    if args.version:
-        import objsearch
+    from . import _quiet_start
 
-        print(objsearch.__version__)
-        return 0
-    if not args.command:
-        parser.print_help()
-        return EXIT_BAD_INPUT
     try:
+        _quiet_start.finish()  # a Ctrl-C while the package loaded exits here
+        parser = build_parser()
+        args = parser.parse_args(argv)
+        if args.version:
+            import objsearch
+
+            print(objsearch.__version__)
+            return 0
+        if not args.command:
+            parser.print_help()
+            return EXIT_BAD_INPUT
         return args.func(args)
     except KeyboardInterrupt:
         print("objsearch: interrupted", file=sys.stderr)
