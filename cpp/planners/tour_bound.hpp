@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "objsearch/search/termination.hpp"
@@ -69,12 +70,13 @@ class TourBound {
     const int m = static_cast<int>(kps_.size());
     active_ = false;
     auto give_up = [&] {
+      active_ = false;
       for (int k = 0; k < 64; ++k) bit_[k] = -1;
       kps_.clear();
       std::fill(covers_.begin(), covers_.end(), 0);
       std::vector<double>().swap(left_);
       std::vector<int>().swap(count_);
-      std::vector<double>().swap(cost_);
+      cost_.reset();
       return false;
     };
     if (m == 0 || m > max_size) return give_up();
@@ -105,7 +107,11 @@ class TourBound {
       left_[set] = inside[(full - 1) ^ set];
       count_[set] = inside_count[(full - 1) ^ set];
     }
-    cost_.assign(full * m, 0.0);
+    // Not zero-filled: the loop writes every entry it reads (a set's row
+    // for the key-places in it), so pages are touched while it polls
+    // rather than all at once before it (190 MB at m = 20).
+    if (stop && stop->check_now() != StopReason::none) return give_up();
+    cost_.reset(new double[full * m]);
     // Distances between the table's key-places, row-major, for a tight inner loop.
     std::vector<double> d(static_cast<std::size_t>(m) * m);
     for (int j = 0; j < m; ++j)
@@ -114,7 +120,10 @@ class TourBound {
     std::vector<int> out(m);
     for (std::size_t set = full; set-- > 0;) {
       if ((set & 4095) == 0 && stop && stop->check_now() != StopReason::none) return give_up();
-      if (count_[set] == 0) continue;
+      if (count_[set] == 0) {  // nothing left to reveal: no cost from here
+        std::fill(&cost_[set * m], &cost_[set * m] + m, 0.0);
+        continue;
+      }
       // The key-places outside the set and the cost-to-go after stepping to
       // each, gathered once per set (not once per (j, k)).
       int r = 0;
@@ -169,7 +178,7 @@ class TourBound {
   std::vector<char> covers_;   ///< per open group
   std::vector<double> left_;   ///< unrevealed covered weight per done subset
   std::vector<int> count_;     ///< unrevealed covered groups per done subset
-  std::vector<double> cost_;   ///< [subset * m + j]: cost-to-go standing at kps_[j]
+  std::unique_ptr<double[]> cost_;  ///< [subset * m + j]: cost-to-go standing at kps_[j] in the subset
 };
 
 /// The key-places of `allowed` a table of at most `max_size` should use:

@@ -199,3 +199,17 @@ def test_weights_times_the_total_time_past_a_double_is_an_error(problems_dir):
     data["objects"][2]["pick_time"] = 1e306  # 17.5 x ~1e306 is still a double
     p = objsearch.Problem.from_json(json.dumps(data), "F.json")
     assert math.isfinite(objsearch.plan(p, "astar").cost)
+
+
+def test_omega2_arastar_stopped_at_any_moment_is_a_plan_or_a_timeout():
+    # Stops while compiling, planning containers, building the tour tables
+    # (a stop there once left a half-built table in use: a crash) or
+    # searching: a plan with its true cost, or a timeout; never an error.
+    p = objsearch.generators.omega2_domain("merom1", 0)
+    for limit in (0.0005, 0.002, 0.005, 0.01, 0.02, 0.04, 0.08):
+        plan = objsearch.plan(p, "omega2-arastar", time_limit=limit)
+        assert plan.status in ("timeout", "feasible", "bounded", "optimal"), (limit, plan.status, plan.message)
+        if plan.steps:
+            assert objsearch.evaluate(p, plan)["cost"] == pytest.approx(plan.cost, rel=1e-9)
+        else:
+            assert plan.status == "timeout" and plan.stop_reason == "time"

@@ -95,7 +95,7 @@ class Solver {
     std::string k = key(s);
     if (auto it = memo_.find(k); it != memo_.end()) return it->second.cost_to_go;
     if (memo_.size() >= settings_.max_states) stop_ = StopReason::memory;
-    else stop_ = term_.check(static_cast<long long>(memo_.size()), 0);
+    else stop_ = term_.check(static_cast<long long>(memo_.size()), 0, rehash_bytes());
     if (stopped()) return kInf;
     const double w = unrevealed(s);
     Memo best{kInf, 0};
@@ -157,6 +157,13 @@ class Solver {
   }
 
   std::size_t states() const { return memo_.size(); }
+  /// What the memo's next rehash would add (its bucket array, twice as
+  /// long, beside the old one) once it is near: the memory limit counts
+  /// it before, not after.
+  std::size_t rehash_bytes() const {
+    const double full = memo_.max_load_factor() * static_cast<double>(memo_.bucket_count());
+    return static_cast<double>(memo_.size()) * 1.125 >= full ? 2 * memo_.bucket_count() * sizeof(void*) : 0;
+  }
   bool stopped() const { return stop_ != StopReason::none; }
   StopReason stop() const { return stop_; }
 

@@ -84,7 +84,10 @@ Hierarchy build_hierarchy(const CompiledProblem& cp, const dogar::AStarOptions& 
     dogar::SubProblem sub = dogar::make_subproblem(cp, objects[k], groups[k], "omega2");
     dogar::Arrangement a = dogar::solve_subproblem(sub, options, termination);
     h.intra_expansions += a.stats.expanded;
-    if (!a.found) throw Error("Omega^2: the plan of container '" + p.keyplaces[k].id + "' was not found in time");
+    if (!a.found && a.stop != StopReason::none)  // plan() turns it into a plan that says so
+      throw Stopped(a.stop, "Omega^2: stopped (" + std::string(to_string(a.stop)) + ") before the plan of container '" +
+                                p.keyplaces[k].id + "' was found");
+    if (!a.found) throw Error("Omega^2: container '" + p.keyplaces[k].id + "' has no plan");
     ContainerPlan plan;
     plan.keyplace = k;
     plan.weight = sub.weight;
