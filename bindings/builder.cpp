@@ -27,6 +27,7 @@ void bind_stage_options(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("reach", &keyplaces::KeyplaceOptions::reach)
       .def_readwrite("reach_tests", &keyplaces::KeyplaceOptions::reach_tests)
+      .def_readwrite("reach_climb", &keyplaces::KeyplaceOptions::reach_climb)
       .def_readwrite("grid_step", &keyplaces::KeyplaceOptions::grid_step)
       .def_readwrite("score_samples", &keyplaces::KeyplaceOptions::score_samples)
       .def_readwrite("container_coverage", &keyplaces::KeyplaceOptions::container_coverage)

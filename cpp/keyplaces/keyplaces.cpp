@@ -70,6 +70,7 @@ std::size_t reachable_choice(const KeyplaceOptions& options, const RunContext& c
   // first, by coverage among equals.
   std::vector<std::pair<double, double>> key(cand.size());  // (gain, distance)
   std::vector<std::size_t> order;
+  std::vector<char> eligible(cand.size(), 0);
   double max_gain = 0;
   for (std::size_t i = 0; i < cand.size(); ++i) {
     std::size_t gain = 0;
@@ -80,6 +81,7 @@ std::size_t reachable_choice(const KeyplaceOptions& options, const RunContext& c
   }
   order.erase(std::remove_if(order.begin(), order.end(), [&](std::size_t i) { return key[i].first < 0.5 * max_gain; }),
               order.end());
+  for (std::size_t i : order) eligible[i] = 1;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return key[a].second != key[b].second ? key[a].second < key[b].second : key[a].first > key[b].first;
   });
@@ -98,19 +100,47 @@ std::size_t reachable_choice(const KeyplaceOptions& options, const RunContext& c
   // Scores are computed a batch at a time in parallel (one per thread), then
   // read in order, so the choice does not depend on the thread count.
   const std::size_t batch = static_cast<std::size_t>(objsearch::detail::resolve_threads(ctx.threads));
-  for (std::size_t r0 = 0; r0 < tests; r0 += batch) {
-    const std::size_t r1 = std::min(tests, r0 + batch);
+  auto score_all = [&](const std::vector<std::size_t>& which, std::size_t r0, std::size_t r1) {
     objsearch::detail::parallel_chunks(r1 - r0, 1, ctx.threads, [] {}, [&](std::size_t b, std::size_t e) {
       for (std::size_t r = r0 + b; r < r0 + e; ++r) {
-        const std::size_t i = order[r];
+        const std::size_t i = which[r];
         if (scores[i] < 0) scores[i] = options.reach_score(ci, cand[i].x, cand[i].y);
       }
     });
+  };
+  for (std::size_t r0 = 0; r0 < tests; r0 += batch) {
+    const std::size_t r1 = std::min(tests, r0 + batch);
+    score_all(order, r0, r1);
     for (std::size_t r = r0; r < r1; ++r) {
       const std::size_t i = order[r];
       if (scores[i] >= 1.0 - 1e-12) return i;
       if (scores[i] > best_score) best = i, best_score = scores[i];
     }
+  }
+  // The spread samples thousands of positions sparsely: from its best, climb
+  // while one of the 16 positions two and four grid steps around reaches
+  // more (Merom0's fridge: the spread's best reached 7 of 8 objects,
+  // positions 0.15-0.25 m from it all 8).
+  for (int round = 0; round < options.reach_climb && best < cand.size(); ++round) {
+    std::vector<std::size_t> around;
+    for (int ring : {2, 4})
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy) {
+        if (!dx && !dy) continue;
+        const double step = ring * options.grid_step;
+        const double x = cand[best].x + dx * step, y = cand[best].y + dy * step;
+        for (std::size_t i = 0; i < cand.size(); ++i)
+          if (eligible[i] && std::abs(cand[i].x - x) < 0.25 * options.grid_step &&
+              std::abs(cand[i].y - y) < 0.25 * options.grid_step) {
+            around.push_back(i);
+            break;
+          }
+      }
+    score_all(around, 0, around.size());
+    const std::size_t from = best;
+    for (std::size_t i : around)
+      if (scores[i] > best_score + 1e-12) best = i, best_score = scores[i];
+    if (best_score >= 1.0 - 1e-12 || best == from) break;
   }
   return best;
 }

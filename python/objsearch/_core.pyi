@@ -249,6 +249,7 @@ class KeyplaceOptions:
     def __init__(self) -> None: ...
     reach: float
     reach_tests: int
+    reach_climb: int
     grid_step: float
     score_samples: int
     container_coverage: float

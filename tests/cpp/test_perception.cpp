@@ -306,6 +306,7 @@ TEST_CASE("open-space cells behind an object get no view by default", "[percepti
 #include "objsearch/generators/scenes.hpp"
 #include "objsearch/objsearch.hpp"
 #include "objsearch/problem/validate.hpp"
+#include "objsearch/perception/cells.hpp"
 #include "plan_checks.hpp"
 
 TEST_CASE("tabletop scenes build into problems the core planners solve", "[perception][builder]") {
@@ -437,4 +438,50 @@ TEST_CASE("occluder sets match a brute force for every cell and key-place of ran
   CHECK(ambiguous * 100 < cells_checked);
   CHECK(occluded > 1000);
   CHECK(unseen > 20);  // some cells no camera sees (post, field of view)
+}
+
+#include <mutex>
+
+#include "objsearch/keyplaces/keyplaces.hpp"
+
+TEST_CASE("a container key-place climbs to a neighbour that reaches every object", "[perception][keyplaces]") {
+  const geometry::Scene scene = generators::shelf_scene();
+  perception::CellOptions co;
+  const perception::CellSet cells = perception::make_cells(scene, co, {});
+  const perception::RayScene rays = perception::make_ray_scene(scene);
+  keyplaces::KeyplaceOptions o;
+  o.reach = 1.0;
+  o.reach_climb = 0;
+  // A smooth score no candidate reaches 1 with: the spread takes its best.
+  auto smooth = [](double x, double y) { return 0.5 / (1.0 + std::hypot(x - 3.0, y + 2.0)); };
+  std::mutex mutex;
+  std::vector<std::pair<double, double>> tested;  // by the spread, without a climb
+  o.reach_score = [&](int, double x, double y) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    tested.emplace_back(x, y);
+    return smooth(x, y);
+  };
+  const perception::KeyplaceCamera unclimbed = keyplaces::container_keyplaces(scene, cells, rays, o).front();
+  // The same score, but 1 at those of the eight positions four grid steps
+  // around that choice the spread did not test: only a climb finds one.
+  const double ring = 4 * o.grid_step;
+  auto was_tested = [&](double x, double y) {
+    for (const auto& [tx, ty] : tested)
+      if (std::abs(tx - x) < 1e-6 && std::abs(ty - y) < 1e-6) return true;
+    return false;
+  };
+  auto near_ring = [&](double x, double y) {
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        if ((dx || dy) && std::abs(x - unclimbed.x - dx * ring) < 1e-6 && std::abs(y - unclimbed.y - dy * ring) < 1e-6)
+          return !was_tested(x, y);
+    return false;
+  };
+  o.reach_score = [&](int, double x, double y) { return near_ring(x, y) ? 1.0 : smooth(x, y); };
+  const perception::KeyplaceCamera still = keyplaces::container_keyplaces(scene, cells, rays, o).front();
+  CHECK(still.x == unclimbed.x);  // no climb: the same positions tested, the same choice
+  CHECK(still.y == unclimbed.y);
+  o.reach_climb = 2;
+  const perception::KeyplaceCamera climbed = keyplaces::container_keyplaces(scene, cells, rays, o).front();
+  CHECK(near_ring(climbed.x, climbed.y));
 }

@@ -29,6 +29,10 @@ struct KeyplaceOptions {
   /// of the first `reach_tests`. Called from several threads at once.
   std::function<double(int ci, double x, double y)> reach_score;
   int reach_tests = 24;
+  /// When none of those reaches every object: rounds of a climb from the
+  /// best, testing the 16 positions two and four grid steps around it and
+  /// moving to a better one (0: no climb).
+  int reach_climb = 2;
   /// Candidate base positions are on this grid over the floor.
   double grid_step = 0.05;
   /// Container cells sampled to score a candidate's view of the inside.
