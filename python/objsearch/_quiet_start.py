@@ -13,6 +13,9 @@ _pending = False
 
 def _note(signum, frame) -> None:
     global _pending
+    if _pending:  # a second Ctrl-C: whatever holds the first, give it up
+        _signal.signal(_signal.SIGINT, _signal.default_int_handler)
+        raise KeyboardInterrupt
     _pending = True
 
 
