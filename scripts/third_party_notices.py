@@ -23,6 +23,8 @@ def bundled_libraries(module: pathlib.Path) -> list[tuple[str, pathlib.Path]]:
     out = subprocess.run(["ldd", str(module)], capture_output=True, text=True, check=True).stdout
     libs = []
     for line in out.splitlines():
+        if "not found" in line:
+            raise SystemExit(f"third_party_notices: {module}: ldd cannot resolve {line.split()[0]}")
         parts = line.split()
         if "=>" not in parts or not parts[parts.index("=>") + 1].startswith("/"):
             continue

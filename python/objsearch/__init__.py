@@ -7,8 +7,8 @@ The C++ core does the work; this package adds what is natural in Python::
     plan = objsearch.plan(problem, planner="connected-components", time_limit=10)
     print(plan.expected_time, [str(s) for s in plan.steps])
 """
-from __future__ import annotations
-
+# No `from __future__ import annotations`: it is an import too, and the
+# first statement must be the one that takes Ctrl-C over.
 from . import _quiet_start  # first: Ctrl-C while the rest loads
 
 try:

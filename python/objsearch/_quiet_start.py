@@ -28,15 +28,26 @@ if _signal.getsignal(_signal.SIGINT) is _signal.default_int_handler:
 
 
 def command_line() -> bool:
-    # `python -m objsearch` (argv[0] is "-m" while the package loads) or the `objsearch` script.
-    return sys.argv[:1] == ["-m"] or os.path.basename(sys.argv[0] if sys.argv else "") == "objsearch"
+    """`python -m objsearch` or the `objsearch` script (not another -m module importing us)."""
+    orig = getattr(sys, "orig_argv", None)  # 3.10+: the interpreter's own arguments
+    if orig is not None and "-m" in orig:
+        i = orig.index("-m")
+        return i + 1 < len(orig) and orig[i + 1] in ("objsearch", "objsearch.cli")
+    if sys.argv[:1] == ["-m"]:  # 3.9: argv[0] is "-m" while the module loads, whichever it is
+        return True
+    return os.path.basename(sys.argv[0] if sys.argv else "") == "objsearch"
 
 
 def finish() -> None:
-    """Restores Ctrl-C and delivers one that came while loading."""
-    if _previous is not None:
-        _signal.signal(_signal.SIGINT, _previous)
-    if _pending:
+    """Restores Ctrl-C and delivers one that came while loading. Once: a
+    second call (main() run twice, a re-import after an interrupted one)
+    changes nothing and raises nothing."""
+    global _pending, _previous
+    pending, previous = _pending, _previous
+    _pending, _previous = False, None
+    if previous is not None and _signal.getsignal(_signal.SIGINT) is _note:
+        _signal.signal(_signal.SIGINT, previous)
+    if pending:
         if command_line():
             sys.stderr.write("objsearch: interrupted\n")
             sys.stderr.flush()

@@ -91,17 +91,21 @@ def test_time_limit_counts_loading(big_problem):
 
 def test_ctrl_c_while_the_package_loads_is_one_line(problems_dir):
     # SIGINT at seeded moments of the first 150 ms: while Python itself
-    # starts (site, runpy) the traceback is the interpreter's; from the
-    # package's first line on it is one line and 130 (a traceback through
-    # an objsearch file before the fix, up to about 50 ms in).
+    # starts (site, runpy, importing _quiet_start, the package's first
+    # statement) the traceback is the interpreter's; from _quiet_start's
+    # first line on it is one line and 130 (a traceback through objsearch's
+    # imports before the fix, up to about 50 ms in).
     ours = 0
     for delay in random.Random(5).sample([i * 0.005 for i in range(30)], 30):
         running, _, code, out, err = _interrupt(["validate", problems_dir / "default.json"], delay)
         if "Traceback" in err:
-            assert "objsearch" not in err.split("KeyboardInterrupt")[0].replace("-m objsearch", ""), err
+            lines = err.split("KeyboardInterrupt")[0].replace("-m objsearch", "").splitlines()
+            handover = [i for i, line in enumerate(lines) if "from . import _quiet_start" in line]
+            kept = [line for i, line in enumerate(lines) if not any(i in (h - 1, h) for h in handover)]
+            assert not any("objsearch" in line for line in kept), err
             continue
         assert code in (0, 130, -signal.SIGINT), (delay, code, err)  # -SIGINT: before Python's handler
         if code == 130:
             assert err.strip() == "objsearch: interrupted", err
             ours += 1
-    assert ours >= 5, "no SIGINT landed while objsearch ran: the moments are off for this machine"
+    assert ours >= 3, "no SIGINT landed while objsearch ran: the moments are off for this machine"

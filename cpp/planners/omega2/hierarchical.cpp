@@ -80,12 +80,18 @@ void report_proof(const CompiledProblem& cp, const Hierarchy& h, const SearchRes
   const bool finished = r.stop == StopReason::none && r.solution.bound <= 1.0;
   plan.status = !every_plan ? Status::feasible : finished ? Status::optimal : Status::bounded;
   plan.space_bound = r.solution.bound;
+  // The bound's tour table honours Ctrl-C and the memory limit, not the
+  // clock: a run that ended at its time limit still gets the full bound.
+  Termination bound_stop;
+  bound_stop.cancel = termination.cancel;
+  bound_stop.memory_limit_bytes = termination.memory_limit_bytes;
+  bound_stop.restart();
   if (every_plan) {
     plan.lower_bound = r.solution.lower_bound;
     plan.bound = finished ? 1.0 : r.solution.bound;
   } else {
     plan.lower_bound =
-        std::min(plan.cost, flat::heuristic_at(cp, flat::FlatHeuristic::general, cp.start, {}, {}, &termination));
+        std::min(plan.cost, flat::heuristic_at(cp, flat::FlatHeuristic::general, cp.start, {}, {}, &bound_stop));
   }
   plan.stats.counters["containers_by_object"] = by_object;
   plan.message = std::string(finished ? "optimal" : "bounded") +

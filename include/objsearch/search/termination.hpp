@@ -42,8 +42,11 @@ class Termination {
   /// counts from (plan() does both when a planner starts).
   void restart() {
     start_ = Clock::now();
-    resident_at_start_ = memory_limit_bytes ? resident_bytes() : 0;
-    heap_at_start_ = memory_limit_bytes ? heap_in_use_bytes() : 0;
+    outside_ = 0;
+    calls_ = 0;
+    read_ = false;
+    baseline_ = false;
+    if (memory_limit_bytes) take_baseline();
   }
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
@@ -59,26 +62,40 @@ class Termination {
     if ((++calls_ & 255) == 0 || expansions == 0) {
       if (const StopReason r = time_or_cancel(); r != StopReason::none) return r;
       if (memory_limit_bytes) {
-        const std::size_t grown = memory_growth();
+        const std::size_t grown = recent_memory_growth();
         outside_ = grown > memory_bytes ? grown - memory_bytes : 0;
         if (grown > memory_limit_bytes) return StopReason::memory;
       }
     }
     return StopReason::none;
   }
-  /// The flag, the clock and the resident set, read now (a few microseconds
-  /// with a memory limit): for work that checks every few thousand steps.
+  /// The flag and the clock read now, and the memory at most once a
+  /// millisecond: for work that checks every few thousand steps. Not for
+  /// several threads at once.
   StopReason check_now() const {
     if (const StopReason r = time_or_cancel(); r != StopReason::none) return r;
-    if (memory_limit_bytes && memory_growth() > memory_limit_bytes) return StopReason::memory;
+    if (memory_limit_bytes && recent_memory_growth() > memory_limit_bytes) return StopReason::memory;
     return StopReason::none;
   }
-  /// The larger growth since restart(): of the resident set, or of the heap
-  /// in use.
+  /// The larger growth of the process's resident set or heap in use since
+  /// restart() (or, without one, since the first read): process-wide, so
+  /// plans running at once in one process count each other's memory.
   std::size_t memory_growth() const {
+    if (!baseline_) take_baseline();
     const std::size_t resident = resident_bytes(), heap = heap_in_use_bytes();
     return std::max(resident > resident_at_start_ ? resident - resident_at_start_ : 0,
                     heap > heap_at_start_ ? heap - heap_at_start_ : 0);
+  }
+  /// memory_growth(), read again only a millisecond after the last read
+  /// (mallinfo2 walks the heap's free lists).
+  std::size_t recent_memory_growth() const {
+    const Clock::time_point now = Clock::now();
+    if (!read_ || now - last_read_ >= std::chrono::milliseconds(1)) {
+      last_growth_ = memory_growth();
+      last_read_ = now;
+      read_ = true;
+    }
+    return last_growth_;
   }
   /// The cancel flag and the clock only, read now; safe from any thread.
   StopReason time_or_cancel() const {
@@ -88,8 +105,17 @@ class Termination {
   }
 
  private:
+  void take_baseline() const {
+    resident_at_start_ = resident_bytes();
+    heap_at_start_ = heap_in_use_bytes();
+    baseline_ = true;
+  }
+
   Clock::time_point start_;
-  std::size_t resident_at_start_ = 0, heap_at_start_ = 0;
+  mutable std::size_t resident_at_start_ = 0, heap_at_start_ = 0;
+  mutable bool baseline_ = false, read_ = false;
+  mutable Clock::time_point last_read_;
+  mutable std::size_t last_growth_ = 0;
   mutable std::size_t outside_ = 0;  ///< resident beyond the search's own count, at the last read
   mutable unsigned calls_ = 0;
 };
