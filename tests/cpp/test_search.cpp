@@ -214,3 +214,32 @@ TEST_CASE("vector_growth_bytes: the copy of a vector about to grow, nothing othe
   v.resize(14);  // 14 + 2 >= 16
   CHECK(detail::vector_growth_bytes(v) == 16 * sizeof(double));
 }
+
+#include "planners/tour_bound.hpp"
+
+TEST_CASE("a tour table stopped while it is built is left out, not used half-built", "[search]") {
+  // 18 key-places on a line, one group each: a 2^18 x 18 table (38 MB).
+  const int K = 18;
+  std::vector<std::vector<double>> travel(K, std::vector<double>(K));
+  for (int a = 0; a < K; ++a)
+    for (int b = 0; b < K; ++b) travel[a][b] = std::abs(a - b);
+  std::vector<search_bounds::TourGroup> groups;
+  for (int k = 0; k < K; ++k) groups.push_back({std::uint64_t{1} << k, 1.0});
+  const std::uint64_t all = (std::uint64_t{1} << K) - 1;
+  search_bounds::TourBound built;
+  REQUIRE(built.build(K, travel, groups, all, 20));
+  REQUIRE(built.active());
+  // From 0 with 0 done: walk 1, 2, ..., 17, one second each, with 17, 16,
+  // ..., 1 groups unrevealed on the way: 17 + 16 + ... + 1.
+  CHECK(built.value(0, 1) == Approx(153.0));
+  // A memory limit the table's own cost array passes once it is allocated:
+  // the check before that passes, one inside the loop does not.
+  Termination t;
+  t.memory_limit_bytes = 20u << 20;
+  t.restart();
+  search_bounds::TourBound stopped;
+  CHECK_FALSE(stopped.build(K, travel, groups, all, 20, &t));
+  CHECK_FALSE(stopped.active());
+  for (std::size_t g = 0; g < groups.size(); ++g) CHECK_FALSE(stopped.covers(g));
+  for (int k = 0; k < K; ++k) CHECK(stopped.bit(k) == -1);
+}
