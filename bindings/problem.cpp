@@ -1,5 +1,4 @@
 // Problem, Plan, Step and evaluation.
-#include <unordered_map>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -7,6 +6,7 @@
 #include "objsearch/error.hpp"
 #include "objsearch/problem/compiled.hpp"
 #include "objsearch/problem/evaluate.hpp"
+#include "objsearch/problem/id_index.hpp"
 #include "objsearch/problem/json.hpp"
 #include "objsearch/problem/validate.hpp"
 #include "interruptible.hpp"
@@ -19,24 +19,17 @@ using namespace objsearch;
 namespace objsearch::bindings {
 
 std::vector<Step> steps_from_pairs(const Problem& p, const std::vector<std::pair<std::string, std::string>>& items) {
-  // One map per call: Problem's lookups scan (quadratic on 20,000 steps).
-  std::unordered_map<std::string, int> keyplaces, objects;
-  for (std::size_t i = 0; i < p.keyplaces.size(); ++i) keyplaces.emplace(p.keyplaces[i].id, static_cast<int>(i));
-  for (std::size_t i = 0; i < p.objects.size(); ++i) objects.emplace(p.objects[i].id, static_cast<int>(i));
-  auto find = [](const std::unordered_map<std::string, int>& m, const std::string& id) {
-    const auto it = m.find(id);
-    return it == m.end() ? -1 : it->second;
-  };
+  const IdIndex ids(p);
   std::vector<Step> steps;
   for (std::size_t i = 0; i < items.size(); ++i) {
     const auto& [action, id] = items[i];
     std::string at = "steps[" + std::to_string(i) + "]";
     if (action == "move") {
-      int k = find(keyplaces, id);
+      int k = ids.keyplace(id);
       if (k < 0) throw Error(at + ": names no key-place ('" + id + "')");
       steps.push_back(Step::move(k));
     } else if (action == "pick") {
-      int o = find(objects, id);
+      int o = ids.object(id);
       if (o < 0) throw Error(at + ": names no object ('" + id + "')");
       steps.push_back(Step::pick(o));
     } else {

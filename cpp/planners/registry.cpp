@@ -2,6 +2,7 @@
 #include <mutex>
 
 #include "objsearch/error.hpp"
+#include "objsearch/planners/detail/search_result.hpp"
 #include "objsearch/planners/dogar/astar.hpp"
 #include "objsearch/planners/dogar/connected_components.hpp"
 #include "objsearch/planners/dogar/greedy.hpp"
@@ -112,9 +113,7 @@ Plan plan(const Problem& problem, const std::string& name, const ParameterValues
     result = planner.run(cp, settings, ctx);
   } catch (const Stopped& stopped) {
     result = Plan{};
-    result.status = stopped.reason() == StopReason::cancelled ? Status::cancelled
-                    : stopped.reason() == StopReason::memory  ? Status::out_of_memory
-                                                              : Status::timeout;
+    result.status = detail::status_without_solution(stopped.reason());
     result.stop_reason = stopped.reason();
     result.message = stopped.what();
   } catch (const Error& e) {

@@ -6,11 +6,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <unordered_map>
 #include <sstream>
 #include <unistd.h>
 
 #include "objsearch/error.hpp"
+#include "objsearch/problem/id_index.hpp"
 #include "objsearch/problem/validate.hpp"
 #include "objsearch/search/termination.hpp"
 
@@ -61,26 +61,6 @@ void reject_unknown_keys(const json& obj, std::initializer_list<const char*> kno
     }() + ")");
   }
 }
-
-/// Id -> index for one read: Problem's own lookups scan, which is quadratic
-/// over a file that names 20,000 objects. The first of equal ids wins, as
-/// in a scan.
-class IdIndex {
- public:
-  explicit IdIndex(const Problem& p) {
-    for (std::size_t i = 0; i < p.objects.size(); ++i) objects_.emplace(p.objects[i].id, static_cast<int>(i));
-    for (std::size_t i = 0; i < p.keyplaces.size(); ++i) keyplaces_.emplace(p.keyplaces[i].id, static_cast<int>(i));
-  }
-  int object(const std::string& id) const { return find(objects_, id); }
-  int keyplace(const std::string& id) const { return find(keyplaces_, id); }
-
- private:
-  static int find(const std::unordered_map<std::string, int>& m, const std::string& id) {
-    const auto it = m.find(id);
-    return it == m.end() ? -1 : it->second;
-  }
-  std::unordered_map<std::string, int> objects_, keyplaces_;
-};
 
 std::vector<int> object_list(const json& j, const IdIndex& p, const std::string& source,
                              const std::string& where) {
