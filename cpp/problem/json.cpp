@@ -230,17 +230,37 @@ void check_depth(const std::string& text, const std::string& source) {
   }
 }
 
+/// nlohmann's DOM parser with a poll every 64k values: Ctrl-C and a time
+/// limit reach a long parse (a 120 MB problem). Not json::parse's callback:
+/// with one, every closed object scans its parent for discarded values, so a
+/// parse of n cells took n^2 steps (810k cells: minutes).
+class PollingDomParser : public nlohmann::detail::json_sax_dom_parser<json> {
+ public:
+  PollingDomParser(json& root, const std::string& source)
+      : nlohmann::detail::json_sax_dom_parser<json>(root, true), source_(source) {}
+  bool start_object(std::size_t n) { return tick() && json_sax_dom_parser::start_object(n); }
+  bool start_array(std::size_t n) { return tick() && json_sax_dom_parser::start_array(n); }
+  bool number_float(json::number_float_t v, const json::string_t& s) {
+    return tick() && json_sax_dom_parser::number_float(v, s);
+  }
+  bool string(json::string_t& v) { return tick() && json_sax_dom_parser::string(v); }
+
+ private:
+  bool tick() {
+    if ((++events_ & 0xFFFF) == 0) StopScope::poll(source_.c_str());
+    return true;
+  }
+  const std::string& source_;
+  std::size_t events_ = 0;
+};
+
 json parse_text(const std::string& text, const std::string& source) {
   check_depth(text, source);
   try {
-    // Ctrl-C and a time limit reach a long parse (a 90 MB problem takes
-    // seconds) through the callback, every 64k elements.
-    std::size_t events = 0;
-    const json::parser_callback_t poll = [&](int, json::parse_event_t, json&) {
-      if ((++events & 0xFFFF) == 0) StopScope::poll(source.c_str());
-      return true;
-    };
-    return json::parse(text, poll);
+    json root;
+    PollingDomParser sax(root, source);
+    json::sax_parse(text, &sax);
+    return root;
   } catch (const json::out_of_range& e) {
     // A number past the range of doubles (1e400, a 400-digit integer).
     std::string what = e.what();
