@@ -38,6 +38,8 @@ include(CMakePackageConfigHelpers)
 
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+# Problem and plan files named *.gz are compressed with zlib.
+find_package(ZLIB REQUIRED)
 # Geometry, perception, robots and motions (objsearch::scene).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(embree 3 REQUIRED)
@@ -68,7 +70,7 @@ configure_file(cmake/builtin_urdfs.cpp.in
 
 # Two libraries. objsearch::core: the problem, the search engine, the
 # planners and the problem generators; it needs only nlohmann-json (private,
-# header-only) and threads, so a planner of a user's own links it alone.
+# header-only), zlib and threads, so a planner of a user's own links it alone.
 # objsearch::scene: geometry, perception, key-places, robots, motions and the
 # builder, on Embree, FCL, OMPL, assimp, urdfdom, yaml-cpp and Eigen.
 # objsearch::objsearch is both. Sources are listed, never globbed.
@@ -82,6 +84,7 @@ add_library(objsearch_core STATIC
   cpp/problem/evaluate.cpp
   cpp/problem/plan.cpp
   cpp/problem/atomic_file.cpp
+  cpp/problem/compressed_file.cpp
   cpp/planners/parameters.cpp
   cpp/planners/registry.cpp
   cpp/planners/dogar/single_keyplace.cpp
@@ -147,7 +150,7 @@ set_target_properties(objsearch_core PROPERTIES EXPORT_NAME core)
 set_target_properties(objsearch_scene PROPERTIES EXPORT_NAME scene)
 target_link_libraries(objsearch_core
   PUBLIC Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_link_libraries(objsearch_scene
   PUBLIC objsearch_core Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json embree yaml-cpp assimp::assimp urdfdom::urdfdom_model fcl tinyxml2::tinyxml2 Qhull::qhull_r)

@@ -66,6 +66,12 @@ py::dict evaluation_dict(const Problem& p, const Evaluation& ev) {
 
 py::object json_module() { return py::module_::import("json"); }
 
+CellEncoding cell_encoding(const std::string& name) {
+  if (name == "list") return CellEncoding::List;
+  if (name == "runs") return CellEncoding::Runs;
+  throw Error("cells: must be 'list' or 'runs', not '" + name + "'");
+}
+
 }  // namespace
 
 void init_problem(py::module_& m) {
@@ -74,7 +80,10 @@ void init_problem(py::module_& m) {
         return bindings::run_polled([&] { return problem_from_json(text, source); });
       }, py::arg("text"), py::arg("source") = "<problem>",
                   "Parse and validate a problem from JSON text (Ctrl-C stops it)")
-      .def("to_json", &problem_to_json, py::arg("indent") = 1)
+      .def("to_json", [](const Problem& p, int indent, const std::string& cells) {
+        return problem_to_json(p, indent, cell_encoding(cells));
+      }, py::arg("indent") = 1, py::arg("cells") = "list",
+           "The problem's JSON text; cells='runs' writes the compact form (cell_views + cell_runs)")
       .def_static("from_dict", [](const py::object& data) {
         const std::string text = json_module().attr("dumps")(data).cast<std::string>();
         return bindings::run_polled([&] { return problem_from_json(text, "<dict>"); });
@@ -142,8 +151,11 @@ void init_problem(py::module_& m) {
   }, py::arg("path"), py::kw_only(), py::arg("time_limit") = py::none(),
         "Read and validate a problem file; Ctrl-C stops it (KeyboardInterrupt), and so does time_limit "
         "(seconds: objsearch.Stopped)");
-  m.def("save_problem", [](const Problem& p, const py::object& path) { write_problem_file(p, bindings::path_of(path)); },
-        py::arg("problem"), py::arg("path"), "Write a problem file (atomically: never half-written)");
+  m.def("save_problem", [](const Problem& p, const py::object& path, const std::string& cells) {
+    write_problem_file(p, bindings::path_of(path), cell_encoding(cells));
+  }, py::arg("problem"), py::arg("path"), py::kw_only(), py::arg("cells") = "runs",
+        "Write a problem file atomically (never half-written): cells='runs', the compact form, or 'list'; "
+        "a name ending in .gz is written gzip-compressed");
   m.def("evaluate", [](const Problem& p, const bindings::PlanView& plan) {
     return evaluation_dict(p, evaluate(p, plan.plan.steps));
   }, py::arg("problem"), py::arg("plan"));

@@ -44,7 +44,7 @@ APT_PACKAGES=(
   libeigen3-dev libfcl-dev libccd-dev libompl-dev libembree-dev
   liburdfdom-dev libassimp-dev catch2
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  cmake ninja-build nlohmann-json3-dev libyaml-cpp-dev libtinyxml2-dev libqhull-dev
+  cmake ninja-build nlohmann-json3-dev libyaml-cpp-dev libtinyxml2-dev libqhull-dev zlib1g-dev
 )
 # One dpkg-query for all; unknown packages print nothing on stdout.
 installed="$(dpkg-query -W -f='${Package} ${db:Status-Abbrev}\n' "${APT_PACKAGES[@]}" 2>/dev/null || true)"

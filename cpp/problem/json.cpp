@@ -5,10 +5,13 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <array>
+#include <map>
 #include <set>
 #include <sstream>
 #include <unistd.h>
 
+#include "objsearch/compressed_file.hpp"
 #include "objsearch/error.hpp"
 #include "objsearch/problem/id_index.hpp"
 #include "objsearch/problem/validate.hpp"
@@ -81,6 +84,87 @@ int keyplace_ref(const json& j, const IdIndex& p, const std::string& source, con
   int k = p.keyplace(id);
   if (k < 0) fail(source, where, "names no key-place ('" + id + "')");
   return k;
+}
+
+std::vector<View> view_list(const json& views, const IdIndex& ids, const std::string& source, const std::string& at) {
+  expect_array(views, source, at);
+  std::vector<View> out;
+  out.reserve(views.size());
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    std::string vat = at + "[" + std::to_string(v) + "]";
+    expect_object(views[v], source, vat);
+    reject_unknown_keys(views[v], {"keyplace", "occluders"}, source, vat);
+    View view;
+    view.keyplace = keyplace_ref(require(views[v], "keyplace", source, vat), ids, source, vat + ".keyplace");
+    view.occluders = object_list(require(views[v], "occluders", source, vat), ids, source, vat + ".occluders");
+    out.push_back(std::move(view));
+  }
+  return out;
+}
+
+void read_cell_list(const json& cells, const IdIndex& ids, const std::string& source, Problem& p) {
+  expect_array(cells, source, "cells");
+  p.cells.reserve(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if ((i & 4095) == 0) StopScope::poll(source.c_str());
+    std::string at = "cells[" + std::to_string(i) + "]";
+    expect_object(cells[i], source, at);
+    reject_unknown_keys(cells[i], {"weight", "views"}, source, at);
+    Cell c;
+    c.weight = get_number(require(cells[i], "weight", source, at), source, at + ".weight");
+    c.views = view_list(require(cells[i], "views", source, at), ids, source, at + ".views");
+    p.cells.push_back(std::move(c));
+  }
+}
+
+/// A whole number in [lo, hi] (a JSON integer: 3.0 is refused).
+std::int64_t get_count(const json& j, std::int64_t lo, std::int64_t hi, const std::string& source,
+                       const std::string& where) {
+  if (!j.is_number_integer()) fail(source, where, std::string("must be a whole number, not ") + type_name(j));
+  const bool too_big = j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(hi);
+  const std::int64_t v = too_big ? hi + 1 : j.get<std::int64_t>();
+  if (v < lo || v > hi) fail(source, where, "must be from " + std::to_string(lo) + " to " + std::to_string(hi));
+  return v;
+}
+
+/// The compact form: `cell_views` lists each distinct view list once,
+/// `cell_runs` gives [view list, weight, count] for consecutive cells.
+void read_cell_runs(const json& root, const IdIndex& ids, const std::string& source, Problem& p) {
+  const json& lists = require(root, "cell_views", source, "cell_views");
+  expect_array(lists, source, "cell_views");
+  std::vector<std::vector<View>> views;
+  views.reserve(lists.size());
+  for (std::size_t i = 0; i < lists.size(); ++i) {
+    const std::string at = "cell_views[" + std::to_string(i) + "]";
+    views.push_back(view_list(lists[i], ids, source, at));
+    if (views.back().empty()) fail(source, at, "must list at least one view");
+  }
+  const json& runs = require(root, "cell_runs", source, "cell_runs");
+  expect_array(runs, source, "cell_runs");
+  // Counted before anything is allocated: a run of 10^15 cells is refused.
+  std::vector<std::int64_t> counts(runs.size());
+  std::int64_t total = 0;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const std::string at = "cell_runs[" + std::to_string(r) + "]";
+    if (!runs[r].is_array() || runs[r].size() != 3) fail(source, at, "must be [view list index, weight, count]");
+    get_count(runs[r][0], 0, static_cast<std::int64_t>(views.size()) - 1, source, at + "[0]");
+    counts[r] = get_count(runs[r][2], 1, kMaxCells, source, at + "[2]");
+    total += counts[r];
+    if (total > kMaxCells)
+      fail(source, "cell_runs", "more than " + std::to_string(kMaxCells) + " cells in all (the format's limit)");
+  }
+  p.cells.reserve(static_cast<std::size_t>(total));
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const std::string at = "cell_runs[" + std::to_string(r) + "]";
+    const std::size_t list = runs[r][0].get<std::size_t>();
+    Cell c;
+    c.weight = get_number(runs[r][1], source, at + "[1]");
+    c.views = views[list];
+    for (std::int64_t k = 0; k < counts[r]; ++k) {
+      if ((p.cells.size() & 4095) == 0) StopScope::poll(source.c_str());
+      p.cells.push_back(c);
+    }
+  }
 }
 
 Problem parse_problem(const json& root, const std::string& source) {
@@ -169,32 +253,15 @@ Problem parse_problem(const json& root, const std::string& source) {
     }
   }
 
-  const json& cells = require(root, "cells", source, "cells");
-  expect_array(cells, source, "cells");
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    if ((i & 4095) == 0) StopScope::poll(source.c_str());
-    std::string at = "cells[" + std::to_string(i) + "]";
-    expect_object(cells[i], source, at);
-    reject_unknown_keys(cells[i], {"weight", "views"}, source, at);
-    Cell c;
-    c.weight = get_number(require(cells[i], "weight", source, at), source, at + ".weight");
-    const json& views = require(cells[i], "views", source, at);
-    expect_array(views, source, at + ".views");
-    for (std::size_t v = 0; v < views.size(); ++v) {
-      std::string vat = at + ".views[" + std::to_string(v) + "]";
-      expect_object(views[v], source, vat);
-      reject_unknown_keys(views[v], {"keyplace", "occluders"}, source, vat);
-      View view;
-      view.keyplace = keyplace_ref(require(views[v], "keyplace", source, vat), ids, source, vat + ".keyplace");
-      view.occluders = object_list(require(views[v], "occluders", source, vat), ids, source, vat + ".occluders");
-      c.views.push_back(std::move(view));
-    }
-    p.cells.push_back(std::move(c));
-  }
+  const bool has_list = root.contains("cells");
+  if (has_list && (root.contains("cell_runs") || root.contains("cell_views")))
+    fail(source, "cells", "give cells, or cell_views with cell_runs, not both");
+  if (has_list || !root.contains("cell_runs")) read_cell_list(require(root, "cells", source, "cells"), ids, source, p);
+  else read_cell_runs(root, ids, source, p);
 
   json extra = json::object();
-  static const std::set<std::string> known = {"format", "name", "keyplaces", "start",
-                                              "travel_time", "objects", "cells"};
+  static const std::set<std::string> known = {"format", "name", "keyplaces", "start", "travel_time",
+                                              "objects", "cells", "cell_views", "cell_runs"};
   for (auto it = root.begin(); it != root.end(); ++it)
     if (!known.count(it.key())) extra[it.key()] = it.value();
   p.extra_json = extra.dump();
@@ -282,13 +349,70 @@ std::string read_text_file(const std::string& path, const char* what) {
   if (!in) throw Error(path + ": cannot open " + what + " file");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return ss.str();
+  std::string bytes = ss.str();
+  // Compressed or not, whatever the name: gzip's magic cannot start JSON.
+  return is_gzip(bytes) ? gunzip(bytes, path) : bytes;
 }
 
 json names(const Problem& p, const std::vector<int>& objects) {
   json a = json::array();
   for (int o : objects) a.push_back(p.objects[o].id);
   return a;
+}
+
+json views_json(const Problem& p, const std::vector<View>& views) {
+  json out = json::array();
+  for (const View& v : views)
+    out.push_back({{"keyplace", p.keyplaces.at(v.keyplace).id}, {"occluders", names(p, v.occluders)}});
+  return out;
+}
+
+bool same_views(const std::vector<View>& a, const std::vector<View>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].keyplace != b[i].keyplace || a[i].occluders != b[i].occluders) return false;
+  return true;
+}
+
+/// `root` (without cells) with `cell_views` and `cell_runs` added; the runs
+/// are written one to a line (nlohmann would give each number its own).
+std::string with_cell_runs(const Problem& p, json root, int indent) {
+  std::vector<const std::vector<View>*> lists;  // distinct, in order of first use
+  std::map<std::vector<int>, int> index_of;     // a view list as [kp, n, occluders..., kp, ...]
+  std::vector<std::array<double, 3>> runs;      // [list, weight, count]
+  const std::vector<View>* last = nullptr;
+  int last_index = -1;
+  for (const Cell& c : p.cells) {
+    if (!last || !same_views(c.views, *last)) {
+      std::vector<int> key;
+      for (const View& v : c.views) {
+        key.push_back(v.keyplace);
+        key.push_back(static_cast<int>(v.occluders.size()));
+        key.insert(key.end(), v.occluders.begin(), v.occluders.end());
+      }
+      auto [it, added] = index_of.emplace(std::move(key), static_cast<int>(lists.size()));
+      if (added) lists.push_back(&c.views);
+      last = &c.views;
+      last_index = it->second;
+    }
+    if (!runs.empty() && runs.back()[0] == last_index && runs.back()[1] == c.weight) runs.back()[2] += 1;
+    else runs.push_back({static_cast<double>(last_index), c.weight, 1});
+  }
+  json views = json::array();
+  for (const auto* l : lists) views.push_back(views_json(p, *l));
+  root["cell_views"] = std::move(views);
+  std::string text = root.dump(indent);
+  const std::string nl = indent >= 0 ? "\n" : "", pad = indent >= 0 ? std::string(indent, ' ') : "";
+  std::string out = text.substr(0, text.rfind('}'));
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  out += "," + nl + pad + "\"cell_runs\":" + (indent >= 0 ? " [" : "[") + nl;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    out += pad + pad + "[" + std::to_string(static_cast<long long>(runs[r][0])) + "," + json(runs[r][1]).dump() + "," +
+           std::to_string(static_cast<long long>(runs[r][2])) + "]";
+    out += (r + 1 < runs.size() ? "," : "") + nl;
+  }
+  out += pad + "]" + nl + "}";
+  return out;
 }
 
 }  // namespace
@@ -301,7 +425,7 @@ Problem read_problem_file(const std::string& path) {
   return problem_from_json(read_text_file(path, "problem"), path);
 }
 
-std::string problem_to_json(const Problem& p, int indent) {
+std::string problem_to_json(const Problem& p, int indent, CellEncoding cells) {
   json root = json::object();
   root["format"] = kProblemFormat;
   root["name"] = p.name;
@@ -324,22 +448,22 @@ std::string problem_to_json(const Problem& p, int indent) {
     objs.push_back(jo);
   }
   root["objects"] = objs;
-  json cells = json::array();
-  for (const Cell& c : p.cells) {
-    json views = json::array();
-    for (const View& v : c.views)
-      views.push_back({{"keyplace", p.keyplaces.at(v.keyplace).id}, {"occluders", names(p, v.occluders)}});
-    cells.push_back({{"weight", c.weight}, {"views", views}});
+  if (cells == CellEncoding::List) {
+    json list = json::array();
+    for (const Cell& c : p.cells) list.push_back({{"weight", c.weight}, {"views", views_json(p, c.views)}});
+    root["cells"] = std::move(list);
   }
-  root["cells"] = cells;
   json extra = json::parse(p.extra_json.empty() ? "{}" : p.extra_json);
   for (auto it = extra.begin(); it != extra.end(); ++it) root[it.key()] = it.value();
-  return root.dump(indent);
+  if (cells == CellEncoding::List) return root.dump(indent);
+  return with_cell_runs(p, std::move(root), indent);
 }
 
-void write_problem_file(const Problem& problem, const std::string& path) {
-  write_text_file_atomic(path, problem_to_json(problem) + "\n");
+void write_problem_file(const Problem& problem, const std::string& path, CellEncoding cells) {
+  const std::string text = problem_to_json(problem, 1, cells) + "\n";
+  write_text_file_atomic(path, has_gz_suffix(path) ? gzip(text) : text);
 }
+
 
 std::string plan_to_json(const Problem& p, const Plan& plan, int indent) {
   json root = json::object();

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
 
 #include "objsearch/error.hpp"
 #include "objsearch/search/termination.hpp"
@@ -17,15 +16,20 @@ namespace {
 
 std::string idx(const std::string& field, std::size_t i) { return field + "[" + std::to_string(i) + "]"; }
 
+/// Checks indices, self-blocking and repeats; `where()` makes the field's
+/// path only on a failure (a million cells: no strings built otherwise).
+/// `stamp` (one entry per object) and `tick` find repeats in one pass.
+template <class Where>
 void check_object_list(const Problem& p, const std::vector<int>& list, int self, const std::string& source,
-                       const std::string& where) {
-  std::set<int> seen;
+                       const Where& where, std::vector<unsigned>& stamp, unsigned& tick) {
+  ++tick;
   for (std::size_t i = 0; i < list.size(); ++i) {
     int o = list[i];
     if (o < 0 || o >= static_cast<int>(p.objects.size()))
-      fail(source, idx(where, i), "names no object (index " + std::to_string(o) + ")");
-    if (o == self) fail(source, idx(where, i), "an object never blocks itself ('" + p.objects[o].id + "')");
-    if (!seen.insert(o).second) fail(source, idx(where, i), "lists '" + p.objects[o].id + "' twice");
+      fail(source, idx(where(), i), "names no object (index " + std::to_string(o) + ")");
+    if (o == self) fail(source, idx(where(), i), "an object never blocks itself ('" + p.objects[o].id + "')");
+    if (stamp[o] == tick) fail(source, idx(where(), i), "lists '" + p.objects[o].id + "' twice");
+    stamp[o] = tick;
   }
 }
 
@@ -46,6 +50,8 @@ void validate_ids(const Problem& p, const std::string& source) {
 void validate(const Problem& p, const std::string& source) {
   const std::size_t K = p.keyplaces.size();
   const int n = static_cast<int>(p.objects.size());
+  std::vector<unsigned> stamp(p.objects.size(), 0);  // for check_object_list's repeats
+  unsigned tick = 0;
   if (K == 0) fail(source, "keyplaces", "must list at least one key-place");
   validate_ids(p, source);
   if (p.start < 0 || p.start >= static_cast<int>(K))
@@ -61,10 +67,10 @@ void validate(const Problem& p, const std::string& source) {
                                               "), not " + std::to_string(p.travel_time[i].size()));
     for (std::size_t j = 0; j < K; ++j) {
       double t = p.travel_time[i][j];
-      std::string at = idx(idx("travel_time", i), j);
-      if (!std::isfinite(t)) fail(source, at, "must be finite");
-      if (t < 0) fail(source, at, "must be non-negative, not " + std::to_string(t));
-      if (i == j && t != 0) fail(source, at, "the diagonal must be zero, not " + std::to_string(t));
+      auto at = [&] { return idx(idx("travel_time", i), j); };
+      if (!std::isfinite(t)) fail(source, at(), "must be finite");
+      if (t < 0) fail(source, at(), "must be non-negative, not " + std::to_string(t));
+      if (i == j && t != 0) fail(source, at(), "the diagonal must be zero, not " + std::to_string(t));
     }
   }
   // K^3 comparisons: j innermost, so both rows are read in order (with k
@@ -110,7 +116,7 @@ void validate(const Problem& p, const std::string& source) {
       const char* tname = o.has_grasp_list ? ".time" : ".pick_time";
       double t = o.grasps[g].time;
       if (!std::isfinite(t) || !(t > 0)) fail(source, gat + tname, "must be positive, not " + std::to_string(t));
-      check_object_list(p, o.grasps[g].blocked_by, i, source, gat + ".blocked_by");
+      check_object_list(p, o.grasps[g].blocked_by, i, source, [&] { return gat + ".blocked_by"; }, stamp, tick);
     }
   }
 
@@ -139,18 +145,18 @@ void validate(const Problem& p, const std::string& source) {
   for (std::size_t c = 0; c < p.cells.size(); ++c) {
     if ((c & 4095) == 0) StopScope::poll(source.c_str());
     const Cell& cell = p.cells[c];
-    std::string at = idx("cells", c);
+    auto at = [&] { return idx("cells", c); };
     if (!std::isfinite(cell.weight) || !(cell.weight > 0))
-      fail(source, at + ".weight", "must be positive, not " + std::to_string(cell.weight));
-    if (cell.views.empty()) fail(source, at + ".views", "must list at least one view");
+      fail(source, at() + ".weight", "must be positive, not " + std::to_string(cell.weight));
+    if (cell.views.empty()) fail(source, at() + ".views", "must list at least one view");
     for (std::size_t v = 0; v < cell.views.size(); ++v) {
       const View& view = cell.views[v];
-      std::string vat = idx(at + ".views", v);
+      auto vat = [&] { return idx(at() + ".views", v); };
       if (view.keyplace < 0 || view.keyplace >= static_cast<int>(K))
-        fail(source, vat + ".keyplace", "names no key-place (index " + std::to_string(view.keyplace) + ")");
-      check_object_list(p, view.occluders, -1, source, vat + ".occluders");
+        fail(source, vat() + ".keyplace", "names no key-place (index " + std::to_string(view.keyplace) + ")");
+      check_object_list(p, view.occluders, -1, source, [&] { return vat() + ".occluders"; }, stamp, tick);
       if (view.keyplace == p.start && view.occluders.empty())
-        fail(source, vat, "the cell is revealed in the initial state (a view at the start '" +
+        fail(source, vat(), "the cell is revealed in the initial state (a view at the start '" +
                               p.keyplaces[p.start].id + "' without occluders) and cannot hide the target");
     }
   }

@@ -86,7 +86,7 @@ def _save_entry(problem_file: Path, report_file: Path, problem: Any, report: Any
     buf = io.BytesIO()
     np.savez(buf, report=np.array(json.dumps(plain)), **{name: np.asarray(data[name]) for name in ARRAYS})
     _atomic_write(report_file, buf.getvalue())
-    _atomic_write(problem_file, problem.to_json().encode())
+    _core.save_problem(problem, problem_file, cells="runs")  # the compact form: 1 MB, not 120
 
 
 def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: int = 0, progress: Any = None,

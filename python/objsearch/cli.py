@@ -115,7 +115,7 @@ def _cmd_build(args) -> int:
     import objsearch
 
     problem, report = _build(args, args.scene, quiet=args.quiet)
-    objsearch.save_problem(problem, args.output)
+    objsearch.save_problem(problem, args.output, cells=args.cells)
     print(f"wrote {args.output}: {len(problem.keyplaces)} key-places, {len(problem.object_ids)} objects, "
           f"{report.cells} cells")
     return 0
@@ -251,7 +251,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_plan)
     b = sub.add_parser("build", help="build a problem from a 3D scene file (cells, key-places, occluders, motions)")
     b.add_argument("scene", help="objsearch.scene/1 YAML file")
-    b.add_argument("-o", "--output", required=True, help="problem JSON to write (atomically)")
+    b.add_argument("-o", "--output", required=True,
+                   help="problem file to write (atomically); a name ending in .gz is gzip-compressed")
+    b.add_argument("--cells", choices=("runs", "list"), default="runs",
+                   help="runs: the compact form (each distinct view list once; default); list: one entry per cell")
     b.add_argument("--quiet", action="store_true", help="no progress bar")
     b.add_argument("--rebuild", action="store_true", help="ignore the build cache")
     _robot_arguments(b)

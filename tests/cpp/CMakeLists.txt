@@ -3,6 +3,7 @@ include(Catch)
 
 add_executable(objsearch_tests
   test_problem.cpp
+  test_problem_files.cpp
   test_validation.cpp
   test_search.cpp
   test_planners.cpp
