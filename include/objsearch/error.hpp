@@ -7,7 +7,7 @@ namespace objsearch {
 
 /// Misuse and bad input. The message says what is wrong, where (file, field,
 /// index) and why, in one line: control characters it quotes from the input
-/// (a newline or a NUL in an id) are written as \n, \r, \t or \xNN.
+/// (a newline or a NUL in an id) are written as `\n`, `\r`, `\t` or `\xNN`.
 class Error : public std::runtime_error {
  public:
   explicit Error(const std::string& message) : std::runtime_error(one_line(message)) {}

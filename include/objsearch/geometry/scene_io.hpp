@@ -38,7 +38,7 @@ std::vector<StaticPart> load_static_urdf(const std::string& path, const Pose& po
 
 /// Finds a resource named in a scene or URDF: an absolute path, a path
 /// relative to `base_dir` and then to each of `search_paths`, or a
-/// `package://pkg/rest` URI (tried as <dir>/pkg/rest and <dir>/rest for dir in
+/// `package://pkg/rest` URI (tried as `<dir>/pkg/rest` and `<dir>/rest` for dir in
 /// `base_dir`, its parents up to 3 levels, then `search_paths`). Returns the
 /// absolute path of the first existing file; otherwise returns "" and, when
 /// `tried` is given, fills it with every path tried, in order.

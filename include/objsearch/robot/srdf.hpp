@@ -12,7 +12,7 @@ namespace objsearch::robot {
 struct Srdf {
   struct Group {
     std::string name;
-    std::string base_link, tip_link;  ///< from a <chain>, if the group has one
+    std::string base_link, tip_link;  ///< from a `<chain>`, if the group has one
     std::vector<std::string> joints, links, subgroups;
   };
   struct GroupState {
@@ -42,7 +42,7 @@ struct Srdf {
 };
 
 /// Throws objsearch::Error naming the file, the element and the rule (not
-/// XML, no <robot> root, an element without a required attribute, a value
+/// XML, no `<robot>` root, an element without a required attribute, a value
 /// that is not a number).
 Srdf parse_srdf(const std::string& xml, const std::string& source = "<srdf>");
 Srdf read_srdf(const std::string& path);
