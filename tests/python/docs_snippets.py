@@ -1,0 +1,99 @@
+"""Run the fenced code blocks of a Markdown page as written.
+
+A ```sh / ```bash block runs as one bash script, a ```python block as one
+Python script, each in a fresh temporary folder where ``data/`` and
+``examples/`` are the repository's (so paths read as they do from the
+repository's root) and whatever the block writes stays out of the repository.
+``objsearch`` on the PATH is the package the tests import (this Python's,
+with the caller's PYTHONPATH).
+
+A block is left out only when the line above its fence says so, visibly to
+the reader: ``*(Not run by the doc tests: REASON.)*``. Other languages
+(json, cmake, cpp, diff, ...) are shown, not run.
+"""
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import List, Optional
+
+ROOT = Path(__file__).resolve().parents[2]
+RUN_LANGS = {"sh": "bash", "bash": "bash", "python": "python"}
+SKIP_MARK = re.compile(r"^\*\(Not run by the doc tests: (?P<reason>.+)\.\)\*$")
+FENCE = re.compile(r"^(?P<fence>```+)(?P<info>[^`]*)$")
+
+
+@dataclass
+class Block:
+    page: str
+    line: int  # of the opening fence, 1-based
+    lang: str
+    code: str
+    skip: Optional[str]  # the marker's reason
+
+    @property
+    def runs(self) -> bool:
+        return self.lang in RUN_LANGS and self.skip is None
+
+    def __str__(self) -> str:
+        return f"{self.page}:{self.line}"
+
+
+def blocks(page: Path) -> List[Block]:
+    lines = page.read_text().splitlines()
+    out: List[Block] = []
+    i = 0
+    while i < len(lines):
+        m = FENCE.match(lines[i])
+        if not m:
+            i += 1
+            continue
+        above = next((s.strip() for s in reversed(lines[:i]) if s.strip()), "")
+        mark = SKIP_MARK.match(above)
+        start, fence = i, m.group("fence")
+        i += 1
+        while i < len(lines) and lines[i].strip() != fence:
+            i += 1
+        if i == len(lines):
+            raise ValueError(f"{page.name}:{start + 1}: code block never closed")
+        out.append(Block(page.name, start + 1, m.group("info").strip().split(" ")[0], "\n".join(lines[start + 1:i]) + "\n",
+                         mark.group("reason") if mark else None))
+        i += 1
+    return out
+
+
+def workdir(tmp: Path) -> Path:
+    """A folder that looks like the repository's root for reading."""
+    for name in ("data", "examples"):
+        (tmp / name).symlink_to(ROOT / name)
+    bin_dir = tmp / ".bin"
+    bin_dir.mkdir()
+    shim = bin_dir / "objsearch"
+    shim.write_text(f'#!/bin/sh\nexec "{sys.executable}" -m objsearch "$@"\n')
+    shim.chmod(0o755)
+    return tmp
+
+
+def environment(tmp: Path) -> dict:
+    env = dict(os.environ)
+    env["PATH"] = f"{tmp / '.bin'}{os.pathsep}{env.get('PATH', '')}"
+    env["OBJSEARCH_CACHE_DIR"] = str(tmp / ".cache")  # a build cache of its own: the snippet does the work it shows
+    env["MPLBACKEND"] = "Agg"
+    return env
+
+
+def run(block: Block, cwd: Path, timeout: float = 120) -> subprocess.CompletedProcess:
+    """Runs the block; fails with the block's place, its text and its output."""
+    if RUN_LANGS[block.lang] == "bash":
+        cmd = ["bash", "-euo", "pipefail", "-c", block.code]
+    else:
+        cmd = [sys.executable, "-c", block.code]
+    r = subprocess.run(cmd, cwd=cwd, env=environment(cwd), capture_output=True, text=True, timeout=timeout)
+    if r.returncode != 0:
+        raise AssertionError(f"{block} ({block.lang}) exited {r.returncode}:\n{block.code}\n"
+                             f"--- stdout\n{r.stdout[-3000:]}\n--- stderr\n{r.stderr[-3000:]}")
+    return r
