@@ -4,8 +4,9 @@ Run from the repository's root:
 
     python examples/compare_planners.py [PROBLEM.json]
 
-One line per planner (status, cost, expected time, planning time), then the
-optimum that the exhaustive `exact` planner proves.
+One line per planner (status, cost, expected time, planning time, or why it
+refuses the problem), then the optimum that the exhaustive `exact` planner
+proves.
 """
 import sys
 
@@ -20,7 +21,11 @@ def main(path: str) -> None:
     for info in objsearch.planners():
         if info.single_keyplace_only and not problem.single_keyplace:
             continue  # Dogar's planners take one key-place only
-        plan = objsearch.plan(problem, info.name, time_limit=5.0)
+        try:
+            plan = objsearch.plan(problem, info.name, time_limit=5.0)
+        except objsearch.Error as e:  # a planner whose assumptions the problem breaks says which
+            print(f"{info.name:22s} refuses: {e}")
+            continue
         print(f"{info.name:22s} {str(plan.status):10s} {plan.cost:12.6f} {plan.expected_time:12.6f} "
               f"{plan.stats.planning_time_s * 1e3:8.2f}")
     best = objsearch.plan(problem, "exact")

@@ -4,8 +4,8 @@ A ```sh / ```bash block runs as one bash script, a ```python block as one
 Python script, each in a fresh temporary folder where ``data/`` and
 ``examples/`` are the repository's (so paths read as they do from the
 repository's root) and whatever the block writes stays out of the repository.
-``objsearch`` on the PATH is the package the tests import (this Python's,
-with the caller's PYTHONPATH).
+``objsearch`` and ``python`` on the PATH are the package and the Python the
+tests run with (the caller's PYTHONPATH included).
 
 A block is left out only when the line above its fence says so, visibly to
 the reader: ``*(Not run by the doc tests: REASON.)*``. Other languages
@@ -72,9 +72,10 @@ def workdir(tmp: Path) -> Path:
         (tmp / name).symlink_to(ROOT / name)
     bin_dir = tmp / ".bin"
     bin_dir.mkdir()
-    shim = bin_dir / "objsearch"
-    shim.write_text(f'#!/bin/sh\nexec "{sys.executable}" -m objsearch "$@"\n')
-    shim.chmod(0o755)
+    for name, command in (("objsearch", f'"{sys.executable}" -m objsearch'), ("python", f'"{sys.executable}"')):
+        shim = bin_dir / name
+        shim.write_text(f'#!/bin/sh\nexec {command} "$@"\n')
+        shim.chmod(0o755)
     return tmp
 
 
