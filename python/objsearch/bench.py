@@ -456,9 +456,14 @@ def _run_on_ray(tasks, record, died, attempts, max_attempts, workers, address) -
         raise ValueError("objsearch bench: --executor ray needs Ray: pip install 'objsearch[ray]'") from None
     started = False
     if not ray.is_initialized():
+        flag, unset = ("--ray-address", "leave --ray-address out") if address else ("$RAY_ADDRESS", "unset RAY_ADDRESS")
         address = address or os.environ.get("RAY_ADDRESS")
         if address:
-            ray.init(address=address, log_to_driver=False)
+            try:
+                ray.init(address=address, log_to_driver=False)
+            except ConnectionError:  # Ray's message names its own --address flag, which objsearch lacks
+                raise ValueError(f"objsearch bench: {flag} {address}: no Ray cluster found there (start one with "
+                                 f"'ray start --head', or {unset} to run on a local Ray)") from None
         else:
             ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False,
                      runtime_env={"env_vars": {k: v for k, v in os.environ.items() if k.startswith("OBJSEARCH_")}})
