@@ -1,6 +1,7 @@
 """Every snippet of README.md runs as written (tests/python/docs_snippets.py),
 but for the few whose marker says why; the C++ one compiles and runs; the
 paths they name exist; and what the page says of the marked ones holds."""
+import csv
 import glob
 import os
 import re
@@ -103,3 +104,18 @@ def test_cpp_block_compiles_and_runs(tmp_path):
     expected = objsearch.plan(objsearch.load_problem(str(ROOT / "data/problems/default.json")), "astar").expected_time
     m = re.fullmatch(r"astar: expected time ([0-9.e+-]+) s\n", r.stdout)
     assert m and float(m.group(1)) == pytest.approx(expected, rel=1e-5), r.stdout
+
+
+def test_small_bench_writes_what_its_comment_says(tmp_path):
+    """'2 tabletops of 4 objects, 8 rows': 2 seeds x 4 planners of dogar-sec6."""
+    line = next(line for b in RUNNABLE for line in b.code.splitlines() if line.startswith("objsearch bench"))
+    m = re.search(r"# (\d+) tabletops of (\d+) objects, (\d+) rows", line)
+    assert m, line
+    cwd = workdir(tmp_path)
+    subprocess.run(["bash", "-c", line], cwd=cwd, env=environment(cwd), check=True, capture_output=True, timeout=120)
+    out = re.search(r"-o (\S+)", line).group(1)
+    with open(cwd / out) as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == int(m.group(3))
+    assert len({r["scene"] for r in rows}) == int(m.group(1))
+    assert {r["objects"] for r in rows} == {m.group(2)}
