@@ -7,7 +7,6 @@ with text of its own. C++: Doxygen over include/objsearch with docs/api/Doxyfile
 headers declare must have its page. Both write into a temporary folder.
 """
 import html
-import os
 import re
 import shutil
 import subprocess
