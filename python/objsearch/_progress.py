@@ -1,25 +1,76 @@
-"""A progress bar for builds: one line on stderr, redrawn in place."""
+"""Progress of builds and benchmarks on stderr, through tqdm.
+
+On a terminal: a tqdm bar per stage (count, rate, elapsed and ETA), redrawn
+in place. Anywhere else (a log file, a pipe): nothing while it runs and one
+line when it ends, since redraws in a file are thousands of useless lines.
+"""
 from __future__ import annotations
 
 import sys
-from typing import IO, Optional, Tuple
+import time
+from typing import IO, Dict, List, Optional
+
+from tqdm import tqdm
+
+#: the stage name the builder reports last
+DONE = "done"
 
 
 class ProgressBar:
-    """Called with (stage, done, total): stage, bar, percent."""
+    """Called with (stage, done, total); ``close()`` ends it (the build's
+    "done" stage closes it too). ``name`` starts the final line."""
 
-    def __init__(self, stream: Optional[IO[str]] = None) -> None:
-        self.stream = stream or sys.stderr
-        self.last: Optional[Tuple[str, int]] = None
+    def __init__(self, stream: Optional[IO[str]] = None, name: str = "build") -> None:
+        self.stream = stream if stream is not None else sys.stderr
+        self.name = name
+        isatty = getattr(self.stream, "isatty", None)
+        self.live = bool(isatty and isatty())
+        self.bar: Optional["tqdm[None]"] = None
+        self.stage: Optional[str] = None
+        self.stages: Dict[str, List[float]] = {}  # stage -> [done, total, seconds]
+        self.started = self.stage_started = time.perf_counter()
+        self.closed = False
 
     def __call__(self, stage: str, done: int, total: int) -> None:
-        fraction = done / total if total else 1.0
-        pct = int(round(100 * max(0.0, min(1.0, fraction))))
-        if (stage, pct) == self.last:
+        if self.closed:
             return
-        self.last = (stage, pct)
-        filled = pct * 30 // 100
-        self.stream.write(f"\r{stage:<22s} [{'#' * filled}{'.' * (30 - filled)}] {pct:3d}%")
-        if stage == "done":
-            self.stream.write("\n")
-        self.stream.flush()
+        if stage == DONE:
+            self.close()
+            return
+        now = time.perf_counter()
+        if stage != self.stage:
+            self._end_stage(now)
+            self.stage, self.stage_started = stage, now
+            if self.live:
+                self.bar = tqdm(total=total, initial=done, desc=stage, file=self.stream, leave=True, dynamic_ncols=True)
+        self.stages[stage] = [done, total, now - self.stage_started]
+        if self.bar is not None:
+            if self.bar.total != total:
+                self.bar.total = total
+            self.bar.update(done - self.bar.n)
+
+    def _end_stage(self, now: float) -> None:
+        """A stage ends when the next begins: the builder moves on only once it is complete."""
+        if self.stage is not None:
+            record = self.stages[self.stage]
+            record[0], record[2] = record[1], now - self.stage_started
+        if self.bar is not None:
+            self.bar.update(self.bar.total - self.bar.n)
+            self.bar.close()
+            self.bar = None
+
+    def close(self) -> None:
+        """Ends the bar; off a terminal, writes the one line."""
+        if self.closed:
+            return
+        self.closed = True
+        self._end_stage(time.perf_counter())
+        if not self.live:
+            self.stream.write(self.summary() + "\n")
+            self.stream.flush()
+
+    def summary(self) -> str:
+        """One line: each stage's count and seconds, and the total."""
+        parts = [f"{stage} {done:g}/{total:g} in {seconds:.1f} s" + (f" ({done / seconds:.3g}/s)" if seconds > 0 else "")
+                 for stage, (done, total, seconds) in self.stages.items()]
+        return f"{self.name}: {'; '.join(parts) or 'nothing to do'}; {time.perf_counter() - self.started:.1f} s in all"

@@ -50,6 +50,8 @@ from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence, Tuple
 
+from ._progress import ProgressBar
+
 COLUMNS = ["experiment", "scene", "n", "seed", "planner", "status", "cost", "expected_time", "expanded",
            "largest_component", "objects", "cells", "groups", "build_s", "planning_s", "message"]
 TIMING = ("build_s", "planning_s", "trace")  # measured seconds (trace: anytime improvements with their times)
@@ -379,14 +381,12 @@ def run(experiment: str, out: str, workers: int = 0, ns: Optional[Sequence[int]]
     finished = written = 0
     workers = workers or os.cpu_count() or 1
     pending = list(todo)
-    t0 = time.perf_counter()
+
+    bar = ProgressBar(name=experiment) if progress else None
 
     def report():
-        if progress:
-            pct = 100 * (finished + skipped) // max(1, len(tasks))
-            sys.stderr.write(f"\r{experiment}: {finished + skipped}/{len(tasks)} scenes ({pct}%), "
-                             f"{time.perf_counter() - t0:.0f} s")
-            sys.stderr.flush()
+        if bar is not None:
+            bar("scenes", finished + skipped, len(tasks))
 
     def died(t: Task) -> List[Dict[str, object]]:
         return [{"experiment": t.experiment, "scene": t.scene, "n": t.n, "seed": t.seed, "planner": p,
@@ -400,6 +400,7 @@ def run(experiment: str, out: str, workers: int = 0, ns: Optional[Sequence[int]]
         finished += 1
         report()
 
+    report()  # the bar from the start, counting what an earlier run did
     try:
         if executor == "ray":
             _run_on_ray(pending, record, died, attempts, max_attempts, workers, ray_address)
@@ -428,8 +429,8 @@ def run(experiment: str, out: str, workers: int = 0, ns: Optional[Sequence[int]]
                     pending.append(t)
     finally:
         writer.close()
-        if progress:
-            sys.stderr.write("\n")
+        if bar is not None:
+            bar.close()
     return {"tasks": len(tasks), "run": finished, "skipped": skipped, "rows": written}
 
 
