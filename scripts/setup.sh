@@ -69,8 +69,11 @@ fi
 VENV="$ROOT/.venv"
 PY="$VENV/bin/python"
 # example-robot-data: the UR5 and Panda URDFs (with meshes) the robot tests read;
-# ray: the benchmark runner's optional cluster executor, tested on a local Ray.
-REQUIREMENTS=(numpy pytest "pybind11>=3" "scikit-build-core>=1.2" matplotlib "example-robot-data==6.0.0" "ray==2.61.0")
+# ray: the benchmark runner's optional cluster executor, tested on a local Ray;
+# tqdm: progress bars; mypy, pybind11-stubgen (pinned: _core.pyi is its exact
+# output), types-tqdm: the stub and type checks (pyproject's `typing` extra).
+REQUIREMENTS=(numpy pytest "pybind11>=3" "scikit-build-core>=1.2" matplotlib "example-robot-data==6.0.0" "ray==2.61.0"
+              tqdm "mypy==2.4.1" "pybind11-stubgen==3.0.0" "types-tqdm==4.70.0.20261217")
 export PIP_DISABLE_PIP_VERSION_CHECK=1
 
 if ! [[ -x "$PY" ]] || ! "$PY" -c 'import sys' >/dev/null 2>&1; then
