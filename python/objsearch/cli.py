@@ -15,6 +15,8 @@ from typing import List, Optional
 EXIT_BAD_INPUT = 2
 EXIT_INTERRUPTED = 130
 EXIT_NO_PLAN = 1
+#: how to install each optional extra of pyproject.toml (named in one-line errors)
+EXTRAS = {name: f"pip install 'objsearch[{name}]'" for name in ("picture", "ray")}
 
 
 def _seconds_since_start() -> float:
@@ -149,7 +151,7 @@ def _cmd_plan(args) -> int:
         try:
             import matplotlib  # noqa: F401
         except ImportError:
-            raise objsearch.Error("--picture needs matplotlib (pip install matplotlib)") from None
+            raise objsearch.Error(f"--picture needs matplotlib: {EXTRAS['picture']}") from None
         from .picture import draw_plan
 
         draw_plan(objsearch.load_scene(args.problem, args.search_path), problem, plan, report, args.picture)
@@ -267,17 +269,17 @@ def build_parser() -> argparse.ArgumentParser:
     be.add_argument("--planner", action="append", default=[], help="planner (repeatable; default: the experiment's)")
     be.add_argument("--time-limit", type=float, default=None, metavar="S", help="per plan")
     be.add_argument("--executor", choices=("local", "ray"), default="local",
-                    help="local process pool (default) or a Ray cluster (pip install 'objsearch[ray]')")
+                    help=f"local process pool (default) or a Ray cluster ({EXTRAS['ray']})")
     be.add_argument("--ray-address", default=None, help="Ray cluster address (default: $RAY_ADDRESS, else a local Ray)")
     be.add_argument("--quiet", action="store_true", help="no progress line")
     be.set_defaults(func=_cmd_bench)
     e = sub.add_parser("evaluate", help="check a plan file against a problem and print its cost")
-    e.add_argument("problem")
+    e.add_argument("problem", help="objsearch.problem/1 JSON file the plan is for")
     e.add_argument("plan", help="objsearch.plan/1 JSON file")
-    e.add_argument("--json", action="store_true")
+    e.add_argument("--json", action="store_true", help="print the cost, expected time and steps as JSON on stdout")
     e.set_defaults(func=_cmd_evaluate)
     v = sub.add_parser("validate", help="check a problem file against every rule of the format")
-    v.add_argument("problem")
+    v.add_argument("problem", help="objsearch.problem/1 JSON file")
     v.set_defaults(func=_cmd_validate)
     pl = sub.add_parser("planners", help="list the planners and their settings")
     pl.add_argument("--json", action="store_true", help="as JSON: each planner's name, flags and typed parameters")

@@ -145,7 +145,7 @@ def test_picture_without_matplotlib_is_one_line(tmp_path, data_dir):
     r = subprocess.run(CLI + ["plan", str(data_dir / "scenes" / "tabletop.yaml"), "--picture", str(tmp_path / "p.png")],
                        capture_output=True, text=True, env=env)
     assert r.returncode == 2 and "Traceback" not in r.stderr
-    assert r.stderr.strip().splitlines()[-1] == "objsearch: error: --picture needs matplotlib (pip install matplotlib)"
+    assert r.stderr.strip().splitlines()[-1] == "objsearch: error: --picture needs matplotlib: pip install 'objsearch[picture]'"
     assert not (tmp_path / "p.png").exists()
 
 
