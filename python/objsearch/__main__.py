@@ -1,4 +1,4 @@
-import _signal
+import _signal  # type: ignore[import-not-found]  # the C module (no stub), as in _quiet_start
 import sys
 
 from .cli import main

@@ -84,14 +84,15 @@ def _save_entry(problem_file: Path, report_file: Path, problem: Any, report: Any
     data = report.to_dict()
     plain = {k: v for k, v in data.items() if k not in ARRAYS}
     buf = io.BytesIO()
-    np.savez(buf, report=np.array(json.dumps(plain)), **{name: np.asarray(data[name]) for name in ARRAYS})
+    arrays: Dict[str, Any] = {name: np.asarray(data[name]) for name in ARRAYS}
+    np.savez(buf, report=np.array(json.dumps(plain)), **arrays)
     _atomic_write(report_file, buf.getvalue())
     _atomic_write(problem_file, problem.to_json().encode())
 
 
 def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: int = 0, progress: Any = None,
-                 search_paths: Optional[list] = None, cache: bool = True,
-                 robot_options: Optional[Dict[str, str]] = None) -> Tuple[Any, Any, bool]:
+                 search_paths: Optional[List[str]] = None, cache: bool = True,
+                 robot_options: Optional[Dict[str, Any]] = None) -> Tuple[Any, Any, bool]:
     """(problem, BuildReport, from_cache). The report of a cached build is
     the one saved with it (its seconds are those of the original build).
     ``robot_options`` (srdf, group, base_link, tool_frame, camera_link) load
@@ -103,6 +104,7 @@ def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: 
     # Reading the scene and the robot is cheap next to a build, and names
     # every file the build depends on.
     scene = _core.load_scene(scene_path, search_paths)
+    model: Optional[_core.RobotModel]
     if robot_options:
         model = _core.RobotModel.load(robot, search_paths=search_paths, **robot_options)
     else:

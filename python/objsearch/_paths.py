@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import os
 import sys
-from typing import List, Sequence
+from typing import List, Sequence, Union
 
 
 def robot_data_paths() -> List[str]:
@@ -23,11 +23,11 @@ def robot_data_paths() -> List[str]:
     return out
 
 
-def with_robot_data(paths: Sequence[object]) -> List[str]:
+def with_robot_data(paths: Sequence[Union[str, "os.PathLike[str]"]]) -> List[str]:
     """The caller's search paths, then robot_data_paths()."""
     if isinstance(paths, (str, bytes, os.PathLike)):
         # A string is a sequence of one-letter folders: refuse it.
         raise TypeError(f"search_paths: expected a list of folders, got the single path {os.fspath(paths)!r} "
                         "(wrap it in a list)")
-    out = [os.fspath(p) for p in paths]  # type: ignore[arg-type]
+    out = [os.fspath(p) for p in paths]
     return out + [p for p in robot_data_paths() if p not in out]

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import sys
 import time
-from typing import IO, Dict, List, Optional
+from typing import IO, Dict, List, NoReturn, Optional
 
 from tqdm import tqdm
 
@@ -25,7 +25,7 @@ class ProgressBar:
         self.name = name
         isatty = getattr(self.stream, "isatty", None)
         self.live = bool(isatty and isatty())
-        self.bar: Optional["tqdm[None]"] = None
+        self.bar: Optional[tqdm[NoReturn]] = None  # a bar of counts, not of an iterable
         self.stage: Optional[str] = None
         self.stages: Dict[str, List[float]] = {}  # stage -> [done, total, seconds]
         self.started = self.stage_started = time.perf_counter()
@@ -55,7 +55,7 @@ class ProgressBar:
             record = self.stages[self.stage]
             record[0], record[2] = record[1], now - self.stage_started
         if self.bar is not None:
-            self.bar.update(self.bar.total - self.bar.n)
+            self.bar.update((self.bar.total or 0) - self.bar.n)
             self.bar.close()
             self.bar = None
 

@@ -4,14 +4,16 @@ later; anyone else gets KeyboardInterrupt once the import is done. Imported
 first by __init__ (a signal before that is the interpreter's own start);
 finish() is called at the end of __init__, or by the command line's main()
 once its own modules are in."""
-import _signal  # the C module: `signal` and `threading` take milliseconds to import
+import _signal  # type: ignore[import-not-found]  # the C module (no stub): `signal` and `threading` take milliseconds to import
 import os
 import sys
+from types import FrameType
+from typing import Optional
 
 _pending = False
 
 
-def _note(signum, frame) -> None:
+def _note(signum: int, frame: Optional[FrameType]) -> None:
     global _pending
     if _pending:  # a second Ctrl-C: whatever holds the first, give it up
         _signal.signal(_signal.SIGINT, _signal.default_int_handler)

@@ -45,12 +45,17 @@ import io
 import os
 import sys
 import time
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
-from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence, Tuple
+from typing import TYPE_CHECKING, Any, Callable, Dict, Iterable, Iterator, List, Optional, Sequence, Set, Tuple
 
 from ._progress import ProgressBar
+
+if TYPE_CHECKING:  # the package is imported in the workers, not here
+    from ._core import Plan, Problem
+
+Rows = List[Dict[str, object]]
 
 COLUMNS = ["experiment", "scene", "n", "seed", "planner", "status", "cost", "expected_time", "expanded",
            "largest_component", "objects", "cells", "groups", "build_s", "planning_s", "message"]
@@ -86,7 +91,7 @@ class Experiment:
     columns: Tuple[str, ...] = ()
 
 
-def _plan_row(planner: str, plan, problem, build_s: float) -> Dict[str, object]:
+def _plan_row(planner: str, plan: Plan, problem: Problem, build_s: float) -> Dict[str, object]:
     """The COLUMNS of one plan's row (an experiment adds its own columns)."""
     st = plan.stats
     return {"status": str(plan.status), "cost": repr(plan.cost), "expected_time": repr(plan.expected_time),
@@ -123,7 +128,7 @@ def reveal_times(problem: Dict[str, Any], steps: Sequence[Tuple[str, str]]) -> L
     objects = {o["id"]: o for o in problem["objects"]}
     travel = problem["travel_time"]
     at, t = keyplaces[problem["start"]], 0.0
-    removed: set = set()
+    removed: Set[str] = set()
     times: List[Optional[float]] = [None] * len(problem["cells"])
 
     def reveal() -> None:
@@ -172,7 +177,9 @@ def simulate_execution(weights: Sequence[float], reveal: Sequence[float], draws:
     x = r[np.random.default_rng(seed).choice(len(w), size=draws, p=w / w.sum())]
     order = np.argsort(r, kind="stable")
     cum = np.cumsum(w[order]) / w.sum()
-    quantile = lambda q: float(r[order][min(len(r) - 1, int(np.searchsorted(cum, q - 1e-12)))])
+    def quantile(q: float) -> float:
+        return float(r[order][min(len(r) - 1, int(np.searchsorted(cum, q - 1e-12)))])
+
     return {"draws": draws, "mean": float(x.mean()), "sd": float(x.std(ddof=1)) if draws > 1 else 0.0,
             "median": quantile(0.5), "p95": quantile(0.95), "max": float(r.max())}
 
@@ -214,7 +221,7 @@ HOMES_PLANNERS = ("omega2-astar", "omega2-astar-proof", "omega2-astar-paper", "o
 #: row names that are a planner with settings (docs/omega2.md): every
 #: container object by object (a proof), the paper's hierarchy (every
 #: container along its own plan)
-PLANNER_VARIANTS = {"omega2-astar-proof": ("omega2-astar", {"exact_containers": "all"}),
+PLANNER_VARIANTS: Dict[str, Tuple[str, Dict[str, Any]]] = {"omega2-astar-proof": ("omega2-astar", {"exact_containers": "all"}),
                     "omega2-astar-paper": ("omega2-astar", {"exact_containers": "none"})}
 HOMES_MEMORY_MB = 6000.0  # per planner run; a search that needs more stops with status memory
 
@@ -233,7 +240,7 @@ def _omega2_homes(task: Task) -> List[Dict[str, object]]:
                                               seed=task.seed)
     build_s = time.perf_counter() - t0
     kinds = [kind for _, kind in problem.keyplaces]
-    rows = []
+    rows: Rows = []
     for planner in task.planners:
         name, settings = PLANNER_VARIANTS.get(planner, (planner, {}))
         try:
@@ -296,7 +303,7 @@ def _run_task(task: Task) -> List[Dict[str, object]]:
     return rows
 
 
-def _as_completed(futures):
+def _as_completed(futures: Iterable[Future[Rows]]) -> Iterator[Future[Rows]]:
     pending = set(futures)
     while pending:
         ready, pending = wait(pending, return_when=FIRST_COMPLETED)
@@ -384,7 +391,7 @@ def run(experiment: str, out: str, workers: int = 0, ns: Optional[Sequence[int]]
 
     bar = ProgressBar(name=experiment) if progress else None
 
-    def report():
+    def report() -> None:
         if bar is not None:
             bar("scenes", finished + skipped, len(tasks))
 
@@ -448,7 +455,8 @@ def _die_with_parent(parent: int) -> None:
         os._exit(1)
 
 
-def _run_on_ray(tasks, record, died, attempts, max_attempts, workers, address) -> None:
+def _run_on_ray(tasks: Sequence[Task], record: Callable[[Rows], None], died: Callable[[Task], Rows],
+                attempts: Dict[Task, int], max_attempts: int, workers: int, address: Optional[str]) -> None:
     """The tasks as Ray remote calls. A worker that dies is retried by Ray
     itself (max_retries); a task that still fails gets worker_died rows."""
     try:

@@ -10,7 +10,10 @@ import json
 import os
 import sys
 import time
-from typing import List, Optional
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Tuple, Union
+
+if TYPE_CHECKING:  # the package itself is imported late: `objsearch --help` stays fast
+    from ._core import BuildReport, Plan, Problem
 
 EXIT_BAD_INPUT = 2
 EXIT_INTERRUPTED = 130
@@ -39,7 +42,7 @@ def _time_left(limit: Optional[float]) -> Optional[float]:
     return None if limit is None else max(0.0, limit - _seconds_since_start())
 
 
-def _parse_setting(text: str):
+def _parse_setting(text: str) -> Tuple[str, Union[float, str]]:
     if "=" not in text:
         raise ValueError(f"--set expects NAME=VALUE, not '{text}'")
     key, value = text.split("=", 1)
@@ -49,7 +52,7 @@ def _parse_setting(text: str):
         return key, value
 
 
-def _print_plan(problem, plan) -> None:
+def _print_plan(problem: Problem, plan: Plan) -> None:
     print(f"plan for '{problem.name}' by {plan.planner}: {plan.status}")
     width = max([len(s.target) for s in plan.steps] + [4])
     for i, s in enumerate(plan.steps, 1):
@@ -75,7 +78,7 @@ def _is_yaml(path: str) -> bool:
     return path.endswith((".yaml", ".yml"))
 
 
-def _build_report_lines(path: str, report, from_cache: bool) -> List[str]:
+def _build_report_lines(path: str, report: BuildReport, from_cache: bool) -> List[str]:
     """What was built, what is lost (always), and a warning when much is."""
     total = sum(v for k, v in report.seconds.items() if k not in ("trace", "swept", "pick_ik", "pick_ompl"))
     how = "from the cache (--rebuild to redo)" if from_cache else f"built in {total:.1f} s"
@@ -94,7 +97,7 @@ def _build_report_lines(path: str, report, from_cache: bool) -> List[str]:
 ROBOT_LINK_OPTIONS = ("srdf", "group", "base_link", "tool_frame", "camera_link")
 
 
-def _build(args, scene_path: str, quiet: bool):
+def _build(args: argparse.Namespace, scene_path: str, quiet: bool) -> Tuple[Problem, BuildReport]:
     """(problem, report) for a scene file, through the cache unless --rebuild."""
     import objsearch
     from ._build import build_cached
@@ -113,7 +116,7 @@ def _build(args, scene_path: str, quiet: bool):
     return problem, report
 
 
-def _cmd_build(args) -> int:
+def _cmd_build(args: argparse.Namespace) -> int:
     import objsearch
 
     problem, report = _build(args, args.scene, quiet=args.quiet)
@@ -123,7 +126,7 @@ def _cmd_build(args) -> int:
     return 0
 
 
-def _cmd_plan(args) -> int:
+def _cmd_plan(args: argparse.Namespace) -> int:
     import objsearch
 
     report = None
@@ -135,7 +138,7 @@ def _cmd_plan(args) -> int:
         except objsearch.Stopped:  # its time limit: Ctrl-C arrives as KeyboardInterrupt
             raise objsearch.Stopped(f"{args.problem}: the --time-limit of {args.time_limit:g} s passed while "
                                     "loading and validating it") from None
-    settings = dict(_parse_setting(s) for s in args.set)
+    settings: Dict[str, Any] = dict(_parse_setting(s) for s in args.set)
     try:
         plan = objsearch.plan(problem, args.planner, time_limit=_time_left(args.time_limit), seed=args.seed,
                               memory_limit_mb=args.memory_limit or 0.0, **settings)
@@ -160,7 +163,7 @@ def _cmd_plan(args) -> int:
     return 0 if plan.steps else 1
 
 
-def _cmd_bench(args) -> int:
+def _cmd_bench(args: argparse.Namespace) -> int:
     from . import bench
 
     counts = bench.run(args.experiment, args.output, workers=args.workers, ns=args.n or None, seeds=args.seeds,
@@ -170,7 +173,7 @@ def _cmd_bench(args) -> int:
     return 0
 
 
-def _cmd_evaluate(args) -> int:
+def _cmd_evaluate(args: argparse.Namespace) -> int:
     import objsearch
 
     problem = objsearch.load_problem(args.problem)
@@ -189,7 +192,7 @@ def _cmd_evaluate(args) -> int:
     return 0
 
 
-def _cmd_validate(args) -> int:
+def _cmd_validate(args: argparse.Namespace) -> int:
     import objsearch
 
     p = objsearch.load_problem(args.problem)
@@ -199,7 +202,7 @@ def _cmd_validate(args) -> int:
     return 0
 
 
-def _cmd_planners(args) -> int:
+def _cmd_planners(args: argparse.Namespace) -> int:
     import objsearch
 
     if args.json:
@@ -215,7 +218,7 @@ def _cmd_planners(args) -> int:
     return 0
 
 
-def _robot_arguments(p) -> None:
+def _robot_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--robot", default="scene", metavar="ROBOT",
                    help="scenes only: 'scene' (what the scene names; default), 'default' (our mobile manipulator), "
                         "'simple' (Dogar's straight-line gripper), a robot file (objsearch.robot/1 YAML) "
@@ -302,7 +305,8 @@ def main(argv: Optional[List[str]] = None) -> int:
         if not args.command:
             parser.print_help()
             return EXIT_BAD_INPUT
-        return args.func(args)
+        command: Callable[[argparse.Namespace], int] = args.func
+        return command(args)
     except KeyboardInterrupt:
         print("objsearch: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED

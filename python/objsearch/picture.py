@@ -5,7 +5,7 @@ in the order the plan picks them), the cells hidden behind objects as dots
 coloured by their prior weight, key-places as triangles, and the plan's drives as
 arrows between key-places in the order it visits them (drawn straight; the
 robot follows the planned base paths). Needs matplotlib (``pip install
-objsearch[plot]``); drawn with the Agg backend, no display needed.
+objsearch[picture]``); drawn with the Agg backend, no display needed.
 """
 from __future__ import annotations
 
@@ -50,7 +50,7 @@ def draw_plan(scene: Any, problem: Any, plan: Any, report: Any, path: str,
         sc = ax.scatter(centres[keep, 0], centres[keep, 1], s=3, c=weights[keep] if len(weights) == len(centres) else None,
                         cmap="viridis", alpha=0.6, lw=0, zorder=3)
         fig.colorbar(sc, ax=ax, shrink=0.6, label=f"weight of a hidden cell ({len(keep)} hidden)")
-    order = {}
+    order: dict[str, int] = {}
     for s in plan.steps:
         if s.action == "pick":
             order.setdefault(s.target, len(order) + 1)
