@@ -6,6 +6,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/typing.h>
 
 #include "interruptible.hpp"
 #include "objsearch/builder/problem_builder.hpp"
@@ -18,6 +19,9 @@ using builder::BuildOptions;
 using builder::BuildReport;
 
 namespace {
+
+using AnyDict = py::typing::Dict<py::str, py::object>;
+using Seconds = py::typing::Dict<py::str, py::float_>;
 
 void bind_stage_options(py::module_& m) {
   py::class_<perception::CellOptions>(m, "CellOptions", "Cells: where the target may be")
@@ -156,19 +160,19 @@ void for_each_second(F&& f) {
   f("assemble", &BuildReport::seconds_assemble);
 }
 
-py::list containers_list(const BuildReport& r) {
-  py::list out;
+py::typing::List<AnyDict> containers_list(const BuildReport& r) {
+  py::typing::List<AnyDict> out;
   for (const auto& c : r.containers)
     out.append(py::dict(py::arg("id") = c.id, py::arg("total") = c.total, py::arg("unseen") = c.unseen,
                         py::arg("unreachable") = c.unreachable));
   return out;
 }
 
-py::dict report_dict(const BuildReport& r) {
-  py::dict d;
+AnyDict report_dict(const BuildReport& r) {
+  AnyDict d;
   for_each_count([&](const char* name, std::size_t BuildReport::*f) { d[name] = r.*f; });
   for_each_weight([&](const char* name, double BuildReport::*f) { d[name] = r.*f; });
-  py::dict seconds;
+  Seconds seconds;
   for_each_second([&](const char* name, double BuildReport::*f) { seconds[name] = r.*f; });
   d["seconds"] = seconds;
   d["objects_unpickable"] = r.objects_unpickable;
@@ -181,7 +185,7 @@ py::dict report_dict(const BuildReport& r) {
   return d;
 }
 
-BuildReport report_from_dict(const py::dict& d) {
+BuildReport report_from_dict(const AnyDict& d) {
   BuildReport r;
   for_each_count([&](const char* name, std::size_t BuildReport::*f) { r.*f = d[name].cast<std::size_t>(); });
   for_each_weight([&](const char* name, double BuildReport::*f) { r.*f = d[name].cast<double>(); });
@@ -210,7 +214,7 @@ void bind_report(py::module_& m) {
   c.def_readonly("objects_unpickable", &BuildReport::objects_unpickable)
       .def_readonly("unpickable_reasons", &BuildReport::unpickable_reasons, "why, for each of objects_unpickable")
       .def_property_readonly("seconds", [](const BuildReport& r) {
-        py::dict s;
+        Seconds s;
         for_each_second([&](const char* name, double BuildReport::*f) { s[name] = r.*f; });
         return s;
       }, "seconds per stage (trace is inside views, swept inside picks)")
@@ -228,7 +232,7 @@ void bind_report(py::module_& m) {
       .def("loss_summary", &BuildReport::loss_summary, "one line: the share lost and the objects that cannot be picked")
       .def("loss_warning", &BuildReport::loss_warning, py::arg("threshold") = 0.25,
            "'' unless share_lost > threshold or no object can be picked; else a line naming the main reason")
-      .def("to_dict", &report_dict)
+      .def("to_dict", &report_dict, "the dict form the build cache stores (from_dict reads it)")
       .def_static("from_dict", &report_from_dict, py::arg("data"));
 }
 
@@ -238,22 +242,26 @@ void init_builder(py::module_& m) {
   bind_stage_options(m);
   bind_report(m);
   m.def("robot_named", [](const std::string& name, const geometry::Scene& scene,
-                          const std::vector<py::object>& search_paths) -> std::optional<robot::RobotModel> {
+                          const std::vector<bindings::PathLike>& search_paths) -> std::optional<robot::RobotModel> {
     std::vector<std::string> paths;
-    for (const py::object& p : search_paths) paths.push_back(bindings::path_of(p));
+    for (const bindings::PathLike& p : search_paths) paths.push_back(bindings::path_of(p));
     const auto robot = builder::robot_named(name, scene, paths);
     if (!robot) return std::nullopt;
     return *robot;
-  }, py::arg("name"), py::arg("scene"), py::arg("search_paths") = std::vector<py::object>{},
+  }, py::arg("name"), py::arg("scene"), py::arg("search_paths") = std::vector<bindings::PathLike>{},
         "The robot build_problem uses for `name` (scene, default, simple, a robot file or URDF); None: Dogar's simple manipulator");
-  m.def("build_problem", [](const geometry::Scene& scene, const py::object& options, const py::object& robot,
-                            std::uint64_t seed, int threads, const py::object& progress,
-                            const std::vector<py::object>& search_paths, const std::string& method) {
+  m.def("build_problem", [](const geometry::Scene& scene, const py::typing::Optional<BuildOptions>& options,
+                            const py::typing::Union<bindings::PathLike, robot::RobotModel>& robot, std::uint64_t seed,
+                            int threads,
+                            const py::typing::Optional<
+                                py::typing::Callable<void(std::string, std::size_t, std::size_t)>>& progress,
+                            const std::vector<bindings::PathLike>& search_paths,
+                            const std::string& method) -> std::pair<Problem, BuildReport> {
     BuildOptions o = options.is_none() ? BuildOptions{} : options.cast<BuildOptions>();  // a copy
     if (method == "plain") o.occlusion.trace.method = perception::TraceMethod::Plain;
     else if (method != "coherent") throw Error("build_problem: method '" + method + "' is not one of coherent, plain");
     std::vector<std::string> paths;
-    for (const py::object& p : search_paths) paths.push_back(bindings::path_of(p));
+    for (const bindings::PathLike& p : search_paths) paths.push_back(bindings::path_of(p));
     if (py::isinstance<robot::RobotModel>(robot))
       o.robot = std::make_shared<const robot::RobotModel>(robot.cast<const robot::RobotModel&>());
     else
@@ -266,10 +274,10 @@ void init_builder(py::module_& m) {
     ctx.progress = run.callback<const std::string&, std::size_t, std::size_t>(progress);
     BuildReport report;
     Problem p = run.run([&] { return builder::build_problem(scene, o, ctx, &report); });
-    return py::make_tuple(std::move(p), std::move(report));
+    return {std::move(p), std::move(report)};
   }, py::arg("scene"), py::kw_only(), py::arg("options") = py::none(), py::arg("robot") = "scene",
      py::arg("seed") = 1, py::arg("threads") = 0, py::arg("progress") = py::none(),
-     py::arg("search_paths") = std::vector<py::object>{}, py::arg("method") = "coherent",
+     py::arg("search_paths") = std::vector<bindings::PathLike>{}, py::arg("method") = "coherent",
      "Scene -> (Problem, BuildReport): cells, key-places, occluder sets, pick and base motions. robot: 'scene', "
      "'default', 'simple', a URDF file or a RobotModel; progress(stage, done, total)");
 }

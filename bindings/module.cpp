@@ -27,6 +27,7 @@ void init_perception(py::module_& m);
 void init_scene(py::module_& m);
 void init_robot(py::module_& m);
 void init_builder(py::module_& m);
+void init_evaluate(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "objsearch's C++ core (private: use the objsearch package)";
@@ -46,6 +47,7 @@ PYBIND11_MODULE(_core, m) {
   });
   init_problem(m);
   init_planners(m);
+  init_evaluate(m);
   init_generators(m);
   init_perception(m);
   init_scene(m);

@@ -2,6 +2,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/typing.h>
 
 #include <string>
 
@@ -16,6 +17,9 @@ namespace {
 
 using F64 = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using I32 = py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>;
+/// (vertices (V, 3), triangles (T, 3)) as Python passes a mesh.
+using MeshArg = py::typing::Tuple<F64, I32>;
+using Hits = py::typing::Tuple<py::array_t<std::int64_t>, py::array_t<std::int32_t>, py::array_t<bool>>;
 
 void require_points(const F64& a, const std::string& what) {
   if (a.ndim() != 2 || a.shape(1) != 3)
@@ -53,7 +57,7 @@ perception::TraceMethod method_from(const std::string& name) {
 void init_perception(py::module_& m) {
   py::class_<perception::RayScene>(m, "RayScene",
                                    "Embree scene: one geometry per movable object plus the static world")
-      .def(py::init([](const py::list& objects, const py::object& statics) {
+      .def(py::init([](const py::typing::List<MeshArg>& objects, const py::typing::Optional<MeshArg>& statics) {
              std::vector<geometry::TriangleMesh> meshes;
              for (std::size_t i = 0; i < objects.size(); ++i)
                meshes.push_back(mesh(objects[i].cast<py::tuple>(), "objects[" + std::to_string(i) + "]"));
@@ -64,7 +68,7 @@ void init_perception(py::module_& m) {
            py::arg("objects"), py::arg("static") = py::none())
       .def_property_readonly("num_objects", &perception::RayScene::num_objects)
       .def("all_hits", [](const perception::RayScene& scene, const F64& origins, const F64& ends,
-                          const std::string& method, int threads) {
+                          const std::string& method, int threads) -> Hits {
         // Eigen's Vector3d is three packed doubles (8-byte aligned), so a
         // C-contiguous (N, 3) float64 array is read in place, not copied.
         static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
@@ -97,7 +101,7 @@ void init_perception(py::module_& m) {
         }
         py::array_t<std::int32_t> id_array(ids.size());
         std::copy(ids.begin(), ids.end(), id_array.mutable_data());
-        return py::make_tuple(offsets, id_array, blocked);
+        return Hits(py::make_tuple(offsets, id_array, blocked));
       }, py::arg("origins"), py::arg("ends"), py::arg("method") = "coherent", py::arg("threads") = 0,
       "Per segment origins[i] -> ends[i] (one origin or one per end): CSR (offsets, ids) of the distinct "
       "objects hit before the end, and whether static geometry is hit. 'coherent' ends a segment at a static "

@@ -9,6 +9,7 @@
 
 #include "objsearch/problem/plan.hpp"
 #include "objsearch/problem/problem.hpp"
+#include "paths.hpp"
 
 namespace objsearch::bindings {
 
@@ -22,6 +23,13 @@ struct StepView {
   double revealed = 0.0;
 };
 
+/// A Problem argument kept as the Python object (a PlanView holds it);
+/// its signature says Problem.
+class ProblemObject : public py::object {
+  PYBIND11_OBJECT_DEFAULT(ProblemObject, object, any_object)
+  using object::object;
+};
+
 struct PlanView {
   Plan plan;
   py::object problem;  ///< the Problem (kept alive)
@@ -33,3 +41,10 @@ std::vector<StepView> step_views(const Problem& p, const std::vector<Step>& step
 std::vector<Step> steps_from_pairs(const Problem& p, const std::vector<std::pair<std::string, std::string>>& items);
 
 }  // namespace objsearch::bindings
+
+namespace pybind11::detail {
+template <>
+struct handle_type_name<objsearch::bindings::ProblemObject> {
+  static constexpr auto name = make_caster<objsearch::Problem>::name;
+};
+}  // namespace pybind11::detail

@@ -2,6 +2,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/typing.h>
 
 #include "objsearch/error.hpp"
 #include "objsearch/problem/compiled.hpp"
@@ -53,8 +54,10 @@ std::vector<StepView> step_views(const Problem& p, const std::vector<Step>& step
 
 namespace {
 
-py::dict evaluation_dict(const Problem& p, const Evaluation& ev) {
-  py::dict d;
+using AnyDict = py::typing::Dict<py::str, py::object>;
+
+AnyDict evaluation_dict(const Problem& p, const Evaluation& ev) {
+  AnyDict d;
   d["cost"] = ev.cost;
   d["expected_time"] = ev.expected_time;
   d["total_weight"] = ev.total_weight;
@@ -79,7 +82,7 @@ void init_problem(py::module_& m) {
         const std::string text = json_module().attr("dumps")(data).cast<std::string>();
         return bindings::run_polled([&] { return problem_from_json(text, "<dict>"); });
       }, py::arg("data"), "A problem from the dict form of its JSON (validated)")
-      .def("to_dict", [](const Problem& p) { return json_module().attr("loads")(problem_to_json(p, -1)); },
+      .def("to_dict", [](const Problem& p) { return AnyDict(json_module().attr("loads")(problem_to_json(p, -1))); },
            "The dict form of the problem's JSON (objsearch.problem/1)")
       .def_property_readonly("meta", [](const Problem& p) -> py::object {
         py::dict extra = json_module().attr("loads")(p.extra_json);
@@ -89,7 +92,7 @@ void init_problem(py::module_& m) {
       .def_readonly("extra_json", &Problem::extra_json,
                     "The file's unknown top-level keys (meta, ...) as JSON object text")
       .def_property_readonly("keyplaces", [](const Problem& p) {
-        py::list out;
+        py::typing::List<py::typing::Tuple<py::str, py::str>> out;
         for (const Keyplace& k : p.keyplaces) out.append(py::make_tuple(k.id, to_string(k.kind)));
         return out;
       }, "(id, kind) of each key-place")
@@ -130,20 +133,24 @@ void init_problem(py::module_& m) {
         for (std::size_t c = 0; c < q.cells.size(); ++c) q.cells[c].weight = v(c);
         validate(q, "with_cell_weights");
         return q;
-      }, "a copy with new cell weights (e.g. a semantic prior), validated")
+      }, py::arg("weights"), "a copy with new cell weights (e.g. a semantic prior), validated")
       .def("__repr__", [](const Problem& p) {
         return "<objsearch.Problem '" + p.name + "': " + std::to_string(p.keyplaces.size()) + " key-places, " +
                std::to_string(p.objects.size()) + " objects, " + std::to_string(p.cells.size()) + " cells>";
       });
 
-  m.def("load_problem", [](const py::object& path, const py::object& time_limit) {
+  m.def("load_problem", [](const bindings::PathLike& path, const py::typing::Optional<py::float_>& time_limit) {
     const std::string file = bindings::path_of(path);
     return bindings::run_polled([&] { return read_problem_file(file); }, bindings::time_limit_seconds(time_limit));
   }, py::arg("path"), py::kw_only(), py::arg("time_limit") = py::none(),
         "Read and validate a problem file; Ctrl-C stops it (KeyboardInterrupt), and so does time_limit "
         "(seconds: objsearch.Stopped)");
-  m.def("save_problem", [](const Problem& p, const py::object& path) { write_problem_file(p, bindings::path_of(path)); },
+  m.def("save_problem", [](const Problem& p, const bindings::PathLike& path) { write_problem_file(p, bindings::path_of(path)); },
         py::arg("problem"), py::arg("path"), "Write a problem file (atomically: never half-written)");
+}
+
+// After init_planners: the signature names Plan, which must be bound first.
+void init_evaluate(py::module_& m) {
   m.def("evaluate", [](const Problem& p, const bindings::PlanView& plan) {
     return evaluation_dict(p, evaluate(p, plan.plan.steps));
   }, py::arg("problem"), py::arg("plan"));

@@ -4,7 +4,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/typing.h>
 
+#include <optional>
 #include <string>
 
 #include "objsearch/error.hpp"
@@ -12,6 +14,7 @@
 #include "objsearch/robot/robot_file.hpp"
 #include "objsearch/robot/robot_model.hpp"
 #include "objsearch/robot/srdf.hpp"
+#include "paths.hpp"
 
 namespace py = pybind11;
 using namespace objsearch;
@@ -20,6 +23,14 @@ using robot::RobotModel;
 namespace {
 
 using F64 = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using AnyDict = py::typing::Dict<py::str, py::object>;
+using Paths = std::vector<bindings::PathLike>;
+
+std::vector<std::string> path_strings(const Paths& paths) {
+  std::vector<std::string> out;
+  for (const bindings::PathLike& p : paths) out.push_back(bindings::path_of(p));
+  return out;
+}
 
 Eigen::VectorXd configuration(const RobotModel& r, const F64& q, const std::string& what) {
   if (q.ndim() != 1 || q.shape(0) != r.dof())
@@ -63,9 +74,9 @@ const char* kind_name(robot::JointType t) {
   return "?";
 }
 
-py::object link_name_or_none(const RobotModel& r, int l) {
-  if (l < 0) return py::none();
-  return py::str(r.links()[l].name);
+std::optional<std::string> link_name_or_none(const RobotModel& r, int l) {
+  if (l < 0) return std::nullopt;
+  return r.links()[l].name;
 }
 
 int link_of(const RobotModel& r, const std::string& name) {
@@ -91,14 +102,14 @@ robot::RobotOptions robot_options(const std::string& base_link, const std::strin
   return o;
 }
 
-py::object joint_name_or_none(const RobotModel& r, int j) {
-  if (j < 0) return py::none();
-  return py::str(r.joints()[j].name);
+std::optional<std::string> joint_name_or_none(const RobotModel& r, int j) {
+  if (j < 0) return std::nullopt;
+  return r.joints()[j].name;
 }
 
 }  // namespace
 
-py::dict srdf_dict(const robot::Srdf& s) {
+AnyDict srdf_dict(const robot::Srdf& s) {
   py::list groups, states, effectors, virtuals, pairs;
   for (const auto& g : s.groups)
     groups.append(py::dict(py::arg("name") = g.name, py::arg("base_link") = g.base_link, py::arg("tip_link") = g.tip_link,
@@ -113,21 +124,23 @@ py::dict srdf_dict(const robot::Srdf& s) {
                              py::arg("child_link") = v.child_link));
   for (const auto& d : s.disabled_collisions)
     pairs.append(py::make_tuple(d.link1, d.link2, d.reason));
-  return py::dict(py::arg("robot") = s.robot_name, py::arg("groups") = groups, py::arg("group_states") = states,
+  return AnyDict(py::arg("robot") = s.robot_name, py::arg("groups") = groups, py::arg("group_states") = states,
                   py::arg("end_effectors") = effectors, py::arg("virtual_joints") = virtuals,
                   py::arg("disabled_collisions") = pairs);
 }
 
 void init_robot(py::module_& m) {
-  m.def("read_srdf", [](const std::string& path) { return srdf_dict(robot::read_srdf(path)); }, py::arg("path"),
+  m.def("read_srdf", [](const bindings::PathLike& path) { return srdf_dict(robot::read_srdf(bindings::path_of(path))); }, py::arg("path"),
         "What objsearch reads from an SRDF: groups, group_states, end_effectors, virtual_joints, disabled_collisions "
         "(link1, link2, reason), in file order");
   py::class_<RobotModel>(m, "RobotModel",
                          "A robot from URDF: links with collision geometry, a mobile base (x, y, yaw), an arm chain")
-      .def_static("load", [](const std::string& path, const std::string& base_link, const std::string& tool_frame,
-                             const std::string& camera_link, const std::vector<std::string>& search_paths,
-                             bool load_meshes, const std::string& srdf, const std::string& group,
+      .def_static("load", [](const bindings::PathLike& file, const std::string& base_link, const std::string& tool_frame,
+                             const std::string& camera_link, const Paths& search_path_args,
+                             bool load_meshes, const bindings::PathLike& srdf_file, const std::string& group,
                              const std::string& rest_state) {
+        const std::string path = bindings::path_of(file), srdf = bindings::path_of(srdf_file);
+        const std::vector<std::string> search_paths = path_strings(search_path_args);
         if (robot::is_robot_file(path)) {
           if (!base_link.empty() || !tool_frame.empty() || !camera_link.empty() || !srdf.empty() || !group.empty() ||
               !rest_state.empty())
@@ -137,18 +150,19 @@ void init_robot(py::module_& m) {
         return RobotModel::load(path, robot_options(base_link, tool_frame, camera_link, search_paths, load_meshes, srdf,
                                                     group, rest_state));
       }, py::arg("path"), py::arg("base_link") = "", py::arg("tool_frame") = "", py::arg("camera_link") = "",
-         py::arg("search_paths") = std::vector<std::string>{}, py::arg("load_meshes") = true, py::arg("srdf") = "",
+         py::arg("search_paths") = Paths{}, py::arg("load_meshes") = true, py::arg("srdf") = "",
          py::arg("group") = "", py::arg("rest_state") = "",
          "Reads a URDF file (with an optional SRDF: its group's chain and end effector, a group_state as the rest, its "
          "disabled collision pairs) or a robot file (objsearch.robot/1, .yaml); package:// URIs resolve against "
          "search_paths, ROS_PACKAGE_PATH and AMENT_PREFIX_PATH")
-      .def_static("from_string", [](const std::string& urdf, const std::string& base_dir, const std::string& base_link,
-                                    const std::string& tool_frame, const std::string& camera_link,
-                                    const std::vector<std::string>& search_paths, bool load_meshes) {
-        return RobotModel::from_string(urdf, base_dir,
-                                       robot_options(base_link, tool_frame, camera_link, search_paths, load_meshes));
+      .def_static("from_string", [](const std::string& urdf, const bindings::PathLike& base_dir,
+                                    const std::string& base_link, const std::string& tool_frame,
+                                    const std::string& camera_link, const Paths& search_paths, bool load_meshes) {
+        return RobotModel::from_string(urdf, bindings::path_of(base_dir),
+                                       robot_options(base_link, tool_frame, camera_link, path_strings(search_paths),
+                                                     load_meshes));
       }, py::arg("urdf"), py::arg("base_dir") = "", py::arg("base_link") = "", py::arg("tool_frame") = "",
-         py::arg("camera_link") = "", py::arg("search_paths") = std::vector<std::string>{},
+         py::arg("camera_link") = "", py::arg("search_paths") = Paths{},
          py::arg("load_meshes") = true)
       .def_static("default_robot", &RobotModel::default_robot, "objsearch's mobile manipulator (built in)")
       .def_property_readonly("name", &RobotModel::name)
@@ -185,10 +199,10 @@ void init_robot(py::module_& m) {
       }, "links that the arm joints move")
       .def("link_geometry", [](const RobotModel& r, const std::string& name) {
         const robot::RobotLink& link = r.links()[link_of(r, name)];
-        py::list out;
+        py::typing::List<AnyDict> out;
         for (size_t i = 0; i < link.shapes.size(); ++i) {
           const geometry::Shape& s = link.shapes[i];
-          py::dict d;
+          AnyDict d;
           d["kind"] = geometry::to_string(s.kind);
           d["pose"] = matrix(link.shape_poses[i]);
           d["triangles"] = s.kind == geometry::Shape::Kind::Mesh ? s.mesh.triangles.size() : s.triangles().triangles.size();
@@ -200,14 +214,14 @@ void init_robot(py::module_& m) {
       .def("link_radius", [](const RobotModel& r, const std::string& name) { return r.links()[link_of(r, name)].radius; },
            py::arg("link"))
       .def("joint_types", [](const RobotModel& r) {
-        py::dict d;
+        py::typing::Dict<py::str, py::str> d;
         for (const auto& j : r.joints()) d[py::str(j.name)] = kind_name(j.type);
         return d;
       })
       .def("link_poses", [](const RobotModel& r, const F64& base, const F64& q) {
         std::vector<geometry::Pose> poses;
         r.link_poses(base_of(base), configuration(r, q, "link_poses"), poses);
-        py::dict d;
+        py::typing::Dict<py::str, py::array_t<double>> d;
         for (size_t i = 0; i < poses.size(); ++i) d[py::str(r.links()[i].name)] = matrix(poses[i]);
         return d;
       }, py::arg("base"), py::arg("q"), "{link name: 4x4 world pose} with the base at (x, y, yaw)")
@@ -224,8 +238,8 @@ void init_robot(py::module_& m) {
       .def("displacement_bound", [](const RobotModel& r, const std::string& link, const F64& dq, double extra) {
         return r.displacement_bound(link_of(r, link), configuration(r, dq, "displacement_bound"), extra);
       }, py::arg("link"), py::arg("dq"), py::arg("extra_radius") = 0.0)
-      .def("solve_ik", [](const RobotModel& r, const F64& target, const py::object& seed_q, std::uint64_t seed,
-                          int restarts) -> py::object {
+      .def("solve_ik", [](const RobotModel& r, const F64& target, const py::typing::Optional<F64>& seed_q,
+                          std::uint64_t seed, int restarts) -> std::optional<Eigen::VectorXd> {
         const geometry::Pose t = pose_of(target, "solve_ik target");
         const Eigen::VectorXd start = seed_q.is_none() ? r.rest() : configuration(r, seed_q.cast<F64>(), "solve_ik seed_q");
         robot::IkOptions o;
@@ -235,8 +249,7 @@ void init_robot(py::module_& m) {
           py::gil_scoped_release release;
           q = robot::solve_ik(r, t, start, o, seed);
         }
-        if (!q) return py::none();
-        return py::cast(*q);
+        return q;
       }, py::arg("target"), py::arg("seed_q") = py::none(), py::arg("seed") = 1, py::arg("restarts") = 30,
          "q reaching the 4x4 tool pose `target` (in the arm base frame), or None");
 }

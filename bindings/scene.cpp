@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/typing.h>
 
 #include "objsearch/error.hpp"
 #include "objsearch/geometry/collision.hpp"
@@ -18,7 +19,10 @@ namespace {
 
 /// The outline of a local box under a pose, seen from above: the corners
 /// of its bottom face in x-y (exact for upright boxes), and its z range.
-py::tuple outline(const std::string& id, const geometry::Aabb& local, const geometry::Pose& pose) {
+using Outline = py::typing::Tuple<py::str, py::array_t<double>, py::float_, py::float_>;
+using Outlines = py::typing::Dict<py::str, py::typing::List<Outline>>;
+
+Outline outline(const std::string& id, const geometry::Aabb& local, const geometry::Pose& pose) {
   py::array_t<double> corners({py::ssize_t{4}, py::ssize_t{2}});
   auto c = corners.mutable_unchecked<2>();
   const double xs[4] = {local.lo.x(), local.hi.x(), local.hi.x(), local.lo.x()};
@@ -29,11 +33,11 @@ py::tuple outline(const std::string& id, const geometry::Aabb& local, const geom
     c(k, 1) = w.y();
   }
   const geometry::Aabb world = geometry::transformed_bounds(local, pose);
-  return py::make_tuple(id, corners, world.lo.z(), world.hi.z());
+  return Outline(py::make_tuple(id, corners, world.lo.z(), world.hi.z()));
 }
 
-py::dict footprints(const geometry::Scene& s) {
-  py::list statics, regions, objects, floor;
+Outlines footprints(const geometry::Scene& s) {
+  py::typing::List<Outline> statics, regions, objects, floor;
   for (const auto& p : s.statics) statics.append(outline(p.name, p.shape.local_bounds(), p.pose));
   for (const auto& c : s.containers)
     for (const auto& r : c.regions) {
@@ -42,7 +46,7 @@ py::dict footprints(const geometry::Scene& s) {
     }
   for (const auto& o : s.objects) objects.append(outline(o.id, o.shape.local_bounds(), o.pose));
   for (const auto& a : s.floor.areas) floor.append(outline("floor", geometry::Aabb{-a.size / 2, a.size / 2}, a.pose));
-  py::dict d;
+  Outlines d;
   d["statics"] = statics;
   d["regions"] = regions;
   d["objects"] = objects;
@@ -73,13 +77,13 @@ void init_scene(py::module_& m) {
         for (const auto& c : s.containers) ids.push_back(c.id);
         return ids;
       });
-  m.def("load_scene", [](const py::object& path, const std::vector<py::object>& search_paths) {
+  m.def("load_scene", [](const bindings::PathLike& path, const std::vector<bindings::PathLike>& search_paths) {
     geometry::SceneLoadOptions o;
-    for (const py::object& p : search_paths) o.search_paths.push_back(bindings::path_of(p));
+    for (const bindings::PathLike& p : search_paths) o.search_paths.push_back(bindings::path_of(p));
     return geometry::load_scene(bindings::path_of(path), o);
-  }, py::arg("path"), py::arg("search_paths") = std::vector<py::object>{},
+  }, py::arg("path"), py::arg("search_paths") = std::vector<bindings::PathLike>{},
      "Read and check an objsearch.scene/1 YAML file; search_paths resolve package:// URIs");
-  m.def("save_scene", [](const geometry::Scene& scene, const py::object& path) {
+  m.def("save_scene", [](const geometry::Scene& scene, const bindings::PathLike& path) {
     geometry::save_scene(scene, bindings::path_of(path));
   }, py::arg("scene"), py::arg("path"));
   py::module_ g = m.attr("generators").cast<py::module_>();

@@ -70,7 +70,7 @@ VENV="$ROOT/.venv"
 PY="$VENV/bin/python"
 # example-robot-data: the UR5 and Panda URDFs (with meshes) the robot tests read;
 # ray: the benchmark runner's optional cluster executor, tested on a local Ray;
-# tqdm: progress bars; mypy, pybind11-stubgen (pinned: _core.pyi is its exact
+# tqdm: progress bars; mypy, pybind11-stubgen (pinned: the _core stubs are its
 # output), types-tqdm: the stub and type checks (pyproject's `typing` extra).
 REQUIREMENTS=(numpy pytest "pybind11>=3" "scikit-build-core>=1.2" matplotlib "example-robot-data==6.0.0" "ray==2.61.0"
               tqdm "mypy==2.4.1" "pybind11-stubgen==3.0.0" "types-tqdm==4.70.0.20261217")

@@ -40,13 +40,17 @@ __all__ = [
     "robot_data_paths", "read_srdf", "LossWarning",
 ]
 
-PathLike = Union[str, "os.PathLike[str]"]
+PathLike = Union[str, os.PathLike[str]]  # what the bindings accept as a file name (bindings/paths.hpp)
 
 _load_robot = RobotModel.load
 
 
-def _load_robot_with_data(path: PathLike, *args: Any, search_paths: Sequence[PathLike] = (), **kwargs: Any) -> RobotModel:
-    return _load_robot(os.fspath(path), *args, search_paths=with_robot_data(search_paths), **kwargs)
+def _load_robot_with_data(path: PathLike, base_link: str = "", tool_frame: str = "", camera_link: str = "",
+                          search_paths: Sequence[PathLike] = (), load_meshes: bool = True, srdf: PathLike = "",
+                          group: str = "", rest_state: str = "") -> RobotModel:
+    # The binding's own parameters, so that the stub's keyword names work here too.
+    return _load_robot(path, base_link, tool_frame, camera_link, with_robot_data(search_paths), load_meshes, srdf,
+                       group, rest_state)
 
 
 _load_robot_with_data.__doc__ = (_load_robot.__doc__ or "") + (

@@ -1,0 +1,1048 @@
+"""
+objsearch's C++ core (private: use the objsearch package)
+"""
+from __future__ import annotations
+import collections.abc
+import numpy
+import numpy.typing
+import os
+import typing
+from . import generators
+__all__: list[str] = ['BaseOptions', 'BuildOptions', 'BuildReport', 'CellOptions', 'Error', 'Improvement', 'KeyplaceOptions', 'OcclusionOptions', 'ParameterInfo', 'PickOptions', 'Plan', 'PlanStats', 'PlannerInfo', 'Problem', 'RayScene', 'RobotModel', 'Scene', 'SimpleManipulatorOptions', 'Status', 'Step', 'StopReason', 'Stopped', 'SweptOptions', 'build_problem', 'evaluate', 'generators', 'load_plan', 'load_problem', 'load_scene', 'plan', 'planners', 'read_srdf', 'robot_named', 'save_problem', 'save_scene']
+class Error(ValueError):
+    pass
+class Stopped(RuntimeError):
+    pass
+class Problem:
+    """
+    A search problem (objsearch.problem/1), validated
+    """
+    @staticmethod
+    def from_dict(data: typing.Any) -> Problem:
+        """
+        A problem from the dict form of its JSON (validated)
+        """
+    @staticmethod
+    def from_json(text: str, source: str = '<problem>') -> Problem:
+        """
+        Parse and validate a problem from JSON text (Ctrl-C stops it)
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        The dict form of the problem's JSON (objsearch.problem/1)
+        """
+    def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 1) -> str:
+        ...
+    def with_cell_weights(self, weights: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> Problem:
+        """
+        a copy with new cell weights (e.g. a semantic prior), validated
+        """
+    @property
+    def cell_weights(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        cell weights as a read-only numpy view (no copy)
+        """
+    @property
+    def extra_json(self) -> str:
+        """
+        The file's unknown top-level keys (meta, ...) as JSON object text
+        """
+    @property
+    def keyplaces(self) -> list[tuple[str, str]]:
+        """
+        (id, kind) of each key-place
+        """
+    @property
+    def meta(self) -> typing.Any:
+        """
+        The file's `meta` object (what the builder recorded), {} when absent
+        """
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def num_cells(self) -> int:
+        ...
+    @property
+    def num_groups(self) -> int:
+        """
+        cells merged by identical views
+        """
+    @property
+    def object_ids(self) -> list[str]:
+        ...
+    @property
+    def single_keyplace(self) -> bool:
+        ...
+    @property
+    def start(self) -> str:
+        ...
+    @property
+    def total_weight(self) -> float:
+        ...
+    @property
+    def travel_time(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        travel times as a new (K, K) array
+        """
+class Status:
+    """
+    What a plan is: proven optimal, bounded, feasible, or why there is none
+    
+    Members:
+    
+      optimal
+    
+      bounded
+    
+      feasible
+    
+      timeout
+    
+      infeasible
+    
+      out_of_memory
+    
+      cancelled
+    """
+    __members__: typing.ClassVar[dict[str, Status]]
+    bounded: typing.ClassVar[Status]
+    cancelled: typing.ClassVar[Status]
+    feasible: typing.ClassVar[Status]
+    infeasible: typing.ClassVar[Status]
+    optimal: typing.ClassVar[Status]
+    out_of_memory: typing.ClassVar[Status]
+    timeout: typing.ClassVar[Status]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class StopReason:
+    """
+    Why a planner stopped before it finished (none: it finished)
+    
+    Members:
+    
+      none
+    
+      time
+    
+      expansions
+    
+      memory
+    
+      cancelled
+    """
+    __members__: typing.ClassVar[dict[str, StopReason]]
+    cancelled: typing.ClassVar[StopReason]
+    expansions: typing.ClassVar[StopReason]
+    memory: typing.ClassVar[StopReason]
+    none: typing.ClassVar[StopReason]
+    time: typing.ClassVar[StopReason]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Improvement:
+    """
+    An improved solution of an anytime planner
+    """
+    __hash__: typing.ClassVar[None] = None  # type: ignore[assignment]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def bound(self) -> float:
+        """
+        proven: cost <= bound x the optimum of the searched space
+        """
+    @property
+    def cost(self) -> float:
+        ...
+    @property
+    def epsilon(self) -> float:
+        """
+        ARA*'s inflation when it was found
+        """
+    @property
+    def expanded(self) -> int:
+        ...
+    @property
+    def time_s(self) -> float:
+        ...
+class Step:
+    """
+    One step of a plan
+    """
+    __hash__: typing.ClassVar[None] = None  # type: ignore[assignment]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def action(self) -> str:
+        """
+        'move' or 'pick'
+        """
+    @property
+    def duration(self) -> float:
+        """
+        seconds
+        """
+    @property
+    def revealed(self) -> float:
+        """
+        weight revealed at the end of the step
+        """
+    @property
+    def target(self) -> str:
+        """
+        key-place id for a move, object id for a pick
+        """
+class PlanStats:
+    """
+    What the search spent (no claim rests on these)
+    """
+    @property
+    def counters(self) -> dict[str, float]:
+        """
+        planner-specific counts (components, containers, ...)
+        """
+    @property
+    def expanded(self) -> int:
+        ...
+    @property
+    def generated(self) -> int:
+        ...
+    @property
+    def memory_bytes(self) -> int:
+        ...
+    @property
+    def nodes(self) -> int:
+        ...
+    @property
+    def planning_time_s(self) -> float:
+        ...
+class Plan:
+    """
+    A plan: its steps, cost, and what the planner proved
+    """
+    def __repr__(self) -> str:
+        ...
+    def step_pairs(self) -> list[tuple[str, str]]:
+        """
+        the steps as (action, id) pairs
+        """
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        the dict form of the objsearch.plan/1 JSON
+        """
+    def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 1) -> str:
+        """
+        objsearch.plan/1 text
+        """
+    @property
+    def bound(self) -> float | None:
+        """
+        proven: cost <= bound x the optimum (1 when optimal), or None
+        """
+    @property
+    def cost(self) -> float:
+        ...
+    @property
+    def expected_time(self) -> float:
+        """
+        expected time to find the target (cost / total weight)
+        """
+    @property
+    def fallback(self) -> str | None:
+        """
+        the planner this one handed the problem to, or None
+        """
+    @property
+    def fallback_reason(self) -> str:
+        ...
+    @property
+    def improvements(self) -> list[Improvement]:
+        """
+        anytime planners: every improved solution, in order
+        """
+    @property
+    def lower_bound(self) -> float | None:
+        """
+        proven lower bound on the optimal cost, or None
+        """
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def planner(self) -> str:
+        ...
+    @property
+    def space_bound(self) -> float | None:
+        """
+        Omega^2: the proven factor within the plans its hierarchy searches, or None
+        """
+    @property
+    def stats(self) -> PlanStats:
+        ...
+    @property
+    def status(self) -> Status:
+        ...
+    @property
+    def steps(self) -> list[Step]:
+        ...
+    @property
+    def stop_reason(self) -> StopReason:
+        ...
+class ParameterInfo:
+    """
+    A planner's setting
+    """
+    def to_dict(self) -> dict[str, typing.Any]:
+        ...
+    @property
+    def choices(self) -> list[str]:
+        ...
+    @property
+    def default(self) -> str:
+        ...
+    @property
+    def doc(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def range(self) -> str:
+        """
+        the rule a value must meet, in words
+        """
+    @property
+    def type(self) -> str:
+        ...
+class PlannerInfo:
+    """
+    A registered planner
+    """
+    def to_dict(self) -> dict[str, typing.Any]:
+        ...
+    @property
+    def anytime(self) -> bool:
+        ...
+    @property
+    def description(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def parameters(self) -> list[ParameterInfo]:
+        ...
+    @property
+    def proves_optimality(self) -> bool:
+        ...
+    @property
+    def single_keyplace_only(self) -> bool:
+        ...
+class RayScene:
+    """
+    Embree scene: one geometry per movable object plus the static world
+    """
+    def __init__(self, objects: list[tuple[typing.Annotated[numpy.typing.ArrayLike, numpy.float64], typing.Annotated[numpy.typing.ArrayLike, numpy.int32]]], static: tuple[typing.Annotated[numpy.typing.ArrayLike, numpy.float64], typing.Annotated[numpy.typing.ArrayLike, numpy.int32]] | None = None) -> None:
+        ...
+    def all_hits(self, origins: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], ends: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], method: str = 'coherent', threads: typing.SupportsInt | typing.SupportsIndex = 0) -> tuple[numpy.typing.NDArray[numpy.int64], numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.bool]]:
+        """
+        Per segment origins[i] -> ends[i] (one origin or one per end): CSR (offsets, ids) of the distinct objects hit before the end, and whether static geometry is hit. 'coherent' ends a segment at a static hit (its ids are then empty); 'plain' is the one-ray-at-a-time baseline.
+        """
+    @property
+    def num_objects(self) -> int:
+        ...
+class Scene:
+    """
+    A 3D scene (docs/scene-format.md)
+    """
+    def footprints(self) -> dict[str, list[tuple[str, numpy.typing.NDArray[numpy.float64], float, float]]]:
+        """
+        Top-down outlines for pictures: dict of lists of (id, (4, 2) corners, z_low, z_high) for 'statics', 'regions' (id: container), 'objects', 'floor'
+        """
+    @property
+    def container_ids(self) -> list[str]:
+        ...
+    @property
+    def files(self) -> list[str]:
+        """
+        every file read to make it: the scene, its URDFs, meshes
+        """
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def num_containers(self) -> int:
+        ...
+    @property
+    def num_objects(self) -> int:
+        ...
+    @property
+    def object_ids(self) -> list[str]:
+        ...
+    @property
+    def source(self) -> str:
+        ...
+    @property
+    def start(self) -> list[float]:
+        ...
+class RobotModel:
+    """
+    A robot from URDF: links with collision geometry, a mobile base (x, y, yaw), an arm chain
+    """
+    @staticmethod
+    def default_robot() -> RobotModel:
+        """
+        objsearch's mobile manipulator (built in)
+        """
+    @staticmethod
+    def from_string(urdf: str, base_dir: str | os.PathLike[str] = '', base_link: str = '', tool_frame: str = '', camera_link: str = '', search_paths: collections.abc.Sequence[str | os.PathLike[str]] = [], load_meshes: bool = True) -> RobotModel:
+        ...
+    @staticmethod
+    def load(path: str | os.PathLike[str], base_link: str = '', tool_frame: str = '', camera_link: str = '', search_paths: typing.Sequence[str | os.PathLike[str]] = tuple(), load_meshes: bool = True, srdf: str | os.PathLike[str] = '', group: str = '', rest_state: str = '') -> RobotModel:
+        """
+        load(path: str | os.PathLike[str], base_link: str = '', tool_frame: str = '', camera_link: str = '', search_paths: collections.abc.Sequence[str | os.PathLike[str]] = [], load_meshes: bool = True, srdf: str | os.PathLike[str] = '', group: str = '', rest_state: str = '') -> objsearch._core.RobotModel
+        
+        Reads a URDF file (with an optional SRDF: its group's chain and end effector, a group_state as the rest, its disabled collision pairs) or a robot file (objsearch.robot/1, .yaml); package:// URIs resolve against search_paths, ROS_PACKAGE_PATH and AMENT_PREFIX_PATH
+        
+        
+        From Python, search_paths are followed by robot_data_paths() (example-robot-data's install prefix).
+        """
+    def arm_base_pose(self, base: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+        ...
+    def arm_fk(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+        """
+        the tool frame in the arm base link frame (4x4)
+        """
+    def arm_jacobian(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (6, dof): linear then angular velocity of the tool, arm base frame
+        """
+    def displacement_bound(self, link: str, dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], extra_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
+        ...
+    def joint_types(self) -> dict[str, str]:
+        ...
+    def link_geometry(self, link: str) -> list[dict[str, typing.Any]]:
+        """
+        collision shapes of a link: kind, pose in the link frame, triangles, mesh_path
+        """
+    def link_poses(self, base: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> dict[str, numpy.typing.NDArray[numpy.float64]]:
+        """
+        {link name: 4x4 world pose} with the base at (x, y, yaw)
+        """
+    def link_radius(self, link: str) -> float:
+        ...
+    def solve_ik(self, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], seed_q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] | None = None, seed: typing.SupportsInt | typing.SupportsIndex = 1, restarts: typing.SupportsInt | typing.SupportsIndex = 30) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"] | None:
+        """
+        q reaching the 4x4 tool pose `target` (in the arm base frame), or None
+        """
+    def tool_pose(self, base: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+        """
+        the tool frame in the world (4x4)
+        """
+    @property
+    def approach_axis(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        the grasp's approach in the tool frame
+        """
+    @property
+    def arm_base_link(self) -> str | None:
+        ...
+    @property
+    def arm_links(self) -> list[str]:
+        """
+        links that the arm joints move
+        """
+    @property
+    def camera_link(self) -> str | None:
+        ...
+    @property
+    def closing_axis(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        the fingers' closing direction in the tool frame
+        """
+    @property
+    def disabled_collisions(self) -> list[tuple[str, str]]:
+        """
+        the SRDF's disabled pairs (link names, sorted by link index)
+        """
+    @property
+    def dof(self) -> int:
+        ...
+    @property
+    def files(self) -> list[str]:
+        """
+        every file read to make it: robot file, URDFs, SRDF, meshes
+        """
+    @property
+    def gripper_opening(self) -> float:
+        """
+        m between the open fingers (0: not known)
+        """
+    @property
+    def has_base_joint(self) -> bool:
+        ...
+    @property
+    def has_srdf(self) -> bool:
+        ...
+    @property
+    def head_pan_joint(self) -> str | None:
+        ...
+    @property
+    def head_tilt_joint(self) -> str | None:
+        ...
+    @property
+    def joint_names(self) -> list[str]:
+        """
+        the arm joints, in the order of q
+        """
+    @property
+    def link_names(self) -> list[str]:
+        ...
+    @property
+    def lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def rest(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @rest.setter
+    def rest(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> None:
+        ...
+    @property
+    def self_collision_rule(self) -> str:
+        """
+        which self pairs are checked: the SRDF's, or guessed
+        """
+    @property
+    def tool_link(self) -> str | None:
+        ...
+    @property
+    def torso_joint(self) -> str | None:
+        ...
+    @property
+    def upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def velocity_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+class CellOptions:
+    """
+    Cells: where the target may be
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def support_clearance(self) -> float:
+        ...
+    @support_clearance.setter
+    def support_clearance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class KeyplaceOptions:
+    """
+    Container key-places and viewpoints
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def candidates_per_voxel(self) -> int:
+        ...
+    @candidates_per_voxel.setter
+    def candidates_per_voxel(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def container_coverage(self) -> float:
+        ...
+    @container_coverage.setter
+    def container_coverage(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def container_min_gain(self) -> float:
+        ...
+    @container_min_gain.setter
+    def container_min_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def grid_step(self) -> float:
+        ...
+    @grid_step.setter
+    def grid_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_per_container(self) -> int:
+        ...
+    @max_per_container.setter
+    def max_per_container(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_rounds(self) -> int:
+        ...
+    @max_rounds.setter
+    def max_rounds(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def open_coverage(self) -> float:
+        ...
+    @open_coverage.setter
+    def open_coverage(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reach(self) -> float:
+        ...
+    @reach.setter
+    def reach(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reach_climb(self) -> int:
+        ...
+    @reach_climb.setter
+    def reach_climb(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reach_tests(self) -> int:
+        ...
+    @reach_tests.setter
+    def reach_tests(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def score_samples(self) -> int:
+        ...
+    @score_samples.setter
+    def score_samples(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class OcclusionOptions:
+    """
+    Occluder sets
+    """
+    container_cells_from_own_keyplaces: bool
+    open_cells_unoccluded_only: bool
+    def __init__(self) -> None:
+        ...
+    @property
+    def trace_method(self) -> str:
+        """
+        'coherent' (packets, the default) or 'plain' (one ray at a time: the baseline); same results
+        """
+    @trace_method.setter
+    def trace_method(self, arg1: str) -> None:
+        ...
+class PickOptions:
+    """
+    Pick motions of a robot arm
+    """
+    top_grasps: bool
+    def __init__(self) -> None:
+        ...
+    @property
+    def carry_lift(self) -> float:
+        ...
+    @carry_lift.setter
+    def carry_lift(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def check_resolution(self) -> float:
+        ...
+    @check_resolution.setter
+    def check_resolution(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def edge_depth(self) -> float:
+        ...
+    @edge_depth.setter
+    def edge_depth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def edge_grasp_max_height(self) -> float:
+        ...
+    @edge_grasp_max_height.setter
+    def edge_grasp_max_height(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def edge_pitches(self) -> list[float]:
+        ...
+    @edge_pitches.setter
+    def edge_pitches(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def finger_clearance(self) -> float:
+        ...
+    @finger_clearance.setter
+    def finger_clearance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def grasp_and_place_time(self) -> float:
+        ...
+    @grasp_and_place_time.setter
+    def grasp_and_place_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def grasp_top_margin(self) -> float:
+        ...
+    @grasp_top_margin.setter
+    def grasp_top_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def grasp_yaw_spread(self) -> float:
+        ...
+    @grasp_yaw_spread.setter
+    def grasp_yaw_spread(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def grasp_yaws(self) -> int:
+        ...
+    @grasp_yaws.setter
+    def grasp_yaws(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def joint_speed(self) -> float:
+        ...
+    @joint_speed.setter
+    def joint_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_grasps(self) -> int:
+        ...
+    @max_grasps.setter
+    def max_grasps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def plan_iterations(self) -> int:
+        ...
+    @plan_iterations.setter
+    def plan_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def plan_safety_time(self) -> float:
+        ...
+    @plan_safety_time.setter
+    def plan_safety_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pregrasp_distance(self) -> float:
+        ...
+    @pregrasp_distance.setter
+    def pregrasp_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def prismatic_speed(self) -> float:
+        ...
+    @prismatic_speed.setter
+    def prismatic_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def retry_grasps(self) -> int:
+        ...
+    @retry_grasps.setter
+    def retry_grasps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def support_clearance(self) -> float:
+        ...
+    @support_clearance.setter
+    def support_clearance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SweptOptions:
+    """
+    Swept-volume accessibility
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def distance_slack(self) -> float:
+        ...
+    @distance_slack.setter
+    def distance_slack(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tolerance(self) -> float:
+        ...
+    @tolerance.setter
+    def tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class BaseOptions:
+    """
+    Base motions between key-places
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def check_resolution(self) -> float:
+        ...
+    @check_resolution.setter
+    def check_resolution(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def plan_iterations(self) -> int:
+        ...
+    @plan_iterations.setter
+    def plan_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def plan_safety_time(self) -> float:
+        ...
+    @plan_safety_time.setter
+    def plan_safety_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed(self) -> float:
+        ...
+    @speed.setter
+    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SimpleManipulatorOptions:
+    """
+    Dogar Sec. 6's straight gripper
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def grasp_time(self) -> float:
+        ...
+    @grasp_time.setter
+    def grasp_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gripper_margin(self) -> float:
+        ...
+    @gripper_margin.setter
+    def gripper_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gripper_speed(self) -> float:
+        ...
+    @gripper_speed.setter
+    def gripper_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class BuildOptions:
+    """
+    What to build from a scene: each stage's parameters
+    """
+    base: BaseOptions
+    cells: CellOptions
+    keyplaces: KeyplaceOptions
+    occlusion: OcclusionOptions
+    picks: PickOptions
+    simple: SimpleManipulatorOptions
+    swept: SweptOptions
+    def __init__(self) -> None:
+        ...
+class BuildReport:
+    """
+    What a build made and what it left out, and its seconds per stage
+    """
+    @staticmethod
+    def from_dict(data: dict[str, typing.Any]) -> BuildReport:
+        ...
+    def loss_summary(self) -> str:
+        """
+        one line: the share lost and the objects that cannot be picked
+        """
+    def loss_warning(self, threshold: typing.SupportsFloat | typing.SupportsIndex = 0.25) -> str:
+        """
+        '' unless share_lost > threshold or no object can be picked; else a line naming the main reason
+        """
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        the dict form the build cache stores (from_dict reads it)
+        """
+    @property
+    def base_closures(self) -> int:
+        ...
+    @property
+    def cell_centres(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (n, 3): each problem cell's centre, in problem order
+        """
+    @property
+    def cell_occluded(self) -> numpy.typing.NDArray[numpy.bool]:
+        """
+        (n,): is the cell behind objects in every view
+        """
+    @property
+    def cells(self) -> int:
+        ...
+    @property
+    def cells_dropped_colliding(self) -> int:
+        ...
+    @property
+    def cells_seen_at_start(self) -> int:
+        ...
+    @property
+    def cells_unreachable(self) -> int:
+        ...
+    @property
+    def cells_unseen(self) -> int:
+        ...
+    @property
+    def container_keyplaces(self) -> int:
+        ...
+    @property
+    def containers(self) -> list[dict[str, typing.Any]]:
+        """
+        per container (then the open space): weight total, unseen, behind objects that cannot be picked
+        """
+    @property
+    def grasps(self) -> int:
+        ...
+    @property
+    def keyplace_positions(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (K, 2): where the base stands at each key-place, in problem order
+        """
+    @property
+    def objects(self) -> int:
+        ...
+    @property
+    def objects_replanned(self) -> int:
+        ...
+    @property
+    def objects_unpickable(self) -> list[str]:
+        ...
+    @property
+    def open_uncovered(self) -> float:
+        ...
+    @property
+    def scan_seconds(self) -> list[float]:
+        """
+        seconds each key-place's scan takes (in its travel times)
+        """
+    @property
+    def seconds(self) -> dict[str, float]:
+        """
+        seconds per stage (trace is inside views, swept inside picks)
+        """
+    @property
+    def segments(self) -> int:
+        ...
+    @property
+    def share_lost(self) -> float:
+        """
+        share of the prior's weight no plan can find (unseen or behind unpickable objects)
+        """
+    @property
+    def unpickable_reasons(self) -> list[str]:
+        """
+        why, for each of objects_unpickable
+        """
+    @property
+    def viewpoint_samples(self) -> int:
+        ...
+    @property
+    def viewpoints(self) -> int:
+        ...
+    @property
+    def weight_seen_at_start(self) -> float:
+        ...
+    @property
+    def weight_total(self) -> float:
+        ...
+    @property
+    def weight_unreachable(self) -> float:
+        ...
+    @property
+    def weight_unseen(self) -> float:
+        ...
+def build_problem(scene: Scene, *, options: BuildOptions | None = None, robot: str | os.PathLike[str] | RobotModel = 'scene', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: collections.abc.Callable[[str, int, int], None] | None = None, search_paths: collections.abc.Sequence[str | os.PathLike[str]] = [], method: str = 'coherent') -> tuple[Problem, BuildReport]:
+    """
+    Scene -> (Problem, BuildReport): cells, key-places, occluder sets, pick and base motions. robot: 'scene', 'default', 'simple', a URDF file or a RobotModel; progress(stage, done, total)
+    """
+@typing.overload
+def evaluate(problem: Problem, plan: Plan) -> dict[str, typing.Any]:
+    ...
+@typing.overload
+def evaluate(problem: Problem, steps: collections.abc.Sequence[tuple[str, str]]) -> dict[str, typing.Any]:
+    """
+    Cost, expected time, per-step durations and per-cell reveal times (numpy) of a Plan or of (action, id) steps; illegal or incomplete plans raise Error
+    """
+def load_plan(problem: Problem, path: str | os.PathLike[str]) -> Plan:
+    """
+    An objsearch.plan/1 file, its steps resolved against the problem
+    """
+def load_problem(path: str | os.PathLike[str], *, time_limit: float | None = None) -> Problem:
+    """
+    Read and validate a problem file; Ctrl-C stops it (KeyboardInterrupt), and so does time_limit (seconds: objsearch.Stopped)
+    """
+def load_scene(path: str | os.PathLike[str], search_paths: collections.abc.Sequence[str | os.PathLike[str]] = []) -> Scene:
+    """
+    Read and check an objsearch.scene/1 YAML file; search_paths resolve package:// URIs
+    """
+def plan(problem: Problem, planner: str, *, settings: dict[str, typing.Any] = {}, time_limit: float | None = None, max_expansions: typing.SupportsInt | typing.SupportsIndex = -1, memory_limit_mb: typing.SupportsFloat | typing.SupportsIndex = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 1, on_improvement: collections.abc.Callable[[Improvement], None] | None = None) -> Plan:
+    """
+    Plan with the named planner; the GIL is released and Ctrl-C stops it (KeyboardInterrupt)
+    """
+def planners() -> list[PlannerInfo]:
+    """
+    Every planner, in a fixed order
+    """
+def read_srdf(path: str | os.PathLike[str]) -> dict[str, typing.Any]:
+    """
+    What objsearch reads from an SRDF: groups, group_states, end_effectors, virtual_joints, disabled_collisions (link1, link2, reason), in file order
+    """
+def robot_named(name: str, scene: Scene, search_paths: collections.abc.Sequence[str | os.PathLike[str]] = []) -> RobotModel | None:
+    """
+    The robot build_problem uses for `name` (scene, default, simple, a robot file or URDF); None: Dogar's simple manipulator
+    """
+def save_problem(problem: Problem, path: str | os.PathLike[str]) -> None:
+    """
+    Write a problem file (atomically: never half-written)
+    """
+def save_scene(scene: Scene, path: str | os.PathLike[str]) -> None:
+    ...
+__version__: str = '0.1.0'
