@@ -100,8 +100,8 @@ def build_problem(scene: Union[Scene, PathLike], *, options: Optional[BuildOptio
     swept-volume accessibility and base motions (OMPL, FCL). ``robot``:
     "scene" (what the scene names), "default", "simple", a URDF path, or a
     RobotModel. Deterministic for a seed whatever ``threads``.
-    ``progress=True`` draws a bar on stderr; a callable gets (stage, done,
-    total). Ctrl-C stops the build (KeyboardInterrupt). ``method="plain"``
+    ``progress=True`` draws a tqdm bar on stderr (on a terminal; else one
+    line when the build ends); a callable gets (stage, done, total). Ctrl-C stops the build (KeyboardInterrupt). ``method="plain"``
     traces one ray at a time (the benchmark's baseline); results are the
     same. ``options`` holds every stage's parameters (BuildOptions).
     ``search_paths`` resolve package:// URIs (then robot_data_paths():

@@ -17,12 +17,15 @@ import objsearch
 from objsearch import _core
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-PACKAGE = pathlib.Path(objsearch.__file__).parent
-STUBS = PACKAGE / "_core"
+PACKAGE = pathlib.Path(objsearch.__file__).parent  # what runs: the source tree's, or an install
+SOURCE = ROOT / "python" / "objsearch"  # what is checked: the stubs and code in the repository
+STUBS = SOURCE / "_core"
 ALLOWLIST = ROOT / "tests" / "python" / "stubtest-allowlist.txt"
 TOOLS = all(importlib.util.find_spec(m) for m in ("mypy", "pybind11_stubgen"))
 needs_tools = pytest.mark.skipif(not TOOLS, reason="needs the typing extra: pip install 'objsearch[typing]'")
-ENV = dict(os.environ, PYTHONPATH=os.pathsep.join([str(PACKAGE.parent)] + [p for p in sys.path if p]))
+# The module imported from where pytest imports it; types read from the repository.
+ENV = dict(os.environ, PYTHONPATH=os.pathsep.join([str(PACKAGE.parent)] + [p for p in sys.path if p]),
+           MYPYPATH=str(SOURCE.parent))
 
 
 def load_stubs_script():
@@ -33,8 +36,9 @@ def load_stubs_script():
 
 
 def test_stubs_are_shipped_with_py_typed():
-    assert (PACKAGE / "py.typed").exists()
-    assert sorted(f.name for f in STUBS.glob("*.pyi")) == ["__init__.pyi", "generators.pyi"]
+    for package in {PACKAGE, SOURCE}:  # an install has them too
+        assert (package / "py.typed").exists()
+        assert sorted(f.name for f in (package / "_core").glob("*.pyi")) == ["__init__.pyi", "generators.pyi"]
 
 
 @needs_tools
@@ -52,7 +56,7 @@ def test_stubtest_finds_no_error():
 
 @needs_tools
 def test_mypy_strict_on_the_package_and_examples():
-    targets = [str(PACKAGE)] + [str(ROOT / "examples")] * (ROOT / "examples").is_dir()
+    targets = [str(SOURCE)] + [str(ROOT / "examples")] * (ROOT / "examples").is_dir()
     r = subprocess.run([sys.executable, "-m", "mypy", "--strict", *targets], capture_output=True, text=True, env=ENV,
                        cwd=ROOT)
     assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-2000:]
