@@ -60,7 +60,7 @@ def test_build_to_a_log_file_writes_one_progress_line(tmp_path, data_dir):
         r = subprocess.run(CLI + ["build", str(data_dir / "scenes" / "tabletop.yaml"), "-o", str(tmp_path / "p.json"),
                                   "--rebuild"], stdout=subprocess.DEVNULL, stderr=err)
     assert r.returncode == 0
-    text = log.read_text()
+    text = log.read_bytes().decode()  # not read_text: it would turn each \r into a line break
     assert "\r" not in text
     assert [line for line in text.splitlines() if line.startswith("build: ")] == [
         next(line for line in text.splitlines() if line.startswith("build: cells "))]
@@ -73,6 +73,7 @@ def test_bench_to_a_log_file_writes_one_progress_line(tmp_path):
                                   "--planner", "greedy", "--workers", "1"], stdout=subprocess.DEVNULL, stderr=err,
                            cwd=pathlib.Path(__file__).resolve().parents[2])
     assert r.returncode == 0, log.read_text()
-    lines = log.read_text().splitlines()
-    assert "\r" not in log.read_text()
+    text = log.read_bytes().decode()
+    assert "\r" not in text
+    lines = text.splitlines()
     assert len(lines) == 1 and lines[0].startswith("dogar-sec6: scenes 3/3 in "), lines
