@@ -145,7 +145,8 @@ void init_problem(py::module_& m) {
   }, py::arg("path"), py::kw_only(), py::arg("time_limit") = py::none(),
         "Read and validate a problem file; Ctrl-C stops it (KeyboardInterrupt), and so does time_limit "
         "(seconds: objsearch.Stopped)");
-  m.def("save_problem", [](const Problem& p, const bindings::PathLike& path) { write_problem_file(p, bindings::path_of(path)); },
+  m.def("save_problem",
+        [](const Problem& p, const bindings::PathLike& path) { write_problem_file(p, bindings::path_of(path)); },
         py::arg("problem"), py::arg("path"), "Write a problem file (atomically: never half-written)");
 }
 

@@ -130,7 +130,8 @@ AnyDict srdf_dict(const robot::Srdf& s) {
 }
 
 void init_robot(py::module_& m) {
-  m.def("read_srdf", [](const bindings::PathLike& path) { return srdf_dict(robot::read_srdf(bindings::path_of(path))); }, py::arg("path"),
+  m.def("read_srdf", [](const bindings::PathLike& path) { return srdf_dict(robot::read_srdf(bindings::path_of(path))); },
+        py::arg("path"),
         "What objsearch reads from an SRDF: groups, group_states, end_effectors, virtual_joints, disabled_collisions "
         "(link1, link2, reason), in file order");
   py::class_<RobotModel>(m, "RobotModel",
