@@ -246,3 +246,22 @@ def test_signatures_name_their_parameters():
 def test_build_problem_is_annotated():
     hints = inspect.get_annotations(objsearch.build_problem, eval_str=True)
     assert set(hints) == set(inspect.signature(objsearch.build_problem).parameters) | {"return"}
+
+
+@needs_tools
+def test_mypy_reads_the_stubs(tmp_path):
+    # Right calls pass and a wrong keyword is caught, so the stubs (not Any) are what mypy sees.
+    good = tmp_path / "good.py"
+    good.write_text("import pathlib\nimport objsearch\n"
+                    "problem = objsearch.load_problem(pathlib.Path('p.json'), time_limit=1.0)\n"
+                    "again: objsearch.Problem = problem.with_cell_weights(weights=problem.cell_weights)\n"
+                    "built, report = objsearch.build_problem(pathlib.Path('s.yaml'), progress=True)\n"
+                    "lost: float = report.share_lost\n")
+    bad = tmp_path / "bad.py"
+    bad.write_text("import objsearch\nproblem = objsearch.load_problem('p.json')\n"
+                   "problem.with_cell_weights(weightz=problem.cell_weights)\n")
+    run = [sys.executable, "-m", "mypy", "--strict"]
+    r = subprocess.run(run + [str(good)], capture_output=True, text=True, env=ENV, cwd=ROOT)
+    assert r.returncode == 0, r.stdout
+    r = subprocess.run(run + [str(bad)], capture_output=True, text=True, env=ENV, cwd=ROOT)
+    assert r.returncode == 1 and 'Unexpected keyword argument "weightz"' in r.stdout, r.stdout
