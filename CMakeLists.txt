@@ -211,6 +211,9 @@ if(OBJSEARCH_BUILD_PYTHON)
   target_link_libraries(_core PRIVATE objsearch::objsearch)
   target_compile_definitions(_core PRIVATE OBJSEARCH_VERSION_STRING="${PROJECT_VERSION}")
   install(TARGETS _core DESTINATION objsearch)
+  # The bundled data travels in the wheel, inside the objsearch.data package
+  # (objsearch.data.scene("home-pomaria2"), `objsearch plan --example ...`).
+  install(DIRECTORY data/ DESTINATION objsearch/data PATTERN "make_meshes.py" EXCLUDE)
 endif()
 
 # ---- tests -----------------------------------------------------------------

@@ -73,9 +73,11 @@ PY="$VENV/bin/python"
 # ray: the benchmark runner's optional cluster executor, tested on a local Ray;
 # sphinx: the Python API reference (docs/api/), which a test builds (doxygen, above, the C++ one);
 # tqdm: progress bars; mypy, pybind11-stubgen (pinned: the _core stubs are its
-# output), types-tqdm: the stub and type checks (pyproject's `typing` extra).
+# output), types-tqdm: the stub and type checks (pyproject's `typing` extra);
+# auditwheel, patchelf: scripts/wheel.sh's manylinux wheel, which a test installs.
 REQUIREMENTS=(numpy pytest "pybind11>=3" "scikit-build-core>=1.2" matplotlib "example-robot-data==6.0.0" "ray==2.61.0"
-              "sphinx==9.0.4" tqdm "mypy==2.4.1" "pybind11-stubgen==3.0.0" "types-tqdm==4.70.0.20261217")
+              "sphinx==9.0.4" tqdm "mypy==2.4.1" "pybind11-stubgen==3.0.0" "types-tqdm==4.70.0.20261217"
+              "auditwheel==6.8.2" "patchelf==0.17.2.1")
 export PIP_DISABLE_PIP_VERSION_CHECK=1
 
 if ! [[ -x "$PY" ]] || ! "$PY" -c 'import sys' >/dev/null 2>&1; then

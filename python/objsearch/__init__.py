@@ -22,6 +22,7 @@ try:
                         RayScene, RobotModel, Scene, SimpleManipulatorOptions, Status, Step, Stopped, StopReason,
                         SweptOptions, evaluate, generators, load_plan, load_problem, load_scene, read_srdf,
                         save_problem, save_scene)
+    from . import data
     from ._paths import robot_data_paths, with_robot_data
     from ._progress import ProgressBar
 finally:
@@ -37,7 +38,7 @@ __all__ = [
     "default_planner", "evaluate", "generators", "__version__", "Scene", "RayScene", "load_scene", "save_scene",
     "build_problem", "BuildOptions", "BuildReport", "CellOptions", "KeyplaceOptions", "OcclusionOptions",
     "PickOptions", "SweptOptions", "BaseOptions", "SimpleManipulatorOptions", "RobotModel", "ProgressBar",
-    "robot_data_paths", "read_srdf", "LossWarning",
+    "robot_data_paths", "read_srdf", "LossWarning", "data",
 ]
 
 PathLike = Union[str, os.PathLike[str]]  # what the bindings accept as a file name (bindings/paths.hpp)

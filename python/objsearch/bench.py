@@ -48,7 +48,7 @@ import time
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Callable, Dict, Iterable, Iterator, List, Optional, Sequence, Set, Tuple
+from typing import TYPE_CHECKING, Any, Callable, Dict, Iterable, Iterator, List, Optional, Sequence, Set, TextIO, Tuple
 
 from ._progress import ProgressBar
 
@@ -340,11 +340,16 @@ class _Writer:
             if lacking:
                 raise ValueError(f"objsearch bench: {path} has no column {', '.join(lacking)}: "
                                  f"it was written by another experiment or version; write to a new file")
-        self.f = open(path, "a", newline="")
-        if fresh:
-            self._write({c: c for c in self.columns})  # the header
+        # Opened at the first row: a run that fails before any (no Ray
+        # cluster, a bad setting) leaves no file behind, not an empty one.
+        self.path, self.fresh = path, fresh
+        self.f: Optional[TextIO] = None
 
     def _write(self, row: Dict[str, object]) -> None:
+        if self.f is None:
+            self.f = open(self.path, "a", newline="")
+            if self.fresh:
+                self._write({c: c for c in self.columns})  # the header
         buf = io.StringIO()
         csv.DictWriter(buf, self.columns, lineterminator="\n").writerow({c: row.get(c, "") for c in self.columns})
         self.f.write(buf.getvalue())  # one write per row
@@ -356,7 +361,8 @@ class _Writer:
             self._write(r)
 
     def close(self) -> None:
-        self.f.close()
+        if self.f is not None:
+            self.f.close()
 
 
 def run(experiment: str, out: str, workers: int = 0, ns: Optional[Sequence[int]] = None, seeds: Optional[int] = None,

@@ -218,6 +218,24 @@ def _cmd_planners(args: argparse.Namespace) -> int:
     return 0
 
 
+def _resolve_example(args: argparse.Namespace, field: str) -> None:
+    """--example NAME: the bundled scene (or, for plan, problem) of that name, as the file argument."""
+    from . import data
+
+    name, given = args.example, getattr(args, field)
+    if name is None:
+        if given is None:
+            raise ValueError(f"objsearch {args.command}: give a {field} file or --example NAME "
+                             f"(bundled scenes: {', '.join(data.names('scene'))})")
+        return
+    if given is not None:
+        raise ValueError(f"objsearch {args.command}: give a {field} file or --example, not both")
+    if args.command == "plan" and name not in data.names("scene"):
+        setattr(args, field, str(data.problem(name)))
+    else:
+        setattr(args, field, str(data.scene(name)))
+
+
 def _robot_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--robot", default="scene", metavar="ROBOT",
                    help="scenes only: 'scene' (what the scene names; default), 'default' (our mobile manipulator), "
@@ -241,7 +259,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="store_true", help="print the version and exit")
     sub = parser.add_subparsers(dest="command")
     p = sub.add_parser("plan", help="plan a problem file")
-    p.add_argument("problem", help="objsearch.problem/1 JSON file, or a scene (.yaml) to build first")
+    p.add_argument("problem", nargs="?",
+                   help="objsearch.problem/1 JSON file, or a scene (.yaml) to build first (or --example)")
+    p.add_argument("--example", metavar="NAME",
+                   help="a bundled scene or problem by name instead of a file (e.g. home-pomaria2, two-shelves)")
     p.add_argument("--planner", default=None, help="planner name (default: connected-components for one key-place, else omega2-arastar)")
     p.add_argument("--time-limit", type=float, default=None, metavar="S", help="time budget in seconds for the whole command (loading and validating included)")
     p.add_argument("--memory-limit", type=float, default=None, metavar="MB",
@@ -255,7 +276,8 @@ def build_parser() -> argparse.ArgumentParser:
     _robot_arguments(p)
     p.set_defaults(func=_cmd_plan)
     b = sub.add_parser("build", help="build a problem from a 3D scene file (cells, key-places, occluders, motions)")
-    b.add_argument("scene", help="objsearch.scene/1 YAML file")
+    b.add_argument("scene", nargs="?", help="objsearch.scene/1 YAML file (or --example)")
+    b.add_argument("--example", metavar="NAME", help="a bundled scene by name instead of a file (e.g. shelf)")
     b.add_argument("-o", "--output", required=True,
                    help="problem file to write (atomically); a name ending in .gz is gzip-compressed")
     b.add_argument("--cells", choices=("runs", "list"), default="runs",
@@ -308,6 +330,8 @@ def main(argv: Optional[List[str]] = None) -> int:
         if not args.command:
             parser.print_help()
             return EXIT_BAD_INPUT
+        if args.command in ("plan", "build"):
+            _resolve_example(args, "problem" if args.command == "plan" else "scene")
         command: Callable[[argparse.Namespace], int] = args.func
         return command(args)
     except KeyboardInterrupt:

@@ -44,7 +44,7 @@ def python_reference(tmp_path_factory) -> Path:
 
 def test_every_public_name_is_documented(python_reference):
     found = entries(python_reference / "python.html")
-    public = [n for n in objsearch.__all__ if n != "generators"]
+    public = [n for n in objsearch.__all__ if n not in ("generators", "data")]
     missing = [n for n in public if f"objsearch.{n}" not in found]
     assert not missing, f"not in the reference: {missing}"
     empty = [n for n in public if not found[f"objsearch.{n}"]]
@@ -58,6 +58,15 @@ def test_every_generator_is_in_the_reference(python_reference):
     assert names
     missing = [n for n in names if f"objsearch.generators.{n}" not in found]
     assert not missing, f"generators not in the reference: {missing}"
+
+
+def test_the_data_module_is_documented(python_reference):
+    found = entries(python_reference / "data.html")
+    names = [n for n in dir(objsearch.data) if callable(getattr(objsearch.data, n)) and not n.startswith("_")
+             and getattr(getattr(objsearch.data, n), "__module__", "") == "objsearch.data"]
+    assert names
+    empty = [n for n in names if not found.get(f"objsearch.data.{n}")]
+    assert not empty, f"objsearch.data functions with no entry or no text: {empty}"
 
 
 def test_bench_runner_is_documented(python_reference):

@@ -61,6 +61,8 @@ def test_cluster_line_without_a_cluster_names_objsearchs_flag(tmp_path):
     assert len(lines) == 1 and "Traceback" not in r.stderr, r.stderr
     assert "--ray-address auto" in lines[0] and "no Ray cluster" in lines[0]
     assert "--address" not in lines[0].replace("--ray-address", "")
+    out = line.split(" -o ", 1)[1].split()[0]
+    assert not (cwd / out).exists(), f"the failed run left {out} behind"
 
 
 def test_bad_input_is_one_line_and_status_2(tmp_path):
