@@ -33,8 +33,10 @@ class Problem:
         """
         The dict form of the problem's JSON (objsearch.problem/1)
         """
-    def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 1) -> str:
-        ...
+    def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 1, cells: str = 'list') -> str:
+        """
+        The problem's JSON text; cells='runs' writes the compact form (cell_views + cell_runs)
+        """
     def with_cell_weights(self, weights: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> Problem:
         """
         a copy with new cell weights (e.g. a semantic prior), validated
@@ -1039,9 +1041,9 @@ def robot_named(name: str, scene: Scene, search_paths: collections.abc.Sequence[
     """
     The robot build_problem uses for `name` (scene, default, simple, a robot file or URDF); None: Dogar's simple manipulator
     """
-def save_problem(problem: Problem, path: str | os.PathLike[str]) -> None:
+def save_problem(problem: Problem, path: str | os.PathLike[str], *, cells: str = 'runs') -> None:
     """
-    Write a problem file (atomically: never half-written)
+    Write a problem file atomically (never half-written): cells='runs', the compact form, or 'list'; a name ending in .gz is written gzip-compressed
     """
 def save_scene(scene: Scene, path: str | os.PathLike[str]) -> None:
     ...
