@@ -1,6 +1,9 @@
 // The scene -> problem builder: its options and report as classes, and
 // build_problem with the GIL released and Ctrl-C stopping the build.
+#include <algorithm>
+#include <cstdint>
 #include <optional>
+#include <type_traits>
 
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
@@ -8,6 +11,7 @@
 #include <pybind11/stl.h>
 
 #include "interruptible.hpp"
+#include "mesh_arrays.hpp"
 #include "objsearch/builder/problem_builder.hpp"
 #include "objsearch/error.hpp"
 #include "paths.hpp"
@@ -115,6 +119,125 @@ py::array_t<double> positions_array(const std::vector<Eigen::Vector2d>& points) 
   return a;
 }
 
+/// Ragged lists of rows as one (N, cols) array and offsets (M + 1): the
+/// motions' form in the report's dict (numpy arrays the cache stores as they are).
+template <class Row>
+py::tuple packed(const std::vector<std::vector<Row>>& lists, py::ssize_t cols) {
+  std::size_t total = 0;
+  for (const auto& l : lists) total += l.size();
+  py::array_t<double> rows({static_cast<py::ssize_t>(total), cols});
+  py::array_t<std::int64_t> offsets(static_cast<py::ssize_t>(lists.size() + 1));
+  auto r = rows.mutable_unchecked<2>();
+  auto o = offsets.mutable_unchecked<1>();
+  py::ssize_t at = 0;
+  o(0) = 0;
+  for (std::size_t i = 0; i < lists.size(); ++i) {
+    for (const auto& row : lists[i]) {
+      for (py::ssize_t k = 0; k < cols; ++k) r(at, k) = row[k];
+      ++at;
+    }
+    o(static_cast<py::ssize_t>(i + 1)) = at;
+  }
+  return py::make_tuple(rows, offsets);
+}
+
+template <class Row>
+std::vector<std::vector<Row>> unpacked(const py::handle& rows_obj, const py::handle& offsets_obj, const char* what) {
+  auto rows = rows_obj.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+  auto offsets = offsets_obj.cast<py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>>();
+  if (rows.ndim() != 2 || offsets.ndim() != 1 || offsets.shape(0) < 1)
+    throw Error(std::string("BuildReport.from_dict: ") + what + " is not (rows, offsets)");
+  std::vector<std::vector<Row>> out(static_cast<std::size_t>(offsets.shape(0) - 1));
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const std::int64_t b = offsets.at(i), e = offsets.at(i + 1);
+    if (b < 0 || e < b || e > rows.shape(0))
+      throw Error(std::string("BuildReport.from_dict: ") + what + " offsets out of range");
+    for (std::int64_t j = b; j < e; ++j) {
+      Row row;
+      if constexpr (std::is_same_v<Row, Eigen::VectorXd>) row.resize(rows.shape(1));
+      else if (rows.shape(1) != row.size())
+        throw Error(std::string("BuildReport.from_dict: ") + what + " rows are not points (x, y)");
+      for (py::ssize_t k = 0; k < rows.shape(1); ++k) row[k] = rows.at(j, k);
+      out[i].push_back(row);
+    }
+  }
+  return out;
+}
+
+py::array_t<double> path_array(const std::vector<Eigen::Vector2d>& path) { return positions_array(path); }
+
+py::array_t<double> joint_path_array(const motion::JointPath& path, py::ssize_t dof) {
+  py::array_t<double> a({static_cast<py::ssize_t>(path.size()), dof});
+  auto v = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < path.size(); ++i)
+    for (py::ssize_t k = 0; k < dof; ++k) v(static_cast<py::ssize_t>(i), k) = path[i][k];
+  return a;
+}
+
+py::ssize_t dof_of(const BuildReport& r) {
+  return r.pick_motions.empty() || r.pick_motions[0].motion.approach.empty()
+             ? 0 : static_cast<py::ssize_t>(r.pick_motions[0].motion.approach[0].size());
+}
+
+py::dict pick_motion_dict(const BuildReport::ObjectMotion& m, py::ssize_t dof) {
+  return py::dict(py::arg("object") = m.object, py::arg("grasp") = m.grasp,
+                  py::arg("base") = std::vector<double>{m.base.x(), m.base.y(), m.base.z()},
+                  py::arg("approach") = joint_path_array(m.motion.approach, dof),
+                  py::arg("retreat") = joint_path_array(m.motion.retreat, dof),
+                  py::arg("object_in_tool") = bindings::pose_matrix(m.motion.object_in_tool), py::arg("time") = m.motion.time);
+}
+
+/// The motions' flat arrays in the report's dict (see packed).
+void motions_to_dict(const BuildReport& r, py::dict& d) {
+  const py::tuple base = packed(r.base_paths, 2);
+  d["base_path_points"] = base[0];
+  d["base_path_offsets"] = base[1];
+  const py::ssize_t dof = dof_of(r);
+  std::vector<motion::JointPath> approach, retreat;
+  std::vector<std::vector<double>> index, pose;
+  for (const auto& m : r.pick_motions) {
+    approach.push_back(m.motion.approach);
+    retreat.push_back(m.motion.retreat);
+    std::vector<double> row{double(m.object), double(m.grasp), m.base.x(), m.base.y(), m.base.z(), m.motion.time};
+    index.push_back(row);
+    const Eigen::Matrix4d t = m.motion.object_in_tool.matrix();
+    pose.emplace_back(t.data(), t.data() + 16);  // column-major
+  }
+  const py::tuple a = packed(approach, dof), b = packed(retreat, dof);
+  d["pick_approach_points"] = a[0];
+  d["pick_approach_offsets"] = a[1];
+  d["pick_retreat_points"] = b[0];
+  d["pick_retreat_offsets"] = b[1];
+  d["pick_rows"] = packed(std::vector<std::vector<std::vector<double>>>{index}, 6)[0];
+  d["pick_object_in_tool"] = packed(std::vector<std::vector<std::vector<double>>>{pose}, 16)[0];
+}
+
+void motions_from_dict(const py::dict& d, BuildReport& r) {
+  r.base_paths = unpacked<Eigen::Vector2d>(d["base_path_points"], d["base_path_offsets"], "base_path_points");
+  const auto approach = unpacked<Eigen::VectorXd>(d["pick_approach_points"], d["pick_approach_offsets"], "pick_approach_points");
+  const auto retreat = unpacked<Eigen::VectorXd>(d["pick_retreat_points"], d["pick_retreat_offsets"], "pick_retreat_points");
+  auto rows = d["pick_rows"].cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+  auto poses = d["pick_object_in_tool"].cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+  const std::size_t m = approach.size();
+  if (retreat.size() != m || static_cast<std::size_t>(rows.shape(0)) != m || static_cast<std::size_t>(poses.shape(0)) != m ||
+      rows.shape(1) != 6 || poses.shape(1) != 16)
+    throw Error("BuildReport.from_dict: the pick motions' arrays differ in length");
+  r.pick_motions.clear();
+  for (std::size_t i = 0; i < m; ++i) {
+    BuildReport::ObjectMotion om;
+    om.object = static_cast<int>(rows.at(i, 0));
+    om.grasp = static_cast<int>(rows.at(i, 1));
+    om.base = {rows.at(i, 2), rows.at(i, 3), rows.at(i, 4)};
+    om.motion.time = rows.at(i, 5);
+    om.motion.approach = approach[i];
+    om.motion.retreat = retreat[i];
+    Eigen::Matrix4d t;
+    for (int k = 0; k < 16; ++k) t.data()[k] = poses.at(i, k);
+    om.motion.object_in_tool.matrix() = t;
+    r.pick_motions.push_back(std::move(om));
+  }
+}
+
 /// The report's plain fields, by name: one list for the class's attributes
 /// and its dict form (the build cache stores that).
 template <class F>
@@ -178,6 +301,7 @@ py::dict report_dict(const BuildReport& r) {
   d["keyplace_positions"] = positions_array(r.keyplace_positions);
   d["scan_seconds"] = r.scan_seconds;
   d["containers"] = containers_list(r);
+  motions_to_dict(r, d);
   return d;
 }
 
@@ -200,6 +324,7 @@ BuildReport report_from_dict(const py::dict& d) {
     r.containers.push_back({c["id"].cast<std::string>(), c["total"].cast<double>(), c["unseen"].cast<double>(),
                             c["unreachable"].cast<double>()});
   }
+  motions_from_dict(d, r);
   return r;
 }
 
@@ -223,6 +348,23 @@ void bind_report(py::module_& m) {
       .def_property_readonly("containers", &containers_list, "per container (then the open space): weight total, unseen, behind objects that cannot be picked")
       .def_property_readonly("keyplace_positions", [](const BuildReport& r) { return positions_array(r.keyplace_positions); },
                              "(K, 2): where the base stands at each key-place, in problem order")
+      .def("base_path", [](const BuildReport& r, std::size_t a, std::size_t b) {
+        const std::size_t k = r.keyplace_positions.size();
+        if (a >= k || b >= k)
+          throw Error("base_path: key-place " + std::to_string(std::max(a, b)) + " is not one of the problem's " +
+                      std::to_string(k));
+        std::vector<Eigen::Vector2d> path = r.base_paths.at(std::min(a, b) * k + std::max(a, b));
+        if (a > b) std::reverse(path.begin(), path.end());
+        return path_array(path);
+      }, py::arg("a"), py::arg("b"),
+           "(m, 2): the polyline the base drives from key-place a to b (problem indices); its length is the drive's")
+      .def_property_readonly("pick_motions", [](const BuildReport& r) {
+        py::list out;
+        const py::ssize_t dof = dof_of(r);
+        for (const auto& m : r.pick_motions) out.append(pick_motion_dict(m, dof));
+        return out;
+      }, "with a robot, per problem object and grasp: {object, grasp, base (x, y, yaw), approach (m, dof) and "
+         "retreat joint waypoints, object_in_tool 4x4, time}")
       .def_property_readonly("share_lost", &BuildReport::share_lost,
                              "share of the prior's weight no plan can find (unseen or behind unpickable objects)")
       .def("loss_summary", &BuildReport::loss_summary, "one line: the share lost and the objects that cannot be picked")

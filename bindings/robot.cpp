@@ -12,6 +12,7 @@
 #include "objsearch/robot/robot_file.hpp"
 #include "objsearch/robot/robot_model.hpp"
 #include "objsearch/robot/srdf.hpp"
+#include "mesh_arrays.hpp"
 
 namespace py = pybind11;
 using namespace objsearch;
@@ -167,6 +168,12 @@ void init_robot(py::module_& m) {
         for (const auto& [a, b] : r.disabled_collisions()) out.emplace_back(r.links()[a].name, r.links()[b].name);
         return out;
       }, "the SRDF's disabled pairs (link names, sorted by link index)")
+      .def_property_readonly("speeds", [](const RobotModel& r) {
+        const robot::RobotSpeeds& s = r.speeds();
+        return py::dict(py::arg("given") = s.given, py::arg("joint") = s.joint, py::arg("prismatic") = s.prismatic,
+                        py::arg("base") = s.base, py::arg("head") = s.head, py::arg("torso") = s.torso);
+      }, "the robot file's speeds (given: it names them; they then replace the build's defaults): "
+         "joint rad/s, prismatic m/s, base m/s, head rad/s, torso m/s")
       .def_property_readonly("dof", &RobotModel::dof)
       .def_property_readonly("link_names", &RobotModel::link_names)
       .def_property_readonly("joint_names", &RobotModel::arm_joint_names, "the arm joints, in the order of q")
@@ -193,10 +200,13 @@ void init_robot(py::module_& m) {
           d["pose"] = matrix(link.shape_poses[i]);
           d["triangles"] = s.kind == geometry::Shape::Kind::Mesh ? s.mesh.triangles.size() : s.triangles().triangles.size();
           d["mesh_path"] = s.mesh_path;
+          const py::tuple vf = bindings::mesh_arrays(s.kind == geometry::Shape::Kind::Mesh ? s.mesh : s.triangles());
+          d["vertices"] = vf[0];  // in the shape's frame (pose puts it in the link's)
+          d["faces"] = vf[1];
           out.append(d);
         }
         return out;
-      }, py::arg("link"), "collision shapes of a link: kind, pose in the link frame, triangles, mesh_path")
+      }, py::arg("link"), "collision shapes of a link: kind, pose in the link frame, triangles, mesh_path, vertices (n, 3), faces (m, 3)")
       .def("link_radius", [](const RobotModel& r, const std::string& name) { return r.links()[link_of(r, name)].radius; },
            py::arg("link"))
       .def("joint_types", [](const RobotModel& r) {

@@ -9,6 +9,7 @@
 #include "objsearch/robot/robot_model.hpp"
 #include "objsearch/generators/scenes.hpp"
 #include "objsearch/geometry/scene_io.hpp"
+#include "mesh_arrays.hpp"
 #include "paths.hpp"
 
 namespace py = pybind11;
@@ -50,6 +51,25 @@ py::dict footprints(const geometry::Scene& s) {
   return d;
 }
 
+/// (id, vertices (n, 3) in the part's frame, faces (m, 3), 4x4 pose).
+py::tuple part_mesh(const std::string& id, const geometry::TriangleMesh& mesh, const geometry::Pose& pose) {
+  const py::tuple vf = bindings::mesh_arrays(mesh);
+  return py::make_tuple(id, vf[0], vf[1], bindings::pose_matrix(pose));
+}
+
+py::dict meshes(const geometry::Scene& s) {
+  py::list statics, regions, objects;
+  for (const auto& p : s.statics) statics.append(part_mesh(p.name, p.shape.triangles(), p.pose));
+  for (const auto& c : s.containers)
+    for (const auto& r : c.regions) regions.append(part_mesh(c.id, geometry::Shape::box(r.size).triangles(), r.pose));
+  for (const auto& o : s.objects) objects.append(part_mesh(o.id, o.shape.triangles(), o.pose));
+  py::dict d;
+  d["statics"] = statics;
+  d["regions"] = regions;
+  d["objects"] = objects;
+  return d;
+}
+
 }  // namespace
 
 void init_scene(py::module_& m) {
@@ -60,6 +80,9 @@ void init_scene(py::module_& m) {
       .def("footprints", &footprints,
            "Top-down outlines for pictures: dict of lists of (id, (4, 2) corners, z_low, z_high) for "
            "'statics', 'regions' (id: container), 'objects', 'floor'")
+      .def("meshes", &meshes,
+           "Triangle meshes for 3D viewers: dict of lists of (id, (n, 3) vertices in the part's frame, (m, 3) "
+           "faces, 4x4 pose) for 'statics', 'regions' (id: container) and 'objects'")
       .def_property_readonly("start", [](const geometry::Scene& s) { return std::vector<double>{s.start.x(), s.start.y(), s.start.z()}; })
       .def_property_readonly("num_objects", [](const geometry::Scene& s) { return s.objects.size(); })
       .def_property_readonly("num_containers", [](const geometry::Scene& s) { return s.containers.size(); })

@@ -233,6 +233,7 @@ const Problem& ProblemBuilder::problem() {
                          "objects that cannot be picked: nothing to search (" +
                 report_.loss_summary() + "; " + report_.loss_reasons() + ")");
   report_.keyplace_positions = pk.positions;
+  keep_base_paths(base, p.keyplaces.size());
   p.extra_json = meta_json(pk.positions);
   validate(p, source);
   report_.seconds_assemble = seconds_since(t0);
@@ -256,6 +257,13 @@ void ProblemBuilder::add_scan_times(Problem& p, const std::vector<perception::Ke
     for (std::size_t from = 0; from < p.keyplaces.size(); ++from)
       if (from != to) p.travel_time[from][to] += t;
   }
+}
+
+/// The route behind each travel time (the closure's detours joined).
+void ProblemBuilder::keep_base_paths(const motion::BaseMotions& base, std::size_t k) {
+  report_.base_paths.assign(k * k, {});
+  for (std::size_t a = 0; a < k; ++a)
+    for (std::size_t b = a + 1; b < k; ++b) report_.base_paths[a * k + b] = motion::base_route(base, a, b);
 }
 
 /// Objects that can never be picked leave the problem (remap[i] = -1); the
@@ -286,10 +294,15 @@ void ProblemBuilder::assemble_objects(Problem& p, std::vector<int>& remap) {
     p.objects.push_back(std::move(o));
   }
   report_.grasps = 0;
+  report_.pick_motions.clear();
+  const auto& kps = cache_->keyplaces->keyplaces;
   for (std::size_t i = 0; i < n; ++i) {
     if (remap[i] < 0) continue;
     Object& o = p.objects[remap[i]];
-    for (const Grasp& g : picks_[i].grasps) {
+    // With a robot, motions[k] is the motion behind grasps[k].
+    const bool with_motions = picks_[i].motions.size() == picks_[i].grasps.size() && !picks_[i].motions.empty();
+    for (std::size_t k = 0; k < picks_[i].grasps.size(); ++k) {
+      const Grasp& g = picks_[i].grasps[k];
       Grasp h;
       h.time = g.time;
       bool possible = true;
@@ -297,7 +310,11 @@ void ProblemBuilder::assemble_objects(Problem& p, std::vector<int>& remap) {
         possible = possible && remap[b] >= 0;
         if (remap[b] >= 0) h.blocked_by.push_back(remap[b]);
       }
-      if (possible) o.grasps.push_back(std::move(h));
+      if (!possible) continue;
+      if (with_motions)
+        report_.pick_motions.push_back({remap[i], static_cast<int>(o.grasps.size()),
+                                        detail::keyplace_base(scene_, kps[picks_[i].keyplace]), picks_[i].motions[k]});
+      o.grasps.push_back(std::move(h));
     }
     o.has_grasp_list = o.grasps.size() > 1;
     report_.grasps += o.grasps.size();

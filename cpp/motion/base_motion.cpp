@@ -301,4 +301,43 @@ BaseMotions plan_base_motions(const geometry::Scene& scene, const std::vector<Ei
   return out;
 }
 
+namespace {
+
+// The closure's lengths are sums of planned paths' lengths, so a shortened
+// pair splits at a point m with lengths[a][m] + lengths[m][b] == lengths[a][b]
+// (up to rounding); `depth` bounds the splits against ties at zero length.
+void append_route(const BaseMotions& bm, std::size_t a, std::size_t b, int depth, std::vector<Eigen::Vector2d>& out) {
+  const std::size_t n = bm.lengths.size();
+  const double want = bm.lengths[a][b];
+  const double tol = 1e-9 * std::max(1.0, want);
+  std::vector<Eigen::Vector2d> direct = bm.paths[std::min(a, b) * n + std::max(a, b)];
+  if (a > b) std::reverse(direct.begin(), direct.end());
+  if (!direct.empty() && polyline_length(direct) <= want + tol) {
+    out.insert(out.end(), direct.begin() + (out.empty() ? 0 : 1), direct.end());
+    return;
+  }
+  if (depth > static_cast<int>(n))
+    throw Error("base_route: no planned paths add up to the length between points " + std::to_string(a) + " and " +
+                std::to_string(b));
+  for (std::size_t m = 0; m < n; ++m) {
+    if (m == a || m == b || bm.lengths[a][m] + bm.lengths[m][b] > want + tol) continue;
+    append_route(bm, a, m, depth + 1, out);
+    append_route(bm, m, b, depth + 1, out);
+    return;
+  }
+  throw Error("base_route: no planned paths add up to the length between points " + std::to_string(a) + " and " +
+              std::to_string(b));
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> base_route(const BaseMotions& motions, std::size_t a, std::size_t b) {
+  const std::size_t n = motions.lengths.size();
+  if (a >= n || b >= n || motions.paths.size() != n * n)
+    throw Error("base_route: points " + std::to_string(a) + ", " + std::to_string(b) + " out of " + std::to_string(n));
+  std::vector<Eigen::Vector2d> out;
+  if (a != b) append_route(motions, a, b, 0, out);
+  return out;
+}
+
 }  // namespace objsearch::motion

@@ -43,7 +43,7 @@ def _library_digest() -> str:
 
 def cache_key(files: List[str], robot: str, seed: int, settings: Dict[str, Any]) -> str:
     h = hashlib.sha256()
-    h.update(f"objsearch {_core.__version__} {_library_digest()}\n".encode())
+    h.update(f"objsearch {_core.__version__} {_library_digest()} entry {ENTRY_FORMAT}\n".encode())
     for f in files:
         data = Path(f).read_bytes()
         h.update(f"{os.path.abspath(f)} {len(data)}\n".encode())
@@ -66,7 +66,13 @@ def _atomic_write(path: Path, data: bytes) -> None:
         raise
 
 
-ARRAYS = ("cell_centres", "cell_occluded", "keyplace_positions")
+ARRAYS = ("cell_centres", "cell_occluded", "keyplace_positions",
+          # the motions (BuildReport.base_path, pick_motions), packed as rows and offsets
+          "base_path_points", "base_path_offsets", "pick_approach_points", "pick_approach_offsets",
+          "pick_retreat_points", "pick_retreat_offsets", "pick_rows", "pick_object_in_tool")
+# The entries' layout: a new one (here: the report's motions) makes new keys,
+# so an older entry is never read as this one.
+ENTRY_FORMAT = 2
 
 
 def _load_entry(problem_file: Path, report_file: Path) -> Tuple[Any, Any]:

@@ -96,6 +96,21 @@ struct BuildReport {
   };
   std::vector<ContainerWeights> containers;
 
+  /// The motions behind the travel and pick times, for viewers and pictures
+  /// (docs/motion.md, "The motions a build keeps"): base_paths[a*K+b], for
+  /// problem key-places a < b (other entries empty), is the (x, y) polyline
+  /// the base drives, whose length is the drive's distance.
+  std::vector<std::vector<Eigen::Vector2d>> base_paths;
+  /// With a robot, one per problem object and grasp (problem indices): the
+  /// base pose (x, y, yaw) at the object's key-place and the arm's motion,
+  /// whose time is that grasp's. None with the simple manipulator.
+  struct ObjectMotion {
+    int object = -1, grasp = -1;
+    Eigen::Vector3d base = Eigen::Vector3d::Zero();
+    motion::PickMotion motion;
+  };
+  std::vector<ObjectMotion> pick_motions;
+
   /// (weight_unseen + weight_unreachable) / weight_total: what no plan finds.
   double share_lost() const;
   /// One line: that share, split, and how many objects cannot be picked.
@@ -151,6 +166,7 @@ class ProblemBuilder {
   void add_scan_times(Problem& p, const std::vector<perception::KeyplaceCamera>& kps, int offset);
   void assemble_objects(Problem& p, std::vector<int>& remap);
   void assemble_cells(Problem& p, const std::vector<int>& remap, int offset);
+  void keep_base_paths(const motion::BaseMotions& base, std::size_t k);
   std::string meta_json(const std::vector<Eigen::Vector2d>& positions) const;
 
   geometry::Scene scene_;

@@ -60,4 +60,10 @@ BaseMotions plan_base_motions(const geometry::Scene& scene, const std::vector<Ei
                               const std::vector<std::string>& names, const BaseOptions& options = {},
                               const RunContext& ctx = {});
 
+/// The polyline (x, y) the base drives from point a to point b, whose length
+/// is lengths[a][b]: the planned path (reversed when a > b), or, where the
+/// closure went through other points, their planned paths joined. Empty
+/// when a == b.
+std::vector<Eigen::Vector2d> base_route(const BaseMotions& motions, std::size_t a, std::size_t b);
+
 }  // namespace objsearch::motion
