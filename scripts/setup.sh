@@ -45,6 +45,7 @@ APT_PACKAGES=(
   liburdfdom-dev libassimp-dev catch2
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   cmake ninja-build nlohmann-json3-dev libyaml-cpp-dev libtinyxml2-dev libqhull-dev
+  chromium
 )
 # One dpkg-query for all; unknown packages print nothing on stdout.
 installed="$(dpkg-query -W -f='${Package} ${db:Status-Abbrev}\n' "${APT_PACKAGES[@]}" 2>/dev/null || true)"
@@ -69,8 +70,10 @@ fi
 VENV="$ROOT/.venv"
 PY="$VENV/bin/python"
 # example-robot-data: the UR5 and Panda URDFs (with meshes) the robot tests read;
-# ray: the benchmark runner's optional cluster executor, tested on a local Ray.
-REQUIREMENTS=(numpy pytest "pybind11>=3" "scikit-build-core>=1.2" matplotlib "example-robot-data==6.0.0" "ray==2.61.0")
+# ray: the benchmark runner's optional cluster executor, tested on a local Ray;
+# meshcat: `objsearch view` (objsearch[view]), tested in Debian's chromium (above), headless.
+REQUIREMENTS=(numpy pytest "pybind11>=3" "scikit-build-core>=1.2" matplotlib "example-robot-data==6.0.0" "ray==2.61.0"
+              "meshcat==0.3.2")
 export PIP_DISABLE_PIP_VERSION_CHECK=1
 
 if ! [[ -x "$PY" ]] || ! "$PY" -c 'import sys' >/dev/null 2>&1; then

@@ -158,6 +158,42 @@ def _cmd_plan(args) -> int:
     return 0 if plan.steps else 1
 
 
+def _cmd_view(args) -> int:
+    """The scene and a plan in 3D (MeshCat): an HTML file, or a live server with --serve."""
+    import objsearch
+    from . import _core, view
+    from ._paths import with_robot_data
+
+    view.need_meshcat()
+    problem, report = _build(args, args.scene, quiet=args.quiet)
+    if args.plan:
+        plan = objsearch.load_plan(problem, args.plan)
+    else:
+        plan = objsearch.plan(problem, args.planner, time_limit=args.time_limit, seed=args.seed)
+    scene = objsearch.load_scene(args.scene, args.search_path)
+    links = {name: getattr(args, name) for name in ROBOT_LINK_OPTIONS if getattr(args, name) is not None}
+    search_paths = with_robot_data(args.search_path)
+    robot = (objsearch.RobotModel.load(args.robot, search_paths=search_paths, **links) if links
+             else _core.robot_named(args.robot, scene, search_paths))
+    title = f"{problem.name}: {plan.planner}, expected time {plan.expected_time:.1f} s"
+    cmds, legend = view.scene_commands(scene, problem, plan, report, robot)
+    if args.serve:
+        vis = view.serve(cmds)
+        print(f"serving {args.scene} at {vis.url()} (Ctrl-C to stop)")
+        for n, oid, _ in legend:
+            print(f"  {n:3d}. pick {oid}")
+        import time
+
+        try:
+            while True:
+                time.sleep(1.0)
+        finally:
+            view.stop(vis)
+    view.write_html(args.output, cmds, legend, title)
+    print(f"wrote {args.output}: {len(legend)} picks, {len(plan.steps) - len(legend)} drives")
+    return 0
+
+
 def _cmd_bench(args) -> int:
     from . import bench
 
@@ -256,6 +292,19 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--rebuild", action="store_true", help="ignore the build cache")
     _robot_arguments(b)
     b.set_defaults(func=_cmd_build)
+    vw = sub.add_parser("view", help="a 3D view of a scene and its plan (MeshCat): a self-contained HTML file or a live server")
+    vw.add_argument("scene", help="objsearch.scene/1 YAML file (built through the cache)")
+    vw.add_argument("--plan", metavar="PLAN.json", default=None,
+                    help="objsearch.plan/1 JSON of this scene's problem (objsearch plan SCENE --json); "
+                         "default: plan it now with --planner")
+    vw.add_argument("--planner", default=None, help="without --plan: the planner (default: as objsearch plan)")
+    vw.add_argument("--time-limit", type=float, default=10.0, metavar="S", help="without --plan: planning time (default 10)")
+    vw.add_argument("-o", "--output", default="view.html", help="HTML file to write (default view.html)")
+    vw.add_argument("--serve", action="store_true", help="serve it live with MeshCat instead (Ctrl-C stops)")
+    vw.add_argument("--quiet", action="store_true", help="no progress bar")
+    vw.add_argument("--rebuild", action="store_true", help="ignore the build cache")
+    _robot_arguments(vw)
+    vw.set_defaults(func=_cmd_view)
     be = sub.add_parser("bench", help="run a named experiment over seeded scenes into a CSV file (resumable)")
     be.add_argument("experiment", help="dogar-sec6 (tabletop sweep), dogar-sec62 (shelf, cabinet, fridge), "
                     "omega2-homes (the four homes)")
