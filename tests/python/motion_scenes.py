@@ -36,3 +36,22 @@ def two_rooms_scene(tmp_path: pathlib.Path) -> pathlib.Path:
     path = tmp_path / "two-rooms.yaml"
     path.write_text(yaml.safe_dump(scene, sort_keys=False))
     return path
+
+
+# A wall from the floor's front edge (y = -3) to y = -1.4, across the
+# straight line from the start to the second shelf's key-place, clear of
+# the drives start -> shelf and shelf -> shelf2.
+LOW_WALL = {"name": "low-wall", "shape": {"box": [0.1, 1.6, 1.0]}, "pose": {"xyz": [1.2, -2.2, 0.5]}}
+
+
+def detour_scene(tmp_path: pathlib.Path) -> pathlib.Path:
+    """Two shelves in one room, the start at (0, -2.5) and LOW_WALL on the
+    straight line from it to the second shelf."""
+    path = two_rooms_scene(tmp_path)
+    scene = yaml.safe_load(path.read_text())
+    scene["name"] = "detour"
+    scene["statics"] = [s for s in scene["statics"] if s["name"] != "wall"] + [LOW_WALL]
+    scene["start"] = [0, -2.5, 90]
+    path = tmp_path / "detour.yaml"
+    path.write_text(yaml.safe_dump(scene, sort_keys=False))
+    return path

@@ -6,7 +6,7 @@ import pytest
 
 import objsearch
 from objsearch import _build
-from motion_scenes import two_rooms_scene
+from motion_scenes import detour_scene, two_rooms_scene
 
 
 @pytest.fixture(scope="module")
@@ -101,3 +101,24 @@ def test_a_base_path_reversed_is_the_way_back(tmp_path):
             np.testing.assert_array_equal(report.base_path(b, a), report.base_path(a, b)[::-1])
     with pytest.raises(ValueError, match="not one of the problem's"):
         report.base_path(0, k)
+
+
+def test_a_drive_the_closure_shortened_goes_through_the_other_key_place(tmp_path):
+    # One RRTConnect iteration finds no path around the low wall, so the
+    # closure joins the start to the second shelf through the first's
+    # key-place (straight drives both): the kept path must be that detour.
+    options = objsearch.BuildOptions()
+    options.base.plan_iterations = 1
+    problem, report = objsearch.build_problem(detour_scene(tmp_path), options=options)
+    assert report.base_closures >= 1
+    ids = [k for k, _ in problem.keyplaces]
+    s, a, b = ids.index("start"), ids.index("shelf"), ids.index("shelf2")
+    pos = report.keyplace_positions
+    path = report.base_path(s, b)
+    np.testing.assert_array_equal(path, np.vstack([pos[s], pos[a], pos[b]]))
+    speed = objsearch.BaseOptions().speed
+    for i in range(len(ids)):
+        for j in range(len(ids)):
+            if i != j:
+                length = np.linalg.norm(np.diff(report.base_path(i, j), axis=0), axis=1).sum()
+                assert length / speed + report.scan_seconds[j] == pytest.approx(problem.travel_time[i, j], rel=1e-9)
