@@ -182,8 +182,13 @@ def _cmd_view(args) -> int:
         print(f"serving {args.scene} at {vis.url()} (Ctrl-C to stop)")
         for n, oid, _ in legend:
             print(f"  {n:3d}. pick {oid}")
+        import signal
         import time
 
+        def interrupted(*_):
+            raise KeyboardInterrupt
+
+        signal.signal(signal.SIGTERM, interrupted)  # `kill` too ends the MeshCat server it started
         try:
             while True:
                 time.sleep(1.0)

@@ -164,3 +164,26 @@ def test_without_meshcat_one_line_names_the_extra(data_dir, tmp_path):
     assert r.returncode == 2
     assert len(r.stderr.strip().splitlines()) == 1 and "objsearch[view]" in r.stderr
     assert not (tmp_path / "v.html").exists()
+
+
+def test_view_serve_from_the_cli_serves_until_stopped(data_dir, tmp_path):
+    import signal
+    import time
+
+    proc = subprocess.Popen(CLI + ["view", str(data_dir / "scenes" / "shelf.yaml"), "--serve", "--quiet"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        url = None
+        deadline = time.monotonic() + 60
+        while url is None and time.monotonic() < deadline:
+            line = proc.stdout.readline()
+            found = re.search(r"^serving .* at (http://\S+)", line)
+            url = found.group(1) if found else None
+        assert url, "no 'serving ... at URL' line"
+        assert urllib.request.urlopen(url, timeout=10).status == 200
+    finally:
+        proc.send_signal(signal.SIGTERM)  # as `kill` would: the server it started goes too
+        out, err = proc.communicate(timeout=30)
+    assert proc.returncode == 130 and "interrupted" in err
+    with pytest.raises(OSError):
+        urllib.request.urlopen(url, timeout=5)
