@@ -164,8 +164,11 @@ def _side_view(ax: Any, cid: str, meshes: Dict[str, list], picks: Dict[str, int]
         if oid in picks:
             s = (w - centre) @ u
             labels.append((ax, float(s.mean()), float(w[:, 2].mean()), str(picks[oid]), dict(weight="bold")))
+    # The container and a margin: walls and floors it touches are cut off.
+    across = (allpts - centre) @ u
+    ax.set_xlim(across.min() - 0.1, across.max() + 0.1)
+    ax.set_ylim(min(0.0, lo[2]), hi[2] + 0.05)
     ax.set_aspect("equal")
-    ax.autoscale_view()
     ax.set_title(f"{cid}: side view", fontsize=8)
     ax.set_xlabel("across (m)", fontsize=7)
     ax.set_ylabel("z (m)", fontsize=7)
@@ -272,8 +275,8 @@ def plan_figure(scene: Any, problem: Any, plan: Any, report: Any, title: Optiona
     if ax.get_legend_handles_labels()[0]:
         ax.legend(loc="lower right", fontsize=7)
     drives_n = len(drives)
-    ax.set_title(title or f"{problem.name}: {plan.planner}, expected time {plan.expected_time:.1f} s "
-                          f"({len(picks)} picks, {drives_n} drives; numbers are the plan's steps)", fontsize=10)
+    ax.set_title(title or f"{problem.name}: {plan.planner}, expected time {plan.expected_time:.1f} s\n"
+                          f"{len(picks)} picks, {drives_n} drives; numbers are the plan's steps", fontsize=10)
     for side, cid in zip(sides, levelled):
         side.set_gid(f"side-{cid}")
         _side_view(side, cid, meshes, picks, hidden_points, labels)
