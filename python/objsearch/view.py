@@ -256,9 +256,10 @@ def _camera_commands(meshes: Dict[str, list], positions: np.ndarray) -> List[Any
     t = np.eye(4)
     t[:3, 3] = -centre
     # The scene is moved so that its middle is the origin the camera orbits;
-    # the camera's own frame is y-up (three.js): above and in front of it.
+    # the camera's own frame is y-up (three.js): high above and in front of
+    # it, looking down over a home's walls.
     return [SetTransform(t, Path(("meshcat",))),
-            SetProperty("position", [0.0, 0.5 * r, 0.6 * r], Path(("Cameras", "default", "rotated", "<object>")))]
+            SetProperty("position", [0.0, 0.8 * r, 0.45 * r], Path(("Cameras", "default", "rotated", "<object>")))]
 
 
 def _robot_poses(robot: Optional[Any], links: List[str], base: Tuple[float, float, float],
