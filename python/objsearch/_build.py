@@ -6,7 +6,8 @@ version and the compiled extension's bytes (a rebuilt library with the same
 version number is another builder), every file the scene and the robot were
 read from (``Scene.files``, ``RobotModel.files``: the scene, its URDFs and
 meshes, the robot file, URDFs, SRDF and meshes), each by its resolved path
-and its bytes, the robot choice, the seed and the build settings. So two
+and its bytes, the robot choice, the seed, the build settings and the
+entry format (ENTRY_FORMAT: what an entry's files hold). So two
 identical scene files in different folders (whose relative meshes resolve
 differently) are two entries, and editing a mesh or a URDF rebuilds.
 Entries are written atomically (a temporary file, then rename), so an
