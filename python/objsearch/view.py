@@ -270,11 +270,25 @@ def _robot_poses(robot: Optional[Any], links: List[str], base: Tuple[float, floa
     return {f"meshcat/robot/{link}": poses[link] for link in links}
 
 
-def _leg_weights(path: np.ndarray) -> np.ndarray:
-    """Each leg's share of a joint path's time: its largest joint move (the
-    slowest joint sets the pace)."""
-    d = np.abs(np.diff(path, axis=0)).max(axis=1) if len(path) > 1 else np.zeros(0)
-    return d / d.sum() if d.sum() > 0 else np.full(len(d), 1.0 / max(1, len(d)))
+def joint_speeds(robot: Any) -> np.ndarray:
+    """Each arm joint's speed as the build timed it: the robot file's
+    speeds when it names them, else the build's defaults (PickOptions)."""
+    from . import _core
+
+    given = robot.speeds if robot.speeds["given"] else None
+    options = _core.PickOptions()
+    revolute = given["joint"] if given else options.joint_speed
+    prismatic = given["prismatic"] if given else options.prismatic_speed
+    types = robot.joint_types()
+    return np.array([prismatic if types[j] == "prismatic" else revolute for j in robot.joint_names])
+
+
+def leg_seconds(path: np.ndarray, speeds: np.ndarray) -> np.ndarray:
+    """Each leg of a joint path lasts its slowest joint's move (the build's
+    path_time)."""
+    if len(path) < 2:
+        return np.zeros(0)
+    return (np.abs(np.diff(path, axis=0)) / speeds).max(axis=1)
 
 
 def _animate(problem: Any, plan: Optional[Any], report: Any, robot: Optional[Any], links: List[str],
@@ -291,6 +305,7 @@ def _animate(problem: Any, plan: Optional[Any], report: Any, robot: Optional[Any
     grasps = chosen_grasps(problem, plan)
     index = {oid: i for i, oid in enumerate(problem.object_ids)}
     rest = np.asarray(robot.rest) if robot is not None else None
+    speeds = joint_speeds(robot) if robot is not None else None
     drive_of = {n: (a, b) for n, a, b in drives}
     at = [k for k, _ in problem.keyplaces].index(problem.start)
     x, y = positions[at] if len(positions) else (0.0, 0.0)
@@ -334,22 +349,24 @@ def _animate(problem: Any, plan: Optional[Any], report: Any, robot: Optional[Any
         else:
             mb = tuple(float(c) for c in m["base"])
             robot_key(t, mb, rest)
-            grasp_pause = _grasp_and_place_seconds(s.duration) / 2
-            arm_time = s.duration - 2 * grasp_pause
             legs_in, legs_out = m["approach"], m["retreat"]
-            split = _split_time(legs_in, legs_out, arm_time)
-            t_in = t
-            _arm_keys(robot_key, mb, legs_in, t_in, split[0])
-            t_grasp = t_in + split[0] + grasp_pause
-            tl.key(f"meshcat/world/objects/{oid}", t_grasp, pose0)
+            t_in, t_out = leg_seconds(legs_in, speeds), leg_seconds(legs_out, speeds)
+            moving = t_in.sum() + t_out.sum()
+            if moving > s.duration > 0:  # never past the step (the times agree: tested)
+                t_in, t_out = t_in * s.duration / moving, t_out * s.duration / moving
+            # What the legs leave of the pick is grasping and placing: half
+            # at the grasp, half at the end.
+            pause = max(0.0, s.duration - t_in.sum() - t_out.sum()) / 2
+            _arm_keys(robot_key, mb, legs_in, t, t_in)
+            t_grasp = t + t_in.sum() + pause
+            tl.key(f"meshcat/world/objects/{oid}", t + t_in.sum(), pose0)
             robot_key(t_grasp, mb, legs_in[-1])
             carried = []
-            _arm_keys(robot_key, mb, legs_out, t_grasp, split[1], carried)
+            _arm_keys(robot_key, mb, legs_out, t_grasp, t_out, carried)
             for tk, q in carried:
                 tool = robot.tool_pose(np.asarray(mb), q)
                 tl.key(f"meshcat/world/objects/{oid}", tk, tool @ m["object_in_tool"])
-            t_done = t_grasp + split[1] + grasp_pause
-            robot_key(t_done, mb, legs_out[-1])
+            robot_key(t_grasp + t_out.sum() + pause, mb, legs_out[-1])
             base = mb
         away = pose0.copy()
         away[:3, 3] = PUT_AWAY
@@ -358,34 +375,18 @@ def _animate(problem: Any, plan: Optional[Any], report: Any, robot: Optional[Any
     return tl
 
 
-def _grasp_and_place_seconds(duration: float) -> float:
-    """The part of a pick the arm stands still (closing, placing): the
-    builder's grasp_and_place_time, which every pick time includes."""
-    from . import _core
-
-    return min(_core.PickOptions().grasp_and_place_time, duration)
-
-
-def _split_time(a: np.ndarray, b: np.ndarray, total: float) -> Tuple[float, float]:
-    da = float(np.abs(np.diff(a, axis=0)).max(axis=1).sum()) if len(a) > 1 else 0.0
-    db = float(np.abs(np.diff(b, axis=0)).max(axis=1).sum()) if len(b) > 1 else 0.0
-    return (total / 2, total / 2) if da + db <= 0 else (total * da / (da + db), total * db / (da + db))
-
-
-def _arm_keys(robot_key: Any, base: Tuple[float, float, float], path: np.ndarray, t0: float, seconds: float,
+def _arm_keys(robot_key: Any, base: Tuple[float, float, float], path: np.ndarray, t0: float, legs: np.ndarray,
               out: Optional[list] = None) -> None:
-    """Keyframes along a joint path, LEG_SAMPLES per leg, over `seconds`."""
-    weights = _leg_weights(path)
+    """Keyframes along a joint path from t0, LEG_SAMPLES per leg, each leg lasting its seconds in `legs`."""
     t = t0
     for k in range(len(path) - 1):
         for j in range(1, LEG_SAMPLES + 1):
             f = j / LEG_SAMPLES
             q = path[k] + f * (path[k + 1] - path[k])
-            tk = t + f * weights[k] * seconds
-            robot_key(tk, base, q)
+            robot_key(t + f * legs[k], base, q)
             if out is not None:
-                out.append((tk, q))
-        t += weights[k] * seconds
+                out.append((t + f * legs[k], q))
+        t += legs[k]
 
 
 def html_page(cmds: Sequence[Any], legend: Sequence[Tuple[int, str, Tuple[float, float, float]]], title: str) -> str:

@@ -130,6 +130,16 @@ def test_the_arm_moves_through_the_planned_pick_motions(data_dir):
                     hits = [i for i in range(at, len(track)) if np.abs(track[i] - want).max() < 1e-6]
                     assert hits, f"step {n}: the arm never reaches q = {q} after keyframe {at}"
                     at = hits[0]
+        # It reaches the grasp when the approach's time is up, each leg
+        # lasting its slowest joint's move at the robot's speeds.
+        speeds = robot.speeds
+        speed = np.array([speeds["prismatic"] if robot.joint_types()[j] == "prismatic" else speeds["joint"]
+                          for j in robot.joint_names])
+        approach_s = (np.abs(np.diff(m["approach"], axis=0)) / speed).max(axis=1).sum()
+        start = sum(x.duration for x in plan.steps[:n - 1])
+        grasp_pose = robot.link_poses(base, m["approach"][-1])[tool]
+        times = [t for t, p in frames[f"/meshcat/robot/{tool}"] if np.abs(p - grasp_pose).max() < 1e-6]
+        assert min(times) == pytest.approx((start + approach_s) / view.SPEEDUP * view.FPS, abs=2e-3)
         # The object leaves in the gripper: at the end of the retreat it is
         # where the tool holds it.
         held = robot.tool_pose(base, m["retreat"][-1]) @ m["object_in_tool"]
