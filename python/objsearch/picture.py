@@ -124,7 +124,7 @@ def _world(vertices: np.ndarray, pose: np.ndarray) -> np.ndarray:
 
 
 def _side_view(ax: Any, cid: str, meshes: Dict[str, list], picks: Dict[str, int], hidden_points: np.ndarray,
-               labels: list) -> None:
+               labels: list, colours: Optional[Any] = None) -> None:
     """The container seen from its front: its long horizontal axis across,
     z up; every static part, region and object within its bounds."""
     regions = [_world(v, p) for c, v, _, p in meshes["regions"] if c == cid]
@@ -155,7 +155,10 @@ def _side_view(ax: Any, cid: str, meshes: Dict[str, list], picks: Dict[str, int]
     if len(hidden_points):
         inside = np.all((hidden_points >= lo) & (hidden_points <= hi), axis=1)
         pts = hidden_points[inside]
-        ax.scatter((pts - centre) @ u, pts[:, 2], s=3, color=HIDDEN, alpha=0.5, lw=0, zorder=3)
+        # The top-down view's colours: by weight on its colour bar's scale, or one colour.
+        style = (dict(c=colours.get_array()[inside], cmap=colours.get_cmap(), norm=colours.norm)
+                 if colours is not None else dict(color=HIDDEN))
+        ax.scatter((pts - centre) @ u, pts[:, 2], s=3, alpha=0.5, lw=0, zorder=3, **style)
     for oid, v, _, p in meshes["objects"]:
         w = _world(v, p)
         if not near(w):
@@ -227,6 +230,7 @@ def plan_figure(scene: Any, problem: Any, plan: Any, report: Any, title: Optiona
     centres = np.asarray(report.cell_centres)
     hidden = np.asarray(report.cell_occluded, dtype=bool)
     hidden_points = centres[hidden] if len(centres) else np.zeros((0, 3))
+    coloured = None  # the weights' scatter, when they differ
     if len(hidden_points):
         weights = np.asarray(problem.cell_weights)
         w = weights[hidden] if len(weights) == len(centres) else np.zeros(0)
@@ -235,6 +239,7 @@ def plan_figure(scene: Any, problem: Any, plan: Any, report: Any, title: Optiona
                             zorder=3, gid="hidden-cells")
             bar = fig.colorbar(sc, ax=ax, shrink=0.6, label=f"weight of a hidden cell ({len(w)} hidden)")
             bar.ax.set_gid("colorbar")
+            coloured = sc
         else:
             ax.scatter(hidden_points[:, 0], hidden_points[:, 1], s=3, color=HIDDEN, alpha=0.6, lw=0, zorder=3,
                        gid="hidden-cells", label=f"hidden cell, uniform prior ({len(hidden_points)})")
@@ -279,7 +284,7 @@ def plan_figure(scene: Any, problem: Any, plan: Any, report: Any, title: Optiona
                           f"{len(picks)} picks, {drives_n} drives; numbers are the plan's steps", fontsize=10)
     for side, cid in zip(sides, levelled):
         side.set_gid(f"side-{cid}")
-        _side_view(side, cid, meshes, picks, hidden_points, labels)
+        _side_view(side, cid, meshes, picks, hidden_points, labels, coloured)
     fig.tight_layout()
     place_labels(fig, labels)
     return fig
