@@ -45,7 +45,7 @@ APT_PACKAGES=(
   liburdfdom-dev libassimp-dev catch2
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   cmake ninja-build nlohmann-json3-dev libyaml-cpp-dev libtinyxml2-dev libqhull-dev zlib1g-dev
-  doxygen
+  doxygen chromium
 )
 # One dpkg-query for all; unknown packages print nothing on stdout.
 installed="$(dpkg-query -W -f='${Package} ${db:Status-Abbrev}\n' "${APT_PACKAGES[@]}" 2>/dev/null || true)"
@@ -74,10 +74,11 @@ PY="$VENV/bin/python"
 # sphinx: the Python API reference (docs/api/), which a test builds (doxygen, above, the C++ one);
 # tqdm: progress bars; mypy, pybind11-stubgen (pinned: the _core stubs are its
 # output), types-tqdm: the stub and type checks (pyproject's `typing` extra);
-# auditwheel, patchelf: scripts/wheel.sh's manylinux wheel, which a test installs.
+# auditwheel, patchelf: scripts/wheel.sh's manylinux wheel, which a test installs;
+# meshcat: `objsearch view` (objsearch[view]), tested in Debian's chromium (above), headless.
 REQUIREMENTS=(numpy pytest "pybind11>=3" "scikit-build-core>=1.2" matplotlib "example-robot-data==6.0.0" "ray==2.61.0"
               "sphinx==9.0.4" tqdm "mypy==2.4.1" "pybind11-stubgen==3.0.0" "types-tqdm==4.70.0.20261217"
-              "auditwheel==6.8.2" "patchelf==0.17.2.1")
+              "auditwheel==6.8.2" "patchelf==0.17.2.1" "meshcat==0.3.2")
 export PIP_DISABLE_PIP_VERSION_CHECK=1
 
 if ! [[ -x "$PY" ]] || ! "$PY" -c 'import sys' >/dev/null 2>&1; then

@@ -6,7 +6,8 @@ version and the compiled extension's bytes (a rebuilt library with the same
 version number is another builder), every file the scene and the robot were
 read from (``Scene.files``, ``RobotModel.files``: the scene, its URDFs and
 meshes, the robot file, URDFs, SRDF and meshes), each by its resolved path
-and its bytes, the robot choice, the seed and the build settings. So two
+and its bytes, the robot choice, the seed, the build settings and the
+entry format (ENTRY_FORMAT: what an entry's files hold). So two
 identical scene files in different folders (whose relative meshes resolve
 differently) are two entries, and editing a mesh or a URDF rebuilds.
 Entries are written atomically (a temporary file, then rename), so an
@@ -43,7 +44,7 @@ def _library_digest() -> str:
 
 def cache_key(files: List[str], robot: str, seed: int, settings: Dict[str, Any]) -> str:
     h = hashlib.sha256()
-    h.update(f"objsearch {_core.__version__} {_library_digest()}\n".encode())
+    h.update(f"objsearch {_core.__version__} {_library_digest()} entry {ENTRY_FORMAT}\n".encode())
     for f in files:
         data = Path(f).read_bytes()
         h.update(f"{os.path.abspath(f)} {len(data)}\n".encode())
@@ -66,7 +67,13 @@ def _atomic_write(path: Path, data: bytes) -> None:
         raise
 
 
-ARRAYS = ("cell_centres", "cell_occluded", "keyplace_positions")
+ARRAYS = ("cell_centres", "cell_occluded", "keyplace_positions",
+          # the motions (BuildReport.base_path, pick_motions), packed as rows and offsets
+          "base_path_points", "base_path_offsets", "pick_approach_points", "pick_approach_offsets",
+          "pick_retreat_points", "pick_retreat_offsets", "pick_rows", "pick_object_in_tool")
+# The entries' layout: a new one (here: the report's motions) makes new keys,
+# so an older entry is never read as this one.
+ENTRY_FORMAT = 2
 
 
 def _load_entry(problem_file: Path, report_file: Path) -> Tuple[Any, Any]:
