@@ -417,6 +417,10 @@ class Scene:
         """
         Top-down outlines for pictures: dict of lists of (id, (4, 2) corners, z_low, z_high) for 'statics', 'regions' (id: container), 'objects', 'floor'
         """
+    def meshes(self) -> dict:
+        """
+        Triangle meshes for 3D viewers: dict of lists of (id, (n, 3) vertices in the part's frame, (m, 3) faces, 4x4 pose) for 'statics', 'regions' (id: container) and 'objects'
+        """
     @property
     def container_ids(self) -> list[str]:
         ...
@@ -481,7 +485,7 @@ class RobotModel:
         ...
     def link_geometry(self, link: str) -> list[dict[str, typing.Any]]:
         """
-        collision shapes of a link: kind, pose in the link frame, triangles, mesh_path
+        collision shapes of a link: kind, pose in the link frame, triangles, mesh_path, vertices (n, 3), faces (m, 3)
         """
     def link_poses(self, base: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> dict[str, numpy.typing.NDArray[numpy.float64]]:
         """
@@ -572,6 +576,11 @@ class RobotModel:
     def self_collision_rule(self) -> str:
         """
         which self pairs are checked: the SRDF's, or guessed
+        """
+    @property
+    def speeds(self) -> dict:
+        """
+        the robot file's speeds (given: it names them; they then replace the build's defaults): joint rad/s, prismatic m/s, base m/s, head rad/s, torso m/s
         """
     @property
     def tool_link(self) -> str | None:
@@ -892,6 +901,10 @@ class BuildReport:
     @staticmethod
     def from_dict(data: dict[str, typing.Any]) -> BuildReport:
         ...
+    def base_path(self, a: typing.SupportsInt | typing.SupportsIndex, b: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (m, 2): the polyline the base drives from key-place a to b (problem indices); its length is the drive's
+        """
     def loss_summary(self) -> str:
         """
         one line: the share lost and the objects that cannot be picked
@@ -960,6 +973,11 @@ class BuildReport:
     @property
     def open_uncovered(self) -> float:
         ...
+    @property
+    def pick_motions(self) -> list:
+        """
+        with a robot, per problem object and grasp: {object, grasp, base (x, y, yaw), approach (m, dof) and retreat joint waypoints, object_in_tool 4x4, time}
+        """
     @property
     def scan_seconds(self) -> list[float]:
         """
