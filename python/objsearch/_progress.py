@@ -49,23 +49,28 @@ class ProgressBar:
                 self.bar.total = total
             self.bar.update(done - self.bar.n)
 
-    def _end_stage(self, now: float) -> None:
+    def _end_stage(self, now: float, complete: bool = True) -> None:
         """A stage ends when the next begins: the builder moves on only once it is complete."""
         if self.stage is not None:
             record = self.stages[self.stage]
-            record[0], record[2] = record[1], now - self.stage_started
+            record[2] = now - self.stage_started
+            if complete:
+                record[0] = record[1]
         if self.bar is not None:
-            self.bar.update((self.bar.total or 0) - self.bar.n)
+            if complete:
+                self.bar.update((self.bar.total or 0) - self.bar.n)
             self.bar.close()
             self.bar = None
 
-    def close(self) -> None:
-        """Ends the bar; off a terminal, writes the one line."""
+    def close(self, complete: bool = True) -> None:
+        """Ends the bar; off a terminal, writes the one line. ``complete=False``
+        (the work failed): the stage is left where it stopped and no summary
+        is written, so the error that follows is the one line."""
         if self.closed:
             return
         self.closed = True
-        self._end_stage(time.perf_counter())
-        if not self.live:
+        self._end_stage(time.perf_counter(), complete)
+        if not self.live and complete:
             self.stream.write(self.summary() + "\n")
             self.stream.flush()
 

@@ -116,6 +116,16 @@ def _dogar_sec6(task: Task) -> List[Dict[str, object]]:
     return rows
 
 
+def cells_of(problem: Dict[str, Any]) -> List[Dict[str, Any]]:
+    """The cells of a problem's dict in either form of problem-format.md:
+    ``cells`` as listed, or ``cell_runs`` expanded over ``cell_views`` in
+    order (each run [view list, weight, count] is ``count`` cells)."""
+    if "cells" in problem:
+        return list(problem["cells"])
+    views = problem["cell_views"]
+    return [{"weight": w, "views": views[i]} for i, w, n in problem["cell_runs"] for _ in range(n)]
+
+
 def reveal_times(problem: Dict[str, Any], steps: Sequence[Tuple[str, str]]) -> List[float]:
     """Per cell of ``problem`` (the dict of objsearch.problem/1), the time at
     which executing ``steps`` ((action, id) pairs) reveals it: the end of the
@@ -129,10 +139,11 @@ def reveal_times(problem: Dict[str, Any], steps: Sequence[Tuple[str, str]]) -> L
     travel = problem["travel_time"]
     at, t = keyplaces[problem["start"]], 0.0
     removed: Set[str] = set()
-    times: List[Optional[float]] = [None] * len(problem["cells"])
+    cells = cells_of(problem)
+    times: List[Optional[float]] = [None] * len(cells)
 
     def reveal() -> None:
-        for i, cell in enumerate(problem["cells"]):
+        for i, cell in enumerate(cells):
             if times[i] is None and any(keyplaces[v["keyplace"]] == at and removed.issuperset(v["occluders"])
                                         for v in cell["views"]):
                 times[i] = t
@@ -443,7 +454,7 @@ def run(experiment: str, out: str, workers: int = 0, ns: Optional[Sequence[int]]
     finally:
         writer.close()
         if bar is not None:
-            bar.close()
+            bar.close(complete=sys.exc_info()[0] is None)
     return {"tasks": len(tasks), "run": finished, "skipped": skipped, "rows": written}
 
 

@@ -16,8 +16,19 @@ PAGE = ROOT / "docs" / "problem-format.md"
 
 
 def examples():
-    problem, plan = [json.loads(b.code) for b in blocks(PAGE) if b.lang == "json"]
+    problem, _, plan = [json.loads(b.code) for b in blocks(PAGE) if b.lang == "json"]
     return problem, plan
+
+
+def test_the_compact_example_is_the_plain_one_with_its_third_cell_twice():
+    problem, compact, _ = [json.loads(b.code) for b in blocks(PAGE) if b.lang == "json"]
+    assert "cells" not in compact and "cell_runs" in compact
+    # Expanded by the page's own rule (here, not by the reader) ...
+    expanded = [{"weight": w, "views": compact["cell_views"][i]} for i, w, n in compact["cell_runs"] for _ in range(n)]
+    assert expanded == problem["cells"] + problem["cells"][-1:]
+    # ... and read by objsearch to that same problem.
+    plain = dict(problem, cells=expanded)
+    assert objsearch.Problem.from_dict(compact).to_dict() == objsearch.Problem.from_dict(plain).to_dict()
 
 
 def test_the_problem_example_is_the_bundled_file_and_valid():

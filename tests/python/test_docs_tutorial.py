@@ -7,7 +7,7 @@ import re
 
 import pytest
 
-from objsearch.bench import reveal_times
+from objsearch.bench import cells_of, reveal_times
 
 from docs_snippets import ROOT, blocks, run_page, workdir
 
@@ -46,7 +46,7 @@ def test_the_saved_plan_costs_what_the_page_says(ran):
     problem = json.loads((cwd / "shelf.json").read_text())
     plan = json.loads((cwd / "shelf-plan.json").read_text())
     times = reveal_times(problem, [(s["action"], s.get("keyplace") or s["object"]) for s in plan["steps"]])
-    cost = sum(c["weight"] * t for c, t in zip(problem["cells"], times))
+    cost = sum(c["weight"] * t for c, t in zip(cells_of(problem), times))
     stated = re.search(r"^shelf-plan\.json: legal and complete.*\n.*\(cost ([0-9.]+)\)$", TUTORIAL.read_text(), re.M)
     assert stated and f"{cost:.6g}" == stated.group(1)
     assert (cwd / "shelf.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from objsearch.bench import reveal_times
+from objsearch.bench import cells_of, reveal_times
 
 from docs_snippets import ROOT, environment, workdir
 
@@ -29,7 +29,7 @@ def cost_from_the_format(problem_file: Path, plan_file: Path) -> float:
     plan = json.loads(plan_file.read_text())
     steps = [(s["action"], s.get("keyplace") or s["object"]) for s in plan["steps"]]
     times = reveal_times(problem, steps)
-    return sum(c["weight"] * t for c, t in zip(problem["cells"], times))
+    return sum(c["weight"] * t for c, t in zip(cells_of(problem), times))
 
 
 def printed(pattern: str, text: str) -> float:
@@ -49,7 +49,7 @@ def test_plan_a_shelf(tmp_path):
     assert cost > 0
     assert printed(r"\(cost ([0-9.e+-]+)\)", out) == pytest.approx(cost, rel=1e-5)  # printed with 6 digits
     assert json.loads((tmp_path / "shelf-plan.json").read_text())["cost"] == pytest.approx(cost, rel=1e-9)
-    total = sum(c["weight"] for c in json.loads((tmp_path / "shelf.json").read_text())["cells"])
+    total = sum(c["weight"] for c in cells_of(json.loads((tmp_path / "shelf.json").read_text())))
     assert printed(r"target: ([0-9.e+-]+) s", out) == pytest.approx(cost / total, rel=1e-5)
 
 
@@ -74,5 +74,5 @@ def test_own_robot(tmp_path):
     problem = json.loads((tmp_path / "tabletop-own-robot.json").read_text())
     assert "objsearch_mm" in json.dumps(problem["meta"])  # built with the URDF's robot, not the scene's gripper
     cost = cost_from_the_format(tmp_path / "tabletop-own-robot.json", tmp_path / "tabletop-own-robot-plan.json")
-    total = sum(c["weight"] for c in problem["cells"])
+    total = sum(c["weight"] for c in cells_of(problem))
     assert printed(r"astar: optimal, expected time ([0-9.e+-]+) s", out) == pytest.approx(cost / total, rel=1e-5)

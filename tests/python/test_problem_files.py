@@ -8,6 +8,7 @@ import sys
 import pytest
 
 import objsearch
+import objsearch.bench
 
 CLI = [sys.executable, "-m", "objsearch"]
 
@@ -26,6 +27,7 @@ def test_runs_and_gzip_read_back_the_same_problem(tmp_path, problems_dir):
     compact = json.loads(p.to_json(cells="runs"))
     expanded = [{"weight": w, "views": compact["cell_views"][i]} for i, w, n in compact["cell_runs"] for _ in range(n)]
     assert expanded == json.loads(plain)["cells"]
+    assert objsearch.bench.cells_of(compact) == expanded  # the format's rule in Python, for tools and tests
     assert p.num_cells == sum(n for _, _, n in compact["cell_runs"]) > len(compact["cell_runs"])
 
 
