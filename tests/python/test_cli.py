@@ -185,3 +185,17 @@ def test_memory_limit_on_the_command_line(problems_dir):
     assert json.loads(roomy.stdout)["status"] == "optimal"
     bad = run("plan", problems_dir / "mobile-small.json", "--memory-limit", "-1")
     assert bad.returncode == 2 and "memory_limit_mb must be >= 0" in bad.stderr
+
+
+def test_a_scenes_time_limit_counts_from_its_built_problem(tmp_path, data_dir):
+    """--time-limit on a scene leaves the planner its time after the build (a
+    home's takes minutes); on a problem file it counts the whole command, so
+    0.05 s is gone before the file is read (Python's start alone takes more)."""
+    scene = data_dir / "scenes/cabinet.yaml"
+    r = run("plan", scene, "--time-limit", "0.05", "--json")  # a fresh cache: the build is in this command
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["steps"]
+    problem = tmp_path / "cabinet.json"
+    assert run("build", scene, "-o", problem, "--quiet").returncode == 0
+    r = run("plan", problem, "--time-limit", "0.05", "--json")
+    assert r.returncode == 1 and "passed while loading" in r.stderr, r.stderr
