@@ -2,6 +2,10 @@
 
 #include <malloc.h>
 #include <unistd.h>
+#if defined(__SANITIZE_ADDRESS__)
+// libasan's; GCC ships no header declaring it (clang's allocator_interface.h does).
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
+#endif
 
 #include <cstdio>
 
@@ -40,7 +44,10 @@ std::size_t resident_bytes() {
 }
 
 std::size_t heap_in_use_bytes() {
-#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer's allocator replaces glibc's: mallinfo2 reads zeros.
+  return __sanitizer_get_current_allocated_bytes();
+#elif defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
   const struct mallinfo2 m = mallinfo2();
   return m.uordblks + m.hblkhd;
 #else

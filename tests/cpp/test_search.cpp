@@ -163,7 +163,12 @@ TEST_CASE("termination: expansions, memory and the cancel flag stop the search",
     t.restart();
     auto r = astar(g, t);
     CHECK(r.stop == StopReason::memory);
+#if !defined(__SANITIZE_ADDRESS__)
+    // Not too early either. Under AddressSanitizer the process grows several
+    // times what it holds (redzones, shadow, quarantine), and the resident
+    // set's reading rightly stops the search sooner.
     CHECK(r.stats.memory_bytes > 100'000);
+#endif
     CHECK(r.stats.memory_bytes <= t.memory_limit_bytes);
   }
   {

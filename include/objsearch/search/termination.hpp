@@ -24,7 +24,8 @@ StopReason stop_reason_from_string(const std::string& text);  ///< throws Error
 /// 0 where it cannot be read.
 std::size_t resident_bytes();
 /// Bytes the C heap has handed out and not taken back (glibc's
-/// mallinfo2; 0 elsewhere). Unlike the resident set, it grows when freed
+/// mallinfo2, or AddressSanitizer's own count in a sanitized build; 0
+/// elsewhere). Unlike the resident set, it grows when freed
 /// memory is reused, as after an earlier plan in the same process.
 std::size_t heap_in_use_bytes();
 
