@@ -15,9 +15,19 @@ from __future__ import annotations
 
 import os
 import tempfile
-from typing import Any, Dict, List, Optional, Tuple
+from typing import TYPE_CHECKING, Any, Dict, List, Optional, Set, Tuple
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from matplotlib.patches import Rectangle
+    from matplotlib.transforms import Bbox
+
+# Scene.meshes(): {'statics' | 'regions' | 'objects': [(id, (n, 3) vertices in
+# the part's frame, (m, 3) faces, 4x4 pose)]} (a region's id: its container's).
+Meshes = Dict[str, List[Tuple[str, np.ndarray, np.ndarray, np.ndarray]]]
+# A label for place_labels: (axes, x, y, text, text keywords).
+Label = Tuple[Any, float, float, str, Dict[str, Any]]
 
 STATIC = "#9a9a9a"
 REGION = "#1f5fbf"
@@ -56,7 +66,7 @@ def is_uniform(weights: np.ndarray) -> bool:
     return float(np.ptp(weights)) <= UNIFORM * hi
 
 
-def _boxes_overlap(a, b, pad: float = 1.0) -> bool:
+def _boxes_overlap(a: Bbox, b: Bbox, pad: float = 1.0) -> bool:
     return not (a.x1 + pad <= b.x0 or b.x1 + pad <= a.x0 or a.y1 + pad <= b.y0 or b.y1 + pad <= a.y0)
 
 
@@ -69,7 +79,7 @@ def text_extent(art: Any, renderer: Any) -> Any:
     return Text.get_window_extent(art, renderer)
 
 
-def place_labels(fig: Any, labels: List[Tuple[Any, float, float, str, dict]]) -> List[Any]:
+def place_labels(fig: Any, labels: List[Label]) -> List[Any]:
     """Put each label (axes, x, y, text, text keywords) at the first offset
     from its anchor, on rings growing outwards, where its box overlaps no
     label placed before it (in display pixels, as matplotlib renders it);
@@ -108,9 +118,9 @@ def place_labels(fig: Any, labels: List[Tuple[Any, float, float, str, dict]]) ->
     return placed
 
 
-def _levelled_containers(scene: Any, meshes: Dict[str, list]) -> List[str]:
+def _levelled_containers(scene: Any, meshes: Meshes) -> List[str]:
     """Containers with regions or objects at two or more heights, most levels first."""
-    heights: Dict[str, set] = {}
+    heights: Dict[str, Set[float]] = {}
     for cid, vertices, _, pose in meshes["regions"]:
         world = vertices @ pose[:3, :3].T + pose[:3, 3]
         heights.setdefault(cid, set()).add(round(float(world[:, 2].min()), 2))
@@ -120,11 +130,12 @@ def _levelled_containers(scene: Any, meshes: Dict[str, list]) -> List[str]:
 
 
 def _world(vertices: np.ndarray, pose: np.ndarray) -> np.ndarray:
-    return vertices @ pose[:3, :3].T + pose[:3, 3]
+    world: np.ndarray = vertices @ pose[:3, :3].T + pose[:3, 3]
+    return world
 
 
-def _side_view(ax: Any, cid: str, meshes: Dict[str, list], picks: Dict[str, int], hidden_points: np.ndarray,
-               labels: list, colours: Optional[Any] = None) -> None:
+def _side_view(ax: Any, cid: str, meshes: Meshes, picks: Dict[str, int], hidden_points: np.ndarray,
+               labels: List[Label], colours: Optional[Any] = None) -> None:
     """The container seen from its front: its long horizontal axis across,
     z up; every static part, region and object within its bounds."""
     regions = [_world(v, p) for c, v, _, p in meshes["regions"] if c == cid]
@@ -139,10 +150,10 @@ def _side_view(ax: Any, cid: str, meshes: Dict[str, list], picks: Dict[str, int]
     u /= np.linalg.norm(u)
     centre = (lo + hi) / 2
 
-    def near(w):
+    def near(w: np.ndarray) -> np.bool_:
         return np.all(w.max(axis=0) >= lo) and np.all(w.min(axis=0) <= hi)
 
-    def rect(w, **kw):
+    def rect(w: np.ndarray, **kw: Any) -> None:
         s = (w - centre) @ u
         ax.add_patch(_rectangle(s.min(), w[:, 2].min(), np.ptp(s), np.ptp(w[:, 2]), **kw))
 
@@ -178,7 +189,7 @@ def _side_view(ax: Any, cid: str, meshes: Dict[str, list], picks: Dict[str, int]
     ax.tick_params(labelsize=6)
 
 
-def _rectangle(x, y, w, h, **kw):
+def _rectangle(x: float, y: float, w: float, h: float, **kw: Any) -> Rectangle:
     from matplotlib.patches import Rectangle
 
     return Rectangle((x, y), w, h, **kw)
@@ -207,7 +218,7 @@ def plan_figure(scene: Any, problem: Any, plan: Any, report: Any, title: Optiona
     else:
         ax = fig.add_subplot(1, 1, 1)
         sides = []
-    labels: list = []  # placed last, in this order of priority
+    labels: List[Label] = []  # placed last, in this order of priority
 
     for _, corners, _, _ in fp["floor"]:
         ax.add_patch(Polygon(corners, closed=True, facecolor="#f2f2f2", edgecolor="none", zorder=0))
@@ -294,12 +305,14 @@ def _halfway(path: np.ndarray) -> np.ndarray:
     """The point halfway along a polyline."""
     seg = np.linalg.norm(np.diff(path, axis=0), axis=1)
     if seg.sum() <= 0:
-        return path[0]
+        first: np.ndarray = path[0]
+        return first
     cum = np.concatenate([[0.0], np.cumsum(seg)])
     t = cum[-1] / 2
     i = min(int(np.searchsorted(cum, t, side="right")) - 1, len(seg) - 1)
     f = (t - cum[i]) / seg[i] if seg[i] > 0 else 0.0
-    return path[i] + f * (path[i + 1] - path[i])
+    mid: np.ndarray = path[i] + f * (path[i + 1] - path[i])
+    return mid
 
 
 def draw_plan(scene: Any, problem: Any, plan: Any, report: Any, path: str,
