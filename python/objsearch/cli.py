@@ -193,7 +193,7 @@ def _cmd_view(args: argparse.Namespace) -> int:
         import signal
         import time
 
-        def interrupted(*_):
+        def interrupted(*_: object) -> None:
             raise KeyboardInterrupt
 
         signal.signal(signal.SIGTERM, interrupted)  # `kill` too ends the MeshCat server it started

@@ -18,9 +18,12 @@ from __future__ import annotations
 import html as html_text
 import os
 import tempfile
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from .picture import Meshes
 
 FPS = 30
 # Plan seconds per second of animation: a plan of minutes plays in under one.
@@ -38,7 +41,7 @@ PUT_AWAY = np.array([0.0, 0.0, -50.0])
 LEG_SAMPLES = 4  # poses per arm leg (the viewer interpolates link poses linearly between them)
 
 
-def need_meshcat():
+def need_meshcat() -> None:
     try:
         import meshcat  # noqa: F401
         import umsgpack  # noqa: F401
@@ -53,11 +56,12 @@ def pick_colours(n: int) -> List[Tuple[float, float, float]]:
     if n <= 0:
         return []
     ramp = np.asarray(PICK_RAMP)
-    out = []
+    out: List[Tuple[float, float, float]] = []
     for i in range(n):
         t = 0.0 if n == 1 else i / (n - 1) * (len(ramp) - 1)
         k = min(int(t), len(ramp) - 2)
-        out.append(tuple(float(c) for c in ramp[k] + (t - k) * (ramp[k + 1] - ramp[k])))
+        r, g, b = (float(c) for c in ramp[k] + (t - k) * (ramp[k + 1] - ramp[k]))
+        out.append((r, g, b))
     return out
 
 
@@ -123,7 +127,8 @@ class Timeline:
         return anim
 
 
-def _mesh_object(vertices: np.ndarray, faces: np.ndarray, colour: int, opacity: float = 1.0, basic: bool = False):
+def _mesh_object(vertices: np.ndarray, faces: np.ndarray, colour: int, opacity: float = 1.0,
+                 basic: bool = False) -> Any:
     import meshcat.geometry as g
 
     kw = dict(color=colour, opacity=opacity, transparent=opacity < 1.0)
@@ -172,7 +177,7 @@ def scene_commands(scene: Any, problem: Any, plan: Optional[Any], report: Any, r
         put(f"world/containers/{cid}/{k}", _box_edges(v), pose)
 
     picks, drives = plan_steps(problem, plan) if plan is not None else ({}, [])
-    order = sorted(picks, key=picks.get)
+    order = sorted(picks, key=lambda o: picks[o])
     colours = dict(zip(order, pick_colours(len(order))))
     legend = [(picks[o], o, colours[o]) for o in order]
     object_pose = {}
@@ -198,8 +203,8 @@ def scene_commands(scene: Any, problem: Any, plan: Optional[Any], report: Any, r
 
     positions = np.asarray(report.keyplace_positions)
     for i, (kid, kind) in enumerate(problem.keyplaces[:len(positions)]):
-        colour = KEYPLACE["start"] if kid == problem.start else KEYPLACE.get(str(kind), KEYPLACE["viewpoint"])
-        put(f"world/keyplaces/{kid}", g.Mesh(g.Sphere(0.06), g.MeshLambertMaterial(color=colour)),
+        marker = KEYPLACE["start"] if kid == problem.start else KEYPLACE.get(str(kind), KEYPLACE["viewpoint"])
+        put(f"world/keyplaces/{kid}", g.Mesh(g.Sphere(0.06), g.MeshLambertMaterial(color=marker)),
             _yaw_pose(positions[i][0], positions[i][1], 0.0, 0.06))
     for n, a, b in drives:
         line = np.asarray(report.base_path(a, b)) if a != b else np.zeros((0, 2))
@@ -240,7 +245,7 @@ def scene_commands(scene: Any, problem: Any, plan: Optional[Any], report: Any, r
     return cmds, legend
 
 
-def _camera_commands(meshes: Dict[str, list], positions: np.ndarray) -> List[Any]:
+def _camera_commands(meshes: Meshes, positions: np.ndarray) -> List[Any]:
     """Aim the camera at the scene's middle from far enough to see all of it."""
     from meshcat.commands import SetProperty, SetTransform
     from meshcat.path import Path
@@ -288,7 +293,8 @@ def leg_seconds(path: np.ndarray, speeds: np.ndarray) -> np.ndarray:
     path_time)."""
     if len(path) < 2:
         return np.zeros(0)
-    return (np.abs(np.diff(path, axis=0)) / speeds).max(axis=1)
+    seconds: np.ndarray = (np.abs(np.diff(path, axis=0)) / speeds).max(axis=1)
+    return seconds
 
 
 def _animate(problem: Any, plan: Optional[Any], report: Any, robot: Optional[Any], links: List[str],
@@ -334,7 +340,7 @@ def _animate(problem: Any, plan: Optional[Any], report: Any, robot: Optional[Any
             continue
         oid = s.target
         i = index.get(oid)
-        m = motions.get((i, grasps.get(i, -1)))
+        m = motions.get((i, grasps.get(i, -1) if i is not None else -1))
         pose0 = object_pose.get(oid)
         if pose0 is None:
             t += s.duration
@@ -347,9 +353,11 @@ def _animate(problem: Any, plan: Optional[Any], report: Any, robot: Optional[Any
             out[:2, 3] += 0.3 * towards / max(1e-9, np.linalg.norm(towards))
             tl.key(f"meshcat/world/objects/{oid}", t + s.duration, out)
         else:
-            mb = tuple(float(c) for c in m["base"])
+            bx, by, byaw = (float(c) for c in m["base"])  # (x, y, yaw)
+            mb = (bx, by, byaw)
             robot_key(t, mb, rest)
             legs_in, legs_out = m["approach"], m["retreat"]
+            assert speeds is not None  # set with the robot
             t_in, t_out = leg_seconds(legs_in, speeds), leg_seconds(legs_out, speeds)
             moving = t_in.sum() + t_out.sum()
             if moving > s.duration > 0:  # never past the step (the times agree: tested)
@@ -361,7 +369,7 @@ def _animate(problem: Any, plan: Optional[Any], report: Any, robot: Optional[Any
             t_grasp = t + t_in.sum() + pause
             tl.key(f"meshcat/world/objects/{oid}", t + t_in.sum(), pose0)
             robot_key(t_grasp, mb, legs_in[-1])
-            carried = []
+            carried: List[Tuple[float, np.ndarray]] = []
             _arm_keys(robot_key, mb, legs_out, t_grasp, t_out, carried)
             for tk, q in carried:
                 tool = robot.tool_pose(np.asarray(mb), q)
@@ -375,8 +383,9 @@ def _animate(problem: Any, plan: Optional[Any], report: Any, robot: Optional[Any
     return tl
 
 
-def _arm_keys(robot_key: Any, base: Tuple[float, float, float], path: np.ndarray, t0: float, legs: np.ndarray,
-              out: Optional[list] = None) -> None:
+def _arm_keys(robot_key: Callable[[float, Tuple[float, float, float], Optional[np.ndarray]], None],
+              base: Tuple[float, float, float], path: np.ndarray, t0: float, legs: np.ndarray,
+              out: Optional[List[Tuple[float, np.ndarray]]] = None) -> None:
     """Keyframes along a joint path from t0, LEG_SAMPLES per leg, each leg lasting its seconds in `legs`."""
     t = t0
     for k in range(len(path) - 1):
