@@ -363,7 +363,7 @@ void bind_report(py::module_& m) {
       }, py::arg("a"), py::arg("b"),
            "(m, 2): the polyline the base drives from key-place a to b (problem indices); its length is the drive's")
       .def_property_readonly("pick_motions", [](const BuildReport& r) {
-        py::list out;
+        py::typing::List<AnyDict> out;
         const py::ssize_t dof = dof_of(r);
         for (const auto& m : r.pick_motions) out.append(pick_motion_dict(m, dof));
         return out;

@@ -185,8 +185,9 @@ void init_robot(py::module_& m) {
       }, "the SRDF's disabled pairs (link names, sorted by link index)")
       .def_property_readonly("speeds", [](const RobotModel& r) {
         const robot::RobotSpeeds& s = r.speeds();
-        return py::dict(py::arg("given") = s.given, py::arg("joint") = s.joint, py::arg("prismatic") = s.prismatic,
-                        py::arg("base") = s.base, py::arg("head") = s.head, py::arg("torso") = s.torso);
+        return py::typing::Dict<py::str, py::object>(
+            py::dict(py::arg("given") = s.given, py::arg("joint") = s.joint, py::arg("prismatic") = s.prismatic,
+                     py::arg("base") = s.base, py::arg("head") = s.head, py::arg("torso") = s.torso));
       }, "the robot file's speeds (given: it names them; they then replace the build's defaults): "
          "joint rad/s, prismatic m/s, base m/s, head rad/s, torso m/s")
       .def_property_readonly("dof", &RobotModel::dof)

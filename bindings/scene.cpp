@@ -56,18 +56,21 @@ Outlines footprints(const geometry::Scene& s) {
 }
 
 /// (id, vertices (n, 3) in the part's frame, faces (m, 3), 4x4 pose).
-py::tuple part_mesh(const std::string& id, const geometry::TriangleMesh& mesh, const geometry::Pose& pose) {
+using PartMesh = py::typing::Tuple<py::str, py::array_t<double>, py::array_t<std::int32_t>, py::array_t<double>>;
+using PartMeshes = py::typing::Dict<py::str, py::typing::List<PartMesh>>;
+
+PartMesh part_mesh(const std::string& id, const geometry::TriangleMesh& mesh, const geometry::Pose& pose) {
   const py::tuple vf = bindings::mesh_arrays(mesh);
-  return py::make_tuple(id, vf[0], vf[1], bindings::pose_matrix(pose));
+  return PartMesh(py::make_tuple(id, vf[0], vf[1], bindings::pose_matrix(pose)));
 }
 
-py::dict meshes(const geometry::Scene& s) {
-  py::list statics, regions, objects;
+PartMeshes meshes(const geometry::Scene& s) {
+  py::typing::List<PartMesh> statics, regions, objects;
   for (const auto& p : s.statics) statics.append(part_mesh(p.name, p.shape.triangles(), p.pose));
   for (const auto& c : s.containers)
     for (const auto& r : c.regions) regions.append(part_mesh(c.id, geometry::Shape::box(r.size).triangles(), r.pose));
   for (const auto& o : s.objects) objects.append(part_mesh(o.id, o.shape.triangles(), o.pose));
-  py::dict d;
+  PartMeshes d;
   d["statics"] = statics;
   d["regions"] = regions;
   d["objects"] = objects;

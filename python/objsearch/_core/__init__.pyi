@@ -417,7 +417,7 @@ class Scene:
         """
         Top-down outlines for pictures: dict of lists of (id, (4, 2) corners, z_low, z_high) for 'statics', 'regions' (id: container), 'objects', 'floor'
         """
-    def meshes(self) -> dict:
+    def meshes(self) -> dict[str, list[tuple[str, numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.float64]]]]:
         """
         Triangle meshes for 3D viewers: dict of lists of (id, (n, 3) vertices in the part's frame, (m, 3) faces, 4x4 pose) for 'statics', 'regions' (id: container) and 'objects'
         """
@@ -578,7 +578,7 @@ class RobotModel:
         which self pairs are checked: the SRDF's, or guessed
         """
     @property
-    def speeds(self) -> dict:
+    def speeds(self) -> dict[str, typing.Any]:
         """
         the robot file's speeds (given: it names them; they then replace the build's defaults): joint rad/s, prismatic m/s, base m/s, head rad/s, torso m/s
         """
@@ -974,7 +974,7 @@ class BuildReport:
     def open_uncovered(self) -> float:
         ...
     @property
-    def pick_motions(self) -> list:
+    def pick_motions(self) -> list[dict[str, typing.Any]]:
         """
         with a robot, per problem object and grasp: {object, grasp, base (x, y, yaw), approach (m, dof) and retreat joint waypoints, object_in_tool 4x4, time}
         """

@@ -11,10 +11,10 @@ repository's ``data/``. Every path a function here returns exists::
 from __future__ import annotations
 
 import pathlib
-from typing import Dict, List
+from typing import Dict, List, Tuple
 
 #: Kinds of example and the folder and file suffix of each.
-KINDS: Dict[str, tuple] = {"scene": ("scenes", ".yaml"), "problem": ("problems", ".json"),
+KINDS: Dict[str, Tuple[str, str]] = {"scene": ("scenes", ".yaml"), "problem": ("problems", ".json"),
                            "robot": ("robots", ".yaml")}
 
 
