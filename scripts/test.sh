@@ -10,8 +10,11 @@
 #               build/sanitize and run ctest there; a leak, a memory error or
 #               any undefined behaviour fails the test it happens in.
 #               Suppressions for third-party libraries' own defects:
-#               tests/sanitizers/. pytest is not run (the installed
-#               extension is not sanitized).
+#               tests/sanitizers/. Then the fuzz suite
+#               (tests/python/test_fuzz.py) against the sanitized extension,
+#               with the sanitizer runtime preloaded into the (unsanitized)
+#               interpreter; leak checks off there (CPython keeps its
+#               objects at exit on purpose).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -21,7 +24,7 @@ SANITIZE=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) SANITIZE=1 ;;
-    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "objsearch test: unknown argument: $arg (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -46,6 +49,7 @@ if ((SANITIZE)); then
   cmake -S "$ROOT" -B "$BUILD" -G Ninja --no-warn-unused-cli \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DOBJSEARCH_BUILD_TESTS=ON \
+    -DOBJSEARCH_BUILD_PYTHON=ON \
     -DOBJSEARCH_SANITIZE=address,undefined \
     -Dpybind11_DIR="$PYBIND11_DIR" \
     -DPython_EXECUTABLE="$PY"
@@ -58,6 +62,21 @@ if ((SANITIZE)); then
   rc=0
   ctest --test-dir "$BUILD" --output-on-failure --no-tests=error -j2 || rc=$?
   if ((rc == 0)); then say "C++ (ctest, sanitized): ok"; else say "C++ (ctest, sanitized): FAILED (exit $rc)"; fi
+  # The package with the sanitized extension, staged outside the source tree.
+  STAGE="$BUILD/python-stage"
+  rm -rf "$STAGE" && mkdir -p "$STAGE"
+  cp -r "$ROOT/python/objsearch" "$STAGE/objsearch"
+  find "$BUILD" -maxdepth 2 -name "_core*.so" -exec cp {} "$STAGE/objsearch/" \;
+  cp -r "$ROOT/data/." "$STAGE/objsearch/data/"  # as an install lays it out (objsearch.data)
+  say "running the fuzz suite against the sanitized extension"
+  fuzz_rc=0
+  # libstdc++ preloaded too: ASan finds the real __cxa_throw only in a library
+  # loaded before it starts (else its interceptor aborts at the first throw).
+  ASAN_OPTIONS="detect_leaks=0:halt_on_error=1" \
+  LD_PRELOAD="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libstdc++.so)" PYTHONPATH="$STAGE" \
+    "$PY" -m pytest tests/python/test_fuzz.py -q -p no:cacheprovider || fuzz_rc=$?
+  if ((fuzz_rc == 0)); then say "fuzz suite (sanitized): ok"; else say "fuzz suite (sanitized): FAILED (exit $fuzz_rc)"; fi
+  if ((rc == 0)); then rc=$fuzz_rc; fi
   exit "$rc"
 fi
 
