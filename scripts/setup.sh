@@ -7,8 +7,11 @@
 #   (c) `pip install --no-build-isolation .` only when the sources changed
 #       (stamp .venv/.objsearch-build.sha256; scikit-build-core keeps its
 #       build tree in build/<wheel_tag>, so rebuilds are incremental);
-#   (d) unless --no-run: .venv/bin/objsearch plan data/scenes/home-pomaria2.yaml --time-limit 10
-#       --picture plan.png (scene -> problem -> plan, and a top-down picture)
+#   (d) unless --no-run: .venv/bin/objsearch build data/scenes/home-pomaria2.yaml
+#       -o build/home-pomaria2.json (cached; minutes the first time), then
+#       .venv/bin/objsearch plan data/scenes/home-pomaria2.yaml --time-limit 10
+#       --picture plan.png (scene -> problem -> plan, and a top-down picture;
+#       --time-limit counts the whole command, so the build comes first)
 # Stamps are written only after the step they guard succeeded.
 #
 # Usage: scripts/setup.sh [--no-run] [--force]
@@ -25,7 +28,7 @@ for arg in "$@"; do
   case "$arg" in
     --no-run) RUN=0 ;;
     --force) FORCE=1 ;;
-    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "objsearch setup: unknown argument: $arg (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -127,6 +130,9 @@ fi
 
 # ---- (d) main job -------------------------------------------------------------
 if ((RUN)); then
+  say "running: objsearch build data/scenes/home-pomaria2.yaml -o build/home-pomaria2.json (cached)"
+  mkdir -p build
+  "$VENV/bin/objsearch" build data/scenes/home-pomaria2.yaml -o build/home-pomaria2.json
   say "running: objsearch plan data/scenes/home-pomaria2.yaml --time-limit 10 --picture plan.png"
   exec "$VENV/bin/objsearch" plan data/scenes/home-pomaria2.yaml --time-limit 10 --picture plan.png
 fi

@@ -38,9 +38,8 @@ def _seconds_since_start() -> float:
 _IMPORTED = time.monotonic()
 
 
-def _time_left(limit: Optional[float], since: float = 0.0) -> Optional[float]:
-    """What is left of `limit` counted from `since` (seconds after the process started)."""
-    return None if limit is None else max(0.0, limit - (_seconds_since_start() - since))
+def _time_left(limit: Optional[float]) -> Optional[float]:
+    return None if limit is None else max(0.0, limit - _seconds_since_start())
 
 
 def _parse_setting(text: str) -> Tuple[str, Union[float, str]]:
@@ -131,10 +130,12 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     import objsearch
 
     report = None
-    since = 0.0  # --time-limit counts the whole command: from the process's start ...
     if _is_yaml(args.problem):
         problem, report = _build(args, args.problem, quiet=args.json)
-        since = _seconds_since_start()  # ... but a scene's from its built (or cached) problem on
+        if _time_left(args.time_limit) == 0.0:  # the build (minutes for a home) took it all: say so, and how
+            raise objsearch.Stopped(f"{args.problem}: the --time-limit of {args.time_limit:g} s passed while "
+                                    f"building it ({_seconds_since_start():.1f} s; the build is cached now: run "
+                                    "the command again, or build first with objsearch build)")
     else:
         try:
             problem = objsearch.load_problem(args.problem, time_limit=_time_left(args.time_limit))
@@ -143,7 +144,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
                                     "loading and validating it") from None
     settings: Dict[str, Any] = dict(_parse_setting(s) for s in args.set)
     try:
-        plan = objsearch.plan(problem, args.planner, time_limit=_time_left(args.time_limit, since), seed=args.seed,
+        plan = objsearch.plan(problem, args.planner, time_limit=_time_left(args.time_limit), seed=args.seed,
                               memory_limit_mb=args.memory_limit or 0.0, **settings)
     except objsearch.Error as e:
         raise objsearch.Error(f"{args.problem}: {e}") from None
@@ -309,9 +310,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a bundled scene or problem by name instead of a file (e.g. home-pomaria2, two-shelves)")
     p.add_argument("--planner", default=None, help="planner name (default: connected-components for one key-place, else omega2-arastar)")
     p.add_argument("--time-limit", type=float, default=None, metavar="S",
-                   help="time budget in seconds for the whole command, loading and validating a problem file "
-                        "included; for a scene, counted once its problem is built (builds are cached and take "
-                        "minutes for a home)")
+                   help="time budget in seconds for the whole command: loading and validating a problem file, "
+                        "or building a scene (cached; minutes for a home), included")
     p.add_argument("--memory-limit", type=float, default=None, metavar="MB",
                    help="memory the planning may add, in MB: the search's own count and the process's resident "
                         "set and heap above what they were when planning started (default: none)")

@@ -187,15 +187,17 @@ def test_memory_limit_on_the_command_line(problems_dir):
     assert bad.returncode == 2 and "memory_limit_mb must be >= 0" in bad.stderr
 
 
-def test_a_scenes_time_limit_counts_from_its_built_problem(tmp_path, data_dir):
-    """--time-limit on a scene leaves the planner its time after the build (a
-    home's takes minutes); on a problem file it counts the whole command, so
-    0.05 s is gone before the file is read (Python's start alone takes more)."""
+def test_a_time_limit_the_build_used_up_says_so_in_one_line(tmp_path, data_dir):
+    """--time-limit counts the whole command, a scene's build included: when
+    the build leaves nothing, the one line says so and what to do (it used to
+    be a timeout with no plan and no reason)."""
     scene = data_dir / "scenes/cabinet.yaml"
     r = run("plan", scene, "--time-limit", "0.05", "--json")  # a fresh cache: the build is in this command
-    assert r.returncode == 0, r.stderr
-    assert json.loads(r.stdout)["steps"]
-    problem = tmp_path / "cabinet.json"
-    assert run("build", scene, "-o", problem, "--quiet").returncode == 0
-    r = run("plan", problem, "--time-limit", "0.05", "--json")
-    assert r.returncode == 1 and "passed while loading" in r.stderr, r.stderr
+    assert r.returncode == 1 and r.stdout == "", r.stdout
+    lines = r.stderr.strip().splitlines()
+    assert "passed while building it" in lines[-1] and "objsearch build" in lines[-1], r.stderr
+    assert "Traceback" not in r.stderr
+    # The build was kept: with time to plan, the next run is a cache hit.
+    r = run("plan", scene, "--time-limit", "30")
+    assert r.returncode == 0 and "expected time to find the target" in r.stdout, r.stderr
+    assert "from the cache" in r.stderr
