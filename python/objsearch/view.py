@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import html as html_text
 import os
-import tempfile
 from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -426,17 +425,9 @@ def html_page(cmds: Sequence[Any], legend: Sequence[Tuple[int, str, Tuple[float,
 
 def write_html(path: str, cmds: Sequence[Any], legend: Sequence[Any], title: str) -> None:
     """Write the page atomically (nothing half-written on a failure)."""
-    text = html_page(cmds, legend, title)
-    directory = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=directory, prefix=os.path.basename(path) + ".", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    from ._files import atomic_write
+
+    atomic_write(path, html_page(cmds, legend, title).encode("utf-8"))
 
 
 def serve(cmds: Sequence[Any], zmq_url: Optional[str] = None) -> Any:
