@@ -60,6 +60,11 @@ def test_the_wheel_is_manylinux_and_carries_data_and_notices(wheel):
     assert any(n.startswith("objsearch.libs/libembree") for n in names)
     assert any(n.endswith(".dist-info/licenses/NOTICE") for n in names)
     assert any(n.endswith(".dist-info/licenses/LICENSE") for n in names)
+    # The project's metadata, as PyPI would show it: licence, classifiers and the README as its description.
+    meta = zipfile.ZipFile(wheel).read(next(n for n in names if n.endswith(".dist-info/METADATA"))).decode()
+    assert "License: BSD-3-Clause" in meta or "License-Expression: BSD-3-Clause" in meta
+    assert "Classifier: License :: OSI Approved :: BSD License" in meta
+    assert "Description-Content-Type: text/markdown" in meta and "expected time to find the target" in meta
 
 
 def test_a_fresh_venv_plans_from_bundled_data_with_only_the_wheels_libraries(wheel, tmp_path):
