@@ -7,13 +7,13 @@ once its own modules are in."""
 import _signal  # type: ignore[import-not-found]  # the C module (no stub): `signal` and `threading` take milliseconds to import
 import os
 import sys
-from types import FrameType
-from typing import Optional
 
 _pending = False
 
 
-def _note(signum: int, frame: Optional[FrameType]) -> None:
+# Annotations as strings, and no `typing` import: it takes milliseconds, and
+# a Ctrl-C during it (before the handler below) was a traceback.
+def _note(signum: int, frame: "FrameType | None") -> None:
     global _pending
     if _pending:  # a second Ctrl-C: whatever holds the first, give it up
         _signal.signal(_signal.SIGINT, _signal.default_int_handler)
@@ -27,6 +27,10 @@ if _signal.getsignal(_signal.SIGINT) is _signal.default_int_handler:
         _previous = _signal.signal(_signal.SIGINT, _note)
     except ValueError:  # not the main thread: leave Ctrl-C alone
         pass
+
+
+if False:  # for mypy only (typing.TYPE_CHECKING without importing typing)
+    from types import FrameType
 
 
 def command_line() -> bool:

@@ -96,7 +96,7 @@ def test_cpp_block_compiles_and_runs(tmp_path):
     src.write_text(cpp.code)
     exe = tmp_path / "plan_default"
     c = subprocess.run([compiler, "-std=c++17", "-I", str(ROOT / "include"), "-I", generated, str(src), lib,
-                        "-pthread", "-o", str(exe)], capture_output=True, text=True, timeout=300)
+                        "-pthread", "-lz", "-o", str(exe)], capture_output=True, text=True, timeout=300)
     assert c.returncode == 0, c.stderr
     r = subprocess.run([str(exe)], cwd=ROOT, capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stderr

@@ -20,10 +20,11 @@ CLI = [sys.executable, "-m", "objsearch"]
 
 @pytest.fixture(scope="module")
 def big_problem(tmp_path_factory):
-    """1,200 viewpoints in a plane (travel times: distances rounded up, plus
+    """1,600 viewpoints in a plane (travel times: distances rounded up, plus
     1, so the triangle inequality holds): validation's triangle check is
-    cubic, about 3 s here."""
-    k = 1200
+    cubic, about 8 s here (1,200 took 3 s until validation stopped building
+    a string per entry; then under 2.1 s, too short to interrupt reliably)."""
+    k = 1600
     rng = random.Random(1)
     pts = [(rng.random() * 100, rng.random() * 100) for _ in range(k)]
     travel = [[0 if i == j else math.ceil(math.dist(pts[i], pts[j]) * 1000) / 1000 + 1 for j in range(k)]

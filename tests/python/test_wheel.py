@@ -3,8 +3,8 @@ plans from its bundled data with nothing from the build machine: with
 LD_LIBRARY_PATH unset, every shared library that importing objsearch and
 building and planning a scene maps (read from /proc/self/maps) is either
 inside the venv (the wheel's objsearch.libs/, numpy's) or one of the
-system libraries the manylinux policy lets a wheel assume (glibc's and the
-C++ runtime). Slow (~1 min): it builds the wheel (from the build tree that
+system libraries the manylinux policy lets a wheel assume (glibc's, the C++
+runtime, zlib). Slow (~1 min): it builds the wheel (from the build tree that
 setup.sh keeps, so nothing is recompiled) and a venv."""
 import json
 import os
@@ -21,13 +21,23 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 # manylinux's system libraries (auditwheel's policy list, by soname): present
 # on every manylinux system, so a wheel links them rather than bundling them.
 SYSTEM = ("libc.so", "libm.so", "libdl.so", "librt.so", "libpthread.so", "ld-linux", "libgcc_s.so", "libstdc++.so",
-          "libutil.so", "libresolv.so", "libnsl.so", "libcrypt.so")
+          "libutil.so", "libresolv.so", "libnsl.so", "libcrypt.so", "libz.so")
 
 PROBE = r'''
-import json, sys
+import importlib, json, os, sys, sysconfig
 def libraries():
     with open("/proc/self/maps") as f:
         return {line.split()[-1] for line in f if ".so" in line.split()[-1]}
+# The interpreter's own extension modules first (lib-dynload: zlib, _ctypes,
+# _bz2, ... with the system libraries they link), and numpy and tqdm: what
+# appears after that is what objsearch loads.
+dynload = sysconfig.get_path("platstdlib") + "/lib-dynload"
+for name in sorted(os.listdir(dynload)):
+    try:
+        importlib.import_module(name.split(".")[0])
+    except Exception:
+        pass
+import numpy, tqdm
 before = libraries()
 import objsearch
 scene = objsearch.load_scene(objsearch.data.scene("shelf"))
@@ -87,6 +97,13 @@ def test_a_fresh_venv_plans_from_bundled_data_with_only_the_wheels_libraries(whe
     # And the libraries that do the work are the wheel's own copies.
     ours = [lib for lib in out["new"] if "objsearch.libs" in lib]
     assert any("embree" in lib for lib in ours) and any("ompl" in lib for lib in ours), ours
+    # Statically too (a library the interpreter had already mapped would not
+    # show above): auditwheel finds the wheel consistent with its manylinux tag.
+    show = subprocess.run([os.path.join(os.path.dirname(sys.executable), "auditwheel"), "show", str(wheel)],
+                          capture_output=True, text=True)
+    assert show.returncode == 0, show.stderr
+    tag = wheel.name.split("-")[-1][: -len(".whl")]
+    assert f"is consistent with the following platform tag: \"{tag}\"" in " ".join(show.stdout.split()), show.stdout
     # The command line, from the bundled data by name.
     r = subprocess.run([str(venv / "bin/objsearch"), "plan", "--example", "two-shelves", "--json"],
                        capture_output=True, text=True, env=env, cwd=tmp_path)
