@@ -24,14 +24,14 @@ SYSTEM = ("libc.so", "libm.so", "libdl.so", "librt.so", "libpthread.so", "ld-lin
           "libutil.so", "libresolv.so", "libnsl.so", "libcrypt.so", "libz.so")
 
 PROBE = r'''
-import importlib, json, os, sys, sysconfig
+import importlib, json, os, sys
 def libraries():
     with open("/proc/self/maps") as f:
         return {line.split()[-1] for line in f if ".so" in line.split()[-1]}
 # The interpreter's own extension modules first (lib-dynload: zlib, _ctypes,
 # _bz2, ... with the system libraries they link), and numpy and tqdm: what
 # appears after that is what objsearch loads.
-dynload = sysconfig.get_path("platstdlib") + "/lib-dynload"
+dynload = next(p for p in sys.path if os.path.basename(p) == "lib-dynload")  # the base interpreter's, in a venv
 for name in sorted(os.listdir(dynload)):
     try:
         importlib.import_module(name.split(".")[0])
