@@ -7,7 +7,10 @@ once its own modules are in."""
 import _signal  # type: ignore[import-not-found]  # the C module (no stub): `signal` and `threading` take milliseconds to import
 import os
 import sys
+import time
 
+#: when objsearch's first line ran: the command line's --time-limit counts from here
+STARTED = time.monotonic()
 _pending = False
 
 

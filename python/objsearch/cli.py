@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 import time
 from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Tuple, Union
@@ -23,19 +22,14 @@ EXTRAS = {name: f"pip install 'objsearch[{name}]'" for name in ("picture", "ray"
 
 
 def _seconds_since_start() -> float:
-    """Wall time since this process started (Linux's /proc; else since
-    this module was imported): --time-limit counts the whole command."""
-    try:
-        with open("/proc/self/stat") as f:
-            start_ticks = int(f.read().rsplit(")", 1)[1].split()[19])
-        with open("/proc/uptime") as f:
-            uptime = float(f.read().split()[0])
-        return max(0.0, uptime - start_ticks / os.sysconf("SC_CLK_TCK"))
-    except (OSError, ValueError, IndexError):
-        return time.monotonic() - _IMPORTED
+    """Wall time since objsearch's first line ran, before any of its imports:
+    --time-limit counts the whole command but Python's own start (some 30
+    ms). Not the process's start time in /proc: a wrapper that execs the
+    command (`exec objsearch plan ...`, as scripts/setup.sh did) would have
+    its own earlier work charged to the limit."""
+    from . import _quiet_start
 
-
-_IMPORTED = time.monotonic()
+    return time.monotonic() - _quiet_start.STARTED
 
 
 def _time_left(limit: Optional[float]) -> Optional[float]:

@@ -192,7 +192,7 @@ def test_a_time_limit_the_build_used_up_says_so_in_one_line(tmp_path, data_dir):
     the build leaves nothing, the one line says so and what to do (it used to
     be a timeout with no plan and no reason)."""
     scene = data_dir / "scenes/cabinet.yaml"
-    r = run("plan", scene, "--time-limit", "0.05", "--json")  # a fresh cache: the build is in this command
+    r = run("plan", scene, "--time-limit", "0.01", "--json")  # a fresh cache: the build is in this command
     assert r.returncode == 1 and r.stdout == "", r.stdout
     lines = r.stderr.strip().splitlines()
     assert "passed while building it" in lines[-1] and "objsearch build" in lines[-1], r.stderr
@@ -201,3 +201,15 @@ def test_a_time_limit_the_build_used_up_says_so_in_one_line(tmp_path, data_dir):
     r = run("plan", scene, "--time-limit", "30")
     assert r.returncode == 0 and "expected time to find the target" in r.stdout, r.stderr
     assert "from the cache" in r.stderr
+
+
+def test_the_time_limit_starts_with_the_command_not_with_a_wrapper_that_execs_it(problems_dir):
+    """A script that works, then execs objsearch (scripts/setup.sh did): the
+    process is the script's, but its earlier work is not the command's. The
+    clock read /proc's process start, and the setup's build of a home was
+    charged to its plan's --time-limit 10."""
+    problem = problems_dir / "two-shelves.json"
+    line = f"sleep 1.5; exec {sys.executable} -m objsearch plan {problem} --planner exact --time-limit 1 --json"
+    r = subprocess.run(["bash", "-c", line], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["status"] == "optimal"
