@@ -515,6 +515,9 @@ std::vector<Step> to_steps(const FlatModel& m, const std::vector<FAction>& actio
 template <int W>
 Plan run(const FlatModel& model, const FlatOptions& options, const RunContext& ctx) {
   FlatDomain<W> domain(model);
+  // The admissible bound the search starts from (bench/omega2_gap.py
+  // measures it against proven optima).
+  const double start_bound = domain.heuristic(domain.start());
   SearchResult<FAction> r;
   if (options.anytime) {
     r = arastar(domain, options.arastar, ctx.termination, [&](const AraStarIteration<FAction>& it) {
@@ -525,6 +528,7 @@ Plan run(const FlatModel& model, const FlatOptions& options, const RunContext& c
   }
   Plan plan;
   detail::record_search_stats(plan, r.stats);
+  plan.stats.counters["start_bound"] = start_bound;
   plan.stop_reason = r.stop;
   if (!r.solution.found) {
     plan.status = detail::status_without_solution(r.stop);

@@ -41,6 +41,8 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
   }
   HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination);
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
+  // The admissible bound the search starts from (bench/omega2_gap.py).
+  plan.stats.counters["start_bound"] = domain.heuristic(domain.start());
   SearchResult<HAction> r = arastar(domain, o.arastar, ctx.termination, [&](const AraStarIteration<HAction>& it) {
     if (!(it.cost < reported) && it.epsilon > 1.0) return;
     reported = std::min(reported, it.cost);
@@ -136,6 +138,7 @@ Plan hierarchical_plan(const CompiledProblem& cp, const HierarchicalOptions& o, 
   } else {
     HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination);
     HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
+    plan.stats.counters["start_bound"] = domain.heuristic(domain.start());
     r = astar(domain, ctx.termination);
   }
   objsearch::detail::record_search_stats(plan, r.stats);

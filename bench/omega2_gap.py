@@ -1,0 +1,80 @@
+"""How far below the optimum do the searches start (issue 13)?
+
+For problems whose optimum is proven here (by flat-astar, which agrees
+with `exact` on the harness's 1,200), the admissible bound each search
+starts from, h(start) (the plan's `start_bound` counter), against the
+optimal cost: the gap h(start) / optimum (1 = a perfect bound). Problems:
+the generated Omega^2 domains (bench/omega2_domains.py's generator) at the
+seeds whose optimum is proven within --limit, and small seeded problems
+(multi_container, the agreement harness's kind). flat-astar's start bound
+is the general flat heuristic; omega2-astar's the hierarchical one
+(R + L + M + X, docs/omega2.md).
+
+    python bench/omega2_gap.py [--seeds 10] [--limit 30] [--out bench/out/omega2_gap.md]
+"""
+from __future__ import annotations
+
+import argparse
+import pathlib
+import statistics
+
+import objsearch
+
+from report_tools import write_report
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def optimum(problem, limit: float):
+    """The optimal cost, when flat-astar proves it within the limit (it agrees
+    with `exact` on the 1,200 harness problems); else None."""
+    plan = objsearch.plan(problem, "flat-astar", time_limit=limit)
+    return plan.cost if plan.status == "optimal" and plan.cost > 0 else None
+
+
+def start_bound(problem, planner: str, limit: float) -> float:
+    """h(start) of the planner's search (recorded before it searches)."""
+    plan = objsearch.plan(problem, planner, time_limit=limit)
+    return plan.stats.counters["start_bound"]
+
+
+def row(name: str, ratios, total: int) -> str:
+    if not ratios:
+        return f"| {name} | 0 / {total} | | | |"
+    return (f"| {name} | {len(ratios)} / {total} | {statistics.median(ratios):.3f} | {min(ratios):.3f} | "
+            f"{max(ratios):.3f} |")
+
+
+def rows(name: str, problems, limit: float):
+    known = [(p, c) for p, c in ((p, optimum(p, limit)) for p in problems) if c is not None]
+    out = []
+    for planner in ("omega2-astar", "flat-astar"):
+        ratios = [start_bound(p, planner, limit) / c for p, c in known]
+        out.append(row(f"{name}, {planner}", ratios, len(problems)))
+        print(out[-1], flush=True)
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", type=int, default=10, help="seeds per generated domain and per random size")
+    ap.add_argument("--limit", type=float, default=30.0, help="seconds per plan; unproven runs are left out")
+    ap.add_argument("--out", default=str(ROOT / "bench/out/omega2_gap.md"), help="report file")
+    args = ap.parse_args()
+    lines = [f"# Start bound against the optimum (objsearch {objsearch.__version__})", "",
+             f"h(start) / optimal cost, over the problems whose optimum flat-astar proves within "
+             f"{args.limit:g} s ({args.seeds} seeds each); 1 would be a perfect bound.", "",
+             "| problems, start bound of | optimum known | median | min | max |", "|---|---|---:|---:|---:|"]
+    for domain in objsearch.generators.omega2_domains():
+        problems = [objsearch.generators.omega2_domain(domain, seed) for seed in range(args.seeds)]
+        lines += rows(domain, problems, args.limit)
+    for containers, objects, viewpoints in ((2, 6, 2), (3, 9, 3), (3, 12, 4)):
+        problems = [objsearch.generators.multi_container(seed, num_containers=containers, num_objects=objects,
+                                                         num_viewpoints=viewpoints) for seed in range(args.seeds)]
+        lines += rows(f"multi_container {containers} x {objects} objects, {viewpoints} viewpoints", problems,
+                      args.limit)
+    write_report(args.out, lines)
+
+
+if __name__ == "__main__":
+    main()
