@@ -111,16 +111,23 @@ void init_scene(py::module_& m) {
      "Read and check an objsearch.scene/1 YAML file; search_paths resolve package:// URIs");
   m.def("save_scene", [](const geometry::Scene& scene, const bindings::PathLike& path) {
     geometry::save_scene(scene, bindings::path_of(path));
-  }, py::arg("scene"), py::arg("path"));
+  }, py::arg("scene"), py::arg("path"),
+        "Write a scene as objsearch.scene/1 YAML, atomically; load_scene reads it back");
   py::module_ g = m.attr("generators").cast<py::module_>();
   g.def("tabletop_scene", [](std::uint64_t seed, int num_objects) {
     generators::TabletopSceneOptions o;
     o.num_objects = num_objects;
     return generators::tabletop_scene(seed, o);
-  }, py::arg("seed"), py::arg("num_objects") = 6);
-  g.def("shelf_scene", &generators::shelf_scene);
-  g.def("cabinet_scene", &generators::cabinet_scene);
-  g.def("fridge_scene", &generators::fridge_scene);
+  }, py::arg("seed"), py::arg("num_objects") = 6,
+     "Dogar et al. Sec. 6's tabletop as a 3D scene (objects placed without overlap; redrawn when they cannot be)");
+  g.def("shelf_scene", &generators::shelf_scene,
+        "Dogar et al. Sec. 6.2's open bookshelf: 3 levels, 8 hand-placed objects, one key-place");
+  g.def("cabinet_scene", &generators::cabinet_scene,
+        "Dogar et al. Sec. 6.2's cabinet with a framed door opening: 2 levels, 7 objects, one key-place");
+  g.def("fridge_scene", &generators::fridge_scene,
+        "Dogar et al. Sec. 6.2's fridge: 3 shelves under a freezer, 9 objects, one key-place");
   g.def("home_scene", [](const std::string& domain, std::uint64_t seed) { return generators::home_scene(domain, seed); },
-        py::arg("domain"), py::arg("seed") = 1);
+        py::arg("domain"), py::arg("seed") = 1,
+        "A 3D home shaped like one of Cho et al.'s domains (omega2_domains()): fixed furniture, objects drawn from "
+        "seed");
 }

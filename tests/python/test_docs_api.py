@@ -52,12 +52,13 @@ def test_every_public_name_is_documented(python_reference):
 
 
 def test_every_generator_is_in_the_reference(python_reference):
-    # Entries with their signatures; most have no docstring yet (bindings/generators.cpp).
     found = entries(python_reference / "generators.html")
     names = [n for n in dir(objsearch.generators) if not n.startswith("_")]
     assert names
     missing = [n for n in names if f"objsearch.generators.{n}" not in found]
     assert not missing, f"generators not in the reference: {missing}"
+    empty = [n for n in names if not found[f"objsearch.generators.{n}"]]
+    assert not empty, f"generators with no text (bindings/generators.cpp, scene.cpp): {empty}"
 
 
 def test_the_data_module_is_documented(python_reference):

@@ -1064,5 +1064,7 @@ def save_problem(problem: Problem, path: str | os.PathLike[str], *, cells: str =
     Write a problem file atomically (never half-written): cells='runs', the compact form, or 'list'; a name ending in .gz is written gzip-compressed
     """
 def save_scene(scene: Scene, path: str | os.PathLike[str]) -> None:
-    ...
+    """
+    Write a scene as objsearch.scene/1 YAML, atomically; load_scene reads it back
+    """
 __version__: str = '0.1.0'
