@@ -479,7 +479,9 @@ def _run_on_ray(tasks: Sequence[Task], record: Callable[[Rows], None], died: Cal
     try:
         import ray
     except ImportError:
-        raise ValueError("objsearch bench: --executor ray needs Ray: pip install 'objsearch[ray]'") from None
+        from ._extras import EXTRAS
+
+        raise ValueError(f"objsearch bench: --executor ray needs Ray: {EXTRAS['ray']}") from None
     started = False
     if not ray.is_initialized():
         flag, unset = ("--ray-address", "leave --ray-address out") if address else ("$RAY_ADDRESS", "unset RAY_ADDRESS")

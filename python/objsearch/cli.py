@@ -11,14 +11,14 @@ import sys
 import time
 from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Tuple, Union
 
+from ._extras import EXTRAS  # how to install each optional extra, for the one-line errors
+
 if TYPE_CHECKING:  # the package itself is imported late: `objsearch --help` stays fast
     from ._core import BuildReport, Plan, Problem
 
 EXIT_BAD_INPUT = 2
 EXIT_INTERRUPTED = 130
 EXIT_NO_PLAN = 1
-#: how to install each optional extra of pyproject.toml (named in one-line errors)
-EXTRAS = {name: f"pip install 'objsearch[{name}]'" for name in ("picture", "ray", "view")}
 
 
 def _seconds_since_start() -> float:

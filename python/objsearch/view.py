@@ -46,8 +46,9 @@ def need_meshcat() -> None:
         import umsgpack  # noqa: F401
     except ImportError:
         from . import _core
+        from ._extras import EXTRAS
 
-        raise _core.Error("objsearch view needs MeshCat: pip install 'objsearch[view]'") from None
+        raise _core.Error(f"objsearch view needs MeshCat: {EXTRAS['view']}") from None
 
 
 def pick_colours(n: int) -> List[Tuple[float, float, float]]:
