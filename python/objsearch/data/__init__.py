@@ -13,6 +13,8 @@ from __future__ import annotations
 import pathlib
 from typing import Dict, List, Tuple
 
+from .. import _core  # loaded before this module (objsearch/__init__ imports it first)
+
 #: Kinds of example and the folder and file suffix of each.
 KINDS: Dict[str, Tuple[str, str]] = {"scene": ("scenes", ".yaml"), "problem": ("problems", ".json"),
                            "robot": ("robots", ".yaml")}
@@ -26,15 +28,11 @@ def root() -> pathlib.Path:
     checkout = here.parents[2] / "data"  # python/objsearch/data -> the repository's data/
     if (checkout / "scenes").is_dir():
         return checkout
-    from .. import _core
-
     raise _core.Error(f"{here}: objsearch's bundled data is missing (reinstall the package)")
 
 
 def path(relative: str) -> pathlib.Path:
     """A bundled file by its path under root(), e.g. ``"robots/objsearch_mm.urdf"``."""
-    from .. import _core
-
     p = root() / relative
     if not p.is_file():
         raise _core.Error(f"{relative}: no such bundled file (under {root()})")
@@ -43,8 +41,6 @@ def path(relative: str) -> pathlib.Path:
 
 def names(kind: str) -> List[str]:
     """The bundled examples of a kind (scene, problem, robot), by name."""
-    from .. import _core
-
     if kind not in KINDS:
         raise _core.Error(f"kind: must be one of {', '.join(KINDS)}, not {kind!r}")
     folder, suffix = KINDS[kind]
@@ -52,8 +48,6 @@ def names(kind: str) -> List[str]:
 
 
 def _example(kind: str, name: str) -> pathlib.Path:
-    from .. import _core
-
     folder, suffix = KINDS[kind]
     p = root() / folder / (name + suffix)
     if not p.is_file():
