@@ -42,32 +42,31 @@ def python_reference(tmp_path_factory) -> Path:
     return out
 
 
+def check_documented(page: Path, module: str, names: list) -> None:
+    """Every name has an entry on the page, and the entry has text."""
+    assert names
+    found = entries(page)
+    missing = [n for n in names if f"{module}.{n}" not in found]
+    assert not missing, f"not in the reference ({page.name}): {missing}"
+    empty = [n for n in names if not found[f"{module}.{n}"]]
+    assert not empty, f"in the reference ({page.name}) with no text: {empty}"
+
+
 def test_every_public_name_is_documented(python_reference):
-    found = entries(python_reference / "python.html")
     public = [n for n in objsearch.__all__ if n not in ("generators", "data")]
-    missing = [n for n in public if f"objsearch.{n}" not in found]
-    assert not missing, f"not in the reference: {missing}"
-    empty = [n for n in public if not found[f"objsearch.{n}"]]
-    assert not empty, f"in the reference with no text: {empty}"
+    check_documented(python_reference / "python.html", "objsearch", public)
 
 
 def test_every_generator_is_in_the_reference(python_reference):
-    found = entries(python_reference / "generators.html")
+    # Their text is the bindings' docstrings (bindings/generators.cpp, scene.cpp).
     names = [n for n in dir(objsearch.generators) if not n.startswith("_")]
-    assert names
-    missing = [n for n in names if f"objsearch.generators.{n}" not in found]
-    assert not missing, f"generators not in the reference: {missing}"
-    empty = [n for n in names if not found[f"objsearch.generators.{n}"]]
-    assert not empty, f"generators with no text (bindings/generators.cpp, scene.cpp): {empty}"
+    check_documented(python_reference / "generators.html", "objsearch.generators", names)
 
 
 def test_the_data_module_is_documented(python_reference):
-    found = entries(python_reference / "data.html")
     names = [n for n in dir(objsearch.data) if callable(getattr(objsearch.data, n)) and not n.startswith("_")
              and getattr(getattr(objsearch.data, n), "__module__", "") == "objsearch.data"]
-    assert names
-    empty = [n for n in names if not found.get(f"objsearch.data.{n}")]
-    assert not empty, f"objsearch.data functions with no entry or no text: {empty}"
+    check_documented(python_reference / "data.html", "objsearch.data", names)
 
 
 def test_bench_runner_is_documented(python_reference):
