@@ -33,7 +33,7 @@ class RobotFileReader : public YamlReader {
 
   RobotFile read(const Node& root) {
     map(root, "", {"format", "urdf", "srdf", "group", "base_link", "tool_frame", "tool_offset", "camera_link",
-                   "camera_axis", "head", "torso", "rest", "grasp", "speeds", "meshes", "mount", "gripper"});
+                   "camera_axis", "head", "torso", "rest", "grasp", "speeds", "meshes", "hull_vertices", "mount", "gripper"});
     const Node format_node = req(root, "", "format");
     const std::string format = text(format_node, "format");
     if (format != kFormat) fail(root["format"], "format", "expected '" + std::string(kFormat) + "', got '" + format + "'");
@@ -71,6 +71,12 @@ class RobotFileReader : public YamlReader {
         fail(n, "meshes", "expected 'load', 'convex' or 'skip', got '" + m + "'");
       o.load_meshes = m != "skip";
       o.convex_meshes = m == "convex";
+    }
+    if (Node n = opt(root, "hull_vertices"); n.IsDefined()) {
+      const double v = number(n, "hull_vertices");
+      if (!(v >= 8 && v <= 1e6 && v == static_cast<int>(v))) fail(n, "hull_vertices", "must be a whole number >= 8");
+      if (!o.convex_meshes) fail(n, "hull_vertices", "needs meshes: convex");
+      o.hull_vertices = static_cast<int>(v);
     }
     builtin_defaults(f);
     if (!o.srdf.empty() || o.group.empty()) return f;
@@ -303,6 +309,7 @@ std::string robot_file_text(const RobotFile& file) {
     out << YAML::EndMap;
   }
   out << YAML::Key << "meshes" << YAML::Value << (!o.load_meshes ? "skip" : o.convex_meshes ? "convex" : "load");
+  if (o.hull_vertices > 0) out << YAML::Key << "hull_vertices" << YAML::Value << o.hull_vertices;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -64,7 +64,9 @@ RobotModel RobotModel::from_string(const std::string& urdf_xml, const std::strin
       if (!options.load_meshes && element.geometry->type == urdf::Geometry::MESH) continue;
       geometry::Shape shape = geometry::urdf_detail::to_shape(*element.geometry, source, ul->name, dir, options.search_paths);
       if (options.convex_meshes && shape.kind == geometry::Shape::Kind::Mesh) {
-        shape.mesh = geometry::convex_hull(shape.mesh, source + ": link '" + ul->name + "' mesh " + shape.mesh_path);
+        const std::string what = source + ": link '" + ul->name + "' mesh " + shape.mesh_path;
+        shape.mesh = options.hull_vertices > 0 ? geometry::bounded_hull(shape.mesh, options.hull_vertices, what)
+                                               : geometry::convex_hull(shape.mesh, what);
         shape.convex = true;
       }
       link.shapes.push_back(std::move(shape));

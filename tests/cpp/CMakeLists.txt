@@ -15,6 +15,7 @@ add_executable(objsearch_tests
   test_perception.cpp
   test_robot.cpp
   test_robot_file.cpp
+  test_convex_hull.cpp
   test_arm_motion.cpp
   test_real_robot_picks.cpp
   test_swept_volume.cpp

@@ -77,6 +77,9 @@ struct RobotOptions {
   /// Meshes collide as their convex hulls (Qhull): they contain the mesh, so
   /// no contact is missed, at a fraction of the cost for detailed meshes.
   bool convex_meshes = false;
+  /// With convex_meshes, at most this many vertices per hull
+  /// (geometry::bounded_hull, still containing the mesh); 0: the exact hull.
+  int hull_vertices = 0;
 
   /// An SRDF: its group's chain (base_link, tip_link), an end effector's
   /// parent link as the tool frame, a group_state as the rest pose, a
