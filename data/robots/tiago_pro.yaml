@@ -18,15 +18,17 @@ rest:
     torso_lift_joint: 0.15
     head_1_joint: 0
     head_2_joint: -0.35            # 20 deg down
-    # both arms tucked beside the torso, inside the base's footprint
-    # (found by a search for a configuration clear of the robot itself)
-    arm_right_1_joint: -3.2196
-    arm_right_2_joint: 1.1344
-    arm_right_3_joint: -0.3288
-    arm_right_4_joint: -2.4434
-    arm_right_5_joint: 2.5931
-    arm_right_6_joint: 0.6022
-    arm_right_7_joint: -0.0235
+    # both arms folded beside the torso; the right one 5 cm clear of every
+    # other link (a random search maximising that clearance with the hulls
+    # below: the pose given before it touched the torso, so its pairs went
+    # unchecked and RRTConnect started in a narrow passage)
+    arm_right_1_joint: -3.5542
+    arm_right_2_joint: 1.1100
+    arm_right_3_joint: -0.5363
+    arm_right_4_joint: -2.1888
+    arm_right_5_joint: 0.3360
+    arm_right_6_joint: -0.4577
+    arm_right_7_joint: -0.6160
     arm_left_1_joint: 3.6137
     arm_left_2_joint: 1.1344
     arm_left_3_joint: 0.2671
@@ -46,4 +48,5 @@ speeds:
   torso: 0.035
   head: 1.0
   base: 0.2
-meshes: convex                     # 114k mesh triangles: collide as each mesh's convex hull
+meshes: convex                     # 114k mesh triangles: collide as each mesh's convex hull,
+hull_vertices: 48                  # cut down to 48 vertices (still containing it: docs/robot-format.md)

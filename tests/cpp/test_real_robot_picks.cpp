@@ -1,10 +1,9 @@
 // A pick by the real arms of data/robots/ (example-robot-data's UR5 and
-// Panda on objsearch's mobile base) from a table in front of them: every
+// Panda on objsearch's mobile base, the TIAGo Pro on its own) from a table
+// in front of them: every
 // motion passes the independent dense walk of pick_checks.hpp (1 mrad joint
 // steps, FCL on the links' own shapes), starts and ends at the robot file's
 // rest pose, and closes the gripper around the object at a grasp point.
-// The TIAGo Pro is not here yet: its 4,000-iteration queries find no motion
-// out of its tucked rest pose (docs/robots.md, "TIAGo Pro").
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -32,7 +31,7 @@ robot::RobotModel real_robot(const std::string& file) {
 
 }  // namespace
 
-TEST_CASE("a pick from a table by the UR5 and the Panda passes the dense check", "[arm_motion]") {
+TEST_CASE("a pick from a table by the UR5, the Panda and the TIAGo Pro passes the dense check", "[arm_motion]") {
   // A table top (z 0.70 .. 0.75) 0.35 m ahead of the base, a can on it.
   geometry::Scene scene;
   scene.statics.push_back(slab("floor", Vec3(-2, -2, -0.02), Vec3(2, 2, 0)));
@@ -43,7 +42,7 @@ TEST_CASE("a pick from a table by the UR5 and the Panda passes the dense check",
   Pose object_pose = Pose::Identity();
   object_pose.translation() = Vec3(0.55, 0.0, 0.75 + 0.06);
   motion::PickOptions options;
-  for (const char* file : {"ur5_mobile.yaml", "panda_mobile.yaml"}) {
+  for (const char* file : {"ur5_mobile.yaml", "panda_mobile.yaml", "tiago_pro.yaml"}) {
     INFO(file);
     const robot::RobotModel robot = real_robot(file);
     motion::PickStats stats;

@@ -98,6 +98,7 @@ rest: {state: home, joints: {mobile_torso_lift_joint: 0.5}}
 grasp: {approach_axis: -x, closing_axis: z, opening: 0.1}
 speeds: {joint: 0.4, prismatic: 0.1, base: 0.3, head: 0.9, torso: 0.08}
 meshes: convex
+hull_vertices: 24
 )";
   const RobotFile a = read_robot_file(dir.write("bot.yaml", text));
   // Built-in base: its frames and joints fill what the file leaves out.
@@ -127,6 +128,7 @@ meshes: convex
   CHECK(b.options.speeds.torso == 0.08);
   CHECK(b.options.speeds.head == 0.9);
   CHECK(b.options.convex_meshes);
+  CHECK(b.options.hull_vertices == 24);
   CHECK(b.options.load_meshes);
   // Writing what was read back gives the same text.
   CHECK(robot_file_text(b) == robot_file_text(a));
@@ -215,6 +217,9 @@ TEST_CASE("robot file errors name the file, the line and the field", "[robot_fil
   fails(head + "speeds: {joint: 0}\n", {":3:", "speeds.joint", "positive"});
   fails(head + "speeds: {joint: '1'}\n", {":3:", "speeds.joint", "quoted"});
   fails(head + "meshes: sometimes\n", {":3:", "meshes", "convex"});
+  fails(head + "meshes: convex\nhull_vertices: 6\n", {":4:", "hull_vertices", ">= 8"});
+  fails(head + "meshes: convex\nhull_vertices: 20.5\n", {":4:", "hull_vertices", "whole number"});
+  fails(head + "hull_vertices: 32\n", {":3:", "hull_vertices", "meshes: convex"});
   fails(head + "tool_offset: {xyz: [0, 0]}\n", {":3:", "tool_offset.xyz"});
   fails(head + "mount: {base: other.urdf}\n", {":3:", "mount.base", "other.urdf"});
   fails(head + "gripper: {urdf: objsearch_gripper}\n", {":3:", "gripper.at", "flange"});
