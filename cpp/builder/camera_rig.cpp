@@ -75,6 +75,8 @@ perception::CameraRig camera_rig(const robot::RobotModel& robot) {
   }
   rig.head_speed = robot.speeds().head;
   rig.torso_speed = robot.speeds().torso;
+  rig.base_speed = robot.speeds().base;
+  if (robot.fixed_base()) rig.max_step_back = 0.0;
   return rig;
 }
 

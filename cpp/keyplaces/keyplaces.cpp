@@ -53,6 +53,26 @@ Bits seen_ignoring_objects(const geometry::Scene& scene, const CellSet& set, con
   return seen;
 }
 
+/// How far the base at kp can back away from its container, on free floor
+/// (5 cm steps), towards what its scan needs (perception::step_back_needed).
+double free_step_back(const geometry::Scene& scene, const FreeFloor& floor, const KeyplaceCamera& kp,
+                      const perception::CameraRig& rig) {
+  const double needed = perception::step_back_needed(scene, kp, rig);
+  if (!(needed > 0)) return 0.0;
+  const geometry::Vec3 c = perception::container_centre(scene, kp.container);
+  const double d = std::hypot(kp.x - c.x(), kp.y - c.y());
+  const double ux = (kp.x - c.x()) / d, uy = (kp.y - c.y()) / d;
+  constexpr double kStep = 0.05;
+  double ok = 0.0;
+  for (double s = kStep;; s += kStep) {
+    const double at = std::min(s, needed);
+    if (!floor.free(kp.x + at * ux, kp.y + at * uy)) break;
+    ok = at;
+    if (at >= needed) break;
+  }
+  return ok;
+}
+
 std::string where(const geometry::Scene& scene) {
   return scene.source.empty() ? "scene '" + scene.name + "'" : scene.source;
 }
@@ -210,7 +230,10 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
         } else {
           for (const auto& c : corners) reach = reach && std::hypot(c.x() - x, c.y() - y) <= options.reach;
         }
-        if (reach && floor.free(x, y)) cand.push_back({container.id, x, y, static_cast<int>(ci)});
+        if (!reach || !floor.free(x, y)) continue;
+        KeyplaceCamera kp{container.id, x, y, static_cast<int>(ci)};
+        kp.step_back = free_step_back(scene, floor, kp, options.rig);
+        cand.push_back(kp);
       }
     if (cand.empty())
       throw Error(where(scene) + ": container '" + container.id + "': no free floor position within reach " +

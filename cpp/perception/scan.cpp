@@ -58,6 +58,39 @@ std::vector<Vec3> level_targets(const geometry::Camera& camera, const Vec3& eye,
   return out;
 }
 
+/// From a lens above a level's lip (the board above, kBelowTop under the
+/// level's top) the level is seen below the line from the lens past the
+/// lip: at the back, a wedge of height about D (z - t) / d stays hidden,
+/// where d is the front's distance from the base (along the direction away
+/// from the container), D the level's depth, t the lip's height and b the
+/// bottom's. d >= kWedge D (z - t) / (t - b) keeps that wedge to at most
+/// 1 / (2 kWedge) of the level's side section. The step back (m) that
+/// takes the front that far; 0 when the lens is not above the lip.
+constexpr double kWedge = 3.0;
+
+double level_step_back(const Vec3& centre, const KeyplaceCamera& kp, const geometry::OrientedBox& level, double z) {
+  const geometry::Aabb box = level.bounds();
+  const double lip = box.hi.z() - kBelowTop, bottom = box.lo.z();
+  if (!(z > lip + 1e-9) || !(lip > bottom)) return 0.0;
+  Vec3 away(kp.x - centre.x(), kp.y - centre.y(), 0.0);
+  if (away.norm() < 1e-9) return 0.0;
+  away.normalize();
+  double front = 1e300, back = -1e300;  // the level's extent along -away, from the base
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 c = level.pose * Vec3((k & 1 ? 0.5 : -0.5) * level.size.x(), (k & 2 ? 0.5 : -0.5) * level.size.y(),
+                                     (k & 4 ? 0.5 : -0.5) * level.size.z());
+    const double t = (Vec3(kp.x, kp.y, 0.0) - Vec3(c.x(), c.y(), 0.0)).dot(away);
+    front = std::min(front, t);
+    back = std::max(back, t);
+  }
+  const double needed = kWedge * (back - front) * (z - lip) / (lip - bottom);
+  return std::max(0.0, needed - front);
+}
+
+double lens_height(const geometry::OrientedBox& level, const CameraRig& rig) {
+  return std::clamp(level.bounds().hi.z() - kBelowTop, rig.min_height, rig.max_height);
+}
+
 double angle_between(const Vec3& a, const Vec3& b) {
   return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
 }
@@ -85,10 +118,19 @@ std::vector<CameraPlacement> scan_placements(const geometry::Scene& scene, const
   std::stable_sort(levels.begin(), levels.end(), [](const auto* a, const auto* b) {
     return a->bounds().hi.z() > b->bounds().hi.z();
   });
+  const Vec3 centre = container_centre(scene, kp.container);
   for (const auto* r : levels) {
-    const double z = std::clamp(r->bounds().hi.z() - kBelowTop, rig.min_height, rig.max_height);
-    for (const Vec3& target : level_targets(scene.camera, Vec3(kp.x, kp.y, z), *r, rig)) {
-      CameraPlacement p = aimed_from(scene.camera, kp.x, kp.y, z, target, rig);
+    const double z = lens_height(*r, rig);
+    // Backed away along the line from the container's centre, if need be.
+    double x = kp.x, y = kp.y;
+    const double step = std::min({level_step_back(centre, kp, *r, z), kp.step_back, rig.max_step_back});
+    if (step > 0) {
+      const double d = std::hypot(kp.x - centre.x(), kp.y - centre.y());
+      x += step * (kp.x - centre.x()) / d;
+      y += step * (kp.y - centre.y()) / d;
+    }
+    for (const Vec3& target : level_targets(scene.camera, Vec3(x, y, z), *r, rig)) {
+      CameraPlacement p = aimed_from(scene.camera, x, y, z, target, rig);
       const bool repeated = std::any_of(out.begin(), out.end(), [&](const CameraPlacement& q) {
         return (q.position - p.position).norm() < 1e-9 && (q.frame - p.frame).norm() < 1e-9;
       });
@@ -98,17 +140,33 @@ std::vector<CameraPlacement> scan_placements(const geometry::Scene& scene, const
   return out;
 }
 
+double step_back_needed(const geometry::Scene& scene, const KeyplaceCamera& kp, const CameraRig& rig) {
+  if (kp.container < 0 || !rig.scans() || !(rig.max_step_back > 0)) return 0.0;
+  const Vec3 centre = container_centre(scene, kp.container);
+  double needed = 0.0;
+  for (const auto& r : scene.containers.at(kp.container).regions)
+    needed = std::max(needed, level_step_back(centre, kp, r, lens_height(r, rig)));
+  return std::min(needed, rig.max_step_back);
+}
+
 double scan_time(const std::vector<CameraPlacement>& placements, const CameraRig& rig) {
   if (placements.size() <= 1) return 0.0;
-  double torso = 0.0, head = 0.0;
+  double torso = 0.0, head = 0.0, base = 0.0;
   double z = rig.rest_height;
   for (std::size_t i = 0; i < placements.size(); ++i) {
     torso += std::abs(placements[i].position.z() - z);
     z = placements[i].position.z();
-    if (i > 0) head += angle_between(placements[i - 1].frame.col(0), placements[i].frame.col(0));
+    if (i > 0) {
+      head += angle_between(placements[i - 1].frame.col(0), placements[i].frame.col(0));
+      base += (placements[i].position - placements[i - 1].position).head<2>().norm();
+    }
   }
   torso += std::abs(z - rig.rest_height);
-  return torso / rig.torso_speed + head / rig.head_speed + rig.dwell * static_cast<double>(placements.size() - 1);
+  // Back to where the scan began (the key-place: the first placement's base).
+  base += (placements.back().position - placements.front().position).head<2>().norm();
+  const double backing = base > 1e-12 ? base / rig.base_speed : 0.0;
+  return torso / rig.torso_speed + head / rig.head_speed + backing +
+         rig.dwell * static_cast<double>(placements.size() - 1);
 }
 
 }  // namespace objsearch::perception

@@ -485,3 +485,84 @@ TEST_CASE("a container key-place climbs to a neighbour that reaches every object
   const perception::KeyplaceCamera climbed = keyplaces::container_keyplaces(scene, cells, rays, o).front();
   CHECK(near_ring(climbed.x, climbed.y));
 }
+
+#include "objsearch/perception/scan.hpp"
+
+TEST_CASE("a camera that cannot be lowered backs away to see a low level under its board", "[perception][scan]") {
+  // A cupboard level 0.4 m deep (x 1.8 .. 2.2), z 0.05 .. 0.35, under a
+  // board (x 1.78 .. 2.22, z 0.35 .. 0.37); the key-place 0.6 m in front of
+  // it, the lens fixed at 0.71 m.
+  geometry::Scene s = box_scene(geometry::CellModel::Kind::Voxels);
+  s.containers[0].regions[0].pose.translation() = Vec3(2.0, 0.0, 0.2);
+  s.containers[0].regions[0].size = Vec3(0.4, 0.6, 0.3);
+  s.containers[0].surfaces[0].pose.translation() = Vec3(2.0, 0.0, 0.05);
+  s.containers[0].surfaces[0].size = Eigen::Vector2d(0.4, 0.6);
+  s.camera.horizontal_fov = s.camera.vertical_fov = 1.5;
+  const double lens = 0.71;
+  s.camera.height = lens;
+  geometry::StaticPart board;
+  board.name = "board";
+  board.shape = geometry::Shape::box(Vec3(0.44, 0.64, 0.02));
+  board.pose = Pose::Identity();
+  board.pose.translation() = Vec3(2.0, 0.0, 0.36);
+  s.statics.push_back(board);
+  perception::CameraRig rig;
+  rig.rest_height = rig.min_height = rig.max_height = lens;
+  rig.head = true;
+  rig.min_elevation = -1.2;
+  rig.max_elevation = 0.6;
+  rig.base_speed = 0.25;
+  perception::KeyplaceCamera kp{"cupboard", 1.2, 0.0, 0};
+  // By hand: lip 0.35 - 0.08 = 0.27, so the front must be 3 x 0.4 (0.71 -
+  // 0.27) / (0.27 - 0.05) = 2.4 m away: 1.8 m further back than it is.
+  CHECK(perception::step_back_needed(s, kp, rig) == Approx(1.8));
+  perception::CameraRig short_rig = rig;
+  short_rig.max_step_back = 0.7;
+  CHECK(perception::step_back_needed(s, kp, short_rig) == Approx(0.7));
+  perception::CameraRig low_rig = rig;
+  low_rig.min_height = 0.2;  // a torso that lowers the lens to the lip: no step back
+  CHECK(perception::step_back_needed(s, kp, low_rig) == 0.0);
+
+  const perception::CellSet cells = perception::make_cells(s);
+  const perception::RayScene rays = perception::make_ray_scene(s);
+  perception::OcclusionOptions options;
+  options.rig = rig;
+  auto seen = [&](double step_back, std::vector<perception::CameraPlacement>& placements) {
+    kp.step_back = step_back;
+    placements = perception::scan_placements(s, kp, rig);
+    return perception::compute_views(s, cells, {kp}, rays, options);
+  };
+  std::vector<perception::CameraPlacement> at_place, backed;
+  const auto views_at_place = seen(0.0, at_place), views_backed = seen(1.8, backed);
+  // By hand, each voxel's centre against the board's front bottom edge
+  // (x 1.78, z 0.35): seen from a camera at x0 when the segment passes under it.
+  auto under_board = [&](double x0, const Vec3& c) {
+    return lens + (c.z() - lens) * (1.78 - x0) / (c.x() - x0) < 0.35;
+  };
+  int seen_at_place = 0, seen_backed = 0, hidden_backed = 0;
+  for (std::size_t i = 0; i < cells.cells.size(); ++i) {
+    const Vec3& c = cells.cells[i].centre;
+    INFO("cell at " << c.transpose());
+    // From the key-place: its one view at x 1.2; backed away: x 1.2 - 1.8.
+    CHECK(!views_at_place[i].empty() == under_board(1.2, c));
+    CHECK(!views_backed[i].empty() == (under_board(1.2, c) || under_board(-0.6, c)));
+    seen_at_place += !views_at_place[i].empty();
+    seen_backed += !views_backed[i].empty();
+    hidden_backed += views_backed[i].empty() && c.z() < 0.27;
+  }
+  INFO(cells.cells.size() << " cells, seen " << seen_at_place << " from the key-place, " << seen_backed << " backed away");
+  CHECK(3 * (seen_backed - seen_at_place) > static_cast<int>(cells.cells.size()));  // a third of the level more
+  // Below the lip the hidden wedge is at most a sixth of the level.
+  CHECK(hidden_backed * 6 <= static_cast<int>(cells.cells.size()));
+  // The level's view is taken 1.8 m back along the line from the container.
+  REQUIRE(at_place.size() == 1);
+  REQUIRE(backed.size() == 2);
+  CHECK(backed.front().position.head<2>().isApprox(Eigen::Vector2d(1.2, 0.0)));
+  CHECK(backed.back().position.head<2>().isApprox(Eigen::Vector2d(-0.6, 0.0)));
+  // ... and the scan charges backing away and returning at 0.25 m/s, the
+  // head's turn between the two views and one dwell.
+  CHECK(perception::scan_time(at_place, rig) == 0.0);
+  CHECK(perception::scan_time(backed, rig) ==
+        Approx(2 * 1.8 / 0.25 + std::acos(backed[0].frame.col(0).dot(backed[1].frame.col(0))) / rig.head_speed +
+               rig.dwell));
+}

@@ -23,6 +23,9 @@ struct KeyplaceCamera {
   double x = 0.0, y = 0.0;
   /// Scene container index the camera aims at; -1: a viewpoint (full circle).
   int container = -1;
+  /// How far (m) the base may back away from the container, on free floor,
+  /// to look into levels the camera cannot be lowered to (scan.hpp).
+  double step_back = 0.0;
 };
 
 struct CellView {

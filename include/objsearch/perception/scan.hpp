@@ -29,6 +29,12 @@ struct CameraRig {
   double torso_speed = 0.05;  ///< m/s
   double head_speed = 1.0;    ///< rad/s, the angle between successive optical axes
   double dwell = 0.5;         ///< s per view
+  /// A level whose lip the lens cannot be lowered to is seen from further
+  /// back: the base backs away (up to this far, on free floor) until the
+  /// line of sight to the level's back bottom passes under the board above.
+  /// 0: never (a fixed base).
+  double max_step_back = 2.0;  ///< m
+  double base_speed = 0.2;     ///< m/s, backing away and returning
   bool scans() const { return head || max_height > min_height; }
 };
 
@@ -40,9 +46,14 @@ struct CameraRig {
 std::vector<CameraPlacement> scan_placements(const geometry::Scene& scene, const KeyplaceCamera& kp,
                                              const CameraRig& rig);
 
+/// The largest step back (m, at most rig.max_step_back) any level of kp's
+/// container needs; 0 at a viewpoint or when the lens reaches every lip.
+double step_back_needed(const geometry::Scene& scene, const KeyplaceCamera& kp, const CameraRig& rig);
+
 /// Seconds the scan takes: the torso's travel (from rest, through every
 /// placement, back to rest) at torso_speed, the head's turns at head_speed,
-/// and a dwell per view beyond the first. 0 for a single placement.
+/// the base's steps back and return at base_speed, and a dwell per view
+/// beyond the first. 0 for a single placement.
 double scan_time(const std::vector<CameraPlacement>& placements, const CameraRig& rig);
 
 }  // namespace objsearch::perception
