@@ -113,29 +113,40 @@ std::vector<CameraPlacement> scan_placements(const geometry::Scene& scene, const
   // One view per level, top level first: from just under the board above
   // (kBelowTop under the region's top), aimed at the level's centre (and
   // its two sides when it is wider than the field of view).
+  const Vec3 centre = container_centre(scene, kp.container);
   std::vector<const geometry::OrientedBox*> levels;
   for (const auto& r : scene.containers.at(kp.container).regions) levels.push_back(&r);
   std::stable_sort(levels.begin(), levels.end(), [](const auto* a, const auto* b) {
     return a->bounds().hi.z() > b->bounds().hi.z();
   });
-  const Vec3 centre = container_centre(scene, kp.container);
-  for (const auto* r : levels) {
-    const double z = lens_height(*r, rig);
-    // Backed away along the line from the container's centre, if need be.
-    double x = kp.x, y = kp.y;
-    const double step = std::min({level_step_back(centre, kp, *r, z), kp.step_back, rig.max_step_back});
-    if (step > 0) {
-      const double d = std::hypot(kp.x - centre.x(), kp.y - centre.y());
-      x += step * (kp.x - centre.x()) / d;
-      y += step * (kp.y - centre.y()) / d;
-    }
-    for (const Vec3& target : level_targets(scene.camera, Vec3(x, y, z), *r, rig)) {
+  auto add = [&](const geometry::OrientedBox& level, double x, double y, double z) {
+    for (const Vec3& target : level_targets(scene.camera, Vec3(x, y, z), level, rig)) {
       CameraPlacement p = aimed_from(scene.camera, x, y, z, target, rig);
       const bool repeated = std::any_of(out.begin(), out.end(), [&](const CameraPlacement& q) {
         return (q.position - p.position).norm() < 1e-9 && (q.frame - p.frame).norm() < 1e-9;
       });
       if (!repeated) out.push_back(p);
     }
+  };
+  // Levels the lens cannot be lowered to are looked into again after the
+  // scan, from half their step back and from all of it, nearest first: the
+  // base backs away once and returns once. Nearer views see the front,
+  // further ones under the board; keeping both never sees less.
+  std::vector<std::pair<double, const geometry::OrientedBox*>> stepped;
+  for (const auto* r : levels) {
+    const double z = lens_height(*r, rig);
+    add(*r, kp.x, kp.y, z);
+    const double step = std::min({level_step_back(centre, kp, *r, z), kp.step_back, rig.max_step_back});
+    if (step > 0) {
+      stepped.emplace_back(step / 2, r);
+      stepped.emplace_back(step, r);
+    }
+  }
+  std::stable_sort(stepped.begin(), stepped.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (!stepped.empty()) {
+    const double d = std::hypot(kp.x - centre.x(), kp.y - centre.y());
+    const double ux = (kp.x - centre.x()) / d, uy = (kp.y - centre.y()) / d;
+    for (const auto& [step, r] : stepped) add(*r, kp.x + step * ux, kp.y + step * uy, lens_height(*r, rig));
   }
   return out;
 }

@@ -543,9 +543,10 @@ TEST_CASE("a camera that cannot be lowered backs away to see a low level under i
   for (std::size_t i = 0; i < cells.cells.size(); ++i) {
     const Vec3& c = cells.cells[i].centre;
     INFO("cell at " << c.transpose());
-    // From the key-place: its one view at x 1.2; backed away: x 1.2 - 1.8.
+    // From the key-place: its one view at x 1.2; backed away also from
+    // half the step (x 0.3) and all of it (x -0.6).
     CHECK(!views_at_place[i].empty() == under_board(1.2, c));
-    CHECK(!views_backed[i].empty() == (under_board(1.2, c) || under_board(-0.6, c)));
+    CHECK(!views_backed[i].empty() == (under_board(1.2, c) || under_board(0.3, c) || under_board(-0.6, c)));
     seen_at_place += !views_at_place[i].empty();
     seen_backed += !views_backed[i].empty();
     hidden_backed += views_backed[i].empty() && c.z() < 0.27;
@@ -554,15 +555,17 @@ TEST_CASE("a camera that cannot be lowered backs away to see a low level under i
   CHECK(3 * (seen_backed - seen_at_place) > static_cast<int>(cells.cells.size()));  // a third of the level more
   // Below the lip the hidden wedge is at most a sixth of the level.
   CHECK(hidden_backed * 6 <= static_cast<int>(cells.cells.size()));
-  // The level's view is taken 1.8 m back along the line from the container.
+  // The level is looked into again 0.9 and 1.8 m back along the line from
+  // the container.
   REQUIRE(at_place.size() == 1);
-  REQUIRE(backed.size() == 2);
-  CHECK(backed.front().position.head<2>().isApprox(Eigen::Vector2d(1.2, 0.0)));
-  CHECK(backed.back().position.head<2>().isApprox(Eigen::Vector2d(-0.6, 0.0)));
+  REQUIRE(backed.size() == 3);
+  CHECK(backed[0].position.head<2>().isApprox(Eigen::Vector2d(1.2, 0.0)));
+  CHECK(backed[1].position.head<2>().isApprox(Eigen::Vector2d(0.3, 0.0)));
+  CHECK(backed[2].position.head<2>().isApprox(Eigen::Vector2d(-0.6, 0.0)));
   // ... and the scan charges backing away and returning at 0.25 m/s, the
-  // head's turn between the two views and one dwell.
+  // head's turns between the views and a dwell per extra view.
   CHECK(perception::scan_time(at_place, rig) == 0.0);
-  CHECK(perception::scan_time(backed, rig) ==
-        Approx(2 * 1.8 / 0.25 + std::acos(backed[0].frame.col(0).dot(backed[1].frame.col(0))) / rig.head_speed +
-               rig.dwell));
+  const double turns = std::acos(backed[0].frame.col(0).dot(backed[1].frame.col(0))) +
+                       std::acos(backed[1].frame.col(0).dot(backed[2].frame.col(0)));
+  CHECK(perception::scan_time(backed, rig) == Approx(2 * 1.8 / 0.25 + turns / rig.head_speed + 2 * rig.dwell));
 }
