@@ -18,17 +18,19 @@ rest:
     torso_lift_joint: 0.15
     head_1_joint: 0
     head_2_joint: -0.35            # 20 deg down
-    # both arms folded beside the torso; the right one 5 cm clear of every
-    # other link (a random search maximising that clearance with the hulls
-    # below: the pose given before it touched the torso, so its pairs went
-    # unchecked and RRTConnect started in a narrow passage)
-    arm_right_1_joint: -3.5542
-    arm_right_2_joint: 1.1100
-    arm_right_3_joint: -0.5363
-    arm_right_4_joint: -2.1888
-    arm_right_5_joint: 0.3360
-    arm_right_6_joint: -0.4577
-    arm_right_7_joint: -0.6160
+    # the right arm raised in front of the torso (tool 0.36 m ahead, 1.27 m
+    # up, inside the base's footprint), 5 cm clear of every other link: a
+    # random search maximising that clearance with the hulls below. Folded
+    # beside the torso instead (the pose given first), RRTConnect started
+    # in a narrow passage and most picks found no motion; the left arm
+    # stays tucked.
+    arm_right_1_joint: -2.6267
+    arm_right_2_joint: -2.3108
+    arm_right_3_joint: 1.7248
+    arm_right_4_joint: -2.2773
+    arm_right_5_joint: 0.3842
+    arm_right_6_joint: 1.8915
+    arm_right_7_joint: 1.4066
     arm_left_1_joint: 3.6137
     arm_left_2_joint: 1.1344
     arm_left_3_joint: 0.2671
