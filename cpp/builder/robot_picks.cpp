@@ -131,10 +131,10 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
       }
       for (auto& m : motions) {
         const auto t0 = Clock::now();
-        // The way in and the way out (with the object; the way in is
-        // checked with it too, which can only add hits).
+        // The way in (the object still stands where it is: the gripper
+        // closes around it at the end) and the way out, with the object.
         const motion::Carried carried{&object_shapes[i], m.object_in_tool};
-        std::vector<int> hits = motion::swept_hits(swept_robot, base, m.approach, obstacles, carried, options.swept);
+        std::vector<int> hits = motion::swept_hits(swept_robot, base, m.approach, obstacles, {}, options.swept);
         for (int h : motion::swept_hits(swept_robot, base, m.retreat, obstacles, carried, options.swept))
           hits.push_back(h);
         swept_seconds[i] += std::chrono::duration<double>(Clock::now() - t0).count();

@@ -3,6 +3,9 @@
 // unpickable-object rule, base times' triangle inequality.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <set>
+
 #include <nlohmann/json.hpp>
 
 #include "objsearch/builder/problem_builder.hpp"
@@ -196,3 +199,70 @@ TEST_CASE("built travel times obey the triangle inequality", "[builder]") {
     }
 }
 
+
+#include "objsearch/generators/scenes.hpp"
+#include "objsearch/geometry/collision.hpp"
+
+TEST_CASE("blocked_by holds every object the arm meets on the way in, and the arm or the held object on the way out",
+          "[builder]") {
+  // An independent dense walk (1 mrad joint steps, FCL) of every kept pick
+  // motion of a built problem: the arm's links against each other object on
+  // the way in (the object still stands where it is) and, on the way out,
+  // the links and the object held in the tool. Every object met must be in
+  // that grasp's blocked_by: a motion is never offered as free when it hits.
+  geometry::Scene scene = generators::shelf_scene();
+  builder::ProblemBuilder b(scene, robot_options(), two_threads());
+  const Problem& p = b.problem();
+  const builder::BuildReport& report = b.report();
+  const robot::RobotModel& robot = *b.options().robot;
+  const geometry::Scene& s = b.scene();
+  std::vector<geometry::CollisionShape> objects;
+  for (const auto& o : s.objects) objects.emplace_back(o.shape);
+  std::vector<std::vector<geometry::CollisionShape>> links(robot.links().size());
+  for (std::size_t l = 0; l < links.size(); ++l)
+    for (const auto& sh : robot.links()[l].shapes) links[l].emplace_back(sh);
+  auto scene_index = [&](const std::string& id) {
+    for (std::size_t j = 0; j < s.objects.size(); ++j)
+      if (s.objects[j].id == id) return static_cast<int>(j);
+    return -1;
+  };
+  int walked = 0, met = 0;
+  std::vector<Pose> poses;
+  for (const auto& pm : report.pick_motions) {
+    const std::string& id = p.objects[pm.object].id;
+    const int i = scene_index(id);
+    REQUIRE(i >= 0);
+    std::set<std::string> blockers;
+    for (int q : p.objects[pm.object].grasps[pm.grasp].blocked_by) blockers.insert(p.objects[q].id);
+    const geometry::CollisionShape held(s.objects[i].shape);
+    for (const motion::JointPath* path : {&pm.motion.approach, &pm.motion.retreat}) {
+      const bool holding = path == &pm.motion.retreat;
+      for (std::size_t w = 1; w < path->size(); ++w) {
+        const Eigen::VectorXd &a = (*path)[w - 1], &c = (*path)[w];
+        const int steps = std::max(1, static_cast<int>(std::ceil((c - a).cwiseAbs().maxCoeff() / 1e-3)));
+        for (int k = 0; k <= steps; ++k) {
+          const Eigen::VectorXd q = a + (c - a) * (static_cast<double>(k) / steps);
+          robot.link_poses(pm.base, q, poses);
+          const Pose held_pose = robot.tool_pose(pm.base, q) * pm.motion.object_in_tool;
+          for (std::size_t j = 0; j < s.objects.size(); ++j) {
+            if (static_cast<int>(j) == i || p.object_index(s.objects[j].id) < 0) continue;  // itself; left the problem
+            bool hit = holding && geometry::shapes_meet(held, held_pose, objects[j], s.objects[j].pose);
+            for (int l : robot.arm_links())
+              for (std::size_t sh = 0; sh < links[l].size() && !hit; ++sh)
+                hit = geometry::shapes_meet(links[l][sh], poses[l] * robot.links()[l].shape_poses[sh], objects[j],
+                                            s.objects[j].pose);
+            ++walked;
+            if (!hit) continue;
+            ++met;
+            INFO(id << " grasp " << pm.grasp << (holding ? " on the way out" : " on the way in") << " meets "
+                    << s.objects[j].id);
+            CHECK(blockers.count(s.objects[j].id) == 1);
+          }
+        }
+      }
+    }
+  }
+  INFO(walked << " object checks, " << met << " contacts");
+  CHECK(walked > 1000);
+  CHECK(met > 0);  // the cabinet's objects stand in each other's way
+}
