@@ -41,8 +41,10 @@ struct CameraRig {
 /// The camera placements at `kp`, in the order the scan takes them: first
 /// the view from the rest height aimed at the container's centre (a
 /// viewpoint: turning a full circle), then with a scanning rig one per
-/// level of a container, from the top level down; repeated placements are
-/// left out.
+/// level of a container, from the top level down, then for each level the
+/// lens cannot be lowered to, views from the base backed away (half and
+/// all of its step, up to kp.step_back), nearest first; repeated
+/// placements are left out.
 std::vector<CameraPlacement> scan_placements(const geometry::Scene& scene, const KeyplaceCamera& kp,
                                              const CameraRig& rig);
 
