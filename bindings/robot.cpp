@@ -90,8 +90,13 @@ int link_of(const RobotModel& r, const std::string& name) {
 robot::RobotOptions robot_options(const std::string& base_link, const std::string& tool_frame,
                                   const std::string& camera_link, const std::vector<std::string>& search_paths,
                                   bool load_meshes, const std::string& srdf = "", const std::string& group = "",
-                                  const std::string& rest_state = "") {
+                                  const std::string& rest_state = "", int hull_vertices = 0) {
+  if (hull_vertices < 0 || (hull_vertices > 0 && hull_vertices < 8))
+    throw Error("hull_vertices " + std::to_string(hull_vertices) +
+                ": 0 (meshes as given) or at least 8 (each mesh as a hull of at most that many vertices)");
   robot::RobotOptions o;
+  o.convex_meshes = hull_vertices > 0;
+  o.hull_vertices = hull_vertices;
   o.base_link = base_link;
   o.tool_frame = tool_frame;
   o.camera_link = camera_link;
@@ -140,23 +145,24 @@ void init_robot(py::module_& m) {
       .def_static("load", [](const bindings::PathLike& file, const std::string& base_link, const std::string& tool_frame,
                              const std::string& camera_link, const Paths& search_path_args,
                              bool load_meshes, const bindings::PathLike& srdf_file, const std::string& group,
-                             const std::string& rest_state) {
+                             const std::string& rest_state, int hull_vertices) {
         const std::string path = bindings::path_of(file), srdf = bindings::path_of(srdf_file);
         const std::vector<std::string> search_paths = path_strings(search_path_args);
         if (robot::is_robot_file(path)) {
           if (!base_link.empty() || !tool_frame.empty() || !camera_link.empty() || !srdf.empty() || !group.empty() ||
-              !rest_state.empty())
-            throw Error(path + ": a robot file says its links, SRDF, group and rest itself; edit the file instead");
+              !rest_state.empty() || hull_vertices != 0)
+            throw Error(path + ": a robot file says its links, SRDF, group, rest and hulls itself; edit the file instead");
           return robot::load_robot(robot::read_robot_file(path, search_paths));
         }
         return RobotModel::load(path, robot_options(base_link, tool_frame, camera_link, search_paths, load_meshes, srdf,
-                                                    group, rest_state));
+                                                    group, rest_state, hull_vertices));
       }, py::arg("path"), py::arg("base_link") = "", py::arg("tool_frame") = "", py::arg("camera_link") = "",
          py::arg("search_paths") = Paths{}, py::arg("load_meshes") = true, py::arg("srdf") = "",
-         py::arg("group") = "", py::arg("rest_state") = "",
+         py::arg("group") = "", py::arg("rest_state") = "", py::arg("hull_vertices") = 0,
          "Reads a URDF file (with an optional SRDF: its group's chain and end effector, a group_state as the rest, its "
          "disabled collision pairs) or a robot file (objsearch.robot/1, .yaml); package:// URIs resolve against "
-         "search_paths, ROS_PACKAGE_PATH and AMENT_PREFIX_PATH")
+         "search_paths, ROS_PACKAGE_PATH and AMENT_PREFIX_PATH. hull_vertices > 0: each collision mesh collides as a "
+         "convex polytope of at most that many vertices that contains it (docs/robot-format.md, \"Bounded hulls\")")
       .def_static("from_string", [](const std::string& urdf, const bindings::PathLike& base_dir,
                                     const std::string& base_link, const std::string& tool_frame,
                                     const std::string& camera_link, const Paths& search_paths, bool load_meshes) {

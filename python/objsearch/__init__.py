@@ -48,10 +48,10 @@ _load_robot = RobotModel.load
 
 def _load_robot_with_data(path: PathLike, base_link: str = "", tool_frame: str = "", camera_link: str = "",
                           search_paths: Sequence[PathLike] = (), load_meshes: bool = True, srdf: PathLike = "",
-                          group: str = "", rest_state: str = "") -> RobotModel:
+                          group: str = "", rest_state: str = "", hull_vertices: int = 0) -> RobotModel:
     # The binding's own parameters, so that the stub's keyword names work here too.
     return _load_robot(path, base_link, tool_frame, camera_link, with_robot_data(search_paths), load_meshes, srdf,
-                       group, rest_state)
+                       group, rest_state, hull_vertices)
 
 
 _load_robot_with_data.__doc__ = (_load_robot.__doc__ or "") + (

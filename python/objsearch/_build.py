@@ -95,7 +95,7 @@ def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: 
                  robot_options: Optional[Dict[str, Any]] = None) -> Tuple[Any, Any, bool]:
     """(problem, BuildReport, from_cache). The report of a cached build is
     the one saved with it (its seconds are those of the original build).
-    ``robot_options`` (srdf, group, base_link, tool_frame, camera_link) load
+    ``robot_options`` (srdf, group, base_link, tool_frame, camera_link, hull_vertices) load
     a URDF ``robot`` through RobotModel.load with them."""
     from ._paths import with_robot_data
 

@@ -88,7 +88,7 @@ def _build_report_lines(path: str, report: BuildReport, from_cache: bool) -> Lis
     return lines
 
 
-ROBOT_LINK_OPTIONS = ("srdf", "group", "base_link", "tool_frame", "camera_link")
+ROBOT_LINK_OPTIONS = ("srdf", "group", "base_link", "tool_frame", "camera_link", "hull_vertices")
 
 
 def _build(args: argparse.Namespace, scene_path: str, quiet: bool) -> Tuple[Problem, BuildReport]:
@@ -279,13 +279,16 @@ def _robot_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--robot", default="scene", metavar="ROBOT",
                    help="scenes only: 'scene' (what the scene names; default), 'default' (our mobile manipulator), "
                         "'simple' (Dogar's straight-line gripper), a robot file (objsearch.robot/1 YAML) "
-                        "or a URDF file (then --srdf, --group, --base-link, --tool-frame, --camera-link)")
+                        "or a URDF file (then --srdf, --group, --base-link, --tool-frame, --camera-link, --hull-vertices)")
     p.add_argument("--srdf", metavar="FILE", default=None,
                    help="with a URDF --robot: its SRDF (self-collision pairs, group, rest state, end effector)")
     p.add_argument("--group", metavar="NAME", default=None, help="with --srdf: the arm's planning group")
     p.add_argument("--base-link", metavar="LINK", default=None, help="with a URDF --robot: the mobile base's link")
     p.add_argument("--tool-frame", metavar="LINK", default=None, help="with a URDF --robot: the tool (grasp) frame")
     p.add_argument("--camera-link", metavar="LINK", default=None, help="with a URDF --robot: the camera's link")
+    p.add_argument("--hull-vertices", metavar="N", type=int, default=None,
+                   help="with a URDF --robot: each collision mesh collides as a convex polytope of at most N (>= 8) "
+                        "vertices that contains it (fast for detailed meshes; docs/robot-format.md)")
     p.add_argument("--search-path", action="append", default=[], metavar="DIR",
                    help="folder for package:// URIs of the scene and robot (repeatable)")
     p.add_argument("--threads", type=int, default=0, help="scenes only: build threads (default: all cores)")

@@ -1,6 +1,7 @@
 """The objsearch command line, including every validation rule."""
 import json
 import os
+import pathlib
 import signal
 import subprocess
 import sys
@@ -11,6 +12,7 @@ import pytest
 import objsearch
 
 CLI = [sys.executable, "-m", "objsearch"]
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 def run(*args, **kw):
@@ -213,3 +215,18 @@ def test_the_time_limit_starts_with_the_command_not_with_a_wrapper_that_execs_it
     r = subprocess.run(["bash", "-c", line], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["status"] == "optimal"
+
+
+def test_hull_vertices_flag_is_for_urdf_robots_and_checked(tmp_path):
+    """--hull-vertices goes with a plain URDF --robot (a robot file says it
+    itself), and a value under 8 is refused by name; neither writes a file."""
+    out = tmp_path / "x.json"
+    r = run("build", "--example", "shelf", "--robot", "data/robots/tiago_pro.yaml", "--hull-vertices", "32",
+            "-o", out, cwd=ROOT)
+    assert r.returncode == 2
+    assert "--hull-vertices" in r.stderr and "only with --robot URDF" in r.stderr
+    urdf = ROOT / "data" / "robots" / "objsearch_mm.urdf"
+    r = run("build", "--example", "shelf", "--robot", urdf, "--hull-vertices", "5", "-o", out, cwd=ROOT)
+    assert r.returncode == 2
+    assert "hull_vertices 5" in r.stderr and "at least 8" in r.stderr
+    assert not out.exists()

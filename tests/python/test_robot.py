@@ -170,6 +170,37 @@ def test_ur5_without_meshes_has_the_same_kinematics(ur5):
     np.testing.assert_allclose(bare.arm_fk(q), r.arm_fk(q))
 
 
+def test_ur5_bounded_hulls_hold_every_mesh_vertex(ur5):
+    """hull_vertices: each link mesh becomes a polytope of at most that many
+    vertices that holds every vertex of the mesh (checked against each of
+    its faces' planes), with the same kinematics; bad values and robot
+    files are refused."""
+    path, r = ur5
+    hulls = RobotModel.load(str(path), base_link="base_link", tool_frame="tool0",
+                            search_paths=[str(erd_share())], hull_vertices=24)
+    checked = 0
+    for name in r.link_names:
+        for full, hull in zip(r.link_geometry(name), hulls.link_geometry(name)):
+            if full["kind"] != "mesh":
+                continue
+            assert len(hull["vertices"]) <= 24, name
+            np.testing.assert_allclose(hull["pose"], full["pose"])
+            v = hull["vertices"]
+            for a, b, c in hull["faces"]:
+                n = np.cross(v[b] - v[a], v[c] - v[a])
+                n /= np.linalg.norm(n)
+                assert np.max((full["vertices"] - v[a]) @ n) < 1e-9, name
+            checked += 1
+    assert checked >= 6
+    q = np.array([0.3, -1.2, 1.5, -0.4, 1.1, 0.7])
+    np.testing.assert_allclose(hulls.arm_fk(q), r.arm_fk(q))
+    with pytest.raises(_core.Error, match="hull_vertices 5"):
+        RobotModel.load(str(path), base_link="base_link", tool_frame="tool0", hull_vertices=5)
+    with pytest.raises(_core.Error, match="robot file"):
+        RobotModel.load(str(pathlib.Path(__file__).resolve().parents[2] / "data" / "robots" / "tiago_pro.yaml"),
+                        hull_vertices=32)
+
+
 # ---- Panda -------------------------------------------------------------------
 
 @pytest.fixture(scope="module")

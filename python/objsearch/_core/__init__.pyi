@@ -460,11 +460,11 @@ class RobotModel:
     def from_string(urdf: str, base_dir: str | os.PathLike[str] = '', base_link: str = '', tool_frame: str = '', camera_link: str = '', search_paths: collections.abc.Sequence[str | os.PathLike[str]] = [], load_meshes: bool = True) -> RobotModel:
         ...
     @staticmethod
-    def load(path: str | os.PathLike[str], base_link: str = '', tool_frame: str = '', camera_link: str = '', search_paths: typing.Sequence[str | os.PathLike[str]] = tuple(), load_meshes: bool = True, srdf: str | os.PathLike[str] = '', group: str = '', rest_state: str = '') -> RobotModel:
+    def load(path: str | os.PathLike[str], base_link: str = '', tool_frame: str = '', camera_link: str = '', search_paths: typing.Sequence[str | os.PathLike[str]] = tuple(), load_meshes: bool = True, srdf: str | os.PathLike[str] = '', group: str = '', rest_state: str = '', hull_vertices: int = 0) -> RobotModel:
         """
-        load(path: str | os.PathLike[str], base_link: str = '', tool_frame: str = '', camera_link: str = '', search_paths: collections.abc.Sequence[str | os.PathLike[str]] = [], load_meshes: bool = True, srdf: str | os.PathLike[str] = '', group: str = '', rest_state: str = '') -> objsearch._core.RobotModel
+        load(path: str | os.PathLike[str], base_link: str = '', tool_frame: str = '', camera_link: str = '', search_paths: collections.abc.Sequence[str | os.PathLike[str]] = [], load_meshes: bool = True, srdf: str | os.PathLike[str] = '', group: str = '', rest_state: str = '', hull_vertices: typing.SupportsInt | typing.SupportsIndex = 0) -> objsearch._core.RobotModel
         
-        Reads a URDF file (with an optional SRDF: its group's chain and end effector, a group_state as the rest, its disabled collision pairs) or a robot file (objsearch.robot/1, .yaml); package:// URIs resolve against search_paths, ROS_PACKAGE_PATH and AMENT_PREFIX_PATH
+        Reads a URDF file (with an optional SRDF: its group's chain and end effector, a group_state as the rest, its disabled collision pairs) or a robot file (objsearch.robot/1, .yaml); package:// URIs resolve against search_paths, ROS_PACKAGE_PATH and AMENT_PREFIX_PATH. hull_vertices > 0: each collision mesh collides as a convex polytope of at most that many vertices that contains it (docs/robot-format.md, "Bounded hulls")
         
         
         From Python, search_paths are followed by robot_data_paths() (example-robot-data's install prefix).
