@@ -279,7 +279,8 @@ def _robot_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--robot", default="scene", metavar="ROBOT",
                    help="scenes only: 'scene' (what the scene names; default), 'default' (our mobile manipulator), "
                         "'simple' (Dogar's straight-line gripper), a robot file (objsearch.robot/1 YAML) "
-                        "or a URDF file (then --srdf, --group, --base-link, --tool-frame, --camera-link, --hull-vertices)")
+                        "or a URDF file (then --srdf, --group, --base-link, --tool-frame, --camera-link, "
+                        "--hull-vertices)")
     p.add_argument("--srdf", metavar="FILE", default=None,
                    help="with a URDF --robot: its SRDF (self-collision pairs, group, rest state, end effector)")
     p.add_argument("--group", metavar="NAME", default=None, help="with --srdf: the arm's planning group")
