@@ -91,9 +91,6 @@ robot::RobotOptions robot_options(const std::string& base_link, const std::strin
                                   const std::string& camera_link, const std::vector<std::string>& search_paths,
                                   bool load_meshes, const std::string& srdf = "", const std::string& group = "",
                                   const std::string& rest_state = "", int hull_vertices = 0) {
-  if (hull_vertices < 0 || (hull_vertices > 0 && hull_vertices < 8))
-    throw Error("hull_vertices " + std::to_string(hull_vertices) +
-                ": 0 (meshes as given) or at least 8 (each mesh as a hull of at most that many vertices)");
   robot::RobotOptions o;
   o.convex_meshes = hull_vertices > 0;
   o.hull_vertices = hull_vertices;

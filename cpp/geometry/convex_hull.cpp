@@ -155,8 +155,7 @@ TriangleMesh bounded_hull(const TriangleMesh& mesh, int max_vertices, const std:
     if (next.empty() || static_cast<int>(next.size()) > max_vertices) break;
     best = std::move(next);
   }
-  TriangleMesh out = convex_hull(TriangleMesh{best, {}}, what);
-  return out;
+  return convex_hull(TriangleMesh{best, {}}, what);
 }
 
 }  // namespace objsearch::geometry

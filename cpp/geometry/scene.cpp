@@ -19,9 +19,13 @@ bool OrientedBox::contains(const Vec3& p, double margin) const {
 
 Aabb OrientedBox::bounds() const {
   Aabb b;
-  const Vec3 h = size / 2;
-  for (int i = 0; i < 8; ++i) b.extend(pose * Vec3((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z()));
+  for (int i = 0; i < 8; ++i) b.extend(corner(i));
   return b;
+}
+
+Vec3 OrientedBox::corner(int k) const {
+  const Vec3 h = size / 2;
+  return pose * Vec3((k & 1) ? h.x() : -h.x(), (k & 2) ? h.y() : -h.y(), (k & 4) ? h.z() : -h.z());
 }
 
 int Scene::container_index(const std::string& id) const {

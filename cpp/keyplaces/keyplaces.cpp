@@ -59,16 +59,14 @@ double free_step_back(const geometry::Scene& scene, const FreeFloor& floor, cons
                       const perception::CameraRig& rig) {
   const double needed = perception::step_back_needed(scene, kp, rig);
   if (!(needed > 0)) return 0.0;
-  const geometry::Vec3 c = perception::container_centre(scene, kp.container);
-  const double d = std::hypot(kp.x - c.x(), kp.y - c.y());
-  const double ux = (kp.x - c.x()) / d, uy = (kp.y - c.y()) / d;
   constexpr double kStep = 0.05;
   double ok = 0.0;
   for (double s = kStep;; s += kStep) {
-    const double at = std::min(s, needed);
-    if (!floor.free(kp.x + at * ux, kp.y + at * uy)) break;
-    ok = at;
-    if (at >= needed) break;
+    const double step = std::min(s, needed);
+    const Eigen::Vector2d at = perception::stepped_back(scene, kp, step);
+    if (!floor.free(at.x(), at.y())) break;
+    ok = step;
+    if (step >= needed) break;
   }
   return ok;
 }
@@ -213,9 +211,7 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
     std::vector<geometry::Vec3> corners;
     for (const auto& r : container.regions) {
       box.extend(r.bounds());
-      for (int k = 0; k < 8; ++k)
-        corners.push_back(r.pose * geometry::Vec3((k & 1 ? 0.5 : -0.5) * r.size.x(), (k & 2 ? 0.5 : -0.5) * r.size.y(),
-                                                  (k & 4 ? 0.5 : -0.5) * r.size.z()));
+      for (int k = 0; k < 8; ++k) corners.push_back(r.corner(k));
     }
     const geometry::Vec3 centre = perception::container_centre(scene, static_cast<int>(ci));
     std::vector<KeyplaceCamera> cand;

@@ -42,8 +42,7 @@ std::vector<Vec3> level_targets(const geometry::Camera& camera, const Vec3& eye,
   double lo = 0, hi = 0;  // the corners' bearings relative to the centre's
   Vec3 lo_corner = centre, hi_corner = centre;
   for (int k = 0; k < 8; ++k) {
-    const Vec3 c = level.pose * Vec3((k & 1 ? 0.5 : -0.5) * level.size.x(), (k & 2 ? 0.5 : -0.5) * level.size.y(),
-                                     (k & 4 ? 0.5 : -0.5) * level.size.z());
+    const Vec3 c = level.corner(k);
     const double b = std::remainder(std::atan2(c.y() - eye.y(), c.x() - eye.x()) - facing, 2 * M_PI);
     if (b < lo) lo = b, lo_corner = c;
     if (b > hi) hi = b, hi_corner = c;
@@ -68,18 +67,23 @@ std::vector<Vec3> level_targets(const geometry::Camera& camera, const Vec3& eye,
 /// takes the front that far; 0 when the lens is not above the lip.
 constexpr double kWedge = 3.0;
 
+/// The horizontal unit vector from the container's centre through the
+/// key-place; zero when the key-place stands on the centre.
+Eigen::Vector2d away_from(const Vec3& centre, const KeyplaceCamera& kp) {
+  const Eigen::Vector2d d(kp.x - centre.x(), kp.y - centre.y());
+  const double length = std::hypot(d.x(), d.y());
+  return length < 1e-9 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(d / length);
+}
+
 double level_step_back(const Vec3& centre, const KeyplaceCamera& kp, const geometry::OrientedBox& level, double z) {
   const geometry::Aabb box = level.bounds();
   const double lip = box.hi.z() - kBelowTop, bottom = box.lo.z();
   if (!(z > lip + 1e-9) || !(lip > bottom)) return 0.0;
-  Vec3 away(kp.x - centre.x(), kp.y - centre.y(), 0.0);
-  if (away.norm() < 1e-9) return 0.0;
-  away.normalize();
+  const Eigen::Vector2d away = away_from(centre, kp);
+  if (away.isZero()) return 0.0;
   double front = 1e300, back = -1e300;  // the level's extent along -away, from the base
   for (int k = 0; k < 8; ++k) {
-    const Vec3 c = level.pose * Vec3((k & 1 ? 0.5 : -0.5) * level.size.x(), (k & 2 ? 0.5 : -0.5) * level.size.y(),
-                                     (k & 4 ? 0.5 : -0.5) * level.size.z());
-    const double t = (Vec3(kp.x, kp.y, 0.0) - Vec3(c.x(), c.y(), 0.0)).dot(away);
+    const double t = (Eigen::Vector2d(kp.x, kp.y) - level.corner(k).head<2>()).dot(away);
     front = std::min(front, t);
     back = std::max(back, t);
   }
@@ -143,12 +147,16 @@ std::vector<CameraPlacement> scan_placements(const geometry::Scene& scene, const
     }
   }
   std::stable_sort(stepped.begin(), stepped.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  if (!stepped.empty()) {
-    const double d = std::hypot(kp.x - centre.x(), kp.y - centre.y());
-    const double ux = (kp.x - centre.x()) / d, uy = (kp.y - centre.y()) / d;
-    for (const auto& [step, r] : stepped) add(*r, kp.x + step * ux, kp.y + step * uy, lens_height(*r, rig));
+  for (const auto& [step, r] : stepped) {
+    const Eigen::Vector2d at = stepped_back(scene, kp, step);
+    add(*r, at.x(), at.y(), lens_height(*r, rig));
   }
   return out;
+}
+
+Eigen::Vector2d stepped_back(const geometry::Scene& scene, const KeyplaceCamera& kp, double step) {
+  if (kp.container < 0) return {kp.x, kp.y};
+  return Eigen::Vector2d(kp.x, kp.y) + step * away_from(container_centre(scene, kp.container), kp);
 }
 
 double step_back_needed(const geometry::Scene& scene, const KeyplaceCamera& kp, const CameraRig& rig) {

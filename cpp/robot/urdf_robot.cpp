@@ -41,6 +41,9 @@ JointType joint_type(const urdf::Joint& j, const std::string& source) {
 
 RobotModel RobotModel::from_string(const std::string& urdf_xml, const std::string& base_dir,
                                    const RobotOptions& options, const std::string& source) {
+  if (options.hull_vertices < 0 || (options.hull_vertices > 0 && options.hull_vertices < 8))
+    throw Error(source + ": hull_vertices " + std::to_string(options.hull_vertices) +
+                ": 0 (meshes as given) or at least 8 (each mesh as a hull of at most that many vertices)");
   const urdf::ModelInterfaceSharedPtr model = geometry::urdf_detail::parse_urdf(urdf_xml, source);
 
   RobotModel robot;

@@ -15,6 +15,8 @@ struct OrientedBox {
   Vec3 size = Vec3::Zero();
   bool contains(const Vec3& p, double margin = 0.0) const;
   Aabb bounds() const;
+  /// Corner k (0..7) in world coordinates: bit 0, 1, 2 of k pick +x, +y, +z.
+  Vec3 corner(int k) const;
 };
 
 /// Fixed geometry: walls, floor, furniture (one part per link geometry when

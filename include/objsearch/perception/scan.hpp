@@ -52,6 +52,10 @@ std::vector<CameraPlacement> scan_placements(const geometry::Scene& scene, const
 /// container needs; 0 at a viewpoint or when the lens reaches every lip.
 double step_back_needed(const geometry::Scene& scene, const KeyplaceCamera& kp, const CameraRig& rig);
 
+/// Where the base stands backed away `step` m from kp, along the line from
+/// its container's centre through it (kp itself at a viewpoint).
+Eigen::Vector2d stepped_back(const geometry::Scene& scene, const KeyplaceCamera& kp, double step);
+
 /// Seconds the scan takes: the torso's travel (from rest, through every
 /// placement, back to rest) at torso_speed, the head's turns at head_speed,
 /// the base's steps back and return at base_speed, and a dwell per view
