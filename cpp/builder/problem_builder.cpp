@@ -136,16 +136,15 @@ const keyplaces::KeyplaceSet& ProblemBuilder::keyplaces() {
       // that IK reaches from (x, y), facing the container.
       const robot::RobotModel& robot = *options_.robot;
       o.reach = detail::horizontal_reach(robot);
-      const double arm_reach = detail::arm_reach(robot);
       std::shared_ptr<const motion::StaticWorld> world = cache_->static_world(scene_);
-      o.reach_score = [this, &robot, arm_reach, world](int ci, double x, double y) {
+      o.reach_score = [this, &robot, world](int ci, double x, double y) {
         const perception::KeyplaceCamera kp{"", x, y, ci};
         const Eigen::Vector3d base = detail::keyplace_base(scene_, kp);
         int total = 0, ok = 0;
         for (const auto& obj : scene_.objects) {
           if (scene_.container_index(obj.container) != ci) continue;
           ++total;
-          ok += detail::grasp_reachable(robot, *world, base, obj.shape, obj.pose, options_.picks, arm_reach) ? 1 : 0;
+          ok += detail::grasp_reachable(robot, *world, base, obj.shape, obj.pose, options_.picks) ? 1 : 0;
         }
         return total ? static_cast<double>(ok) / total : 1.0;
       };

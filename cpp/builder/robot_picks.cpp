@@ -253,35 +253,13 @@ std::vector<bool> unpickable_objects(const std::vector<ObjectPicks>& picks) {
 
 namespace objsearch::builder::detail {
 
-double arm_reach(const robot::RobotModel& robot) {
-  // Triangle inequality along the chain: the tool is never farther from the
-  // arm base than the sum of the joint offsets between them (plus the
-  // travel of prismatic joints).
-  double reach = 0;
-  for (int link = robot.tool_link(); link >= 0 && link != robot.arm_base_link();) {
-    const int j = robot.links()[link].parent_joint;
-    if (j < 0) break;
-    const auto& joint = robot.joints()[j];
-    reach += joint.origin.translation().norm();
-    if (joint.type == robot::JointType::Prismatic) reach += std::max(std::abs(joint.lower), std::abs(joint.upper));
-    link = joint.parent_link;
-  }
-  return reach;
-}
-
 double horizontal_reach(const robot::RobotModel& robot) {
-  return robot.arm_base_pose(Eigen::Vector3d::Zero()).translation().head<2>().norm() + arm_reach(robot);
+  return robot.arm_base_pose(Eigen::Vector3d::Zero()).translation().head<2>().norm() + robot.arm_reach();
 }
 
 bool grasp_reachable(const robot::RobotModel& robot, const motion::StaticWorld& world, const Eigen::Vector3d& base,
                      const geometry::Shape& object, const geometry::Pose& object_pose,
-                     const motion::PickOptions& options, double reach) {
-  // Farther than the arm ever gets: no IK needed.
-  const geometry::Pose to_arm = robot.arm_base_pose(base).inverse();
-  bool near = false;
-  for (const auto& g : motion::grasp_poses(robot, base, object, object_pose, options))
-    near = near || (to_arm * g.tool).translation().norm() <= reach;
-  if (!near) return false;
+                     const motion::PickOptions& options) {
   motion::PickOptions screen = options;
   screen.ik.restarts = std::min(screen.ik.restarts, 4);  // a screening test: plan_picks tries harder
   return motion::has_free_grasp(robot, world, base, object, object_pose, screen);

@@ -42,20 +42,16 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
 Eigen::Vector3d keyplace_base(const geometry::Scene& scene, const perception::KeyplaceCamera& kp);
 
 /// A bound on how far from the base's centre (horizontally) the tool gets:
-/// the arm base's offset plus arm_reach. Prefilters key-place candidates; IK decides.
+/// the arm base's offset plus RobotModel::arm_reach. Prefilters key-place
+/// candidates; IK decides.
 double horizontal_reach(const robot::RobotModel& robot);
 
-/// A bound on how far from the arm base frame's origin the tool gets (the
-/// sum of the joint offsets along the chain).
-double arm_reach(const robot::RobotModel& robot);
-
 /// Does IK reach some grasp of the object from this base pose with the arm
-/// clear of the static world and itself there? A screening test (one IK
-/// branch per grasp); plan_picks decides. Grasps farther than `reach`
-/// (arm_reach) from the arm base are skipped.
+/// clear of the static world and itself there? A screening test (fewer IK
+/// restarts per grasp); plan_picks decides.
 bool grasp_reachable(const robot::RobotModel& robot, const motion::StaticWorld& world, const Eigen::Vector3d& base,
                      const geometry::Shape& object, const geometry::Pose& object_pose,
-                     const motion::PickOptions& options, double reach);
+                     const motion::PickOptions& options);
 
 /// Per grasp: is another grasp at least as fast that waits on a subset of
 /// its objects (so it is never the one taken)? Of identical grasps the first

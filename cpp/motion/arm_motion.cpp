@@ -644,6 +644,11 @@ std::vector<Candidate> free_grasps(const robot::RobotModel& robot, ArmChecker& c
   for (std::size_t k = 0; k < grasps.size() && (max_found == 0 || out.size() < max_found); ++k) {
     const std::size_t i = first_index + k;  // seeds and OMPL streams per grasp
     ++stats.grasps;
+    // Beyond the arm's reach IK cannot converge: skip its restarts.
+    const double reach = robot.arm_reach() + options.ik.position_tolerance;
+    if ((to_arm * grasps[k].pregrasp).translation().norm() > reach ||
+        (to_arm * grasps[k].tool).translation().norm() > reach)
+      continue;
     const auto t0 = Clock::now();
     robot::IkStats ik_pre, ik_at;
     const Eigen::VectorXd start = torso_seed(robot, rest, grasps[k].pregrasp.translation().z());

@@ -4,6 +4,7 @@
 // restarts (seeded) when an attempt stalls.
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "objsearch/robot/inverse_kinematics.hpp"
 
@@ -21,15 +22,17 @@ Eigen::Matrix<double, 6, 1> pose_error(const Pose& target, const Pose& current) 
   return e;
 }
 
-}  // namespace
-
-std::optional<Eigen::VectorXd> solve_ik(const RobotModel& robot, const Pose& target_in_arm_base,
-                                        const Eigen::VectorXd& seed_q, const IkOptions& options,
-                                        std::uint64_t rng_seed,
-                                        const std::function<bool(const Eigen::VectorXd&)>& accept, IkStats* stats) {
+/// The solver on vectors of at most MaxN entries (no heap allocation in
+/// the loop for arms up to MaxN joints; Eigen::Dynamic for longer ones).
+template <int MaxN>
+std::optional<Eigen::VectorXd> solve(const RobotModel& robot, const Pose& target, const Eigen::VectorXd& seed_q,
+                                     const IkOptions& options, std::uint64_t rng_seed,
+                                     const std::function<bool(const Eigen::VectorXd&)>& accept, IkStats* stats) {
+  using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxN, 1>;
+  using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxN, MaxN>;
+  using Jac = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, MaxN>;
   const int n = robot.dof();
-  if (n == 0) return std::nullopt;
-  const Eigen::VectorXd lo = robot.lower(), hi = robot.upper();
+  const Vec lo = robot.lower(), hi = robot.upper();
   // Rotation errors weigh as if at this lever arm (m), so that a radian and
   // a metre are comparable for an arm about a metre long.
   const double rot_weight = 0.3;
@@ -42,42 +45,61 @@ std::optional<Eigen::VectorXd> solve_ik(const RobotModel& robot, const Pose& tar
   auto cost = [&](const Eigen::Matrix<double, 6, 1>& e) { return e.cwiseProduct(w).squaredNorm(); };
   // A converged q the caller takes ends the search; one it refuses ends
   // this attempt.
-  auto take = [&](const Eigen::VectorXd& q) {
+  auto take = [&](const Vec& q) {
     if (stats) ++stats->converged;
-    if (!accept || accept(q)) return true;
+    if (!accept || accept(Eigen::VectorXd(q))) return true;
     if (stats) ++stats->rejected;
     return false;
   };
+  // As RobotModel::clamp: continuous joints wrap into (-pi, pi] first.
+  std::vector<int> wraps;
+  for (int i = 0; i < n; ++i)
+    if (robot.joints()[robot.arm_joints()[i]].type == JointType::Continuous) wraps.push_back(i);
+  auto clamp = [&](Vec& q) {
+    for (int i : wraps) q[i] = std::remainder(q[i], 2.0 * EIGEN_PI);
+    q = q.cwiseMax(lo).cwiseMin(hi);
+  };
 
   std::mt19937_64 rng(rng_seed);
-  Eigen::VectorXd q = robot.clamp(seed_q.size() == n ? seed_q : robot.rest());
+  Vec q = seed_q.size() == n ? Vec(seed_q) : Vec(robot.rest());
+  clamp(q);
+  Vec q_new(n), step(n), g(n);
+  Jac jac(6, n), jac_new(6, n), jw(6, n);
+  Mat jtj(n, n), a(n, n);
+  Eigen::LDLT<Mat> ldlt(n);
+  Pose x;
   for (int attempt = 0; attempt <= options.restarts; ++attempt) {
     if (attempt > 0)
       for (int i = 0; i < n; ++i) q[i] = std::uniform_real_distribution<double>(lo[i], hi[i])(rng);
-    Eigen::Matrix<double, 6, 1> e = pose_error(target_in_arm_base, robot.arm_fk(q));
+    robot.arm_fk_jacobian(q, x, jac);
+    Eigen::Matrix<double, 6, 1> e = pose_error(target, x);
     double c = cost(e);
     double lambda = options.damping;
     bool done = false;
     for (int it = 0; it < options.iterations && !done; ++it) {
       if (converged(e)) {
-        if (take(q)) return q;
+        if (take(q)) return Eigen::VectorXd(q);
         done = true;
         break;
       }
-      const Eigen::Matrix<double, 6, Eigen::Dynamic> jw = w.asDiagonal() * robot.arm_jacobian(q);
-      const Eigen::MatrixXd jtj = jw.transpose() * jw;
-      const Eigen::VectorXd g = jw.transpose() * e.cwiseProduct(w);
+      jw.noalias() = w.asDiagonal() * jac;
+      jtj.noalias() = jw.transpose() * jw;
+      g.noalias() = jw.transpose() * e.cwiseProduct(w);
       bool improved = false;
       // Try the step; on failure damp harder (a few times per iteration).
       for (int tries = 0; tries < 6 && !improved; ++tries) {
-        Eigen::MatrixXd a = jtj;
+        a = jtj;
         a.diagonal().array() += lambda * lambda;
-        const Eigen::VectorXd step = a.ldlt().solve(g);
-        const Eigen::VectorXd q_new = robot.clamp(q + step);
-        const Eigen::Matrix<double, 6, 1> e_new = pose_error(target_in_arm_base, robot.arm_fk(q_new));
+        ldlt.compute(a);
+        step = ldlt.solve(g);
+        q_new = q + step;
+        clamp(q_new);
+        robot.arm_fk_jacobian(q_new, x, jac_new);
+        const Eigen::Matrix<double, 6, 1> e_new = pose_error(target, x);
         const double c_new = cost(e_new);
         if (c_new < c) {
-          q = q_new;
+          q.swap(q_new);
+          jac.swap(jac_new);
           e = e_new;
           c = c_new;
           lambda = std::max(lambda * 0.5, 1e-6);
@@ -88,9 +110,20 @@ std::optional<Eigen::VectorXd> solve_ik(const RobotModel& robot, const Pose& tar
       }
       if (!improved) break;  // stalled (a local minimum or a limit): restart
     }
-    if (!done && converged(e) && take(q)) return q;
+    if (!done && converged(e) && take(q)) return Eigen::VectorXd(q);
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Eigen::VectorXd> solve_ik(const RobotModel& robot, const Pose& target_in_arm_base,
+                                        const Eigen::VectorXd& seed_q, const IkOptions& options,
+                                        std::uint64_t rng_seed,
+                                        const std::function<bool(const Eigen::VectorXd&)>& accept, IkStats* stats) {
+  if (robot.dof() == 0) return std::nullopt;
+  if (robot.dof() <= 12) return solve<12>(robot, target_in_arm_base, seed_q, options, rng_seed, accept, stats);
+  return solve<Eigen::Dynamic>(robot, target_in_arm_base, seed_q, options, rng_seed, accept, stats);
 }
 
 }  // namespace objsearch::robot

@@ -212,6 +212,7 @@ void RobotModel::finish(const RobotOptions& options_in, const std::string& sourc
   apply_description(options, source);
   if (!srdf_source_.empty()) apply_srdf(srdf, options.srdf_links, source);
   measure_hand();
+  compile_chain();
 }
 
 void RobotModel::measure_hand() {
@@ -603,12 +604,94 @@ Pose RobotModel::arm_base_pose(const Eigen::Vector3d& base) const {
   return above_base * p;
 }
 
+void RobotModel::compile_chain() {
+  arm_steps_.clear();
+  Pose fixed = Pose::Identity();  // everything since the last driven joint
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dof());
+  for (int j : chain_) {
+    const RobotJoint& jt = joints_[j];
+    fixed = fixed * jt.origin;
+    if (driver_[j] < 0) {
+      fixed = fixed * joint_motion(j, fixed_value_[j]);
+      continue;
+    }
+    ArmStep st;
+    st.rot = fixed.linear();
+    st.trans = fixed.translation();
+    st.axis = jt.axis;
+    st.rot_axis = st.rot * jt.axis;
+    Eigen::Matrix3d cross;
+    cross << 0, -jt.axis.z(), jt.axis.y(), jt.axis.z(), 0, -jt.axis.x(), -jt.axis.y(), jt.axis.x(), 0;
+    st.rot_cross = st.rot * cross;
+    st.column = driver_[j];
+    st.factor = drive_factor_[j];
+    st.offset = joint_value(j, zero);
+    st.prismatic = jt.type == JointType::Prismatic;
+    arm_steps_.push_back(st);
+    fixed = Pose::Identity();
+  }
+  arm_tail_ = fixed;
+  arm_reach_ = 0.0;
+  for (int j : chain_) arm_reach_ += joints_[j].origin.translation().norm() + joint_travel(j);
+}
+
+void RobotModel::arm_fk_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q, Pose& tool,
+                                 Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> jac) const {
+  // Walk the folded steps with (R, p); each step's world axis and origin go
+  // into its Jacobian column, the lever arm is taken once the tip is known.
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  Vec3 p = Vec3::Zero();
+  constexpr std::size_t kOnStack = 24;
+  Vec3 axes_stack[kOnStack], origins_stack[kOnStack];
+  std::vector<Vec3> axes_heap, origins_heap;
+  Vec3* axes = axes_stack;
+  Vec3* origins = origins_stack;
+  if (arm_steps_.size() > kOnStack) {
+    axes_heap.resize(arm_steps_.size());
+    origins_heap.resize(arm_steps_.size());
+    axes = axes_heap.data();
+    origins = origins_heap.data();
+  }
+  for (std::size_t k = 0; k < arm_steps_.size(); ++k) {
+    const ArmStep& st = arm_steps_[k];
+    const double v = st.factor * q[st.column] + st.offset;
+    p += r * st.trans;
+    axes[k] = r * st.rot_axis;
+    origins[k] = p;
+    if (st.prismatic) {
+      p += v * axes[k];
+      r = r * st.rot;
+    } else {
+      const double s = std::sin(v), c = std::cos(v);
+      const Eigen::Matrix3d m = c * st.rot + s * st.rot_cross + (1.0 - c) * st.rot_axis * st.axis.transpose();
+      r = r * m;
+    }
+  }
+  p += r * arm_tail_.translation();
+  r = r * arm_tail_.linear();
+  tool = Pose::Identity();
+  tool.linear() = r;
+  tool.translation() = p;
+  if (jac.cols() == 0) return;
+  jac.setZero();
+  for (std::size_t k = 0; k < arm_steps_.size(); ++k) {
+    const ArmStep& st = arm_steps_[k];
+    if (st.prismatic) {
+      jac.col(st.column).head<3>() += st.factor * axes[k];
+    } else {
+      jac.col(st.column).head<3>() += st.factor * axes[k].cross(p - origins[k]);
+      jac.col(st.column).tail<3>() += st.factor * axes[k];
+    }
+  }
+}
+
 Pose RobotModel::arm_fk(const Eigen::VectorXd& q) const {
   if (q.size() != dof())
     throw Error("robot '" + name_ + "': configuration has " + std::to_string(q.size()) + " values, the arm has " +
                 std::to_string(dof()) + " joints");
-  Pose t = Pose::Identity();
-  for (int j : chain_) t = t * joints_[j].origin * joint_motion(j, joint_value(j, q));
+  Pose t;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> none(6, 0);
+  arm_fk_jacobian(q, t, none);
   return t;
 }
 
@@ -620,32 +703,9 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> RobotModel::arm_jacobian(const Eigen::V
   if (q.size() != dof())
     throw Error("robot '" + name_ + "': configuration has " + std::to_string(q.size()) + " values, the arm has " +
                 std::to_string(dof()) + " joints");
-  struct Axis {
-    int column;
-    double factor;
-    bool prismatic;
-    Vec3 axis, origin;
-  };
-  std::vector<Axis> axes;
-  axes.reserve(chain_.size());
-  Pose t = Pose::Identity();
-  for (int j : chain_) {
-    t = t * joints_[j].origin;
-    if (driver_[j] >= 0)
-      axes.push_back({driver_[j], drive_factor_[j], joints_[j].type == JointType::Prismatic,
-                      t.linear() * joints_[j].axis, t.translation()});
-    t = t * joint_motion(j, joint_value(j, q));
-  }
-  const Vec3 tip = t.translation();
-  Eigen::Matrix<double, 6, Eigen::Dynamic> jac = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, dof());
-  for (const Axis& a : axes) {
-    if (a.prismatic) {
-      jac.col(a.column).head<3>() += a.factor * a.axis;
-    } else {
-      jac.col(a.column).head<3>() += a.factor * a.axis.cross(tip - a.origin);
-      jac.col(a.column).tail<3>() += a.factor * a.axis;
-    }
-  }
+  Pose t;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jac(6, dof());
+  arm_fk_jacobian(q, t, jac);
   return jac;
 }
 

@@ -149,6 +149,10 @@ class RobotModel {
   /// when none does): a grasp from above holds the tool at least this high
   /// over the object's support.
   double hand_reach() const { return hand_reach_; }
+  /// A bound on how far from the arm base frame's origin the tool frame gets:
+  /// the joint offsets along the chain plus prismatic travel (triangle
+  /// inequality). A pose farther than this has no IK solution.
+  double arm_reach() const { return arm_reach_; }
   const RobotSpeeds& speeds() const { return speeds_; }
   /// The SRDF's virtual joint is fixed: the robot does not drive.
   bool fixed_base() const { return fixed_base_; }
@@ -205,6 +209,10 @@ class RobotModel {
   /// Geometric Jacobian of the tool (rows: linear then angular velocity, in
   /// the arm base link frame) at q.
   Eigen::Matrix<double, 6, Eigen::Dynamic> arm_jacobian(const Eigen::VectorXd& q) const;
+  /// arm_fk and arm_jacobian in one pass (IK's inner loop): `jac` must be
+  /// 6 x dof(). No allocation.
+  void arm_fk_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q, Pose& tool,
+                       Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> jac) const;
 
   /// A bound on how far any point of `link` (its collision geometry) moves
   /// when the arm goes linearly in joint space from q to q + dq:
@@ -234,6 +242,7 @@ class RobotModel {
   void add_tool_offset(RobotOptions& options, const std::string& source);  ///< a fixed link at tool_offset; tool_frame becomes it
   void apply_srdf(const Srdf& srdf, const std::vector<std::string>& scope, const std::string& source);    ///< virtual joint, disabled pairs
   void build_reach_tables();                      ///< chain_reach_, ball_weight_, slide_weight_
+  void compile_chain();                           ///< arm_steps_, arm_tail_, arm_reach_
   void apply_description(const RobotOptions& options, const std::string& source);  ///< head, torso, gripper, rest, SRDF pairs
   void measure_hand();  ///< hand_reach_
   bool is_ancestor(int above, int link) const;
@@ -244,7 +253,7 @@ class RobotModel {
   int root_link_ = -1, arm_base_link_ = -1, tool_link_ = -1, camera_link_ = -1, base_joint_ = -1;
   int head_pan_joint_ = -1, head_tilt_joint_ = -1, torso_joint_ = -1;
   Vec3 camera_axis_ = Vec3::UnitX(), approach_axis_ = Vec3::UnitZ(), closing_axis_ = Vec3::UnitY();
-  double gripper_opening_ = 0.0, hand_reach_ = 0.0;
+  double gripper_opening_ = 0.0, hand_reach_ = 0.0, arm_reach_ = 0.0;
   RobotSpeeds speeds_;
   bool fixed_base_ = false;
   std::vector<std::pair<int, int>> disabled_collisions_;
@@ -265,6 +274,19 @@ class RobotModel {
   std::vector<int> driver_;       ///< [joint]: the index in q that drives it (itself or through mimic), or -1
   std::vector<double> drive_factor_;  ///< [joint]: d value / d q[driver_]
   std::vector<double> fixed_value_;   ///< [joint]: its value when no arm joint drives it
+  /// A joint of the arm chain that some arm joint drives, with every fixed
+  /// (or held) joint before it folded into its origin; value =
+  /// factor * q[column] + offset. Revolute: R_o R(axis, v) =
+  /// cos v R_o + sin v R_o [axis]x + (1 - cos v) (R_o axis) axis^T.
+  struct ArmStep {
+    Eigen::Matrix3d rot, rot_cross;  ///< R_o and R_o [axis]x
+    Vec3 trans, axis, rot_axis;      ///< origin translation, axis, R_o axis
+    int column;
+    double factor, offset;
+    bool prismatic;
+  };
+  std::vector<ArmStep> arm_steps_;
+  Pose arm_tail_ = Pose::Identity();  ///< fixed joints after the last step
   double joint_value(int joint, const Eigen::VectorXd& q) const;
   Pose joint_motion(int joint, double value) const;
   Pose base_motion(const Eigen::Vector3d& base) const;  ///< the root's world pose, or the base joint's motion
