@@ -170,7 +170,7 @@ class ArmChecker {
  private:
   struct Body {
     int link = -1;
-    double extra_radius = 0.0;  ///< a carried object: its reach beyond the link's ball
+    double extra_radius = 0.0;  ///< a carried object: its farthest point from the link's origin
     std::vector<geometry::CollisionShape> shapes;
     std::vector<Pose> in_link, world;  // world: for fixed links; for arm links, refreshed by place()
   };
@@ -235,7 +235,8 @@ class ArmChecker {
   /// ball's bounds to the static parts' bounds.
   double clearance_bound(const Check& c) const {
     const Body& a = arm_[c.a];
-    const double ra = robot_.links()[a.link].radius;
+    // A carried object's body is the object: its ball reaches extra_radius.
+    const double ra = robot_.links()[a.link].radius + a.extra_radius;
     const Vec3 pa = poses_[a.link].translation();
     if (c.kind == Check::World) {
       geometry::Aabb box;
@@ -681,6 +682,57 @@ std::vector<Candidate> grasp_candidates(const robot::RobotModel& robot, ArmCheck
   return out;
 }
 
+/// A carried retreat without a search through the container's opening:
+/// back out along the approach line (grasp, pre-grasp, then IK waypoints
+/// kStep apart, up to as far again as the object is long plus kClearance)
+/// until a straight move home is free; from the last waypoint reached,
+/// else, home planned with a small budget. Every piece is checked with the
+/// object; empty when none works (the caller then plans from the grasp).
+JointPath pull_out(const robot::RobotModel& robot, ArmChecker& carrier, const Eigen::Vector3d& base,
+                   const geometry::Shape& object, const Candidate& c, const PickOptions& options, std::uint64_t seed,
+                   const RunContext& ctx, PickStats& stats) {
+  constexpr double kClearance = 0.05;  // m beyond the object's own size
+  constexpr double kStep = 0.04;       // m between waypoints on the line
+  const Eigen::VectorXd& rest = robot.rest();
+  const Pose at_pre = robot.tool_pose(base, c.pre);
+  const Vec3 back = at_pre.translation() - robot.tool_pose(base, c.grasp).translation();
+  if (back.norm() < 1e-9 || !carrier.segment_free(c.grasp, c.pre)) return {};
+  const geometry::Aabb box = object.local_bounds();
+  const double length = (box.hi - box.lo).norm() + kClearance;
+  const int steps = static_cast<int>(std::ceil(length / kStep));
+  const Pose to_arm = robot.arm_base_pose(base).inverse();
+  const auto free = [&carrier](const Eigen::VectorXd& q) { return carrier.state_free(q); };
+  // Each waypoint from the last one, without restarts: another IK branch
+  // would swing the arm between them.
+  robot::IkOptions local = options.ik;
+  local.restarts = 0;
+  JointPath path{c.grasp, c.pre};
+  bool home = carrier.segment_free(c.pre, rest);
+  const auto t0 = Clock::now();
+  for (int k = 1; k <= steps && !home; ++k) {
+    Pose target = at_pre;
+    target.translation() += back.normalized() * (length * k / steps);
+    const auto q = robot::solve_ik(robot, to_arm * target, path.back(), local, stream_seed(seed, k), free);
+    if (!q || !carrier.segment_free(path.back(), *q)) break;
+    path.push_back(*q);
+    home = carrier.segment_free(*q, rest);
+  }
+  stats.seconds_ik += seconds_since(t0);
+  if (home) {
+    path.push_back(rest);
+  } else {
+    // Out in the open the way home is short work; a search that needs more
+    // is left to the caller's plan from the grasp.
+    PickOptions open = options;
+    open.plan_iterations = std::max<long long>(1, options.plan_iterations / 8);
+    const JointPath planned = plan_arm(robot, carrier, path.back(), rest, open, stream_seed(seed, 0), ctx, stats);
+    if (planned.empty()) return {};
+    path.insert(path.end(), planned.begin() + 1, planned.end());
+  }
+  ++stats.pulled_out;
+  return path;
+}
+
 }  // namespace
 
 bool has_free_grasp(const robot::RobotModel& robot, const StaticWorld& world, const Eigen::Vector3d& base,
@@ -732,10 +784,13 @@ std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticW
     JointPath retreat(path.rbegin(), path.rend());
     bool clear = true;
     for (std::size_t k = 1; k < retreat.size() && clear; ++k) clear = carrier.segment_free(retreat[k - 1], retreat[k]);
-    if (!clear)
-      retreat = carrier.state_free(c.grasp) ? plan_arm(robot, carrier, c.grasp, rest, options,
-                                                        stream_seed(ctx.seed, 2000 + c.index), ctx, stats)
-                                            : JointPath{};
+    if (!clear && carrier.state_free(c.grasp)) {
+      retreat = pull_out(robot, carrier, base, object, c, options, stream_seed(ctx.seed, 3000 + c.index), ctx, stats);
+      if (retreat.empty())
+        retreat = plan_arm(robot, carrier, c.grasp, rest, options, stream_seed(ctx.seed, 2000 + c.index), ctx, stats);
+    } else if (!clear) {
+      retreat.clear();
+    }
     if (retreat.empty()) {
       ++stats.carry_blocked;
       continue;
@@ -762,6 +817,7 @@ std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticW
                                                : PickFailure::no_motion;
   if (stats_out) {
     stats_out->carry_blocked += stats.carry_blocked;
+    stats_out->pulled_out += stats.pulled_out;
     stats_out->failure = stats.failure;
     stats_out->ik_found += stats.ik_found;
     stats_out->grasps += stats.grasps;

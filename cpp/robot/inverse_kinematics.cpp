@@ -3,6 +3,7 @@
 // grows; joints are clamped into their limits after each step. Random
 // restarts (seeded) when an attempt stalls.
 #include <cmath>
+#include <Eigen/Cholesky>
 #include <random>
 #include <vector>
 
@@ -29,7 +30,6 @@ std::optional<Eigen::VectorXd> solve(const RobotModel& robot, const Pose& target
                                      const IkOptions& options, std::uint64_t rng_seed,
                                      const std::function<bool(const Eigen::VectorXd&)>& accept, IkStats* stats) {
   using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxN, 1>;
-  using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxN, MaxN>;
   using Jac = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, MaxN>;
   const int n = robot.dof();
   const Vec lo = robot.lower(), hi = robot.upper();
@@ -63,10 +63,8 @@ std::optional<Eigen::VectorXd> solve(const RobotModel& robot, const Pose& target
   std::mt19937_64 rng(rng_seed);
   Vec q = seed_q.size() == n ? Vec(seed_q) : Vec(robot.rest());
   clamp(q);
-  Vec q_new(n), step(n), g(n);
+  Vec q_new(n), step(n);
   Jac jac(6, n), jac_new(6, n), jw(6, n);
-  Mat jtj(n, n), a(n, n);
-  Eigen::LDLT<Mat> ldlt(n);
   Pose x;
   for (int attempt = 0; attempt <= options.restarts; ++attempt) {
     if (attempt > 0)
@@ -82,16 +80,17 @@ std::optional<Eigen::VectorXd> solve(const RobotModel& robot, const Pose& target
         done = true;
         break;
       }
+      // The damped step (J^T J + l^2 I)^-1 J^T e, computed as
+      // J^T (J J^T + l^2 I)^-1 e: the same vector, from a 6 x 6 system.
       jw.noalias() = w.asDiagonal() * jac;
-      jtj.noalias() = jw.transpose() * jw;
-      g.noalias() = jw.transpose() * e.cwiseProduct(w);
+      const Eigen::Matrix<double, 6, 6> jjt = jw * jw.transpose();
+      const Eigen::Matrix<double, 6, 1> ew = e.cwiseProduct(w);
       bool improved = false;
       // Try the step; on failure damp harder (a few times per iteration).
       for (int tries = 0; tries < 6 && !improved; ++tries) {
-        a = jtj;
+        Eigen::Matrix<double, 6, 6> a = jjt;
         a.diagonal().array() += lambda * lambda;
-        ldlt.compute(a);
-        step = ldlt.solve(g);
+        step.noalias() = jw.transpose() * a.llt().solve(ew);
         q_new = q + step;
         clamp(q_new);
         robot.arm_fk_jacobian(q_new, x, jac_new);

@@ -41,7 +41,7 @@ inline std::string describe(const motion::PickStats& s) {
   std::ostringstream out;
   out << "grasps " << s.grasps << " ik found " << s.ik_found << " ik solved " << s.ik_solved << " straight "
       << s.straight << " planned " << s.planned << " failed " << s.plan_failed << " pruned " << s.pruned
-      << " carry blocked " << s.carry_blocked << " states " << s.states_checked << " reason " << to_string(s.failure)
+      << " carry blocked " << s.carry_blocked << " pulled out " << s.pulled_out << " states " << s.states_checked << " reason " << to_string(s.failure)
       << " ik s " << s.seconds_ik << " ompl s " << s.seconds_ompl << " total s " << s.seconds_total;
   return out.str();
 }

@@ -164,6 +164,45 @@ TEST_CASE("plan_picks: under a cabinet's board, the torso down", "[arm_motion]")
   for (const auto& m : motions) CHECK(m.approach.back()[0] < robot.rest()[0] - 0.2);
 }
 
+TEST_CASE("plan_picks: a carried retreat backs out of the shelf before it turns home", "[arm_motion]") {
+  // A tall object (25 cm in the 30 cm cell): the approach reversed swings
+  // it into the top board, so the retreat backs out along the approach line
+  // first. The dense check walks every piece with the object (it caught the
+  // checker clearing the held object by the tool link's ball alone).
+  const auto robot = robot::RobotModel::default_robot();
+  const geometry::Scene scene = shelf_scene();
+  const Eigen::Vector3d base(0, 0, 0);
+  const geometry::Shape object = geometry::Shape::box(Vec3(0.05, 0.05, 0.25));
+  const Pose object_pose = at(Vec3(0.70, 0.0, 0.80 + 0.125));
+  motion::PickOptions options;
+  motion::PickStats stats;
+  const auto motions = motion::plan_picks(robot, motion::StaticWorld(scene), base, object, object_pose, options, {}, &stats);
+  INFO(describe(stats));
+  REQUIRE(!motions.empty());
+  CHECK(stats.pulled_out > 0);
+  check_motions(robot, scene, base, object, object_pose, motions, options);
+  // A backed-out retreat: grasp, pre-grasp, then waypoints on the approach
+  // line, each (diagonal + 5 cm) / steps further, steps of at most 4 cm.
+  const double length = std::sqrt(0.05 * 0.05 * 2 + 0.25 * 0.25) + 0.05;
+  const double step = length / std::ceil(length / 0.04);
+  int backed = 0;
+  for (const auto& m : motions) {
+    if (m.retreat.size() < 4 || m.retreat[1] != m.approach[m.approach.size() - 2]) continue;
+    const Vec3 grasp = robot.tool_pose(base, m.retreat[0]).translation();
+    const Vec3 pre = robot.tool_pose(base, m.retreat[1]).translation();
+    const Vec3 back = (pre - grasp).normalized();
+    const Vec3 first = robot.tool_pose(base, m.retreat[2]).translation();
+    if ((first - pre).norm() < 1e-3 || (first - pre).normalized().dot(back) < 0.999) continue;
+    ++backed;
+    for (std::size_t k = 2; k + 1 < m.retreat.size(); ++k) {
+      const Vec3 p = robot.tool_pose(base, m.retreat[k]).translation();
+      if ((p - pre).normalized().dot(back) < 0.999) break;  // the way home has begun
+      CHECK((p - pre).norm() == Approx(step * (k - 1)).margin(2e-4));
+    }
+  }
+  CHECK(backed > 0);
+}
+
 TEST_CASE("plan_picks is deterministic: repeated, with other calls in between", "[arm_motion]") {
   const auto robot = robot::RobotModel::default_robot();
   const geometry::Scene scene = cabinet_scene();  // here the approaches need RRTConnect

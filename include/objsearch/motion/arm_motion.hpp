@@ -134,6 +134,7 @@ struct PickStats {
   std::size_t plan_failed = 0;     ///< of those, none found within plan_iterations
   std::size_t pruned = 0;          ///< grasps not planned: their lower bound could not beat the kept ones
   std::size_t carry_blocked = 0;   ///< motions dropped: the carried object met the static world on the way out
+  std::size_t pulled_out = 0;      ///< carried retreats that backed out along the approach before turning home
   std::size_t states_checked = 0;  ///< configurations checked for collision (with or without distance)
   double seconds_ik = 0.0, seconds_ompl = 0.0, seconds_total = 0.0;
   /// The last call's outcome: why it found no motion (none when it found one).
@@ -146,7 +147,9 @@ struct PickMotion {
   JointPath approach;               ///< from rest to the grasp configuration
   /// From the grasp back to rest carrying the object (lifted carry_lift):
   /// the approach reversed where the object clears the static world along
-  /// it, else a path planned with the object.
+  /// it; else grasp -> pre-grasp -> backed off as far again as the object is
+  /// long, then home (straight or planned); else a path planned with the
+  /// object from the grasp.
   JointPath retreat;
   geometry::Pose object_in_tool;    ///< the carried object in the tool frame
   double time = 0.0;                ///< both paths at the joint speeds + grasp_and_place_time
