@@ -137,16 +137,22 @@ const keyplaces::KeyplaceSet& ProblemBuilder::keyplaces() {
       const robot::RobotModel& robot = *options_.robot;
       o.reach = detail::horizontal_reach(robot);
       std::shared_ptr<const motion::StaticWorld> world = cache_->static_world(scene_);
-      o.reach_score = [this, &robot, world](int ci, double x, double y) {
+      o.reach_score = [this, &robot, world](int ci, double x, double y, double cutoff) {
         const perception::KeyplaceCamera kp{"", x, y, ci};
         const Eigen::Vector3d base = detail::keyplace_base(scene_, kp);
-        int total = 0, ok = 0;
+        int total = 0, ok = 0, left = 0;
+        for (const auto& obj : scene_.objects) left += scene_.container_index(obj.container) == ci ? 1 : 0;
+        if (left == 0) return 1.0;
+        total = left;
         for (const auto& obj : scene_.objects) {
           if (scene_.container_index(obj.container) != ci) continue;
-          ++total;
+          --left;
           ok += detail::grasp_reachable(robot, *world, base, obj.shape, obj.pose, options_.picks) ? 1 : 0;
+          // Even if every object left is reached, no better than the best so far.
+          const double most = static_cast<double>(ok + left) / total;
+          if (left > 0 && most <= cutoff) return most;
         }
-        return total ? static_cast<double>(ok) / total : 1.0;
+        return static_cast<double>(ok) / total;
       };
     }
     cache_->keyplaces = keyplaces::compute_keyplaces(scene_, c, *cache_->rays, o, ctx_);

@@ -118,11 +118,14 @@ std::size_t reachable_choice(const KeyplaceOptions& options, const RunContext& c
   // Scores are computed a batch at a time in parallel (one per thread), then
   // read in order, so the choice does not depend on the thread count.
   const std::size_t batch = static_cast<std::size_t>(objsearch::detail::resolve_threads(ctx.threads));
+  // The cutoff is the best score before the batch; a score cut short by it
+  // is at most it, never chosen below, so the choice is the same.
   auto score_all = [&](const std::vector<std::size_t>& which, std::size_t r0, std::size_t r1) {
+    const double cutoff = best_score;
     objsearch::detail::parallel_chunks(r1 - r0, 1, ctx.threads, [] {}, [&](std::size_t b, std::size_t e) {
       for (std::size_t r = r0 + b; r < r0 + e; ++r) {
         const std::size_t i = which[r];
-        if (scores[i] < 0) scores[i] = options.reach_score(ci, cand[i].x, cand[i].y);
+        if (scores[i] < 0) scores[i] = options.reach_score(ci, cand[i].x, cand[i].y, cutoff);
       }
     });
   };

@@ -440,6 +440,7 @@ TEST_CASE("occluder sets match a brute force for every cell and key-place of ran
   CHECK(unseen > 20);  // some cells no camera sees (post, field of view)
 }
 
+#include <atomic>
 #include <mutex>
 
 #include "objsearch/keyplaces/keyplaces.hpp"
@@ -456,7 +457,7 @@ TEST_CASE("a container key-place climbs to a neighbour that reaches every object
   auto smooth = [](double x, double y) { return 0.5 / (1.0 + std::hypot(x - 3.0, y + 2.0)); };
   std::mutex mutex;
   std::vector<std::pair<double, double>> tested;  // by the spread, without a climb
-  o.reach_score = [&](int, double x, double y) {
+  o.reach_score = [&](int, double x, double y, double) {
     const std::lock_guard<std::mutex> lock(mutex);
     tested.emplace_back(x, y);
     return smooth(x, y);
@@ -477,13 +478,60 @@ TEST_CASE("a container key-place climbs to a neighbour that reaches every object
           return !was_tested(x, y);
     return false;
   };
-  o.reach_score = [&](int, double x, double y) { return near_ring(x, y) ? 1.0 : smooth(x, y); };
+  o.reach_score = [&](int, double x, double y, double) { return near_ring(x, y) ? 1.0 : smooth(x, y); };
   const perception::KeyplaceCamera still = keyplaces::container_keyplaces(scene, cells, rays, o).front();
   CHECK(still.x == unclimbed.x);  // no climb: the same positions tested, the same choice
   CHECK(still.y == unclimbed.y);
   o.reach_climb = 2;
   const perception::KeyplaceCamera climbed = keyplaces::container_keyplaces(scene, cells, rays, o).front();
   CHECK(near_ring(climbed.x, climbed.y));
+}
+
+TEST_CASE("a reach score cut short by the cutoff chooses the same key-place", "[perception][keyplaces]") {
+  // Eight pseudo-objects, each reached from (x, y) by a hash of the
+  // position: the full share, and the builder's early stop (once even
+  // reaching every object left cannot beat the cutoff). Same choice, with
+  // and without the climb, on every thread count; and the stop happened.
+  const geometry::Scene scene = generators::shelf_scene();
+  const perception::CellSet cells = perception::make_cells(scene, {}, {});
+  const perception::RayScene rays = perception::make_ray_scene(scene);
+  auto reached = [](double x, double y, int k) {
+    const auto h = std::hash<long long>()(std::llround(x * 1000) * 1000003LL + std::llround(y * 1000) * 7919LL + k);
+    return (h * 0x9E3779B97F4A7C15ULL) >> 62 != 0;  // three in four
+  };
+  std::atomic<int> cut{0};
+  auto full = [&](int, double x, double y, double) {
+    int ok = 0;
+    for (int k = 0; k < 8; ++k) ok += reached(x, y, k);
+    return ok / 8.0;
+  };
+  auto early = [&](int, double x, double y, double cutoff) {
+    int ok = 0;
+    for (int k = 0; k < 8; ++k) {
+      ok += reached(x, y, k);
+      const double most = (ok + 7 - k) / 8.0;
+      if (k < 7 && most <= cutoff) {
+        ++cut;
+        return most;
+      }
+    }
+    return ok / 8.0;
+  };
+  for (int climb : {0, 2})
+    for (int threads : {1, 2}) {
+      keyplaces::KeyplaceOptions o;
+      o.reach = 1.0;
+      o.reach_climb = climb;
+      RunContext ctx;
+      ctx.threads = threads;
+      o.reach_score = full;
+      const auto a = keyplaces::container_keyplaces(scene, cells, rays, o, ctx).front();
+      o.reach_score = early;
+      const auto b = keyplaces::container_keyplaces(scene, cells, rays, o, ctx).front();
+      CHECK(a.x == b.x);
+      CHECK(a.y == b.y);
+    }
+  CHECK(cut > 0);
 }
 
 #include "objsearch/perception/scan.hpp"

@@ -27,7 +27,10 @@ struct KeyplaceOptions {
   /// half as much of the inside as the best are tried nearest the container
   /// first, lazily: the first that reaches every object wins, else the best
   /// of the first `reach_tests`. Called from several threads at once.
-  std::function<double(int ci, double x, double y)> reach_score;
+  /// `cutoff` is the best score so far: once the share provably cannot
+  /// exceed it, the score may stop and return any value <= cutoff (such a
+  /// candidate is never chosen, so the choice is the same).
+  std::function<double(int ci, double x, double y, double cutoff)> reach_score;
   int reach_tests = 24;
   /// When none of those reaches every object: rounds of a climb from the
   /// best, testing the 16 positions two and four grid steps around it and
