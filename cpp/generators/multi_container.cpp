@@ -82,7 +82,9 @@ bool try_build(Rng& rng, std::uint64_t seed, const MultiContainerOptions& o, Pro
   const int rooms = o.rooms_x * o.rooms_y;
   Problem p;
   p.name = "multi-container-" + std::to_string(o.num_containers) + "c" + std::to_string(o.num_objects) + "o" +
-           std::to_string(o.num_viewpoints) + "v-" + std::to_string(seed);
+           std::to_string(o.num_viewpoints) + "v" +
+           (o.split_keyplaces > 1 ? "-split" + std::to_string(o.split_keyplaces) : std::string()) + "-" +
+           std::to_string(seed);
   std::vector<Point> where;
   p.keyplaces.push_back({"start", KeyplaceKind::Start});
   where.push_back(random_point(rng, 0, o));
@@ -93,6 +95,14 @@ bool try_build(Rng& rng, std::uint64_t seed, const MultiContainerOptions& o, Pro
   for (int v = 0; v < o.num_viewpoints; ++v) {
     p.keyplaces.push_back({"v" + std::to_string(v), KeyplaceKind::Viewpoint});
     where.push_back(random_point(rng, (v + 1) % rooms, o));
+  }
+  // c0's further key-places, in its room (after the others: the draws
+  // above do not change).
+  std::vector<int> c0_keyplaces = {1};
+  for (int i = 1; i < o.split_keyplaces; ++i) {
+    c0_keyplaces.push_back(static_cast<int>(p.keyplaces.size()));
+    p.keyplaces.push_back({"c0" + std::string(1, static_cast<char>('a' + i)), KeyplaceKind::Container});
+    where.push_back(random_point(rng, where[1].room, o));
   }
   p.start = 0;
   p.travel_time = room_distances(where, o);
@@ -112,7 +122,7 @@ bool try_build(Rng& rng, std::uint64_t seed, const MultiContainerOptions& o, Pro
     } else {
       RandomStructuredOptions r;
       r.num_objects = counts[c];
-      r.p_block = 0.2;
+      r.p_block = c == 0 && o.split_keyplaces > 1 ? 0.35 : 0.2;
       r.joint_cells = 0.6;
       r.p_multiview = 0.1;
       r.p_grasps = 0.1;
@@ -138,6 +148,25 @@ bool try_build(Rng& rng, std::uint64_t seed, const MultiContainerOptions& o, Pro
     }
     // Seen as soon as the robot arrives: the open top of the container.
     p.cells.push_back({prior * 0.05, {{kp, {}}}});
+    if (c == 0 && o.split_keyplaces > 1) {
+      const int m = static_cast<int>(c0_keyplaces.size());
+      auto any_keyplace = [&] { return c0_keyplaces[rng.below(m)]; };
+      for (int obj : members[0]) p.objects[obj].keyplace = any_keyplace();
+      for (std::size_t i = p.cells.size() - inner.cells.size() - 1; i + 1 < p.cells.size(); ++i) {
+        Cell& cell = p.cells[i];
+        for (View& v : cell.views) v.keyplace = any_keyplace();
+        // Sometimes also seen from another of c0's key-places, behind other objects.
+        if (rng.chance(0.5)) {
+          View second = cell.views.front();
+          const int first = second.keyplace;
+          while (second.keyplace == first) second.keyplace = any_keyplace();
+          if (!second.occluders.empty()) second.occluders.erase(second.occluders.begin() + rng.below(static_cast<int>(second.occluders.size())));
+          second.occluders.push_back(members[0][rng.below(static_cast<int>(members[0].size()))]);
+          cell.views.push_back(second);
+        }
+      }
+      for (int i = 1; i < m; ++i) p.cells.push_back({prior * 0.05, {{c0_keyplaces[i], {}}}});
+    }
   }
   // Open volume seen from the viewpoints, some also from a neighbour.
   const int K = static_cast<int>(p.keyplaces.size());
@@ -206,6 +235,7 @@ bool try_build(Rng& rng, std::uint64_t seed, const MultiContainerOptions& o, Pro
 Problem multi_container(std::uint64_t seed, const MultiContainerOptions& options) {
   if (options.num_containers < 1 || options.num_containers > 20) throw Error("multi_container: 1..20 containers");
   if (options.num_objects < options.num_containers) throw Error("multi_container: at least one object per container");
+  if (options.split_keyplaces < 1 || options.split_keyplaces > 3) throw Error("multi_container: split_keyplaces 1..3");
   Rng rng(seed * 0xD1B54A32D192ED03ULL + 99);
   Problem p;
   for (int attempt = 0; attempt < 200; ++attempt)

@@ -27,6 +27,11 @@ struct MultiContainerOptions {
   bool cross_container_blocking = false;
   bool occluded_viewpoint_views = false;
   bool shared_container_cells = false;
+  /// Container c0 over this many key-places (1: one; up to 3): its objects
+  /// picked from any of them (blocking across them), each of its cells seen
+  /// from one of them and sometimes from a second behind other objects. A
+  /// container group, which Omega^2 plans object by object.
+  int split_keyplaces = 1;
 };
 
 Problem multi_container(std::uint64_t seed, const MultiContainerOptions& options);
