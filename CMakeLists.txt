@@ -95,6 +95,7 @@ add_library(objsearch_core STATIC
   cpp/planners/exact/exact.cpp
   cpp/planners/flat/flat.cpp
   cpp/planners/omega2/hierarchy.cpp
+  cpp/planners/omega2/local_states.cpp
   cpp/planners/omega2/sidney.cpp
   cpp/planners/omega2/bounds.cpp
   cpp/planners/omega2/domain.cpp

@@ -10,6 +10,7 @@ add_executable(objsearch_tests
   test_planner_registry.cpp
   test_heuristic.cpp
   test_omega2.cpp
+  test_omega2_groups.cpp
   test_scene_io.cpp
   test_scene_generators.cpp
   test_perception.cpp

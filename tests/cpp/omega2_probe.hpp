@@ -3,7 +3,12 @@
 // plain form (key-place, done set, progress per container), successors with
 // their edge costs, the heuristic. Built on the planner's own internal
 // domain (cpp/planners/omega2/domain.hpp), so it checks what the search uses.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <functional>
+#include <map>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -17,7 +22,7 @@ class HierarchicalProbe {
   struct State {
     int at;
     std::uint64_t done;         ///< key-places with all open volume seen
-    std::vector<int> progress;  ///< per container: steps taken
+    std::vector<int> progress;  ///< per container: steps taken, or its by-object state
   };
 
   HierarchicalProbe(const Problem& problem, const omega2::HierarchicalOptions& o)
@@ -47,13 +52,13 @@ class HierarchicalProbe {
     std::memset(&t, 0, sizeof t);
     t.at = static_cast<std::uint8_t>(s.at);
     t.done = s.done;
-    for (std::size_t c = 0; c < s.progress.size(); ++c) t.progress[c] = static_cast<std::uint8_t>(s.progress[c]);
+    for (std::size_t c = 0; c < s.progress.size(); ++c) domain_->set_progress(t, c, s.progress[c]);
     t.unrevealed = domain_->unrevealed(t);
     return t;
   }
   State plain(const omega2::detail::HState& s) const {
     State t{s.at, s.done, {}};
-    for (std::size_t c = 0; c < h_.containers.size(); ++c) t.progress.push_back(s.progress[c]);
+    for (std::size_t c = 0; c < h_.containers.size(); ++c) t.progress.push_back(domain_->progress(s, c));
     return t;
   }
 
@@ -63,5 +68,57 @@ class HierarchicalProbe {
   std::unique_ptr<omega2::detail::HierarchyBounds> bounds_;
   std::unique_ptr<omega2::detail::HierarchicalDomain> domain_;
 };
+
+/// What check_heuristic_everywhere walked.
+struct HeuristicWalk {
+  long long states = 0, edges = 0;
+  double optimum = 0;  ///< exact cost-to-go of the space at its start
+};
+
+/// The heuristic is admissible at every reachable state (against the exact
+/// cost-to-go of the space, by memoised recursion) and consistent along
+/// every edge; REQUIREs both.
+inline HeuristicWalk check_heuristic_everywhere(const Problem& p, const omega2::HierarchicalOptions& o) {
+  const HierarchicalProbe probe(p, o);
+  using State = HierarchicalProbe::State;
+  auto key = [](const State& st) {
+    std::string k = std::to_string(st.at) + ":" + std::to_string(st.done);
+    for (int x : st.progress) k += "," + std::to_string(x);
+    return k;
+  };
+  std::map<std::string, double> memo;
+  std::function<double(const State&)> solve = [&](const State& st) -> double {
+    if (probe.is_goal(st)) return 0.0;
+    auto it = memo.find(key(st));
+    if (it != memo.end()) return it->second;
+    double best = INFINITY;
+    for (const auto& [t, c] : probe.successors(st)) best = std::min(best, c + solve(t));
+    memo[key(st)] = best;
+    return best;
+  };
+  HeuristicWalk walk;
+  walk.optimum = solve(probe.start());
+  std::vector<State> stack = {probe.start()};
+  std::map<std::string, bool> seen;
+  while (!stack.empty()) {
+    State st = stack.back();
+    stack.pop_back();
+    if (seen[key(st)]) continue;
+    seen[key(st)] = true;
+    const double h = probe.heuristic(st), hstar = solve(st);
+    ++walk.states;
+    // (Messages built only on a failure: the walk passes millions of edges.)
+    if (!(h <= hstar * (1 + 1e-9) + 1e-9)) FAIL("inadmissible at " << key(st) << ": h " << h << " > h* " << hstar);
+    if (probe.is_goal(st)) continue;
+    for (const auto& [t, c] : probe.successors(st)) {
+      ++walk.edges;
+      const double ht = probe.heuristic(t);
+      if (!(h <= c + ht + 1e-9 * (1 + h)))
+        FAIL("inconsistent from " << key(st) << " (h " << h << ") to " << key(t) << " (cost " << c << ", h " << ht << ")");
+      stack.push_back(t);
+    }
+  }
+  return walk;
+}
 
 }  // namespace objsearch::testing

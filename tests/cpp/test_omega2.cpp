@@ -128,7 +128,7 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
 }
 
 TEST_CASE("problems breaking the assumptions: flat-astar is optimal, Omega^2 says what broke", "[omega2][agreement]") {
-  int total = 0, omega2_matched = 0;
+  int total = 0, omega2_matched = 0, fell_back = 0, grouped = 0;
   for (std::uint64_t seed = 0; seed < 600; ++seed) {
     generators::MultiContainerOptions o;
     o.num_containers = 2 + static_cast<int>(seed % 2);
@@ -140,12 +140,17 @@ TEST_CASE("problems breaking the assumptions: flat-astar is optimal, Omega^2 say
     Problem p = generators::multi_container(seed, o);
     INFO(p.name);
     omega2::Assumptions a = omega2::check_assumptions(compile(p));
-    if (a.hold()) continue;
+    if (a.independent()) continue;
     ++total;
     const std::string broke = seed % 3 == 0 ? "blocking across containers"
                               : seed % 3 == 1 ? "occluded viewpoint view"
                                               : "cell seen from two key-places";
-    CHECK(a.summary().find(broke) != std::string::npos);
+    // Blocking and cells across containers tie them into a container group,
+    // which the hierarchy plans; an occluded viewpoint view sends the problem
+    // to the flat search.
+    const bool handled = seed % 3 != 1;
+    CHECK(a.hold() == handled);
+    CHECK((handled ? a.grouped_summary() : a.summary()).find(broke) != std::string::npos);
     Plan e = objsearch::plan(p, "exact");
     Plan f = objsearch::plan(p, "flat-astar");
     check_plan(p, f);
@@ -153,15 +158,23 @@ TEST_CASE("problems breaking the assumptions: flat-astar is optimal, Omega^2 say
     REQUIRE(rel_equal(f.cost, e.cost));
     Plan w = objsearch::plan(p, "omega2-astar");
     check_plan(p, w);
-    CHECK(w.message.find(broke) != std::string::npos);
-    CHECK(w.fallback == "flat-astar");
-    CHECK(w.fallback_reason.find(broke) != std::string::npos);
+    if (handled) {
+      ++grouped;
+      CHECK(w.fallback.empty());
+    } else {
+      ++fell_back;
+      CHECK(w.message.find(broke) != std::string::npos);
+      CHECK(w.fallback == "flat-astar");
+      CHECK(w.fallback_reason.find(broke) != std::string::npos);
+    }
     omega2_matched += rel_equal(w.cost, e.cost);
-    CHECK_THROWS_WITH(objsearch::plan(p, "dogar-greedy"), Catch::Matchers::Contains("needs independent containers"));
+    CHECK_THROWS_WITH(objsearch::plan(p, "dogar-greedy"),
+                      Catch::Matchers::Contains("needs independent containers") && Catch::Matchers::Contains(broke));
   }
-  WARN("broken assumptions: " << total << " problems; omega2 (falling back to the flat search) matched exact on "
-                              << omega2_matched);
+  WARN("broken assumptions: " << total << " problems (" << grouped << " planned with container groups, " << fell_back
+                              << " by the flat search); omega2 matched exact on " << omega2_matched);
   CHECK(total >= 400);
+  CHECK(grouped >= 200);
   CHECK(omega2_matched == total);
 }
 
@@ -179,41 +192,9 @@ TEST_CASE("the hierarchical heuristic is admissible and consistent at every reac
         s.nav = variant == 1 ? omega2::NavBound::paper : omega2::NavBound::tight;
         s.whole_blocks = blocks;
         if (variant == 2) s.max_tour_keyplaces = 2;
-        const testing::HierarchicalProbe probe(p, s);
-        // Exact cost-to-go of the hierarchical space by memoised recursion.
-        using State = testing::HierarchicalProbe::State;
-        auto key = [](const State& st) {
-          std::string k = std::to_string(st.at) + ":" + std::to_string(st.done);
-          for (int x : st.progress) k += "," + std::to_string(x);
-          return k;
-        };
-        std::map<std::string, double> memo;
-        std::function<double(const State&)> solve = [&](const State& st) -> double {
-          if (probe.is_goal(st)) return 0.0;
-          auto it = memo.find(key(st));
-          if (it != memo.end()) return it->second;
-          double best = INFINITY;
-          for (const auto& [t, c] : probe.successors(st)) best = std::min(best, c + solve(t));
-          memo[key(st)] = best;
-          return best;
-        };
-        std::vector<State> stack = {probe.start()};
-        std::map<std::string, bool> seen;
-        while (!stack.empty()) {
-          State st = stack.back();
-          stack.pop_back();
-          if (seen[key(st)]) continue;
-          seen[key(st)] = true;
-          const double h = probe.heuristic(st), hstar = solve(st);
-          ++states;
-          REQUIRE(h <= hstar * (1 + 1e-9) + 1e-9);
-          if (probe.is_goal(st)) continue;
-          for (const auto& [t, c] : probe.successors(st)) {
-            ++edges;
-            REQUIRE(h <= c + probe.heuristic(t) + 1e-9 * (1 + h));
-            stack.push_back(t);
-          }
-        }
+        const testing::HeuristicWalk walk = testing::check_heuristic_everywhere(p, s);
+        states += walk.states;
+        edges += walk.edges;
       }
     }
   }

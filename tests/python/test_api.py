@@ -158,15 +158,25 @@ def test_an_exception_in_the_callback_stops_planning():
 
 
 def test_general_planner_on_a_problem_breaking_the_assumptions():
-    p = objsearch.generators.multi_container(5, num_containers=2, num_objects=5, num_viewpoints=2,
-                                             cross_container_blocking=True)
+    p = objsearch.generators.multi_container(4, num_containers=2, num_objects=5, num_viewpoints=2,
+                                             occluded_viewpoint_views=True)
     exact = objsearch.plan(p, "exact")
     flat = objsearch.plan(p, "flat-astar")
     assert flat.status == "optimal" and flat.cost == pytest.approx(exact.cost, rel=1e-9)
     omega = objsearch.plan(p, "omega2-astar")
-    assert "blocking across containers" in omega.message
-    assert omega.fallback == "flat-astar" and "blocking across containers" in omega.fallback_reason
+    assert "occluded viewpoint view" in omega.message
+    assert omega.fallback == "flat-astar" and "occluded viewpoint view" in omega.fallback_reason
     with pytest.raises(objsearch.Error, match="needs independent containers"):
+        objsearch.plan(p, "dogar-tsp")
+
+
+def test_blocking_across_containers_is_planned_as_one_container_group():
+    p = objsearch.generators.multi_container(5, num_containers=2, num_objects=5, num_viewpoints=2,
+                                             cross_container_blocking=True)
+    exact = objsearch.plan(p, "exact")
+    omega = objsearch.plan(p, "omega2-astar")
+    assert omega.fallback == "" and omega.cost == pytest.approx(exact.cost, rel=1e-9)
+    with pytest.raises(objsearch.Error, match="needs independent containers.*blocking across containers"):
         objsearch.plan(p, "dogar-tsp")
 
 

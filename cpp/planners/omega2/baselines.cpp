@@ -12,10 +12,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Hierarchy require_hierarchy(const CompiledProblem& cp, const std::string& planner, const Termination& termination) {
+  // Dogar's merge needs each container's own plan: one key-place each.
   Assumptions a = check_assumptions(cp);
-  if (!a.hold())
-    throw Error("planner '" + planner + "' needs independent containers; '" + cp.problem().name +
-                "' breaks: " + a.summary() + " (flat-astar and exact take any problem)");
+  if (!a.independent())
+    throw Error("planner '" + planner + "' needs independent containers; '" + cp.problem().name + "' breaks: " +
+                a.summary() + (a.broken.empty() || a.grouped.empty() ? "" : "; ") + a.grouped_summary() +
+                " (flat-astar and exact take any problem)");
   return build_hierarchy(cp, dogar::AStarOptions{}, termination);
 }
 

@@ -1,5 +1,8 @@
 #include "bounds.hpp"
 
+#include "local_states.hpp"
+#include "objsearch/error.hpp"
+
 namespace objsearch::omega2::detail {
 
 HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour, const Termination* stop)
@@ -18,6 +21,22 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
         if (h.nav[g].keyplaces >> k & 1) d = std::min(d, h.travel[a][k]);
       nav_dist_[a][g] = d;
     }
+  // Container groups of several key-places: where each is, and the second
+  // progress byte of each (after the containers' own).
+  group_at_.assign(K, -1);
+  slot_at_.assign(K, -1);
+  h_keyplace_mask_.assign(h.containers.size(), 0);
+  high_slot_.assign(h.containers.size(), -1);
+  int next_slot = static_cast<int>(h.containers.size());
+  for (std::size_t c = 0; c < h.containers.size(); ++c) {
+    const ContainerPlan& plan = h.containers[c];
+    for (std::size_t j = 0; j < plan.keyplaces.size(); ++j) {
+      h_keyplace_mask_[c] |= std::uint64_t{1} << plan.keyplaces[j];
+      if (plan.multi_keyplace()) group_at_[plan.keyplaces[j]] = static_cast<int>(c), slot_at_[plan.keyplaces[j]] = static_cast<int>(j);
+    }
+    if (plan.multi_keyplace()) high_slot_[c] = next_slot++, has_wide_ = true;
+  }
+  if (next_slot > kMaxContainers + 1) throw Error("Omega^2: the search state has no room for so many containers");
   // Sidney blocks of every suffix of every container plan.
   blocks_.resize(h.containers.size());
   suffix_weight_.resize(h.containers.size());
@@ -88,24 +107,37 @@ void HierarchyBounds::build_by_object(std::size_t c) {
   const int n = sub.size();
   const std::size_t masks = std::size_t{1} << n;
   ObjectTables& f = by_object_[c];
-  f.revealed.assign(masks, 0.0);
-  f.relevant.assign(masks, 0);
-  f.done.assign(masks, 0);
-  f.pick.assign(masks * n, -1.0);
-  blocks_[c].assign(masks, {});
-  suffix_weight_[c].assign(masks, 0.0);
-  for (std::size_t mask = 0; mask < masks; ++mask) {
-    const dogar::Mask removed = mask;
+  // The states: with one key-place every removed set (what is seen follows
+  // from it), for a container group its exact states (local_states.hpp).
+  const bool multi = plan.multi_keyplace();
+  if (multi) {
+    LocalStates ls = local_states(plan, kMaxGroupStates);
+    if (!ls.complete) throw Error("Omega^2: a container group has more than " + std::to_string(kMaxGroupStates) + " states");
+    f.removed = std::move(ls.removed);
+    f.after_pick = std::move(ls.after_pick);
+    f.after_arrival = std::move(ls.after_arrival);
+    const std::uint64_t all = sub.groups.size() == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << sub.groups.size()) - 1;
+    for (std::uint64_t seen : ls.seen) f.unseen.push_back(all & ~seen);
+  }
+  const std::size_t states = multi ? f.removed.size() : masks;
+  f.revealed.assign(states, 0.0);
+  f.relevant.assign(states, 0);
+  f.done.assign(states, 0);
+  f.pick.assign(states * n, -1.0);
+  blocks_[c].assign(states, {});
+  suffix_weight_[c].assign(states, 0.0);
+  for (std::size_t state = 0; state < states; ++state) {
+    const dogar::Mask removed = multi ? f.removed[state] : state;
     bool done = true;
     for (int g = 0; g < static_cast<int>(sub.groups.size()); ++g) {
-      if (sub.revealed(g, removed)) f.revealed[mask] += sub.groups[g].weight;
+      if (multi ? !(f.unseen[state] >> g & 1) : sub.revealed(g, removed)) f.revealed[state] += sub.groups[g].weight;
       else done = false;
     }
-    f.done[mask] = done;
-    f.relevant[mask] = sub.relevant(removed);
+    f.done[state] = done;
+    f.relevant[state] = multi ? worth_picking(sub, removed, f.unseen[state]) : sub.relevant(removed);
     for (int o = 0; o < n; ++o)
-      if (!(removed >> o & 1)) f.pick[mask * n + o] = sub.pick_time(o, removed);
-    suffix_weight_[c][mask] = std::max(0.0, plan.weight - f.revealed[mask]);
+      if (!(removed >> o & 1)) f.pick[state * n + o] = sub.pick_time(o, removed);
+    suffix_weight_[c][state] = std::max(0.0, plan.weight - f.revealed[state]);
   }
   // The relaxed container.
   std::vector<dogar::Mask> needs(n, ~dogar::Mask{0});
@@ -135,8 +167,11 @@ void HierarchyBounds::build_by_object(std::size_t c) {
       if (v < best[mask]) best[mask] = v, next[mask] = o;
     }
   }
+  // A state's blocks are the relaxed optimum's from its removed set: the
+  // relaxation sees a cell wherever the robot stands, so it needs no more.
   std::vector<double> gain, time;
-  for (std::size_t mask = 0; mask < masks; ++mask) {
+  for (std::size_t state = 0; state < states; ++state) {
+    const std::size_t mask = multi ? f.removed[state] : state;
     gain.clear();
     time.clear();
     for (std::size_t m = mask; next[m] >= 0; m |= std::size_t{1} << next[m]) {
@@ -144,8 +179,20 @@ void HierarchyBounds::build_by_object(std::size_t c) {
       gain.push_back(left[m] - left[after]);
       time.push_back(sub.min_time[next[m]]);
     }
-    blocks_[c][mask] = sidney_blocks(gain.data(), time.data(), static_cast<int>(gain.size()));
+    blocks_[c][state] = sidney_blocks(gain.data(), time.data(), static_cast<int>(gain.size()));
   }
+  if (!multi) return;
+  // Cells the relaxation has seen (their common occluders gone) that wait
+  // for an arrival; and the direct travel to each cell's nearest view.
+  f.pending.assign(states, 0.0);
+  for (std::size_t state = 0; state < states; ++state)
+    f.pending[state] = std::max(0.0, plan.weight - left[f.removed[state]] - f.revealed[state]);
+  const int K = h_.num_keyplaces;
+  const std::size_t G = sub.groups.size();
+  f.view_dist.assign(K * G, kInf);
+  for (int at = 0; at < K; ++at)
+    for (std::size_t g = 0; g < G; ++g)
+      for (int k : plan.view_keyplace[g]) f.view_dist[at * G + g] = std::min(f.view_dist[at * G + g], h_.travel[at][k]);
 }
 
 }  // namespace objsearch::omega2::detail

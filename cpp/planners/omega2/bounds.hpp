@@ -43,18 +43,45 @@ class HierarchyBounds {
   int block_steps(std::size_t c, int p) const { return blocks_[c][p].front().steps; }
 
   /// Whether container c still has weight to show at progress p (a plan
-  /// index, or the removed set of a by-object container).
+  /// index, or the state of a by-object container).
   bool has_work(std::size_t c, int p) const {
     const ContainerPlan& plan = h_.containers[c];
     return plan.by_object ? !by_object_[c].done[p] : p < static_cast<int>(plan.objects.size());
   }
-  /// By-object container c with removed set `mask`: revealed weight, objects
-  /// worth picking, shortest free grasp of local object o (negative: blocked).
-  double object_revealed(std::size_t c, int mask) const { return by_object_[c].revealed[mask]; }
-  std::uint64_t object_relevant(std::size_t c, int mask) const { return by_object_[c].relevant[mask]; }
-  double object_pick(std::size_t c, int mask, int o) const {
-    return by_object_[c].pick[static_cast<std::size_t>(mask) * h_.containers[c].sub.size() + o];
+  /// By-object container c in state p (with one key-place the removed set
+  /// itself; a container group's index into its local_states): revealed
+  /// weight, removed set, objects worth picking, shortest free grasp of
+  /// local object o (negative: blocked), the state once o is picked (the
+  /// robot at o's key-place; negative: not worth it).
+  double object_revealed(std::size_t c, int p) const { return by_object_[c].revealed[p]; }
+  std::uint64_t object_removed(std::size_t c, int p) const {
+    return h_.containers[c].multi_keyplace() ? by_object_[c].removed[p] : static_cast<std::uint64_t>(p);
   }
+  std::uint64_t object_relevant(std::size_t c, int p) const { return by_object_[c].relevant[p]; }
+  double object_pick(std::size_t c, int p, int o) const {
+    return by_object_[c].pick[static_cast<std::size_t>(p) * h_.containers[c].sub.size() + o];
+  }
+  int object_next(std::size_t c, int p, int o) const {
+    return h_.containers[c].multi_keyplace() ? by_object_[c].after_pick[static_cast<std::size_t>(p) * h_.containers[c].sub.size() + o]
+                                             : p | 1 << o;
+  }
+  /// The container group with key-place k (-1: none of several key-places)
+  /// and its state once the robot arrives at k from state p.
+  int group_at(int k) const { return group_at_[k]; }
+  int after_arrival(int k, int p) const {
+    const int c = group_at_[k];
+    return by_object_[c].after_arrival[static_cast<std::size_t>(p) * h_.containers[c].keyplaces.size() + slot_at_[k]];
+  }
+  /// Weight of group c in state p whose occluders are gone as far as its
+  /// relaxation knows (all objects common to its views) but which is not
+  /// seen yet: only an arrival at one of its key-places can show it.
+  double awaiting_arrival(std::size_t c, int p) const {
+    return h_.containers[c].multi_keyplace() ? by_object_[c].pending[p] : 0.0;
+  }
+  /// Where the second progress byte of container c is kept (a container
+  /// group has up to kMaxGroupStates states); -1 for one byte.
+  int high_slot(std::size_t c) const { return high_slot_[c]; }
+  bool has_wide() const { return has_wide_; }
 
   /// Key-places all of whose open groups are seen once `visited` were.
   std::uint64_t close(std::uint64_t visited) const {
@@ -129,8 +156,19 @@ class HierarchyBounds {
     double paper = 0;
     for (std::size_t g = 0; g < h_.nav.size(); ++g)
       if (!(h_.nav[g].keyplaces & done)) paper += h_.nav[g].weight * nav_dist_[at][g];
-    for (std::size_t c = 0; c < h_.containers.size(); ++c)
-      paper += suffix_weight_[c][progress[c]] * h_.travel[at][h_.containers[c].keyplace];
+    for (std::size_t c = 0; c < h_.containers.size(); ++c) {
+      if (!h_.containers[c].multi_keyplace()) {
+        paper += suffix_weight_[c][progress[c]] * h_.travel[at][h_.containers[c].keyplace];
+        continue;
+      }
+      // A container group: each unseen cell group to the nearest of its views' key-places.
+      const ObjectTables& f = by_object_[c];
+      const std::size_t G = h_.containers[c].sub.groups.size();
+      for (std::uint64_t b = f.unseen[progress[c]]; b; b &= b - 1) {
+        const std::size_t g = __builtin_ctzll(b);
+        paper += h_.containers[c].sub.groups[g].weight * f.view_dist[at * G + g];
+      }
+    }
     return paper;
   }
 
@@ -165,35 +203,56 @@ class HierarchyBounds {
       if (open[k] > 0 && k != at) pending |= std::uint64_t{1} << k;  // a predecessor of entry legs either way
       if (tour.bit(k) >= 0) open[k] = 0.0;                             // its weight goes to the tour bound
     }
+    // A container group with work left is one chain whatever the robot
+    // does: its key-places one node, entered by the first arrival at any of
+    // them (docs/omega2.md).
+    std::uint64_t group_nodes = 0;
     for (std::size_t c = 0; c < h_.containers.size(); ++c) {
-      int k = h_.containers[c].keyplace;
-      if (suffix_weight_[c][progress[c]] > 0 || has_work(c, progress[c])) {
-        container_of[k] = static_cast<int>(c);
-        if (k != at) pending |= std::uint64_t{1} << k;
+      const ContainerPlan& plan = h_.containers[c];
+      if (!(suffix_weight_[c][progress[c]] > 0 || has_work(c, progress[c]))) continue;
+      int k = plan.keyplace;
+      if (plan.multi_keyplace()) {
+        for (int j : plan.keyplaces) container_of[j] = static_cast<int>(c);
+        group_nodes |= h_keyplace_mask_[c];
+        pending |= h_keyplace_mask_[c] & ~(std::uint64_t{1} << at);
+        continue;
       }
+      container_of[k] = static_cast<int>(c);
+      if (k != at) pending |= std::uint64_t{1} << k;
     }
     Block heads[64];  // one entry leg per chain
     const Block* order[600];
     int nb = 0, nh = 0;
     // The shortest way into k from the robot or another pending key-place:
     // no route reaches its next pending key-place faster.
-    auto entry_leg = [&](int k) {
+    // (A group's node: from outside its key-places.)
+    auto entry_leg = [&](int k, std::uint64_t node) {
       double e = h_.travel[at][k];
-      for (std::uint64_t u = pending; u; u &= u - 1) {
-        int j = __builtin_ctzll(u);
-        if (j != k) e = std::min(e, h_.travel[j][k]);
-      }
+      for (std::uint64_t u = pending & ~node; u; u &= u - 1) e = std::min(e, h_.travel[__builtin_ctzll(u)][k]);
       return e;
     };
     auto push_chain = [&](int k) {
       Block head{0, 0, 0, 0, 0};
       bool has_head = false;
-      if (k != at) {
-        const double e = entry_leg(k);
+      const int c = container_of[k];
+      if ((group_nodes >> k & 1) && !(h_keyplace_mask_[c] >> at & 1)) {
+        // The group's node away from the robot: the shortest way into any of
+        // its key-places, carrying their open weight and its cells waiting
+        // only for an arrival. (With the robot there: no entry leg, and that
+        // weight is left out.)
+        const std::uint64_t node = h_keyplace_mask_[c];
+        double e = kInf, w = awaiting_arrival(c, progress[c]);
+        for (int j : h_.containers[c].keyplaces) {
+          e = std::min(e, entry_leg(j, node));
+          w += open[j];
+        }
+        head = Block{0, e, w, w * e, 0};
+        has_head = true;
+      } else if (k != at && !(group_nodes >> k & 1)) {
+        const double e = entry_leg(k, std::uint64_t{1} << k);
         head = Block{0, e, open[k], open[k] * e, 0};
         has_head = true;
       }
-      const int c = container_of[k];
       const std::vector<Block>* tail = c >= 0 ? &blocks_[c][progress[c]] : nullptr;
       std::size_t i = 0;
       if (has_head) {
@@ -212,11 +271,14 @@ class HierarchyBounds {
       if (tail)
         for (; i < tail->size() && nb < 600; ++i) order[nb++] = &(*tail)[i];
     };
-    for (std::uint64_t u = pending; u; u &= u - 1) {
+    for (std::uint64_t u = pending & ~group_nodes; u; u &= u - 1) {
       int k = __builtin_ctzll(u);
       if (!(tour.bit(k) >= 0 && container_of[k] < 0)) push_chain(k);
     }
-    if (container_of[at] >= 0) push_chain(at);
+    if (container_of[at] >= 0 && !(group_nodes >> at & 1)) push_chain(at);
+    // Each group's node once, at its first key-place.
+    for (std::size_t c = 0; c < h_.containers.size(); ++c)
+      if (h_keyplace_mask_[c] & group_nodes) push_chain(h_.containers[c].keyplace);
     std::sort(order, order + nb, [](const Block* a, const Block* b) { return a->ratio > b->ratio; });
     double relaxed = 0, t = 0;
     for (int i = 0; i < nb; ++i) {
@@ -236,7 +298,7 @@ class HierarchyBounds {
     for (std::uint64_t u = pending; u; u &= u - 1) {
       const int v = __builtin_ctzll(u);
       if (!(tour.bit(v) >= 0 && container_of[v] < 0) || !(single_open_[v] > 0)) continue;
-      const double e = entry_leg(v), sv = single_open_[v];
+      const double e = entry_leg(v, std::uint64_t{1} << v), sv = single_open_[v];
       for (std::size_t c = 0; c < h_.containers.size(); ++c)
         for (const Block& b : blocks_[c][progress[c]]) relaxed += std::min(b.gain * e, sv * b.time);
     }
@@ -251,6 +313,11 @@ class HierarchyBounds {
     std::vector<double> revealed, pick;
     std::vector<std::uint64_t> relevant;
     std::vector<char> done;
+    // A container group of several key-places only: per state.
+    std::vector<std::uint64_t> removed, unseen;  ///< objects gone; local groups not seen
+    std::vector<std::int32_t> after_pick, after_arrival;  ///< local_states' tables
+    std::vector<double> pending;    ///< see awaiting_arrival()
+    std::vector<double> view_dist;  ///< [at * groups + g]: direct travel to g's nearest view
   };
 
   const Hierarchy& h_;
@@ -269,6 +336,10 @@ class HierarchyBounds {
   std::vector<double> single_open_;  ///< open weight seen only from each key-place
   std::vector<int> multi_open_;      ///< open groups seen from several key-places
   std::uint64_t initial_done_ = 0, all_done_ = 0;
+  std::vector<int> group_at_, slot_at_;    ///< per key-place: its container group of several key-places, its slot
+  std::vector<std::uint64_t> h_keyplace_mask_;  ///< per container: its key-places
+  std::vector<int> high_slot_;
+  bool has_wide_ = false;
 };
 
 }  // namespace objsearch::omega2::detail

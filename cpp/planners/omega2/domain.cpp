@@ -7,7 +7,10 @@ std::vector<Step> to_steps(const Hierarchy& h, const std::vector<HAction>& actio
   int at = h.start;
   std::vector<int> progress(h.containers.size(), 0);
   for (const HAction& a : actions) {
-    int k = a.kind == 0 ? a.index : h.containers[a.index].keyplace;
+    // A by-object pick happens at its object's key-place (a container group has several).
+    const int k = a.kind == 0                          ? a.index
+                  : h.containers[a.index].by_object ? h.containers[a.index].object_keyplace[a.object]
+                                                     : h.containers[a.index].keyplace;
     if (k != at) steps.push_back(Step::move(k));
     at = k;
     if (a.kind == 1 && h.containers[a.index].by_object)

@@ -14,8 +14,10 @@
 namespace objsearch::omega2::detail {
 
 /// Search state: where the robot is, which key-places have nothing open
-/// left to show, and how far each container's plan has gone. Packed in 32
-/// bytes; the unrevealed weight rides along.
+/// left to show, and how far each container's plan has gone (a container
+/// group of several key-places keeps its state index in two bytes, the
+/// second after every container's first; HierarchyBounds::high_slot).
+/// Packed in 32 bytes; the unrevealed weight rides along.
 struct HState {
   std::uint64_t done;
   std::uint8_t at;
@@ -48,19 +50,24 @@ class HierarchicalDomain {
   int forced_container(const State& s) const {
     int c = -1;
     for (std::size_t i = 0; i < h_.containers.size(); ++i)
-      if (h_.containers[i].keyplace == s.at && m_.has_work(i, s.progress[i])) c = static_cast<int>(i);
+      if (h_.containers[i].keyplace == s.at && m_.has_work(i, progress(s, i))) c = static_cast<int>(i);
     // A by-object container here has no next block to take; another one's first
     // relaxed block bounds the ratio of any of its prefixes (build_by_object).
     if (c < 0 || h_.containers[c].by_object) return -1;
     const double mine = m_.block_ratio(c, s.progress[c]);
     for (std::size_t i = 0; i < h_.containers.size(); ++i)
-      if (static_cast<int>(i) != c && m_.has_work(i, s.progress[i]) &&
-          m_.block_ratio(i, s.progress[i]) > mine)
+      if (static_cast<int>(i) != c && m_.has_work(i, progress(s, i)) &&
+          m_.block_ratio(i, progress(s, i)) > mine)
         return -1;
     double open[64] = {0};
     for (std::size_t g = 0; g < h_.nav.size(); ++g)
       if (!(h_.nav[g].keyplaces & s.done))
         for (std::uint64_t b = h_.nav[g].keyplaces; b; b &= b - 1) open[__builtin_ctzll(b)] += h_.nav[g].weight;
+    // A container group's cells waiting only for an arrival: any detour
+    // showing them enters one of its key-places (docs/omega2.md).
+    for (std::size_t i = 0; i < h_.containers.size(); ++i)
+      if (h_.containers[i].multi_keyplace())
+        for (int k : h_.containers[i].keyplaces) open[k] += m_.awaiting_arrival(i, progress(s, i));
     for (int k = 0; k < h_.num_keyplaces; ++k)
       if (open[k] > 0 && k != s.at && !(open[k] <= mine * m_.entry(k))) return -1;
     return c;
@@ -74,13 +81,23 @@ class HierarchicalDomain {
     s.unrevealed = unrevealed(s);
     return s;
   }
+  /// Container c's progress: its plan index or by-object state.
+  int progress(const State& s, std::size_t c) const {
+    const int hi = m_.high_slot(c);
+    return hi < 0 ? s.progress[c] : s.progress[c] | s.progress[hi] << 8;
+  }
+  void set_progress(State& s, std::size_t c, int p) const {
+    s.progress[c] = static_cast<std::uint8_t>(p & 255);
+    if (const int hi = m_.high_slot(c); hi >= 0) s.progress[hi] = static_cast<std::uint8_t>(p >> 8);
+  }
+
   double unrevealed(const State& s) const {
     double w = m_.nav_unrevealed(s.done);
     for (std::size_t c = 0; c < h_.containers.size(); ++c) {
       const ContainerPlan& plan = h_.containers[c];
       double left = plan.weight;
       if (plan.by_object) {
-        left -= m_.object_revealed(c, s.progress[c]);
+        left -= m_.object_revealed(c, progress(s, c));
       } else {
         for (int i = 0; i < s.progress[c]; ++i) left -= plan.gain[i];
       }
@@ -91,11 +108,14 @@ class HierarchicalDomain {
   bool is_goal(const State& s) const {
     if (s.done != m_.all_done()) return false;
     for (std::size_t c = 0; c < h_.containers.size(); ++c)
-      if (m_.has_work(c, s.progress[c])) return false;
+      if (m_.has_work(c, progress(s, c))) return false;
     return true;
   }
   double heuristic(const State& s) const {
-    return m_.heuristic(s.at, s.done, s.progress);
+    if (!m_.has_wide()) return m_.heuristic(s.at, s.done, s.progress);
+    int p[kMaxContainers + 1];
+    for (std::size_t c = 0; c < h_.containers.size(); ++c) p[c] = progress(s, c);
+    return m_.heuristic(s.at, s.done, p);
   }
   std::uint64_t hash(const State& s) const {
     std::uint64_t w[4];
@@ -113,14 +133,29 @@ class HierarchicalDomain {
       t.done = done;
       t.unrevealed -= m_.nav_revealed(s.done, done);
     }
+    // A container group's cells whose view at k is clear are seen now.
+    if (const int c = m_.group_at(k); c >= 0) {
+      const int p = progress(t, c), q = m_.after_arrival(k, p);
+      if (q != p) {
+        t.unrevealed -= m_.object_revealed(c, q) - m_.object_revealed(c, p);
+        set_progress(t, c, q);
+      }
+    }
     return t;
+  }
+  /// Whether arriving at k shows a container group's cells.
+  bool arrival_shows(const State& s, int k) const {
+    const int c = m_.group_at(k);
+    if (c < 0) return false;
+    const int p = progress(s, c);
+    return m_.after_arrival(k, p) != p;
   }
 
   template <class Emit>
   void successors(const State& s, Emit&& emit) const {
     const int forced = stay_ ? forced_container(s) : -1;
     for (int k = 0; k < h_.num_keyplaces && forced < 0; ++k) {
-      if (k == s.at || (s.done >> k & 1)) continue;
+      if (k == s.at || ((s.done >> k & 1) && !arrival_shows(s, k))) continue;
       double cost;
       State t = arrive(s, k, cost);
       if (is_goal(t)) t.unrevealed = 0;
@@ -128,21 +163,23 @@ class HierarchicalDomain {
     }
     for (std::size_t c = 0; c < h_.containers.size(); ++c) {
       const ContainerPlan& plan = h_.containers[c];
-      int p = s.progress[c];
+      const int p = progress(s, c);
       if (!m_.has_work(c, p)) continue;
       if (forced >= 0 && static_cast<int>(c) != forced) continue;
       if (plan.by_object) {
-        // Any object worth picking now, one at a time.
-        for (std::uint64_t b = m_.object_relevant(c, p) & ~static_cast<std::uint64_t>(p); b; b &= b - 1) {
+        // Any object worth picking now, one at a time, at its key-place.
+        for (std::uint64_t b = m_.object_relevant(c, p) & ~m_.object_removed(c, p); b; b &= b - 1) {
           const int o = __builtin_ctzll(b);
           const double tp = m_.object_pick(c, p, o);
           if (tp < 0) continue;
           double cost = 0;
-          State t = plan.keyplace == s.at ? s : arrive(s, plan.keyplace, cost);
+          const int kp = plan.object_keyplace[o];
+          State t = kp == s.at ? s : arrive(s, kp, cost);
+          const int r = progress(t, c), q = m_.object_next(c, r, o);  // r: after what the arrival showed
+          if (q < 0) continue;  // the arrival showed what o would: not worth picking any more
           cost += t.unrevealed * tp;
-          const int q = p | (1 << o);
-          t.unrevealed -= m_.object_revealed(c, q) - m_.object_revealed(c, p);
-          t.progress[c] = static_cast<std::uint8_t>(q);
+          t.unrevealed -= m_.object_revealed(c, q) - m_.object_revealed(c, r);
+          set_progress(t, c, q);
           if (is_goal(t)) t.unrevealed = 0;
           emit(t, HAction{1, static_cast<std::int16_t>(c), 1, static_cast<std::int16_t>(o)}, cost);
         }

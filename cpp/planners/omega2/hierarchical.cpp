@@ -69,10 +69,11 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
 /// the start, a bound valid for every problem.
 void report_proof(const CompiledProblem& cp, const Hierarchy& h, const SearchResult<HAction>& r,
                   const Termination& termination, Plan& plan) {
-  int by_object = 0, chains_with_alternatives = 0;
+  int by_object = 0, chains_with_alternatives = 0, groups = 0;
   bool intra_optimal = true, every_plan = true;
   for (const ContainerPlan& c : h.containers) {
     by_object += c.by_object;
+    groups += c.multi_keyplace();
     if (!c.by_object) {
       intra_optimal = intra_optimal && c.optimal;
       chains_with_alternatives += has_alternatives(c.sub);
@@ -95,13 +96,15 @@ void report_proof(const CompiledProblem& cp, const Hierarchy& h, const SearchRes
     plan.lower_bound =
         std::min(plan.cost, flat::heuristic_at(cp, flat::FlatHeuristic::general, cp.start, {}, {}, &bound_stop));
   }
-  plan.stats.counters["containers_by_object"] = by_object;
+  plan.stats.counters["containers_by_object"] = by_object;  // container groups of several key-places among them
+  plan.stats.counters["container_groups"] = groups;
   plan.message = std::string(finished ? "optimal" : "bounded") +
                  (every_plan ? std::string(" over every plan (every container searched object by object)")
                              : std::string(" among plans that take each chain container in its own optimal order")) +
                  (by_object && !every_plan
                       ? " (" + std::to_string(by_object) + " containers searched object by object)"
                       : std::string()) +
+                 (groups ? "; " + std::to_string(groups) + " container group(s) over several key-places" : std::string()) +
                  (chains_with_alternatives ? "; " + std::to_string(chains_with_alternatives) +
                                                  " container(s) with alternatives follow their own order"
                                            : std::string()) +

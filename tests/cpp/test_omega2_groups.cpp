@@ -1,0 +1,124 @@
+// Omega^2 with container groups: a container over several key-places (its
+// objects picked from any of them, its cells seen from one or two of them
+// behind different objects, blocking across them), planned in the
+// hierarchy object by object, against exact and flat-astar.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <chrono>
+
+#include "objsearch/objsearch.hpp"
+#include "omega2_probe.hpp"
+#include "plan_checks.hpp"
+
+using namespace objsearch;
+
+using testing::check_plan;
+using testing::rel_equal;
+
+namespace {
+
+/// c0 split over 2 or 3 key-places, a second container (plain) on odd
+/// seeds, up to 2 viewpoints; small enough for exact.
+Problem split_problem(std::uint64_t seed) {
+  generators::MultiContainerOptions o;
+  o.num_containers = 1 + static_cast<int>(seed % 2);
+  o.num_objects = std::min(7, o.num_containers + 2 + static_cast<int>(seed % 5));
+  o.num_viewpoints = static_cast<int>(seed / 2 % 3);
+  o.split_keyplaces = 2 + static_cast<int>(seed / 3 % 2);
+  return generators::multi_container(seed, o);
+}
+
+int multi_keyplace_containers(const Problem& p) {
+  int n = 0;
+  for (const omega2::ContainerPlan& c : omega2::build_hierarchy(compile(p), {}, Termination{}).containers)
+    n += c.multi_keyplace();
+  return n;
+}
+
+double seconds_of(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+TEST_CASE("container groups over several key-places: Omega^2 plans them, equal to exact and flat-astar",
+          "[omega2][groups][agreement]") {
+  int total = 0, grouped = 0, proven = 0;
+  long long omega2_expanded = 0, flat_expanded = 0;
+  double omega2_s = 0, flat_s = 0;
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    Problem p = split_problem(seed);
+    INFO(p.name);
+    const omega2::Assumptions a = omega2::check_assumptions(compile(p));
+    REQUIRE(a.hold());  // nothing the groups do not handle
+    ++total;
+    if (a.independent()) continue;  // every object and cell of c0 drew the same key-place
+    ++grouped;
+    CHECK(multi_keyplace_containers(p) == 1);
+    Plan e = objsearch::plan(p, "exact");
+    REQUIRE(e.status == Status::optimal);
+    Plan f, w;
+    flat_s += seconds_of([&] { f = objsearch::plan(p, "flat-astar"); });
+    omega2_s += seconds_of([&] { w = objsearch::plan(p, "omega2-astar"); });
+    check_plan(p, f);
+    check_plan(p, w);
+    REQUIRE(rel_equal(f.cost, e.cost));
+    REQUIRE(w.fallback.empty());
+    REQUIRE(rel_equal(w.cost, e.cost));
+    flat_expanded += f.stats.expanded;
+    omega2_expanded += w.stats.expanded;
+    // Every container object by object: the search covers every plan.
+    Plan all = objsearch::plan(p, "omega2-astar", {{"exact_containers", std::string("all")}});
+    check_plan(p, all);
+    REQUIRE(all.status == Status::optimal);
+    REQUIRE(rel_equal(all.cost, e.cost));
+    proven += all.status == Status::optimal;
+    Plan ara = objsearch::plan(p, "omega2-arastar");
+    check_plan(p, ara);
+    REQUIRE(ara.fallback.empty());
+    REQUIRE(rel_equal(ara.cost, e.cost));
+    // The plain search (no blocks, no stay dominance, the paper's h_nav) agrees.
+    omega2::HierarchicalOptions plain;
+    plain.whole_blocks = false;
+    plain.stay_dominance = false;
+    plain.nav = omega2::NavBound::paper;
+    REQUIRE(rel_equal(omega2::hierarchical_plan(compile(p), plain, {}).cost, e.cost));
+    // Dogar's baselines still need one key-place per container, and say why.
+    CHECK_THROWS_WITH(objsearch::plan(p, "dogar-greedy"), Catch::Matchers::Contains("needs independent containers"));
+  }
+  WARN("container groups: " << grouped << " of " << total << " problems with a group over several key-places; "
+                            << "omega2-astar equal to exact and flat-astar on all, proven optimal (exact_containers=all) on "
+                            << proven << "; expansions omega2-astar " << omega2_expanded << " (" << omega2_s
+                            << " s) vs flat-astar " << flat_expanded << " (" << flat_s << " s)");
+  CHECK(grouped >= 250);
+}
+
+TEST_CASE("container groups: the hierarchical heuristic is admissible and consistent at every reachable state",
+          "[omega2][groups][heuristic]") {
+  long long states = 0, edges = 0;
+  int problems = 0;
+  for (std::uint64_t seed = 0; seed < 150; ++seed) {
+    Problem p = split_problem(seed);
+    INFO(p.name);
+    if (omega2::check_assumptions(compile(p)).independent()) continue;
+    ++problems;
+    const double optimum = objsearch::plan(p, "exact").cost;
+    // The tight and paper bounds, the tour tables capped at 2 key-places,
+    // and every container object by object (then the space holds every plan).
+    for (int variant = 0; variant < 4; ++variant) {
+      omega2::HierarchicalOptions s;
+      s.nav = variant == 1 ? omega2::NavBound::paper : omega2::NavBound::tight;
+      if (variant == 2) s.max_tour_keyplaces = 2;
+      if (variant == 3) s.exact_containers = omega2::ExactContainers::all;
+      const testing::HeuristicWalk walk = testing::check_heuristic_everywhere(p, s);
+      states += walk.states;
+      edges += walk.edges;
+      if (variant == 3) REQUIRE(rel_equal(walk.optimum, optimum));
+    }
+  }
+  WARN("container groups, hierarchical heuristic: " << problems << " problems, " << states << " states, " << edges
+                                                    << " edges checked");
+  CHECK(problems >= 120);
+}
