@@ -69,8 +69,8 @@ def planners() -> List[PlannerInfo]:
 def default_planner(problem: Problem) -> str:
     """connected-components for Dogar's one-key-place problems, else
     omega2-arastar (anytime: with a time limit it returns the best plan found
-    and its proven bound; it falls back to the flat search by itself when
-    containers are not independent)."""
+    and its proven bound; it falls back to the flat search by itself on what
+    its hierarchy cannot express, docs/omega2.md)."""
     return "connected-components" if problem.single_keyplace else "omega2-arastar"
 
 

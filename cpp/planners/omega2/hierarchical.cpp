@@ -192,9 +192,10 @@ HierarchicalOptions anytime_preset() {
 const Planner& omega2_astar_planner() {
   static const PlannerEntry<HierarchicalOptions> entry(
       {"omega2-astar",
-       "Cho et al.: A* over key-places with the containers' own plans, h = h_nav + h_manip; falls back to "
-       "flat-astar when containers are not independent; containers with alternative grasps or views searched object "
-       "by object (exact_containers); optimal among plans that take the others in their own order",
+       "Cho et al.: A* over key-places with the containers' own plans, h = h_nav + h_manip; containers with "
+       "alternative grasps or views, and container groups over several key-places, searched object by object "
+       "(exact_containers); falls back to flat-astar on what it cannot express (occluded viewpoint views, ...); "
+       "optimal among plans that take the others in their own order",
        false, false},
       parameters(false), &hierarchical_plan);
   return entry;

@@ -1,10 +1,11 @@
 #pragma once
 // Omega^2-A* and Omega^2-ARA* (Cho et al. Sec. IV): a search whose actions
 // are key-places (visit a viewpoint; go to a container and take the next
-// object of its plan) with h = h_nav + h_manip. When the problem breaks the
-// hierarchy's assumptions (check_assumptions), the planner hands it to the
-// flat search (flat-astar, or flat-omega2 when anytime) and says so in
-// Plan::fallback.
+// object of its plan) with h = h_nav + h_manip. Containers spread over
+// several key-places are planned as container groups (hierarchy.hpp). When
+// the problem breaks the hierarchy's other assumptions (check_assumptions),
+// the planner hands it to the flat search (flat-astar, or flat-omega2 when
+// anytime) and says so in Plan::fallback.
 #include "objsearch/planners/omega2/hierarchy.hpp"
 #include "objsearch/planners/planner.hpp"
 #include "objsearch/search/arastar.hpp"
@@ -36,7 +37,8 @@ struct HierarchicalOptions {
   /// with alternative views). `all`: every one; then the search covers
   /// every plan and a finished A* is optimal (status optimal), at a price
   /// where containers are big and alternative-free. `none`: the paper's
-  /// hierarchy.
+  /// hierarchy. A container group over several key-places is searched
+  /// object by object whatever this says (it has no order of its own).
   ExactContainers exact_containers = ExactContainers::alternatives;
   dogar::AStarOptions intra;  ///< for each container's plan
 };
