@@ -122,3 +122,24 @@ TEST_CASE("container groups: the hierarchical heuristic is admissible and consis
                                                     << " edges checked");
   CHECK(problems >= 120);
 }
+
+TEST_CASE("a container group too large for its exact states falls back to the flat search and says so",
+          "[omega2][groups]") {
+  // c0 over two key-places tied to c1 by blocking: one group of 14 objects (over 12).
+  generators::MultiContainerOptions o;
+  o.num_containers = 2;
+  o.num_objects = 14;
+  o.num_viewpoints = 0;
+  o.split_keyplaces = 2;
+  o.cross_container_blocking = true;
+  Problem p = generators::multi_container(1, o);
+  const omega2::Assumptions a = omega2::check_assumptions(compile(p));
+  CHECK(!a.hold());
+  CHECK(a.summary().find("container group too large") != std::string::npos);
+  CHECK(a.grouped_summary().find("blocking across containers") != std::string::npos);
+  Plan w = objsearch::plan(p, "omega2-astar");
+  check_plan(p, w);
+  CHECK(w.fallback == "flat-astar");
+  CHECK(w.fallback_reason.find("container group too large") != std::string::npos);
+  CHECK(rel_equal(w.cost, objsearch::plan(p, "flat-astar").cost));
+}
