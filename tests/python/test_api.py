@@ -175,7 +175,7 @@ def test_blocking_across_containers_is_planned_as_one_container_group():
                                              cross_container_blocking=True)
     exact = objsearch.plan(p, "exact")
     omega = objsearch.plan(p, "omega2-astar")
-    assert omega.fallback == "" and omega.cost == pytest.approx(exact.cost, rel=1e-9)
+    assert omega.fallback is None and omega.cost == pytest.approx(exact.cost, rel=1e-9)
     with pytest.raises(objsearch.Error, match="needs independent containers.*blocking across containers"):
         objsearch.plan(p, "dogar-tsp")
 
