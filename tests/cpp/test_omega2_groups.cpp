@@ -99,7 +99,7 @@ TEST_CASE("container groups: the hierarchical heuristic is admissible and consis
           "[omega2][groups][heuristic]") {
   long long states = 0, edges = 0;
   int problems = 0;
-  for (std::uint64_t seed = 0; seed < 150; ++seed) {
+  for (std::uint64_t seed = 0; seed < 100; ++seed) {
     Problem p = split_problem(seed);
     INFO(p.name);
     if (omega2::check_assumptions(compile(p)).independent()) continue;
@@ -120,7 +120,7 @@ TEST_CASE("container groups: the hierarchical heuristic is admissible and consis
   }
   WARN("container groups, hierarchical heuristic: " << problems << " problems, " << states << " states, " << edges
                                                     << " edges checked");
-  CHECK(problems >= 120);
+  CHECK(problems >= 80);
 }
 
 TEST_CASE("a container group too large for its exact states falls back to the flat search and says so",

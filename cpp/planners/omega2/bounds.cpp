@@ -25,13 +25,13 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
   // progress byte of each (after the containers' own).
   group_at_.assign(K, -1);
   slot_at_.assign(K, -1);
-  h_keyplace_mask_.assign(h.containers.size(), 0);
+  keyplace_mask_.assign(h.containers.size(), 0);
   high_slot_.assign(h.containers.size(), -1);
   int next_slot = static_cast<int>(h.containers.size());
   for (std::size_t c = 0; c < h.containers.size(); ++c) {
     const ContainerPlan& plan = h.containers[c];
     for (std::size_t j = 0; j < plan.keyplaces.size(); ++j) {
-      h_keyplace_mask_[c] |= std::uint64_t{1} << plan.keyplaces[j];
+      keyplace_mask_[c] |= std::uint64_t{1} << plan.keyplaces[j];
       if (plan.multi_keyplace()) group_at_[plan.keyplaces[j]] = static_cast<int>(c), slot_at_[plan.keyplaces[j]] = static_cast<int>(j);
     }
     if (plan.multi_keyplace()) high_slot_[c] = next_slot++, has_wide_ = true;

@@ -213,8 +213,8 @@ class HierarchyBounds {
       int k = plan.keyplace;
       if (plan.multi_keyplace()) {
         for (int j : plan.keyplaces) container_of[j] = static_cast<int>(c);
-        group_nodes |= h_keyplace_mask_[c];
-        pending |= h_keyplace_mask_[c] & ~(std::uint64_t{1} << at);
+        group_nodes |= keyplace_mask_[c];
+        pending |= keyplace_mask_[c] & ~(std::uint64_t{1} << at);
         continue;
       }
       container_of[k] = static_cast<int>(c);
@@ -235,12 +235,12 @@ class HierarchyBounds {
       Block head{0, 0, 0, 0, 0};
       bool has_head = false;
       const int c = container_of[k];
-      if ((group_nodes >> k & 1) && !(h_keyplace_mask_[c] >> at & 1)) {
+      if ((group_nodes >> k & 1) && !(keyplace_mask_[c] >> at & 1)) {
         // The group's node away from the robot: the shortest way into any of
         // its key-places, carrying their open weight and its cells waiting
         // only for an arrival. (With the robot there: no entry leg, and that
         // weight is left out.)
-        const std::uint64_t node = h_keyplace_mask_[c];
+        const std::uint64_t node = keyplace_mask_[c];
         double e = kInf, w = awaiting_arrival(c, progress[c]);
         for (int j : h_.containers[c].keyplaces) {
           e = std::min(e, entry_leg(j, node));
@@ -278,7 +278,7 @@ class HierarchyBounds {
     if (container_of[at] >= 0 && !(group_nodes >> at & 1)) push_chain(at);
     // Each group's node once, at its first key-place.
     for (std::size_t c = 0; c < h_.containers.size(); ++c)
-      if (h_keyplace_mask_[c] & group_nodes) push_chain(h_.containers[c].keyplace);
+      if (keyplace_mask_[c] & group_nodes) push_chain(h_.containers[c].keyplace);
     std::sort(order, order + nb, [](const Block* a, const Block* b) { return a->ratio > b->ratio; });
     double relaxed = 0, t = 0;
     for (int i = 0; i < nb; ++i) {
@@ -337,7 +337,7 @@ class HierarchyBounds {
   std::vector<int> multi_open_;      ///< open groups seen from several key-places
   std::uint64_t initial_done_ = 0, all_done_ = 0;
   std::vector<int> group_at_, slot_at_;    ///< per key-place: its container group of several key-places, its slot
-  std::vector<std::uint64_t> h_keyplace_mask_;  ///< per container: its key-places
+  std::vector<std::uint64_t> keyplace_mask_;  ///< per container: its key-places
   std::vector<int> high_slot_;
   bool has_wide_ = false;
 };
