@@ -164,6 +164,13 @@ bool try_build(Rng& rng, std::uint64_t seed, const MultiContainerOptions& o, Pro
           second.occluders.push_back(members[0][rng.below(static_cast<int>(members[0].size()))]);
           cell.views.push_back(second);
         }
+        // Sometimes also seen openly from another of c0's key-places (at the
+        // second view's, that view is then moot: compile drops it).
+        if (o.split_open_views > 0 && rng.chance(o.split_open_views)) {
+          View open{cell.views.front().keyplace, {}};
+          while (open.keyplace == cell.views.front().keyplace) open.keyplace = any_keyplace();
+          cell.views.push_back(open);
+        }
       }
       for (int i = 1; i < m; ++i) p.cells.push_back({prior * 0.05, {{c0_keyplaces[i], {}}}});
     }

@@ -32,6 +32,11 @@ struct MultiContainerOptions {
   /// from one of them and sometimes from a second behind other objects. A
   /// container group, which Omega^2 plans object by object.
   int split_keyplaces = 1;
+  /// With split_keyplaces > 1: the chance that a c0 cell is also seen
+  /// openly (no occluders) from a c0 key-place other than its first view's:
+  /// a cell both open and occluded, inside the group.
+  /// 0 draws nothing (the problems above stay as they were).
+  double split_open_views = 0.0;
 };
 
 Problem multi_container(std::uint64_t seed, const MultiContainerOptions& options);
