@@ -28,6 +28,22 @@ Problem split_problem(std::uint64_t seed) {
   return generators::multi_container(seed, o);
 }
 
+/// split_problem with some of c0's cells also seen openly from another of
+/// its key-places: cells both open and occluded, inside the group.
+Problem mixed_problem(std::uint64_t seed) {
+  generators::MultiContainerOptions o;
+  o.num_containers = 1 + static_cast<int>(seed % 2);
+  o.num_objects = std::min(7, o.num_containers + 2 + static_cast<int>(seed % 5));
+  o.num_viewpoints = static_cast<int>(seed / 2 % 3);
+  o.split_keyplaces = 2 + static_cast<int>(seed / 3 % 2);
+  o.split_open_views = 0.4;
+  return generators::multi_container(seed, o);
+}
+
+bool has_mixed_cell(const omega2::Assumptions& a) {
+  return a.grouped_summary().find("cell open from one container, occluded from another") != std::string::npos;
+}
+
 int multi_keyplace_containers(const Problem& p) {
   int n = 0;
   for (const omega2::ContainerPlan& c : omega2::build_hierarchy(compile(p), {}, Termination{}).containers)
@@ -142,4 +158,137 @@ TEST_CASE("a container group too large for its exact states falls back to the fl
   CHECK(w.fallback == "flat-astar");
   CHECK(w.fallback_reason.find("container group too large") != std::string::npos);
   CHECK(rel_equal(w.cost, objsearch::plan(p, "flat-astar").cost));
+}
+
+TEST_CASE("cells both open and occluded inside a container group: planned in the hierarchy, equal to exact and flat-astar",
+          "[omega2][groups][mixed][agreement]") {
+  int total = 0, mixed = 0, starts_inside = 0;
+  for (std::uint64_t seed = 0; seed < 120; ++seed) {
+    Problem p = mixed_problem(seed);
+    INFO(p.name);
+    const omega2::Assumptions a = omega2::check_assumptions(compile(p));
+    REQUIRE(a.hold());  // every open view is at one of c0's key-places
+    ++total;
+    if (!has_mixed_cell(a)) continue;
+    ++mixed;
+    CHECK(multi_keyplace_containers(p) == 1);
+    const Plan e = objsearch::plan(p, "exact");
+    REQUIRE(e.status == Status::optimal);
+    const Plan f = objsearch::plan(p, "flat-astar");
+    REQUIRE(rel_equal(f.cost, e.cost));
+    for (const std::string& name : {std::string("omega2-astar"), std::string("omega2-arastar")}) {
+      const Plan w = objsearch::plan(p, name);
+      check_plan(p, w);
+      REQUIRE(w.fallback.empty());
+      REQUIRE(rel_equal(w.cost, e.cost));
+    }
+    const Plan all = objsearch::plan(p, "omega2-astar", {{"exact_containers", std::string("all")}});
+    check_plan(p, all);
+    REQUIRE(all.status == Status::optimal);
+    REQUIRE(rel_equal(all.cost, e.cost));
+    omega2::HierarchicalOptions plain;
+    plain.whole_blocks = false;
+    plain.stay_dominance = false;
+    plain.nav = omega2::NavBound::paper;
+    REQUIRE(rel_equal(omega2::hierarchical_plan(compile(p), plain, {}).cost, e.cost));
+  }
+  // The same cells with the robot starting at a key-place with an open view:
+  // seen at the start, as an open container's top is.
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    Problem p = mixed_problem(seed);
+    if (!has_mixed_cell(omega2::check_assumptions(compile(p)))) continue;
+    int from = -1;
+    for (const Cell& c : p.cells)
+      for (const View& v : c.views)
+        if (v.occluders.empty() && c.views.size() > 1 && p.keyplaces[v.keyplace].kind == KeyplaceKind::Container)
+          for (const View& u : c.views)
+            if (!u.occluders.empty()) from = v.keyplace;
+    if (from < 0) continue;
+    p.start = from;
+    INFO(p.name << " from " << p.keyplaces[from].id);
+    ++starts_inside;
+    const Plan e = objsearch::plan(p, "exact");
+    const Plan w = objsearch::plan(p, "omega2-astar");
+    check_plan(p, w);
+    REQUIRE(w.fallback.empty());
+    REQUIRE(rel_equal(w.cost, e.cost));
+  }
+  WARN("cells both open and occluded in a group: " << mixed << " of " << total << " problems, "
+                                                  << starts_inside << " more starting at an open view");
+  CHECK(mixed >= 60);
+  CHECK(starts_inside >= 10);
+}
+
+TEST_CASE("cells both open and occluded in a group: the hierarchical heuristic is admissible and consistent",
+          "[omega2][groups][mixed][heuristic]") {
+  long long states = 0, edges = 0;
+  int problems = 0;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    Problem p = mixed_problem(seed);
+    INFO(p.name);
+    if (!has_mixed_cell(omega2::check_assumptions(compile(p)))) continue;
+    ++problems;
+    const double optimum = objsearch::plan(p, "exact").cost;
+    for (int variant = 0; variant < 4; ++variant) {
+      omega2::HierarchicalOptions s;
+      s.nav = variant == 1 ? omega2::NavBound::paper : omega2::NavBound::tight;
+      if (variant == 2) s.max_tour_keyplaces = 2;
+      if (variant == 3) s.exact_containers = omega2::ExactContainers::all;
+      const testing::HeuristicWalk walk = testing::check_heuristic_everywhere(p, s);
+      states += walk.states;
+      edges += walk.edges;
+      if (variant == 3) REQUIRE(rel_equal(walk.optimum, optimum));
+    }
+  }
+  WARN("cells both open and occluded, hierarchical heuristic: " << problems << " problems, " << states << " states, "
+                                                                << edges << " edges checked");
+  CHECK(problems >= 20);
+}
+
+TEST_CASE("a cell both open and occluded still falls back when seen openly from a viewpoint",
+          "[omega2][groups][mixed]") {
+  // Open from a viewpoint: the viewpoint would have to join the group.
+  {
+    generators::MultiContainerOptions o;
+    o.num_containers = 1;
+    o.num_objects = 4;
+    o.num_viewpoints = 1;
+    o.split_keyplaces = 2;
+    Problem p = generators::multi_container(3, o);
+    int v = -1;
+    for (int k = 0; k < static_cast<int>(p.keyplaces.size()); ++k)
+      if (p.keyplaces[k].kind == KeyplaceKind::Viewpoint) v = k;
+    REQUIRE(v >= 0);
+    Cell* hidden = nullptr;
+    for (Cell& c : p.cells)
+      if (!c.views.front().occluders.empty()) hidden = &c;
+    REQUIRE(hidden);
+    hidden->views.push_back({v, {}});
+    const omega2::Assumptions a = omega2::check_assumptions(compile(p));
+    CHECK(a.summary().find("cell both open and occluded") != std::string::npos);
+    CHECK(a.summary().find("open from viewpoint") != std::string::npos);
+    Plan w = objsearch::plan(p, "omega2-astar");
+    check_plan(p, w);
+    CHECK(w.fallback == "flat-astar");
+    CHECK(rel_equal(w.cost, objsearch::plan(p, "exact").cost));
+  }
+  // Open and occluded from one key-place only: compile drops the occluded
+  // view (the open one shows the cell first), so it is an open cell.
+  {
+    generators::MultiContainerOptions o;
+    o.num_containers = 1;
+    o.num_objects = 3;
+    o.num_viewpoints = 1;
+    Problem p = generators::multi_container(5, o);
+    Cell* hidden = nullptr;
+    for (Cell& c : p.cells)
+      if (!c.views.front().occluders.empty()) hidden = &c;
+    REQUIRE(hidden);
+    hidden->views.push_back({hidden->views.front().keyplace, {}});
+    CHECK(omega2::check_assumptions(compile(p)).independent());
+    Plan w = objsearch::plan(p, "omega2-astar");
+    check_plan(p, w);
+    CHECK(w.fallback.empty());
+    CHECK(rel_equal(w.cost, objsearch::plan(p, "exact").cost));
+  }
 }

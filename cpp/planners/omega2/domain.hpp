@@ -78,6 +78,8 @@ class HierarchicalDomain {
     std::memset(&s, 0, sizeof s);
     s.at = static_cast<std::uint8_t>(h_.start);
     s.done = m_.close(std::uint64_t{1} << h_.start);
+    // A group cell seen openly from the start key-place is seen at once.
+    if (const int c = m_.group_at(h_.start); c >= 0) set_progress(s, c, m_.after_arrival(h_.start, 0));
     s.unrevealed = unrevealed(s);
     return s;
   }

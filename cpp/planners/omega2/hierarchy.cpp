@@ -63,13 +63,21 @@ ContainerGroups container_groups(const CompiledProblem& cp) {
     used[o.keyplace] = 1;
     for (const CompiledGrasp& g : o.grasps) g.blocked_by.for_each([&](int b) { unite(o.keyplace, cp.objects[b].keyplace); });
   }
-  for (const CellGroup& g : cp.groups)
+  const Problem& p = cp.problem();
+  for (const CellGroup& g : cp.groups) {
+    if (!occluded(g)) continue;
+    int first = -1;  // a key-place of an occluded view: where the cell joins
+    for (const GroupView& v : g.views)
+      if (!v.occluders.none()) first = v.keyplace;
     for (const GroupView& v : g.views) {
-      if (v.occluders.none()) continue;
+      // An open view at a container joins too: it is one more place the
+      // cell may be seen, on arrival (check_assumptions refuses it elsewhere).
+      if (v.occluders.none() && p.keyplaces[v.keyplace].kind != KeyplaceKind::Container) continue;
       used[v.keyplace] = 1;
-      unite(v.keyplace, g.views.front().keyplace);
+      unite(v.keyplace, first);
       v.occluders.for_each([&](int o) { unite(v.keyplace, cp.objects[o].keyplace); });
     }
+  }
   ContainerGroups groups;
   groups.of_keyplace.assign(K, -1);
   std::vector<int> of_root(K, -1);
@@ -97,8 +105,20 @@ Assumptions check_assumptions(const CompiledProblem& cp) {
     bool open = false, hidden = false;
     for (const GroupView& v : g.views) (v.occluders.none() ? open : hidden) = true;
     const std::string cell = "cells[" + std::to_string(g.cells.front()) + "]";
-    if (open && hidden) broke(a.broken, "cell both open and occluded", cell);
     if (!hidden) continue;
+    if (open) {
+      // Seen openly from a container, it is a cell of that container's group
+      // whose view there has no occluders (seen on arrival; compile drops
+      // occluded views at the same key-place, so the group has two or more).
+      // From a viewpoint it would make the viewpoint part of the group: not built.
+      const GroupView* outside = nullptr;
+      for (const GroupView& v : g.views)
+        if (v.occluders.none() && p.keyplaces[v.keyplace].kind != KeyplaceKind::Container) outside = &v;
+      if (outside)
+        broke(a.broken, "cell both open and occluded", cell + " open from viewpoint '" + p.keyplaces[outside->keyplace].id + "'");
+      else
+        broke(a.grouped, "cell open from one container, occluded from another", cell);
+    }
     int kp = -1;
     for (const GroupView& v : g.views) {
       if (v.occluders.none()) continue;

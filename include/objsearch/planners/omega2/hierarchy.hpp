@@ -38,11 +38,14 @@ struct Assumptions {
 ///   key-place, behind objects of that container ("cell seen from two
 ///   key-places", "occluder from another container");
 /// - no object is blocked by an object of another container
-///   ("blocking across containers").
+///   ("blocking across containers");
+/// - a cell seen openly somewhere is seen openly everywhere it is seen,
+///   broken with every open view at a container ("cell open from one
+///   container, occluded from another": the open view joins the group).
 /// Rules whose break sends the problem to the flat search (into `broken`):
 /// - views at viewpoints (and the start) have no occluders ("occluded
-///   viewpoint view"); a cell seen openly somewhere is seen openly
-///   everywhere it is seen ("cell both open and occluded");
+///   viewpoint view"); a cell seen openly from a viewpoint (or the start)
+///   is not also seen behind objects ("cell both open and occluded");
 /// - at most kMaxKeyplaces key-places ("too many key-places");
 /// - a container group of several key-places has at most
 ///   kMaxGroupObjects objects and kMaxGroupStates states ("container group
@@ -50,8 +53,9 @@ struct Assumptions {
 Assumptions check_assumptions(const CompiledProblem& problem);
 
 /// Container groups: the connected components of container key-places
-/// linked by a cell hidden behind objects (its views' key-places and its
-/// occluders' key-places) or by blocking. Per key-place, its group (-1:
+/// linked by a cell hidden behind objects (its views' key-places, open
+/// ones at containers included, and its occluders' key-places) or by
+/// blocking. Per key-place, its group (-1:
 /// no object and no hidden cell there); groups in order of their lowest
 /// key-place, each listing its key-places in increasing order.
 struct ContainerGroups {
