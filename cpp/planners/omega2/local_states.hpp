@@ -25,9 +25,11 @@ struct LocalStates {
   int size() const { return static_cast<int>(removed.size()); }
 };
 
-/// The states reachable from nothing removed and nothing seen (wherever the
-/// robot starts: no view of a hidden cell is clear before a pick), at most
-/// `cap` of them. Requires at most 64 local groups.
+/// The states reachable from nothing removed and nothing seen, at most
+/// `cap` of them. Before a pick only a cell's open view (a view with no
+/// occluders, at one of the group's key-places) is clear; the search's start
+/// is the start key-place's arrival from state 0. Requires at most 64 local
+/// groups.
 LocalStates local_states(const ContainerPlan& plan, int cap);
 
 /// Objects still worth picking with `removed` gone and the local groups in
