@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "../disjoint_sets.hpp"
 #include "objsearch/error.hpp"
 #include "objsearch/planners/detail/search_result.hpp"
 
@@ -114,24 +115,18 @@ SubProblem whole_problem(const CompiledProblem& cp, const std::string& planner) 
 
 std::vector<SubProblem> connected_components(const CompiledProblem& cp, const std::string& planner) {
   const int n = cp.num_objects;
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  auto unite = [&](int a, int b) { parent[find(a)] = find(b); };
+  objsearch::detail::DisjointSets sets(n);
   // Set-up with no partial result: polls the run's scope (registry.cpp).
   for (int o = 0; o < n; ++o) {
     if ((o & 4095) == 4095) StopScope::poll("connected components");
-    for (const CompiledGrasp& g : cp.objects[o].grasps) g.blocked_by.for_each([&](int b) { unite(o, b); });
+    for (const CompiledGrasp& g : cp.objects[o].grasps) g.blocked_by.for_each([&](int b) { sets.unite(o, b); });
   }
   for (const CellGroup& g : cp.groups) {
     int first = -1;
     for (const GroupView& v : g.views)
       v.occluders.for_each([&](int o) {
         if (first < 0) first = o;
-        else unite(first, o);
+        else sets.unite(first, o);
       });
   }
   // Components in order of their smallest object; groups go to the
@@ -140,7 +135,7 @@ std::vector<SubProblem> connected_components(const CompiledProblem& cp, const st
   std::vector<int> comp_of_root(n, -1);
   std::vector<std::vector<int>> objs, grps;
   for (int o = 0; o < n; ++o) {
-    int r = find(o);
+    int r = sets.find(o);
     if (comp_of_root[r] < 0) {
       comp_of_root[r] = static_cast<int>(objs.size());
       objs.emplace_back();
@@ -153,7 +148,7 @@ std::vector<SubProblem> connected_components(const CompiledProblem& cp, const st
     for (const GroupView& v : cp.groups[g].views)
       v.occluders.for_each([&](int o) { any = o; });
     if (any < 0) throw Error("planner '" + planner + "': a cell group has a view without occluders");
-    grps[comp_of_root[find(any)]].push_back(g);
+    grps[comp_of_root[sets.find(any)]].push_back(g);
   }
   std::vector<SubProblem> out;
   for (std::size_t c = 0; c < objs.size(); ++c) {

@@ -1,8 +1,8 @@
 #include "objsearch/planners/omega2/hierarchy.hpp"
 
-#include <numeric>
 #include <set>
 
+#include "../disjoint_sets.hpp"
 #include "local_states.hpp"
 #include "objsearch/error.hpp"
 
@@ -51,17 +51,12 @@ std::string Assumptions::grouped_summary() const { return join(grouped); }
 
 ContainerGroups container_groups(const CompiledProblem& cp) {
   const int K = cp.num_keyplaces;
-  std::vector<int> parent(K);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  auto unite = [&](int a, int b) { parent[find(a)] = find(b); };
+  objsearch::detail::DisjointSets sets(K);
   std::vector<char> used(K, 0);
   for (const CompiledObject& o : cp.objects) {
     used[o.keyplace] = 1;
-    for (const CompiledGrasp& g : o.grasps) g.blocked_by.for_each([&](int b) { unite(o.keyplace, cp.objects[b].keyplace); });
+    for (const CompiledGrasp& g : o.grasps)
+      g.blocked_by.for_each([&](int b) { sets.unite(o.keyplace, cp.objects[b].keyplace); });
   }
   const Problem& p = cp.problem();
   for (const CellGroup& g : cp.groups) {
@@ -74,8 +69,8 @@ ContainerGroups container_groups(const CompiledProblem& cp) {
       // cell may be seen, on arrival (check_assumptions refuses it elsewhere).
       if (v.occluders.none() && p.keyplaces[v.keyplace].kind != KeyplaceKind::Container) continue;
       used[v.keyplace] = 1;
-      unite(v.keyplace, first);
-      v.occluders.for_each([&](int o) { unite(v.keyplace, cp.objects[o].keyplace); });
+      sets.unite(v.keyplace, first);
+      v.occluders.for_each([&](int o) { sets.unite(v.keyplace, cp.objects[o].keyplace); });
     }
   }
   ContainerGroups groups;
@@ -83,7 +78,7 @@ ContainerGroups container_groups(const CompiledProblem& cp) {
   std::vector<int> of_root(K, -1);
   for (int k = 0; k < K; ++k) {
     if (!used[k]) continue;
-    int& id = of_root[find(k)];
+    int& id = of_root[sets.find(k)];
     if (id < 0) {
       id = static_cast<int>(groups.keyplaces.size());
       groups.keyplaces.emplace_back();
