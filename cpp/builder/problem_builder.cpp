@@ -140,10 +140,10 @@ const keyplaces::KeyplaceSet& ProblemBuilder::keyplaces() {
       o.reach_score = [this, &robot, world](int ci, double x, double y, double cutoff) {
         const perception::KeyplaceCamera kp{"", x, y, ci};
         const Eigen::Vector3d base = detail::keyplace_base(scene_, kp);
-        int total = 0, ok = 0, left = 0;
-        for (const auto& obj : scene_.objects) left += scene_.container_index(obj.container) == ci ? 1 : 0;
-        if (left == 0) return 1.0;
-        total = left;
+        int total = 0;
+        for (const auto& obj : scene_.objects) total += scene_.container_index(obj.container) == ci ? 1 : 0;
+        if (total == 0) return 1.0;
+        int ok = 0, left = total;
         for (const auto& obj : scene_.objects) {
           if (scene_.container_index(obj.container) != ci) continue;
           --left;

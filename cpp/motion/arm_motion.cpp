@@ -642,11 +642,11 @@ std::vector<Candidate> free_grasps(const robot::RobotModel& robot, ArmChecker& c
   const Eigen::VectorXd& rest = robot.rest();
   const auto free = [&checker](const Eigen::VectorXd& q) { return checker.state_free(q); };
   if (!checker.state_free(rest)) return out;
+  // Beyond the arm's reach IK cannot converge: such a grasp skips its restarts.
+  const double reach = robot.arm_reach() + options.ik.position_tolerance;
   for (std::size_t k = 0; k < grasps.size() && (max_found == 0 || out.size() < max_found); ++k) {
     const std::size_t i = first_index + k;  // seeds and OMPL streams per grasp
     ++stats.grasps;
-    // Beyond the arm's reach IK cannot converge: skip its restarts.
-    const double reach = robot.arm_reach() + options.ik.position_tolerance;
     if ((to_arm * grasps[k].pregrasp).translation().norm() > reach ||
         (to_arm * grasps[k].tool).translation().norm() > reach)
       continue;
