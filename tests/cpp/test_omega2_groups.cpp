@@ -19,23 +19,21 @@ namespace {
 
 /// c0 split over 2 or 3 key-places, a second container (plain) on odd
 /// seeds, up to 2 viewpoints; small enough for exact.
-Problem split_problem(std::uint64_t seed) {
+generators::MultiContainerOptions split_options(std::uint64_t seed) {
   generators::MultiContainerOptions o;
   o.num_containers = 1 + static_cast<int>(seed % 2);
   o.num_objects = std::min(7, o.num_containers + 2 + static_cast<int>(seed % 5));
   o.num_viewpoints = static_cast<int>(seed / 2 % 3);
   o.split_keyplaces = 2 + static_cast<int>(seed / 3 % 2);
-  return generators::multi_container(seed, o);
+  return o;
 }
+
+Problem split_problem(std::uint64_t seed) { return generators::multi_container(seed, split_options(seed)); }
 
 /// split_problem with some of c0's cells also seen openly from another of
 /// its key-places: cells both open and occluded, inside the group.
 Problem mixed_problem(std::uint64_t seed) {
-  generators::MultiContainerOptions o;
-  o.num_containers = 1 + static_cast<int>(seed % 2);
-  o.num_objects = std::min(7, o.num_containers + 2 + static_cast<int>(seed % 5));
-  o.num_viewpoints = static_cast<int>(seed / 2 % 3);
-  o.split_keyplaces = 2 + static_cast<int>(seed / 3 % 2);
+  generators::MultiContainerOptions o = split_options(seed);
   o.split_open_views = 0.4;
   return generators::multi_container(seed, o);
 }
@@ -51,6 +49,39 @@ int multi_keyplace_containers(const Problem& p) {
   return n;
 }
 
+/// With every container object by object the search is a proof, and the
+/// plain search (no blocks, no stay dominance, the paper's h_nav) agrees:
+/// both at exact's cost `optimum`.
+void check_exhaustive_and_plain(const Problem& p, double optimum) {
+  Plan all = objsearch::plan(p, "omega2-astar", {{"exact_containers", std::string("all")}});
+  check_plan(p, all);
+  REQUIRE(all.status == Status::optimal);
+  REQUIRE(rel_equal(all.cost, optimum));
+  omega2::HierarchicalOptions plain;
+  plain.whole_blocks = false;
+  plain.stay_dominance = false;
+  plain.nav = omega2::NavBound::paper;
+  REQUIRE(rel_equal(omega2::hierarchical_plan(compile(p), plain, {}).cost, optimum));
+}
+
+/// The heuristic walk in four settings (tight and paper bounds, tour tables
+/// capped at 2 key-places, every container object by object: then the
+/// space holds every plan and its optimum is exact's), states and edges
+/// added up.
+void walk_four_settings(const Problem& p, long long& states, long long& edges) {
+  const double optimum = objsearch::plan(p, "exact").cost;
+  for (int variant = 0; variant < 4; ++variant) {
+    omega2::HierarchicalOptions s;
+    s.nav = variant == 1 ? omega2::NavBound::paper : omega2::NavBound::tight;
+    if (variant == 2) s.max_tour_keyplaces = 2;
+    if (variant == 3) s.exact_containers = omega2::ExactContainers::all;
+    const testing::HeuristicWalk walk = testing::check_heuristic_everywhere(p, s);
+    states += walk.states;
+    edges += walk.edges;
+    if (variant == 3) REQUIRE(rel_equal(walk.optimum, optimum));
+  }
+}
+
 double seconds_of(const std::function<void()>& f) {
   const auto t0 = std::chrono::steady_clock::now();
   f();
@@ -61,7 +92,7 @@ double seconds_of(const std::function<void()>& f) {
 
 TEST_CASE("container groups over several key-places: Omega^2 plans them, equal to exact and flat-astar",
           "[omega2][groups][agreement]") {
-  int total = 0, grouped = 0, proven = 0;
+  int total = 0, grouped = 0;
   long long omega2_expanded = 0, flat_expanded = 0;
   double omega2_s = 0, flat_s = 0;
   for (std::uint64_t seed = 0; seed < 300; ++seed) {
@@ -85,28 +116,17 @@ TEST_CASE("container groups over several key-places: Omega^2 plans them, equal t
     REQUIRE(rel_equal(w.cost, e.cost));
     flat_expanded += f.stats.expanded;
     omega2_expanded += w.stats.expanded;
-    // Every container object by object: the search covers every plan.
-    Plan all = objsearch::plan(p, "omega2-astar", {{"exact_containers", std::string("all")}});
-    check_plan(p, all);
-    REQUIRE(all.status == Status::optimal);
-    REQUIRE(rel_equal(all.cost, e.cost));
-    proven += all.status == Status::optimal;
     Plan ara = objsearch::plan(p, "omega2-arastar");
     check_plan(p, ara);
     REQUIRE(ara.fallback.empty());
     REQUIRE(rel_equal(ara.cost, e.cost));
-    // The plain search (no blocks, no stay dominance, the paper's h_nav) agrees.
-    omega2::HierarchicalOptions plain;
-    plain.whole_blocks = false;
-    plain.stay_dominance = false;
-    plain.nav = omega2::NavBound::paper;
-    REQUIRE(rel_equal(omega2::hierarchical_plan(compile(p), plain, {}).cost, e.cost));
+    check_exhaustive_and_plain(p, e.cost);  // proven optimal with exact_containers=all
     // Dogar's baselines still need one key-place per container, and say why.
     CHECK_THROWS_WITH(objsearch::plan(p, "dogar-greedy"), Catch::Matchers::Contains("needs independent containers"));
   }
   WARN("container groups: " << grouped << " of " << total << " problems with a group over several key-places; "
                             << "omega2-astar equal to exact and flat-astar on all, proven optimal (exact_containers=all) on "
-                            << proven << "; expansions omega2-astar " << omega2_expanded << " (" << omega2_s
+                            << grouped << "; expansions omega2-astar " << omega2_expanded << " (" << omega2_s
                             << " s) vs flat-astar " << flat_expanded << " (" << flat_s << " s)");
   CHECK(grouped >= 250);
 }
@@ -120,19 +140,7 @@ TEST_CASE("container groups: the hierarchical heuristic is admissible and consis
     INFO(p.name);
     if (omega2::check_assumptions(compile(p)).independent()) continue;
     ++problems;
-    const double optimum = objsearch::plan(p, "exact").cost;
-    // The tight and paper bounds, the tour tables capped at 2 key-places,
-    // and every container object by object (then the space holds every plan).
-    for (int variant = 0; variant < 4; ++variant) {
-      omega2::HierarchicalOptions s;
-      s.nav = variant == 1 ? omega2::NavBound::paper : omega2::NavBound::tight;
-      if (variant == 2) s.max_tour_keyplaces = 2;
-      if (variant == 3) s.exact_containers = omega2::ExactContainers::all;
-      const testing::HeuristicWalk walk = testing::check_heuristic_everywhere(p, s);
-      states += walk.states;
-      edges += walk.edges;
-      if (variant == 3) REQUIRE(rel_equal(walk.optimum, optimum));
-    }
+    walk_four_settings(p, states, edges);
   }
   WARN("container groups, hierarchical heuristic: " << problems << " problems, " << states << " states, " << edges
                                                     << " edges checked");
@@ -182,15 +190,7 @@ TEST_CASE("cells both open and occluded inside a container group: planned in the
       REQUIRE(w.fallback.empty());
       REQUIRE(rel_equal(w.cost, e.cost));
     }
-    const Plan all = objsearch::plan(p, "omega2-astar", {{"exact_containers", std::string("all")}});
-    check_plan(p, all);
-    REQUIRE(all.status == Status::optimal);
-    REQUIRE(rel_equal(all.cost, e.cost));
-    omega2::HierarchicalOptions plain;
-    plain.whole_blocks = false;
-    plain.stay_dominance = false;
-    plain.nav = omega2::NavBound::paper;
-    REQUIRE(rel_equal(omega2::hierarchical_plan(compile(p), plain, {}).cost, e.cost));
+    check_exhaustive_and_plain(p, e.cost);
   }
   // The same cells with the robot starting at a key-place with an open view:
   // seen at the start, as an open container's top is.
@@ -228,17 +228,7 @@ TEST_CASE("cells both open and occluded in a group: the hierarchical heuristic i
     INFO(p.name);
     if (!has_mixed_cell(omega2::check_assumptions(compile(p)))) continue;
     ++problems;
-    const double optimum = objsearch::plan(p, "exact").cost;
-    for (int variant = 0; variant < 4; ++variant) {
-      omega2::HierarchicalOptions s;
-      s.nav = variant == 1 ? omega2::NavBound::paper : omega2::NavBound::tight;
-      if (variant == 2) s.max_tour_keyplaces = 2;
-      if (variant == 3) s.exact_containers = omega2::ExactContainers::all;
-      const testing::HeuristicWalk walk = testing::check_heuristic_everywhere(p, s);
-      states += walk.states;
-      edges += walk.edges;
-      if (variant == 3) REQUIRE(rel_equal(walk.optimum, optimum));
-    }
+    walk_four_settings(p, states, edges);
   }
   WARN("cells both open and occluded, hierarchical heuristic: " << problems << " problems, " << states << " states, "
                                                                 << edges << " edges checked");
