@@ -697,6 +697,7 @@ JointPath pull_out(const robot::RobotModel& robot, ArmChecker& carrier, const Ei
   const Pose at_pre = robot.tool_pose(base, c.pre);
   const Vec3 back = at_pre.translation() - robot.tool_pose(base, c.grasp).translation();
   if (back.norm() < 1e-9 || !carrier.segment_free(c.grasp, c.pre)) return {};
+  const Vec3 out = back.normalized();
   const geometry::Aabb box = object.local_bounds();
   const double length = (box.hi - box.lo).norm() + kClearance;
   const int steps = static_cast<int>(std::ceil(length / kStep));
@@ -711,7 +712,7 @@ JointPath pull_out(const robot::RobotModel& robot, ArmChecker& carrier, const Ei
   const auto t0 = Clock::now();
   for (int k = 1; k <= steps && !home; ++k) {
     Pose target = at_pre;
-    target.translation() += back.normalized() * (length * k / steps);
+    target.translation() += out * (length * k / steps);
     const auto q = robot::solve_ik(robot, to_arm * target, path.back(), local, stream_seed(seed, k), free);
     if (!q || !carrier.segment_free(path.back(), *q)) break;
     path.push_back(*q);
@@ -784,12 +785,13 @@ std::vector<PickMotion> plan_picks(const robot::RobotModel& robot, const StaticW
     JointPath retreat(path.rbegin(), path.rend());
     bool clear = true;
     for (std::size_t k = 1; k < retreat.size() && clear; ++k) clear = carrier.segment_free(retreat[k - 1], retreat[k]);
-    if (!clear && carrier.state_free(c.grasp)) {
-      retreat = pull_out(robot, carrier, base, object, c, options, stream_seed(ctx.seed, 3000 + c.index), ctx, stats);
-      if (retreat.empty())
-        retreat = plan_arm(robot, carrier, c.grasp, rest, options, stream_seed(ctx.seed, 2000 + c.index), ctx, stats);
-    } else if (!clear) {
+    if (!clear) {
       retreat.clear();
+      if (carrier.state_free(c.grasp)) {
+        retreat = pull_out(robot, carrier, base, object, c, options, stream_seed(ctx.seed, 3000 + c.index), ctx, stats);
+        if (retreat.empty())
+          retreat = plan_arm(robot, carrier, c.grasp, rest, options, stream_seed(ctx.seed, 2000 + c.index), ctx, stats);
+      }
     }
     if (retreat.empty()) {
       ++stats.carry_blocked;
