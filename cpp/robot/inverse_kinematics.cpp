@@ -5,7 +5,6 @@
 #include <cmath>
 #include <Eigen/Cholesky>
 #include <random>
-#include <vector>
 
 #include "objsearch/robot/inverse_kinematics.hpp"
 
@@ -51,18 +50,10 @@ std::optional<Eigen::VectorXd> solve(const RobotModel& robot, const Pose& target
     if (stats) ++stats->rejected;
     return false;
   };
-  // As RobotModel::clamp: continuous joints wrap into (-pi, pi] first.
-  std::vector<int> wraps;
-  for (int i = 0; i < n; ++i)
-    if (robot.joints()[robot.arm_joints()[i]].type == JointType::Continuous) wraps.push_back(i);
-  auto clamp = [&](Vec& q) {
-    for (int i : wraps) q[i] = std::remainder(q[i], 2.0 * EIGEN_PI);
-    q = q.cwiseMax(lo).cwiseMin(hi);
-  };
 
   std::mt19937_64 rng(rng_seed);
   Vec q = seed_q.size() == n ? Vec(seed_q) : Vec(robot.rest());
-  clamp(q);
+  robot.clamp_in_place(q);
   Vec q_new(n), step(n);
   Jac jac(6, n), jac_new(6, n), jw(6, n);
   Pose x;
@@ -92,7 +83,7 @@ std::optional<Eigen::VectorXd> solve(const RobotModel& robot, const Pose& target
         a.diagonal().array() += lambda * lambda;
         step.noalias() = jw.transpose() * a.llt().solve(ew);
         q_new = q + step;
-        clamp(q_new);
+        robot.clamp_in_place(q_new);
         robot.arm_fk_jacobian(q_new, x, jac_new);
         const Eigen::Matrix<double, 6, 1> e_new = pose_error(target, x);
         const double c_new = cost(e_new);

@@ -116,12 +116,19 @@ Eigen::VectorXd RobotModel::clamp(const Eigen::VectorXd& q) const {
     throw Error("robot '" + name_ + "': configuration has " + std::to_string(q.size()) + " values, the arm has " +
                 std::to_string(dof()) + " joints");
   Eigen::VectorXd out = q;
+  clamp_in_place(out);
+  return out;
+}
+
+void RobotModel::clamp_in_place(Eigen::Ref<Eigen::VectorXd> q) const {
+  if (q.size() != dof())
+    throw Error("robot '" + name_ + "': configuration has " + std::to_string(q.size()) + " values, the arm has " +
+                std::to_string(dof()) + " joints");
   for (int i = 0; i < dof(); ++i) {
     const RobotJoint& j = joints_[arm_joints_[i]];
-    if (j.type == JointType::Continuous) out[i] = std::remainder(out[i], 2.0 * kPi);
-    out[i] = std::min(std::max(out[i], j.lower), j.upper);
+    if (j.type == JointType::Continuous) q[i] = std::remainder(q[i], 2.0 * kPi);
+    q[i] = std::min(std::max(q[i], j.lower), j.upper);
   }
-  return out;
 }
 
 void RobotModel::set_rest(const Eigen::VectorXd& q) {

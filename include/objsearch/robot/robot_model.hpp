@@ -190,6 +190,8 @@ class RobotModel {
   Eigen::VectorXd velocity_limits() const;
   /// q clamped into the limits (continuous joints wrapped into -pi..pi).
   Eigen::VectorXd clamp(const Eigen::VectorXd& q) const;
+  /// The same in place (IK's inner loop: no allocation).
+  void clamp_in_place(Eigen::Ref<Eigen::VectorXd> q) const;
   /// Rest configuration of the arm (default: 0 clamped into the limits).
   const Eigen::VectorXd& rest() const { return rest_; }
   void set_rest(const Eigen::VectorXd& q);
