@@ -3,12 +3,14 @@
 // each motion (links there and back, the object carried on the way out)
 // against every other object and every cell still occluded from that
 // key-place. Dogar Sec. 2.2: what the motion touches must be gone or seen
-// first, so an object hit blocks the pick, and so do the occluders of an
-// occluded cell hit (the cell's smallest occluder set from this key-place:
-// removing it is enough to see the cell; docs/motion.md).
+// first, so an object hit blocks the pick, and so does an occluded cell hit
+// until one of its occluder sets from this key-place is gone (each view's
+// set is enough to see the cell, so a motion through several such cells is
+// one grasp per way of choosing a set for each; docs/motion.md).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <map>
 
 #include "objsearch/geometry/collision.hpp"
@@ -30,45 +32,44 @@ Eigen::Vector3d keyplace_base(const geometry::Scene& scene, const perception::Ke
 
 namespace {
 
+/// At most this many ways to clear one motion's path (grasps per motion).
+constexpr std::size_t kMaxBlockerSets = 4;
+
 /// Independent, reproducible seeds per (object, key-place).
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) { return mix64(a * kGoldenGamma + b + 0x632BE59BD9B4E019ull); }
 
 /// The cells still occluded from key-place k, as swept obstacles tagged
-/// n_objects + g, where g indexes `groups` (each a smallest occluder set).
+/// n_objects + t, where t indexes `choices`: a cell's minimal occluder sets
+/// from k (any one of them gone, the cell is seen from there), each sorted,
+/// smallest first.
 struct OccludedCells {
   std::vector<Pose> poses;
-  std::vector<std::vector<int>> groups;
-  std::vector<int> group_of;  ///< per pose
-  /// Per pose: an object that alone hides the cell in one of its views
-  /// there (-1: none). Picking that object reveals the cell as its gripper
-  /// gets there (a scan gives a cell several views).
-  std::vector<int> alone;
+  std::vector<std::vector<std::vector<int>>> choices;
+  std::vector<int> choice_of;  ///< per pose
 };
 
 OccludedCells occluded_cells(const perception::CellSet& cells,
                              const std::vector<std::vector<perception::CellView>>& views, int k) {
   OccludedCells out;
-  std::map<std::vector<int>, int> index;
+  std::map<std::vector<std::vector<int>>, int> index;
   for (std::size_t c = 0; c < cells.cells.size(); ++c) {
-    const std::vector<int>* best = nullptr;
+    std::vector<std::vector<int>> sets;
     bool plain = false;
-    int alone = -1;
     for (const auto& v : views[c]) {
       if (v.keyplace != k) continue;
       if (v.occluders.empty()) plain = true;
-      if (v.occluders.size() == 1 && alone < 0) alone = v.occluders[0];
-      if (!best || v.occluders.size() < best->size() || (v.occluders.size() == best->size() && v.occluders < *best))
-        best = &v.occluders;
+      std::vector<int> s = v.occluders;
+      std::sort(s.begin(), s.end());
+      sets.push_back(std::move(s));
     }
-    if (!best || plain) continue;  // not seen from here at all, or in plain view
-    auto [it, fresh] = index.emplace(*best, static_cast<int>(out.groups.size()));
-    if (fresh) out.groups.push_back(*best);
+    if (sets.empty() || plain) continue;  // not seen from here at all, or in plain view
+    auto [it, fresh] = index.emplace(minimal_sets(std::move(sets)), static_cast<int>(out.choices.size()));
+    if (fresh) out.choices.push_back(it->first);
     Pose p = Pose::Identity();
     p.translation() = cells.cells[c].centre;
     p.linear() = Eigen::AngleAxisd(cells.cells[c].yaw, Vec3::UnitZ()).toRotationMatrix();
     out.poses.push_back(p);
-    out.group_of.push_back(it->second);
-    out.alone.push_back(alone);
+    out.choice_of.push_back(it->second);
   }
   return out;
 }
@@ -96,16 +97,14 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
   std::vector<ObjectPicks> out(n);
   std::vector<double> swept_seconds(n, 0.0), ik_seconds(n, 0.0), ompl_seconds(n, 0.0);
 
-  // Object i's picks from the first of its container's key-places with a
-  // motion, at most `max_grasps` motions, each swept against the others.
-  auto pick_object = [&](int i, int max_grasps, const motion::StaticWorld& plan_world) {
+  // Object i's picks from key-place k (keyplace -1 when it has no motion
+  // there), at most `max_grasps` motions, each swept against the others.
+  auto pick_at = [&](int i, std::size_t k, int max_grasps, const motion::StaticWorld& plan_world) {
     ObjectPicks result;
     const auto& obj = scene.objects[i];
-    const int ci = scene.container_index(obj.container);
     motion::PickOptions pick_options = options.picks;
     pick_options.max_grasps = max_grasps;
-    for (std::size_t k = 0; k < kps.size() && result.keyplace < 0; ++k) {
-      if (kps[k].container != ci) continue;
+    {
       const RunContext object_ctx = ctx.with_seed(mix(ctx.seed, static_cast<std::uint64_t>(i) * 1000003u + k));
       const Eigen::Vector3d base = keyplace_base(scene, kps[k]);
       motion::PickStats stats;
@@ -113,22 +112,21 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
           motion::plan_picks(robot, plan_world, base, obj.shape, obj.pose, pick_options, object_ctx, &stats);
       ik_seconds[i] += stats.seconds_ik;
       ompl_seconds[i] += stats.seconds_ompl;
-      // The most advanced failure over the key-places tried.
-      result.failure = std::max(result.failure, stats.failure);
-      if (motions.empty()) continue;
-      result.failure = motion::PickFailure::none;
+      result.failure = stats.failure;
+      if (motions.empty()) return result;
       result.keyplace = static_cast<int>(k);
       const OccludedCells& oc = occluded[k];
-      // Obstacles: every other object (tag j), the occluded cells whose
-      // occluder set is not just this object (the gripper closing around
-      // it enters only space it alone hides; tag n + group).
+      // Obstacles: every other object (tag j), and the occluded cells
+      // (tag n + choice) that i alone does not hide.
       std::vector<motion::SweptObstacle> obstacles;
       for (int j = 0; j < n; ++j)
         if (j != i) obstacles.push_back({&object_shapes[j], scene.objects[j].pose, j});
       for (std::size_t c = 0; c < oc.poses.size(); ++c) {
-        if (oc.alone[c] == i) continue;
-        obstacles.push_back({&cell_shape, oc.poses[c], n + oc.group_of[c]});
+        const auto& sets = oc.choices[oc.choice_of[c]];
+        if (sets.front().size() == 1 && std::count(sets.begin(), sets.end(), std::vector<int>{i})) continue;
+        obstacles.push_back({&cell_shape, oc.poses[c], n + oc.choice_of[c]});
       }
+      std::vector<motion::PickMotion> per_grasp;
       for (auto& m : motions) {
         const auto t0 = Clock::now();
         // The way in (the object still stands where it is: the gripper
@@ -138,18 +136,23 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
         for (int h : motion::swept_hits(swept_robot, base, m.retreat, obstacles, carried, options.swept))
           hits.push_back(h);
         swept_seconds[i] += std::chrono::duration<double>(Clock::now() - t0).count();
-        Grasp g;
-        g.time = m.time;
-        for (int h : hits) {
-          if (h < n) g.blocked_by.push_back(h);
-          else
-            for (int o : oc.groups[h - n]) g.blocked_by.push_back(o);
+        // One grasp per way to clear the motion's path, each with the motion.
+        std::vector<int> objects_hit;
+        std::vector<const std::vector<std::vector<int>>*> cells_hit;
+        std::sort(hits.begin(), hits.end());
+        hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+        for (int h : hits)
+          if (h < n) objects_hit.push_back(h);
+          else cells_hit.push_back(&oc.choices[h - n]);
+        for (auto& way : blocker_sets(std::move(objects_hit), cells_hit, i, kMaxBlockerSets)) {
+          Grasp g;
+          g.time = m.time;
+          g.blocked_by = std::move(way);
+          result.grasps.push_back(std::move(g));
+          per_grasp.push_back(m);
         }
-        std::sort(g.blocked_by.begin(), g.blocked_by.end());
-        g.blocked_by.erase(std::unique(g.blocked_by.begin(), g.blocked_by.end()), g.blocked_by.end());
-        g.blocked_by.erase(std::remove(g.blocked_by.begin(), g.blocked_by.end(), i), g.blocked_by.end());
-        result.grasps.push_back(std::move(g));
       }
+      motions = std::move(per_grasp);
       const std::vector<bool> dominated = dominated_grasps(result.grasps);
       std::vector<Grasp> kept;
       std::vector<motion::PickMotion> kept_motions;
@@ -162,6 +165,30 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
       result.motions = std::move(kept_motions);
     }
     return result;
+  };
+  // From the first of its container's key-places with a motion; with
+  // `stuck` (objects that cannot be picked), the first whose motions do not
+  // all wait on one of them, if any.
+  auto pick_object = [&](int i, int max_grasps, const motion::StaticWorld& plan_world,
+                         const std::vector<bool>* stuck) {
+    const int ci = scene.container_index(scene.objects[i].container);
+    ObjectPicks first;
+    for (std::size_t k = 0; k < kps.size(); ++k) {
+      if (kps[k].container != ci) continue;
+      ObjectPicks here = pick_at(i, k, max_grasps, plan_world);
+      if (here.keyplace < 0) {
+        // The most advanced failure over the key-places tried.
+        if (first.keyplace < 0) first.failure = std::max(first.failure, here.failure);
+        continue;
+      }
+      if (!stuck) return here;
+      const bool frees = std::any_of(here.grasps.begin(), here.grasps.end(), [&](const Grasp& g) {
+        return std::none_of(g.blocked_by.begin(), g.blocked_by.end(), [&](int b) { return (*stuck)[b]; });
+      });
+      if (frees) return here;
+      if (first.keyplace < 0) first = std::move(here);
+    }
+    return first;
   };
 
   // Objects are independent and every OMPL query is seeded from (seed,
@@ -178,10 +205,10 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
           std::vector<int> obstacles;
           for (int j = 0; j < n; ++j)
             if (j != i && (*around)[j]) obstacles.push_back(j);
-          ObjectPicks again = pick_object(i, max_grasps, motion::StaticWorld(scene, obstacles));
+          ObjectPicks again = pick_object(i, max_grasps, motion::StaticWorld(scene, obstacles), around);
           if (again.keyplace >= 0) out[i] = std::move(again);  // else the first round's reason stands
         } else {
-          out[i] = pick_object(i, max_grasps, world);
+          out[i] = pick_object(i, max_grasps, world, nullptr);
         }
         progress.step();
       }
@@ -211,6 +238,41 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
     report.seconds_pick_ompl += ompl_seconds[i];
   }
   return out;
+}
+
+std::vector<std::vector<int>> minimal_sets(std::vector<std::vector<int>> sets) {
+  std::sort(sets.begin(), sets.end(), [](const std::vector<int>& a, const std::vector<int>& b) {
+    return a.size() != b.size() ? a.size() < b.size() : a < b;
+  });
+  std::vector<std::vector<int>> out;
+  for (auto& s : sets) {
+    const bool covered = std::any_of(out.begin(), out.end(), [&](const std::vector<int>& k) {
+      return std::includes(s.begin(), s.end(), k.begin(), k.end());
+    });
+    if (!covered) out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<std::vector<int>> blocker_sets(std::vector<int> objects,
+                                           const std::vector<const std::vector<std::vector<int>>*>& cells, int i,
+                                           std::size_t cap) {
+  std::sort(objects.begin(), objects.end());
+  objects.erase(std::unique(objects.begin(), objects.end()), objects.end());
+  std::vector<std::vector<int>> ways{objects};
+  for (const auto* sets : cells) {
+    std::vector<std::vector<int>> next;
+    for (const auto& way : ways)
+      for (const auto& s : *sets) {
+        std::vector<int> u;
+        std::set_union(way.begin(), way.end(), s.begin(), s.end(), std::back_inserter(u));
+        next.push_back(std::move(u));
+      }
+    ways = minimal_sets(std::move(next));
+    if (ways.size() > cap) ways.resize(cap);
+  }
+  for (auto& way : ways) way.erase(std::remove(way.begin(), way.end(), i), way.end());
+  return minimal_sets(std::move(ways));
 }
 
 std::vector<bool> dominated_grasps(const std::vector<Grasp>& grasps) {

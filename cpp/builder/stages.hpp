@@ -61,5 +61,17 @@ std::vector<bool> dominated_grasps(const std::vector<Grasp>& grasps);
 /// Objects that can never be picked (no grasp, or every grasp waits on such
 /// an object): least fixed point. Returns a flag per scene object.
 std::vector<bool> unpickable_objects(const std::vector<ObjectPicks>& picks);
+/// The sets of `sets` that contain none of the others, smallest first
+/// (then in order); each set sorted.
+std::vector<std::vector<int>> minimal_sets(std::vector<std::vector<int>> sets);
+/// What must be gone before a motion of object i runs: `objects` (those it
+/// meets) and, for each occluded cell it meets, one of that cell's occluder
+/// sets (sorted; any one gone, the cell is seen). Every way of choosing,
+/// i left out (the gripper closing around i enters only space i alone
+/// hides), minimal ones only, smallest first, at most `cap` (kept while
+/// choosing: fewer ways, each still sound).
+std::vector<std::vector<int>> blocker_sets(std::vector<int> objects,
+                                           const std::vector<const std::vector<std::vector<int>>*>& cells, int i,
+                                           std::size_t cap);
 
 }  // namespace objsearch::builder::detail

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -155,6 +156,60 @@ TEST_CASE("a grasp slower than another and blocked by more is dropped", "[builde
   // 3: 5 s after {1} (same as 0: the first is kept); 4: 7 s after {} (kept).
   const std::vector<Grasp> g = {{5, {1}}, {4, {1, 2}}, {6, {1, 3}}, {5, {1}}, {7, {}}};
   REQUIRE(builder::detail::dominated_grasps(g) == std::vector<bool>{false, false, true, true, false});
+}
+
+TEST_CASE("a motion through cells with several occluder sets is one grasp per way to clear it", "[builder]") {
+  // Object 3's motion meets object 5 and two occluded cells: one seen once
+  // {1} or {2, 3} is gone, the other once {2} or {4} is. By hand: {1, 2, 5},
+  // {1, 4, 5}, {2, 3, 5}; 3 is the object itself, so {2, 5}, which makes
+  // {1, 2, 5} redundant: {2, 5} and {1, 4, 5}.
+  const std::vector<std::vector<int>> a{{1}, {2, 3}}, b{{2}, {4}};
+  using Ways = std::vector<std::vector<int>>;
+  CHECK(builder::detail::blocker_sets({5}, {&a, &b}, 3, 16) == Ways{{2, 5}, {1, 4, 5}});
+  // Capped at one way per step: the smallest first, each still clears both.
+  CHECK(builder::detail::blocker_sets({5}, {&a, &b}, 3, 1) == Ways{{1, 2, 5}});
+  CHECK(builder::detail::blocker_sets({5, 5}, {}, 3, 4) == Ways{{5}});
+}
+
+TEST_CASE("the ways to clear a motion are the minimal sets a brute force finds", "[builder]") {
+  // Random cells over 6 objects against every subset: a way must hold the
+  // objects hit and, with the object itself, one set of each cell.
+  std::mt19937 rng(7);
+  for (int round = 0; round < 300; ++round) {
+    const int i = static_cast<int>(rng() % 6);
+    std::vector<int> objects;
+    for (int o = 0; o < 6; ++o)
+      if (rng() % 5 == 0) objects.push_back(o);
+    std::vector<std::vector<std::vector<int>>> cells(rng() % 4);
+    for (auto& cell : cells) {
+      std::vector<std::vector<int>> sets(1 + rng() % 3);
+      for (auto& s : sets) {
+        for (int o = 0; o < 6; ++o)
+          if (rng() % 3 == 0) s.push_back(o);
+        if (s.empty()) s.push_back(static_cast<int>(rng() % 6));
+      }
+      cell = builder::detail::minimal_sets(sets);
+    }
+    std::vector<const std::vector<std::vector<int>>*> hit;
+    for (const auto& c : cells) hit.push_back(&c);
+    std::vector<std::vector<int>> valid;
+    for (int mask = 0; mask < 64; ++mask) {
+      if (mask >> i & 1) continue;
+      const int with_i = mask | 1 << i;
+      bool ok = std::all_of(objects.begin(), objects.end(), [&](int o) { return o == i || (mask >> o & 1); });
+      for (const auto& c : cells)
+        ok = ok && std::any_of(c.begin(), c.end(), [&](const std::vector<int>& s) {
+               return std::all_of(s.begin(), s.end(), [&](int o) { return with_i >> o & 1; });
+             });
+      if (!ok) continue;
+      std::vector<int> way;
+      for (int o = 0; o < 6; ++o)
+        if (mask >> o & 1) way.push_back(o);
+      valid.push_back(way);
+    }
+    INFO("round " << round);
+    CHECK(builder::detail::blocker_sets(objects, hit, i, 1000) == builder::detail::minimal_sets(valid));
+  }
 }
 
 TEST_CASE("built travel times obey the triangle inequality", "[builder]") {
