@@ -572,6 +572,7 @@ Scene home_shell(const Domain& d, const HomeSceneOptions& o) {
   for (const Piece& p : d.pieces) {
     const Furniture f = make(p.kind);
     install(s, f, p.id, against(d.grid.room(p.col, p.row), p.wall, p.along, f.depth), p.prior);
+    s.containers.back().keyplaces = o.keyplaces_per_container;
   }
   tidy_fixed(s);
   s.cells.kind = geometry::CellModel::Kind::Voxels;

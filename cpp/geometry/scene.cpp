@@ -190,6 +190,7 @@ void validate_scene(const Scene& scene, const Where& where) {
       c.positive(g + ".size", Vec3(k.surfaces[j].size.x(), k.surfaces[j].size.y(), 1.0), 2);
     }
     c.at_least(f + ".prior", k.prior, 0.0);
+    c.at_least(f + ".keyplaces", k.keyplaces, 0.0);
   }
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const MovableObject& o = scene.objects[i];

@@ -137,7 +137,7 @@ void Reader::statics(const Node& n, Scene& s) {
 }
 
 Container Reader::container(const Node& n, const std::string& path) {
-  map(n, path, {"id", "regions", "surfaces", "prior"});
+  map(n, path, {"id", "regions", "surfaces", "prior", "keyplaces"});
   Container c;
   c.id = text(req(n, path, "id"), field(path, "id"));
   if (Node r = opt(n, "regions"); r.IsDefined()) c.regions = boxes(r, field(path, "regions"));
@@ -154,6 +154,7 @@ Container Reader::container(const Node& n, const std::string& path) {
     }
   }
   number(n, path, "prior", c.prior);
+  if (Node k = opt(n, "keyplaces"); k.IsDefined()) c.keyplaces = integer(k, field(path, "keyplaces"));
   return c;
 }
 
@@ -427,6 +428,10 @@ std::string Writer::scene(const Scene& s) {
     e_ << YAML::EndSeq;
     key("prior");
     e_ << num(c.prior);
+    if (c.keyplaces > 0) {
+      key("keyplaces");
+      e_ << c.keyplaces;
+    }
     e_ << YAML::EndMap;
   }
   e_ << YAML::EndSeq;

@@ -279,7 +279,8 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
       ++added;
       for (std::size_t w = 0; w < covered.size(); ++w) covered[w] |= seen[best][w];
       if (count(covered) >= options.container_coverage * sample.size()) break;
-      if (options.max_per_container > 0 && added >= options.max_per_container) break;
+      const int most = container.keyplaces > 0 ? container.keyplaces : options.max_per_container;
+      if (most > 0 && added >= most) break;
     }
     if (added == 0)
       throw Error(where(scene) + ": container '" + container.id + "': no free position within reach sees its inside");

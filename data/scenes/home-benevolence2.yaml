@@ -145,6 +145,7 @@ containers:
       - {pose: {xyz: [3.1, 0.28, 0.08], quat: [0, 0, 0, 1]}, size: [0.8, 0.4]}
       - {pose: {xyz: [3.1, 0.28, 0.4], quat: [0, 0, 0, 1]}, size: [0.8, 0.4]}
     prior: 1
+    keyplaces: 2
   - id: "study_shelf"
     regions:
       - {pose: {xyz: [9.4, 8.245, 0.23]}, size: [0.8, 0.35, 0.3]}
@@ -153,12 +154,14 @@ containers:
       - {pose: {xyz: [9.4, 8.245, 0.08]}, size: [0.8, 0.35]}
       - {pose: {xyz: [9.4, 8.245, 0.4]}, size: [0.8, 0.35]}
     prior: 1
+    keyplaces: 2
   - id: "bedroom_table"
     regions:
       - {pose: {xyz: [8.14, 7.6, 0.9], quat: [0.7071067811865476, 0, 0, -0.7071067811865475]}, size: [1, 0.6, 0.3]}
     surfaces:
       - {pose: {xyz: [8.14, 7.6, 0.75], quat: [0.7071067811865476, 0, 0, -0.7071067811865475]}, size: [1, 0.6]}
     prior: 1
+    keyplaces: 2
 objects:
   - id: "kitchen_cabinet/cracker_box0"
     shape: {box: [0.16, 0.06, 0.21]}
@@ -268,6 +271,7 @@ open_space:
     - {pose: {xyz: [10.5, 6.5, 1]}, size: [3.9, 3.9, 2]}
   voxel_size: 0.1
   prior: 0.01
+  viewpoint_min_gain: 0.01
 prior_bumps: []
 floor:
   areas:

@@ -119,6 +119,7 @@ containers:
     surfaces:
       - {pose: {xyz: [0.9, 3.64, 0.9]}, size: [1, 0.6]}
     prior: 1
+    keyplaces: 2
   - id: "fridge"
     regions:
       - {pose: {xyz: [0.335, 0.9, 0.25], quat: [0.7071067811865476, 0, 0, 0.7071067811865475]}, size: [0.6, 0.45, 0.3]}
@@ -129,6 +130,7 @@ containers:
       - {pose: {xyz: [0.335, 0.9, 0.41], quat: [0.7071067811865476, 0, 0, 0.7071067811865475]}, size: [0.6, 0.45]}
       - {pose: {xyz: [0.335, 0.9, 0.72], quat: [0.7071067811865476, 0, 0, 0.7071067811865475]}, size: [0.6, 0.45]}
     prior: 1
+    keyplaces: 2
   - id: "living_bookshelf"
     regions:
       - {pose: {xyz: [8.1, 8.245, 0.23]}, size: [0.8, 0.35, 0.3]}
@@ -137,12 +139,14 @@ containers:
       - {pose: {xyz: [8.1, 8.245, 0.08]}, size: [0.8, 0.35]}
       - {pose: {xyz: [8.1, 8.245, 0.4]}, size: [0.8, 0.35]}
     prior: 1
+    keyplaces: 2
   - id: "dining_table"
     regions:
       - {pose: {xyz: [0.36, 7.6, 0.9], quat: [0.7071067811865476, 0, 0, 0.7071067811865475]}, size: [1, 0.6, 0.3]}
     surfaces:
       - {pose: {xyz: [0.36, 7.6, 0.75], quat: [0.7071067811865476, 0, 0, 0.7071067811865475]}, size: [1, 0.6]}
     prior: 1
+    keyplaces: 2
 objects:
   - id: "kitchen_counter/cracker_box0"
     shape: {box: [0.16, 0.06, 0.21]}
@@ -294,6 +298,7 @@ open_space:
     - {pose: {xyz: [6.75, 6.25, 1]}, size: [4.4, 4.4, 2]}
   voxel_size: 0.1
   prior: 0.01
+  viewpoint_min_gain: 0.01
 prior_bumps: []
 floor:
   areas:

@@ -284,6 +284,7 @@ containers:
     surfaces:
       - {pose: {xyz: [0.9, 4.14, 0.9]}, size: [1, 0.6]}
     prior: 28
+    keyplaces: 2
   - id: "fridge"
     regions:
       - {pose: {xyz: [0.335, 0.9, 0.25], quat: [0.7071067811865476, 0, 0, 0.7071067811865475]}, size: [0.6, 0.45, 0.3]}
@@ -294,6 +295,7 @@ containers:
       - {pose: {xyz: [0.335, 0.9, 0.41], quat: [0.7071067811865476, 0, 0, 0.7071067811865475]}, size: [0.6, 0.45]}
       - {pose: {xyz: [0.335, 0.9, 0.72], quat: [0.7071067811865476, 0, 0, 0.7071067811865475]}, size: [0.6, 0.45]}
     prior: 10
+    keyplaces: 2
   - id: "kitchen_cabinet"
     regions:
       - {pose: {xyz: [3.6, 0.28, 0.23], quat: [0, 0, 0, 1]}, size: [0.8, 0.4, 0.3]}
@@ -302,12 +304,14 @@ containers:
       - {pose: {xyz: [3.6, 0.28, 0.08], quat: [0, 0, 0, 1]}, size: [0.8, 0.4]}
       - {pose: {xyz: [3.6, 0.28, 0.4], quat: [0, 0, 0, 1]}, size: [0.8, 0.4]}
     prior: 2.35
+    keyplaces: 2
   - id: "dining_table"
     regions:
       - {pose: {xyz: [5.4, 4.14, 0.9]}, size: [1, 0.6, 0.3]}
     surfaces:
       - {pose: {xyz: [5.4, 4.14, 0.75]}, size: [1, 0.6]}
     prior: 1
+    keyplaces: 2
   - id: "dining_cabinet"
     regions:
       - {pose: {xyz: [8.72, 0.9, 0.23], quat: [0.7071067811865476, 0, 0, -0.7071067811865475]}, size: [0.8, 0.4, 0.3]}
@@ -316,6 +320,7 @@ containers:
       - {pose: {xyz: [8.72, 0.9, 0.08], quat: [0.7071067811865476, 0, 0, -0.7071067811865475]}, size: [0.8, 0.4]}
       - {pose: {xyz: [8.72, 0.9, 0.4], quat: [0.7071067811865476, 0, 0, -0.7071067811865475]}, size: [0.8, 0.4]}
     prior: 1
+    keyplaces: 2
   - id: "living_bookshelf"
     regions:
       - {pose: {xyz: [12.1, 4.245, 0.23]}, size: [0.8, 0.35, 0.3]}
@@ -324,12 +329,14 @@ containers:
       - {pose: {xyz: [12.1, 4.245, 0.08]}, size: [0.8, 0.35]}
       - {pose: {xyz: [12.1, 4.245, 0.4]}, size: [0.8, 0.35]}
     prior: 1
+    keyplaces: 2
   - id: "living_table"
     regions:
       - {pose: {xyz: [9.9, 0.36, 0.9], quat: [0, 0, 0, 1]}, size: [1, 0.6, 0.3]}
     surfaces:
       - {pose: {xyz: [9.9, 0.36, 0.75], quat: [0, 0, 0, 1]}, size: [1, 0.6]}
     prior: 1
+    keyplaces: 2
   - id: "study_shelf"
     regions:
       - {pose: {xyz: [0.9, 8.745, 0.23]}, size: [0.8, 0.35, 0.3]}
@@ -338,6 +345,7 @@ containers:
       - {pose: {xyz: [0.9, 8.745, 0.08]}, size: [0.8, 0.35]}
       - {pose: {xyz: [0.9, 8.745, 0.4]}, size: [0.8, 0.35]}
     prior: 1
+    keyplaces: 2
   - id: "bedroom_shelf"
     regions:
       - {pose: {xyz: [4.755, 8.1, 0.23], quat: [0.7071067811865476, 0, 0, 0.7071067811865475]}, size: [0.8, 0.35, 0.3]}
@@ -346,6 +354,7 @@ containers:
       - {pose: {xyz: [4.755, 8.1, 0.08], quat: [0.7071067811865476, 0, 0, 0.7071067811865475]}, size: [0.8, 0.35]}
       - {pose: {xyz: [4.755, 8.1, 0.4], quat: [0.7071067811865476, 0, 0, 0.7071067811865475]}, size: [0.8, 0.35]}
     prior: 1
+    keyplaces: 2
   - id: "bath_cabinet"
     regions:
       - {pose: {xyz: [12.72, 5.4, 0.23], quat: [0.7071067811865476, 0, 0, -0.7071067811865475]}, size: [0.8, 0.4, 0.3]}
@@ -354,6 +363,7 @@ containers:
       - {pose: {xyz: [12.72, 5.4, 0.08], quat: [0.7071067811865476, 0, 0, -0.7071067811865475]}, size: [0.8, 0.4]}
       - {pose: {xyz: [12.72, 5.4, 0.4], quat: [0.7071067811865476, 0, 0, -0.7071067811865475]}, size: [0.8, 0.4]}
     prior: 1
+    keyplaces: 2
 objects:
   - id: "kitchen_counter/cracker_box0"
     shape: {box: [0.16, 0.06, 0.21]}
@@ -679,6 +689,7 @@ open_space:
     - {pose: {xyz: [11, 6.75, 1]}, size: [3.9, 4.4, 2]}
   voxel_size: 0.1
   prior: 0.01
+  viewpoint_min_gain: 0.01
 prior_bumps: []
 floor:
   areas:

@@ -115,6 +115,7 @@ containers:
       - {pose: {xyz: [0.9, 4.22, 0.08]}, size: [0.8, 0.4]}
       - {pose: {xyz: [0.9, 4.22, 0.4]}, size: [0.8, 0.4]}
     prior: 14.8
+    keyplaces: 2
   - id: "pantry_shelf"
     regions:
       - {pose: {xyz: [4.245, 0.9, 0.23], quat: [0.7071067811865476, 0, 0, -0.7071067811865475]}, size: [0.8, 0.35, 0.3]}
@@ -123,6 +124,7 @@ containers:
       - {pose: {xyz: [4.245, 0.9, 0.08], quat: [0.7071067811865476, 0, 0, -0.7071067811865475]}, size: [0.8, 0.35]}
       - {pose: {xyz: [4.245, 0.9, 0.4], quat: [0.7071067811865476, 0, 0, -0.7071067811865475]}, size: [0.8, 0.35]}
     prior: 9.6
+    keyplaces: 2
   - id: "living_bookshelf"
     regions:
       - {pose: {xyz: [11.6, 4.245, 0.23]}, size: [0.8, 0.35, 0.3]}
@@ -133,6 +135,7 @@ containers:
       - {pose: {xyz: [11.6, 4.245, 0.4]}, size: [0.8, 0.35]}
       - {pose: {xyz: [11.6, 4.245, 0.72]}, size: [0.8, 0.35]}
     prior: 1
+    keyplaces: 2
 objects:
   - id: "kitchen_cabinet/cracker_box0"
     shape: {box: [0.16, 0.06, 0.21]}
@@ -251,6 +254,7 @@ open_space:
     - {pose: {xyz: [10.5, 2.25, 1]}, size: [3.9, 4.4, 2]}
   voxel_size: 0.1
   prior: 0.01
+  viewpoint_min_gain: 0.01
 prior_bumps: []
 floor:
   areas:

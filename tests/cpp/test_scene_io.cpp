@@ -40,6 +40,7 @@ containers:
     surfaces:
       - {pose: {xyz: [1, 2, 0.81]}, size: [0.8, 0.4]}
     prior: 2
+    keyplaces: 2
   - id: bin
     regions:
       - {pose: {xyz: [-1, 0, 0.1]}, size: [0.6, 0.4, 0.2]}
@@ -167,6 +168,7 @@ void check_same(const Scene& a, const Scene& b) {
       CHECK(x.surfaces[j].size == y.surfaces[j].size);
     }
     CHECK(x.prior == y.prior);
+    CHECK(x.keyplaces == y.keyplaces);
   }
   REQUIRE(a.objects.size() == b.objects.size());
   for (size_t i = 0; i < a.objects.size(); ++i) {
@@ -251,6 +253,8 @@ TEST_CASE("a scene file reads with units converted and URDF parts expanded", "[s
   REQUIRE(s.statics.size() == 7);  // floor, five shelf parts, bin
   CHECK(s.statics[1].name == "shelf/base/0");
   CHECK(s.statics[6].name == "bin");
+  CHECK(s.containers[0].keyplaces == 2);
+  CHECK(s.containers[1].keyplaces == 0);  // not given: the builder's setting
   CHECK(s.statics[6].shape.kind == Shape::Kind::Mesh);
   CHECK(s.statics[6].shape.mesh_path == fs::path(kData + "/meshes/tray.dae").lexically_normal().string());
   CHECK(near(s.statics[6].shape.mesh.bounds().hi, Vec3(0.3, 0.2, 0.2), 1e-6));
@@ -380,6 +384,10 @@ TEST_CASE("every kind of mistake names the file, the line and the field", "[scen
        {"must be greater than min_range"}},
       {replaced(small, "voxel_size: 0.05", "voxel_size: 0"), "voxel_size", "cells.voxel_size", {"must be positive"}},
       {small + "open_space: {prior: -1}\n", "open_space", "open_space.prior", {"must be >= 0"}},
+      {replaced(small, "size: [0.8, 0.4, 0.3]}", "size: [0.8, 0.4, 0.3]}\n    keyplaces: 1.5"), "keyplaces",
+       "containers[0].keyplaces", {"expected a whole number"}},
+      {replaced(small, "size: [0.8, 0.4, 0.3]}", "size: [0.8, 0.4, 0.3]}\n    keyplaces: -1"), "keyplaces",
+       "containers[0].keyplaces", {"must be >= 0"}},
       {small + "open_space: {viewpoint_min_gain: 1.5}\n", "open_space", "open_space.viewpoint_min_gain", {"at most 1"}},
       {small + "prior_bumps:\n  - {object: ghost}\n", "ghost", "prior_bumps[0].object", {"'ghost' is not an object id"}},
       {replaced(small, "camera: {horizontal_fov: 60,", "camera: {intrinsics: {fx: 1, fy: 1, width: 2, height: 2}, horizontal_fov: 60,"),

@@ -60,6 +60,9 @@ struct HomeSceneOptions {
   double open_prior = 0.01;        ///< Omega^2's w(tau) of viewpoint key-places
   double open_height = 2.0;        ///< open-space regions reach from the floor to here
   double gap = 0.005;              ///< between objects, and from the regions' sides
+  /// Key-places each container may have (Container::keyplaces): a second one
+  /// where the first does not see or reach all of it.
+  int keyplaces_per_container = 2;
 };
 
 /// The domains home_scene knows: "pomaria2", "merom0", "benevolence2", "merom1".

@@ -42,6 +42,10 @@ struct Container {
   std::vector<SupportSurface> surfaces;
   /// Prior density multiplier of its cells (weight = prior x volume or area).
   double prior = 1.0;
+  /// At most this many key-places see and reach it (0: the builder's
+  /// KeyplaceOptions::max_per_container). More than one lets a robot reach a
+  /// deep or wide container from two sides.
+  int keyplaces = 0;
 };
 
 struct MovableObject {
