@@ -196,7 +196,9 @@ def test_omega2_homes_rows_and_the_optimum(tmp_path):
     assert set(bench.COLUMNS + list(bench.HOMES_COLUMNS)) <= set(rows["flat-astar"])
     flat, omega = rows["flat-astar"], rows["omega2-astar"]
     assert flat["scene"] == "omega2-homes/pomaria2/s1" and flat["status"] == "optimal"
-    assert int(flat["containers"]) == 3 and 1 <= int(flat["viewpoints"]) <= 12
+    # Container key-places: one or two for each of Pomaria2's 3 containers
+    # (the scene allows two each).
+    assert 3 <= int(flat["containers"]) <= 6 and 1 <= int(flat["viewpoints"]) <= 12
     assert int(flat["keyplaces"]) == int(flat["containers"]) + int(flat["viewpoints"]) + 1  # and the start
     assert float(omega["hierarchy_bound"]) == 1.0
     assert float(omega["cost"]) == pytest.approx(float(flat["cost"]), rel=1e-9)
