@@ -104,6 +104,8 @@ add_library(objsearch_core STATIC
   cpp/generators/random_structured.cpp
   cpp/generators/tabletop.cpp
   cpp/generators/multi_container.cpp
+  cpp/session/search_session.cpp
+  cpp/session/simulate.cpp
 )
 add_library(objsearch_scene STATIC
   cpp/generators/scenes.cpp
@@ -138,6 +140,7 @@ add_library(objsearch_scene STATIC
   cpp/builder/simple_manipulator.cpp
   cpp/builder/robot_picks.cpp
   cpp/builder/camera_rig.cpp
+  cpp/session/build_motions.cpp
 )
 foreach(lib objsearch_core objsearch_scene)
   set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
