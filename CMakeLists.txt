@@ -211,7 +211,8 @@ if(OBJSEARCH_BUILD_PYTHON)
     bindings/perception.cpp
     bindings/scene.cpp
     bindings/builder.cpp
-    bindings/robot.cpp)
+    bindings/robot.cpp
+    bindings/session.cpp)
   target_link_libraries(_core PRIVATE objsearch::objsearch)
   target_compile_definitions(_core PRIVATE OBJSEARCH_VERSION_STRING="${PROJECT_VERSION}")
   install(TARGETS _core DESTINATION objsearch)

@@ -28,6 +28,7 @@ void init_scene(py::module_& m);
 void init_robot(py::module_& m);
 void init_builder(py::module_& m);
 void init_evaluate(py::module_& m);
+void init_session(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "objsearch's C++ core (private: use the objsearch package)";
@@ -53,4 +54,5 @@ PYBIND11_MODULE(_core, m) {
   init_scene(m);
   init_robot(m);
   init_builder(m);
+  init_session(m);
 }

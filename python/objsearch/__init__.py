@@ -17,14 +17,15 @@ try:
     from typing import Any, Callable, List, Optional, Sequence, Tuple, Union
 
     from . import _core
-    from ._core import (BaseOptions, BuildOptions, BuildReport, CellOptions, Error, Improvement, KeyplaceOptions,
-                        OcclusionOptions, ParameterInfo, PickOptions, Plan, PlannerInfo, PlanStats, Problem,
-                        RayScene, RobotModel, Scene, SimpleManipulatorOptions, Status, Step, Stopped, StopReason,
-                        SweptOptions, evaluate, generators, load_plan, load_problem, load_scene, read_srdf,
-                        save_problem, save_scene)
+    from ._core import (Action, BaseOptions, BuildOptions, BuildReport, CellOptions, Error, Improvement,
+                        KeyplaceOptions, OcclusionOptions, ParameterInfo, PickOptions, Plan, PlannerInfo, PlanStats,
+                        Problem, RayScene, RobotModel, Scene, SearchSession, SimpleManipulatorOptions, Status, Step,
+                        Stopped, StopReason, SweptOptions, evaluate, generators, load_plan, load_problem, load_scene,
+                        read_srdf, save_problem, save_scene)
     from . import data
     from ._paths import robot_data_paths, with_robot_data
     from ._progress import ProgressBar
+    from .session import Search, simulate
 finally:
     if not _quiet_start.command_line():  # the command line's main() calls it, once its modules are in
         _quiet_start.finish()
@@ -38,7 +39,7 @@ __all__ = [
     "default_planner", "evaluate", "generators", "__version__", "Scene", "RayScene", "load_scene", "save_scene",
     "build_problem", "BuildOptions", "BuildReport", "CellOptions", "KeyplaceOptions", "OcclusionOptions",
     "PickOptions", "SweptOptions", "BaseOptions", "SimpleManipulatorOptions", "RobotModel", "ProgressBar",
-    "robot_data_paths", "read_srdf", "LossWarning", "data",
+    "robot_data_paths", "read_srdf", "LossWarning", "data", "Search", "SearchSession", "Action", "simulate",
 ]
 
 PathLike = Union[str, os.PathLike[str]]  # what the bindings accept as a file name (bindings/paths.hpp)

@@ -175,17 +175,27 @@ def reveal_times(problem: Dict[str, Any], steps: Sequence[Tuple[str, str]]) -> L
     return [float(x) for x in times]  # type: ignore[arg-type]
 
 
+def draw_cells(weights: Any, draws: int, seed: int) -> Any:
+    """``draws`` cell indices (``weights``: a sequence or array of floats),
+    each with probability weight / total (numpy's PCG64, seeded): where
+    simulate_execution and objsearch.simulate hide the target for ``seed``."""
+    import numpy as np
+
+    w = np.asarray(weights, dtype=float)
+    return np.random.default_rng(seed).choice(len(w), size=draws, p=w / w.sum())
+
+
 def simulate_execution(weights: Sequence[float], reveal: Sequence[float], draws: int, seed: int) -> Dict[str, float]:
     """Hides the target ``draws`` times in a cell drawn with probability
-    weight / total (numpy's PCG64, seeded) and executes until it is revealed:
-    the sample's mean and standard deviation of the execution time, and the
-    exact median, 95th percentile and maximum of one run's execution time
-    (from the weights, not the sample)."""
+    weight / total (numpy's PCG64, seeded; draw_cells) and executes until it
+    is revealed: the sample's mean and standard deviation of the execution
+    time, and the exact median, 95th percentile and maximum of one run's
+    execution time (from the weights, not the sample)."""
     import numpy as np
 
     w = np.asarray(weights, dtype=float)
     r = np.asarray(reveal, dtype=float)
-    x = r[np.random.default_rng(seed).choice(len(w), size=draws, p=w / w.sum())]
+    x = r[draw_cells(w, draws, seed)]
     order = np.argsort(r, kind="stable")
     cum = np.cumsum(w[order]) / w.sum()
     def quantile(q: float) -> float:

@@ -133,7 +133,8 @@ def things(problems_dir_module):
     _, report = _core.build_problem(scene, robot="simple", threads=1)
     plan = objsearch.plan(problem, "greedy")
     info = next(i for i in objsearch.planners() if i.parameters)
-    return {"Problem": problem, "Plan": plan, "Scene": scene, "RobotModel": _core.RobotModel.default_robot(),
+    session = _core.SearchSession(problem, planner="greedy")
+    return {"SearchSession": session, "Action": session.next_step(), "Problem": problem, "Plan": plan, "Scene": scene, "RobotModel": _core.RobotModel.default_robot(),
             "BuildOptions": _core.BuildOptions(), "BuildReport": report, "PlannerInfo": info,
             "ParameterInfo": info.parameters[0], "Status": _core.Status.optimal,
             "StopReason": _core.StopReason.none, "Step": plan.steps[0], "PlanStats": plan.stats,

@@ -8,7 +8,7 @@ import numpy.typing
 import os
 import typing
 from . import generators
-__all__: list[str] = ['BaseOptions', 'BuildOptions', 'BuildReport', 'CellOptions', 'Error', 'Improvement', 'KeyplaceOptions', 'OcclusionOptions', 'ParameterInfo', 'PickOptions', 'Plan', 'PlanStats', 'PlannerInfo', 'Problem', 'RayScene', 'RobotModel', 'Scene', 'SimpleManipulatorOptions', 'Status', 'Step', 'StopReason', 'Stopped', 'SweptOptions', 'build_problem', 'evaluate', 'generators', 'load_plan', 'load_problem', 'load_scene', 'plan', 'planners', 'read_srdf', 'robot_named', 'save_problem', 'save_scene']
+__all__: list[str] = ['Action', 'BaseOptions', 'BuildOptions', 'BuildReport', 'CellOptions', 'Error', 'Improvement', 'KeyplaceOptions', 'OcclusionOptions', 'ParameterInfo', 'PickOptions', 'Plan', 'PlanStats', 'PlannerInfo', 'Problem', 'RayScene', 'RobotModel', 'Scene', 'SearchSession', 'SimpleManipulatorOptions', 'Status', 'Step', 'StopReason', 'Stopped', 'SweptOptions', 'build_problem', 'evaluate', 'generators', 'load_plan', 'load_problem', 'load_scene', 'plan', 'planners', 'read_srdf', 'robot_named', 'save_problem', 'save_scene', 'simulate_searches']
 class Error(ValueError):
     pass
 class Stopped(RuntimeError):
@@ -1019,6 +1019,189 @@ class BuildReport:
     @property
     def weight_unseen(self) -> float:
         ...
+class Action:
+    """
+    What the robot is to do next (SearchSession.next_step): a move, a pick, or done
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def approach(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (m, dof): pick with a robot: the arm's joint waypoints from rest to the grasp
+        """
+    @property
+    def base_path(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (m, 2): move: the (x, y) polyline the base drives from here; (0, 2) without motions
+        """
+    @property
+    def base_pose(self) -> list[float]:
+        """
+        pick with motions: the base pose (x, y, yaw) at the object's key-place; else []
+        """
+    @property
+    def done_reason(self) -> str:
+        """
+        'found' or 'exhausted' (every cell seen, no target) when done; else ''
+        """
+    @property
+    def duration(self) -> float:
+        """
+        seconds in the problem: the travel time, or the shortest grasp free now
+        """
+    @property
+    def grasp(self) -> int:
+        """
+        pick: the grasp the duration is for (index into the object's grasps)
+        """
+    @property
+    def has_motion(self) -> bool:
+        """
+        the session was given the build's motions for this step
+        """
+    @property
+    def kind(self) -> str:
+        """
+        'move' (drive to a key-place and look), 'pick' (take an object away) or 'done'
+        """
+    @property
+    def object_in_tool(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        4x4: pick with a robot: the carried object in the tool frame (identity otherwise)
+        """
+    @property
+    def retreat(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (m, dof): pick with a robot: the joint waypoints from the grasp back to rest, carrying
+        """
+    @property
+    def step(self) -> int:
+        """
+        how many steps were done before this one
+        """
+    @property
+    def target(self) -> str:
+        """
+        the key-place id (move) or the object id (pick); '' when done
+        """
+    @property
+    def target_index(self) -> int:
+        """
+        the key-place or object index in the problem; -1 when done
+        """
+class SearchSession:
+    """
+    A search executed step by step (docs/execution.md); objsearch.Search builds one
+    """
+    @staticmethod
+    def from_json(problem: Problem, text: str, report: BuildReport | None = None) -> SearchSession:
+        """
+        A session from to_json text, for the same problem
+        """
+    @staticmethod
+    def load(problem: Problem, path: str | os.PathLike[str], report: BuildReport | None = None) -> SearchSession:
+        """
+        A session saved with save, for the same problem
+        """
+    def __init__(self, problem: Problem, *, planner: str = '', settings: dict[str, typing.Any] = {}, time_limit: float | None = None, max_expansions: typing.SupportsInt | typing.SupportsIndex = -1, seed: typing.SupportsInt | typing.SupportsIndex = 1, replan: bool = True, report: BuildReport | None = None, initial_plan: Plan | None = None) -> None:
+        """
+        Plans `problem` ('' planner: the default); `report`: the BuildReport of the build that made it (motions with every action); `initial_plan`: start from this plan of `problem` instead
+        """
+    def next_step(self) -> Action:
+        """
+        The next action (planning again first when an observation asked for it); twice without observe: the same
+        """
+    def observe(self, *, target_found: bool = False, pick_failed: bool = False, duration: typing.SupportsFloat | typing.SupportsIndex | None = None) -> None:
+        """
+        What happened in the step next_step returned
+        """
+    def residual_problem(self) -> Problem:
+        """
+        The problem left: objects not removed, cells not seen, starting where the robot stands
+        """
+    def save(self, path: str | os.PathLike[str]) -> None:
+        """
+        Writes the state atomically (a temporary file, then a rename)
+        """
+    def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 1) -> str:
+        """
+        The state as objsearch.session/1 JSON
+        """
+    @property
+    def elapsed(self) -> float:
+        """
+        seconds of the steps done
+        """
+    @property
+    def finished(self) -> bool:
+        ...
+    @property
+    def found(self) -> bool:
+        ...
+    @property
+    def history(self) -> list[dict[str, typing.Any]]:
+        """
+        the steps done: {action, target, duration, pick_failed, target_found, cells_seen}
+        """
+    @property
+    def keyplace(self) -> str:
+        """
+        the key-place the robot stands at
+        """
+    @property
+    def plan_expected_time(self) -> float:
+        """
+        the current plan's expected time, from the state it was made in
+        """
+    @property
+    def plan_position(self) -> int:
+        """
+        how many of plan_steps are done
+        """
+    @property
+    def plan_steps(self) -> list[tuple[str, str]]:
+        """
+        the plan being executed, as (action, id) pairs
+        """
+    @property
+    def planner(self) -> str:
+        ...
+    @property
+    def planning_time_s(self) -> float:
+        """
+        seconds of every planning call
+        """
+    @property
+    def problem(self) -> Problem:
+        """
+        the problem searched
+        """
+    @property
+    def remaining_share(self) -> float:
+        """
+        the prior's weight not seen yet, over its total
+        """
+    @property
+    def removed(self) -> list[str]:
+        """
+        the ids of the objects removed, in problem order
+        """
+    @property
+    def replan_pending(self) -> bool:
+        """
+        will next_step plan again first
+        """
+    @property
+    def replans(self) -> int:
+        """
+        plans made after the first
+        """
+    @property
+    def seen(self) -> numpy.typing.NDArray[numpy.bool]:
+        """
+        (n,): per cell, has it been seen (the target is not there)
+        """
 def build_problem(scene: Scene, *, options: BuildOptions | None = None, robot: str | os.PathLike[str] | RobotModel = 'scene', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: collections.abc.Callable[[str, int, int], None] | None = None, search_paths: collections.abc.Sequence[str | os.PathLike[str]] = [], method: str = 'coherent') -> tuple[Problem, BuildReport]:
     """
     Scene -> (Problem, BuildReport): cells, key-places, occluder sets, pick and base motions. robot: 'scene', 'default', 'simple', a URDF file or a RobotModel; progress(stage, done, total)
@@ -1066,5 +1249,9 @@ def save_problem(problem: Problem, path: str | os.PathLike[str], *, cells: str =
 def save_scene(scene: Scene, path: str | os.PathLike[str]) -> None:
     """
     Write a scene as objsearch.scene/1 YAML, atomically; load_scene reads it back
+    """
+def simulate_searches(plan: Plan, target_cells: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], *, planner: str = '', settings: dict[str, typing.Any] = {}, time_limit: float | None = None, seed: typing.SupportsInt | typing.SupportsIndex = 1, replan: bool = True, pick_failure: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> dict[str, typing.Any]:
+    """
+    One simulated search per target cell, each a session from `plan` with perfect perception from the problem's views: arrays time_to_find, found, steps, replans, pick_failures, planning_time_s (objsearch.simulate draws the cells and sums up)
     """
 __version__: str = '0.1.0'

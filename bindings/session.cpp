@@ -1,0 +1,269 @@
+// The search session and the problem-level simulator from Python
+// (docs/execution.md). Planning calls run with the GIL released and Ctrl-C
+// stops them (KeyboardInterrupt, the session's state unchanged).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/typing.h>
+
+#include <cmath>
+#include <optional>
+
+#include "interruptible.hpp"
+#include "objsearch/builder/problem_builder.hpp"
+#include "objsearch/error.hpp"
+#include "objsearch/session/build_motions.hpp"
+#include "objsearch/session/search_session.hpp"
+#include "objsearch/session/simulate.hpp"
+#include "paths.hpp"
+#include "plan_types.hpp"
+
+namespace py = pybind11;
+using namespace objsearch;
+using namespace objsearch::session;
+using objsearch::bindings::PlanView;
+
+namespace {
+
+using AnyDict = py::typing::Dict<py::str, py::object>;
+
+ParameterValues settings_from_python(const py::dict& d) {
+  ParameterValues s;
+  for (auto [k, v] : d) {
+    const std::string key = py::str(k);
+    if (py::isinstance<py::bool_>(v)) s[key] = v.cast<bool>() ? 1.0 : 0.0;
+    else if (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v)) s[key] = v.cast<double>();
+    else if (py::isinstance<py::str>(v)) s[key] = v.cast<std::string>();
+    else throw Error("setting '" + key + "' must be a number, a bool or a string");
+  }
+  return s;
+}
+
+SessionOptions options_from(const std::string& planner, const AnyDict& settings,
+                            const py::typing::Optional<py::float_>& time_limit, long long max_expansions,
+                            std::uint64_t seed, bool replan) {
+  SessionOptions o;
+  o.planner = planner;
+  o.settings = settings_from_python(settings);
+  const double t = bindings::time_limit_seconds(time_limit);
+  o.time_limit = std::isfinite(t) ? t : 0.0;
+  if (std::isfinite(t) && t == 0.0)
+    throw Error("time_limit must be a positive number of seconds, or None for no limit");
+  o.max_expansions = max_expansions;
+  o.seed = seed;
+  o.replan = replan;
+  return o;
+}
+
+StepMotions motions_of(const py::typing::Optional<builder::BuildReport>& report) {
+  if (report.is_none()) return {};
+  return motions_from_report(report.cast<const builder::BuildReport&>());
+}
+
+py::array_t<double> rows(const std::vector<std::vector<double>>& points, py::ssize_t width) {
+  py::array_t<double> a({static_cast<py::ssize_t>(points.size()), width});
+  auto v = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (py::ssize_t k = 0; k < width; ++k)
+      v(static_cast<py::ssize_t>(i), k) = k < static_cast<py::ssize_t>(points[i].size()) ? points[i][k] : 0.0;
+  return a;
+}
+
+py::array_t<double> path_rows(const std::vector<std::array<double, 2>>& path) {
+  std::vector<std::vector<double>> p;
+  for (const auto& q : path) p.push_back({q[0], q[1]});
+  return rows(p, 2);
+}
+
+py::ssize_t dof(const PickMotionData& m) {
+  return m.approach.empty() ? (m.retreat.empty() ? 0 : static_cast<py::ssize_t>(m.retreat[0].size()))
+                            : static_cast<py::ssize_t>(m.approach[0].size());
+}
+
+}  // namespace
+
+void init_session(py::module_& m) {
+  py::class_<Action> action(m, "Action",
+                            "What the robot is to do next (SearchSession.next_step): a move, a pick, or done");
+  action
+      .def_property_readonly("kind", [](const Action& a) { return std::string(to_string(a.kind)); },
+                             "'move' (drive to a key-place and look), 'pick' (take an object away) or 'done'")
+      .def_readonly("target", &Action::target_id, "the key-place id (move) or the object id (pick); '' when done")
+      .def_readonly("target_index", &Action::target, "the key-place or object index in the problem; -1 when done")
+      .def_readonly("duration", &Action::duration,
+                    "seconds in the problem: the travel time, or the shortest grasp free now")
+      .def_readonly("grasp", &Action::grasp, "pick: the grasp the duration is for (index into the object's grasps)")
+      .def_readonly("step", &Action::step, "how many steps were done before this one")
+      .def_readonly("done_reason", &Action::done_reason,
+                    "'found' or 'exhausted' (every cell seen, no target) when done; else ''")
+      .def_readonly("has_motion", &Action::has_motion, "the session was given the build's motions for this step")
+      .def_property_readonly("base_path", [](const Action& a) { return path_rows(a.base_path); },
+                             "(m, 2): move: the (x, y) polyline the base drives from here; (0, 2) without motions")
+      .def_property_readonly("base_pose", [](const Action& a) {
+        return a.kind == Action::Kind::pick && a.has_motion
+                   ? std::vector<double>(a.pick_motion.base.begin(), a.pick_motion.base.end())
+                   : std::vector<double>{};
+      }, "pick with motions: the base pose (x, y, yaw) at the object's key-place; else []")
+      .def_property_readonly("approach", [](const Action& a) { return rows(a.pick_motion.approach, dof(a.pick_motion)); },
+                             "(m, dof): pick with a robot: the arm's joint waypoints from rest to the grasp")
+      .def_property_readonly("retreat", [](const Action& a) { return rows(a.pick_motion.retreat, dof(a.pick_motion)); },
+                             "(m, dof): pick with a robot: the joint waypoints from the grasp back to rest, carrying")
+      .def_property_readonly("object_in_tool", [](const Action& a) {
+        py::array_t<double> t({4, 4});
+        auto v = t.mutable_unchecked<2>();
+        for (int c = 0; c < 4; ++c)
+          for (int r = 0; r < 4; ++r) v(r, c) = a.pick_motion.object_in_tool[c * 4 + r];
+        return t;
+      }, "4x4: pick with a robot: the carried object in the tool frame (identity otherwise)")
+      .def("__repr__", [](const Action& a) {
+        if (a.kind == Action::Kind::done) return "<Action done (" + a.done_reason + ")>";
+        return "<Action " + std::string(to_string(a.kind)) + " " + a.target_id + " (" + std::to_string(a.duration) +
+               " s)>";
+      });
+
+  py::class_<SearchSession> s(m, "SearchSession",
+                              "A search executed step by step (docs/execution.md); objsearch.Search builds one");
+  s.def(py::init([](const Problem& problem, const std::string& planner, const AnyDict& settings,
+                    const py::typing::Optional<py::float_>& time_limit, long long max_expansions, std::uint64_t seed,
+                    bool replan, const py::typing::Optional<builder::BuildReport>& report,
+                    const std::optional<PlanView>& initial_plan) {
+          SessionOptions o = options_from(planner, settings, time_limit, max_expansions, seed, replan);
+          StepMotions motions = motions_of(report);
+          if (initial_plan) return std::make_unique<SearchSession>(problem, initial_plan->plan, o, std::move(motions));
+          bindings::Interruptible run;
+          return run.run([&] {
+            // The first plan: a cancel stops it (planning is in the constructor).
+            SearchSession session(problem, o, motions);
+            return std::make_unique<SearchSession>(std::move(session));
+          });
+        }),
+        py::arg("problem"), py::kw_only(), py::arg("planner") = "", py::arg("settings") = AnyDict(),
+        py::arg("time_limit") = py::none(), py::arg("max_expansions") = -1, py::arg("seed") = 1,
+        py::arg("replan") = true, py::arg("report") = py::none(), py::arg("initial_plan") = py::none(),
+        "Plans `problem` ('' planner: the default); `report`: the BuildReport of the build that made it "
+        "(motions with every action); `initial_plan`: start from this plan of `problem` instead")
+      .def("next_step", [](SearchSession& self) {
+        bindings::Interruptible run;
+        return run.run([&] { return self.next_step(&run.cancel()); });
+      }, "The next action (planning again first when an observation asked for it); twice without observe: the same")
+      .def("observe", [](SearchSession& self, bool target_found, bool pick_failed,
+                         const std::optional<double>& duration) {
+        Observation o;
+        o.target_found = target_found;
+        o.pick_failed = pick_failed;
+        if (duration) {
+          if (!(*duration >= 0) || !std::isfinite(*duration))
+            throw Error("observe: duration must be a finite number of seconds >= 0, or None for the problem's");
+          o.duration = *duration;
+        }
+        self.observe(o);
+      }, py::kw_only(), py::arg("target_found") = false, py::arg("pick_failed") = false,
+         py::arg("duration") = py::none(), "What happened in the step next_step returned")
+      .def_property_readonly("problem", &SearchSession::problem, "the problem searched")
+      .def_property_readonly("planner", [](const SearchSession& self) { return self.options().planner; })
+      .def_property_readonly("finished", &SearchSession::finished)
+      .def_property_readonly("found", &SearchSession::found)
+      .def_property_readonly("keyplace", [](const SearchSession& self) {
+        return self.problem().keyplaces[self.keyplace()].id;
+      }, "the key-place the robot stands at")
+      .def_property_readonly("removed", [](const SearchSession& self) {
+        std::vector<std::string> out;
+        for (std::size_t o = 0; o < self.removed().size(); ++o)
+          if (self.removed()[o]) out.push_back(self.problem().objects[o].id);
+        return out;
+      }, "the ids of the objects removed, in problem order")
+      .def_property_readonly("seen", [](const SearchSession& self) {
+        return py::array_t<bool>(py::cast(self.seen()));
+      }, "(n,): per cell, has it been seen (the target is not there)")
+      .def_property_readonly("elapsed", &SearchSession::elapsed, "seconds of the steps done")
+      .def_property_readonly("remaining_share", &SearchSession::remaining_share,
+                             "the prior's weight not seen yet, over its total")
+      .def_property_readonly("replans", &SearchSession::replans, "plans made after the first")
+      .def_property_readonly("planning_time_s", &SearchSession::planning_time_s, "seconds of every planning call")
+      .def_property_readonly("replan_pending", &SearchSession::replan_pending,
+                             "will next_step plan again first")
+      .def_property_readonly("plan_steps", [](const SearchSession& self) {
+        std::vector<std::pair<std::string, std::string>> out;
+        for (const Step& st : self.plan().steps)
+          out.emplace_back(st.action == Step::Action::Move ? "move" : "pick",
+                           st.action == Step::Action::Move ? self.problem().keyplaces[st.target].id
+                                                           : self.problem().objects[st.target].id);
+        return out;
+      }, "the plan being executed, as (action, id) pairs")
+      .def_property_readonly("plan_position", &SearchSession::plan_position, "how many of plan_steps are done")
+      .def_property_readonly("plan_expected_time", [](const SearchSession& self) { return self.plan().expected_time; },
+                             "the current plan's expected time, from the state it was made in")
+      .def_property_readonly("history", [](const SearchSession& self) {
+        py::typing::List<AnyDict> out;
+        for (const DoneStep& d : self.history())
+          out.append(py::dict(py::arg("action") = to_string(d.kind),
+                              py::arg("target") = d.kind == Action::Kind::move
+                                                      ? self.problem().keyplaces[d.target].id
+                                                      : self.problem().objects[d.target].id,
+                              py::arg("duration") = d.duration, py::arg("pick_failed") = d.pick_failed,
+                              py::arg("target_found") = d.target_found, py::arg("cells_seen") = d.cells_seen));
+        return out;
+      }, "the steps done: {action, target, duration, pick_failed, target_found, cells_seen}")
+      .def("residual_problem", [](const SearchSession& self) { return self.residual().problem; },
+           "The problem left: objects not removed, cells not seen, starting where the robot stands")
+      .def("to_json", &SearchSession::to_json, py::arg("indent") = 1, "The state as objsearch.session/1 JSON")
+      .def("save", [](const SearchSession& self, const bindings::PathLike& path) { self.save(bindings::path_of(path)); },
+           py::arg("path"), "Writes the state atomically (a temporary file, then a rename)")
+      .def_static("from_json", [](const Problem& problem, const std::string& text,
+                                  const py::typing::Optional<builder::BuildReport>& report) {
+        return SearchSession::from_json(problem, text, motions_of(report));
+      }, py::arg("problem"), py::arg("text"), py::arg("report") = py::none(),
+         "A session from to_json text, for the same problem")
+      .def_static("load", [](const Problem& problem, const bindings::PathLike& path,
+                             const py::typing::Optional<builder::BuildReport>& report) {
+        return SearchSession::load(problem, bindings::path_of(path), motions_of(report));
+      }, py::arg("problem"), py::arg("path"), py::arg("report") = py::none(),
+         "A session saved with save, for the same problem");
+
+  m.def("simulate_searches", [](const PlanView& plan, const std::vector<int>& target_cells,
+                                const std::string& planner, const AnyDict& settings,
+                                const py::typing::Optional<py::float_>& time_limit, std::uint64_t seed, bool replan,
+                                double pick_failure) {
+    const Problem& problem = plan.source();
+    const SessionOptions o = options_from(planner.empty() ? plan.plan.planner : planner, settings, time_limit, -1,
+                                          seed, replan);
+    SimulationOptions so;
+    so.pick_failure = pick_failure;
+    so.seed = seed;
+    bindings::Interruptible run;
+    const std::vector<SimulatedSearch> runs = run.run([&] {
+      std::vector<SimulatedSearch> out;
+      out.reserve(target_cells.size());
+      for (std::size_t i = 0; i < target_cells.size(); ++i) {
+        if (run.cancel()) throw Stopped(StopReason::cancelled, "simulate: cancelled");
+        out.push_back(simulate_search(problem, plan.plan, target_cells[i], o, so, i, &run.cancel()));
+      }
+      return out;
+    });
+    const py::ssize_t n = static_cast<py::ssize_t>(runs.size());
+    py::array_t<double> time(n), planning(n);
+    py::array_t<bool> found(n);
+    py::array_t<int> steps(n), replans(n), failures(n);
+    for (py::ssize_t i = 0; i < n; ++i) {
+      time.mutable_at(i) = runs[i].time_to_find;
+      planning.mutable_at(i) = runs[i].planning_time_s;
+      found.mutable_at(i) = runs[i].found;
+      steps.mutable_at(i) = runs[i].steps;
+      replans.mutable_at(i) = runs[i].replans;
+      failures.mutable_at(i) = runs[i].pick_failures;
+    }
+    AnyDict d;
+    d["time_to_find"] = time;
+    d["found"] = found;
+    d["steps"] = steps;
+    d["replans"] = replans;
+    d["pick_failures"] = failures;
+    d["planning_time_s"] = planning;
+    return d;
+  }, py::arg("plan"), py::arg("target_cells"), py::kw_only(), py::arg("planner") = "",
+     py::arg("settings") = AnyDict(), py::arg("time_limit") = py::none(), py::arg("seed") = 1,
+     py::arg("replan") = true, py::arg("pick_failure") = 0.0,
+     "One simulated search per target cell, each a session from `plan` with perfect perception from the "
+     "problem's views: arrays time_to_find, found, steps, replans, pick_failures, planning_time_s "
+     "(objsearch.simulate draws the cells and sums up)");
+}

@@ -1,0 +1,180 @@
+"""Search sessions and the problem-level simulator (docs/execution.md).
+
+A session executes a plan step by step from outside: ``next_step()`` says
+what to do, ``observe(...)`` says what happened, and the session plans the
+residual problem again when an observation departs from what its plan
+assumed::
+
+    search = objsearch.Search(problem, planner="exact")
+    while not search.finished:
+        action = search.next_step()
+        if action.kind == "done":
+            break
+        ...  # drive or pick on the robot
+        search.observe(target_found=False)
+"""
+from __future__ import annotations
+
+import math
+import os
+from typing import Any, Dict, List, Optional, Tuple, Union
+
+import numpy as np
+
+from . import _core
+from ._core import Action, BuildReport, Plan, Problem, Scene, SearchSession
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+def _problem_and_report(source: Union[Problem, Scene, PathLike], report: Optional[BuildReport], robot: str,
+                        seed: int, threads: int) -> Tuple[Problem, Optional[BuildReport]]:
+    """A Problem as given, a problem file (.json, .json.gz) loaded, or a scene
+    (a Scene or a .yaml file) built with ``robot`` (then its report too)."""
+    import objsearch
+
+    if isinstance(source, Problem):
+        return source, report
+    if isinstance(source, Scene) or str(os.fspath(source)).endswith((".yaml", ".yml")):
+        if report is not None:
+            raise objsearch.Error("Search: give a report only with a Problem (a scene is built here, with its own)")
+        return objsearch.build_problem(source, robot=robot, seed=seed, threads=threads)
+    return objsearch.load_problem(source), report
+
+
+class Search:
+    """A search session (docs/execution.md) on a Problem, a problem file, or
+    a scene (a Scene or its YAML file, built with ``robot`` through
+    objsearch.build_problem; its BuildReport's motions then come with every
+    action). ``planner`` is any registered planner (default: as
+    objsearch.default_planner); ``time_limit`` (s) bounds each planning call;
+    ``settings`` are the planner's parameters. ``replan=False`` keeps
+    executing the first plan (a failed pick is tried again): the baseline
+    replanning is compared with. ``initial_plan`` starts from a plan of the
+    problem instead of planning it.
+
+    The session is in ``session`` (objsearch's C++ SearchSession); the
+    methods here are its own, by name."""
+
+    def __init__(self, problem: Union[Problem, Scene, PathLike], *, planner: Optional[str] = None,
+                 time_limit: Optional[float] = None, report: Optional[BuildReport] = None, robot: str = "scene",
+                 seed: int = 1, threads: int = 0, replan: bool = True, initial_plan: Optional[Plan] = None,
+                 max_expansions: int = -1, **settings: Any) -> None:
+        p, r = _problem_and_report(problem, report, robot, seed, threads)
+        self.problem: Problem = p
+        self.report: Optional[BuildReport] = r
+        self.session: SearchSession = SearchSession(
+            p, planner=planner or "", settings=settings, time_limit=time_limit, max_expansions=max_expansions,
+            seed=seed, replan=replan, report=r, initial_plan=initial_plan)
+
+    @classmethod
+    def load(cls, problem: Problem, path: PathLike, report: Optional[BuildReport] = None) -> "Search":
+        """A session saved with save(), for the same problem (and, for its
+        motions, the same build's report)."""
+        self = cls.__new__(cls)
+        self.problem = problem
+        self.report = report
+        self.session = SearchSession.load(problem, path, report)
+        return self
+
+    def next_step(self) -> Action:
+        """The next action, planning again first when an observation asked
+        for it; polled twice without observe(), the same action."""
+        return self.session.next_step()
+
+    def observe(self, *, target_found: bool = False, pick_failed: bool = False,
+                duration: Optional[float] = None) -> None:
+        """What happened in the step next_step() returned: was the target
+        seen, did a pick fail (the object is still there), how long it took
+        (None: the problem's time)."""
+        self.session.observe(target_found=target_found, pick_failed=pick_failed, duration=duration)
+
+    def save(self, path: PathLike) -> None:
+        """Writes the state (objsearch.session/1 JSON) atomically."""
+        self.session.save(path)
+
+    def residual_problem(self) -> Problem:
+        """The problem left: objects not removed, cells not seen, starting
+        where the robot stands (what a replan plans)."""
+        return self.session.residual_problem()
+
+    @property
+    def finished(self) -> bool:
+        """The target was found, or every cell was seen."""
+        return self.session.finished
+
+    @property
+    def found(self) -> bool:
+        """The target was found."""
+        return self.session.found
+
+    @property
+    def keyplace(self) -> str:
+        """The key-place the robot stands at."""
+        return self.session.keyplace
+
+    @property
+    def removed(self) -> List[str]:
+        """The objects removed, in problem order."""
+        return self.session.removed
+
+    @property
+    def elapsed(self) -> float:
+        """Seconds of the steps done."""
+        return self.session.elapsed
+
+    @property
+    def replans(self) -> int:
+        """Plans made after the first."""
+        return self.session.replans
+
+    @property
+    def history(self) -> List[Dict[str, Any]]:
+        """The steps done: action, target, duration, pick_failed, target_found, cells_seen."""
+        return self.session.history
+
+    def __repr__(self) -> str:
+        state = "found" if self.found else "finished" if self.finished else "searching"
+        return (f"<Search '{self.problem.name}' {state} at {self.keyplace}: {len(self.history)} steps, "
+                f"{self.elapsed:.3f} s, {self.replans} replans>")
+
+
+def simulate(problem: Union[Problem, Scene, PathLike], *, samples: int = 1000, planner: Optional[str] = None,
+             time_limit: Optional[float] = None, seed: int = 1, pick_failure: float = 0.0, replan: bool = True,
+             robot: str = "scene", threads: int = 0, **settings: Any) -> Dict[str, Any]:
+    """Simulated searches at the problem level (docs/execution.md): plans
+    once, hides the target ``samples`` times in a cell drawn from the prior
+    (the draws of objsearch.bench.simulate_execution for ``seed``), runs a
+    session for each with perfect perception from the problem's views and
+    picks that fail with probability ``pick_failure``, and sums up: the
+    mean time to find with its 95% confidence interval, the plan's expected
+    time, the replans and the planning time. ``time_to_find`` holds every
+    run's time."""
+    from . import bench
+
+    if not (isinstance(samples, int) and samples >= 2):
+        raise _core.Error(f"simulate: samples must be a whole number >= 2, not {samples!r}")
+    p, _ = _problem_and_report(problem, None, robot, seed, threads)
+    import objsearch
+
+    plan = objsearch.plan(p, planner, time_limit=time_limit, seed=seed, **settings)
+    if not plan.steps:
+        raise _core.Error(f"simulate: {plan.planner} found no plan for '{p.name}' ({plan.status}: {plan.message})")
+    cells = bench.draw_cells(p.cell_weights, samples, seed)
+    runs = _core.simulate_searches(plan, [int(c) for c in cells], planner=plan.planner, settings=settings,
+                                   time_limit=time_limit, seed=seed, replan=replan, pick_failure=pick_failure)
+    t = np.asarray(runs["time_to_find"], dtype=float)
+    mean, sd = float(t.mean()), float(t.std(ddof=1))
+    half = 1.959963984540054 * sd / math.sqrt(samples)
+    replans = np.asarray(runs["replans"])
+    planning = np.asarray(runs["planning_time_s"], dtype=float)
+    return {
+        "problem": p.name, "planner": plan.planner, "samples": samples, "seed": seed, "pick_failure": pick_failure,
+        "replan": replan, "expected_time": plan.expected_time, "mean": mean, "sd": sd,
+        "ci95": (mean - half, mean + half),
+        "found": int(np.count_nonzero(runs["found"])), "steps_mean": float(np.mean(runs["steps"])),
+        "pick_failures": int(np.sum(runs["pick_failures"])), "replans": int(replans.sum()),
+        "planning_time_s": plan.stats.planning_time_s,
+        "replan_time_s": float(planning.sum() / replans.sum()) if replans.sum() else 0.0,
+        "target_cells": cells, "time_to_find": t,
+    }
