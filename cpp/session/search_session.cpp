@@ -423,8 +423,8 @@ std::string SearchSession::to_json(int indent) const {
   for (std::size_t o = 0; o < removed_.size(); ++o)
     if (removed_[o]) removed.push_back(problem_.objects[o].id);
   j["removed"] = removed;
-  // Seen cells as [begin, end) runs of cell indices: a home's million
-  // cells are seen in a few hundred runs.
+  // Seen cells as [begin, end) runs of cell indices: cells seen together
+  // are mostly neighbours in the problem's order.
   json seen = json::array();
   for (std::size_t c = 0; c < seen_.size();) {
     if (!seen_[c]) {

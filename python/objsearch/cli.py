@@ -202,6 +202,38 @@ def _cmd_view(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_simulate(args: argparse.Namespace) -> int:
+    """Simulated searches with a session (docs/execution.md)."""
+    import objsearch
+
+    if _is_yaml(args.problem):
+        problem, _ = _build(args, args.problem, quiet=args.quiet or args.json)
+    else:
+        problem = objsearch.load_problem(args.problem)
+    settings: Dict[str, Any] = dict(_parse_setting(s) for s in args.set)
+    try:
+        r = objsearch.simulate(problem, samples=args.samples, planner=args.planner, time_limit=args.time_limit,
+                               seed=args.seed, pick_failure=args.pick_failure, replan=not args.no_replan, **settings)
+    except objsearch.Error as e:
+        raise objsearch.Error(f"{args.problem}: {e}") from None
+    if args.json:
+        out = {k: v for k, v in r.items() if k not in ("target_cells", "time_to_find")}
+        out["ci95"] = list(r["ci95"])
+        print(json.dumps(out))
+        return 0
+    lo, hi = r["ci95"]
+    inside = "inside" if lo <= r["expected_time"] <= hi else "OUTSIDE"
+    print(f"simulated {r['samples']} searches of '{r['problem']}' by {r['planner']} (seed {r['seed']}, "
+          f"pick failure {r['pick_failure']:g}, {'replanning' if r['replan'] else 'no replanning'})")
+    print(f"time to find the target: mean {r['mean']:.6g} s, sd {r['sd']:.6g} s, 95% CI [{lo:.6g}, {hi:.6g}]")
+    print(f"the plan's expected time: {r['expected_time']:.6g} s ({inside} the interval)")
+    print(f"found {r['found']} of {r['samples']}; {r['steps_mean']:.3g} steps per search; "
+          f"{r['pick_failures']} failed picks, {r['replans']} replans")
+    per = f", {r['replan_time_s'] * 1e3:.3f} ms per replan" if r["replans"] else ""
+    print(f"planning: {r['planning_time_s'] * 1e3:.3f} ms for the first plan{per}")
+    return 0
+
+
 def _cmd_bench(args: argparse.Namespace) -> int:
     from . import bench
 
@@ -269,7 +301,7 @@ def _resolve_example(args: argparse.Namespace, field: str) -> None:
         return
     if given is not None:
         raise ValueError(f"objsearch {args.command}: give a {field} file or --example, not both")
-    if args.command == "plan" and name not in data.names("scene"):
+    if args.command in ("plan", "simulate") and name not in data.names("scene"):
         setattr(args, field, str(data.problem(name)))
     else:
         setattr(args, field, str(data.scene(name)))
@@ -344,6 +376,23 @@ def build_parser() -> argparse.ArgumentParser:
     vw.add_argument("--rebuild", action="store_true", help="ignore the build cache")
     _robot_arguments(vw)
     vw.set_defaults(func=_cmd_view)
+    si = sub.add_parser("simulate", help="simulate searches with a session: the target hidden by the prior, "
+                        "perfect perception, the time to find it (docs/execution.md)")
+    si.add_argument("problem", nargs="?", help="objsearch.problem/1 JSON file, or a scene (.yaml) to build first "
+                    "(or --example)")
+    si.add_argument("--example", metavar="NAME", help="a bundled scene or problem by name instead of a file")
+    si.add_argument("--samples", type=int, default=1000, help="simulated searches (default 1000)")
+    si.add_argument("--planner", default=None, help="planner name (default: as objsearch plan); it replans too")
+    si.add_argument("--time-limit", type=float, default=None, metavar="S", help="per planning call")
+    si.add_argument("--pick-failure", type=float, default=0.0, metavar="P",
+                    help="probability that a pick fails, the object left in place (default 0)")
+    si.add_argument("--no-replan", action="store_true", help="retry a failed pick instead of planning again")
+    si.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a planner setting (repeatable)")
+    si.add_argument("--json", action="store_true", help="print the summary as JSON on stdout")
+    si.add_argument("--quiet", action="store_true", help="no progress bar")
+    si.add_argument("--rebuild", action="store_true", help="scenes only: ignore the build cache")
+    _robot_arguments(si)
+    si.set_defaults(func=_cmd_simulate)
     be = sub.add_parser("bench", help="run a named experiment over seeded scenes into a CSV file (resumable)")
     be.add_argument("experiment", help="dogar-sec6 (tabletop sweep), dogar-sec62 (shelf, cabinet, fridge), "
                     "omega2-homes (the four homes)")
@@ -388,8 +437,8 @@ def main(argv: Optional[List[str]] = None) -> int:
         if not args.command:
             parser.print_help()
             return EXIT_BAD_INPUT
-        if args.command in ("plan", "build"):
-            _resolve_example(args, "problem" if args.command == "plan" else "scene")
+        if args.command in ("plan", "build", "simulate"):
+            _resolve_example(args, "scene" if args.command == "build" else "problem")
         command: Callable[[argparse.Namespace], int] = args.func
         return command(args)
     except KeyboardInterrupt:
