@@ -129,7 +129,14 @@ void init_session(py::module_& m) {
                     const std::optional<PlanView>& initial_plan) {
           SessionOptions o = options_from(planner, settings, time_limit, max_expansions, seed, replan);
           StepMotions motions = motions_of(report);
-          if (initial_plan) return std::make_unique<SearchSession>(problem, initial_plan->plan, o, std::move(motions));
+          if (initial_plan) {
+            // A plan names objects by index: it must be this problem's.
+            if (&initial_plan->source() != &problem &&
+                problem_fingerprint(initial_plan->source()) != problem_fingerprint(problem))
+              throw Error("SearchSession: initial_plan was made for problem '" + initial_plan->source().name +
+                          "', not for this one ('" + problem.name + "')");
+            return std::make_unique<SearchSession>(problem, initial_plan->plan, o, std::move(motions));
+          }
           bindings::Interruptible run;
           return run.run([&] {
             // The first plan: a cancel stops it (planning is in the constructor).

@@ -141,6 +141,7 @@ TEST_CASE("the residual problem's optimum is the optimal plan's conditional rema
       ++states;
     }
   }
+  WARN("residual check: " << states << " states along exact plans");
   CHECK(states > 150);
 }
 
@@ -168,6 +169,8 @@ TEST_CASE("replanning from the current state is never worse than continuing a pl
       }
     }
   }
+  WARN("replanning check: " << states << " states along greedy and random plans, exact strictly better at "
+                              << better);
   CHECK(states > 100);
   CHECK(better > 0);
 }

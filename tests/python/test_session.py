@@ -114,6 +114,11 @@ def test_misuse_is_a_clear_error(problems_dir):
         search.observe(duration=-1.0)
     with pytest.raises(objsearch.Error, match="time_limit"):
         objsearch.Search(problem, time_limit=-1)
+    other = objsearch.load_problem(problems_dir / "mobile-small.json")
+    with pytest.raises(objsearch.Error, match="initial_plan was made for problem 'mobile-small'"):
+        objsearch.Search(problem, initial_plan=objsearch.plan(other, "exact"))
+    given = objsearch.plan(problem, "greedy" if problem.single_keyplace else "flat-astar")
+    assert objsearch.Search(problem, initial_plan=given).session.plan_steps == given.step_pairs()
 
 
 def test_a_saved_session_continues_after_a_restart(problems_dir, tmp_path):
