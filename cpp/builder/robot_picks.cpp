@@ -38,6 +38,14 @@ constexpr std::size_t kMaxBlockerSets = 4;
 /// Independent, reproducible seeds per (object, key-place).
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) { return mix64(a * kGoldenGamma + b + 0x632BE59BD9B4E019ull); }
 
+/// A key-place's seed stream from its id (FNV-1a), not its index: a second
+/// key-place added to one container leaves every other pick as it was.
+std::uint64_t id_stream(const std::string& id) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : id) h = (h ^ c) * 0x100000001b3ull;
+  return h;
+}
+
 /// The cells still occluded from key-place k, as swept obstacles tagged
 /// n_objects + t, where t indexes `choices`: a cell's minimal occluder sets
 /// from k (any one of them gone, the cell is seen from there), each sorted,
@@ -105,7 +113,8 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
     motion::PickOptions pick_options = options.picks;
     pick_options.max_grasps = max_grasps;
     {
-      const RunContext object_ctx = ctx.with_seed(mix(ctx.seed, static_cast<std::uint64_t>(i) * 1000003u + k));
+      const RunContext object_ctx =
+          ctx.with_seed(mix(ctx.seed, static_cast<std::uint64_t>(i) * 1000003u + id_stream(kps[k].id)));
       const Eigen::Vector3d base = keyplace_base(scene, kps[k]);
       motion::PickStats stats;
       std::vector<motion::PickMotion> motions =
@@ -192,7 +201,7 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
   };
 
   // Objects are independent and every OMPL query is seeded from (seed,
-  // object, key-place) alone, so the result does not depend on the threads.
+  // object, key-place id) alone, so the result does not depend on the threads.
   // `around`: plan around the objects that cannot be picked (none: the
   // static world alone).
   auto pick_all = [&](const std::vector<int>& which, int max_grasps, const std::vector<bool>* around,
