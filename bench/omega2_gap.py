@@ -8,7 +8,11 @@ the generated Omega^2 domains (bench/omega2_domains.py's generator) at the
 seeds whose optimum is proven within --limit, and small seeded problems
 (multi_container, the agreement harness's kind). flat-astar's start bound
 is the general flat heuristic; omega2-astar's the hierarchical one
-(R + L + M + X, docs/omega2.md).
+(docs/omega2.md), with the first-arrival bound (the default) and without it
+(`arrival_bound` 0: the bound of before, run in the same process).
+Where no optimum is proven (Merom1), h(start) over the best plan
+omega2-arastar finds within the limit is reported instead: the best plan
+costs at least the optimum, so that ratio is at most the gap.
 
     python bench/omega2_gap.py [--seeds 10] [--limit 30] [--out bench/out/omega2_gap.md]
 """
@@ -32,10 +36,25 @@ def optimum(problem, limit: float):
     return plan.cost if plan.status == "optimal" and plan.cost > 0 else None
 
 
-def start_bound(problem, planner: str, limit: float) -> float:
-    """h(start) of the planner's search (recorded before it searches)."""
-    plan = objsearch.plan(problem, planner, time_limit=limit)
+BOUNDS = [  # (row name, planner, settings)
+    ("omega2-astar", "omega2-astar", {}),
+    ("omega2-astar before (arrival_bound 0)", "omega2-astar", {"arrival_bound": False}),
+    ("flat-astar", "flat-astar", {}),
+]
+
+
+def start_bound(problem, planner: str, settings, limit: float) -> float:
+    """h(start) of the planner's search (recorded before it searches; a
+    short limit would stop the tour tables, so the bound is taken from a
+    run with the full limit's table)."""
+    plan = objsearch.plan(problem, planner, time_limit=max(limit, 5.0), max_expansions=1, **settings)
     return plan.stats.counters["start_bound"]
+
+
+def best_found(problem, limit: float):
+    """The cheapest plan omega2-arastar finds within the limit (at least the optimum)."""
+    plan = objsearch.plan(problem, "omega2-arastar", time_limit=limit, memory_limit_mb=3000)
+    return plan.cost if plan.steps else None
 
 
 def row(name: str, ratios, total: int) -> str:
@@ -47,10 +66,14 @@ def row(name: str, ratios, total: int) -> str:
 
 def rows(name: str, problems, limit: float):
     known = [(p, c) for p, c in ((p, optimum(p, limit)) for p in problems) if c is not None]
+    reference = "optimum"
+    if not known:  # none proven: the best plan found, a ratio at most the gap
+        known = [(p, c) for p, c in ((p, best_found(p, limit)) for p in problems) if c is not None]
+        reference = "best plan found"
     out = []
-    for planner in ("omega2-astar", "flat-astar"):
-        ratios = [start_bound(p, planner, limit) / c for p, c in known]
-        out.append(row(f"{name}, {planner}", ratios, len(problems)))
+    for label, planner, settings in BOUNDS:
+        ratios = [start_bound(p, planner, settings, limit) / c for p, c in known]
+        out.append(row(f"{name}, {label} (over the {reference})", ratios, len(problems)))
         print(out[-1], flush=True)
     return out
 
@@ -64,7 +87,7 @@ def main() -> None:
     lines = [f"# Start bound against the optimum (objsearch {objsearch.__version__})", "",
              f"h(start) / optimal cost, over the problems whose optimum flat-astar proves within "
              f"{args.limit:g} s ({args.seeds} seeds each); 1 would be a perfect bound.", "",
-             "| problems, start bound of | optimum known | median | min | max |", "|---|---|---:|---:|---:|"]
+             "| problems, start bound of (over) | reference known | median | min | max |", "|---|---|---:|---:|---:|"]
     for domain in objsearch.generators.omega2_domains():
         problems = [objsearch.generators.omega2_domain(domain, seed) for seed in range(args.seeds)]
         lines += rows(domain, problems, args.limit)

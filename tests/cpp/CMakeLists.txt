@@ -11,6 +11,7 @@ add_executable(objsearch_tests
   test_heuristic.cpp
   test_omega2.cpp
   test_omega2_groups.cpp
+  test_omega2_arrival.cpp
   test_scene_io.cpp
   test_scene_generators.cpp
   test_perception.cpp

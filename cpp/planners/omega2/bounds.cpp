@@ -5,7 +5,8 @@
 
 namespace objsearch::omega2::detail {
 
-HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour, const Termination* stop)
+HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour, const Termination* stop,
+                                 bool arrival)
     : h_(h), nav_(nav), max_tour_(stop ? search_bounds::table_size_within(*stop, max_tour, 2) : max_tour) {
   const int K = h.num_keyplaces;
   nav_of_kp_.assign(K, {});
@@ -78,6 +79,7 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
   for (Tour* tour : {&viewpoint_tour_, &joint_tour_})
     for (int g : multi_open_)
       if (!tour->table.covers(g)) tour->uncovered.push_back(g);
+  if (nav == NavBound::tight && arrival) build_arrival();
   entry_.assign(K, kInf);
   for (int k = 0; k < K; ++k)
     for (int u = 0; u < K; ++u)
@@ -87,6 +89,30 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
   for (int k = 0; k < K; ++k)
     if (nav_of_kp_[k].empty()) initial_done_ |= std::uint64_t{1} << k;
   all_done_ = K == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << K) - 1;
+}
+
+/// The first-arrival bound's nodes: the key-places of containers with one
+/// key-place (the heaviest kMaxNodes of them: leaving weight out keeps a
+/// bound valid), and where each open group's travel share is counted.
+void HierarchyBounds::build_arrival() {
+  const int K = h_.num_keyplaces;
+  std::vector<double> weight(K, 0.0);
+  for (const ContainerPlan& plan : h_.containers)
+    if (!plan.multi_keyplace()) weight[plan.keyplace] += plan.weight + single_open_[plan.keyplace];
+  std::vector<int> nodes;
+  for (int k = 0; k < K; ++k)
+    if (weight[k] > 0) nodes.push_back(k);
+  std::stable_sort(nodes.begin(), nodes.end(), [&](int a, int b) { return weight[a] > weight[b]; });
+  if (static_cast<int>(nodes.size()) > ArrivalBound::kMaxNodes) nodes.resize(ArrivalBound::kMaxNodes);
+  std::sort(nodes.begin(), nodes.end());
+  arrival_.build(K, h_.travel, nodes);
+  nav_part_.assign(h_.nav.size(), kDirect);
+  for (std::size_t g = 0; g < h_.nav.size(); ++g) {
+    const std::uint64_t kps = h_.nav[g].keyplaces;
+    if (viewpoint_tour_.table.covers(g)) nav_part_[g] = kTour;
+    else if (__builtin_popcountll(kps) == 1 && arrival_.node_of(__builtin_ctzll(kps)) >= 0)
+      nav_part_[g] = arrival_.node_of(__builtin_ctzll(kps));
+  }
 }
 
 /// Tables of a by-object container over its removed sets: revealed weight,

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "objsearch/planners/omega2/hierarchical.hpp"
+#include "arrival_bound.hpp"
 #include "sidney.hpp"
 #include "../tour_bound.hpp"
 
@@ -29,7 +30,9 @@ class HierarchyBounds {
  public:
   /// `stop`: the tour tables shrink to fit its memory limit and are left
   /// out (direct travel instead) if it says stop while they are built.
-  HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour = 20, const Termination* stop = nullptr);
+  /// `arrival`: with the tight bound, also the first-arrival bound A.
+  HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour = 20, const Termination* stop = nullptr,
+                  bool arrival = true);
 
   const Hierarchy& h() const { return h_; }
   /// Ratio of the next Sidney block of container c after p picks.
@@ -82,6 +85,7 @@ class HierarchyBounds {
   /// group has up to kMaxGroupStates states); -1 for one byte.
   int high_slot(std::size_t c) const { return high_slot_[c]; }
   bool has_wide() const { return has_wide_; }
+  bool arrival_active() const { return arrival_.active(); }
 
   /// Key-places all of whose open groups are seen once `visited` were.
   std::uint64_t close(std::uint64_t visited) const {
@@ -184,7 +188,44 @@ class HierarchyBounds {
     if (nav_ == NavBound::paper) return base;
     double best = std::max(base, relaxed(at, done, progress, viewpoint_tour_));
     if (joint_tour_.table.active()) best = std::max(best, relaxed(at, done, progress, joint_tour_));
+    if (arrival_.active()) best = std::max(best, h_manip(progress) + arrival_travel(at, done, progress));
     return best;
+  }
+
+  /// The travel share of every unrevealed weight (docs/omega2.md, "A"):
+  /// the containers' weight (and the open weight seen only from their
+  /// key-places) by the order of first arrivals (arrival_bound.hpp), the
+  /// open groups the viewpoint tour covers by that tour, the rest by direct
+  /// travel. Each weight is counted once; with h_manip (the manipulation
+  /// share) it bounds the cost.
+  template <class Progress>
+  double arrival_travel(int at, std::uint64_t done, const Progress& progress) const {
+    double node_weight[ArrivalBound::kMaxNodes] = {0};
+    double direct = 0;
+    for (std::size_t g = 0; g < h_.nav.size(); ++g) {
+      if (h_.nav[g].keyplaces & done) continue;
+      const int part = nav_part_[g];
+      if (part >= 0) node_weight[part] += h_.nav[g].weight;
+      else if (part == kDirect) direct += h_.nav[g].weight * nav_dist_[at][g];
+    }
+    for (std::size_t c = 0; c < h_.containers.size(); ++c) {
+      const ContainerPlan& plan = h_.containers[c];
+      const double left = suffix_weight_[c][progress[c]];
+      if (!plan.multi_keyplace()) {
+        const int node = arrival_.node_of(plan.keyplace);
+        if (node >= 0) node_weight[node] += left;
+        else direct += left * h_.travel[at][plan.keyplace];
+        continue;
+      }
+      const ObjectTables& f = by_object_[c];
+      const std::size_t G = plan.sub.groups.size();
+      for (std::uint64_t b = f.unseen[progress[c]]; b; b &= b - 1) {
+        const std::size_t g = __builtin_ctzll(b);
+        direct += plan.sub.groups[g].weight * f.view_dist[at * G + g];
+      }
+    }
+    const search_bounds::TourBound& tour = viewpoint_tour_.table;
+    return arrival_.value(at, node_weight) + direct + (tour.active() ? tour.value(at, done) : 0.0);
   }
 
   /// R + L + M (docs/omega2.md) with `tour` as L: the open groups it covers
@@ -308,6 +349,7 @@ class HierarchyBounds {
  private:
   /// The tables of by-object container c (bounds.cpp says why they bound it).
   void build_by_object(std::size_t c);
+  void build_arrival();
 
   struct ObjectTables {
     std::vector<double> revealed, pick;
@@ -322,6 +364,11 @@ class HierarchyBounds {
 
   const Hierarchy& h_;
   NavBound nav_;
+  // The first-arrival bound and, per open group, where its travel share is
+  // counted there: a node's weight (>= 0), the viewpoint tour, or direct travel.
+  static constexpr int kTour = -1, kDirect = -2;
+  ArrivalBound arrival_;
+  std::vector<int> nav_part_;
   std::vector<ObjectTables> by_object_;  ///< per container; empty unless searched object by object
   std::vector<std::vector<int>> nav_of_kp_;
   std::vector<std::vector<double>> nav_dist_;

@@ -17,6 +17,18 @@ using detail::HierarchicalDomain;
 using detail::HierarchyBounds;
 using detail::kInf;
 
+/// The admissible bound the search starts from and its parts
+/// (bench/omega2_gap.py): h_manip, and the travel share of the first-arrival
+/// bound (0 when it is off).
+void record_start_bound(const HierarchyBounds& bounds, const HierarchicalDomain& domain, Plan& plan) {
+  const auto s = domain.start();
+  plan.stats.counters["start_bound"] = domain.heuristic(s);
+  int p[kMaxContainers + 1] = {0};
+  for (std::size_t c = 0; c < bounds.h().containers.size(); ++c) p[c] = domain.progress(s, c);
+  plan.stats.counters["start_manip"] = bounds.h_manip(p);
+  plan.stats.counters["start_arrival_travel"] = bounds.arrival_active() ? bounds.arrival_travel(s.at, s.done, p) : 0.0;
+}
+
 /// Omega^2-ARA*: a first solution fast (weighted A* at the first epsilon
 /// with the paper's h_nav, which needs no tour table; the tight heuristic's
 /// table, 2^viewpoints x viewpoints entries, can take a fraction of a
@@ -39,10 +51,9 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
                                q.stats.expanded});
     }
   }
-  HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination);
+  HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound);
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
-  // The admissible bound the search starts from (bench/omega2_gap.py).
-  plan.stats.counters["start_bound"] = domain.heuristic(domain.start());
+  record_start_bound(bounds, domain, plan);
   SearchResult<HAction> r = arastar(domain, o.arastar, ctx.termination, [&](const AraStarIteration<HAction>& it) {
     if (!(it.cost < reported) && it.epsilon > 1.0) return;
     reported = std::min(reported, it.cost);
@@ -139,9 +150,9 @@ Plan hierarchical_plan(const CompiledProblem& cp, const HierarchicalOptions& o, 
   if (o.anytime) {
     r = anytime_search(h, o, ctx, plan);
   } else {
-    HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination);
+    HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound);
     HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
-    plan.stats.counters["start_bound"] = domain.heuristic(domain.start());
+    record_start_bound(bounds, domain, plan);
     r = astar(domain, ctx.termination);
   }
   objsearch::detail::record_search_stats(plan, r.stats);
@@ -167,6 +178,8 @@ ParameterSet<HierarchicalOptions> parameters(bool anytime) {
            "h_nav of Sec. IV-B ('paper') or with the tour bounds ('tight')")
       .boolean("whole_blocks", &HierarchicalOptions::whole_blocks,
                "a container advances a whole Sidney block per step (false: one object, the paper)")
+      .boolean("arrival_bound", &HierarchicalOptions::arrival_bound,
+               "with nav_bound tight, also bound container weight by the order of first arrivals (docs/omega2.md)")
       .integer("max_tour_keyplaces", &HierarchicalOptions::max_tour_keyplaces, 2, 24,
                "largest tour table of the tight bound (2^n x n entries)")
       .choice("exact_containers", &HierarchicalOptions::exact_containers,

@@ -30,6 +30,11 @@ struct HierarchicalOptions {
   /// Largest tour table (2^n x n entries): above it the tables keep the
   /// heaviest n key-places and leave the rest to direct travel.
   int max_tour_keyplaces = 20;
+  /// With the tight bound, also the first-arrival bound (docs/omega2.md,
+  /// "A"): container weight waits for the travel to its key-place's first
+  /// arrival, bounded over every order of arrivals. False: the bound of
+  /// before (kept to measure the difference in the same process).
+  bool arrival_bound = true;
   /// Which containers (of up to kMaxByObjectContainer objects) are searched
   /// object by object instead of along their own plan (docs/omega2.md).
   /// `alternatives` (the default): those whose own best order may not be

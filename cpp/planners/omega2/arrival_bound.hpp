@@ -1,0 +1,71 @@
+#pragma once
+// The travel share of the weight behind containers, bounded by the order of
+// first arrivals (docs/omega2.md, "A: first arrivals"). A container's
+// remaining weight is revealed only after the robot's next arrival at its
+// key-place (none if the robot stands there), so in any plan it waits at
+// least for the travel up to that arrival. The least sum of weight x travel
+// to the first arrival, over every order of the pending key-places
+// (dynamic programming over the visited subsets, like a minimum-latency
+// tour), bounds that share from below: detours and manipulation only add
+// time (triangle inequality). It is the exact cost-to-go of a relaxed
+// problem (travel only, each node's weight seen on its first arrival), so
+// it is consistent. The dynamic program runs backwards from the last
+// arrival, so its result for a weight vector serves every robot key-place:
+// the search meets the same container progress under many positions and
+// viewpoint sets, and the cache keeps, per weight vector, the cost onwards
+// from each first node.
+// Internal to Omega^2.
+#include <cstdint>
+#include <cstring>
+#include <unordered_map>
+#include <vector>
+
+namespace objsearch::omega2::detail {
+
+class ArrivalBound {
+ public:
+  /// At most this many nodes (key-places with container weight): each
+  /// evaluation not in the cache costs 2^n x n^2 steps.
+  static constexpr int kMaxNodes = 12;
+
+  /// `nodes`: the key-places tracked (at most kMaxNodes); `travel` K x K,
+  /// shortest ways (obeying the triangle inequality).
+  void build(int K, const std::vector<std::vector<double>>& travel, const std::vector<int>& nodes);
+  bool active() const { return n_ > 0; }
+  int size() const { return n_; }
+  /// The node of key-place k, -1 if untracked.
+  int node_of(int k) const { return node_of_.empty() ? -1 : node_of_[k]; }
+
+  /// Least sum, over the nodes with weight > 0 other than the robot's, of
+  /// weight[i] x the travel until the robot first reaches node i, over
+  /// every order of first arrivals.
+  double value(int at, const double* weight) const;
+  /// The same without the cache (the tests compare it with brute force).
+  double solve(int at, const double* weight) const;
+
+ private:
+  struct Key {
+    double w[kMaxNodes];
+    bool operator==(const Key& o) const { return std::memcmp(w, o.w, sizeof w) == 0; }
+  };
+  /// onward[i]: the least cost of the arrivals after a first one at node i
+  /// (infinite unless node i has weight).
+  struct Onward {
+    double onward[kMaxNodes];
+  };
+  void onward(const double* weight, Onward& out) const;
+  double first_leg(int at, const double* weight, const Onward& o) const;
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const;
+  };
+  /// Cached values; cleared when it reaches kCacheEntries (memory stays bounded).
+  static constexpr std::size_t kCacheEntries = std::size_t{1} << 19;
+
+  int n_ = 0;
+  std::vector<int> kps_, node_of_;
+  std::vector<std::vector<double>> travel_;
+  mutable std::unordered_map<Key, Onward, KeyHash> cache_;
+  mutable std::vector<double> table_;  ///< the DP's scratch, 2^n x n
+};
+
+}  // namespace objsearch::omega2::detail
