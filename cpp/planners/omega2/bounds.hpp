@@ -184,11 +184,14 @@ class HierarchyBounds {
   /// blocks merged by ratio give that relaxation's optimum (docs/omega2.md).
   template <class Progress>
   double heuristic(int at, std::uint64_t done, const Progress& progress) const {
-    const double base = h_manip(progress) + h_nav(at, done, progress);
+    const double manip = h_manip(progress);
+    // The first-arrival bound is never below h_manip + h_nav (each of its
+    // travel parts is at least direct travel; docs/omega2.md), so with it
+    // h_nav need not be computed.
+    const double base = manip + (arrival_.active() ? arrival_travel(at, done, progress) : h_nav(at, done, progress));
     if (nav_ == NavBound::paper) return base;
     double best = std::max(base, relaxed(at, done, progress, viewpoint_tour_));
     if (joint_tour_.table.active()) best = std::max(best, relaxed(at, done, progress, joint_tour_));
-    if (arrival_.active()) best = std::max(best, h_manip(progress) + arrival_travel(at, done, progress));
     return best;
   }
 
