@@ -6,7 +6,10 @@ time to the best solution for every planner, like Table II, and anytime
 curves (cost against time, log axis) as PNG plots like Figure 4. The
 `omega2-astar-paper` row is the straightforward port (Sec. IV-B's h_nav,
 one object per step), run in this same process as the baseline; the
-speed-up of omega2-astar over it is printed per domain.
+speed-up of omega2-astar over it is printed per domain. The
+`omega2-astar-before` row is omega2-astar without the first-arrival bound
+(`arrival_bound` 0, the bound of before issue 13), in the same process:
+per domain its expansions and times against omega2-astar's.
 
     .venv/bin/python bench/omega2_domains.py --seeds 10 --out bench/out
 """
@@ -16,6 +19,7 @@ import argparse
 import math
 import os
 import platform
+import resource
 import statistics
 import sys
 import time
@@ -25,6 +29,7 @@ import objsearch
 PLANNERS = [
     # (row name, planner, settings, time-limit key)
     ("omega2-astar", "omega2-astar", {}, "search"),
+    ("omega2-astar-before", "omega2-astar", {"arrival_bound": False}, "search"),
     ("omega2-arastar", "omega2-arastar", {}, "search"),
     ("omega2-astar-paper", "omega2-astar", {"nav_bound": "paper", "whole_blocks": False, "exact_containers": "none"}, "search"),
     ("flat-omega2", "flat-omega2", {}, "flat"),
@@ -117,7 +122,15 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default="bench/out")
     ap.add_argument("--first-solution", action="store_true",
                     help="only time omega2-arastar's first solution (1 s budget per run)")
+    ap.add_argument("--planners", default="", help="comma-separated row names to run (default: all)")
     args = ap.parse_args(argv)
+    global PLANNERS
+    if args.planners:
+        wanted = args.planners.split(",")
+        PLANNERS = [row for row in PLANNERS if row[0] in wanted]
+        for needed in ("omega2-astar", "omega2-astar-paper"):
+            if needed not in wanted:
+                sys.exit(f"--planners must include {needed} (the summary compares them)")
     if args.first_solution:
         return first_solution(args)
     os.makedirs(args.out, exist_ok=True)
@@ -154,6 +167,23 @@ def main(argv=None) -> int:
               f"{statistics.median(results[s]['omega2-astar-paper']['plan'].stats.planning_time_s for s in results):.3f} s, "
               f"median expansions {statistics.median(results[s]['omega2-astar-paper']['plan'].stats.expanded for s in results):.0f}"
               + (f"; plot {png}" if png else ""), flush=True)
+        if "omega2-astar-before" in results[0]:
+            b = [results[s]["omega2-astar-before"] for s in results]
+            ratio = [x["plan"].stats.expanded / max(1, y["plan"].stats.expanded) for x, y in zip(b, a)]
+            print(f"  - before the first-arrival bound (arrival_bound 0): finished "
+                  f"{sum(r['finished'] for r in b)}/{len(b)}, median "
+                  f"{statistics.median(r['plan'].stats.planning_time_s for r in b):.3f} s, median expansions "
+                  f"{statistics.median(r['plan'].stats.expanded for r in b):.0f}; expansions before / after per "
+                  f"seed: median {statistics.median(ratio):.2f} (min {min(ratio):.2f}, max {max(ratio):.2f}) "
+                  f"(both stop at the time limit when unfinished); start bound after / before: median "
+                  f"{statistics.median(x['plan'].stats.counters['start_bound'] / y['plan'].stats.counters['start_bound'] for x, y in zip(a, b)):.3f}",
+                  flush=True)
+        proven = [r["plan"].stats.planning_time_s for r in a if r["finished"]]
+        print(f"  - omega2-astar: proofs {len(proven)}/{len(a)}"
+              + (f", slowest proof {max(proven):.3f} s" if proven else "")
+              + f"; largest search memory {max(r['plan'].stats.memory_bytes for r in a) / 1e6:.0f} MB "
+              f"(the search's nodes and tables, not the tour tables); process peak RSS so far "
+              f"{resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e6:.2f} GB", flush=True)
     print("\n| planner | " + " | ".join(f"{d}: cost ratio | {d}: time to best (s) | {d}: finished" for d in domains) + " |")
     print("|---|" + "---|---|---|" * len(domains))
     for name, *_ in PLANNERS:
