@@ -63,6 +63,11 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     REQUIRE(a.fallback.empty());
     REQUIRE(a.space_bound == 1.0);
     REQUIRE(rel_equal(a.cost, ara.cost));  // both optimal in the hierarchy
+    // The first-arrival bound (on by default) changes no optimum: without
+    // it the same cost, and the start bound never higher.
+    Plan before = objsearch::plan(p, "omega2-astar", {{"arrival_bound", 0.0}});
+    REQUIRE(rel_equal(before.cost, a.cost));
+    REQUIRE(before.stats.counters.at("start_bound") <= a.stats.counters.at("start_bound") * (1 + 1e-12));
     REQUIRE(a.cost >= e.cost * (1 - 1e-9));
     REQUIRE(a.lower_bound <= e.cost * (1 + 1e-9));  // a proven bound on the true optimum
     // Whole Sidney blocks and the stay dominance lose nothing within the
