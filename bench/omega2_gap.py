@@ -43,11 +43,12 @@ BOUNDS = [  # (row name, planner, settings)
 ]
 
 
-def start_bound(problem, planner: str, settings, limit: float) -> float:
-    """h(start) of the planner's search (recorded before it searches; a
-    short limit would stop the tour tables, so the bound is taken from a
-    run with the full limit's table)."""
-    plan = objsearch.plan(problem, planner, time_limit=max(limit, 5.0), max_expansions=1, **settings)
+START_LIMIT = 5.0  # seconds: enough to build every tour table here (a stopped table would only lower the bound)
+
+
+def start_bound(problem, planner: str, settings) -> float:
+    """h(start) of the planner's search (recorded before it searches)."""
+    plan = objsearch.plan(problem, planner, time_limit=START_LIMIT, **settings)
     return plan.stats.counters["start_bound"]
 
 
@@ -72,7 +73,7 @@ def rows(name: str, problems, limit: float):
         reference = "best plan found"
     out = []
     for label, planner, settings in BOUNDS:
-        ratios = [start_bound(p, planner, settings, limit) / c for p, c in known]
+        ratios = [start_bound(p, planner, settings) / c for p, c in known]
         out.append(row(f"{name}, {label} (over the {reference})", ratios, len(problems)))
         print(out[-1], flush=True)
     return out

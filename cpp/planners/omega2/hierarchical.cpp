@@ -34,6 +34,8 @@ void record_start_bound(const HierarchyBounds& bounds, const HierarchicalDomain&
 /// table, 2^viewpoints x viewpoints entries, can take a fraction of a
 /// second to build), then ARA* on the tight heuristic; only cheaper
 /// solutions (and the final epsilon-1 one) are reported after the quick one.
+/// The quick plan's bound also uses the tight heuristic at the start built
+/// without tour tables (the first-arrival bound needs none).
 SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptions& o, const RunContext& ctx,
                                      Plan& plan) {
   double reported = kInf;
@@ -46,6 +48,16 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
     if (q.solution.found) {
       quick = q.solution;
       quick.bound = std::min(quick.bound, std::max(1.0, o.arastar.initial_epsilon));
+      // The quick plan's proven bound, tighter: the tight heuristic at the
+      // start without its tour tables (max_tour 0: no table, so no wait) is
+      // a lower bound on the optimum of the space.
+      if (o.arrival_bound) {
+        HierarchyBounds no_tables(h, NavBound::tight, 0, nullptr, true);
+        HierarchicalDomain d(no_tables, o.whole_blocks, o.stay_dominance);
+        const double lower = std::min(quick.cost, d.heuristic(d.start()));
+        quick.lower_bound = std::max(quick.lower_bound, lower);
+        if (quick.lower_bound > 0) quick.bound = std::min(quick.bound, std::max(1.0, quick.cost / quick.lower_bound));
+      }
       reported = quick.cost;
       ctx.improved(Improvement{ctx.termination.elapsed_s(), quick.cost, quick.bound, o.arastar.initial_epsilon,
                                q.stats.expanded});
