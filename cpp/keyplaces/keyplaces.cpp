@@ -80,9 +80,17 @@ std::string where(const geometry::Scene& scene) {
 /// (then grid order), the first whose reach score is 1, else the best
 /// score among the first `reach_tests` with any new coverage. Scores are
 /// cached in `scores` (-1: not computed).
+/// A candidate's reach score and the cutoff it was computed under: a value
+/// at or under that cutoff may have been cut short (the true one is at most
+/// the cutoff), so it stands only while the cutoff is no lower.
+struct ReachScore {
+  double value = -1.0;  ///< -1: not computed yet
+  double cutoff = -1.0;
+};
+
 std::size_t reachable_choice(const KeyplaceOptions& options, const RunContext& ctx, int ci, const std::vector<KeyplaceCamera>& cand,
                              const std::vector<Bits>& seen, const Bits& covered, const geometry::Vec3& centre,
-                             std::vector<double>& scores) {
+                             std::vector<ReachScore>& scores) {
   // Reach comes first (Omega^2: every object reachable): candidates that see
   // at least half the best new coverage are tried nearest the container
   // first, by coverage among equals.
@@ -125,7 +133,9 @@ std::size_t reachable_choice(const KeyplaceOptions& options, const RunContext& c
     objsearch::detail::parallel_chunks(r1 - r0, 1, ctx.threads, [] {}, [&](std::size_t b, std::size_t e) {
       for (std::size_t r = r0 + b; r < r0 + e; ++r) {
         const std::size_t i = which[r];
-        if (scores[i] < 0) scores[i] = options.reach_score(ci, cand[i].x, cand[i].y, cutoff);
+        // A score cut short under a higher cutoff is no score here.
+        if (scores[i].value < 0 || (scores[i].value <= scores[i].cutoff && scores[i].cutoff > cutoff))
+          scores[i] = {options.reach_score(ci, cand[i].x, cand[i].y, cutoff), cutoff};
       }
     });
   };
@@ -134,8 +144,8 @@ std::size_t reachable_choice(const KeyplaceOptions& options, const RunContext& c
     score_all(order, r0, r1);
     for (std::size_t r = r0; r < r1; ++r) {
       const std::size_t i = order[r];
-      if (scores[i] >= 1.0 - 1e-12) return i;
-      if (scores[i] > best_score) best = i, best_score = scores[i];
+      if (scores[i].value >= 1.0 - 1e-12) return i;
+      if (scores[i].value > best_score) best = i, best_score = scores[i].value;
     }
   }
   // The spread samples thousands of positions sparsely: from its best, climb
@@ -160,7 +170,7 @@ std::size_t reachable_choice(const KeyplaceOptions& options, const RunContext& c
     score_all(around, 0, around.size());
     const std::size_t from = best;
     for (std::size_t i : around)
-      if (scores[i] > best_score + 1e-12) best = i, best_score = scores[i];
+      if (scores[i].value > best_score + 1e-12) best = i, best_score = scores[i].value;
     if (best_score >= 1.0 - 1e-12 || best == from) break;
   }
   return best;
@@ -252,7 +262,7 @@ std::vector<KeyplaceCamera> container_keyplaces(const geometry::Scene& scene, co
     // Greedy cover of the sampled cells; ties go to the position nearest
     // the container's centre, then grid order.
     Bits covered((sample.size() + 63) / 64, 0);
-    std::vector<double> reach_scores(cand.size(), -1.0);  // -1: not computed yet
+    std::vector<ReachScore> reach_scores(cand.size());
     int added = 0;
     for (;;) {
       std::size_t best = cand.size(), best_gain = 0;

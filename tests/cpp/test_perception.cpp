@@ -517,19 +517,30 @@ TEST_CASE("a reach score cut short by the cutoff chooses the same key-place", "[
     }
     return ok / 8.0;
   };
+  // With up to three key-places (coverage and gain rules off) the later
+  // choices reuse scores computed under an earlier cutoff.
+  for (int most : {1, 3})
   for (int climb : {0, 2})
     for (int threads : {1, 2}) {
       keyplaces::KeyplaceOptions o;
       o.reach = 1.0;
       o.reach_climb = climb;
+      o.max_per_container = most;
+      o.container_coverage = 1.1;
+      o.container_min_gain = 0.0;
       RunContext ctx;
       ctx.threads = threads;
       o.reach_score = full;
-      const auto a = keyplaces::container_keyplaces(scene, cells, rays, o, ctx).front();
+      const auto a = keyplaces::container_keyplaces(scene, cells, rays, o, ctx);
       o.reach_score = early;
-      const auto b = keyplaces::container_keyplaces(scene, cells, rays, o, ctx).front();
-      CHECK(a.x == b.x);
-      CHECK(a.y == b.y);
+      const auto b = keyplaces::container_keyplaces(scene, cells, rays, o, ctx);
+      INFO("key-places at most " << most << ", climb " << climb << ", threads " << threads);
+      REQUIRE(a.size() == b.size());
+      if (most > 1) CHECK(a.size() > 1);
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        CHECK(a[k].x == b[k].x);
+        CHECK(a[k].y == b[k].y);
+      }
     }
   CHECK(cut > 0);
 }
