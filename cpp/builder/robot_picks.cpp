@@ -112,67 +112,65 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
     const auto& obj = scene.objects[i];
     motion::PickOptions pick_options = options.picks;
     pick_options.max_grasps = max_grasps;
-    {
-      const RunContext object_ctx =
-          ctx.with_seed(mix(ctx.seed, static_cast<std::uint64_t>(i) * 1000003u + id_stream(kps[k].id)));
-      const Eigen::Vector3d base = keyplace_base(scene, kps[k]);
-      motion::PickStats stats;
-      std::vector<motion::PickMotion> motions =
-          motion::plan_picks(robot, plan_world, base, obj.shape, obj.pose, pick_options, object_ctx, &stats);
-      ik_seconds[i] += stats.seconds_ik;
-      ompl_seconds[i] += stats.seconds_ompl;
-      result.failure = stats.failure;
-      if (motions.empty()) return result;
-      result.keyplace = static_cast<int>(k);
-      const OccludedCells& oc = occluded[k];
-      // Obstacles: every other object (tag j), and the occluded cells
-      // (tag n + choice) that i alone does not hide.
-      std::vector<motion::SweptObstacle> obstacles;
-      for (int j = 0; j < n; ++j)
-        if (j != i) obstacles.push_back({&object_shapes[j], scene.objects[j].pose, j});
-      for (std::size_t c = 0; c < oc.poses.size(); ++c) {
-        const auto& sets = oc.choices[oc.choice_of[c]];
-        if (sets.front().size() == 1 && std::count(sets.begin(), sets.end(), std::vector<int>{i})) continue;
-        obstacles.push_back({&cell_shape, oc.poses[c], n + oc.choice_of[c]});
-      }
-      std::vector<motion::PickMotion> per_grasp;
-      for (auto& m : motions) {
-        const auto t0 = Clock::now();
-        // The way in (the object still stands where it is: the gripper
-        // closes around it at the end) and the way out, with the object.
-        const motion::Carried carried{&object_shapes[i], m.object_in_tool};
-        std::vector<int> hits = motion::swept_hits(swept_robot, base, m.approach, obstacles, {}, options.swept);
-        for (int h : motion::swept_hits(swept_robot, base, m.retreat, obstacles, carried, options.swept))
-          hits.push_back(h);
-        swept_seconds[i] += std::chrono::duration<double>(Clock::now() - t0).count();
-        // One grasp per way to clear the motion's path, each with the motion.
-        std::vector<int> objects_hit;
-        std::vector<const std::vector<std::vector<int>>*> cells_hit;
-        std::sort(hits.begin(), hits.end());
-        hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
-        for (int h : hits)
-          if (h < n) objects_hit.push_back(h);
-          else cells_hit.push_back(&oc.choices[h - n]);
-        for (auto& way : blocker_sets(std::move(objects_hit), cells_hit, i, kMaxBlockerSets)) {
-          Grasp g;
-          g.time = m.time;
-          g.blocked_by = std::move(way);
-          result.grasps.push_back(std::move(g));
-          per_grasp.push_back(m);
-        }
-      }
-      motions = std::move(per_grasp);
-      const std::vector<bool> dominated = dominated_grasps(result.grasps);
-      std::vector<Grasp> kept;
-      std::vector<motion::PickMotion> kept_motions;
-      for (std::size_t a = 0; a < dominated.size(); ++a)
-        if (!dominated[a]) {
-          kept.push_back(std::move(result.grasps[a]));
-          kept_motions.push_back(std::move(motions[a]));
-        }
-      result.grasps = std::move(kept);
-      result.motions = std::move(kept_motions);
+    const RunContext object_ctx =
+        ctx.with_seed(mix(ctx.seed, static_cast<std::uint64_t>(i) * 1000003u + id_stream(kps[k].id)));
+    const Eigen::Vector3d base = keyplace_base(scene, kps[k]);
+    motion::PickStats stats;
+    std::vector<motion::PickMotion> motions =
+        motion::plan_picks(robot, plan_world, base, obj.shape, obj.pose, pick_options, object_ctx, &stats);
+    ik_seconds[i] += stats.seconds_ik;
+    ompl_seconds[i] += stats.seconds_ompl;
+    result.failure = stats.failure;
+    if (motions.empty()) return result;
+    result.keyplace = static_cast<int>(k);
+    const OccludedCells& oc = occluded[k];
+    // Obstacles: every other object (tag j), and the occluded cells
+    // (tag n + choice) that i alone does not hide.
+    std::vector<motion::SweptObstacle> obstacles;
+    for (int j = 0; j < n; ++j)
+      if (j != i) obstacles.push_back({&object_shapes[j], scene.objects[j].pose, j});
+    for (std::size_t c = 0; c < oc.poses.size(); ++c) {
+      const auto& sets = oc.choices[oc.choice_of[c]];
+      if (sets.front().size() == 1 && std::count(sets.begin(), sets.end(), std::vector<int>{i})) continue;
+      obstacles.push_back({&cell_shape, oc.poses[c], n + oc.choice_of[c]});
     }
+    std::vector<motion::PickMotion> per_grasp;
+    for (auto& m : motions) {
+      const auto t0 = Clock::now();
+      // The way in (the object still stands where it is: the gripper
+      // closes around it at the end) and the way out, with the object.
+      const motion::Carried carried{&object_shapes[i], m.object_in_tool};
+      std::vector<int> hits = motion::swept_hits(swept_robot, base, m.approach, obstacles, {}, options.swept);
+      for (int h : motion::swept_hits(swept_robot, base, m.retreat, obstacles, carried, options.swept))
+        hits.push_back(h);
+      swept_seconds[i] += std::chrono::duration<double>(Clock::now() - t0).count();
+      // One grasp per way to clear the motion's path, each with the motion.
+      std::vector<int> objects_hit;
+      std::vector<const std::vector<std::vector<int>>*> cells_hit;
+      std::sort(hits.begin(), hits.end());
+      hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+      for (int h : hits)
+        if (h < n) objects_hit.push_back(h);
+        else cells_hit.push_back(&oc.choices[h - n]);
+      for (auto& way : blocker_sets(std::move(objects_hit), cells_hit, i, kMaxBlockerSets)) {
+        Grasp g;
+        g.time = m.time;
+        g.blocked_by = std::move(way);
+        result.grasps.push_back(std::move(g));
+        per_grasp.push_back(m);
+      }
+    }
+    motions = std::move(per_grasp);
+    const std::vector<bool> dominated = dominated_grasps(result.grasps);
+    std::vector<Grasp> kept;
+    std::vector<motion::PickMotion> kept_motions;
+    for (std::size_t a = 0; a < dominated.size(); ++a)
+      if (!dominated[a]) {
+        kept.push_back(std::move(result.grasps[a]));
+        kept_motions.push_back(std::move(motions[a]));
+      }
+    result.grasps = std::move(kept);
+    result.motions = std::move(kept_motions);
     return result;
   };
   // From the first of its container's key-places with a motion; with

@@ -76,10 +76,6 @@ std::string where(const geometry::Scene& scene) {
 }
 
 
-/// With real reachability: among the candidates in order of new coverage
-/// (then grid order), the first whose reach score is 1, else the best
-/// score among the first `reach_tests` with any new coverage. Scores are
-/// cached in `scores` (-1: not computed).
 /// A candidate's reach score and the cutoff it was computed under: a value
 /// at or under that cutoff may have been cut short (the true one is at most
 /// the cutoff), so it stands only while the cutoff is no lower.
@@ -88,6 +84,10 @@ struct ReachScore {
   double cutoff = -1.0;
 };
 
+/// With real reachability: among the candidates in order of new coverage
+/// (then grid order), the first whose reach score is 1, else the best
+/// score among the first `reach_tests` with any new coverage. Scores are
+/// cached in `scores` across a container's choices.
 std::size_t reachable_choice(const KeyplaceOptions& options, const RunContext& ctx, int ci, const std::vector<KeyplaceCamera>& cand,
                              const std::vector<Bits>& seen, const Bits& covered, const geometry::Vec3& centre,
                              std::vector<ReachScore>& scores) {
