@@ -1,5 +1,8 @@
 #include "objsearch/geometry/shape.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace objsearch::geometry {
 
 Shape Shape::box(const Vec3& size) {
@@ -42,6 +45,21 @@ Aabb Shape::local_bounds() const {
     case Kind::Mesh: return mesh.bounds();
   }
   return {};
+}
+
+double Shape::width_along(const Vec3& d) const {
+  switch (kind) {
+    case Kind::Box: return size.x() * std::abs(d.x()) + size.y() * std::abs(d.y()) + size.z() * std::abs(d.z());
+    case Kind::Cylinder: return 2.0 * radius * std::hypot(d.x(), d.y()) + length * std::abs(d.z());
+    case Kind::Sphere: return 2.0 * radius;
+    case Kind::Mesh: {
+      if (mesh.vertices.empty()) return 0.0;
+      double lo = mesh.vertices.front().dot(d), hi = lo;
+      for (const Vec3& v : mesh.vertices) lo = std::min(lo, v.dot(d)), hi = std::max(hi, v.dot(d));
+      return hi - lo;
+    }
+  }
+  return 0.0;
 }
 
 const char* to_string(Shape::Kind kind) {

@@ -542,13 +542,10 @@ std::vector<GraspPose> fitting(const robot::RobotModel& robot, std::vector<Grasp
                                const PickOptions& options) {
   const double opening = robot.gripper_opening();
   if (!(opening > 0)) return all;
-  const geometry::Aabb local = object.local_bounds();
-  const Vec3 half = 0.5 * (local.hi - local.lo);
   std::vector<GraspPose> out;
   for (const GraspPose& g : all) {
     const Vec3 across = g.tool.linear() * robot.closing_axis();
-    double width = 0.0;
-    for (int i = 0; i < 3; ++i) width += 2.0 * half[i] * std::abs(across.dot(object_pose.linear().col(i)));
+    const double width = object.width_along(object_pose.linear().transpose() * across);
     if (width <= opening - options.finger_clearance) out.push_back(g);
   }
   return out;

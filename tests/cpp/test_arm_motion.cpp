@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 
 #include "objsearch/error.hpp"
 #include "objsearch/geometry/collision.hpp"
@@ -302,6 +303,50 @@ TEST_CASE("grasp_poses with a robot: the fingers must open wider than the object
   // 0.2 m wide every way: nothing fits.
   CHECK(motion::grasp_poses(robot, Eigen::Vector3d::Zero(), geometry::Shape::box(Vec3(0.2, 0.2, 0.2)), pose, options)
             .empty());
+}
+
+TEST_CASE("grasp_poses with a robot: a cylinder is 2r across every side grasp, not its bounding box", "[arm_motion]") {
+  const auto robot = robot::RobotModel::default_robot();  // open 0.18 m, clearance 0.01
+  motion::PickOptions options;                            // 7 side yaws over +-60 deg
+  const Pose pose = at(Vec3(0.7, 0.0, 0.8));
+  // r 0.07: 0.14 across, under 0.17, from any side; its bounding box is
+  // 0.14 (|cos| + |sin|) across, over 0.17 past 12.6 deg off its axes, so
+  // the box rule kept the facing yaws only (3 of the 7 fit by hand: 0 and
+  // square to the faces; +-20, +-40, +-60 deg do not).
+  const auto side = [](const std::vector<motion::GraspPose>& gs) {
+    int n = 0;
+    for (const auto& g : gs) n += g.top ? 0 : 1;
+    return n;
+  };
+  const auto pitcher = motion::grasp_poses(robot, Eigen::Vector3d::Zero(), geometry::Shape::cylinder(0.07, 0.24), pose, options);
+  // Every offset at the centre and high (7 + 7), none dropped.
+  CHECK(side(pitcher) == 2 * options.grasp_yaws);
+  // r 0.09: 0.18 across, wider than 0.17 from every side.
+  CHECK(side(motion::grasp_poses(robot, Eigen::Vector3d::Zero(), geometry::Shape::cylinder(0.09, 0.24), pose, options)) == 0);
+}
+
+TEST_CASE("Shape::width_along: a box, cylinder and sphere against their tessellated triangles", "[arm_motion]") {
+  using geometry::Shape;
+  const std::vector<Shape> shapes{Shape::box(Vec3(0.16, 0.06, 0.21)), Shape::cylinder(0.07, 0.24), Shape::sphere(0.05)};
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n01;
+  for (const Shape& shape : shapes) {
+    const geometry::TriangleMesh mesh = shape.triangles();
+    Shape as_mesh;
+    as_mesh.kind = Shape::Kind::Mesh;
+    as_mesh.mesh = mesh;
+    for (int t = 0; t < 200; ++t) {
+      const Vec3 d = Vec3(n01(rng), n01(rng), n01(rng)).normalized();
+      double lo = 1e9, hi = -1e9;
+      for (const Vec3& v : mesh.vertices) lo = std::min(lo, v.dot(d)), hi = std::max(hi, v.dot(d));
+      const double w = shape.width_along(d);
+      CHECK(as_mesh.width_along(d) == Approx(hi - lo).margin(1e-12));
+      // A tessellation is inside the true shape and close to it.
+      CHECK(w >= hi - lo - 1e-12);
+      CHECK(w <= (hi - lo) * 1.02 + 1e-12);
+      if (shape.kind == Shape::Kind::Box) CHECK(w == Approx(hi - lo).margin(1e-12));
+    }
+  }
 }
 
 TEST_CASE("hand_reach: the default gripper's fingertips 2 cm past the tool point", "[arm_motion]") {

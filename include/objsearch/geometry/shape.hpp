@@ -26,6 +26,11 @@ struct Shape {
   TriangleMesh triangles() const;
   /// Bounds in its own frame.
   Aabb local_bounds() const;
+  /// How wide the shape is along `direction` (its own frame, unit length):
+  /// the length of its projection on that line, what a parallel gripper
+  /// closing along it must span. A cylinder is 2r across any horizontal
+  /// direction, not its bounding box's diagonal.
+  double width_along(const Vec3& direction) const;
 };
 
 const char* to_string(Shape::Kind kind);
