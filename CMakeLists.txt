@@ -140,6 +140,7 @@ add_library(objsearch_scene STATIC
   cpp/builder/build_report.cpp
   cpp/builder/simple_manipulator.cpp
   cpp/builder/robot_picks.cpp
+  cpp/builder/voxel_boxes.cpp
   cpp/builder/camera_rig.cpp
   cpp/session/build_motions.cpp
 )

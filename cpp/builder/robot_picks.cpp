@@ -7,6 +7,7 @@
 // until one of its occluder sets from this key-place is gone (each view's
 // set is enough to see the cell, so a motion through several such cells is
 // one grasp per way of choosing a set for each; docs/motion.md).
+#include <array>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -54,7 +55,29 @@ struct OccludedCells {
   std::vector<Pose> poses;
   std::vector<std::vector<std::vector<int>>> choices;
   std::vector<int> choice_of;  ///< per pose
+  /// Voxel cells: per pose, its merged box's shape (empty: the cell shape).
+  std::vector<const geometry::CollisionShape*> shapes;
+  std::map<std::array<long long, 3>, geometry::CollisionShape> box_shapes;  ///< by size in voxels
 };
+
+/// The voxels of each choice merged into boxes of the same union: the
+/// swept check then meets a few hundred obstacles, not tens of thousands.
+void merge_voxel_cells(OccludedCells& oc, double voxel) {
+  std::vector<std::vector<Pose>> by_choice(oc.choices.size());
+  for (std::size_t c = 0; c < oc.poses.size(); ++c) by_choice[oc.choice_of[c]].push_back(oc.poses[c]);
+  oc.poses.clear();
+  oc.choice_of.clear();
+  for (std::size_t ch = 0; ch < by_choice.size(); ++ch)
+    for (const VoxelBox& b : merge_voxels(by_choice[ch], voxel)) {
+      std::array<long long, 3> key;
+      for (int i = 0; i < 3; ++i) key[i] = std::llround(b.size[i] / voxel);
+      auto it = oc.box_shapes.find(key);
+      if (it == oc.box_shapes.end()) it = oc.box_shapes.emplace(key, geometry::CollisionShape(geometry::Shape::box(b.size))).first;
+      oc.poses.push_back(b.pose);
+      oc.choice_of.push_back(static_cast<int>(ch));
+      oc.shapes.push_back(&it->second);
+    }
+}
 
 OccludedCells occluded_cells(const perception::CellSet& cells,
                              const std::vector<std::vector<perception::CellView>>& views, int k) {
@@ -100,7 +123,10 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
           : scene.target);
   std::vector<OccludedCells> occluded(kps.size());
   for (std::size_t k = 0; k < kps.size(); ++k)
-    if (kps[k].container >= 0) occluded[k] = occluded_cells(cells, views, static_cast<int>(k));
+    if (kps[k].container >= 0) {
+      occluded[k] = occluded_cells(cells, views, static_cast<int>(k));
+      if (cells.kind == geometry::CellModel::Kind::Voxels) merge_voxel_cells(occluded[k], scene.cells.voxel_size);
+    }
   const motion::SweptRobot swept_robot(robot);
   std::vector<ObjectPicks> out(n);
   std::vector<double> swept_seconds(n, 0.0), ik_seconds(n, 0.0), ompl_seconds(n, 0.0);
@@ -132,7 +158,7 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
     for (std::size_t c = 0; c < oc.poses.size(); ++c) {
       const auto& sets = oc.choices[oc.choice_of[c]];
       if (sets.front().size() == 1 && std::count(sets.begin(), sets.end(), std::vector<int>{i})) continue;
-      obstacles.push_back({&cell_shape, oc.poses[c], n + oc.choice_of[c]});
+      obstacles.push_back({oc.shapes.empty() ? &cell_shape : oc.shapes[c], oc.poses[c], n + oc.choice_of[c]});
     }
     std::vector<motion::PickMotion> per_grasp;
     for (auto& m : motions) {

@@ -53,6 +53,18 @@ bool grasp_reachable(const robot::RobotModel& robot, const motion::StaticWorld& 
                      const geometry::Shape& object, const geometry::Pose& object_pose,
                      const motion::PickOptions& options);
 
+/// A box of voxels: `pose` at its centre, rotated as its voxels are.
+struct VoxelBox {
+  geometry::Pose pose = geometry::Pose::Identity();
+  Vec3 size = Vec3::Zero();
+};
+
+/// Cubes of edge `size` (centre and rotation each) merged into boxes that
+/// cover exactly their union, without overlap: runs along the voxels' x,
+/// then equal runs along y, then along z. Voxels off their rotation's grid
+/// stay single.
+std::vector<VoxelBox> merge_voxels(const std::vector<geometry::Pose>& voxels, double size);
+
 /// Per grasp: is another grasp at least as fast that waits on a subset of
 /// its objects (so it is never the one taken)? Of identical grasps the first
 /// is kept. blocked_by lists must be sorted.

@@ -321,3 +321,63 @@ TEST_CASE("blocked_by holds every object the arm meets on the way in, and the ar
   CHECK(walked > 1000);
   CHECK(met > 0);  // the cabinet's objects stand in each other's way
 }
+
+TEST_CASE("merge_voxels: boxes cover exactly the voxels' union, without overlap", "[builder][voxels]") {
+  using builder::detail::merge_voxels;
+  const double v = 0.01;
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 60; ++trial) {
+    // Random voxels of a 9 x 7 x 5 grid, dense or sparse, on a grid turned
+    // about z and shifted (as a rotated container's region is).
+    const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+    const double density = std::uniform_real_distribution<double>(0.05, 1.0)(rng);
+    Pose frame = Pose::Identity();
+    frame.linear() = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+    frame.translation() = Vec3(1.234, -0.567, 0.3);
+    std::set<std::array<int, 3>> cells;
+    std::vector<Pose> voxels;
+    for (int x = 0; x < 9; ++x)
+      for (int y = 0; y < 7; ++y)
+        for (int z = 0; z < 5; ++z)
+          if (std::uniform_real_distribution<double>(0, 1)(rng) < density) {
+            cells.insert({x, y, z});
+            Pose p = frame;
+            p.translation() = frame * (Vec3(x, y, z) * v);
+            voxels.push_back(p);
+          }
+    std::shuffle(voxels.begin(), voxels.end(), rng);
+    const auto boxes = merge_voxels(voxels, v);
+    double volume = 0;
+    for (const auto& b : boxes) {
+      volume += b.size.prod();
+      CHECK(b.pose.linear().isApprox(frame.linear(), 1e-12));
+    }
+    CHECK(volume == Approx(cells.size() * v * v * v));
+    // Each grid point of the 11 x 9 x 7 block around: inside a box iff it is a voxel, and in one box only.
+    for (int x = -1; x < 10; ++x)
+      for (int y = -1; y < 8; ++y)
+        for (int z = -1; z < 6; ++z) {
+          const Vec3 p = frame * (Vec3(x, y, z) * v);
+          int inside = 0;
+          for (const auto& b : boxes) {
+            const Vec3 local = b.pose.inverse() * p;
+            inside += (local.cwiseAbs() - b.size / 2).maxCoeff() < 1e-9 ? 1 : 0;
+          }
+          CHECK(inside == (cells.count({x, y, z}) ? 1 : 0));
+        }
+    if (density == 1.0 || cells.size() == 9 * 7 * 5) CHECK(boxes.size() == 1);
+  }
+  // A full block is one box; a voxel off the grid stays alone.
+  std::vector<Pose> block;
+  for (int x = 0; x < 4; ++x)
+    for (int y = 0; y < 3; ++y) {
+      Pose p = Pose::Identity();
+      p.translation() = Vec3(x * v, y * v, 0);
+      block.push_back(p);
+    }
+  REQUIRE(merge_voxels(block, v).size() == 1);
+  CHECK(merge_voxels(block, v)[0].size.isApprox(Vec3(0.04, 0.03, 0.01)));
+  CHECK(merge_voxels(block, v)[0].pose.translation().isApprox(Vec3(0.015, 0.01, 0)));
+  block[5].translation().x() += 0.3 * v;
+  CHECK(merge_voxels(block, v).size() == 12);
+}
