@@ -3,6 +3,7 @@
 // loader passes a locator so messages also name the line.
 #include "objsearch/geometry/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -201,6 +202,28 @@ void validate_scene(const Scene& scene, const Where& where) {
     if (scene.container_index(o.container) < 0) c.fail(f + ".container", "'" + o.container + "' is not a container id");
   }
   c.shape("target", scene.target);
+  // Dogar et al. Sec. 9: a hidden object must be smaller than the target,
+  // so that the arm, planned around the space the target may fill, cannot
+  // meet one. Smaller: its extents, sorted, each at most the target's (it
+  // fits in the target's bounding box).
+  auto sorted_extents = [](const Shape& s) {
+    const Aabb b = s.local_bounds();
+    Vec3 e = b.hi - b.lo;
+    std::sort(e.data(), e.data() + 3);
+    return e;
+  };
+  const Vec3 target = sorted_extents(scene.target);
+  auto extents = [](const Vec3& e) { return fmt(e[0]) + " x " + fmt(e[1]) + " x " + fmt(e[2]) + " m"; };
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const MovableObject& o = scene.objects[i];
+    if (!o.hidden) continue;
+    const Vec3 e = sorted_extents(o.shape);
+    if ((e.array() > target.array() + 1e-12).any())
+      c.fail(at("objects", i) + ".hidden",
+             "object '" + o.id + "' is hidden but not smaller than the target: its extents " + extents(e) +
+                 " do not fit in the target's " + extents(target) +
+                 " (Dogar et al. Sec. 9: a hidden object must be smaller than the target)");
+  }
 
   const Camera& cam = scene.camera;
   for (auto [name, v] : {std::pair<const char*, double>{"camera.horizontal_fov", cam.horizontal_fov},
@@ -244,6 +267,8 @@ void validate_scene(const Scene& scene, const Where& where) {
     const PriorBump& b = scene.prior_bumps[i];
     const std::string f = at("prior_bumps", i);
     if (scene.object_index(b.object) < 0) c.fail(f + ".object", "'" + b.object + "' is not an object id");
+    if (scene.objects[scene.object_index(b.object)].hidden)
+      c.fail(f + ".object", "'" + b.object + "' is hidden: the prior cannot lean on an object the robot does not know");
     c.positive(f + ".sigma", b.sigma);
     // The density is multiplied by 1 + amplitude * (0..1]: below -1 it would go negative.
     c.at_least(f + ".amplitude", b.amplitude, -1.0);

@@ -159,12 +159,13 @@ Container Reader::container(const Node& n, const std::string& path) {
 }
 
 MovableObject Reader::object(const Node& n, const std::string& path) {
-  map(n, path, {"id", "shape", "pose", "container"});
+  map(n, path, {"id", "shape", "pose", "container", "hidden"});
   MovableObject o;
   o.id = text(req(n, path, "id"), field(path, "id"));
   o.shape = shape(req(n, path, "shape"), field(path, "shape"));
   o.pose = pose(req(n, path, "pose"), field(path, "pose"));
   o.container = text(req(n, path, "container"), field(path, "container"));
+  if (Node h = opt(n, "hidden"); h.IsDefined()) o.hidden = boolean(h, field(path, "hidden"));
   return o;
 }
 
@@ -449,6 +450,10 @@ std::string Writer::scene(const Scene& s) {
     pose(o.pose);
     key("container");
     str(o.container);
+    if (o.hidden) {
+      key("hidden");
+      e_ << true;
+    }
     e_ << YAML::EndMap;
   }
   e_ << YAML::EndSeq;

@@ -119,6 +119,12 @@ class YamlReader {
     }
     fail(n, path, "expected a whole number, got " + describe(n));
   }
+  /// true or false, unquoted (not YAML 1.1's yes/no/on/off).
+  bool boolean(const Node& n, const std::string& path) {
+    seen(n, path);
+    if (n.IsScalar() && n.Tag() != "!" && (n.Scalar() == "true" || n.Scalar() == "false")) return n.Scalar() == "true";
+    fail(n, path, "expected true or false, got " + describe(n));
+  }
   std::string text(const Node& n, const std::string& path) {
     seen(n, path);
     if (!n.IsScalar()) fail(n, path, "expected a string, got " + describe(n));

@@ -53,6 +53,10 @@ struct MovableObject {
   Shape shape;
   Pose pose = Pose::Identity();
   std::string container;  ///< id of the container it stands in
+  /// Hidden from the robot at the start (Dogar et al. Sec. 9): not in the
+  /// problem a build makes until revealed (ProblemBuilder::set_revealed).
+  /// It must fit in the target's bounding box (validate_scene).
+  bool hidden = false;
 };
 
 /// A camera on the robot. At a container key-place it aims at the
