@@ -67,6 +67,11 @@ struct ProblemBuilder::Cache {
 ProblemBuilder::ProblemBuilder(geometry::Scene scene, BuildOptions options, RunContext ctx)
     : scene_(std::move(scene)), options_(std::move(options)), ctx_(std::move(ctx)), cache_(std::make_unique<Cache>()) {
   geometry::validate_scene(scene_);
+  // What the robot does not know at the start is not in its problem.
+  std::vector<geometry::MovableObject> known;
+  for (auto& o : scene_.objects) (o.hidden ? hidden_ : known).push_back(std::move(o));
+  scene_.objects = std::move(known);
+  known_objects_ = scene_.objects.size();
   if (!options_.robot) return;
   const robot::RobotModel& robot = *options_.robot;
   // The base drives as a disc: the scene's, or the robot's own footprint
@@ -105,6 +110,70 @@ void ProblemBuilder::set_base_options(const motion::BaseOptions& base) {
   cache_->problem.reset();
 }
 
+void ProblemBuilder::set_revealed(std::vector<geometry::MovableObject> objects) {
+  geometry::Scene next = scene_;
+  next.objects.resize(known_objects_);
+  for (auto& o : objects) {
+    o.hidden = true;  // validate_scene's size rule applies to what was hidden
+    next.objects.push_back(o);
+  }
+  geometry::validate_scene(next);
+  for (auto& o : next.objects) o.hidden = false;
+  scene_ = std::move(next);
+  revealed_ = std::move(objects);
+  // Key-places and base motions stay; what reads the objects is redone.
+  cache_->cells.reset();
+  cache_->rays.reset();
+  cache_->views.reset();
+  cache_->picks.reset();
+  cache_->problem.reset();
+}
+
+const perception::RayScene& ProblemBuilder::rays() {
+  if (!cache_->rays) {
+    const auto t0 = Clock::now();
+    cache_->rays.emplace(perception::make_ray_scene(scene_));
+    report_.seconds_rays = seconds_since(t0);
+  }
+  return *cache_->rays;
+}
+
+std::vector<ObjectView> ProblemBuilder::object_views(int object) {
+  if (object < 0 || object >= static_cast<int>(scene_.objects.size()))
+    throw Error("object_views: object " + std::to_string(object) + " is not one of the scene's " +
+                std::to_string(scene_.objects.size()));
+  const auto& kps = keyplaces().keyplaces;
+  const geometry::MovableObject& o = scene_.objects[object];
+  // One cell of the object's surface samples: seen when all that face the
+  // camera are (the target's rule, Dogar Sec. 6).
+  perception::CellSet set;
+  set.kind = geometry::CellModel::Kind::Poses;
+  std::vector<Vec3> points, normals;
+  perception::target_samples(o.shape, scene_.cells.samples_per_edge, points, normals);
+  perception::Cell cell;
+  cell.centre = o.pose.translation();
+  cell.container = scene_.container_index(o.container);
+  cell.weight = 1.0;
+  cell.num_samples = static_cast<std::uint32_t>(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    set.samples.push_back(o.pose * points[i]);
+    set.normals.push_back(o.pose.linear() * normals[i]);
+  }
+  set.cells.push_back(cell);
+  RunContext quiet = ctx_;
+  quiet.progress = nullptr;
+  const auto views = perception::compute_views(scene_, set, kps, rays(), options_.occlusion, quiet);
+  const int offset = problem_keyplaces(scene_, kps).offset;
+  std::vector<ObjectView> out;
+  for (const auto& v : views[0]) {
+    ObjectView w{v.keyplace + offset, {}};
+    for (int x : v.occluders)
+      if (x != object) w.occluders.push_back(x);  // its own surface ends the rays
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
 void ProblemBuilder::set_progress(ProgressCallback progress) { ctx_.progress = std::move(progress); }
 
 void ProblemBuilder::set_termination(const Termination& termination) { ctx_.termination = termination; }
@@ -125,10 +194,8 @@ const perception::CellSet& ProblemBuilder::cells() {
 const keyplaces::KeyplaceSet& ProblemBuilder::keyplaces() {
   if (!cache_->keyplaces) {
     const perception::CellSet& c = cells();
-    auto t0 = Clock::now();
-    if (!cache_->rays) cache_->rays.emplace(perception::make_ray_scene(scene_));
-    report_.seconds_rays = seconds_since(t0);
-    t0 = Clock::now();
+    const perception::RayScene& ray_scene = rays();
+    const auto t0 = Clock::now();
     keyplaces::KeyplaceOptions o = options_.keyplaces;
     o.open_min_gain = scene_.open_space.viewpoint_min_gain;
     if (options_.robot && !o.reach_score) {
@@ -155,7 +222,7 @@ const keyplaces::KeyplaceSet& ProblemBuilder::keyplaces() {
         return static_cast<double>(ok) / total;
       };
     }
-    cache_->keyplaces = keyplaces::compute_keyplaces(scene_, c, *cache_->rays, o, ctx_);
+    cache_->keyplaces = keyplaces::compute_keyplaces(scene_, c, ray_scene, o, ctx_);
     report_.seconds_keyplaces = seconds_since(t0);
     report_.viewpoint_samples = cache_->keyplaces->viewpoint_samples;
     report_.open_uncovered = cache_->keyplaces->open_uncovered;
@@ -169,10 +236,11 @@ const keyplaces::KeyplaceSet& ProblemBuilder::keyplaces() {
 const std::vector<std::vector<perception::CellView>>& ProblemBuilder::views() {
   if (!cache_->views) {
     const keyplaces::KeyplaceSet& kps = keyplaces();
+    const perception::CellSet& c = cells();  // after a reveal, the key-places are kept and these not
+    const perception::RayScene& ray_scene = rays();
     const auto t0 = Clock::now();
     perception::OcclusionStats stats;
-    cache_->views =
-        perception::compute_views(scene_, *cache_->cells, kps.keyplaces, *cache_->rays, options_.occlusion, ctx_, &stats);
+    cache_->views = perception::compute_views(scene_, c, kps.keyplaces, ray_scene, options_.occlusion, ctx_, &stats);
     report_.seconds_views = seconds_since(t0);
     report_.seconds_trace = stats.trace_seconds;
     report_.segments = stats.segments;

@@ -132,12 +132,38 @@ struct ObjectPicks {
   motion::PickFailure failure = motion::PickFailure::none;  ///< with a robot and no motion: why
 };
 
+/// Where a scene object is seen from (ProblemBuilder::object_views): at a
+/// problem key-place once every occluder (scene object indices) is gone.
+struct ObjectView {
+  int keyplace = -1;           ///< problem key-place index
+  std::vector<int> occluders;  ///< scene object indices (of ProblemBuilder::scene()), ascending
+};
+
 class ProblemBuilder {
  public:
+  /// The scene's hidden objects (MovableObject::hidden) are set aside: the
+  /// problem is what the robot knows, and they join it when revealed.
   ProblemBuilder(geometry::Scene scene, BuildOptions options = {}, RunContext ctx = {});
   ~ProblemBuilder();
 
+  /// The scene as the robot knows it: the objects not hidden, in file
+  /// order, then those revealed so far (set_revealed), in that order.
   const geometry::Scene& scene() const { return scene_; }
+  /// The scene's hidden objects, in file order (revealed or not).
+  const std::vector<geometry::MovableObject>& hidden_objects() const { return hidden_; }
+  /// Objects the robot has found beyond the known ones (the scene's hidden
+  /// objects, or any it saw with their poses), replacing those given
+  /// before; each must fit in the target's bounding box (validate_scene's
+  /// rule) and have an id of its own. The key-places and base motions stay
+  /// (the robot plans on with the places it has); cells, occluder sets,
+  /// picks and the problem are rebuilt on the next call (Sec. 9's replan).
+  void set_revealed(std::vector<geometry::MovableObject> objects);
+  const std::vector<geometry::MovableObject>& revealed() const { return revealed_; }
+  /// Where scene object `object` (an index of scene()) is entirely seen
+  /// from, by the occluder-set rule of the cells (its surface samples,
+  /// the target's rule): views at the problem's key-places, with the
+  /// objects in front of it. The simulator reveals a hidden object with it.
+  std::vector<ObjectView> object_views(int object);
   const BuildOptions& options() const { return options_; }
   const RunContext& context() const { return ctx_; }
   /// New pick (and swept, simple-manipulator) settings: the pick stage and what follows are redone.
@@ -169,7 +195,11 @@ class ProblemBuilder {
   void keep_base_paths(const motion::BaseMotions& base, std::size_t k);
   std::string meta_json(const std::vector<Eigen::Vector2d>& positions) const;
 
+  const perception::RayScene& rays();
+
   geometry::Scene scene_;
+  std::size_t known_objects_ = 0;  ///< scene_.objects before the revealed ones
+  std::vector<geometry::MovableObject> hidden_, revealed_;
   BuildOptions options_;
   RunContext ctx_;
   BuildReport report_;
