@@ -48,6 +48,23 @@ int free_grasp(const Object& o, const std::vector<bool>& removed) {
   return best;
 }
 
+/// The first of steps[from..] that cannot be done from (at, removed), or -1.
+long first_illegal_step(const Problem& p, int at, std::vector<bool> removed, const std::vector<Step>& steps,
+                        std::size_t from) {
+  for (std::size_t i = from; i < steps.size(); ++i) {
+    const Step& st = steps[i];
+    if (st.action == Step::Action::Move) {
+      if (st.target == at) return static_cast<long>(i);
+      at = st.target;
+    } else {
+      const Object& ob = p.objects[st.target];
+      if (removed[st.target] || ob.keyplace != at || free_grasp(ob, removed) < 0) return static_cast<long>(i);
+      removed[st.target] = true;
+    }
+  }
+  return -1;
+}
+
 std::string state_text(const Problem& p, int at, const std::vector<bool>& removed) {
   std::size_t n = 0;
   for (bool r : removed) n += r;
@@ -318,6 +335,79 @@ void SearchSession::observe(const Observation& obs) {
   }
 }
 
+void SearchSession::update_problem(Problem updated, StepMotions motions) {
+  const std::string name = "update_problem";
+  if (finished_) throw Error(name + ": the search is over: nothing to update");
+  if (pending_) throw Error(name + ": a step is pending: observe it first");
+  validate(updated, updated.name.empty() ? "updated problem" : "updated problem '" + updated.name + "'");
+  auto keyplace = [&](int k) {
+    const int j = updated.keyplace_index(problem_.keyplaces[k].id);
+    if (j < 0) throw Error(name + ": key-place '" + problem_.keyplaces[k].id + "' is not in the updated problem");
+    return j;
+  };
+  auto object = [&](int o, const char* what) {
+    const int j = updated.object_index(problem_.objects[o].id);
+    if (j < 0)
+      throw Error(name + ": object '" + problem_.objects[o].id + "' (" + what + ") is not in the updated problem");
+    return j;
+  };
+  if (updated.keyplaces.size() != problem_.keyplaces.size())
+    throw Error(name + ": the updated problem has " + std::to_string(updated.keyplaces.size()) +
+                " key-places, the session's " + std::to_string(problem_.keyplaces.size()));
+  for (std::size_t k = 0; k < problem_.keyplaces.size(); ++k) keyplace(static_cast<int>(k));
+  if (updated.keyplace_index(problem_.keyplaces[problem_.start].id) != updated.start)
+    throw Error(name + ": the updated problem starts elsewhere");
+  // The history in the updated problem's indices, and the states it went
+  // through: each step's end sees what the updated problem says it sees.
+  std::vector<DoneStep> history = history_;
+  std::vector<bool> removed(updated.objects.size(), false), seen(updated.cells.size(), false);
+  int at = updated.start;
+  auto look = [&] {
+    for (int c : visible_cells(updated, at, removed)) seen[c] = true;
+  };
+  look();
+  for (DoneStep& d : history) {
+    if (d.kind == Action::Kind::move) {
+      d.target = at = keyplace(d.target);
+    } else {
+      d.target = object(d.target, "picked");
+      if (!d.pick_failed) removed[d.target] = true;
+    }
+    look();
+  }
+  Plan plan = plan_;
+  bool plan_fits = true;
+  for (Step& st : plan.steps) {
+    if (st.action == Step::Action::Move) {
+      st.target = keyplace(st.target);
+    } else {
+      const int j = updated.object_index(problem_.objects[st.target].id);
+      plan_fits = plan_fits && j >= 0;
+      st.target = std::max(j, 0);
+    }
+  }
+  if (!plan_fits) plan.steps.clear();
+  // Checked, not assumed: the state replayed is the session's.
+  for (std::size_t o = 0; o < problem_.objects.size(); ++o)
+    if (removed_[o] && !removed[object(static_cast<int>(o), "removed")])
+      throw Error(name + ": internal: the history does not remove '" + problem_.objects[o].id + "'");
+
+  problem_ = std::move(updated);
+  motions_ = std::move(motions);
+  check_motions();
+  at_ = at;
+  removed_ = std::move(removed);
+  seen_ = std::move(seen);
+  history_ = std::move(history);
+  plan_ = std::move(plan);
+  if (plan_.steps.empty()) cursor_ = 0;
+  ++updates_;
+  // Replanning is what Sec. 9 does; the baseline keeps the old plan while it can.
+  needs_replan_ = options_.replan || plan_.steps.empty() ||
+                  first_illegal_step(problem_, at_, removed_, plan_.steps, cursor_) >= 0;
+  if (std::all_of(seen_.begin(), seen_.end(), [](bool b) { return b; })) finished_ = exhausted_ = true;
+}
+
 // ---- save and load ----
 
 namespace {
@@ -570,20 +660,12 @@ SearchSession SearchSession::from_json(Problem problem, const std::string& text,
   // The rest of the plan must be legal from the saved state (it is
   // evaluated from there, as the residual problem would).
   if (!s.finished_ && !s.needs_replan_ && s.cursor_ < s.plan_.steps.size()) {
-    std::vector<bool> removed = s.removed_;
-    int at = s.at_;
-    for (std::size_t i = s.cursor_; i < s.plan_.steps.size(); ++i) {
+    const long i = first_illegal_step(p, s.at_, s.removed_, s.plan_.steps, s.cursor_);
+    if (i >= 0) {
       const Step& st = s.plan_.steps[i];
       const std::string f = "plan.steps[" + std::to_string(i) + "]";
-      if (st.action == Step::Action::Move) {
-        if (st.target == at) r.fail(f, "moves to where the robot already stands");
-        at = st.target;
-      } else {
-        const Object& ob = p.objects[st.target];
-        if (removed[st.target] || ob.keyplace != at || free_grasp(ob, removed) < 0)
-          r.fail(f, "cannot pick '" + ob.id + "' from the saved state");
-        removed[st.target] = true;
-      }
+      if (st.action == Step::Action::Move) r.fail(f, "moves to where the robot already stands");
+      r.fail(f, "cannot pick '" + p.objects[st.target].id + "' from the saved state");
     }
   }
   return s;

@@ -156,6 +156,18 @@ class SearchSession {
   /// What happened in the action next_step() returned (Error without one,
   /// or for pick_failed after a move).
   void observe(const Observation& observation);
+  /// The world is not what the problem said (Dogar Sec. 9: an object was
+  /// revealed): `updated` is the problem of the world as now known (the
+  /// builder's, rebuilt: ProblemBuilder::set_revealed), with the same
+  /// key-places and every object the search has picked, by id. The state
+  /// carries over by id: where the robot stands, what is removed; the
+  /// cells seen are those some state so far shows in `updated` (the
+  /// history replayed: a cell the revealed object hides was not seen after
+  /// all). next_step() then plans again; with replan=false the old plan
+  /// goes on while its steps are legal. Error with a step pending, after
+  /// the search is over, or for a problem that does not fit the state.
+  void update_problem(Problem updated, StepMotions motions = {});
+  int problem_updates() const { return updates_; }  ///< update_problem calls so far
 
   const Problem& problem() const { return problem_; }
   const SessionOptions& options() const { return options_; }
@@ -209,7 +221,7 @@ class SearchSession {
   bool needs_replan_ = false, pending_ = false;
   Plan plan_;
   std::size_t cursor_ = 0;
-  int plans_ = 0, replans_ = 0;
+  int plans_ = 0, replans_ = 0, updates_ = 0;
   double planning_time_s_ = 0.0;
   std::vector<DoneStep> history_;
 };
