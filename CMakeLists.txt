@@ -142,6 +142,8 @@ add_library(objsearch_scene STATIC
   cpp/builder/robot_picks.cpp
   cpp/builder/camera_rig.cpp
   cpp/session/build_motions.cpp
+  cpp/session/hidden_world.cpp
+  cpp/session/hidden_simulate.cpp
 )
 foreach(lib objsearch_core objsearch_scene)
   set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
