@@ -92,6 +92,12 @@ void init_scene(py::module_& m) {
            "faces, 4x4 pose) for 'statics', 'regions' (id: container) and 'objects'")
       .def_property_readonly("start", [](const geometry::Scene& s) { return std::vector<double>{s.start.x(), s.start.y(), s.start.z()}; })
       .def_property_readonly("num_objects", [](const geometry::Scene& s) { return s.objects.size(); })
+      .def_property_readonly("hidden_object_ids", [](const geometry::Scene& s) {
+        std::vector<std::string> ids;
+        for (const auto& o : s.objects)
+          if (o.hidden) ids.push_back(o.id);
+        return ids;
+      }, "the objects hidden at the start (docs/scene-format.md), in file order")
       .def_property_readonly("num_containers", [](const geometry::Scene& s) { return s.containers.size(); })
       .def_property_readonly("object_ids", [](const geometry::Scene& s) {
         std::vector<std::string> ids;

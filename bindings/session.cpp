@@ -13,6 +13,7 @@
 #include "objsearch/builder/problem_builder.hpp"
 #include "objsearch/error.hpp"
 #include "objsearch/session/build_motions.hpp"
+#include "objsearch/session/hidden_simulate.hpp"
 #include "objsearch/session/search_session.hpp"
 #include "objsearch/session/simulate.hpp"
 #include "paths.hpp"
@@ -166,6 +167,13 @@ void init_session(py::module_& m) {
         self.observe(o);
       }, py::kw_only(), py::arg("target_found") = false, py::arg("pick_failed") = false,
          py::arg("duration") = py::none(), "What happened in the step next_step returned")
+      .def("update_problem", [](SearchSession& self, const Problem& updated,
+                                const py::typing::Optional<builder::BuildReport>& report) {
+        self.update_problem(updated, motions_of(report));
+      }, py::arg("updated"), py::arg("report") = py::none(),
+         "The world as now known (an object revealed: the problem rebuilt with it): the state carries over by id, "
+         "the cells seen are replayed, and next_step plans again")
+      .def_property_readonly("problem_updates", &SearchSession::problem_updates, "update_problem calls so far")
       .def_property_readonly("problem", &SearchSession::problem, "the problem searched")
       .def_property_readonly("planner", [](const SearchSession& self) { return self.options().planner; })
       .def_property_readonly("finished", &SearchSession::finished)
@@ -226,6 +234,89 @@ void init_session(py::module_& m) {
         return SearchSession::load(problem, bindings::path_of(path), motions_of(report));
       }, py::arg("problem"), py::arg("path"), py::arg("report") = py::none(),
          "A session saved with save, for the same problem");
+
+  py::class_<HiddenWorld>(m, "HiddenWorld",
+                          "A scene with hidden objects as the simulator sees it (docs/execution.md): the robot's "
+                          "problems per revealed set, the truth, perfect perception")
+      .def(py::init([](const geometry::Scene& scene, const bindings::PathLike& robot, std::uint64_t seed,
+                       int threads) {
+        builder::BuildOptions o;
+        o.robot = builder::robot_named(bindings::path_of(robot), scene);
+        RunContext ctx;
+        ctx.seed = seed;
+        ctx.threads = threads;
+        py::gil_scoped_release release;
+        return std::make_unique<HiddenWorld>(scene, o, ctx);
+      }), py::arg("scene"), py::kw_only(), py::arg("robot") = "scene", py::arg("seed") = 1, py::arg("threads") = 0,
+         "Builds the truth (every object) and where each hidden object is seen from")
+      .def_property_readonly("hidden_ids", [](const HiddenWorld& w) {
+        std::vector<std::string> out;
+        for (std::size_t h = 0; h < w.hidden(); ++h) out.push_back(w.hidden_id(h));
+        return out;
+      }, "the hidden objects, in the scene's order")
+      .def_property_readonly("truth", &HiddenWorld::truth, "the problem with every object: where the target may be")
+      .def("known", [](HiddenWorld& w, const std::vector<bool>& revealed) { return w.known(revealed); },
+           py::arg("revealed"), "The robot's problem with the hidden objects flagged revealed")
+      .def("start_problem", [](HiddenWorld& w) { return start_problem(w); },
+           "The robot's problem at the start (the hidden objects in view there revealed)")
+      .def_property_readonly("builds", &HiddenWorld::builds, "problems built so far (one per revealed set)")
+      .def_property_readonly("build_seconds", &HiddenWorld::build_seconds, "their seconds")
+      .def_property_readonly("build_stages", &HiddenWorld::build_stages, "the stages each build ran");
+
+  m.def("simulate_hidden_searches", [](HiddenWorld& world, const PlanView& plan, const std::vector<int>& target_cells,
+                                       const std::string& planner, const AnyDict& settings,
+                                       const py::typing::Optional<py::float_>& time_limit, std::uint64_t seed,
+                                       bool replan, double pick_failure) {
+    const SessionOptions o = options_from(planner.empty() ? plan.plan.planner : planner, settings, time_limit, -1,
+                                          seed, replan);
+    SimulationOptions so;
+    so.pick_failure = pick_failure;
+    so.seed = seed;
+    bindings::Interruptible run;
+    const std::vector<HiddenSearch> runs = run.run([&] {
+      std::vector<HiddenSearch> out;
+      for (std::size_t i = 0; i < target_cells.size(); ++i) {
+        if (run.cancel()) throw Stopped(StopReason::cancelled, "simulate: cancelled");
+        out.push_back(simulate_hidden_search(world, plan.plan, target_cells[i], o, so, i, &run.cancel()));
+      }
+      return out;
+    });
+    const py::ssize_t n = static_cast<py::ssize_t>(runs.size());
+    py::array_t<double> time(n), planning(n);
+    py::array_t<bool> found(n);
+    py::array_t<int> steps(n), replans(n), failures(n);
+    py::list reveals;
+    for (py::ssize_t i = 0; i < n; ++i) {
+      const HiddenSearch& r = runs[i];
+      time.mutable_at(i) = r.time_to_find;
+      planning.mutable_at(i) = r.planning_time_s;
+      found.mutable_at(i) = r.found;
+      steps.mutable_at(i) = r.steps;
+      replans.mutable_at(i) = r.replans;
+      failures.mutable_at(i) = r.pick_failures;
+      py::list events;
+      for (const Reveal& v : r.reveals)
+        events.append(py::dict(py::arg("step") = v.step, py::arg("objects") = v.objects,
+                               py::arg("plan_before") = v.plan_before, py::arg("plan_after") = v.plan_after,
+                               py::arg("rebuild_s") = v.rebuild_s, py::arg("planning_s") = v.planning_s));
+      reveals.append(events);
+    }
+    AnyDict d;
+    d["time_to_find"] = time;
+    d["found"] = found;
+    d["steps"] = steps;
+    d["replans"] = replans;
+    d["pick_failures"] = failures;
+    d["planning_time_s"] = planning;
+    d["first_plan"] = runs.empty() ? std::vector<std::string>{} : runs[0].first_plan;
+    d["reveals"] = reveals;
+    return d;
+  }, py::arg("world"), py::arg("plan"), py::arg("target_cells"), py::kw_only(), py::arg("planner") = "",
+     py::arg("settings") = AnyDict(), py::arg("time_limit") = py::none(), py::arg("seed") = 1,
+     py::arg("replan") = true, py::arg("pick_failure") = 0.0,
+     "One simulated search per target cell (of world.truth), each a session from `plan` (of "
+     "world.start_problem()) with perfect perception from the scene: the simulate_searches arrays, first_plan, "
+     "and per run the reveals {step, objects, plan_before, plan_after, rebuild_s, planning_s}");
 
   m.def("simulate_searches", [](const PlanView& plan, const std::vector<int>& target_cells,
                                 const std::string& planner, const AnyDict& settings,

@@ -206,18 +206,22 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     """Simulated searches with a session (docs/execution.md)."""
     import objsearch
 
-    if _is_yaml(args.problem):
+    problem: Any
+    if _is_yaml(args.problem) and objsearch.load_scene(args.problem).hidden_object_ids:
+        problem = args.problem  # built, and rebuilt as objects are revealed, by the simulator
+    elif _is_yaml(args.problem):
         problem, _ = _build(args, args.problem, quiet=args.quiet or args.json)
     else:
         problem = objsearch.load_problem(args.problem)
     settings: Dict[str, Any] = dict(_parse_setting(s) for s in args.set)
     try:
         r = objsearch.simulate(problem, samples=args.samples, planner=args.planner, time_limit=args.time_limit,
-                               seed=args.seed, pick_failure=args.pick_failure, replan=not args.no_replan, **settings)
+                               seed=args.seed, pick_failure=args.pick_failure, replan=not args.no_replan,
+                               robot=args.robot, threads=args.threads, **settings)
     except objsearch.Error as e:
         raise objsearch.Error(f"{args.problem}: {e}") from None
     if args.json:
-        out = {k: v for k, v in r.items() if k not in ("target_cells", "time_to_find")}
+        out = {k: v for k, v in r.items() if k not in ("target_cells", "time_to_find", "reveal_events")}
         out["ci95"] = list(r["ci95"])
         print(json.dumps(out))
         return 0
@@ -226,7 +230,12 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     print(f"simulated {r['samples']} searches of '{r['problem']}' by {r['planner']} (seed {r['seed']}, "
           f"pick failure {r['pick_failure']:g}, {'replanning' if r['replan'] else 'no replanning'})")
     print(f"time to find the target: mean {r['mean']:.6g} s, sd {r['sd']:.6g} s, 95% CI [{lo:.6g}, {hi:.6g}]")
-    print(f"the plan's expected time: {r['expected_time']:.6g} s ({inside} the interval)")
+    if "hidden" in r:
+        print(f"the first plan's expected time: {r['expected_time']:.6g} s (of the objects known at the start; "
+              f"{len(r['hidden'])} hidden: {', '.join(r['hidden'])})")
+        print(f"{r['reveals']} reveals; {r['rebuilds']} problems built, {r['rebuild_time_s'] * 1e3:.3f} ms each")
+    else:
+        print(f"the plan's expected time: {r['expected_time']:.6g} s ({inside} the interval)")
     print(f"found {r['found']} of {r['samples']}; {r['steps_mean']:.3g} steps per search; "
           f"{r['pick_failures']} failed picks, {r['replans']} replans")
     per = f", {r['replan_time_s'] * 1e3:.3f} ms per replan" if r["replans"] else ""

@@ -89,6 +89,15 @@ class Search:
         (None: the problem's time)."""
         self.session.observe(target_found=target_found, pick_failed=pick_failed, duration=duration)
 
+    def update_problem(self, updated: Problem, report: Optional[BuildReport] = None) -> None:
+        """The world as now known (Dogar et al. Sec. 9: an object revealed;
+        the problem rebuilt with it, e.g. HiddenWorld.known): the state
+        carries over by id, the cells seen are replayed, and the next
+        next_step() plans again."""
+        self.session.update_problem(updated, report)
+        self.problem = updated
+        self.report = report
+
     def save(self, path: PathLike) -> None:
         """Writes the state (objsearch.session/1 JSON) atomically."""
         self.session.save(path)
@@ -154,6 +163,10 @@ def simulate(problem: Union[Problem, Scene, PathLike], *, samples: int = 1000, p
 
     if not (isinstance(samples, int) and samples >= 2):
         raise _core.Error(f"simulate: samples must be a whole number >= 2, not {samples!r}")
+    scene = _scene_with_hidden_objects(problem)
+    if scene is not None:
+        return _simulate_hidden(scene, samples=samples, planner=planner, time_limit=time_limit, seed=seed,
+                                pick_failure=pick_failure, replan=replan, robot=robot, threads=threads, **settings)
     p, _ = _problem_and_report(problem, None, robot, seed, threads)
     import objsearch
 
@@ -178,3 +191,60 @@ def simulate(problem: Union[Problem, Scene, PathLike], *, samples: int = 1000, p
         "replan_time_s": float(planning.sum() / replans.sum()) if replans.sum() else 0.0,
         "target_cells": cells, "time_to_find": t,
     }
+
+
+def _scene_with_hidden_objects(source: Union[Problem, Scene, PathLike]) -> Optional[Scene]:
+    """The scene ``source`` names when it has hidden objects (else None)."""
+    import objsearch
+
+    if isinstance(source, Problem):
+        return None
+    if not isinstance(source, Scene):
+        if not str(os.fspath(source)).endswith((".yaml", ".yml")):
+            return None
+        source = objsearch.load_scene(source)
+    return source if source.hidden_object_ids else None
+
+
+def _summary(times: np.ndarray, samples: int) -> Dict[str, Any]:
+    mean, sd = float(times.mean()), float(times.std(ddof=1))
+    half = 1.959963984540054 * sd / math.sqrt(samples)
+    return {"mean": mean, "sd": sd, "ci95": (mean - half, mean + half)}
+
+
+def _simulate_hidden(scene: Scene, *, samples: int, planner: Optional[str], time_limit: Optional[float], seed: int,
+                     pick_failure: float, replan: bool, robot: str, threads: int, **settings: Any) -> Dict[str, Any]:
+    """simulate() for a scene with hidden objects (Dogar et al. Sec. 9): the
+    target drawn from the prior of the scene with every object, perfect
+    perception from the scene (docs/execution.md, "Hidden objects")."""
+    from . import bench
+    import objsearch
+
+    world = _core.HiddenWorld(scene, robot=robot, seed=seed, threads=threads)
+    start = world.start_problem()
+    plan = objsearch.plan(start, planner, time_limit=time_limit, seed=seed, **settings)
+    if not plan.steps:
+        raise _core.Error(f"simulate: {plan.planner} found no plan for '{start.name}' ({plan.status}: {plan.message})")
+    truth = world.truth
+    cells = bench.draw_cells(truth.cell_weights, samples, seed)
+    runs = _core.simulate_hidden_searches(world, plan, [int(c) for c in cells], planner=plan.planner,
+                                          settings=settings, time_limit=time_limit, seed=seed, replan=replan,
+                                          pick_failure=pick_failure)
+    t = np.asarray(runs["time_to_find"], dtype=float)
+    replans = np.asarray(runs["replans"])
+    planning = np.asarray(runs["planning_time_s"], dtype=float)
+    reveals = [len(r) for r in runs["reveals"]]
+    out = {
+        "problem": start.name, "planner": plan.planner, "samples": samples, "seed": seed,
+        "pick_failure": pick_failure, "replan": replan, "expected_time": plan.expected_time,
+        **_summary(t, samples),
+        "found": int(np.count_nonzero(runs["found"])), "steps_mean": float(np.mean(runs["steps"])),
+        "pick_failures": int(np.sum(runs["pick_failures"])), "replans": int(replans.sum()),
+        "planning_time_s": plan.stats.planning_time_s,
+        "replan_time_s": float(planning.sum() / replans.sum()) if replans.sum() else 0.0,
+        "hidden": list(world.hidden_ids), "reveals": int(sum(reveals)),
+        "rebuilds": world.builds, "rebuild_time_s": world.build_seconds / max(1, world.builds),
+        "first_plan": list(runs["first_plan"]), "reveal_events": runs["reveals"],
+        "target_cells": cells, "time_to_find": t,
+    }
+    return out

@@ -38,9 +38,10 @@ def printed(pattern: str, text: str) -> float:
     return float(m.group(1))
 
 
-def test_every_example_is_tested():  # robot_loop.py: tests/python/test_session.py
+def test_every_example_is_tested():  # robot_loop.py, hidden_objects.py: tests/python/test_session*.py
     assert {p.name for p in (ROOT / "examples").glob("*.py")} == {"plan_a_shelf.py", "compare_planners.py",
-                                                                  "own_robot.py", "robot_loop.py"}
+                                                                  "own_robot.py", "robot_loop.py",
+                                                                  "hidden_objects.py"}
 
 
 def test_plan_a_shelf(tmp_path):

@@ -8,7 +8,7 @@ import numpy.typing
 import os
 import typing
 from . import generators
-__all__: list[str] = ['Action', 'BaseOptions', 'BuildOptions', 'BuildReport', 'CellOptions', 'Error', 'Improvement', 'KeyplaceOptions', 'OcclusionOptions', 'ParameterInfo', 'PickOptions', 'Plan', 'PlanStats', 'PlannerInfo', 'Problem', 'RayScene', 'RobotModel', 'Scene', 'SearchSession', 'SimpleManipulatorOptions', 'Status', 'Step', 'StopReason', 'Stopped', 'SweptOptions', 'build_problem', 'evaluate', 'generators', 'load_plan', 'load_problem', 'load_scene', 'plan', 'planners', 'read_srdf', 'robot_named', 'save_problem', 'save_scene', 'simulate_searches']
+__all__: list[str] = ['Action', 'BaseOptions', 'BuildOptions', 'BuildReport', 'CellOptions', 'Error', 'HiddenWorld', 'Improvement', 'KeyplaceOptions', 'OcclusionOptions', 'ParameterInfo', 'PickOptions', 'Plan', 'PlanStats', 'PlannerInfo', 'Problem', 'RayScene', 'RobotModel', 'Scene', 'SearchSession', 'SimpleManipulatorOptions', 'Status', 'Step', 'StopReason', 'Stopped', 'SweptOptions', 'build_problem', 'evaluate', 'generators', 'load_plan', 'load_problem', 'load_scene', 'plan', 'planners', 'read_srdf', 'robot_named', 'save_problem', 'save_scene', 'simulate_hidden_searches', 'simulate_searches']
 class Error(ValueError):
     pass
 class Stopped(RuntimeError):
@@ -428,6 +428,11 @@ class Scene:
     def files(self) -> list[str]:
         """
         every file read to make it: the scene, its URDFs, meshes
+        """
+    @property
+    def hidden_object_ids(self) -> list[str]:
+        """
+        the objects hidden at the start (docs/scene-format.md), in file order
         """
     @property
     def name(self) -> str:
@@ -1128,6 +1133,10 @@ class SearchSession:
         """
         The state as objsearch.session/1 JSON
         """
+    def update_problem(self, updated: Problem, report: BuildReport | None = None) -> None:
+        """
+        The world as now known (an object revealed: the problem rebuilt with it): the state carries over by id, the cells seen are replayed, and next_step plans again
+        """
     @property
     def elapsed(self) -> float:
         """
@@ -1178,6 +1187,11 @@ class SearchSession:
         the problem searched
         """
     @property
+    def problem_updates(self) -> int:
+        """
+        update_problem calls so far
+        """
+    @property
     def remaining_share(self) -> float:
         """
         the prior's weight not seen yet, over its total
@@ -1201,6 +1215,47 @@ class SearchSession:
     def seen(self) -> numpy.typing.NDArray[numpy.bool]:
         """
         (n,): per cell, has it been seen (the target is not there)
+        """
+class HiddenWorld:
+    """
+    A scene with hidden objects as the simulator sees it (docs/execution.md): the robot's problems per revealed set, the truth, perfect perception
+    """
+    def __init__(self, scene: Scene, *, robot: str | os.PathLike[str] = 'scene', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        """
+        Builds the truth (every object) and where each hidden object is seen from
+        """
+    def known(self, revealed: collections.abc.Sequence[bool]) -> Problem:
+        """
+        The robot's problem with the hidden objects flagged revealed
+        """
+    def start_problem(self) -> Problem:
+        """
+        The robot's problem at the start (the hidden objects in view there revealed)
+        """
+    @property
+    def build_seconds(self) -> float:
+        """
+        their seconds
+        """
+    @property
+    def build_stages(self) -> list[list[str]]:
+        """
+        the stages each build ran
+        """
+    @property
+    def builds(self) -> int:
+        """
+        problems built so far (one per revealed set)
+        """
+    @property
+    def hidden_ids(self) -> list[str]:
+        """
+        the hidden objects, in the scene's order
+        """
+    @property
+    def truth(self) -> Problem:
+        """
+        the problem with every object: where the target may be
         """
 def build_problem(scene: Scene, *, options: BuildOptions | None = None, robot: str | os.PathLike[str] | RobotModel = 'scene', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: collections.abc.Callable[[str, int, int], None] | None = None, search_paths: collections.abc.Sequence[str | os.PathLike[str]] = [], method: str = 'coherent') -> tuple[Problem, BuildReport]:
     """
@@ -1249,6 +1304,10 @@ def save_problem(problem: Problem, path: str | os.PathLike[str], *, cells: str =
 def save_scene(scene: Scene, path: str | os.PathLike[str]) -> None:
     """
     Write a scene as objsearch.scene/1 YAML, atomically; load_scene reads it back
+    """
+def simulate_hidden_searches(world: HiddenWorld, plan: Plan, target_cells: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], *, planner: str = '', settings: dict[str, typing.Any] = {}, time_limit: float | None = None, seed: typing.SupportsInt | typing.SupportsIndex = 1, replan: bool = True, pick_failure: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> dict[str, typing.Any]:
+    """
+    One simulated search per target cell (of world.truth), each a session from `plan` (of world.start_problem()) with perfect perception from the scene: the simulate_searches arrays, first_plan, and per run the reveals {step, objects, plan_before, plan_after, rebuild_s, planning_s}
     """
 def simulate_searches(plan: Plan, target_cells: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], *, planner: str = '', settings: dict[str, typing.Any] = {}, time_limit: float | None = None, seed: typing.SupportsInt | typing.SupportsIndex = 1, replan: bool = True, pick_failure: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> dict[str, typing.Any]:
     """
