@@ -259,6 +259,18 @@ void init_session(py::module_& m) {
            py::arg("revealed"), "The robot's problem with the hidden objects flagged revealed")
       .def("start_problem", [](HiddenWorld& w) { return start_problem(w); },
            "The robot's problem at the start (the hidden objects in view there revealed)")
+      .def("revealed_at_start", &HiddenWorld::revealed_at_start,
+           "Per hidden object: in plain view from where the robot starts (revealed before the first plan)")
+      .def("visible", [](const HiddenWorld& w, const std::string& id, const std::string& keyplace,
+                         const std::vector<std::string>& removed) {
+        std::size_t h = 0;
+        while (h < w.hidden() && w.hidden_id(h) != id) ++h;
+        if (h == w.hidden()) throw Error("HiddenWorld.visible: '" + id + "' is not a hidden object");
+        const int k = w.truth().keyplace_index(keyplace);
+        if (k < 0) throw Error("HiddenWorld.visible: '" + keyplace + "' is not a key-place");
+        return w.visible(h, k, removed);
+      }, py::arg("id"), py::arg("keyplace"), py::arg("removed"),
+         "Is hidden object `id` entirely in view from `keyplace` with the objects `removed` (ids) gone?")
       .def_property_readonly("builds", &HiddenWorld::builds, "problems built so far (one per revealed set)")
       .def_property_readonly("build_seconds", &HiddenWorld::build_seconds, "their seconds")
       .def_property_readonly("build_stages", &HiddenWorld::build_stages, "the stages each build ran");

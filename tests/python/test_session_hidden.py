@@ -7,7 +7,9 @@ import re
 import subprocess
 import sys
 
+import numpy as np
 import pytest
+import yaml
 
 import objsearch
 
@@ -87,3 +89,65 @@ def test_a_larger_hidden_object_is_refused_naming_the_file(tmp_path):
     assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
     assert f"{bad}:" in r.stderr and "'h1' is hidden but not smaller than the target" in r.stderr
     assert "0.05 x 0.05 x 0.2 m" in r.stderr and "0.06 x 0.06 x 0.12 m" in r.stderr
+
+
+def facing_samples(centre, size, camera, per_edge=2):
+    """A box's surface samples (bottom face left out: it rests on the table)
+    that face the camera, as perception's target rule places them."""
+    out = []
+    for axis in range(3):
+        for sign in (-1, 1):
+            if axis == 2 and sign < 0:
+                continue
+            normal = np.zeros(3)
+            normal[axis] = sign
+            u, v = (axis + 1) % 3, (axis + 2) % 3
+            for i in range(per_edge):
+                for j in range(per_edge):
+                    p = np.array(centre, dtype=float) + normal * np.array(size) / 2
+                    p[u] += size[u] * ((i + 0.5) / per_edge - 0.5)
+                    p[v] += size[v] * ((j + 0.5) / per_edge - 0.5)
+                    if normal.dot(camera - p) > 0:
+                        out.append(p)
+    return out
+
+
+def segment_meets_box(p, q, lo, hi):
+    """Slab test: does the open segment p -> q pass through the box?"""
+    t0, t1 = 1e-9, 1 - 1e-9
+    d = q - p
+    for k in range(3):
+        if abs(d[k]) < 1e-15:
+            if not lo[k] < p[k] < hi[k]:
+                return False
+            continue
+        a, b = sorted(((lo[k] - p[k]) / d[k], (hi[k] - p[k]) / d[k]))
+        t0, t1 = max(t0, a), min(t1, b)
+        if t0 >= t1:
+            return False
+    return True
+
+
+def test_reveals_agree_with_brute_force_rays():
+    # Independently of Embree and of the occluder-set code: a hidden object
+    # is revealed when no segment from the camera to its facing samples
+    # meets a box still in place (Fig. 13's objects are upright boxes).
+    doc = yaml.safe_load(FIG13.read_text())
+    boxes = {o["id"]: (np.array(o["pose"]["xyz"]), np.array(o["shape"]["box"])) for o in doc["objects"]}
+    _, report = objsearch.build_problem(FIG13)
+    x, y = np.asarray(report.keyplace_positions)[0]
+    camera = np.array([x, y, doc["camera"]["height"]])
+    world = objsearch.HiddenWorld(objsearch.load_scene(FIG13))
+    visible = ["a", "b", "c", "d"]
+    checked = 0
+    for h in world.hidden_ids:
+        samples = facing_samples(*boxes[h], camera)
+        assert samples
+        for mask in range(16):
+            removed = [o for i, o in enumerate(visible) if mask >> i & 1]
+            present = [o for o in boxes if o != h and o not in removed]
+            seen = not any(segment_meets_box(camera, s, c - e / 2, c + e / 2) for s in samples
+                           for c, e in (boxes[o] for o in present))
+            assert world.visible(h, world.truth.start, removed) == seen, (h, removed)
+            checked += 1
+    assert checked == 32

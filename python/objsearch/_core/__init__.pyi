@@ -1228,9 +1228,17 @@ class HiddenWorld:
         """
         The robot's problem with the hidden objects flagged revealed
         """
+    def revealed_at_start(self) -> list[bool]:
+        """
+        Per hidden object: in plain view from where the robot starts (revealed before the first plan)
+        """
     def start_problem(self) -> Problem:
         """
         The robot's problem at the start (the hidden objects in view there revealed)
+        """
+    def visible(self, id: str, keyplace: str, removed: collections.abc.Sequence[str]) -> bool:
+        """
+        Is hidden object `id` entirely in view from `keyplace` with the objects `removed` (ids) gone?
         """
     @property
     def build_seconds(self) -> float:
