@@ -1,0 +1,183 @@
+"""Replanning for hidden objects against executing the first plan (Dogar et
+al. Sec. 9; issue 14; docs/execution.md, "Hidden objects").
+
+For Dogar's shelf, cabinet and fridge with K hidden objects added (and the
+hand-made Fig. 13 scene), the same simulated searches twice: replanning at
+each reveal, and executing the first plan unchanged (its rest, then a plan
+for what is left when it runs out; replan=False). Printed per scene: the
+mean time to find with its 95% interval both ways, the paired difference
+with its interval, the wall time per replan (the planner's own clock) and
+the CPU seconds of each whole simulation, the rebuilds; and the exact
+expectation of both (every truth cell, weighted by the prior), with the
+check that replanning is never worse in expectation (exit 1 if it is).
+
+The hidden objects are 4 x 4 x 8 cm boxes (they fit in the 5 x 5 x 10 cm
+target, as Sec. 9 requires), each placed right behind a visible object as
+seen from the key-place, on its support; a place is kept when it stays
+inside the container's region, meets no other object's footprint, and the
+camera cannot see the box from the start (HiddenWorld.revealed_at_start)
+but sees it entirely once every other object is gone (HiddenWorld.visible).
+Objects are tried in an order drawn from --seed.
+
+Usage: python bench/hidden_replan.py [--samples 1000] [--hidden 2 3 4] [--seed 1] [--scenes shelf cabinet fridge]
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Tuple
+
+import numpy as np
+import yaml
+
+import objsearch
+from objsearch import _core, bench
+
+ROOT = Path(__file__).resolve().parents[1]
+HIDDEN = (0.04, 0.04, 0.08)
+
+
+def footprint_radius(shape: Dict[str, Any]) -> float:
+    if "box" in shape:
+        return 0.5 * math.hypot(shape["box"][0], shape["box"][1])
+    if "cylinder" in shape:
+        return float(shape["cylinder"]["radius"])
+    if "sphere" in shape:
+        return float(shape["sphere"])
+    raise SystemExit(f"no footprint for {shape}")
+
+
+def half_height(shape: Dict[str, Any]) -> float:
+    if "box" in shape:
+        return shape["box"][2] / 2
+    if "cylinder" in shape:
+        return shape["cylinder"]["length"] / 2
+    return float(shape["sphere"])
+
+
+def inside(regions: List[Dict[str, Any]], p: np.ndarray, margin: float) -> bool:
+    """In an axis-aligned region (the bundled scenes' are), `margin` from its sides."""
+    for r in regions:
+        c = np.asarray(r.get("pose", {}).get("xyz", [0, 0, 0]), dtype=float)
+        h = np.asarray(r["size"], dtype=float) / 2
+        if np.all(np.abs(p[:2] - c[:2]) <= h[:2] - margin) and abs(p[2] - c[2]) <= h[2]:
+            return True
+    return False
+
+
+def with_hidden(scene_path: Path, k: int, seed: int, out: Path) -> Tuple[Path, List[str]]:
+    """The scene with up to k hidden boxes, each behind a visible object."""
+    doc = yaml.safe_load(scene_path.read_text())
+    _, report = objsearch.build_problem(scene_path)
+    kp = np.asarray(report.keyplace_positions[-1], dtype=float)  # Dogar's scenes: the one key-place
+    regions = {c["id"]: c.get("regions", []) for c in doc["containers"]}
+    r_h = 0.5 * math.hypot(HIDDEN[0], HIDDEN[1])
+    order = np.random.default_rng(seed).permutation(len(doc["objects"]))
+    placed: List[str] = []
+    for i in order:
+        if len(placed) == k:
+            break
+        o = doc["objects"][int(i)]
+        c = np.asarray(o["pose"]["xyz"], dtype=float)
+        d = c[:2] - kp
+        d /= np.linalg.norm(d)
+        r_o = footprint_radius(o["shape"])
+        xy = c[:2] + d * (r_o + r_h + 0.005)
+        p = np.array([xy[0], xy[1], c[2] - half_height(o["shape"]) + HIDDEN[2] / 2])
+        if not inside(regions[o["container"]], p, r_h):
+            continue
+        others = [q for q in doc["objects"] if q is not o]
+        if any(np.linalg.norm(np.asarray(q["pose"]["xyz"][:2]) - xy) < footprint_radius(q["shape"]) + r_h + 0.002
+               and abs(q["pose"]["xyz"][2] - p[2]) < half_height(q["shape"]) + HIDDEN[2] / 2 for q in others):
+            continue
+        trial = dict(doc, objects=doc["objects"] + [{"id": f"hidden{len(placed)}", "shape": {"box": list(HIDDEN)},
+                                                     "pose": {"xyz": [float(v) for v in p]},
+                                                     "container": o["container"], "hidden": True}])
+        out.write_text(yaml.safe_dump(trial, sort_keys=False))
+        world = objsearch.HiddenWorld(objsearch.load_scene(out))
+        new = f"hidden{len(placed)}"
+        if any(world.revealed_at_start()):
+            continue
+        # It must come into view once what is in front of it is gone (not,
+        # say, behind a frame, or never entirely in view).
+        everything = [i for i in world.truth.object_ids if i != new]
+        if not world.visible(new, world.truth.start, everything):
+            continue
+        doc = trial
+        placed.append(f"hidden{len(placed)} behind {o['id']}")
+    out.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return out, placed
+
+
+def interval(x: np.ndarray) -> Tuple[float, float, float]:
+    m = float(x.mean())
+    half = 1.959963984540054 * float(x.std(ddof=1)) / math.sqrt(len(x))
+    return m, m - half, m + half
+
+
+def measure(scene: Path, samples: int, seed: int, planner: str) -> Dict[str, Any]:
+    world = objsearch.HiddenWorld(objsearch.load_scene(scene))
+    start = world.start_problem()
+    plan = objsearch.plan(start, planner)
+    truth = world.truth
+    cells = [int(c) for c in bench.draw_cells(truth.cell_weights, samples, seed)]
+    out: Dict[str, Any] = {"hidden": len(world.hidden_ids), "cells": truth.num_cells}
+    for replan in (True, False):
+        cpu = time.process_time()
+        r = _core.simulate_hidden_searches(world, plan, cells, planner=planner, seed=seed, replan=replan)
+        cpu = time.process_time() - cpu
+        every = _core.simulate_hidden_searches(world, plan, list(range(truth.num_cells)), planner=planner,
+                                               seed=seed, replan=replan)
+        w = np.asarray(truth.cell_weights, dtype=float)
+        replans = int(np.sum(r["replans"]))
+        out[replan] = {"t": np.asarray(r["time_to_find"], dtype=float), "cpu": cpu, "replans": replans,
+                       "per_replan": float(np.sum(r["planning_time_s"])) / replans if replans else 0.0,
+                       "reveals": sum(len(e) for e in r["reveals"]),
+                       "exact": float(np.dot(w, every["time_to_find"]) / w.sum()),
+                       "found": int(np.count_nonzero(r["found"]))}
+    out["builds"], out["build_s"] = world.builds, world.build_seconds
+    return out
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--samples", type=int, default=1000)
+    parser.add_argument("--hidden", type=int, nargs="+", default=[2, 3, 4])
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--scenes", nargs="+", default=["shelf", "cabinet", "fridge"])
+    parser.add_argument("--planner", default="connected-components")
+    args = parser.parse_args()
+    worse = []
+    print("| scene | hidden | replanning: mean [95% CI] (s) | first plan: mean [95% CI] (s) | paired difference "
+          "[95% CI] (s) | exact E, replanning / first plan (s) | reveals | replans | per replan (ms, wall) | "
+          "CPU s (replanning / first plan) | rebuilds (ms each) | found |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    with tempfile.TemporaryDirectory() as tmp:
+        runs: List[Tuple[str, Path, str]] = [("hidden-fig13", ROOT / "data/scenes/hidden-fig13.yaml", "2 (by hand)")]
+        for name in args.scenes:
+            for k in args.hidden:
+                path, placed = with_hidden(ROOT / f"data/scenes/{name}.yaml", k, args.seed,
+                                           Path(tmp) / f"{name}-{k}.yaml")
+                runs.append((name, path, f"{len(placed)} of {k}: " + ", ".join(placed)))
+        for name, path, what in runs:
+            m = measure(path, args.samples, args.seed, args.planner)
+            a, b = m[True], m[False]
+            d = interval(b["t"] - a["t"])
+            fmt = lambda x: f"{x[0]:.4g} [{x[1]:.4g}, {x[2]:.4g}]"  # noqa: E731
+            print(f"| {name} | {what} | {fmt(interval(a['t']))} | {fmt(interval(b['t']))} | {fmt(d)} | "
+                  f"{a['exact']:.6g} / {b['exact']:.6g} | {a['reveals']} | {a['replans']} / {b['replans']} | "
+                  f"{a['per_replan'] * 1e3:.3f} | {a['cpu']:.2f} / {b['cpu']:.2f} | "
+                  f"{m['builds']} ({m['build_s'] / max(1, m['builds']) * 1e3:.1f}) | {a['found']} / {b['found']} |", flush=True)
+            if a["exact"] > b["exact"] * (1 + 1e-9):
+                worse.append(f"{name} ({what}): replanning {a['exact']:.6g} s > first plan {b['exact']:.6g} s")
+    for line in worse:
+        print("REPLANNING WORSE IN EXPECTATION:", line, file=sys.stderr)
+    return 1 if worse else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
