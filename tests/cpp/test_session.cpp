@@ -431,3 +431,100 @@ TEST_CASE("actions carry the motions of their step", "[session][motions]") {
     s.observe({});
   }
 }
+
+namespace {
+
+/// `p` with its objects in reverse order (ids kept; every index remapped):
+/// the same world, told another way.
+Problem objects_reversed(const Problem& p) {
+  Problem q = p;
+  const int n = static_cast<int>(p.objects.size());
+  auto re = [n](std::vector<int> v) {
+    for (int& o : v) o = n - 1 - o;
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  for (int o = 0; o < n; ++o) {
+    q.objects[n - 1 - o] = p.objects[o];
+    for (Grasp& g : q.objects[n - 1 - o].grasps) g.blocked_by = re(g.blocked_by);
+  }
+  for (Cell& c : q.cells)
+    for (View& v : c.views) v.occluders = re(v.occluders);
+  return q;
+}
+
+std::vector<std::string> removed_ids(const SearchSession& s) {
+  std::vector<std::string> out;
+  for (std::size_t o = 0; o < s.removed().size(); ++o)
+    if (s.removed()[o]) out.push_back(s.problem().objects[o].id);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a problem update carries the state over by id and replans from it", "[session][update]") {
+  int states = 0;
+  for (const Problem& p : small_problems(30)) {
+    INFO(p.name);
+    const Problem q = objects_reversed(p);
+    SessionOptions o;
+    o.planner = "exact";
+    SearchSession s(p, o);
+    while (!s.finished()) {
+      // Updated here to the same world with its objects reordered: the state
+      // is the same by id, the cells seen (replayed in q) the same cells,
+      // and the new plan as good as the old plan's rest (exact both ways).
+      SearchSession u = s;
+      u.update_problem(q);
+      CHECK(u.problem().keyplaces[u.keyplace()].id == s.problem().keyplaces[s.keyplace()].id);
+      CHECK(removed_ids(u) == removed_ids(s));
+      CHECK(u.seen() == s.seen());
+      CHECK(u.replan_pending());
+      CHECK(u.problem_updates() == 1);
+      const Residual before = s.residual(), after = u.residual();
+      u.next_step();
+      CHECK(u.replans() == s.replans() + 1);
+      const Evaluation rest = evaluate(after.problem, translate(u.plan().steps, u.plan_position(), after));
+      CHECK(rel_equal(rest.expected_time, objsearch::plan(before.problem, "exact").expected_time, 1e-9));
+      ++states;
+      const Action a = s.next_step();
+      if (a.kind == Action::Kind::done) break;
+      if (s.history().empty()) {
+        // Without replanning the old plan goes on (it is legal in q).
+        SessionOptions keep = o;
+        keep.replan = false;
+        SearchSession k(p, s.plan(), keep);
+        k.update_problem(q);
+        CHECK_FALSE(k.replan_pending());
+        CHECK(k.next_step().target_id == a.target_id);
+      }
+      s.observe(Observation{});
+    }
+  }
+  CHECK(states > 100);
+}
+
+TEST_CASE("a problem update that does not fit is a clear error", "[session][update][errors]") {
+  generators::TabletopOptions o;
+  o.num_objects = 4;
+  const Problem p = generators::tabletop(3, o);
+  SearchSession s(p);
+  s.next_step();
+  CHECK_THROWS_WITH(s.update_problem(p), Catch::Contains("a step is pending: observe it first"));
+  s.observe(Observation{});
+  Problem gone = p;
+  const int picked = s.history()[0].target;
+  gone.objects[picked].id = "somewhere-else";
+  CHECK_THROWS_WITH(s.update_problem(gone),
+                    Catch::Contains("object '" + p.objects[picked].id + "' (picked) is not in the updated problem"));
+  Problem renamed = p;
+  renamed.keyplaces[0].id = "elsewhere";
+  CHECK_THROWS_WITH(s.update_problem(renamed), Catch::Contains("key-place '" + p.keyplaces[0].id + "' is not in the"));
+  CHECK(s.problem_updates() == 0);  // the state as it was
+  while (!s.finished()) {
+    if (s.next_step().kind == Action::Kind::done) break;
+    s.observe(Observation{});
+  }
+  CHECK_THROWS_WITH(s.update_problem(p), Catch::Contains("the search is over"));
+}
