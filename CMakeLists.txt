@@ -98,6 +98,7 @@ add_library(objsearch_core STATIC
   cpp/planners/omega2/local_states.cpp
   cpp/planners/omega2/sidney.cpp
   cpp/planners/omega2/arrival_bound.cpp
+  cpp/planners/omega2/pattern_bound.cpp
   cpp/planners/omega2/bounds.cpp
   cpp/planners/omega2/domain.cpp
   cpp/planners/omega2/hierarchical.cpp

@@ -12,6 +12,7 @@ add_executable(objsearch_tests
   test_omega2.cpp
   test_omega2_groups.cpp
   test_omega2_arrival.cpp
+  test_omega2_pattern.cpp
   test_scene_io.cpp
   test_scene_generators.cpp
   test_perception.cpp

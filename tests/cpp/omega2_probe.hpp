@@ -30,7 +30,8 @@ class HierarchicalProbe {
     const omega2::Assumptions a = omega2::check_assumptions(cp_);
     if (!a.hold()) throw Error("Omega^2 probe: assumptions broken: " + a.summary());
     h_ = omega2::build_hierarchy(cp_, o.intra, Termination{}, o.exact_containers);
-    bounds_ = std::make_unique<omega2::detail::HierarchyBounds>(h_, o.nav, o.max_tour_keyplaces, nullptr, o.arrival_bound);
+    bounds_ = std::make_unique<omega2::detail::HierarchyBounds>(h_, o.nav, o.max_tour_keyplaces, nullptr, o.arrival_bound,
+                                                                 o.whole_blocks ? o.pattern_bound : 0);
     domain_ = std::make_unique<omega2::detail::HierarchicalDomain>(*bounds_, o.whole_blocks, o.stay_dominance);
   }
 

@@ -68,6 +68,10 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     Plan before = objsearch::plan(p, "omega2-astar", {{"arrival_bound", 0.0}});
     REQUIRE(rel_equal(before.cost, a.cost));
     REQUIRE(before.stats.counters.at("start_bound") <= a.stats.counters.at("start_bound") * (1 + 1e-12));
+    // So does the pattern bound (on by default).
+    Plan no_pattern = objsearch::plan(p, "omega2-astar", {{"pattern_bound", 0.0}});
+    REQUIRE(rel_equal(no_pattern.cost, a.cost));
+    REQUIRE(no_pattern.stats.counters.at("start_bound") <= a.stats.counters.at("start_bound") * (1 + 1e-12));
     REQUIRE(a.cost >= e.cost * (1 - 1e-9));
     REQUIRE(a.lower_bound <= e.cost * (1 + 1e-9));  // a proven bound on the true optimum
     // Whole Sidney blocks and the stay dominance lose nothing within the

@@ -6,7 +6,7 @@
 namespace objsearch::omega2::detail {
 
 HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour, const Termination* stop,
-                                 bool arrival)
+                                 bool arrival, int pattern_log2)
     : h_(h), nav_(nav), max_tour_(stop ? search_bounds::table_size_within(*stop, max_tour, 2) : max_tour) {
   const int K = h.num_keyplaces;
   nav_of_kp_.assign(K, {});
@@ -80,6 +80,7 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
     for (int g : multi_open_)
       if (!tour->table.covers(g)) tour->uncovered.push_back(g);
   if (nav == NavBound::tight && arrival) build_arrival();
+  if (nav == NavBound::tight && arrival && pattern_log2 > 0) pattern_.build(h, blocks_, std::size_t{1} << pattern_log2);
   entry_.assign(K, kInf);
   for (int k = 0; k < K; ++k)
     for (int u = 0; u < K; ++u)

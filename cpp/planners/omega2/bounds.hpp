@@ -11,6 +11,7 @@
 
 #include "objsearch/planners/omega2/hierarchical.hpp"
 #include "arrival_bound.hpp"
+#include "pattern_bound.hpp"
 #include "sidney.hpp"
 #include "../tour_bound.hpp"
 
@@ -30,9 +31,12 @@ class HierarchyBounds {
  public:
   /// `stop`: the tour tables shrink to fit its memory limit and are left
   /// out (direct travel instead) if it says stop while they are built.
-  /// `arrival`: with the tight bound, also the first-arrival bound A.
+  /// `arrival`: with the tight bound, also the first-arrival bound A;
+  /// with it, `pattern_log2` > 0 adds the pattern bound P with a table of
+  /// at most 2^pattern_log2 values.
   HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour = 20, const Termination* stop = nullptr,
-                  bool arrival = true);
+                  bool arrival = true, int pattern_log2 = kDefaultPatternLog2);
+  static constexpr int kDefaultPatternLog2 = 24;
 
   const Hierarchy& h() const { return h_; }
   /// Ratio of the next Sidney block of container c after p picks.
@@ -86,6 +90,7 @@ class HierarchyBounds {
   int high_slot(std::size_t c) const { return high_slot_[c]; }
   bool has_wide() const { return has_wide_; }
   bool arrival_active() const { return arrival_.active(); }
+  const PatternBound& pattern() const { return pattern_; }
 
   /// Key-places all of whose open groups are seen once `visited` were.
   std::uint64_t close(std::uint64_t visited) const {
@@ -153,6 +158,48 @@ class HierarchyBounds {
     return cost;
   }
 
+  /// h_manip's terms that involve weight or time outside the containers of
+  /// `inside` (bit c: container c): the same ratio order, leaving out the
+  /// internal cost of the inside containers and what their weight waits for
+  /// their own blocks (the pattern bound counts those; docs/omega2.md, "P").
+  template <class Progress>
+  double h_manip_outside(const Progress& progress, std::uint32_t inside) const {
+    const Block* list[512];
+    bool in[512];
+    int n = 0;
+    double w = 0, w_out = 0;
+    for (std::size_t c = 0; c < h_.containers.size(); ++c) {
+      const int p = progress[c];
+      const bool is_in = inside >> c & 1;
+      double wc = 0;
+      if (h_.containers[c].by_object) {
+        for (const Block& b : blocks_[c][p]) wc += b.gain;
+      } else {
+        wc = suffix_weight_[c][p];
+      }
+      w += wc;
+      if (!is_in) w_out += wc;
+      for (const Block& b : blocks_[c][p])
+        if (n < 512) in[n] = is_in, list[n++] = &b;
+    }
+    int idx[512];
+    for (int i = 0; i < n; ++i) idx[i] = i;
+    std::sort(idx, idx + n, [&](int a, int b) { return list[a]->ratio > list[b]->ratio; });
+    double cost = 0;
+    for (int k = 0; k < n; ++k) {
+      const Block& b = *list[idx[k]];
+      if (in[idx[k]]) {
+        w -= b.gain;
+        cost += w_out * b.time;  // the outside weight still waiting
+      } else {
+        w -= b.gain;
+        w_out -= b.gain;
+        cost += b.internal + w * b.time;  // every weight still waiting
+      }
+    }
+    return cost;
+  }
+
   /// h_nav (Sec. IV-B): every unrevealed weight times the direct travel to
   /// its nearest revealing key-place.
   template <class Progress>
@@ -191,8 +238,19 @@ class HierarchyBounds {
     const double base = manip + (arrival_.active() ? arrival_travel(at, done, progress) : h_nav(at, done, progress));
     if (nav_ == NavBound::paper) return base;
     double best = std::max(base, relaxed(at, done, progress, viewpoint_tour_));
+    if (pattern_.active()) best = std::max(best, pattern_term(at, done, progress));
     if (joint_tour_.table.active()) best = std::max(best, relaxed(at, done, progress, joint_tour_));
     return best;
+  }
+
+  /// The pattern bound (docs/omega2.md, "P"): P's container weight by the
+  /// exact table, every other weight's manipulation share and the cross
+  /// terms with P's blocks by h_manip_outside, its travel share by the
+  /// first-arrival bound without P's container weight.
+  template <class Progress>
+  double pattern_term(int at, std::uint64_t done, const Progress& progress) const {
+    return pattern_.value(at, progress) + h_manip_outside(progress, pattern_.mask()) +
+           arrival_travel(at, done, progress, pattern_.mask());
   }
 
   /// The travel share of every unrevealed weight (docs/omega2.md, "A"):
@@ -201,8 +259,9 @@ class HierarchyBounds {
   /// open groups the viewpoint tour covers by that tour, the rest by direct
   /// travel. Each weight is counted once; with h_manip (the manipulation
   /// share) it bounds the cost.
+  /// `skip` (bit c): leave container c's weight out.
   template <class Progress>
-  double arrival_travel(int at, std::uint64_t done, const Progress& progress) const {
+  double arrival_travel(int at, std::uint64_t done, const Progress& progress, std::uint32_t skip = 0) const {
     double node_weight[ArrivalBound::kMaxNodes] = {0};
     double direct = 0;
     for (std::size_t g = 0; g < h_.nav.size(); ++g) {
@@ -213,6 +272,7 @@ class HierarchyBounds {
     }
     for (std::size_t c = 0; c < h_.containers.size(); ++c) {
       const ContainerPlan& plan = h_.containers[c];
+      if (skip >> c & 1) continue;
       const double left = suffix_weight_[c][progress[c]];
       if (!plan.multi_keyplace()) {
         const int node = arrival_.node_of(plan.keyplace);
@@ -372,6 +432,7 @@ class HierarchyBounds {
   static constexpr int kTour = -1, kDirect = -2;
   ArrivalBound arrival_;
   std::vector<int> nav_part_;
+  PatternBound pattern_;
   std::vector<ObjectTables> by_object_;  ///< per container; empty unless searched object by object
   std::vector<std::vector<int>> nav_of_kp_;
   std::vector<std::vector<double>> nav_dist_;

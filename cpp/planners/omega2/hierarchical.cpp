@@ -52,7 +52,7 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
       // start without its tour tables (max_tour 0: no table, so no wait) is
       // a lower bound on the optimum of the space.
       if (o.arrival_bound) {
-        HierarchyBounds no_tables(h, NavBound::tight, 0, nullptr, true);
+        HierarchyBounds no_tables(h, NavBound::tight, 0, nullptr, true, o.whole_blocks ? o.pattern_bound : 0);
         HierarchicalDomain d(no_tables, o.whole_blocks, o.stay_dominance);
         const double lower = std::min(quick.cost, d.heuristic(d.start()));
         quick.lower_bound = std::max(quick.lower_bound, lower);
@@ -63,7 +63,7 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
                                q.stats.expanded});
     }
   }
-  HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound);
+  HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound, o.whole_blocks ? o.pattern_bound : 0);
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
   record_start_bound(bounds, domain, plan);
   SearchResult<HAction> r = arastar(domain, o.arastar, ctx.termination, [&](const AraStarIteration<HAction>& it) {
@@ -162,7 +162,7 @@ Plan hierarchical_plan(const CompiledProblem& cp, const HierarchicalOptions& o, 
   if (o.anytime) {
     r = anytime_search(h, o, ctx, plan);
   } else {
-    HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound);
+    HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound, o.whole_blocks ? o.pattern_bound : 0);
     HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
     record_start_bound(bounds, domain, plan);
     r = astar(domain, ctx.termination);
@@ -192,6 +192,9 @@ ParameterSet<HierarchicalOptions> parameters(bool anytime) {
                "a container advances a whole Sidney block per step (false: one object, the paper)")
       .boolean("arrival_bound", &HierarchicalOptions::arrival_bound,
                "with nav_bound tight, also bound container weight by the order of first arrivals (docs/omega2.md)")
+      .integer("pattern_bound", &HierarchicalOptions::pattern_bound, 0, 26,
+               "with arrival_bound, the heaviest containers solved exactly in a table of at most 2^n values "
+               "(docs/omega2.md, \"P\"); 0: off")
       .integer("max_tour_keyplaces", &HierarchicalOptions::max_tour_keyplaces, 2, 24,
                "largest tour table of the tight bound (2^n x n entries)")
       .choice("exact_containers", &HierarchicalOptions::exact_containers,

@@ -35,6 +35,11 @@ struct HierarchicalOptions {
   /// arrival, bounded over every order of arrivals. False: the bound of
   /// before (kept to measure the difference in the same process).
   bool arrival_bound = true;
+  /// With the first-arrival bound, also the pattern bound (docs/omega2.md,
+  /// "P"): the heaviest chain containers solved exactly, travel and
+  /// manipulation together, in a table of at most 2^pattern_bound values
+  /// (8 bytes each) built once per problem. 0: off.
+  int pattern_bound = 24;
   /// Which containers (of up to kMaxByObjectContainer objects) are searched
   /// object by object instead of along their own plan (docs/omega2.md).
   /// `alternatives` (the default): those whose own best order may not be

@@ -1,0 +1,129 @@
+#include "pattern_bound.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <numeric>
+
+namespace objsearch::omega2::detail {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+void PatternBound::build(const Hierarchy& h, const std::vector<std::vector<std::vector<Block>>>& blocks,
+                         std::size_t max_entries) {
+  slots_.clear();
+  stride_.clear();
+  value_.clear();
+  unrevealed_.clear();
+  mask_ = 0;
+  travel_ = h.travel;
+  // Chain containers with one key-place, heaviest first, while the table
+  // (positions x progress vectors) fits.
+  std::vector<int> order;
+  for (std::size_t c = 0; c < h.containers.size(); ++c)
+    if (!h.containers[c].by_object && !h.containers[c].multi_keyplace() && !h.containers[c].objects.empty())
+      order.push_back(static_cast<int>(c));
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return h.containers[a].weight > h.containers[b].weight; });
+  std::size_t states = 1;
+  for (int c : order) {
+    const ContainerPlan& plan = h.containers[c];
+    const std::vector<Block>& b = blocks[c][0];
+    const std::size_t grown = states * (b.size() + 1);
+    if (grown * (slots_.size() + 1) > max_entries) continue;
+    states = grown;
+    Slot s{c, plan.keyplace, static_cast<int>(b.size()), b, {}};
+    // Plan index -> blocks done, a partial block counted as done.
+    int end = 0;
+    s.digit.assign(plan.objects.size() + 1, 0);
+    for (int i = 0, k = 0; i <= static_cast<int>(plan.objects.size()); ++i) {
+      while (k < s.steps && end < i) end += b[k++].steps;
+      s.digit[i] = k;
+    }
+    slots_.push_back(std::move(s));
+  }
+  if (slots_.size() < 2) {
+    slots_.clear();
+    return;
+  }
+  states_ = states;
+  const std::size_t n = slots_.size();
+  stride_.assign(n, 1);
+  for (std::size_t j = 1; j < n; ++j) stride_[j] = stride_[j - 1] * (slots_[j - 1].steps + 1);
+  for (const Slot& s : slots_) mask_ |= std::uint32_t{1} << s.container;
+  slot_at_.assign(h.num_keyplaces, -1);
+  for (std::size_t j = 0; j < n; ++j) slot_at_[slots_[j].keyplace] = static_cast<int>(j);
+  // P's weight left at each progress vector.
+  unrevealed_.assign(states_, 0.0);
+  std::vector<int> p(n, 0);
+  for (std::size_t idx = 0; idx < states_; ++idx) {
+    double left = 0;
+    for (std::size_t j = 0; j < n; ++j)
+      for (int i = p[j]; i < slots_[j].steps; ++i) left += slots_[j].block[i].gain;
+    unrevealed_[idx] = left;
+    for (std::size_t j = 0; j < n && ++p[j] > slots_[j].steps; ++j) p[j] = 0;
+  }
+  // Backwards over the progress vectors: every step raises the index.
+  value_.assign(n * states_, 0.0);
+  std::fill(p.begin(), p.end(), 0);
+  for (std::size_t j = 0; j < n; ++j) p[j] = slots_[j].steps;
+  for (std::size_t idx = states_; idx-- > 0;) {
+    for (std::size_t from = 0; from < n; ++from) {
+      double best = unrevealed_[idx] > 0 ? kInf : 0.0;
+      if (best > 0)
+        for (std::size_t j = 0; j < n; ++j)
+          if (p[j] < slots_[j].steps) best = std::min(best, step_value(slots_[from].keyplace, idx, j, p[j]));
+      value_[from * states_ + idx] = best;
+    }
+    for (std::size_t j = 0; j < n && p[j]-- == 0; ++j) p[j] = slots_[j].steps;
+  }
+}
+
+/// From key-place `from`: go to slot j's key-place, take its next block
+/// (its own weight revealed along it, the rest waiting all of it), then
+/// the best onwards.
+double PatternBound::step_value(int from, std::size_t idx, std::size_t j, int p) const {
+  const Slot& s = slots_[j];
+  const Block& b = s.block[p];
+  const double u = unrevealed_[idx];
+  return u * travel_[from][s.keyplace] + b.internal + (u - b.gain) * b.time + value_[j * states_ + idx + stride_[j]];
+}
+
+double PatternBound::value_at(int at, std::size_t idx) const {
+  if (!(unrevealed_[idx] > 0)) return 0.0;
+  if (const int j = slot_at_[at]; j >= 0) return value_[static_cast<std::size_t>(j) * states_ + idx];
+  double best = kInf;
+  std::size_t rest = idx;
+  for (std::size_t j = 0; j < slots_.size(); ++j) {
+    const int p = static_cast<int>(rest % (slots_[j].steps + 1));
+    rest /= slots_[j].steps + 1;
+    if (p < slots_[j].steps) best = std::min(best, step_value(at, idx, j, p));
+  }
+  return best;
+}
+
+double PatternBound::solve(int at, const std::vector<int>& progress) const {
+  // Every interleaving of the remaining steps, by recursion.
+  std::vector<int> p(slots_.size());
+  for (std::size_t j = 0; j < slots_.size(); ++j) p[j] = slots_[j].digit[progress[slots_[j].container]];
+  std::function<double(int)> rec = [&](int where) {
+    double left = 0;
+    for (std::size_t j = 0; j < slots_.size(); ++j)
+      for (int i = p[j]; i < slots_[j].steps; ++i) left += slots_[j].block[i].gain;
+    if (!(left > 0)) return 0.0;
+    double best = kInf;
+    for (std::size_t j = 0; j < slots_.size(); ++j) {
+      if (p[j] >= slots_[j].steps) continue;
+      const Block& b = slots_[j].block[p[j]];
+      const double step = left * travel_[where][slots_[j].keyplace] + b.internal + (left - b.gain) * b.time;
+      ++p[j];
+      best = std::min(best, step + rec(slots_[j].keyplace));
+      --p[j];
+    }
+    return best;
+  };
+  return rec(at);
+}
+
+}  // namespace objsearch::omega2::detail

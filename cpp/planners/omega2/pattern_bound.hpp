@@ -1,0 +1,69 @@
+#pragma once
+// Chain containers solved exactly, travel and manipulation together
+// (docs/omega2.md, "P: the containers exactly"). Keep only a pattern P of
+// chain containers (one key-place, taken along their own plan a whole
+// Sidney block at a time) and count only their weight: the least cost of
+// that restricted problem from every (robot position, P's blocks done) is
+// found once per problem by dynamic programming over P's progress vectors,
+// like a pattern database. Any plan of the search, with every other step
+// dropped, is a plan of the restricted problem whose P weight waits no
+// longer (fewer steps, and travel shortcut by the triangle inequality), so
+// the table bounds P's share of the cost from below; it is the exact
+// cost-to-go of that relaxation, so it is consistent. Internal to Omega^2.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "objsearch/planners/omega2/hierarchy.hpp"
+#include "sidney.hpp"
+
+namespace objsearch::omega2::detail {
+
+class PatternBound {
+ public:
+  /// Chooses P (chain containers, heaviest first, each while the table
+  /// stays within `max_entries` values) and fills the table. Fewer than two
+  /// containers fit: inactive (the other bounds already cover one).
+  /// `blocks[c][0]`: container c's Sidney blocks from its start.
+  void build(const Hierarchy& h, const std::vector<std::vector<std::vector<Block>>>& blocks, std::size_t max_entries);
+  bool active() const { return !slots_.empty(); }
+  /// Bit c: container c is in P.
+  std::uint32_t mask() const { return mask_; }
+  std::size_t entries() const { return value_.size(); }
+
+  /// The least cost, counting P's container weight only, of finishing P's
+  /// containers from key-place `at` with `progress` (plan indices). A plan
+  /// index inside a block counts from the block's end: no more progress
+  /// never costs less (so a lower bound), but only block ends are exact
+  /// and consistent, which is why the search uses it with whole blocks.
+  template <class Progress>
+  double value(int at, const Progress& progress) const {
+    std::size_t idx = 0;
+    for (std::size_t j = 0; j < slots_.size(); ++j)
+      idx += stride_[j] * static_cast<std::size_t>(slots_[j].digit[progress[slots_[j].container]]);
+    return value_at(at, idx);
+  }
+  /// The same, by brute force over every interleaving of the blocks (the
+  /// tests); `progress` at block ends.
+  double solve(int at, const std::vector<int>& progress) const;
+
+ private:
+  struct Slot {
+    int container, keyplace, steps;  ///< steps: blocks
+    std::vector<Block> block;        ///< from the plan's start
+    std::vector<int> digit;          ///< per plan index: blocks done (ended at or before it, rounded up)
+  };
+  double value_at(int at, std::size_t idx) const;
+  double step_value(int from, std::size_t idx, std::size_t j, int p) const;
+
+  std::vector<Slot> slots_;
+  std::vector<std::size_t> stride_;
+  std::size_t states_ = 0;
+  std::uint32_t mask_ = 0;
+  std::vector<int> slot_at_;             ///< per key-place: a slot standing there, -1
+  std::vector<std::vector<double>> travel_;
+  std::vector<double> unrevealed_;  ///< per progress index: P's weight not yet revealed
+  std::vector<double> value_;       ///< [slot * states + index]: cost-to-go with the robot at that slot's key-place
+};
+
+}  // namespace objsearch::omega2::detail
