@@ -9,7 +9,9 @@ one object per step), run in this same process as the baseline; the
 speed-up of omega2-astar over it is printed per domain. The
 `omega2-astar-before` row is omega2-astar without the first-arrival bound
 (`arrival_bound` 0, the bound of before issue 13), in the same process:
-per domain its expansions and times against omega2-astar's.
+per domain its expansions and times against omega2-astar's; the
+`omega2-astar-no-pattern` row the same without the pattern bound
+(`pattern_bound` 0).
 
     .venv/bin/python bench/omega2_domains.py --seeds 10 --out bench/out
 """
@@ -30,6 +32,7 @@ PLANNERS = [
     # (row name, planner, settings, time-limit key)
     ("omega2-astar", "omega2-astar", {}, "search"),
     ("omega2-astar-before", "omega2-astar", {"arrival_bound": False}, "search"),
+    ("omega2-astar-no-pattern", "omega2-astar", {"pattern_bound": 0}, "search"),
     ("omega2-arastar", "omega2-arastar", {}, "search"),
     ("omega2-astar-paper", "omega2-astar", {"nav_bound": "paper", "whole_blocks": False, "exact_containers": "none"}, "search"),
     ("flat-omega2", "flat-omega2", {}, "flat"),
@@ -178,6 +181,23 @@ def main(argv=None) -> int:
                   f"(both stop at the time limit when unfinished); start bound after / before: median "
                   f"{statistics.median(x['plan'].stats.counters['start_bound'] / y['plan'].stats.counters['start_bound'] for x, y in zip(a, b)):.3f}",
                   flush=True)
+        if "omega2-astar-no-pattern" in results[0]:
+            b = [results[s]["omega2-astar-no-pattern"] for s in results]
+            ratio = [x["plan"].stats.expanded / max(1, y["plan"].stats.expanded) for x, y in zip(b, a)]
+            print(f"  - without the pattern bound (pattern_bound 0): finished "
+                  f"{sum(r['finished'] for r in b)}/{len(b)}, median "
+                  f"{statistics.median(r['plan'].stats.planning_time_s for r in b):.3f} s, median expansions "
+                  f"{statistics.median(r['plan'].stats.expanded for r in b):.0f}; expansions without / with per "
+                  f"seed: median {statistics.median(ratio):.2f} (min {min(ratio):.2f}, max {max(ratio):.2f}); "
+                  f"start bound with / without: median "
+                  f"{statistics.median(x['plan'].stats.counters['start_bound'] / y['plan'].stats.counters['start_bound'] for x, y in zip(a, b)):.3f}",
+                  flush=True)
+        for s in results:
+            r = results[s]["omega2-astar"]
+            print(f"  - {domain} seed {s}: omega2-astar {r['plan'].status}/{r['plan'].stop_reason}, "
+                  f"{r['plan'].stats.expanded} expansions, {r['plan'].stats.planning_time_s:.2f} s, "
+                  f"search memory {r['plan'].stats.memory_bytes / 1e6:.0f} MB, start bound "
+                  f"{r['plan'].stats.counters['start_bound']:.6g}", flush=True)
         proven = [r["plan"].stats.planning_time_s for r in a if r["finished"]]
         print(f"  - omega2-astar: proofs {len(proven)}/{len(a)}"
               + (f", slowest proof {max(proven):.3f} s" if proven else "")

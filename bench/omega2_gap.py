@@ -9,7 +9,8 @@ seeds whose optimum is proven within --limit, and small seeded problems
 (multi_container, the agreement harness's kind). flat-astar's start bound
 is the general flat heuristic; omega2-astar's the hierarchical one
 (docs/omega2.md), with the first-arrival bound (the default) and without it
-(`arrival_bound` 0: the bound of before, run in the same process).
+(`arrival_bound` 0: the bound of before, run in the same process), and
+without the pattern bound (`pattern_bound` 0).
 Where no optimum is proven (Merom1), h(start) over the best plan
 omega2-arastar finds within the limit is reported instead: the best plan
 costs at least the optimum, so that ratio is at most the gap.
@@ -38,6 +39,7 @@ def optimum(problem, limit: float):
 
 BOUNDS = [  # (row name, planner, settings)
     ("omega2-astar", "omega2-astar", {}),
+    ("omega2-astar without the pattern bound (pattern_bound 0)", "omega2-astar", {"pattern_bound": 0}),
     ("omega2-astar before (arrival_bound 0)", "omega2-astar", {"arrival_bound": False}),
     ("flat-astar", "flat-astar", {}),
 ]
@@ -84,15 +86,18 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, default=10, help="seeds per generated domain and per random size")
     ap.add_argument("--limit", type=float, default=30.0, help="seconds per plan; unproven runs are left out")
     ap.add_argument("--out", default=str(ROOT / "bench/out/omega2_gap.md"), help="report file")
+    ap.add_argument("--domains", default=",".join(objsearch.generators.omega2_domains()),
+                    help="generated domains (comma-separated)")
+    ap.add_argument("--no-small", action="store_true", help="leave out the small multi_container problems")
     args = ap.parse_args()
     lines = [f"# Start bound against the optimum (objsearch {objsearch.__version__})", "",
              f"h(start) / optimal cost, over the problems whose optimum flat-astar proves within "
              f"{args.limit:g} s ({args.seeds} seeds each); 1 would be a perfect bound.", "",
              "| problems, start bound of (over) | reference known | median | min | max |", "|---|---|---:|---:|---:|"]
-    for domain in objsearch.generators.omega2_domains():
+    for domain in args.domains.split(","):
         problems = [objsearch.generators.omega2_domain(domain, seed) for seed in range(args.seeds)]
         lines += rows(domain, problems, args.limit)
-    for containers, objects, viewpoints in ((2, 6, 2), (3, 9, 3), (3, 12, 4)):
+    for containers, objects, viewpoints in () if args.no_small else ((2, 6, 2), (3, 9, 3), (3, 12, 4)):
         problems = [objsearch.generators.multi_container(seed, num_containers=containers, num_objects=objects,
                                                          num_viewpoints=viewpoints) for seed in range(args.seeds)]
         lines += rows(f"multi_container {containers} x {objects} objects, {viewpoints} viewpoints", problems,
