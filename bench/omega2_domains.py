@@ -154,11 +154,12 @@ def main(argv=None) -> int:
                       f"({runs[name]['plan'].status}) best at {runs[name]['best_time']:.3f} s, "
                       f"wall {runs[name]['wall']:.2f} s", file=sys.stderr, flush=True)
             results[seed] = runs
-        best = {seed: min(r["plan"].cost for r in runs.values() if r["plan"].steps) for seed, runs in results.items()}
+        best = {seed: min((r["plan"].cost for r in runs.values() if r["plan"].steps), default=None)
+                for seed, runs in results.items()}  # None: no planner of --planners found a plan
         png = plot(domain, results, best, args.out)
         table[domain] = {}
         for name, *_ in PLANNERS:
-            ratios = [results[s][name]["plan"].cost / best[s] for s in results if results[s][name]["plan"].steps]
+            ratios = [results[s][name]["plan"].cost / best[s] for s in results if results[s][name]["plan"].steps and best[s]]
             times = [results[s][name]["best_time"] for s in results if results[s][name]["plan"].steps]
             done = sum(results[s][name]["finished"] for s in results)
             table[domain][name] = (ratios, times, done)
