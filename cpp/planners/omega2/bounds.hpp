@@ -188,11 +188,10 @@ class HierarchyBounds {
     double cost = 0;
     for (int k = 0; k < n; ++k) {
       const Block& b = *list[idx[k]];
+      w -= b.gain;
       if (in[idx[k]]) {
-        w -= b.gain;
         cost += w_out * b.time;  // the outside weight still waiting
       } else {
-        w -= b.gain;
         w_out -= b.gain;
         cost += b.internal + w * b.time;  // every weight still waiting
       }
@@ -244,8 +243,8 @@ class HierarchyBounds {
   }
 
   /// The pattern bound (docs/omega2.md, "P"): P's container weight by the
-  /// exact table, every other weight's manipulation share and the cross
-  /// terms with P's blocks by h_manip_outside, its travel share by the
+  /// table (P's picks and travel), the pick times it leaves out by
+  /// h_manip_outside, every other weight's travel share by the
   /// first-arrival bound without P's container weight.
   template <class Progress>
   double pattern_term(int at, std::uint64_t done, const Progress& progress) const {
