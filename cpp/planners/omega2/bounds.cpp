@@ -80,6 +80,10 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
     for (int g : multi_open_)
       if (!tour->table.covers(g)) tour->uncovered.push_back(g);
   if (nav == NavBound::tight && arrival) build_arrival();
+  // The pattern table (8 bytes a value) within a quarter of the memory
+  // limit, as the tour tables keep within half of it.
+  if (stop && stop->memory_limit_bytes)
+    while (pattern_log2 > 0 && (std::size_t{8} << pattern_log2) > stop->memory_limit_bytes / 4) --pattern_log2;
   if (nav == NavBound::tight && arrival && pattern_log2 > 0) pattern_.build(h, blocks_, std::size_t{1} << pattern_log2);
   entry_.assign(K, kInf);
   for (int k = 0; k < K; ++k)
