@@ -52,7 +52,9 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
       // start without its tour tables (max_tour 0: no table, so no wait) is
       // a lower bound on the optimum of the space.
       if (o.arrival_bound) {
-        HierarchyBounds no_tables(h, NavBound::tight, 0, nullptr, true, o.whole_blocks ? o.pattern_bound : 0);
+        // (No pattern table either: on Merom1-sized problems it takes a
+        // fraction of a second, and this plan is reported at once.)
+        HierarchyBounds no_tables(h, NavBound::tight, 0, nullptr, true, 0);
         HierarchicalDomain d(no_tables, o.whole_blocks, o.stay_dominance);
         const double lower = std::min(quick.cost, d.heuristic(d.start()));
         quick.lower_bound = std::max(quick.lower_bound, lower);
