@@ -116,6 +116,26 @@ def first_solution(args) -> int:
     return 0
 
 
+def one_second(args) -> int:
+    """omega2-arastar with 1 s: the proven bound of the plan it holds, with
+    and without the pattern bound, in the same process."""
+    print(f"# omega2-arastar with time_limit 1 s (objsearch {objsearch.__version__}, {args.seeds} seeds)\n")
+    print("| domain | setting | median | min | max | within 1% | first plan, median |")
+    print("|---|---|---:|---:|---:|---|---:|")
+    for domain in args.domains.split(","):
+        for label, settings in (("pattern_bound 24 (default)", {}), ("pattern_bound 0", {"pattern_bound": 0})):
+            bounds, firsts = [], []
+            for seed in range(args.seeds):
+                p = objsearch.generators.omega2_domain(domain, seed)
+                plan = objsearch.plan(p, "omega2-arastar", time_limit=1.0, memory_limit_mb=MEMORY_MB, **settings)
+                bounds.append(plan.space_bound)
+                firsts.append(plan.improvements[0].time_s)
+            print(f"| {domain} | {label} | {statistics.median(bounds):.3f} | {min(bounds):.3f} | {max(bounds):.3f} | "
+                  f"{sum(b <= 1.01 for b in bounds)}/{len(bounds)} | {statistics.median(firsts) * 1e3:.1f} ms |",
+                  flush=True)
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=10)
@@ -126,6 +146,8 @@ def main(argv=None) -> int:
     ap.add_argument("--first-solution", action="store_true",
                     help="only time omega2-arastar's first solution (1 s budget per run)")
     ap.add_argument("--planners", default="", help="comma-separated row names to run (default: all)")
+    ap.add_argument("--one-second", action="store_true",
+                    help="only omega2-arastar's proven bound at 1 s, with and without the pattern bound")
     args = ap.parse_args(argv)
     global PLANNERS
     if args.planners:
@@ -136,6 +158,8 @@ def main(argv=None) -> int:
                 sys.exit(f"--planners must include {needed} (the summary compares them)")
     if args.first_solution:
         return first_solution(args)
+    if args.one_second:
+        return one_second(args)
     os.makedirs(args.out, exist_ok=True)
     limits = {"search": args.search_limit, "flat": args.flat_limit}
     domains = args.domains.split(",")
