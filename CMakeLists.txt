@@ -234,4 +234,8 @@ option(OBJSEARCH_BUILD_BENCH "Build the C++ benchmark programs in bench/cpp" OFF
 if(OBJSEARCH_BUILD_BENCH)
   add_executable(raycast_bench bench/cpp/raycast_bench.cpp)
   target_link_libraries(raycast_bench PRIVATE objsearch::objsearch)
+  # Walks Omega^2's internal search domain (cpp/planners/omega2/domain.hpp).
+  add_executable(omega2_frontier bench/cpp/omega2_frontier.cpp)
+  target_link_libraries(omega2_frontier PRIVATE objsearch::objsearch)
+  target_include_directories(omega2_frontier PRIVATE ${PROJECT_SOURCE_DIR}/cpp)
 endif()
