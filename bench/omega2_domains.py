@@ -9,7 +9,9 @@ one object per step), run in this same process as the baseline; the
 speed-up of omega2-astar over it is printed per domain. The
 `omega2-astar-before` row is omega2-astar without the first-arrival bound
 (`arrival_bound` 0, the bound of before issue 13), in the same process:
-per domain its expansions and times against omega2-astar's.
+per domain its expansions and times against omega2-astar's; the
+`omega2-astar-no-pattern` row the same without the pattern bound
+(`pattern_bound` 0).
 
     .venv/bin/python bench/omega2_domains.py --seeds 10 --out bench/out
 """
@@ -30,6 +32,7 @@ PLANNERS = [
     # (row name, planner, settings, time-limit key)
     ("omega2-astar", "omega2-astar", {}, "search"),
     ("omega2-astar-before", "omega2-astar", {"arrival_bound": False}, "search"),
+    ("omega2-astar-no-pattern", "omega2-astar", {"pattern_bound": 0}, "search"),
     ("omega2-arastar", "omega2-arastar", {}, "search"),
     ("omega2-astar-paper", "omega2-astar", {"nav_bound": "paper", "whole_blocks": False, "exact_containers": "none"}, "search"),
     ("flat-omega2", "flat-omega2", {}, "flat"),
@@ -113,6 +116,26 @@ def first_solution(args) -> int:
     return 0
 
 
+def one_second(args) -> int:
+    """omega2-arastar with 1 s: the proven bound of the plan it holds, with
+    and without the pattern bound, in the same process."""
+    print(f"# omega2-arastar with time_limit 1 s (objsearch {objsearch.__version__}, {args.seeds} seeds)\n")
+    print("| domain | setting | median | min | max | within 1% | first plan, median |")
+    print("|---|---|---:|---:|---:|---|---:|")
+    for domain in args.domains.split(","):
+        for label, settings in (("pattern_bound 24 (default)", {}), ("pattern_bound 0", {"pattern_bound": 0})):
+            bounds, firsts = [], []
+            for seed in range(args.seeds):
+                p = objsearch.generators.omega2_domain(domain, seed)
+                plan = objsearch.plan(p, "omega2-arastar", time_limit=1.0, memory_limit_mb=MEMORY_MB, **settings)
+                bounds.append(plan.space_bound)
+                firsts.append(plan.improvements[0].time_s)
+            print(f"| {domain} | {label} | {statistics.median(bounds):.3f} | {min(bounds):.3f} | {max(bounds):.3f} | "
+                  f"{sum(b <= 1.01 for b in bounds)}/{len(bounds)} | {statistics.median(firsts) * 1e3:.1f} ms |",
+                  flush=True)
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=10)
@@ -123,6 +146,8 @@ def main(argv=None) -> int:
     ap.add_argument("--first-solution", action="store_true",
                     help="only time omega2-arastar's first solution (1 s budget per run)")
     ap.add_argument("--planners", default="", help="comma-separated row names to run (default: all)")
+    ap.add_argument("--one-second", action="store_true",
+                    help="only omega2-arastar's proven bound at 1 s, with and without the pattern bound")
     args = ap.parse_args(argv)
     global PLANNERS
     if args.planners:
@@ -133,6 +158,8 @@ def main(argv=None) -> int:
                 sys.exit(f"--planners must include {needed} (the summary compares them)")
     if args.first_solution:
         return first_solution(args)
+    if args.one_second:
+        return one_second(args)
     os.makedirs(args.out, exist_ok=True)
     limits = {"search": args.search_limit, "flat": args.flat_limit}
     domains = args.domains.split(",")
@@ -151,11 +178,12 @@ def main(argv=None) -> int:
                       f"({runs[name]['plan'].status}) best at {runs[name]['best_time']:.3f} s, "
                       f"wall {runs[name]['wall']:.2f} s", file=sys.stderr, flush=True)
             results[seed] = runs
-        best = {seed: min(r["plan"].cost for r in runs.values() if r["plan"].steps) for seed, runs in results.items()}
+        best = {seed: min((r["plan"].cost for r in runs.values() if r["plan"].steps), default=None)
+                for seed, runs in results.items()}  # None: no planner of --planners found a plan
         png = plot(domain, results, best, args.out)
         table[domain] = {}
         for name, *_ in PLANNERS:
-            ratios = [results[s][name]["plan"].cost / best[s] for s in results if results[s][name]["plan"].steps]
+            ratios = [results[s][name]["plan"].cost / best[s] for s in results if results[s][name]["plan"].steps and best[s]]
             times = [results[s][name]["best_time"] for s in results if results[s][name]["plan"].steps]
             done = sum(results[s][name]["finished"] for s in results)
             table[domain][name] = (ratios, times, done)
@@ -178,6 +206,23 @@ def main(argv=None) -> int:
                   f"(both stop at the time limit when unfinished); start bound after / before: median "
                   f"{statistics.median(x['plan'].stats.counters['start_bound'] / y['plan'].stats.counters['start_bound'] for x, y in zip(a, b)):.3f}",
                   flush=True)
+        if "omega2-astar-no-pattern" in results[0]:
+            b = [results[s]["omega2-astar-no-pattern"] for s in results]
+            ratio = [x["plan"].stats.expanded / max(1, y["plan"].stats.expanded) for x, y in zip(b, a)]
+            print(f"  - without the pattern bound (pattern_bound 0): finished "
+                  f"{sum(r['finished'] for r in b)}/{len(b)}, median "
+                  f"{statistics.median(r['plan'].stats.planning_time_s for r in b):.3f} s, median expansions "
+                  f"{statistics.median(r['plan'].stats.expanded for r in b):.0f}; expansions without / with per "
+                  f"seed: median {statistics.median(ratio):.2f} (min {min(ratio):.2f}, max {max(ratio):.2f}); "
+                  f"start bound with / without: median "
+                  f"{statistics.median(x['plan'].stats.counters['start_bound'] / y['plan'].stats.counters['start_bound'] for x, y in zip(a, b)):.3f}",
+                  flush=True)
+        for s in results:
+            r = results[s]["omega2-astar"]
+            print(f"  - {domain} seed {s}: omega2-astar {r['plan'].status}/{r['plan'].stop_reason}, "
+                  f"{r['plan'].stats.expanded} expansions, {r['plan'].stats.planning_time_s:.2f} s, "
+                  f"search memory {r['plan'].stats.memory_bytes / 1e6:.0f} MB, start bound "
+                  f"{r['plan'].stats.counters['start_bound']:.6g}", flush=True)
         proven = [r["plan"].stats.planning_time_s for r in a if r["finished"]]
         print(f"  - omega2-astar: proofs {len(proven)}/{len(a)}"
               + (f", slowest proof {max(proven):.3f} s" if proven else "")
