@@ -156,7 +156,7 @@ SearchSession::SearchSession(Problem problem, SessionOptions options, StepMotion
   validate(problem_, problem_.name.empty() ? "problem" : "problem '" + problem_.name + "'");
   if (options_.planner.empty()) options_.planner = default_planner(problem_);
   find_planner(options_.planner).check(options_.settings);
-  check_motions();
+  check_motions(problem_, motions_);
   at_ = problem_.start;
   removed_.assign(problem_.objects.size(), false);
   seen_.assign(problem_.cells.size(), false);
@@ -179,18 +179,18 @@ SearchSession::SearchSession(Problem problem, const Plan& initial, SessionOption
   set_plan(std::move(p), identity);
 }
 
-void SearchSession::check_motions() const {
-  const std::size_t k = problem_.keyplaces.size();
-  if (!motions_.base_paths.empty() && (motions_.keyplaces != k || motions_.base_paths.size() != k * k))
-    throw Error("SearchSession: the motions are for " + std::to_string(motions_.keyplaces) +
-                " key-places, the problem '" + problem_.name + "' has " + std::to_string(k) +
+void SearchSession::check_motions(const Problem& problem, const StepMotions& motions) {
+  const std::size_t k = problem.keyplaces.size();
+  if (!motions.base_paths.empty() && (motions.keyplaces != k || motions.base_paths.size() != k * k))
+    throw Error("SearchSession: the motions are for " + std::to_string(motions.keyplaces) +
+                " key-places, the problem '" + problem.name + "' has " + std::to_string(k) +
                 " (pass the BuildReport of the build that made this problem)");
-  for (std::size_t i = 0; i < motions_.picks.size(); ++i) {
-    const PickMotionData& m = motions_.picks[i];
-    if (m.object < 0 || m.object >= static_cast<int>(problem_.objects.size()) || m.grasp < 0 ||
-        m.grasp >= static_cast<int>(problem_.objects[m.object].grasps.size()))
+  for (std::size_t i = 0; i < motions.picks.size(); ++i) {
+    const PickMotionData& m = motions.picks[i];
+    if (m.object < 0 || m.object >= static_cast<int>(problem.objects.size()) || m.grasp < 0 ||
+        m.grasp >= static_cast<int>(problem.objects[m.object].grasps.size()))
       throw Error("SearchSession: pick motion " + std::to_string(i) + " is for object " + std::to_string(m.object) +
-                  " grasp " + std::to_string(m.grasp) + ", which the problem '" + problem_.name +
+                  " grasp " + std::to_string(m.grasp) + ", which the problem '" + problem.name +
                   "' does not have (pass the BuildReport of the build that made this problem)");
   }
 }
@@ -356,7 +356,8 @@ void SearchSession::update_problem(Problem updated, StepMotions motions) {
                 " key-places, the session's " + std::to_string(problem_.keyplaces.size()));
   for (std::size_t k = 0; k < problem_.keyplaces.size(); ++k) keyplace(static_cast<int>(k));
   if (updated.keyplace_index(problem_.keyplaces[problem_.start].id) != updated.start)
-    throw Error(name + ": the updated problem starts elsewhere");
+    throw Error(name + ": the updated problem starts at '" + updated.keyplaces[updated.start].id +
+                "', the session's at '" + problem_.keyplaces[problem_.start].id + "'");
   // The history in the updated problem's indices, and the states it went
   // through: each step's end sees what the updated problem says it sees.
   std::vector<DoneStep> history = history_;
@@ -392,9 +393,9 @@ void SearchSession::update_problem(Problem updated, StepMotions motions) {
     if (removed_[o] && !removed[object(static_cast<int>(o), "removed")])
       throw Error(name + ": internal: the history does not remove '" + problem_.objects[o].id + "'");
 
+  check_motions(updated, motions);  // before anything changes: a misfit leaves the session as it was
   problem_ = std::move(updated);
   motions_ = std::move(motions);
-  check_motions();
   at_ = at;
   removed_ = std::move(removed);
   seen_ = std::move(seen);

@@ -521,7 +521,21 @@ TEST_CASE("a problem update that does not fit is a clear error", "[session][upda
   Problem renamed = p;
   renamed.keyplaces[0].id = "elsewhere";
   CHECK_THROWS_WITH(s.update_problem(renamed), Catch::Contains("key-place '" + p.keyplaces[0].id + "' is not in the"));
+  // Motions of another build: refused before anything changes.
+  StepMotions wrong;
+  wrong.keyplaces = p.keyplaces.size() + 1;
+  wrong.base_paths.resize(wrong.keyplaces * wrong.keyplaces);
+  const auto history_before = s.history().size();
+  const Action next_before = s.next_step();
+  s.observe(Observation{});
+  const Problem reordered = objects_reversed(p);
+  REQUIRE(reordered.objects.front().id != p.objects.front().id);
+  CHECK_THROWS_WITH(s.update_problem(reordered, wrong),
+                    Catch::Contains("pass the BuildReport of the build that made this problem"));
   CHECK(s.problem_updates() == 0);  // the state as it was
+  CHECK(s.problem().objects.front().id == p.objects.front().id);
+  CHECK(s.history().size() == history_before + 1);
+  CHECK(s.history().back().target == next_before.target);
   while (!s.finished()) {
     if (s.next_step().kind == Action::Kind::done) break;
     s.observe(Observation{});

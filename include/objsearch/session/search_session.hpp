@@ -209,7 +209,7 @@ class SearchSession {
   void set_plan(Plan plan, const std::vector<int>& object_of);
   std::size_t see_here();
   Action make_action(const Step& step) const;
-  void check_motions() const;
+  static void check_motions(const Problem& problem, const StepMotions& motions);
 
   Problem problem_;
   SessionOptions options_;
