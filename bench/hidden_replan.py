@@ -9,7 +9,7 @@ mean time to find with its 95% interval both ways, the paired difference
 with its interval, the wall time per replan (the planner's own clock) and
 the CPU seconds of each whole simulation, the rebuilds; and the exact
 expectation of both (every truth cell, weighted by the prior), with the
-check that replanning is never worse in expectation (exit 1 if it is).
+check that replanning is never worse in expectation (exit 1 if it is, or if a search ends without the target).
 
 The hidden objects are 4 x 4 x 8 cm boxes (they fit in the 5 x 5 x 10 cm
 target, as Sec. 9 requires), each placed right behind a visible object as
@@ -138,7 +138,8 @@ def measure(scene: Path, samples: int, seed: int, planner: str) -> Dict[str, Any
                        "per_replan": float(np.sum(r["planning_time_s"])) / replans if replans else 0.0,
                        "reveals": sum(len(e) for e in r["reveals"]),
                        "exact": float(np.dot(w, every["time_to_find"]) / w.sum()),
-                       "found": int(np.count_nonzero(r["found"]))}
+                       "found": int(np.count_nonzero(r["found"])),
+                       "every_found": int(np.count_nonzero(every["found"])), "every": truth.num_cells}
     out["builds"], out["build_s"] = world.builds, world.build_seconds
     return out
 
@@ -172,10 +173,15 @@ def main() -> int:
                   f"{a['exact']:.6g} / {b['exact']:.6g} | {a['reveals']} | {a['replans']} / {b['replans']} | "
                   f"{a['per_replan'] * 1e3:.3f} | {a['cpu']:.2f} / {b['cpu']:.2f} | "
                   f"{m['builds']} ({m['build_s'] / max(1, m['builds']) * 1e3:.1f}) | {a['found']} / {b['found']} |", flush=True)
+            for policy, runs_of in (("replanning", a), ("first plan", b)):
+                if runs_of["found"] < args.samples or runs_of["every_found"] < runs_of["every"]:
+                    worse.append(f"{name} ({what}): {policy} ended without the target in "
+                                 f"{args.samples - runs_of['found']} of {args.samples} draws and "
+                                 f"{runs_of['every'] - runs_of['every_found']} of {runs_of['every']} cells")
             if a["exact"] > b["exact"] * (1 + 1e-9):
                 worse.append(f"{name} ({what}): replanning {a['exact']:.6g} s > first plan {b['exact']:.6g} s")
     for line in worse:
-        print("REPLANNING WORSE IN EXPECTATION:", line, file=sys.stderr)
+        print("FAILED:", line, file=sys.stderr)
     return 1 if worse else 0
 
 

@@ -231,6 +231,14 @@ def _simulate_hidden(scene: Scene, *, samples: int, planner: Optional[str], time
                                           settings=settings, time_limit=time_limit, seed=seed, replan=replan,
                                           pick_failure=pick_failure)
     t = np.asarray(runs["time_to_find"], dtype=float)
+    # A run that ends without the target has no time to find: averaging its
+    # elapsed time would understate the mean (perception marked a cell seen
+    # that an object not yet revealed still hides).
+    missed = [int(c) for c, f in zip(cells, runs["found"]) if not f]
+    if missed:
+        raise _core.Error(f"simulate: {len(missed)} of {samples} searches of '{start.name}' ended without the "
+                          f"target (target cells {missed[:5]}{'...' if len(missed) > 5 else ''}): a cell was "
+                          "counted as seen while a hidden object not yet revealed still hides it")
     replans = np.asarray(runs["replans"])
     planning = np.asarray(runs["planning_time_s"], dtype=float)
     reveals = [len(r) for r in runs["reveals"]]
