@@ -1,5 +1,6 @@
 #include "objsearch/builder/problem_builder.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -113,11 +114,29 @@ void ProblemBuilder::set_base_options(const motion::BaseOptions& base) {
 void ProblemBuilder::set_revealed(std::vector<geometry::MovableObject> objects) {
   geometry::Scene next = scene_;
   next.objects.resize(known_objects_);
-  for (auto& o : objects) {
-    o.hidden = true;  // validate_scene's size rule applies to what was hidden
+  for (const auto& o : objects) {
     next.objects.push_back(o);
+    next.objects.back().hidden = true;  // validate_scene's size rule applies to what was hidden
   }
   geometry::validate_scene(next);
+  // The kept key-places and base motions were placed on the floor without
+  // the revealed objects: one that adds to the floor's obstacles (below the
+  // robot's height, outside every static's footprint) could stand on them.
+  for (std::size_t r = 0; r < objects.size(); ++r) {
+    const geometry::Aabb b = geometry::transformed_bounds(objects[r].shape.local_bounds(), objects[r].pose);
+    if (b.lo.z() >= scene_.floor.robot_height) continue;
+    const bool under_static = std::any_of(scene_.statics.begin(), scene_.statics.end(), [&](const auto& st) {
+      const geometry::Aabb s = geometry::transformed_bounds(st.shape.local_bounds(), st.pose);
+      return s.lo.z() < scene_.floor.robot_height && s.lo.x() <= b.lo.x() && s.lo.y() <= b.lo.y() &&
+             b.hi.x() <= s.hi.x() && b.hi.y() <= s.hi.y();
+    });
+    if (!under_static)
+      throw Error("set_revealed: revealed object " + std::to_string(r) + " ('" + objects[r].id + "') at (" +
+                  std::to_string(b.lo.x()) + ".." + std::to_string(b.hi.x()) + ", " + std::to_string(b.lo.y()) +
+                  ".." + std::to_string(b.hi.y()) +
+                  ") is outside every static's footprint: the key-places and base motions kept from the first "
+                  "build did not plan around it on the floor (build the scene with it instead)");
+  }
   for (auto& o : next.objects) o.hidden = false;
   scene_ = std::move(next);
   revealed_ = std::move(objects);

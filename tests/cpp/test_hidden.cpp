@@ -121,6 +121,15 @@ TEST_CASE("hidden objects: the builder sets them aside and a reveal rebuilds onl
   big.id = "big";
   big.shape = geometry::Shape::box(geometry::Vec3(0.2, 0.05, 0.05));
   CHECK_THROWS_WITH(b.set_revealed({big}), Contains("object 'big' is hidden but not smaller than the target"));
+  // One on the floor, beside every static: the kept key-places and base
+  // motions never planned around it.
+  geometry::MovableObject on_floor = b.hidden_objects()[0];
+  on_floor.id = "on_floor";
+  geometry::Aabb room;
+  for (const auto& st : s.statics) room.extend(geometry::transformed_bounds(st.shape.local_bounds(), st.pose));
+  on_floor.pose.translation() = geometry::Vec3(room.hi.x() + 1.0, room.hi.y() + 1.0, 0.05);
+  CHECK_THROWS_WITH(b.set_revealed({on_floor}), Contains("revealed object 0 ('on_floor')") &&
+                                                    Contains("outside every static's footprint"));
 }
 
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
