@@ -58,6 +58,12 @@ struct OccludedCells {
   /// Voxel cells: per pose, its merged box's shape (empty: the cell shape).
   std::vector<const geometry::CollisionShape*> shapes;
   std::map<std::array<long long, 3>, geometry::CollisionShape> box_shapes;  ///< by size in voxels
+
+  OccludedCells() = default;
+  OccludedCells(OccludedCells&&) = default;  // map nodes move with it: `shapes` stay valid
+  OccludedCells& operator=(OccludedCells&&) = default;
+  OccludedCells(const OccludedCells&) = delete;  // a copy's `shapes` would point into this one
+  OccludedCells& operator=(const OccludedCells&) = delete;
 };
 
 /// The voxels of each choice merged into boxes of the same union: the

@@ -61,8 +61,8 @@ struct VoxelBox {
 
 /// Cubes of edge `size` (centre and rotation each) merged into boxes that
 /// cover exactly their union, without overlap: runs along the voxels' x,
-/// then equal runs along y, then along z. Voxels off their rotation's grid
-/// stay single.
+/// then equal runs along y, then along z, on each grid (rotation and
+/// lattice offset) apart.
 std::vector<VoxelBox> merge_voxels(const std::vector<geometry::Pose>& voxels, double size);
 
 /// Per grasp: is another grasp at least as fast that waits on a subset of

@@ -14,13 +14,16 @@ namespace objsearch::builder::detail {
 std::vector<VoxelBox> merge_voxels(const std::vector<geometry::Pose>& voxels, double size) {
   std::vector<VoxelBox> out;
   if (voxels.empty()) return out;
-  // Voxels sharing a rotation lie on one grid; its origin is the first's centre.
-  std::map<std::array<long long, 4>, std::vector<std::size_t>> by_rotation;
+  // One grid per rotation and lattice offset (two containers of the same
+  // yaw need not share a lattice); its origin is its first voxel's centre.
+  std::map<std::array<long long, 7>, std::vector<std::size_t>> by_rotation;
   for (std::size_t v = 0; v < voxels.size(); ++v) {
     const Eigen::Quaterniond q(voxels[v].linear());
     const Eigen::Vector4d c = q.w() < 0 ? -q.coeffs() : q.coeffs();
-    std::array<long long, 4> key{};
+    std::array<long long, 7> key{};
     for (int i = 0; i < 4; ++i) key[i] = std::llround(c[i] * 1e9);
+    const Vec3 lattice = voxels[v].linear().transpose() * voxels[v].translation() / size;
+    for (int i = 0; i < 3; ++i) key[4 + i] = std::llround((lattice[i] - std::round(lattice[i])) * 1e4);
     by_rotation[key].push_back(v);
   }
   for (const auto& [key, members] : by_rotation) {
@@ -43,7 +46,7 @@ std::vector<VoxelBox> merge_voxels(const std::vector<geometry::Pose>& voxels, do
       b.pose.translation() = origin + rot * (0.5 * Vec3(x0 + x1, y0 + y1, z0 + z1) * size);
       out.push_back(b);
     };
-    if (!on_grid) {  // not one grid: each voxel alone
+    if (!on_grid) {  // not one grid after all (rounding at a lattice key's edge): each voxel alone
       for (std::size_t v : members) out.push_back({voxels[v], Vec3::Constant(size)});
       continue;
     }

@@ -3,6 +3,7 @@
 // unpickable-object rule, base times' triangle inequality.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
@@ -378,6 +379,15 @@ TEST_CASE("merge_voxels: boxes cover exactly the voxels' union, without overlap"
   REQUIRE(merge_voxels(block, v).size() == 1);
   CHECK(merge_voxels(block, v)[0].size.isApprox(Vec3(0.04, 0.03, 0.01)));
   CHECK(merge_voxels(block, v)[0].pose.translation().isApprox(Vec3(0.015, 0.01, 0)));
+  // A voxel a third of a voxel off the others' lattice is a grid of its
+  // own: it stays alone, the other 11 still merge.
   block[5].translation().x() += 0.3 * v;
-  CHECK(merge_voxels(block, v).size() == 12);
+  const auto apart = merge_voxels(block, v);
+  CHECK(apart.size() < 12);
+  CHECK(std::count_if(apart.begin(), apart.end(), [&](const builder::detail::VoxelBox& b) {
+          return b.pose.translation().isApprox(block[5].translation()) && b.size.isApprox(Vec3::Constant(v));
+        }) == 1);
+  double volume = 0;
+  for (const auto& b : apart) volume += b.size.prod();
+  CHECK(volume == Approx(12 * v * v * v));
 }
