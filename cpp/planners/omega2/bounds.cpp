@@ -84,7 +84,7 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
   // limit, as the tour tables keep within half of it.
   if (stop && stop->memory_limit_bytes)
     while (pattern_log2 > 0 && (std::size_t{8} << pattern_log2) > stop->memory_limit_bytes / 4) --pattern_log2;
-  if (nav == NavBound::tight && arrival && pattern_log2 > 0) pattern_.build(h, blocks_, std::size_t{1} << pattern_log2);
+  if (nav == NavBound::tight && arrival && pattern_log2 > 0) pattern_.build(h, blocks_, std::size_t{1} << pattern_log2, stop);
   entry_.assign(K, kInf);
   for (int k = 0; k < K; ++k)
     for (int u = 0; u < K; ++u)

@@ -195,8 +195,8 @@ ParameterSet<HierarchicalOptions> parameters(bool anytime) {
       .boolean("arrival_bound", &HierarchicalOptions::arrival_bound,
                "with nav_bound tight, also bound container weight by the order of first arrivals (docs/omega2.md)")
       .integer("pattern_bound", &HierarchicalOptions::pattern_bound, 0, 26,
-               "with arrival_bound, the heaviest containers solved exactly in a table of at most 2^n values "
-               "(docs/omega2.md, \"P\"); 0: off")
+               "with nav_bound tight, arrival_bound and whole_blocks, the heaviest containers solved exactly in "
+               "a table of at most 2^n values (docs/omega2.md, \"P\"); 0: off")
       .integer("max_tour_keyplaces", &HierarchicalOptions::max_tour_keyplaces, 2, 24,
                "largest tour table of the tight bound (2^n x n entries)")
       .choice("exact_containers", &HierarchicalOptions::exact_containers,

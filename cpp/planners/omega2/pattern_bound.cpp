@@ -11,7 +11,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }
 
 void PatternBound::build(const Hierarchy& h, const std::vector<std::vector<std::vector<Block>>>& blocks,
-                         std::size_t max_entries) {
+                         std::size_t max_entries,
+                         const Termination* stop) {
   slots_.clear();
   stride_.clear();
   value_.clear();
@@ -69,6 +70,12 @@ void PatternBound::build(const Hierarchy& h, const std::vector<std::vector<std::
   std::fill(p.begin(), p.end(), 0);
   for (std::size_t j = 0; j < n; ++j) p[j] = slots_[j].steps;
   for (std::size_t idx = states_; idx-- > 0;) {
+    if ((idx & 4095) == 0 && stop && stop->check_now() != StopReason::none) {
+      slots_.clear();
+      mask_ = 0;
+      std::vector<double>().swap(value_);
+      return;
+    }
     for (std::size_t from = 0; from < n; ++from) {
       double best = unrevealed_[idx] > 0 ? kInf : 0.0;
       if (best > 0)

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "objsearch/planners/omega2/hierarchy.hpp"
+#include "objsearch/search/termination.hpp"
 #include "sidney.hpp"
 
 namespace objsearch::omega2::detail {
@@ -25,7 +26,10 @@ class PatternBound {
   /// stays within `max_entries` values) and fills the table. Fewer than two
   /// containers fit: inactive (the other bounds already cover one).
   /// `blocks[c][0]`: container c's Sidney blocks from its start.
-  void build(const Hierarchy& h, const std::vector<std::vector<std::vector<Block>>>& blocks, std::size_t max_entries);
+  /// Left inactive if `stop` says stop while the table is built (like the
+  /// tour tables: a bound left out is still a bound).
+  void build(const Hierarchy& h, const std::vector<std::vector<std::vector<Block>>>& blocks, std::size_t max_entries,
+             const Termination* stop = nullptr);
   bool active() const { return !slots_.empty(); }
   /// Bit c: container c is in P.
   std::uint32_t mask() const { return mask_; }
