@@ -30,6 +30,26 @@ CameraPlacement turning_camera(const geometry::Camera& camera, double x, double 
   return p;
 }
 
+namespace {
+
+/// tan(fov / 2), recomputed only when the field of view changes (one
+/// camera per build: the cache almost always hits).
+struct HalfTan {
+  double fov = -1.0, tan = 0.0;
+  double of(double f) {
+    if (f != fov) fov = f, tan = f >= M_PI ? INFINITY : std::tan(f / 2);
+    return tan;
+  }
+};
+thread_local HalfTan horizontal_tan, vertical_tan;
+
+/// |atan2(a, x)| <= fov / 2 for x > 0.
+bool within_half_angle(double a, double x, double fov, HalfTan& cache) {
+  return std::abs(a) <= x * cache.of(fov);
+}
+
+}  // namespace
+
 bool in_view(const geometry::Camera& camera, const CameraPlacement& placement, const Vec3& point) {
   const Vec3 v = point - placement.position;
   const double dist = v.norm();
@@ -40,8 +60,10 @@ bool in_view(const geometry::Camera& camera, const CameraPlacement& placement, c
   }
   const Vec3 c = placement.frame.transpose() * v;  // forward, left, up
   if (c.x() <= 0) return false;
-  return std::abs(std::atan2(c.y(), c.x())) <= camera.horizontal_fov / 2 &&
-         std::abs(std::atan2(c.z(), c.x())) <= camera.vertical_fov / 2;
+  // |atan2(y, x)| <= fov / 2 with x > 0, without the arc tangent (two per
+  // sample were a tenth of the key-place stage): |y| <= x tan(fov / 2).
+  return within_half_angle(c.y(), c.x(), camera.horizontal_fov, horizontal_tan) &&
+         within_half_angle(c.z(), c.x(), camera.vertical_fov, vertical_tan);
 }
 
 }  // namespace objsearch::perception

@@ -628,3 +628,32 @@ TEST_CASE("a camera that cannot be lowered backs away to see a low level under i
                        std::acos(backed[1].frame.col(0).dot(backed[2].frame.col(0)));
   CHECK(perception::scan_time(backed, rig) == Approx(2 * 1.8 / 0.25 + turns / rig.head_speed + 2 * rig.dwell));
 }
+
+TEST_CASE("in_view: the field of view test agrees with its arc-tangent definition", "[perception]") {
+  // The definition: in range, in front, |atan2(left, forward)| <= hfov / 2
+  // and |atan2(up, forward)| <= vfov / 2 in the camera's frame.
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int inside = 0, outside = 0;
+  for (int t = 0; t < 20000; ++t) {
+    geometry::Camera cam;
+    cam.horizontal_fov = std::uniform_real_distribution<double>(0.2, 3.5)(rng);
+    cam.vertical_fov = std::uniform_real_distribution<double>(0.2, 3.5)(rng);
+    cam.min_range = 0.05;
+    cam.max_range = 3.0;
+    const perception::CameraPlacement place =
+        perception::aimed_camera(cam, u(rng), u(rng), Vec3(u(rng) * 2, u(rng) * 2, u(rng)));
+    const Vec3 p = place.position + 2.0 * Vec3(u(rng), u(rng), u(rng));
+    const Vec3 v = p - place.position;
+    const Vec3 c = place.frame.transpose() * v;
+    const double d = v.norm();
+    const double h = std::abs(std::atan2(c.y(), c.x())), e = std::abs(std::atan2(c.z(), c.x()));
+    if (std::abs(h - cam.horizontal_fov / 2) < 1e-9 || std::abs(e - cam.vertical_fov / 2) < 1e-9) continue;
+    const bool expected = d >= cam.min_range && d <= cam.max_range && c.x() > 0 && h <= cam.horizontal_fov / 2 &&
+                          e <= cam.vertical_fov / 2;
+    CHECK(perception::in_view(cam, place, p) == expected);
+    (expected ? inside : outside)++;
+  }
+  CHECK(inside > 1000);
+  CHECK(outside > 1000);
+}
