@@ -195,26 +195,22 @@ def main(argv=None) -> int:
               f"{statistics.median(results[s]['omega2-astar-paper']['plan'].stats.planning_time_s for s in results):.3f} s, "
               f"median expansions {statistics.median(results[s]['omega2-astar-paper']['plan'].stats.expanded for s in results):.0f}"
               + (f"; plot {png}" if png else ""), flush=True)
-        if "omega2-astar-before" in results[0]:
-            b = [results[s]["omega2-astar-before"] for s in results]
+        # The same search without one bound, run in the same process.
+        for key, what, expansions, bound, note in (
+                ("omega2-astar-before", "before the first-arrival bound (arrival_bound 0)", "before / after",
+                 "after / before", " (both stop at the time limit when unfinished)"),
+                ("omega2-astar-no-pattern", "without the pattern bound (pattern_bound 0)", "without / with",
+                 "with / without", "")):
+            if key not in results[0]:
+                continue
+            b = [results[s][key] for s in results]
             ratio = [x["plan"].stats.expanded / max(1, y["plan"].stats.expanded) for x, y in zip(b, a)]
-            print(f"  - before the first-arrival bound (arrival_bound 0): finished "
+            print(f"  - {what}: finished "
                   f"{sum(r['finished'] for r in b)}/{len(b)}, median "
                   f"{statistics.median(r['plan'].stats.planning_time_s for r in b):.3f} s, median expansions "
-                  f"{statistics.median(r['plan'].stats.expanded for r in b):.0f}; expansions before / after per "
-                  f"seed: median {statistics.median(ratio):.2f} (min {min(ratio):.2f}, max {max(ratio):.2f}) "
-                  f"(both stop at the time limit when unfinished); start bound after / before: median "
-                  f"{statistics.median(x['plan'].stats.counters['start_bound'] / y['plan'].stats.counters['start_bound'] for x, y in zip(a, b)):.3f}",
-                  flush=True)
-        if "omega2-astar-no-pattern" in results[0]:
-            b = [results[s]["omega2-astar-no-pattern"] for s in results]
-            ratio = [x["plan"].stats.expanded / max(1, y["plan"].stats.expanded) for x, y in zip(b, a)]
-            print(f"  - without the pattern bound (pattern_bound 0): finished "
-                  f"{sum(r['finished'] for r in b)}/{len(b)}, median "
-                  f"{statistics.median(r['plan'].stats.planning_time_s for r in b):.3f} s, median expansions "
-                  f"{statistics.median(r['plan'].stats.expanded for r in b):.0f}; expansions without / with per "
-                  f"seed: median {statistics.median(ratio):.2f} (min {min(ratio):.2f}, max {max(ratio):.2f}); "
-                  f"start bound with / without: median "
+                  f"{statistics.median(r['plan'].stats.expanded for r in b):.0f}; expansions {expansions} per "
+                  f"seed: median {statistics.median(ratio):.2f} (min {min(ratio):.2f}, max {max(ratio):.2f})"
+                  f"{note}; start bound {bound}: median "
                   f"{statistics.median(x['plan'].stats.counters['start_bound'] / y['plan'].stats.counters['start_bound'] for x, y in zip(a, b)):.3f}",
                   flush=True)
         for s in results:

@@ -83,6 +83,33 @@ py::ssize_t dof(const PickMotionData& m) {
 
 }  // namespace
 
+/// The per-run arrays of simulate_searches (and of the hidden-object
+/// simulator, whose runs extend SimulatedSearch).
+template <class Run>
+AnyDict run_arrays(const std::vector<Run>& runs) {
+  const py::ssize_t n = static_cast<py::ssize_t>(runs.size());
+  py::array_t<double> time(n), planning(n);
+  py::array_t<bool> found(n);
+  py::array_t<int> steps(n), replans(n), failures(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const SimulatedSearch& r = runs[i];
+    time.mutable_at(i) = r.time_to_find;
+    planning.mutable_at(i) = r.planning_time_s;
+    found.mutable_at(i) = r.found;
+    steps.mutable_at(i) = r.steps;
+    replans.mutable_at(i) = r.replans;
+    failures.mutable_at(i) = r.pick_failures;
+  }
+  AnyDict d;
+  d["time_to_find"] = time;
+  d["found"] = found;
+  d["steps"] = steps;
+  d["replans"] = replans;
+  d["pick_failures"] = failures;
+  d["planning_time_s"] = planning;
+  return d;
+}
+
 void init_session(py::module_& m) {
   py::class_<Action> action(m, "Action",
                             "What the robot is to do next (SearchSession.next_step): a move, a pick, or done");
@@ -293,19 +320,9 @@ void init_session(py::module_& m) {
       }
       return out;
     });
-    const py::ssize_t n = static_cast<py::ssize_t>(runs.size());
-    py::array_t<double> time(n), planning(n);
-    py::array_t<bool> found(n);
-    py::array_t<int> steps(n), replans(n), failures(n);
+    AnyDict d = run_arrays(runs);
     py::list reveals;
-    for (py::ssize_t i = 0; i < n; ++i) {
-      const HiddenSearch& r = runs[i];
-      time.mutable_at(i) = r.time_to_find;
-      planning.mutable_at(i) = r.planning_time_s;
-      found.mutable_at(i) = r.found;
-      steps.mutable_at(i) = r.steps;
-      replans.mutable_at(i) = r.replans;
-      failures.mutable_at(i) = r.pick_failures;
+    for (const HiddenSearch& r : runs) {
       py::list events;
       for (const Reveal& v : r.reveals)
         events.append(py::dict(py::arg("step") = v.step, py::arg("objects") = v.objects,
@@ -313,13 +330,6 @@ void init_session(py::module_& m) {
                                py::arg("rebuild_s") = v.rebuild_s, py::arg("planning_s") = v.planning_s));
       reveals.append(events);
     }
-    AnyDict d;
-    d["time_to_find"] = time;
-    d["found"] = found;
-    d["steps"] = steps;
-    d["replans"] = replans;
-    d["pick_failures"] = failures;
-    d["planning_time_s"] = planning;
     d["first_plan"] = runs.empty() ? std::vector<std::string>{} : runs[0].first_plan;
     d["reveals"] = reveals;
     return d;
@@ -350,26 +360,7 @@ void init_session(py::module_& m) {
       }
       return out;
     });
-    const py::ssize_t n = static_cast<py::ssize_t>(runs.size());
-    py::array_t<double> time(n), planning(n);
-    py::array_t<bool> found(n);
-    py::array_t<int> steps(n), replans(n), failures(n);
-    for (py::ssize_t i = 0; i < n; ++i) {
-      time.mutable_at(i) = runs[i].time_to_find;
-      planning.mutable_at(i) = runs[i].planning_time_s;
-      found.mutable_at(i) = runs[i].found;
-      steps.mutable_at(i) = runs[i].steps;
-      replans.mutable_at(i) = runs[i].replans;
-      failures.mutable_at(i) = runs[i].pick_failures;
-    }
-    AnyDict d;
-    d["time_to_find"] = time;
-    d["found"] = found;
-    d["steps"] = steps;
-    d["replans"] = replans;
-    d["pick_failures"] = failures;
-    d["planning_time_s"] = planning;
-    return d;
+    return run_arrays(runs);
   }, py::arg("plan"), py::arg("target_cells"), py::kw_only(), py::arg("planner") = "",
      py::arg("settings") = AnyDict(), py::arg("time_limit") = py::none(), py::arg("seed") = 1,
      py::arg("replan") = true, py::arg("pick_failure") = 0.0,
