@@ -110,8 +110,7 @@ class ArmChecker {
     if (carried) {
       Body b;
       b.link = robot.tool_link();
-      b.shapes.emplace_back(*carried);
-      b.in_link.push_back(carried_in_tool);
+      b.add(*carried, carried_in_tool);
       // Its farthest point from the tool frame's origin widens the tool's ball.
       const geometry::Aabb box = carried->local_bounds();
       b.extra_radius = carried_in_tool.translation().norm() + 0.5 * (box.hi - box.lo).norm();
@@ -173,7 +172,17 @@ class ArmChecker {
     double extra_radius = 0.0;  ///< a carried object: its farthest point from the link's origin
     std::vector<geometry::CollisionShape> shapes;
     std::vector<Pose> in_link, world;  // world: for fixed links; for arm links, refreshed by place()
+    std::vector<Vec3> centre;          // each shape's ball: centre in the shape's frame, radius
+    std::vector<double> radius;
+    void add(const geometry::Shape& shape, const Pose& pose) {
+      shapes.emplace_back(shape);
+      in_link.push_back(pose);
+      const geometry::Aabb box = shape.local_bounds();
+      centre.push_back(0.5 * (box.lo + box.hi));
+      radius.push_back(0.5 * (box.hi - box.lo).norm());
+    }
   };
+  static constexpr double kMinBelow = 1e-4;  // m
   struct Check {
     enum Kind { World, Fixed, Arm } kind;
     int a, b;  // arm body; fixed body or second arm body
@@ -183,10 +192,7 @@ class ArmChecker {
     Body b;
     b.link = l;
     const auto& link = robot_.links()[l];
-    for (std::size_t s = 0; s < link.shapes.size(); ++s) {
-      b.shapes.emplace_back(link.shapes[s]);
-      b.in_link.push_back(link.shape_poses[s]);
-    }
+    for (std::size_t s = 0; s < link.shapes.size(); ++s) b.add(link.shapes[s], link.shape_poses[s]);
     return b;
   }
 
@@ -215,17 +221,23 @@ class ArmChecker {
     return false;
   }
 
-  double clearance(const Check& c) const {
+  /// The check's clearance when it is under `below`, else some value in
+  /// [below, clearance]: shapes whose balls (or, against the world, whose
+  /// bounds) are farther apart than the answer so far are not measured.
+  double clearance(const Check& c, double below) const {
     const Body& a = arm_[c.a];
-    double d = std::numeric_limits<double>::infinity();
+    double d = below;
     for (std::size_t i = 0; i < a.shapes.size() && d > 0; ++i) {
       if (c.kind == Check::World) {
-        d = std::min(d, world_.distance(a.shapes[i], a.world[i]));
+        d = std::min(d, world_.distance(a.shapes[i], a.world[i], d));
         continue;
       }
       const Body& b = c.kind == Check::Fixed ? fixed_[c.b] : arm_[c.b];
-      for (std::size_t j = 0; j < b.shapes.size() && d > 0; ++j)
+      const Vec3 ca = a.world[i] * a.centre[i];
+      for (std::size_t j = 0; j < b.shapes.size() && d > 0; ++j) {
+        if ((b.world[j] * b.centre[j] - ca).norm() - a.radius[i] - b.radius[j] >= d) continue;
         d = std::min(d, geometry::shapes_distance(a.shapes[i], a.world[i], b.shapes[j], b.world[j]));
+      }
     }
     return d;
   }
@@ -259,7 +271,10 @@ class ArmChecker {
       // A zero bound proves nothing, even where nothing moves (needed 0):
       // the configuration itself must still be clear.
       const double bound = clearance_bound(checks_[k]);
-      out[k] = bound > 0.0 && bound >= needed[k] ? bound : clearance(checks_[k]);
+      // Only `needed` is wanted of a clearance (kMinBelow: a configuration
+      // with nothing moving must still be shown clear, by a margin above
+      // FCL's error).
+      out[k] = bound > 0.0 && bound >= needed[k] ? bound : clearance(checks_[k], std::max(needed[k], kMinBelow));
       if (out[k] <= 0.0) return false;
     }
     return true;

@@ -55,9 +55,14 @@ struct StaticWorld::Impl {
 
   static bool on_near(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& best) {
     auto* q = static_cast<Query*>(data);
-    const std::size_t i = part_of(a, b);
-    const double d = geometry::shapes_distance(*q->shape, *q->pose, q->world->shapes[i], q->world->poses[i]);
-    if (d < q->distance) q->distance = d;
+    // FCL measures the first leaf it reaches whatever its bounds' distance;
+    // a part whose bounds are already farther than the answer so far (or
+    // the caller's `below`) cannot lower it.
+    if (a->getAABB().distance(b->getAABB()) < q->distance) {
+      const std::size_t i = part_of(a, b);
+      const double d = geometry::shapes_distance(*q->shape, *q->pose, q->world->shapes[i], q->world->poses[i]);
+      if (d < q->distance) q->distance = d;
+    }
     best = q->distance;
     return q->distance <= 0.0;
   }
@@ -106,9 +111,10 @@ bool StaticWorld::collides(const geometry::CollisionShape& shape, const geometry
   return q.hit;
 }
 
-double StaticWorld::distance(const geometry::CollisionShape& shape, const geometry::Pose& pose) const {
+double StaticWorld::distance(const geometry::CollisionShape& shape, const geometry::Pose& pose, double below) const {
   if (impl_->proxies.empty()) return std::numeric_limits<double>::infinity();
   Impl::Query q{impl_.get(), &shape, &pose};
+  q.distance = below;
   auto query = box_proxy(geometry::transformed_bounds(shape.local_bounds(), pose), nullptr);
   impl_->manager.distance(query.get(), &q, &Impl::on_near);
   return q.distance;

@@ -99,6 +99,60 @@ TEST_CASE("arm_motion_valid: a sweep through a post is caught, the same sweep wi
   CHECK(dense_free(robot, open, base, {a, b}, 1e-3));
 }
 
+TEST_CASE("StaticWorld::distance below a bound: exact under it, between it and the distance over it", "[arm_motion]") {
+  // Random boxes, cylinders and spheres against a world of random parts;
+  // the truth is the smallest pairwise FCL distance, part by part, without
+  // the broad phase.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto random_shape = [&](int kind) {
+    if (kind == 0) return geometry::Shape::box(Vec3(0.02 + 0.2 * u(rng), 0.02 + 0.2 * u(rng), 0.02 + 0.2 * u(rng)));
+    if (kind == 1) return geometry::Shape::cylinder(0.01 + 0.08 * u(rng), 0.02 + 0.3 * u(rng));
+    return geometry::Shape::sphere(0.01 + 0.1 * u(rng));
+  };
+  auto random_pose = [&](double spread) {
+    Pose p = Pose::Identity();
+    p.linear() = Eigen::Quaterniond(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized().toRotationMatrix();
+    p.translation() = Vec3(spread * u(rng), spread * u(rng), spread * u(rng));
+    return p;
+  };
+  int exact = 0, capped = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    geometry::Scene scene;
+    for (int k = 0; k < 8; ++k) {
+      geometry::StaticPart part;
+      part.name = "part" + std::to_string(k);
+      part.shape = random_shape(k % 3);
+      part.pose = random_pose(1.2);
+      scene.statics.push_back(part);
+    }
+    const motion::StaticWorld world(scene);
+    std::vector<geometry::CollisionShape> parts;
+    for (const auto& part : scene.statics) parts.emplace_back(part.shape);
+    for (int q = 0; q < 10; ++q) {
+      const geometry::CollisionShape shape(random_shape(q % 3));
+      const Pose pose = random_pose(1.2);
+      double truth = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < parts.size(); ++k)
+        truth = std::min(truth, geometry::shapes_distance(shape, pose, parts[k], scene.statics[k].pose));
+      CHECK(world.distance(shape, pose) == Approx(truth).margin(1e-9));
+      for (double below : {0.0, 0.01, 0.05, 0.1, 0.2, 0.4}) {
+        const double d = world.distance(shape, pose, below);
+        if (truth < below) {
+          CHECK(d == Approx(truth).margin(1e-9));
+          ++exact;
+        } else {
+          CHECK(d >= below);
+          CHECK(d <= truth + 1e-9);
+          ++capped;
+        }
+      }
+    }
+  }
+  CHECK(exact > 100);  // both sides of the bound are exercised
+  CHECK(capped > 100);
+}
+
 TEST_CASE("plan_picks: an object on a table", "[arm_motion]") {
   const auto robot = robot::RobotModel::default_robot();
   const geometry::Scene scene = table_scene();

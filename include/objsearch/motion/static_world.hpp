@@ -1,6 +1,7 @@
 #pragma once
 // The static world of a scene prepared for many collision queries (FCL
 // broad phase over the static parts). FCL types stay in the source file.
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -22,8 +23,12 @@ class StaticWorld {
   /// Does the shape at this pose meet any static part (touching counts)?
   bool collides(const geometry::CollisionShape& shape, const geometry::Pose& pose) const;
   /// Smallest distance from the shape to the static parts (0 when they meet,
-  /// infinity when there are none).
-  double distance(const geometry::CollisionShape& shape, const geometry::Pose& pose) const;
+  /// infinity when there are none). With `below`: that distance when it is
+  /// under `below`, else some value in [below, distance]; parts farther
+  /// than `below` by their bounds are not measured (a clearance check that
+  /// needs only so much).
+  double distance(const geometry::CollisionShape& shape, const geometry::Pose& pose,
+                  double below = std::numeric_limits<double>::infinity()) const;
   /// A cheap lower bound on the distance from anything inside `box` to the
   /// static parts: the distance to the nearest part's bounds (0 when they
   /// overlap, infinity when there are none).
