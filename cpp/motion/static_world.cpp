@@ -23,6 +23,21 @@ std::shared_ptr<fcl::CollisionObjectd> box_proxy(const geometry::Aabb& box, void
   return object;
 }
 
+/// The query's proxy, one per thread and reused: a fresh box and object per
+/// query was a tenth of an arm check's cost in allocation alone.
+fcl::CollisionObjectd* query_proxy(const geometry::Aabb& box) {
+  struct Proxy {
+    std::shared_ptr<fcl::Boxd> shape = std::make_shared<fcl::Boxd>(1.0, 1.0, 1.0);
+    fcl::CollisionObjectd object{shape};
+  };
+  thread_local Proxy proxy;
+  proxy.shape->side = (box.hi - box.lo).cwiseMax(1e-9);
+  proxy.shape->computeLocalAABB();
+  proxy.object.setTranslation(0.5 * (box.lo + box.hi));
+  proxy.object.computeAABB();
+  return &proxy.object;
+}
+
 }  // namespace
 
 struct StaticWorld::Impl {
@@ -106,8 +121,7 @@ StaticWorld& StaticWorld::operator=(StaticWorld&&) noexcept = default;
 bool StaticWorld::collides(const geometry::CollisionShape& shape, const geometry::Pose& pose) const {
   if (impl_->proxies.empty()) return false;
   Impl::Query q{impl_.get(), &shape, &pose};
-  auto query = box_proxy(geometry::transformed_bounds(shape.local_bounds(), pose), nullptr);
-  impl_->manager.collide(query.get(), &q, &Impl::on_overlap);
+  impl_->manager.collide(query_proxy(geometry::transformed_bounds(shape.local_bounds(), pose)), &q, &Impl::on_overlap);
   return q.hit;
 }
 
@@ -115,16 +129,14 @@ double StaticWorld::distance(const geometry::CollisionShape& shape, const geomet
   if (impl_->proxies.empty()) return std::numeric_limits<double>::infinity();
   Impl::Query q{impl_.get(), &shape, &pose};
   q.distance = below;
-  auto query = box_proxy(geometry::transformed_bounds(shape.local_bounds(), pose), nullptr);
-  impl_->manager.distance(query.get(), &q, &Impl::on_near);
+  impl_->manager.distance(query_proxy(geometry::transformed_bounds(shape.local_bounds(), pose)), &q, &Impl::on_near);
   return q.distance;
 }
 
 double StaticWorld::distance_bound(const geometry::Aabb& box) const {
   if (impl_->proxies.empty()) return std::numeric_limits<double>::infinity();
   Impl::Query q{impl_.get(), nullptr, nullptr};
-  auto query = box_proxy(box, nullptr);
-  impl_->manager.distance(query.get(), &q, &Impl::on_near_bounds);
+  impl_->manager.distance(query_proxy(box), &q, &Impl::on_near_bounds);
   return q.distance;
 }
 
