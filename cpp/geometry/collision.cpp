@@ -1,5 +1,8 @@
 #include "objsearch/geometry/collision.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/convex.h>
@@ -71,6 +74,33 @@ Aabb transformed_bounds(const Aabb& local, const Pose& pose) {
     out.extend(pose * Vec3((i & 1) ? local.hi.x() : local.lo.x(), (i & 2) ? local.hi.y() : local.lo.y(),
                            (i & 4) ? local.hi.z() : local.lo.z()));
   return out;
+}
+
+double bounds_gap(const Aabb& a, const Pose& pose_a, const Aabb& b, const Pose& pose_b, double enough) {
+  if (a.empty() || b.empty()) return 0.0;
+  // In A's frame: B's axes are R's columns, t joins the centres.
+  const Eigen::Matrix3d ra = pose_a.linear();
+  const Eigen::Matrix3d r = ra.transpose() * pose_b.linear();
+  const Vec3 t = ra.transpose() * (pose_b * (0.5 * (b.lo + b.hi)) - pose_a * (0.5 * (a.lo + a.hi)));
+  const Vec3 ha = 0.5 * (a.hi - a.lo), hb = 0.5 * (b.hi - b.lo);
+  const Eigen::Matrix3d abs_r = r.cwiseAbs();
+  // Projections are 1-Lipschitz, so each axis' gap is at most the distance.
+  double best = 0.0;
+  for (int i = 0; i < 3 && best < enough; ++i) best = std::max(best, std::abs(t[i]) - ha[i] - hb.dot(abs_r.row(i)));
+  for (int j = 0; j < 3 && best < enough; ++j)
+    best = std::max(best, std::abs(t.dot(r.col(j))) - ha.dot(abs_r.col(j)) - hb[j]);
+  for (int i = 0; i < 3 && best < enough; ++i)
+    for (int j = 0; j < 3 && best < enough; ++j) {
+      // Axis A_i x B_j, of length sqrt(1 - R_ij^2); B_m . axis = +-R_{i,k}
+      // for the other two m, k of B's axes.
+      const double length = std::sqrt(std::max(0.0, 1.0 - r(i, j) * r(i, j)));
+      if (length < 1e-6) continue;
+      const Vec3 axis = Vec3::Unit(i).cross(r.col(j));
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double rb = hb[j1] * abs_r(i, j2) + hb[j2] * abs_r(i, j1);
+      best = std::max(best, (std::abs(t.dot(axis)) - ha.dot(axis.cwiseAbs()) - rb) / length);
+    }
+  return best;
 }
 
 }  // namespace objsearch::geometry

@@ -183,6 +183,7 @@ class ArmChecker {
     }
   };
   static constexpr double kMinBelow = 1e-4;  // m
+  static constexpr double kAnyGap = std::numeric_limits<double>::min();  // bounds_gap: stop at any separation
   struct Check {
     enum Kind { World, Fixed, Arm } kind;
     int a, b;  // arm body; fixed body or second arm body
@@ -215,15 +216,22 @@ class ArmChecker {
         continue;
       }
       const Body& b = c.kind == Check::Fixed ? fixed_[c.b] : arm_[c.b];
-      for (std::size_t j = 0; j < b.shapes.size(); ++j)
+      const Vec3 ca = a.world[i] * a.centre[i];
+      for (std::size_t j = 0; j < b.shapes.size(); ++j) {
+        // Cheapest first: the shapes' balls, their turned boxes, then FCL.
+        if ((b.world[j] * b.centre[j] - ca).norm() > a.radius[i] + b.radius[j]) continue;
+        if (geometry::bounds_gap(a.shapes[i].local_bounds(), a.world[i], b.shapes[j].local_bounds(), b.world[j],
+                                 kAnyGap) > 0.0)
+          continue;
         if (geometry::shapes_meet(a.shapes[i], a.world[i], b.shapes[j], b.world[j])) return true;
+      }
     }
     return false;
   }
 
   /// The check's clearance when it is under `below`, else some value in
-  /// [below, clearance]: shapes whose balls (or, against the world, whose
-  /// bounds) are farther apart than the answer so far are not measured.
+  /// [below, clearance]: shapes whose balls or turned boxes (bounds_gap)
+  /// are farther apart than the answer so far are not measured.
   double clearance(const Check& c, double below) const {
     const Body& a = arm_[c.a];
     double d = below;
@@ -236,6 +244,8 @@ class ArmChecker {
       const Vec3 ca = a.world[i] * a.centre[i];
       for (std::size_t j = 0; j < b.shapes.size() && d > 0; ++j) {
         if ((b.world[j] * b.centre[j] - ca).norm() - a.radius[i] - b.radius[j] >= d) continue;
+        if (geometry::bounds_gap(a.shapes[i].local_bounds(), a.world[i], b.shapes[j].local_bounds(), b.world[j], d) >= d)
+          continue;
         d = std::min(d, geometry::shapes_distance(a.shapes[i], a.world[i], b.shapes[j], b.world[j]));
       }
     }

@@ -64,17 +64,23 @@ struct StaticWorld::Impl {
   static bool on_overlap(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
     auto* q = static_cast<Query*>(data);
     const std::size_t i = part_of(a, b);
-    q->hit = geometry::shapes_meet(*q->shape, *q->pose, q->world->shapes[i], q->world->poses[i]);
+    // The boxes' bounds overlap; their turned boxes may still be apart.
+    q->hit = geometry::bounds_gap(q->shape->local_bounds(), *q->pose, q->world->shapes[i].local_bounds(),
+                                  q->world->poses[i], std::numeric_limits<double>::min()) <= 0 &&
+             geometry::shapes_meet(*q->shape, *q->pose, q->world->shapes[i], q->world->poses[i]);
     return q->hit;  // true stops the traversal
   }
 
   static bool on_near(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& best) {
     auto* q = static_cast<Query*>(data);
     // FCL measures the first leaf it reaches whatever its bounds' distance;
-    // a part whose bounds are already farther than the answer so far (or
-    // the caller's `below`) cannot lower it.
-    if (a->getAABB().distance(b->getAABB()) < q->distance) {
-      const std::size_t i = part_of(a, b);
+    // a part whose bounds (world boxes, then both shapes' own turned boxes)
+    // are already farther than the answer so far (or the caller's `below`)
+    // cannot lower it.
+    const std::size_t i = part_of(a, b);
+    if (a->getAABB().distance(b->getAABB()) < q->distance &&
+        geometry::bounds_gap(q->shape->local_bounds(), *q->pose, q->world->shapes[i].local_bounds(),
+                             q->world->poses[i], q->distance) < q->distance) {
       const double d = geometry::shapes_distance(*q->shape, *q->pose, q->world->shapes[i], q->world->poses[i]);
       if (d < q->distance) q->distance = d;
     }

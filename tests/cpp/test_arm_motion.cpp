@@ -99,6 +99,55 @@ TEST_CASE("arm_motion_valid: a sweep through a post is caught, the same sweep wi
   CHECK(dense_free(robot, open, base, {a, b}, 1e-3));
 }
 
+TEST_CASE("bounds_gap: at most the boxes' distance, exact across a face, 0 when they overlap", "[arm_motion]") {
+  // Truth: FCL's distance between the two boxes themselves.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto random_pose = [&] {
+    Pose p = Pose::Identity();
+    p.linear() = Eigen::Quaterniond(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized().toRotationMatrix();
+    p.translation() = Vec3(u(rng), u(rng), u(rng));
+    return p;
+  };
+  auto random_bounds = [&] {
+    geometry::Aabb box;
+    box.lo = Vec3(-0.3 * u(rng), -0.3 * u(rng), -0.3 * u(rng)) - Vec3::Constant(0.01);
+    box.hi = Vec3(0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng)) + Vec3::Constant(0.01);
+    return box;
+  };
+  int apart = 0, tight = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const geometry::Aabb a = random_bounds(), b = random_bounds();
+    const Pose pa = random_pose(), pb = random_pose();
+    // A box of these bounds: centred at the bounds' centre in its frame.
+    auto solid = [](const geometry::Aabb& box, const Pose& p, Pose& at) {
+      at = p;
+      at.translation() = p * (0.5 * (box.lo + box.hi));
+      return geometry::CollisionShape(geometry::Shape::box(box.hi - box.lo));
+    };
+    Pose at_a, at_b;
+    const auto sa = solid(a, pa, at_a), sb = solid(b, pb, at_b);
+    const double truth = geometry::shapes_distance(sa, at_a, sb, at_b);
+    const double gap = geometry::bounds_gap(a, pa, b, pb);
+    CHECK(gap >= 0.0);
+    CHECK(gap <= truth + 1e-6);
+    if (truth > 0) ++apart;
+    if (truth > 0 && gap > 0.5 * truth) ++tight;
+    if (truth == 0) CHECK(gap == 0.0);
+  }
+  CHECK(apart > 1000);
+  CHECK(tight > apart / 2);  // a useful bound, not only a valid one
+  // Two unit boxes side by side along x, 0.25 apart, one turned about x:
+  // the gap is exact.
+  geometry::Aabb unit;
+  unit.lo = Vec3::Constant(-0.5);
+  unit.hi = Vec3::Constant(0.5);
+  Pose turned = Pose::Identity();
+  turned.linear() = Eigen::AngleAxisd(0.3, Vec3::UnitX()).toRotationMatrix();
+  turned.translation() = Vec3(1.25, 0, 0);
+  CHECK(geometry::bounds_gap(unit, Pose::Identity(), unit, turned) == Approx(0.25));
+}
+
 TEST_CASE("StaticWorld::distance below a bound: exact under it, between it and the distance over it", "[arm_motion]") {
   // Random boxes, cylinders and spheres against a world of random parts;
   // the truth is the smallest pairwise FCL distance, part by part, without

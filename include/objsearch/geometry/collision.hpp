@@ -2,6 +2,7 @@
 // Exact overlap tests between shapes with FCL: primitives as FCL
 // primitives, meshes as OBBRSS bounding-volume hierarchies. FCL types stay
 // in the source file.
+#include <limits>
 #include <memory>
 
 #include "objsearch/geometry/shape.hpp"
@@ -36,5 +37,15 @@ double shapes_distance(const CollisionShape& a, const Pose& pose_a, const Collis
 
 /// World bounds of a box of local bounds `local` under `pose`.
 Aabb transformed_bounds(const Aabb& local, const Pose& pose);
+
+/// A lower bound on the distance between two boxes given as local bounds
+/// under rigid poses (so on the distance between any shapes inside them):
+/// the widest gap between their projections on the 15 axes of the
+/// separating-axis test (each box's face normals and their cross
+/// products); 0 when no axis separates them. Exact for boxes that face
+/// each other across a face. Stops at the first axis whose gap reaches
+/// `enough` (the answer is then that gap: still a lower bound).
+double bounds_gap(const Aabb& a, const Pose& pose_a, const Aabb& b, const Pose& pose_b,
+                  double enough = std::numeric_limits<double>::infinity());
 
 }  // namespace objsearch::geometry
