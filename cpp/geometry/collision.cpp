@@ -61,6 +61,12 @@ bool shapes_meet(const CollisionShape& a, const Pose& pose_a, const CollisionSha
 
 double shapes_distance(const CollisionShape& a, const Pose& pose_a, const CollisionShape& b, const Pose& pose_b) {
   fcl::DistanceRequestd request;  // no nearest points, unsigned: only the clearance is wanted
+  // FCL's own GJK, not libccd's: FCL 0.7's libccd distance overstates
+  // aligned pairs (two unit cubes 3 m apart along y: 3.162; a cylinder
+  // 0.45 m beside a box: 0.450086), and every certified motion check
+  // clears pieces by these distances, so they must never be too large.
+  request.gjk_solver_type = fcl::GST_INDEP;
+  request.distance_tolerance = 1e-8;
   fcl::DistanceResultd result;
   const double d =
       fcl::distance(a.impl_->geometry.get(), pose_a, b.impl_->geometry.get(), pose_b, request, result);

@@ -442,6 +442,45 @@ TEST_CASE("swept: shapes_distance against the analytic sphere-box distance", "[s
             << worst_under << " m\n";
 }
 
+TEST_CASE("swept: shapes_distance never overstates box-box and cylinder-box distances, aligned ones included",
+          "[swept]") {
+  // Axis-aligned pairs, whose distance is the norm of the per-axis gaps:
+  // random sizes and offsets, and the degenerate placements (offset along
+  // one axis only, centres on a line) where FCL 0.7's libccd distance
+  // gave two unit cubes 3 m apart 3.162.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const motion::SweptOptions options;
+  double worst_over = 0.0;
+  auto check = [&](const Shape& a, const Vec3& ha, const Shape& b, const Vec3& hb, const Vec3& offset) {
+    const double expected = (offset.cwiseAbs() - ha - hb).cwiseMax(0.0).norm();
+    const double d = geometry::shapes_distance(CollisionShape(a), Pose::Identity(), CollisionShape(b), pose_at(offset));
+    INFO("offset " << offset.transpose() << ": expected " << expected << ", FCL " << d);
+    CHECK(d <= expected + options.distance_slack);
+    CHECK(d >= expected - 1e-6);
+    worst_over = std::max(worst_over, d - expected);
+  };
+  const Shape cube = Shape::box(Vec3::Ones());
+  for (double y : {1.5, 2.0, 2.5, 3.0, 4.0, 6.0}) check(cube, Vec3::Constant(0.5), cube, Vec3::Constant(0.5), Vec3(0, y, 0));
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Vec3 sa(0.02 + 0.6 * u(rng), 0.02 + 0.6 * u(rng), 0.02 + 0.6 * u(rng));
+    const Vec3 sb(0.02 + 0.6 * u(rng), 0.02 + 0.6 * u(rng), 0.02 + 0.6 * u(rng));
+    Vec3 offset(4 * u(rng) - 2, 4 * u(rng) - 2, 4 * u(rng) - 2);
+    if (trial % 3 == 0) offset = Vec3::Unit(trial % 9 / 3) * offset.x();  // on one axis only
+    check(Shape::box(sa), sa / 2, Shape::box(sb), sb / 2, offset);
+    // A cylinder (axis z) beside the box across a face: the distance is the
+    // gap along that face's normal less nothing (the radius is in hb).
+    const double r = 0.01 + 0.1 * u(rng), length = 0.02 + 0.5 * u(rng);
+    const int axis = trial % 2;  // x or y: the cylinder's side faces the box
+    Vec3 side = Vec3::Zero();
+    side[axis] = (trial % 4 < 2 ? 1 : -1) * (sa[axis] / 2 + r + 2 * u(rng));
+    side[2] = (trial % 5 == 0) ? 0.0 : (sa.z() / 2 + length / 2) * (2 * u(rng) - 1);
+    check(Shape::box(sa), sa / 2, Shape::cylinder(r, length), Vec3(r, r, length / 2), side);
+  }
+  std::cout << "[swept] shapes_distance vs exact aligned box-box and cylinder-box: worst over " << worst_over
+            << " m\n";
+}
+
 // Speed on pick motions planned by plan_picks: objects on a table, the
 // cells behind them (their occluded volume), each pick checked out (links)
 // and back (carrying the object).

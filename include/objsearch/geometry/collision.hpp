@@ -31,8 +31,9 @@ class CollisionShape {
 bool shapes_meet(const CollisionShape& a, const Pose& pose_a, const CollisionShape& b, const Pose& pose_b);
 
 /// Smallest distance between the two shapes at these poses; 0 when they
-/// meet. FCL's distance (GJK via libccd for primitives, to about 1e-6 m;
-/// meshes are their triangle surfaces, as in shapes_meet).
+/// meet. FCL's distance (its own GJK for primitives, to about 1e-6 m: not
+/// libccd's, which overstates aligned pairs; meshes are their triangle
+/// surfaces, as in shapes_meet).
 double shapes_distance(const CollisionShape& a, const Pose& pose_a, const CollisionShape& b, const Pose& pose_b);
 
 /// World bounds of a box of local bounds `local` under `pose`.
