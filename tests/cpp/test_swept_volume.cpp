@@ -442,7 +442,8 @@ TEST_CASE("swept: shapes_distance against the analytic sphere-box distance", "[s
             << worst_under << " m\n";
 }
 
-TEST_CASE("swept: shapes_distance never overstates box-box and cylinder-box distances, aligned ones included",
+TEST_CASE("swept: shapes_distance never overstates box-box and cylinder-box distances, aligned ones included; "
+          "shapes_meet decides aligned boxes at contact",
           "[swept]") {
   // Axis-aligned pairs, whose distance is the norm of the per-axis gaps:
   // random sizes and offsets, and the degenerate placements (offset along
@@ -479,6 +480,19 @@ TEST_CASE("swept: shapes_distance never overstates box-box and cylinder-box dist
   }
   std::cout << "[swept] shapes_distance vs exact aligned box-box and cylinder-box: worst over " << worst_over
             << " m\n";
+  // shapes_meet (libccd) on aligned boxes within 1 mm of touching, either side.
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Vec3 sa(0.02 + 0.6 * u(rng), 0.02 + 0.6 * u(rng), 0.02 + 0.6 * u(rng));
+    const Vec3 sb(0.02 + 0.6 * u(rng), 0.02 + 0.6 * u(rng), 0.02 + 0.6 * u(rng));
+    const int axis = trial % 3;
+    Vec3 offset = (Vec3(u(rng), u(rng), u(rng)) - Vec3::Constant(0.5)).cwiseProduct(sa + sb) * 0.9;
+    if (trial % 2) offset = Vec3::Zero();  // centres on a line
+    offset[axis] = (trial % 4 < 2 ? 1 : -1) * ((sa[axis] + sb[axis]) / 2 + (u(rng) - 0.5) * 2e-3);
+    const bool overlap = ((offset.cwiseAbs() - (sa + sb) / 2).array() <= 0).all();
+    INFO("offset " << offset.transpose());
+    CHECK(geometry::shapes_meet(CollisionShape(Shape::box(sa)), Pose::Identity(), CollisionShape(Shape::box(sb)),
+                                pose_at(offset)) == overlap);
+  }
 }
 
 // Speed on pick motions planned by plan_picks: objects on a table, the
