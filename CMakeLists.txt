@@ -143,6 +143,8 @@ add_library(objsearch_scene STATIC
   cpp/builder/robot_picks.cpp
   cpp/builder/voxel_boxes.cpp
   cpp/builder/camera_rig.cpp
+  cpp/builder/placement.cpp
+  cpp/builder/placement_stage.cpp
   cpp/session/build_motions.cpp
   cpp/session/hidden_world.cpp
   cpp/session/hidden_simulate.cpp

@@ -96,6 +96,18 @@ void bind_stage_options(py::module_& m) {
       .def_readwrite("gripper_speed", &builder::SimpleManipulatorOptions::gripper_speed)
       .def_readwrite("grasp_time", &builder::SimpleManipulatorOptions::grasp_time)
       .def_readwrite("gripper_margin", &builder::SimpleManipulatorOptions::gripper_margin);
+  py::class_<builder::PlacementOptions>(m, "PlacementOptions",
+                                        "Where each picked object is put down (Dogar Sec. 7; docs/execution.md)")
+      .def(py::init<>())
+      .def_property("strategy",
+                    [](const builder::PlacementOptions& o) { return std::string(builder::to_string(o.strategy)); },
+                    [](builder::PlacementOptions& o, const std::string& v) { o.strategy = builder::placement_strategy(v); },
+                    "'surfaces' (fixed poses on the scene's placement_surfaces) or 'explored' (put back where it "
+                    "was, after looking: scenes without accessibility relations or joint occlusions)")
+      .def_readwrite("speed", &builder::PlacementOptions::speed, "m/s carrying to the surface and back")
+      .def_readwrite("place_time", &builder::PlacementOptions::place_time, "s to set the object down")
+      .def_readwrite("grid_step", &builder::PlacementOptions::grid_step, "m between candidate positions on a surface")
+      .def_readwrite("clearance", &builder::PlacementOptions::clearance, "m between placed objects, and above the surface");
   py::class_<BuildOptions>(m, "BuildOptions", "What to build from a scene: each stage's parameters")
       .def(py::init<>())
       .def_readwrite("cells", &BuildOptions::cells)
@@ -104,7 +116,8 @@ void bind_stage_options(py::module_& m) {
       .def_readwrite("simple", &BuildOptions::simple)
       .def_readwrite("picks", &BuildOptions::picks)
       .def_readwrite("swept", &BuildOptions::swept)
-      .def_readwrite("base", &BuildOptions::base);
+      .def_readwrite("base", &BuildOptions::base)
+      .def_readwrite("placement", &BuildOptions::placement);
 }
 
 py::array_t<double> points_array(const std::vector<geometry::Vec3>& points) {
@@ -189,6 +202,27 @@ py::dict pick_motion_dict(const BuildReport::ObjectMotion& m, py::ssize_t dof) {
                   py::arg("approach") = joint_path_array(m.motion.approach, dof),
                   py::arg("retreat") = joint_path_array(m.motion.retreat, dof),
                   py::arg("object_in_tool") = bindings::pose_matrix(m.motion.object_in_tool), py::arg("time") = m.motion.time);
+}
+
+/// A placement as plain lists (the build cache stores it as JSON).
+py::dict placement_dict(const BuildReport::ObjectPlacement& pl) {
+  const Eigen::Matrix4d t = pl.pose.matrix();
+  return py::dict(py::arg("object") = pl.object, py::arg("surface") = pl.surface,
+                  py::arg("pose") = std::vector<double>(t.data(), t.data() + 16), py::arg("seconds") = pl.seconds);
+}
+
+BuildReport::ObjectPlacement placement_from(const py::handle& h) {
+  const py::dict d = h.cast<py::dict>();
+  BuildReport::ObjectPlacement pl;
+  pl.object = d["object"].cast<int>();
+  pl.surface = d["surface"].cast<std::string>();
+  const auto v = d["pose"].cast<std::vector<double>>();
+  if (v.size() != 16) throw Error("BuildReport.from_dict: a placement's pose is not 16 numbers (4x4, column-major)");
+  Eigen::Matrix4d t;
+  for (int k = 0; k < 16; ++k) t.data()[k] = v[k];
+  pl.pose.matrix() = t;
+  pl.seconds = d["seconds"].cast<std::vector<double>>();
+  return pl;
 }
 
 /// The motions' flat arrays in the report's dict (see packed).
@@ -305,6 +339,10 @@ AnyDict report_dict(const BuildReport& r) {
   d["keyplace_positions"] = positions_array(r.keyplace_positions);
   d["scan_seconds"] = r.scan_seconds;
   d["containers"] = containers_list(r);
+  py::list placements;
+  for (const auto& pl : r.placements) placements.append(placement_dict(pl));
+  d["placements"] = placements;
+  d["seconds_placement"] = r.seconds_placement;
   motions_to_dict(r, d);
   return d;
 }
@@ -328,6 +366,10 @@ BuildReport report_from_dict(const AnyDict& d) {
     r.containers.push_back({c["id"].cast<std::string>(), c["total"].cast<double>(), c["unseen"].cast<double>(),
                             c["unreachable"].cast<double>()});
   }
+  // Entries cached before placement existed have none (and needed none).
+  if (d.contains("placements"))
+    for (py::handle h : d["placements"]) r.placements.push_back(placement_from(h));
+  if (d.contains("seconds_placement")) r.seconds_placement = d["seconds_placement"].cast<double>();
   motions_from_dict(d, r);
   return r;
 }
@@ -369,6 +411,14 @@ void bind_report(py::module_& m) {
         return out;
       }, "with a robot, per problem object and grasp: {object, grasp, base (x, y, yaw), approach (m, dof) and "
          "retreat joint waypoints, object_in_tool 4x4, time}")
+      .def_property_readonly("placements", [](const BuildReport& r) {
+        py::typing::List<AnyDict> out;
+        for (const auto& pl : r.placements)
+          out.append(py::dict(py::arg("object") = pl.object, py::arg("surface") = pl.surface,
+                              py::arg("pose") = bindings::pose_matrix(pl.pose), py::arg("seconds") = pl.seconds));
+        return out;
+      }, "per placed problem object: {object, surface ('' : put back where it was), pose 4x4, seconds per grasp "
+         "(inside the grasp's time)}; [] when no placement is modelled")
       .def_property_readonly("share_lost", &BuildReport::share_lost,
                              "share of the prior's weight no plan can find (unseen or behind unpickable objects)")
       .def("loss_summary", &BuildReport::loss_summary, "one line: the share lost and the objects that cannot be picked")

@@ -143,6 +143,16 @@ void init_session(py::module_& m) {
           for (int r = 0; r < 4; ++r) v(r, c) = a.pick_motion.object_in_tool[c * 4 + r];
         return t;
       }, "4x4: pick with a robot: the carried object in the tool frame (identity otherwise)")
+      .def_readonly("has_placement", &Action::has_placement,
+                    "pick: the session was given the build's placement of this object")
+      .def_readonly("placement_surface", &Action::placement_surface,
+                    "pick with a placement: the placement surface's id; '' when put back where it was")
+      .def_property_readonly("placement_pose", [](const Action& a) {
+        return a.has_placement ? std::vector<double>(a.placement_pose.begin(), a.placement_pose.end())
+                               : std::vector<double>{};
+      }, "pick with a placement: where to put the object down, [x, y, z, qw, qx, qy, qz]; else []")
+      .def_readonly("placement_time", &Action::placement_time,
+                    "pick with a placement: the seconds of duration that carry, set down and come back")
       .def("__repr__", [](const Action& a) {
         if (a.kind == Action::Kind::done) return "<Action done (" + a.done_reason + ")>";
         return "<Action " + std::string(to_string(a.kind)) + " " + a.target_id + " (" + std::to_string(a.duration) +
@@ -182,10 +192,17 @@ void init_session(py::module_& m) {
         return run.run([&] { return self.next_step(&run.cancel()); });
       }, "The next action (planning again first when an observation asked for it); twice without observe: the same")
       .def("observe", [](SearchSession& self, bool target_found, bool pick_failed,
-                         const std::optional<double>& duration) {
+                         const std::optional<double>& duration, const std::optional<std::vector<double>>& placed_pose) {
         Observation o;
         o.target_found = target_found;
         o.pick_failed = pick_failed;
+        if (placed_pose) {
+          if (placed_pose->size() != 7)
+            throw Error("observe: placed_pose must be [x, y, z, qw, qx, qy, qz], got " +
+                        std::to_string(placed_pose->size()) + " numbers");
+          o.placed = true;
+          std::copy(placed_pose->begin(), placed_pose->end(), o.placed_pose.begin());
+        }
         if (duration) {
           if (!(*duration >= 0) || !std::isfinite(*duration))
             throw Error("observe: duration must be a finite number of seconds >= 0, or None for the problem's");
@@ -193,7 +210,9 @@ void init_session(py::module_& m) {
         }
         self.observe(o);
       }, py::kw_only(), py::arg("target_found") = false, py::arg("pick_failed") = false,
-         py::arg("duration") = py::none(), "What happened in the step next_step returned")
+         py::arg("duration") = py::none(), py::arg("placed_pose") = py::none(),
+         "What happened in the step next_step returned; placed_pose: where a pick's object was really put down "
+         "([x, y, z, qw, qx, qy, qz]; None: the action's placement_pose)")
       .def("update_problem", [](SearchSession& self, const Problem& updated,
                                 const py::typing::Optional<builder::BuildReport>& report) {
         self.update_problem(updated, motions_of(report));
@@ -243,9 +262,13 @@ void init_session(py::module_& m) {
                                                       ? self.problem().keyplaces[d.target].id
                                                       : self.problem().objects[d.target].id,
                               py::arg("duration") = d.duration, py::arg("pick_failed") = d.pick_failed,
-                              py::arg("target_found") = d.target_found, py::arg("cells_seen") = d.cells_seen));
+                              py::arg("target_found") = d.target_found, py::arg("cells_seen") = d.cells_seen,
+                              py::arg("placed_pose") = d.placed ? py::cast(std::vector<double>(d.placed_pose.begin(),
+                                                                                                d.placed_pose.end()))
+                                                                : py::none()));
         return out;
-      }, "the steps done: {action, target, duration, pick_failed, target_found, cells_seen}")
+      }, "the steps done: {action, target, duration, pick_failed, target_found, cells_seen, placed_pose (a pick's "
+         "object put down: [x, y, z, qw, qx, qy, qz]; else None)}")
       .def("residual_problem", [](const SearchSession& self) { return self.residual().problem; },
            "The problem left: objects not removed, cells not seen, starting where the robot stands")
       .def("to_json", &SearchSession::to_json, py::arg("indent") = 1, "The state as objsearch.session/1 JSON")

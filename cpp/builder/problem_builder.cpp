@@ -61,6 +61,7 @@ struct ProblemBuilder::Cache {
   std::optional<keyplaces::KeyplaceSet> keyplaces;
   std::optional<std::vector<std::vector<perception::CellView>>> views;
   std::optional<std::vector<ObjectPicks>> picks;
+  std::optional<std::vector<Placement>> placements;
   std::optional<motion::BaseMotions> base;
   std::optional<Problem> problem;
 };
@@ -102,6 +103,13 @@ void ProblemBuilder::set_pick_options(const motion::PickOptions& picks, const mo
   options_.swept = swept;
   options_.simple = simple;
   cache_->picks.reset();
+  cache_->placements.reset();
+  cache_->problem.reset();
+}
+
+void ProblemBuilder::set_placement_options(const PlacementOptions& placement) {
+  options_.placement = placement;
+  cache_->placements.reset();
   cache_->problem.reset();
 }
 
@@ -145,6 +153,7 @@ void ProblemBuilder::set_revealed(std::vector<geometry::MovableObject> objects) 
   cache_->rays.reset();
   cache_->views.reset();
   cache_->picks.reset();
+  cache_->placements.reset();
   cache_->problem.reset();
 }
 
@@ -285,6 +294,20 @@ const std::vector<ObjectPicks>& ProblemBuilder::picks() {
   return *cache_->picks;
 }
 
+const std::vector<Placement>& ProblemBuilder::placements() {
+  if (!cache_->placements) {
+    const auto& p = picks();
+    const auto t0 = Clock::now();
+    cache_->placements =
+        detail::plan_placements(scene_, cells(), keyplaces().keyplaces, views(), p, options_);
+    report_.seconds_placement = seconds_since(t0);
+    // Only a stage that placed something is named (a scene without
+    // surfaces runs as before).
+    if (!cache_->placements->empty()) stages_run_.push_back("placements");
+  }
+  return *cache_->placements;
+}
+
 const motion::BaseMotions& ProblemBuilder::base_motions() {
   if (!cache_->base) {
     const auto& kps = keyplaces().keyplaces;
@@ -305,6 +328,7 @@ const Problem& ProblemBuilder::problem() {
   const auto& kps = keyplaces().keyplaces;
   views();
   picks();
+  placements();
   const auto& base = base_motions();
   ctx_.throw_if_stopped("problem");
   const auto t0 = Clock::now();
@@ -387,6 +411,9 @@ void ProblemBuilder::assemble_objects(Problem& p, std::vector<int>& remap) {
   }
   report_.grasps = 0;
   report_.pick_motions.clear();
+  report_.placements.clear();
+  std::vector<const Placement*> placed(n, nullptr);
+  for (const Placement& pl : *cache_->placements) placed[pl.object] = &pl;
   const auto& kps = cache_->keyplaces->keyplaces;
   for (std::size_t i = 0; i < n; ++i) {
     if (remap[i] < 0) continue;
@@ -397,6 +424,8 @@ void ProblemBuilder::assemble_objects(Problem& p, std::vector<int>& remap) {
       const Grasp& g = picks_[i].grasps[k];
       Grasp h;
       h.time = g.time;
+      // Every pick ends with its placement (Dogar Sec. 7): its time is the pick's.
+      if (placed[i]) h.time += placed[i]->seconds[k];
       bool possible = true;
       for (int b : g.blocked_by) {
         possible = possible && remap[b] >= 0;
@@ -406,6 +435,11 @@ void ProblemBuilder::assemble_objects(Problem& p, std::vector<int>& remap) {
       if (with_motions)
         report_.pick_motions.push_back({remap[i], static_cast<int>(o.grasps.size()),
                                         detail::keyplace_base(scene_, kps[picks_[i].keyplace]), picks_[i].motions[k]});
+      if (placed[i]) {
+        if (o.grasps.empty())
+          report_.placements.push_back({remap[i], placed[i]->surface, placed[i]->pose, {}});
+        report_.placements.back().seconds.push_back(placed[i]->seconds[k]);
+      }
       o.grasps.push_back(std::move(h));
     }
     o.has_grasp_list = o.grasps.size() > 1;

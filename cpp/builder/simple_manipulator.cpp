@@ -33,6 +33,46 @@ double footprint_exit(const geometry::OrientedBox& box, const Vec3& c, const Vec
 
 }  // namespace
 
+SimpleSweep simple_sweep(const geometry::Scene& scene, int i, const std::vector<perception::KeyplaceCamera>& kps,
+                         const SimpleManipulatorOptions& model) {
+  SimpleSweep out;
+  const auto& obj = scene.objects[i];
+  const int ci = scene.container_index(obj.container);
+  for (std::size_t j = 0; j < kps.size() && out.keyplace < 0; ++j)
+    if (kps[j].container == ci) out.keyplace = static_cast<int>(j);
+  if (out.keyplace < 0) return out;
+  const auto& kp = kps[out.keyplace];
+  const Vec3 c = obj.pose.translation();
+  Vec3 d(kp.x - c.x(), kp.y - c.y(), 0);
+  if (d.norm() < 1e-9) d = Vec3::UnitX();
+  d.normalize();
+  // Extent of the object along d and across it (its bounds' corners).
+  const geometry::Aabb lb = obj.shape.local_bounds();
+  const Vec3 across = Vec3::UnitZ().cross(d);
+  double along_hi = 0, across_hi = 0, z_lo = 1e300, z_hi = -1e300;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 q = obj.pose * Vec3(corner & 1 ? lb.hi.x() : lb.lo.x(), corner & 2 ? lb.hi.y() : lb.lo.y(),
+                                   corner & 4 ? lb.hi.z() : lb.lo.z()) - c;
+    along_hi = std::max(along_hi, std::abs(q.dot(d)));
+    across_hi = std::max(across_hi, std::abs(q.dot(across)));
+    z_lo = std::min(z_lo, q.z());
+    z_hi = std::max(z_hi, q.z());
+  }
+  // Distance until the object's centre leaves its container's regions.
+  double exit = 0;
+  for (const auto& r : scene.containers[ci].regions) exit = std::max(exit, footprint_exit(r, c, d));
+  out.length = exit + 2 * along_hi;  // travel until the object is fully out
+  out.direction = d;
+  // The swept box: from the object's start to its exit position.
+  out.box.pose = geometry::Pose::Identity();
+  out.box.pose.linear().col(0) = d;
+  out.box.pose.linear().col(1) = across;
+  out.box.pose.linear().col(2) = Vec3::UnitZ();
+  out.box.pose.translation() = c + d * (out.length / 2) + Vec3(0, 0, (z_lo + z_hi) / 2);
+  out.box.size = Vec3(out.length + 2 * along_hi, 2 * (across_hi + model.gripper_margin), std::max(1e-3, z_hi - z_lo));
+  return out;
+}
+
 std::vector<ObjectPicks> simple_manipulator_picks(const geometry::Scene& scene,
                                                   const std::vector<perception::KeyplaceCamera>& kps,
                                                   const SimpleManipulatorOptions& model) {
@@ -41,48 +81,19 @@ std::vector<ObjectPicks> simple_manipulator_picks(const geometry::Scene& scene,
   std::vector<ObjectPicks> out(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const auto& obj = scene.objects[i];
-    const int ci = scene.container_index(obj.container);
-    int k = -1;
-    for (std::size_t j = 0; j < kps.size() && k < 0; ++j)
-      if (kps[j].container == ci) k = static_cast<int>(j);
-    out[i].keyplace = k;
-    if (k < 0) continue;
-    const auto& kp = kps[k];
+    const SimpleSweep sw = simple_sweep(scene, static_cast<int>(i), kps, model);
+    out[i].keyplace = sw.keyplace;
+    if (sw.keyplace < 0) continue;
     const Vec3 c = obj.pose.translation();
-    Vec3 d(kp.x - c.x(), kp.y - c.y(), 0);
-    if (d.norm() < 1e-9) d = Vec3::UnitX();
-    d.normalize();
-    // Extent of the object along d and across it (its bounds' corners).
-    const geometry::Aabb lb = obj.shape.local_bounds();
-    const Vec3 across = Vec3::UnitZ().cross(d);
-    double along_hi = 0, across_hi = 0, z_lo = 1e300, z_hi = -1e300;
-    for (int corner = 0; corner < 8; ++corner) {
-      const Vec3 q = obj.pose * Vec3(corner & 1 ? lb.hi.x() : lb.lo.x(), corner & 2 ? lb.hi.y() : lb.lo.y(),
-                                     corner & 4 ? lb.hi.z() : lb.lo.z()) - c;
-      along_hi = std::max(along_hi, std::abs(q.dot(d)));
-      across_hi = std::max(across_hi, std::abs(q.dot(across)));
-      z_lo = std::min(z_lo, q.z());
-      z_hi = std::max(z_hi, q.z());
-    }
-    // Distance until the object's centre leaves its container's regions.
-    double exit = 0;
-    for (const auto& r : scene.containers[ci].regions) exit = std::max(exit, footprint_exit(r, c, d));
-    const double length = exit + 2 * along_hi;  // travel until the object is fully out
     Grasp g;
-    g.time = model.grasp_time + 2 * length / model.gripper_speed;
-    // The swept box: from the object's start to its exit position.
-    geometry::Pose sweep = geometry::Pose::Identity();
-    sweep.linear().col(0) = d;
-    sweep.linear().col(1) = across;
-    sweep.linear().col(2) = Vec3::UnitZ();
-    sweep.translation() = c + d * (length / 2) + Vec3(0, 0, (z_lo + z_hi) / 2);
-    const geometry::CollisionShape swept(geometry::Shape::box(
-        Vec3(length + 2 * along_hi, 2 * (across_hi + model.gripper_margin), std::max(1e-3, z_hi - z_lo))));
+    g.time = model.grasp_time + 2 * sw.length / model.gripper_speed;
+    const geometry::CollisionShape swept(geometry::Shape::box(sw.box.size));
     for (std::size_t j = 0; j < scene.objects.size(); ++j) {
       if (j == i || scene.objects[j].container != obj.container) continue;
       // Only what lies ahead on the way out can be in the way.
-      if ((scene.objects[j].pose.translation() - c).dot(d) <= 0) continue;
-      if (geometry::shapes_meet(swept, sweep, shapes[j], scene.objects[j].pose)) g.blocked_by.push_back(static_cast<int>(j));
+      if ((scene.objects[j].pose.translation() - c).dot(sw.direction) <= 0) continue;
+      if (geometry::shapes_meet(swept, sw.box.pose, shapes[j], scene.objects[j].pose))
+        g.blocked_by.push_back(static_cast<int>(j));
     }
     out[i].grasps = {g};
   }

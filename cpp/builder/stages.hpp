@@ -28,6 +28,18 @@ std::vector<ObjectPicks> simple_manipulator_picks(const geometry::Scene& scene,
                                                   const std::vector<perception::KeyplaceCamera>& kps,
                                                   const SimpleManipulatorOptions& model);
 
+/// The simple manipulator's slide of scene object i: from the first
+/// key-place of its container (-1: none), along `direction` (toward it,
+/// horizontal) for `length`, sweeping `box` (widened by the margin).
+struct SimpleSweep {
+  int keyplace = -1;
+  Vec3 direction = Vec3::UnitX();
+  double length = 0.0;
+  geometry::OrientedBox box;
+};
+SimpleSweep simple_sweep(const geometry::Scene& scene, int i, const std::vector<perception::KeyplaceCamera>& kps,
+                         const SimpleManipulatorOptions& model);
+
 /// Robot picks: OMPL pick motions from each object's container key-places
 /// (first that works), swept-volume accessibility against the other objects
 /// and against the cells still occluded from that key-place.
@@ -36,6 +48,14 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
                                      const std::vector<perception::KeyplaceCamera>& kps,
                                      const std::vector<std::vector<perception::CellView>>& views,
                                      const BuildOptions& options, const RunContext& ctx, BuildReport& report);
+
+/// The placement stage (placement_stage.cpp): per picked scene object, where
+/// it goes and what that adds to each grasp; empty when the strategy is
+/// surfaces and the scene names none. Error when an object has no place.
+std::vector<Placement> plan_placements(const geometry::Scene& scene, const perception::CellSet& cells,
+                                       const std::vector<perception::KeyplaceCamera>& kps,
+                                       const std::vector<std::vector<perception::CellView>>& views,
+                                       const std::vector<ObjectPicks>& picks, const BuildOptions& options);
 
 /// Base pose (x, y, yaw) at a key-place: facing its container's centre, or
 /// the world's +x at a viewpoint.

@@ -201,6 +201,21 @@ void validate_scene(const Scene& scene, const Where& where) {
     c.pose(f + ".pose", o.pose);
     if (scene.container_index(o.container) < 0) c.fail(f + ".container", "'" + o.container + "' is not a container id");
   }
+  // Placement surfaces have ids of their own (a placement names one).
+  std::set<std::string> surface_ids;
+  for (size_t i = 0; i < scene.placement_surfaces.size(); ++i) {
+    const PlacementSurface& ps = scene.placement_surfaces[i];
+    const std::string f = at("placement_surfaces", i);
+    text(f + ".id", ps.id);
+    if (ps.id.empty()) c.fail(f + ".id", "must not be empty");
+    if (!surface_ids.insert(ps.id).second) c.fail(f + ".id", "'" + ps.id + "' is used twice (placement surface ids must be unique)");
+    c.pose(f + ".pose", ps.pose);
+    c.positive(f + ".size", Vec3(ps.size.x(), ps.size.y(), 1.0), 2);
+    // Objects are set down upright on it: its normal must point up.
+    if (ps.pose.linear().col(2).z() < std::cos(1e-2))
+      c.fail(f + ".pose", "must keep the surface horizontal (its z axis up, within 0.6 degrees); a placement "
+                          "sets objects down upright");
+  }
   c.shape("target", scene.target);
   // Dogar et al. Sec. 9: a hidden object must be smaller than the target,
   // so that the arm, planned around the space the target may fill, cannot

@@ -200,7 +200,7 @@ Camera Reader::camera(const Node& n) {
 Scene Reader::scene(const Node& root) {
   if (!root.IsDefined() || root.IsNull()) throw Error(source_ + ": the file is empty; expected a map with format: " + kFormat);
   map(root, "", {"format", "name", "statics", "containers", "objects", "target", "camera", "cells", "open_space",
-                 "prior_bumps", "floor", "start", "robot"});
+                 "prior_bumps", "floor", "start", "robot", "placement_surfaces"});
   const std::string format = text(req(root, "", "format"), "format");
   if (format != kFormat) fail(root["format"], "format", "expected '" + std::string(kFormat) + "', got '" + format + "'");
 
@@ -212,6 +212,17 @@ Scene Reader::scene(const Node& root) {
     for (size_t i = 0; i < list(n, "containers").size(); ++i) s.containers.push_back(container(n[i], item("containers", i)));
   if (Node n = opt(root, "objects"); n.IsDefined())
     for (size_t i = 0; i < list(n, "objects").size(); ++i) s.objects.push_back(object(n[i], item("objects", i)));
+  if (Node n = opt(root, "placement_surfaces"); n.IsDefined())
+    for (size_t i = 0; i < list(n, "placement_surfaces").size(); ++i) {
+      const std::string f = item("placement_surfaces", i);
+      map(n[i], f, {"id", "pose", "size"});
+      PlacementSurface ps;
+      ps.id = text(req(n[i], f, "id"), field(f, "id"));
+      if (Node p = opt(n[i], "pose"); p.IsDefined()) ps.pose = pose(p, field(f, "pose"));
+      const auto v = numbers(req(n[i], f, "size"), field(f, "size"), 2);
+      ps.size = Eigen::Vector2d(v[0], v[1]);
+      s.placement_surfaces.push_back(ps);
+    }
   if (Node n = opt(root, "target"); n.IsDefined()) s.target = shape(n, "target");
   if (Node n = opt(root, "camera"); n.IsDefined()) s.camera = camera(n);
   if (Node n = opt(root, "cells"); n.IsDefined()) {
@@ -457,6 +468,23 @@ std::string Writer::scene(const Scene& s) {
     e_ << YAML::EndMap;
   }
   e_ << YAML::EndSeq;
+
+  // Only when named: a scene without them writes as it did before.
+  if (!s.placement_surfaces.empty()) {
+    key("placement_surfaces");
+    e_ << YAML::BeginSeq;
+    for (const PlacementSurface& ps : s.placement_surfaces) {
+      e_ << YAML::Flow << YAML::BeginMap;
+      key("id");
+      str(ps.id);
+      key("pose");
+      pose(ps.pose);
+      key("size");
+      numbers(ps.size.data(), 2);
+      e_ << YAML::EndMap;
+    }
+    e_ << YAML::EndSeq;
+  }
 
   key("target");
   shape(s.target, "target");

@@ -38,6 +38,17 @@ StepMotions motions_from_report(const builder::BuildReport& report) {
     d.time = om.motion.time;
     m.picks.push_back(std::move(d));
   }
+  for (const auto& pl : report.placements) {
+    PlacementData d;
+    d.object = pl.object;
+    d.surface = pl.surface;
+    const Eigen::Vector3d t = pl.pose.translation();
+    Eigen::Quaterniond q(pl.pose.linear());
+    if (q.w() < 0) q.coeffs() = -q.coeffs();  // one sign for one rotation
+    d.pose = {t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()};
+    d.seconds = pl.seconds;
+    m.placements.push_back(std::move(d));
+  }
   return m;
 }
 

@@ -20,6 +20,21 @@ namespace objsearch::session {
 
 using nlohmann::json;
 
+namespace {
+
+/// What is wrong with a pose a robot reports ("" : nothing): it must be
+/// finite, its quaternion of unit length (1e-6).
+std::string pose_problem(const PoseArray& p) {
+  for (double v : p)
+    if (!std::isfinite(v)) return "every entry must be finite";
+  const double n = std::sqrt(p[3] * p[3] + p[4] * p[4] + p[5] * p[5] + p[6] * p[6]);
+  if (std::abs(n - 1.0) > 1e-6)
+    return "the quaternion (w, x, y, z) must have unit length, it has " + std::to_string(n);
+  return "";
+}
+
+}  // namespace
+
 const char* to_string(Action::Kind kind) {
   switch (kind) {
     case Action::Kind::move: return "move";
@@ -193,6 +208,14 @@ void SearchSession::check_motions(const Problem& problem, const StepMotions& mot
                   " grasp " + std::to_string(m.grasp) + ", which the problem '" + problem.name +
                   "' does not have (pass the BuildReport of the build that made this problem)");
   }
+  for (std::size_t i = 0; i < motions.placements.size(); ++i) {
+    const PlacementData& m = motions.placements[i];
+    if (m.object < 0 || m.object >= static_cast<int>(problem.objects.size()) ||
+        m.seconds.size() != problem.objects[m.object].grasps.size())
+      throw Error("SearchSession: placement " + std::to_string(i) + " is for object " + std::to_string(m.object) +
+                  " with " + std::to_string(m.seconds.size()) + " grasp times, which does not fit the problem '" +
+                  problem.name + "' (pass the BuildReport of the build that made this problem)");
+  }
 }
 
 double SearchSession::remaining_share() const {
@@ -258,6 +281,13 @@ Action SearchSession::make_action(const Step& step) const {
         a.pick_motion = m;
         a.has_motion = true;
       }
+    for (const PlacementData& m : motions_.placements)
+      if (m.object == step.target) {
+        a.has_placement = true;
+        a.placement_surface = m.surface;
+        a.placement_pose = m.pose;
+        a.placement_time = m.seconds[a.grasp];
+      }
   }
   return a;
 }
@@ -310,10 +340,22 @@ void SearchSession::observe(const Observation& obs) {
   if (obs.pick_failed && s.action != Step::Action::Pick)
     throw Error("observe: pick_failed for step " + std::to_string(a.step) + ", a move to '" + a.target_id +
                 "', not a pick");
+  if (obs.placed && (s.action != Step::Action::Pick || obs.pick_failed))
+    throw Error("observe: placed_pose for step " + std::to_string(a.step) + " ('" + a.target_id + "'), " +
+                (obs.pick_failed ? "a pick that failed: nothing was put down" : "a move: nothing was picked"));
+  if (obs.placed)
+    if (const std::string why = pose_problem(obs.placed_pose); !why.empty()) throw Error("observe: placed_pose: " + why);
   DoneStep d;
   d.kind = a.kind;
   d.target = s.target;
   d.duration = obs.duration < 0 ? a.duration : obs.duration;
+  if (obs.placed) {
+    d.placed = true;
+    d.placed_pose = obs.placed_pose;
+  } else if (a.has_placement && !obs.pick_failed) {
+    d.placed = true;
+    d.placed_pose = a.placement_pose;
+  }
   d.pick_failed = obs.pick_failed;
   d.target_found = obs.target_found;
   if (s.action == Step::Action::Move) at_ = s.target;
@@ -550,6 +592,9 @@ std::string SearchSession::to_json(int indent) const {
                     {"pick_failed", d.pick_failed},
                     {"target_found", d.target_found},
                     {"cells_seen", d.cells_seen}});
+  // Only where something was put down: older files read the same.
+  for (std::size_t i = 0; i < history_.size(); ++i)
+    if (history_[i].placed) hist[i]["placed_pose"] = history_[i].placed_pose;
   j["history"] = hist;
   return j.dump(indent);
 }
@@ -656,6 +701,15 @@ SearchSession SearchSession::from_json(Problem problem, const std::string& text,
     d.pick_failed = r.boolean(r.at(h, "pick_failed", f), f + ".pick_failed");
     d.target_found = r.boolean(r.at(h, "target_found", f), f + ".target_found");
     d.cells_seen = static_cast<std::size_t>(r.integer(r.at(h, "cells_seen", f), f + ".cells_seen", 0, cells));
+    if (h.is_object() && h.contains("placed_pose")) {
+      const std::string g = f + ".placed_pose";
+      const json& pp = h["placed_pose"];
+      if (!pp.is_array() || pp.size() != 7) r.fail(g, "must be [x, y, z, qw, qx, qy, qz]");
+      for (int k = 0; k < 7; ++k) d.placed_pose[k] = r.number(pp[k], g + "[" + std::to_string(k) + "]");
+      if (d.kind != Action::Kind::pick || d.pick_failed) r.fail(g, "only a pick that did not fail puts an object down");
+      if (const std::string why = pose_problem(d.placed_pose); !why.empty()) r.fail(g, why);
+      d.placed = true;
+    }
     s.history_.push_back(d);
   }
   // The rest of the plan must be legal from the saved state (it is

@@ -18,8 +18,8 @@ try:
 
     from . import _core
     from ._core import (Action, BaseOptions, BuildOptions, BuildReport, CellOptions, Error, Improvement,
-                        KeyplaceOptions, OcclusionOptions, ParameterInfo, PickOptions, Plan, PlannerInfo, PlanStats,
-                        HiddenWorld, Problem, RayScene, RobotModel, Scene, SearchSession, SimpleManipulatorOptions,
+                        KeyplaceOptions, OcclusionOptions, ParameterInfo, PickOptions, PlacementOptions, Plan,
+                        PlannerInfo, PlanStats, HiddenWorld, Problem, RayScene, RobotModel, Scene, SearchSession, SimpleManipulatorOptions,
                         Status, Step,
                         Stopped, StopReason, SweptOptions, evaluate, generators, load_plan, load_problem, load_scene,
                         read_srdf, save_problem, save_scene)
@@ -39,7 +39,7 @@ __all__ = [
     "PlannerInfo", "ParameterInfo", "load_problem", "save_problem", "load_plan", "plan", "planners",
     "default_planner", "evaluate", "generators", "__version__", "Scene", "RayScene", "load_scene", "save_scene",
     "build_problem", "BuildOptions", "BuildReport", "CellOptions", "KeyplaceOptions", "OcclusionOptions",
-    "PickOptions", "SweptOptions", "BaseOptions", "SimpleManipulatorOptions", "RobotModel", "ProgressBar",
+    "PickOptions", "SweptOptions", "BaseOptions", "SimpleManipulatorOptions", "PlacementOptions", "RobotModel", "ProgressBar",
     "robot_data_paths", "read_srdf", "LossWarning", "data", "Search", "SearchSession", "Action", "simulate",
     "HiddenWorld",
 ]

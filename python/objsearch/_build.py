@@ -92,11 +92,13 @@ def _save_entry(problem_file: Path, report_file: Path, problem: Any, report: Any
 
 def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: int = 0, progress: Any = None,
                  search_paths: Optional[List[str]] = None, cache: bool = True,
-                 robot_options: Optional[Dict[str, Any]] = None) -> Tuple[Any, Any, bool]:
+                 robot_options: Optional[Dict[str, Any]] = None,
+                 placement: str = "surfaces") -> Tuple[Any, Any, bool]:
     """(problem, BuildReport, from_cache). The report of a cached build is
     the one saved with it (its seconds are those of the original build).
     ``robot_options`` (srdf, group, base_link, tool_frame, camera_link, hull_vertices) load
-    a URDF ``robot`` through RobotModel.load with them."""
+    a URDF ``robot`` through RobotModel.load with them. ``placement`` is
+    PlacementOptions.strategy."""
     from ._paths import with_robot_data
 
     search_paths = with_robot_data(search_paths or [])
@@ -111,6 +113,10 @@ def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: 
         model = _core.robot_named(robot, scene, search_paths)
     files = list(scene.files) + (list(model.files) if model is not None else [])
     settings: Dict[str, Any] = {"search_paths": search_paths, "robot_options": robot_options}
+    if placement != "surfaces":  # the default's key stays what it was: caches made before stay valid
+        settings["placement"] = placement
+    options = _core.BuildOptions()
+    options.placement.strategy = placement
     key = cache_key(files, robot, seed, settings)
     entry = cache_dir() / "problems" / key
     problem_file, report_file = entry.with_suffix(".json"), entry.with_suffix(".report.npz")
@@ -120,8 +126,8 @@ def build_cached(scene_path: str, robot: str = "scene", seed: int = 1, threads: 
             return problem, report, True
         except (OSError, ValueError, KeyError, RuntimeError):
             pass  # a damaged entry is rebuilt and overwritten
-    problem, report = _core.build_problem(scene, robot=model if model is not None else "simple", seed=seed,
-                                          threads=threads, progress=progress, search_paths=search_paths)
+    problem, report = _core.build_problem(scene, options=options, robot=model if model is not None else "simple",
+                                          seed=seed, threads=threads, progress=progress, search_paths=search_paths)
     if cache:
         _save_entry(problem_file, report_file, problem, report)
     return problem, report, False

@@ -103,7 +103,8 @@ def _build(args: argparse.Namespace, scene_path: str, quiet: bool) -> Tuple[Prob
         raise objsearch.Error(f"{flags}: only with --robot URDF (a robot file names them itself; got --robot {args.robot})")
     problem, report, cached = build_cached(scene_path, robot=args.robot, seed=args.seed, threads=args.threads,
                                            progress=progress, search_paths=args.search_path,
-                                           cache=not getattr(args, "rebuild", False), robot_options=links)
+                                           cache=not getattr(args, "rebuild", False), robot_options=links,
+                                           placement=args.placement)
     for line in _build_report_lines(scene_path, report, cached):
         if not quiet or line.startswith("warning:"):  # a warning is printed even when quiet
             print(line, file=sys.stderr)
@@ -208,6 +209,9 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
     problem: Any
     if _is_yaml(args.problem) and objsearch.load_scene(args.problem).hidden_object_ids:
+        if args.placement != "surfaces":
+            raise objsearch.Error(f"{args.problem}: --placement {args.placement}: a scene with hidden objects is "
+                                  "built by the simulator with the default placement (surfaces) only")
         problem = args.problem  # built, and rebuilt as objects are revealed, by the simulator
     elif _is_yaml(args.problem):
         problem, _ = _build(args, args.problem, quiet=args.quiet or args.json)
@@ -333,6 +337,11 @@ def _robot_arguments(p: argparse.ArgumentParser) -> None:
                         "vertices that contains it (fast for detailed meshes; docs/robot-format.md)")
     p.add_argument("--search-path", action="append", default=[], metavar="DIR",
                    help="folder for package:// URIs of the scene and robot (repeatable)")
+    p.add_argument("--placement", choices=("surfaces", "explored"), default="surfaces",
+                   help="scenes only: where each picked object is put down (docs/execution.md, Placement): "
+                        "'surfaces' (fixed poses on the scene's placement_surfaces; none named: not modelled; "
+                        "default) or 'explored' (put back where it was, after looking: scenes without "
+                        "accessibility relations or joint occlusions)")
     p.add_argument("--threads", type=int, default=0, help="scenes only: build threads (default: all cores)")
     p.add_argument("--seed", type=int, default=1,
                    help="seed of every randomised step: the build's stages and randomised planners (random)")

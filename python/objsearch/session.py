@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 import os
-from typing import Any, Dict, List, Optional, Tuple, Union
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -83,11 +83,13 @@ class Search:
         return self.session.next_step()
 
     def observe(self, *, target_found: bool = False, pick_failed: bool = False,
-                duration: Optional[float] = None) -> None:
+                duration: Optional[float] = None, placed_pose: Optional[Sequence[float]] = None) -> None:
         """What happened in the step next_step() returned: was the target
         seen, did a pick fail (the object is still there), how long it took
-        (None: the problem's time)."""
-        self.session.observe(target_found=target_found, pick_failed=pick_failed, duration=duration)
+        (None: the problem's time), and where a pick's object was really put
+        down ([x, y, z, qw, qx, qy, qz]; None: the action's placement_pose)."""
+        self.session.observe(target_found=target_found, pick_failed=pick_failed, duration=duration,
+                             placed_pose=None if placed_pose is None else [float(v) for v in placed_pose])
 
     def update_problem(self, updated: Problem, report: Optional[BuildReport] = None) -> None:
         """The world as now known (Dogar et al. Sec. 9: an object revealed;

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "objsearch/builder/placement.hpp"
 #include "objsearch/geometry/scene.hpp"
 #include "objsearch/keyplaces/keyplaces.hpp"
 #include "objsearch/motion/arm_motion.hpp"
@@ -45,6 +46,9 @@ struct BuildOptions {
   motion::PickOptions picks;    ///< with a robot
   motion::SweptOptions swept;   ///< with a robot
   motion::BaseOptions base;     ///< base motions (any arm)
+  /// Where each picked object is put down (Dogar Sec. 7); its time joins
+  /// the pick's. docs/execution.md, "Placement".
+  PlacementOptions placement;
 };
 
 struct BuildReport {
@@ -110,6 +114,18 @@ struct BuildReport {
     motion::PickMotion motion;
   };
   std::vector<ObjectMotion> pick_motions;
+  /// One per problem object that has a placement (none when the strategy
+  /// is surfaces and the scene names no surface): where it is put down
+  /// and the seconds that adds to each of its problem grasps (already in
+  /// their times).
+  struct ObjectPlacement {
+    int object = -1;
+    std::string surface;  ///< "" : put back where it was
+    geometry::Pose pose = geometry::Pose::Identity();
+    std::vector<double> seconds;  ///< per problem grasp
+  };
+  std::vector<ObjectPlacement> placements;
+  double seconds_placement = 0;  ///< the placement stage
 
   /// (weight_unseen + weight_unreachable) / weight_total: what no plan finds.
   double share_lost() const;
@@ -180,6 +196,11 @@ class ProblemBuilder {
   const keyplaces::KeyplaceSet& keyplaces();
   const std::vector<std::vector<perception::CellView>>& views();
   const std::vector<ObjectPicks>& picks();
+  /// Per scene object with a place, in scene order (docs/execution.md,
+  /// "Placement"); run after picks.
+  const std::vector<Placement>& placements();
+  /// A new placement strategy or settings: placements and the problem are redone.
+  void set_placement_options(const PlacementOptions& placement);
   const motion::BaseMotions& base_motions();
   /// The problem (built once; later calls return the same).
   const Problem& problem();

@@ -107,6 +107,16 @@ struct Floor {
   double robot_height = 1.5;
 };
 
+/// Where picked objects may be put down (Dogar Sec. 7's fixed placement:
+/// a counter, another shelf): `pose` is the rectangle's centre with z along
+/// its normal (upright), `size` its x and y extents. No cell is made on it;
+/// docs/execution.md, "Placement", says how objects are laid out on it.
+struct PlacementSurface {
+  std::string id;
+  Pose pose = Pose::Identity();
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();
+};
+
 /// Which robot searches the scene (docs/scene-format.md).
 struct RobotSpec {
   enum class Kind { Default, Simple, Urdf, File };
@@ -124,6 +134,7 @@ struct Scene {
   std::vector<StaticPart> statics;
   std::vector<Container> containers;
   std::vector<MovableObject> objects;
+  std::vector<PlacementSurface> placement_surfaces;  ///< optional; empty: none named
   Shape target = Shape::box(Vec3(0.05, 0.05, 0.1));
   Camera camera;
   CellModel cells;

@@ -39,6 +39,19 @@ struct PickMotionData {
   double time = 0.0;  ///< the motion's time (the grasp's time in the problem)
 };
 
+/// A pose as x, y, z and a unit quaternion w, x, y, z (world frame).
+using PoseArray = std::array<double, 7>;
+inline constexpr PoseArray kIdentityPose{0, 0, 0, 1, 0, 0, 0};
+
+/// Where a build puts an object down after its pick (docs/execution.md,
+/// "Placement"), in problem indices.
+struct PlacementData {
+  int object = -1;             ///< problem object index
+  std::string surface;         ///< placement surface id; "": put back where it was
+  PoseArray pose = kIdentityPose;
+  std::vector<double> seconds;  ///< per grasp of the object: the share of its time that is the placement
+};
+
 /// The motions behind a built problem's numbers, in problem indices. Empty
 /// (no motions) for a problem read from a file.
 struct StepMotions {
@@ -47,8 +60,9 @@ struct StepMotions {
   std::vector<std::vector<std::array<double, 2>>> base_paths;
   std::size_t keyplaces = 0;  ///< K of base_paths
   std::vector<PickMotionData> picks;  ///< with a robot; empty with Dogar's simple manipulator
+  std::vector<PlacementData> placements;  ///< one per placed object; empty: no placement modelled
 
-  bool empty() const { return base_paths.empty() && picks.empty(); }
+  bool empty() const { return base_paths.empty() && picks.empty() && placements.empty(); }
 };
 
 /// What the robot is to do next.
@@ -75,6 +89,12 @@ struct Action {
   bool has_motion = false;
   std::vector<std::array<double, 2>> base_path;  ///< move: from here to the target key-place
   PickMotionData pick_motion;                     ///< pick: the grasp's motion
+  /// Pick, with a build's placements: where the object is to be put down
+  /// (its time, placement_time, is inside `duration`).
+  bool has_placement = false;
+  std::string placement_surface;  ///< "" : back where it was
+  PoseArray placement_pose = kIdentityPose;
+  double placement_time = 0.0;
 };
 const char* to_string(Action::Kind kind);
 
@@ -88,6 +108,11 @@ struct Observation {
   bool pick_failed = false;
   /// Seconds the step took; negative: the problem's duration.
   double duration = -1.0;
+  /// A pick that did not fail: where the object was really put down
+  /// (recorded, not checked: docs/execution.md). Not given: the action's
+  /// placement_pose, when it has one.
+  bool placed = false;
+  PoseArray placed_pose = kIdentityPose;
 };
 
 /// How the session plans.
@@ -112,6 +137,10 @@ struct DoneStep {
   bool pick_failed = false;
   bool target_found = false;
   std::size_t cells_seen = 0;  ///< cells newly seen at its end
+  /// A pick that took the object away and put it down (observed, or the
+  /// planned placement): where.
+  bool placed = false;
+  PoseArray placed_pose = kIdentityPose;
 };
 
 /// The residual problem of a state: what is left to search. Its objects are
