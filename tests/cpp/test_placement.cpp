@@ -162,7 +162,8 @@ geometry::Scene with_placed(const geometry::Scene& scene, const std::vector<buil
 /// Every placement leaves every relation as it was: the same cells (none
 /// filled by a placed object), the same views with the same occluders
 /// (Embree, on the scene with the objects put down), the same blocks
-/// (the pick sweeps against them). Returns how many objects were placed.
+/// (the pick sweeps against them), and nothing placed meets anything.
+/// Returns how many objects were placed.
 std::size_t check_no_new_relation(const geometry::Scene& scene) {
   builder::ProblemBuilder b(scene);
   const auto& placements = b.placements();
@@ -193,6 +194,21 @@ std::size_t check_no_new_relation(const geometry::Scene& scene) {
         INFO("object " << b.scene().objects[i].id << " blocked by " << after.objects[blocker].id);
         CHECK(blocker < static_cast<int>(n));
       }
+  // Collision: the placed objects (exact shapes) meet no other placed one,
+  // no object still standing and no static part.
+  std::vector<geometry::CollisionShape> shapes;
+  for (const auto& o : after.objects) shapes.emplace_back(o.shape);
+  for (std::size_t i = n; i < after.objects.size(); ++i) {
+    for (std::size_t j = 0; j < after.objects.size(); ++j)
+      if (j != i) {
+        INFO(after.objects[i].id << " meets " << after.objects[j].id);
+        CHECK_FALSE(geometry::shapes_meet(shapes[i], after.objects[i].pose, shapes[j], after.objects[j].pose));
+      }
+    for (const auto& st : after.statics) {
+      INFO(after.objects[i].id << " meets " << st.name);
+      CHECK_FALSE(geometry::shapes_meet(shapes[i], after.objects[i].pose, geometry::CollisionShape(st.shape), st.pose));
+    }
+  }
   return placements.size();
 }
 
