@@ -8,7 +8,7 @@ import numpy.typing
 import os
 import typing
 from . import generators
-__all__: list[str] = ['Action', 'BaseOptions', 'BuildOptions', 'BuildReport', 'CellOptions', 'Error', 'HiddenWorld', 'Improvement', 'KeyplaceOptions', 'OcclusionOptions', 'ParameterInfo', 'PickOptions', 'Plan', 'PlanStats', 'PlannerInfo', 'Problem', 'RayScene', 'RobotModel', 'Scene', 'SearchSession', 'SimpleManipulatorOptions', 'Status', 'Step', 'StopReason', 'Stopped', 'SweptOptions', 'build_problem', 'evaluate', 'generators', 'load_plan', 'load_problem', 'load_scene', 'plan', 'planners', 'read_srdf', 'robot_named', 'save_problem', 'save_scene', 'simulate_hidden_searches', 'simulate_searches']
+__all__: list[str] = ['Action', 'BaseOptions', 'BuildOptions', 'BuildReport', 'CellOptions', 'Error', 'HiddenWorld', 'Improvement', 'KeyplaceOptions', 'OcclusionOptions', 'ParameterInfo', 'PickOptions', 'PlacementOptions', 'Plan', 'PlanStats', 'PlannerInfo', 'Problem', 'RayScene', 'RobotModel', 'Scene', 'SearchSession', 'SimpleManipulatorOptions', 'Status', 'Step', 'StopReason', 'Stopped', 'SweptOptions', 'build_problem', 'evaluate', 'generators', 'load_plan', 'load_problem', 'load_scene', 'plan', 'planners', 'read_srdf', 'robot_named', 'save_problem', 'save_scene', 'simulate_hidden_searches', 'simulate_searches']
 class Error(ValueError):
     pass
 class Stopped(RuntimeError):
@@ -886,6 +886,52 @@ class SimpleManipulatorOptions:
     @gripper_speed.setter
     def gripper_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class PlacementOptions:
+    """
+    Where each picked object is put down (Dogar Sec. 7; docs/execution.md)
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def clearance(self) -> float:
+        """
+        m between placed objects, and above the surface
+        """
+    @clearance.setter
+    def clearance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def grid_step(self) -> float:
+        """
+        m between candidate positions on a surface
+        """
+    @grid_step.setter
+    def grid_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def place_time(self) -> float:
+        """
+        s to set the object down
+        """
+    @place_time.setter
+    def place_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed(self) -> float:
+        """
+        m/s carrying to the surface and back
+        """
+    @speed.setter
+    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def strategy(self) -> str:
+        """
+        'surfaces' (fixed poses on the scene's placement_surfaces) or 'explored' (put back where it was, after looking: scenes without accessibility relations or joint occlusions)
+        """
+    @strategy.setter
+    def strategy(self, arg1: str) -> None:
+        ...
 class BuildOptions:
     """
     What to build from a scene: each stage's parameters
@@ -895,6 +941,7 @@ class BuildOptions:
     keyplaces: KeyplaceOptions
     occlusion: OcclusionOptions
     picks: PickOptions
+    placement: PlacementOptions
     simple: SimpleManipulatorOptions
     swept: SweptOptions
     def __init__(self) -> None:
@@ -984,6 +1031,11 @@ class BuildReport:
         with a robot, per problem object and grasp: {object, grasp, base (x, y, yaw), approach (m, dof) and retreat joint waypoints, object_in_tool 4x4, time}
         """
     @property
+    def placements(self) -> list[dict[str, typing.Any]]:
+        """
+        per placed problem object: {object, surface ('' : put back where it was), pose 4x4, seconds per grasp (inside the grasp's time)}; [] when no placement is modelled
+        """
+    @property
     def scan_seconds(self) -> list[float]:
         """
         seconds each key-place's scan takes (in its travel times)
@@ -1066,6 +1118,11 @@ class Action:
         the session was given the build's motions for this step
         """
     @property
+    def has_placement(self) -> bool:
+        """
+        pick: the session was given the build's placement of this object
+        """
+    @property
     def kind(self) -> str:
         """
         'move' (drive to a key-place and look), 'pick' (take an object away) or 'done'
@@ -1074,6 +1131,21 @@ class Action:
     def object_in_tool(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         4x4: pick with a robot: the carried object in the tool frame (identity otherwise)
+        """
+    @property
+    def placement_pose(self) -> list[float]:
+        """
+        pick with a placement: where to put the object down, [x, y, z, qw, qx, qy, qz]; else []
+        """
+    @property
+    def placement_surface(self) -> str:
+        """
+        pick with a placement: the placement surface's id; '' when put back where it was
+        """
+    @property
+    def placement_time(self) -> float:
+        """
+        pick with a placement: the seconds of duration that carry, set down and come back
         """
     @property
     def retreat(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -1117,9 +1189,9 @@ class SearchSession:
         """
         The next action (planning again first when an observation asked for it); twice without observe: the same
         """
-    def observe(self, *, target_found: bool = False, pick_failed: bool = False, duration: typing.SupportsFloat | typing.SupportsIndex | None = None) -> None:
+    def observe(self, *, target_found: bool = False, pick_failed: bool = False, duration: typing.SupportsFloat | typing.SupportsIndex | None = None, placed_pose: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] | None = None) -> None:
         """
-        What happened in the step next_step returned
+        What happened in the step next_step returned; placed_pose: where a pick's object was really put down ([x, y, z, qw, qx, qy, qz]; None: the action's placement_pose)
         """
     def residual_problem(self) -> Problem:
         """
@@ -1151,7 +1223,7 @@ class SearchSession:
     @property
     def history(self) -> list[dict[str, typing.Any]]:
         """
-        the steps done: {action, target, duration, pick_failed, target_found, cells_seen}
+        the steps done: {action, target, duration, pick_failed, target_found, cells_seen, placed_pose (a pick's object put down: [x, y, z, qw, qx, qy, qz]; else None)}
         """
     @property
     def keyplace(self) -> str:
