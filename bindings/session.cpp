@@ -256,19 +256,19 @@ void init_session(py::module_& m) {
                              "the current plan's expected time, from the state it was made in")
       .def_property_readonly("history", [](const SearchSession& self) {
         py::typing::List<AnyDict> out;
-        for (const DoneStep& d : self.history())
-          out.append(py::dict(py::arg("action") = to_string(d.kind),
-                              py::arg("target") = d.kind == Action::Kind::move
-                                                      ? self.problem().keyplaces[d.target].id
-                                                      : self.problem().objects[d.target].id,
-                              py::arg("duration") = d.duration, py::arg("pick_failed") = d.pick_failed,
-                              py::arg("target_found") = d.target_found, py::arg("cells_seen") = d.cells_seen,
-                              py::arg("placed_pose") = d.placed ? py::cast(std::vector<double>(d.placed_pose.begin(),
-                                                                                                d.placed_pose.end()))
-                                                                : py::none()));
+        for (const DoneStep& d : self.history()) {
+          py::dict e(py::arg("action") = to_string(d.kind),
+                     py::arg("target") = d.kind == Action::Kind::move ? self.problem().keyplaces[d.target].id
+                                                                      : self.problem().objects[d.target].id,
+                     py::arg("duration") = d.duration, py::arg("pick_failed") = d.pick_failed,
+                     py::arg("target_found") = d.target_found, py::arg("cells_seen") = d.cells_seen);
+          // Only where something was put down, as in the saved state.
+          if (d.placed) e["placed_pose"] = std::vector<double>(d.placed_pose.begin(), d.placed_pose.end());
+          out.append(e);
+        }
         return out;
-      }, "the steps done: {action, target, duration, pick_failed, target_found, cells_seen, placed_pose (a pick's "
-         "object put down: [x, y, z, qw, qx, qy, qz]; else None)}")
+      }, "the steps done: {action, target, duration, pick_failed, target_found, cells_seen}, and placed_pose "
+         "([x, y, z, qw, qx, qy, qz]) for a pick whose object was put down")
       .def("residual_problem", [](const SearchSession& self) { return self.residual().problem; },
            "The problem left: objects not removed, cells not seen, starting where the robot stands")
       .def("to_json", &SearchSession::to_json, py::arg("indent") = 1, "The state as objsearch.session/1 JSON")

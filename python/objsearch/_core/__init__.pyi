@@ -1223,7 +1223,7 @@ class SearchSession:
     @property
     def history(self) -> list[dict[str, typing.Any]]:
         """
-        the steps done: {action, target, duration, pick_failed, target_found, cells_seen, placed_pose (a pick's object put down: [x, y, z, qw, qx, qy, qz]; else None)}
+        the steps done: {action, target, duration, pick_failed, target_found, cells_seen}, and placed_pose ([x, y, z, qw, qx, qy, qz]) for a pick whose object was put down
         """
     @property
     def keyplace(self) -> str:
