@@ -15,6 +15,8 @@
 #include "objsearch/builder/problem_builder.hpp"
 #include "objsearch/error.hpp"
 #include "objsearch/generators/scenes.hpp"
+#include "objsearch/motion/static_world.hpp"
+#include "objsearch/robot/robot_model.hpp"
 #include "objsearch/geometry/scene_io.hpp"
 #include "objsearch/perception/cells.hpp"
 #include "objsearch/perception/occlusion.hpp"
@@ -145,6 +147,10 @@ geometry::PlacementSurface strip(double x, double y, double z, double sx, double
   return s;
 }
 
+struct BuildReportHolder {
+  builder::BuildReport report;
+};
+
 /// The scene with every placed object standing where it was put, as an
 /// extra movable object of the first container (so the sweep code tests it).
 geometry::Scene with_placed(const geometry::Scene& scene, const std::vector<builder::Placement>& placements) {
@@ -164,8 +170,8 @@ geometry::Scene with_placed(const geometry::Scene& scene, const std::vector<buil
 /// (Embree, on the scene with the objects put down), the same blocks
 /// (the pick sweeps against them), and nothing placed meets anything.
 /// Returns how many objects were placed.
-std::size_t check_no_new_relation(const geometry::Scene& scene) {
-  builder::ProblemBuilder b(scene);
+std::size_t check_no_new_relation(const geometry::Scene& scene, const builder::BuildOptions& options = {}) {
+  builder::ProblemBuilder b(scene, options);
   const auto& placements = b.placements();
   const geometry::Scene after = with_placed(b.scene(), placements);
   const std::size_t n = b.scene().objects.size();
@@ -186,8 +192,13 @@ std::size_t check_no_new_relation(const geometry::Scene& scene) {
     differ += same ? 0 : 1;
   }
   CHECK(differ == 0);
-  // Accessibility: the picks of the original objects, with the placed ones there.
-  const auto picks_after = builder::detail::simple_manipulator_picks(after, kps, b.options().simple);
+  // Accessibility: the picks of the original objects, with the placed ones
+  // there (with a robot: its pick motions and their swept volumes).
+  BuildReportHolder holder;
+  const auto picks_after =
+      options.robot ? builder::detail::robot_picks(after, *options.robot, motion::StaticWorld(after), b.cells(), kps,
+                                                   views, b.options(), RunContext{}, holder.report)
+                    : builder::detail::simple_manipulator_picks(after, kps, b.options().simple);
   for (std::size_t i = 0; i < n; ++i)
     for (const auto& g : picks_after[i].grasps)
       for (int blocker : g.blocked_by) {
@@ -241,6 +252,14 @@ TEST_CASE("a placement on a surface creates no occlusion or block (random tablet
   }
   CHECK(scenes == 10);
   CHECK(placed > 30);
+}
+
+TEST_CASE("with a robot, a placement creates no block for its arm's motions (the shelf)", "[placement]") {
+  geometry::Scene s = generators::shelf_scene();
+  s.placement_surfaces.push_back(strip(0.0, -0.35, 0.5, 2.4, 0.3));
+  builder::BuildOptions options;
+  options.robot = std::make_shared<const robot::RobotModel>(robot::RobotModel::default_robot());
+  CHECK(check_no_new_relation(s, options) == s.objects.size());
 }
 
 TEST_CASE("the placement's time is in each pick, and plans weigh it (hand formula, brute force)", "[placement]") {
