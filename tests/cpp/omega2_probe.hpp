@@ -25,15 +25,22 @@ class HierarchicalProbe {
     std::vector<int> progress;  ///< per container: steps taken, or its by-object state
   };
 
-  HierarchicalProbe(const Problem& problem, const omega2::HierarchicalOptions& o)
+  /// The bound as the planner sets it up (its joint tour, the terms its
+  /// probe keeps), or with `terms` (bits of HierarchyBounds::terms) when
+  /// not 0: those terms alone.
+  HierarchicalProbe(const Problem& problem, const omega2::HierarchicalOptions& o, std::uint32_t terms = 0)
       : problem_(problem), cp_(compile(problem_)) {
     const omega2::Assumptions a = omega2::check_assumptions(cp_);
     if (!a.hold()) throw Error("Omega^2 probe: assumptions broken: " + a.summary());
     h_ = omega2::build_hierarchy(cp_, o.intra, Termination{}, o.exact_containers);
     bounds_ = std::make_unique<omega2::detail::HierarchyBounds>(h_, o.nav, o.max_tour_keyplaces, nullptr, o.arrival_bound,
-                                                                 o.whole_blocks ? o.pattern_bound : 0);
+                                                                 o.whole_blocks ? o.pattern_bound : 0, o.joint_tour);
     domain_ = std::make_unique<omega2::detail::HierarchicalDomain>(*bounds_, o.whole_blocks, o.stay_dominance);
+    if (terms) bounds_->set_terms(terms);
+    else if (o.nav == omega2::NavBound::tight && o.term_probe > 0)
+      bounds_->set_terms(omega2::detail::select_terms(*bounds_, *domain_, o.term_probe, Termination{}));
   }
+  const omega2::detail::HierarchyBounds& bounds() const { return *bounds_; }
 
   double heuristic(const State& s) const { return domain_->heuristic(packed(s)); }
   bool is_goal(const State& s) const { return domain_->is_goal(packed(s)); }
@@ -79,8 +86,9 @@ struct HeuristicWalk {
 /// The heuristic is admissible at every reachable state (against the exact
 /// cost-to-go of the space, by memoised recursion) and consistent along
 /// every edge; REQUIREs both.
-inline HeuristicWalk check_heuristic_everywhere(const Problem& p, const omega2::HierarchicalOptions& o) {
-  const HierarchicalProbe probe(p, o);
+inline HeuristicWalk check_heuristic_everywhere(const Problem& p, const omega2::HierarchicalOptions& o,
+                                                std::uint32_t terms = 0) {
+  const HierarchicalProbe probe(p, o, terms);
   using State = HierarchicalProbe::State;
   auto key = [](const State& st) {
     std::string k = std::to_string(st.at) + ":" + std::to_string(st.done);

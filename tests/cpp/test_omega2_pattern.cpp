@@ -3,6 +3,7 @@
 // interleaving of the containers' blocks, and the whole heuristic with it
 // against the exact cost-to-go of the space, exact and flat-astar.
 #include <catch2/catch.hpp>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -93,6 +94,9 @@ TEST_CASE("with the pattern bound: admissible, consistent, optimal", "[omega2][p
     Plan d = objsearch::plan(p, "omega2-astar");
     Plan ara = objsearch::plan(p, "omega2-arastar");
     Plan old = objsearch::plan(p, "omega2-astar", {{"pattern_bound", 0.0}});
+    // Every term evaluated and the joint tour built: the same cost.
+    Plan every = objsearch::plan(p, "omega2-astar", {{"term_probe", 0.0}, {"joint_tour", std::string("on")}});
+    REQUIRE(rel_equal(d.cost, every.cost));
     check_plan(p, d);
     check_plan(p, ara);
     REQUIRE(e.status == Status::optimal);
@@ -109,4 +113,49 @@ TEST_CASE("with the pattern bound: admissible, consistent, optimal", "[omega2][p
   WARN("pattern bound: " << states << " states, " << edges << " edges checked; start bound tighter on " << tighter
                          << " of 40");
   CHECK(tighter > 12);
+}
+
+TEST_CASE("each term of the tight bound alone is admissible and consistent", "[omega2][pattern][terms]") {
+  // The search may evaluate any subset of the terms (select_terms): each
+  // term on its own is checked at every reachable state, with the joint
+  // tour built, every container along its plan (the pattern table over as
+  // many as fit) and by default; then the planner's own choice.
+  using omega2::detail::HierarchyBounds;
+  long long states = 0, edges = 0;
+  int dropped = 0, probed = 0;
+  std::map<std::uint32_t, int> walked;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    const Problem p = pattern_problem(seed);
+    INFO(p.name);
+    for (auto exact : {omega2::ExactContainers::none, omega2::ExactContainers::alternatives}) {
+      omega2::HierarchicalOptions s;
+      s.exact_containers = exact;
+      s.joint_tour = omega2::JointTour::on;
+      const testing::HierarchicalProbe full(p, s, HierarchyBounds::kAllTerms);
+      for (std::uint32_t t : {HierarchyBounds::kTermBase, HierarchyBounds::kTermRelaxedViewpoint,
+                              HierarchyBounds::kTermPattern, HierarchyBounds::kTermRelaxedJoint}) {
+        if (!full.bounds().term_available(t)) continue;
+        INFO("term " << t);
+        const testing::HeuristicWalk walk = testing::check_heuristic_everywhere(p, s, t);
+        states += walk.states;
+        edges += walk.edges;
+        ++walked[t];
+      }
+      // The planner's set-up (automatic joint tour, the probe's terms).
+      omega2::HierarchicalOptions planner;
+      planner.exact_containers = exact;
+      const testing::HierarchicalProbe chosen(p, planner);
+      ++probed;
+      dropped += chosen.bounds().terms() != HierarchyBounds::kAllTerms;
+      const testing::HeuristicWalk walk = testing::check_heuristic_everywhere(p, planner);
+      states += walk.states;
+      edges += walk.edges;
+    }
+  }
+  WARN("terms alone: " << states << " states, " << edges << " edges checked; walked per term: base "
+                       << walked[1] << ", relaxed (viewpoint tour) " << walked[2] << ", P " << walked[4]
+                       << ", relaxed (joint tour) " << walked[8] << "; the probe left a term out on " << dropped
+                       << " of " << probed);
+  CHECK(walked[4] > 20);
+  CHECK(walked[8] > 20);
 }

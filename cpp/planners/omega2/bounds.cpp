@@ -6,7 +6,7 @@
 namespace objsearch::omega2::detail {
 
 HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour, const Termination* stop,
-                                 bool arrival, int pattern_log2)
+                                 bool arrival, int pattern_log2, JointTour joint)
     : h_(h), nav_(nav), max_tour_(stop ? search_bounds::table_size_within(*stop, max_tour, 2) : max_tour) {
   const int K = h.num_keyplaces;
   nav_of_kp_.assign(K, {});
@@ -73,8 +73,19 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
                                 max_tour_, stop);
     // The joint tour: every open group, containers' key-places included
     // (a container's inside seen on arrival is most of a home's weight).
-    joint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all, containers, max_tour_), max_tour_,
-                            stop);
+    // With little open weight at the containers' key-places its table
+    // (up to 2^20 x 20 entries, most of a generated domain's set-up time)
+    // is left out under `automatic`: the relaxation with the viewpoint
+    // tour then covers nearly the same groups (docs/omega2.md).
+    double at_containers = 0, total = 0;
+    for (const NavGroup& g : h.nav) {
+      total += g.weight;
+      if (g.keyplaces & containers) at_containers += g.weight;
+    }
+    for (const ContainerPlan& c : h.containers) total += c.weight;
+    if (joint == JointTour::on || (joint == JointTour::automatic && at_containers >= kJointTourShare * total))
+      joint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all, containers, max_tour_), max_tour_,
+                              stop);
   }
   for (Tour* tour : {&viewpoint_tour_, &joint_tour_})
     for (int g : multi_open_)

@@ -34,8 +34,12 @@ class HierarchyBounds {
   /// `arrival`: with the tight bound, also the first-arrival bound A;
   /// with it, `pattern_log2` > 0 adds the pattern bound P with a table of
   /// at most 2^pattern_log2 values.
+  /// `joint`: whether to build the joint tour's table (automatic: where
+  /// the open weight seen from containers' key-places is at least
+  /// kJointTourShare of all the weight).
   HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour = 20, const Termination* stop = nullptr,
-                  bool arrival = true, int pattern_log2 = kDefaultPatternLog2);
+                  bool arrival = true, int pattern_log2 = kDefaultPatternLog2, JointTour joint = JointTour::on);
+  static constexpr double kJointTourShare = 0.01;
   static constexpr int kDefaultPatternLog2 = 24;
 
   const Hierarchy& h() const { return h_; }
@@ -230,17 +234,54 @@ class HierarchyBounds {
   /// blocks merged by ratio give that relaxation's optimum (docs/omega2.md).
   template <class Progress>
   double heuristic(int at, std::uint64_t done, const Progress& progress) const {
-    const double manip = h_manip(progress);
+    if (nav_ == NavBound::paper) return base_term(at, done, progress);
+    double best = 0;
+    if (terms_ & kTermBase) best = base_term(at, done, progress);
+    if (terms_ & kTermRelaxedViewpoint) best = std::max(best, relaxed(at, done, progress, viewpoint_tour_));
+    if ((terms_ & kTermPattern) && pattern_.active()) best = std::max(best, pattern_term(at, done, progress));
+    if ((terms_ & kTermRelaxedJoint) && joint_tour_.table.active())
+      best = std::max(best, relaxed(at, done, progress, joint_tour_));
+    return best;
+  }
+
+  /// The terms of the tight bound's max (bits of terms()): h_manip + A (or
+  /// h_nav), R + L + M + X with the viewpoint tour, P, R + L + M + X with
+  /// the joint tour. Each alone is admissible and consistent, so is the max
+  /// of any of them (docs/omega2.md, "Which terms the search evaluates");
+  /// the search evaluates those select_terms (domain.hpp) keeps.
+  static constexpr std::uint32_t kTermBase = 1, kTermRelaxedViewpoint = 2, kTermPattern = 4, kTermRelaxedJoint = 8,
+                                 kAllTerms = 15;
+  std::uint32_t terms() const { return terms_; }
+  void set_terms(std::uint32_t terms) { terms_ = terms; }
+  /// Whether term t (a bit) exists here: the relaxation with the joint
+  /// tour needs its table, P its table.
+  bool term_available(std::uint32_t t) const {
+    if (nav_ == NavBound::paper) return t == kTermBase;
+    if (t == kTermPattern) return pattern_.active();
+    if (t == kTermRelaxedJoint) return joint_tour_.table.active();
+    return true;
+  }
+  /// Every available term's value (-infinity where not available), in the
+  /// order of the bits.
+  template <class Progress>
+  void term_values(int at, std::uint64_t done, const Progress& progress, double out[4]) const {
+    out[0] = base_term(at, done, progress);
+    out[1] = term_available(kTermRelaxedViewpoint) ? relaxed(at, done, progress, viewpoint_tour_) : -kInf;
+    out[2] = term_available(kTermPattern) ? pattern_term(at, done, progress) : -kInf;
+    out[3] = term_available(kTermRelaxedJoint) ? relaxed(at, done, progress, joint_tour_) : -kInf;
+  }
+
+  /// h_manip + A (h_manip + h_nav without the first-arrival bound).
+  template <class Progress>
+  double base_term(int at, std::uint64_t done, const Progress& progress) const {
     // The first-arrival bound is never below h_manip + h_nav (each of its
     // travel parts is at least direct travel; docs/omega2.md), so with it
     // h_nav need not be computed.
-    const double base = manip + (arrival_.active() ? arrival_travel(at, done, progress) : h_nav(at, done, progress));
-    if (nav_ == NavBound::paper) return base;
-    double best = std::max(base, relaxed(at, done, progress, viewpoint_tour_));
-    if (pattern_.active()) best = std::max(best, pattern_term(at, done, progress));
-    if (joint_tour_.table.active()) best = std::max(best, relaxed(at, done, progress, joint_tour_));
-    return best;
+    return h_manip(progress) + (arrival_.active() ? arrival_travel(at, done, progress) : h_nav(at, done, progress));
   }
+  /// Whether the joint tour's table was built (joint_tour in the
+  /// constructor: HierarchicalOptions::joint_tour).
+  bool joint_tour_active() const { return joint_tour_.table.active(); }
 
   /// The pattern bound (docs/omega2.md, "P"): P's container weight by the
   /// table (P's picks and travel), the pick times it leaves out by
@@ -426,6 +467,7 @@ class HierarchyBounds {
 
   const Hierarchy& h_;
   NavBound nav_;
+  std::uint32_t terms_ = kAllTerms;
   // The first-arrival bound and, per open group, where its travel share is
   // counted there: a node's weight (>= 0), the viewpoint tour, or direct travel.
   static constexpr int kTour = -1, kDirect = -2;

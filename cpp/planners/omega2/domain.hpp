@@ -6,9 +6,11 @@
 // check the heuristic.
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "bounds.hpp"
+#include "objsearch/search/astar.hpp"
 #include "objsearch/random.hpp"
 
 namespace objsearch::omega2::detail {
@@ -208,6 +210,64 @@ class HierarchicalDomain {
   bool whole_blocks_;
   bool stay_;
 };
+
+/// Which terms of the tight bound the search evaluates (docs/omega2.md,
+/// "Which terms the search evaluates"): A* with every term for
+/// `expansions` expansions, counting at how many evaluated states each term
+/// is above all the others; the two relaxations R + L + M + X (the dearest
+/// terms to evaluate) are left out where they never are. h_manip + A (or
+/// h_nav) and P stay. Any subset of the terms is admissible and consistent
+/// (each term is), so the choice changes the search's speed, not the cost
+/// it returns. `expanded`: the probe's expansions.
+class TermProbe {
+ public:
+  using State = HState;
+  using Action = HAction;
+  TermProbe(const HierarchyBounds& b, const HierarchicalDomain& d) : b_(b), d_(d) {}
+  State start() const { return d_.start(); }
+  bool is_goal(const State& s) const { return d_.is_goal(s); }
+  std::uint64_t hash(const State& s) const { return d_.hash(s); }
+  template <class Emit>
+  void successors(const State& s, Emit&& emit) const {
+    d_.successors(s, emit);
+  }
+  double heuristic(const State& s) const {
+    int p[kMaxContainers + 1] = {0};
+    for (std::size_t c = 0; c < b_.h().containers.size(); ++c) p[c] = d_.progress(s, c);
+    double v[4];
+    b_.term_values(s.at, s.done, p, v);
+    const double best = std::max(std::max(v[0], v[1]), std::max(v[2], v[3]));
+    for (int i = 0; i < 4; ++i) {
+      double others = -std::numeric_limits<double>::infinity();
+      for (int j = 0; j < 4; ++j)
+        if (j != i) others = std::max(others, v[j]);
+      if (v[i] > others * (1 + 1e-9) + 1e-9) ++wins_[i];
+    }
+    return best;
+  }
+  /// States at which term i (bit 1 << i of HierarchyBounds::terms) was above every other.
+  long long wins(int i) const { return wins_[i]; }
+
+ private:
+  const HierarchyBounds& b_;
+  const HierarchicalDomain& d_;
+  mutable long long wins_[4] = {0, 0, 0, 0};
+};
+
+inline std::uint32_t select_terms(const HierarchyBounds& b, const HierarchicalDomain& d, long long expansions,
+                                  const Termination& outer, long long* expanded = nullptr) {
+  TermProbe probe(b, d);
+  Termination t;
+  t.max_expansions = expansions;
+  t.cancel = outer.cancel;
+  t.restart();
+  const auto r = astar(probe, t);
+  if (expanded) *expanded = r.stats.expanded;
+  std::uint32_t terms = HierarchyBounds::kTermBase | HierarchyBounds::kTermPattern;
+  if (probe.wins(1) > 0) terms |= HierarchyBounds::kTermRelaxedViewpoint;
+  if (probe.wins(3) > 0) terms |= HierarchyBounds::kTermRelaxedJoint;
+  return terms;
+}
 
 /// The plan's steps from the search's actions.
 std::vector<Step> to_steps(const Hierarchy& h, const std::vector<HAction>& actions);

@@ -29,6 +29,19 @@ void record_start_bound(const HierarchyBounds& bounds, const HierarchicalDomain&
   plan.stats.counters["start_arrival_travel"] = bounds.arrival_active() ? bounds.arrival_travel(s.at, s.done, p) : 0.0;
 }
 
+/// The tight bound's terms the search evaluates (select_terms, domain.hpp):
+/// recorded as counters (`terms`: bits of HierarchyBounds::terms;
+/// `probe_expanded`: the probe's expansions, not in the plan's expansions).
+void choose_terms(const HierarchicalOptions& o, const RunContext& ctx, HierarchyBounds& bounds,
+                  const HierarchicalDomain& domain, Plan& plan) {
+  long long expanded = 0;
+  if (o.nav == NavBound::tight && o.term_probe > 0)
+    bounds.set_terms(detail::select_terms(bounds, domain, o.term_probe, ctx.termination, &expanded));
+  plan.stats.counters["terms"] = static_cast<double>(bounds.terms());
+  plan.stats.counters["probe_expanded"] = static_cast<double>(expanded);
+  plan.stats.counters["joint_tour"] = bounds.joint_tour_active() ? 1.0 : 0.0;
+}
+
 /// Omega^2-ARA*: a first solution fast (weighted A* at the first epsilon
 /// with the paper's h_nav, which needs no tour table; the tight heuristic's
 /// table, 2^viewpoints x viewpoints entries, can take a fraction of a
@@ -65,8 +78,10 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
                                q.stats.expanded});
     }
   }
-  HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound, o.whole_blocks ? o.pattern_bound : 0);
+  HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound,
+                         o.whole_blocks ? o.pattern_bound : 0, o.joint_tour);
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
+  choose_terms(o, ctx, bounds, domain, plan);
   record_start_bound(bounds, domain, plan);
   SearchResult<HAction> r = arastar(domain, o.arastar, ctx.termination, [&](const AraStarIteration<HAction>& it) {
     if (!(it.cost < reported) && it.epsilon > 1.0) return;
@@ -164,8 +179,10 @@ Plan hierarchical_plan(const CompiledProblem& cp, const HierarchicalOptions& o, 
   if (o.anytime) {
     r = anytime_search(h, o, ctx, plan);
   } else {
-    HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound, o.whole_blocks ? o.pattern_bound : 0);
+    HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound,
+                           o.whole_blocks ? o.pattern_bound : 0, o.joint_tour);
     HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
+    choose_terms(o, ctx, bounds, domain, plan);
     record_start_bound(bounds, domain, plan);
     r = astar(domain, ctx.termination);
   }
@@ -199,6 +216,15 @@ ParameterSet<HierarchicalOptions> parameters(bool anytime) {
                "a table of at most 2^n values (docs/omega2.md, \"P\"); 0: off")
       .integer("max_tour_keyplaces", &HierarchicalOptions::max_tour_keyplaces, 2, 24,
                "largest tour table of the tight bound (2^n x n entries)")
+      .choice("joint_tour", &HierarchicalOptions::joint_tour,
+              std::vector<std::pair<std::string, JointTour>>{
+                  {"automatic", JointTour::automatic}, {"on", JointTour::on}, {"off", JointTour::off}},
+              "with nav_bound tight, the joint tour's table: 'automatic' builds it where at least 1% of the "
+              "weight is open volume seen from containers' key-places (docs/omega2.md)")
+      .integer("term_probe", &HierarchicalOptions::term_probe, 0, 1000000,
+               "with nav_bound tight, A* expansions of a probe that evaluates every term of the bound; the "
+               "search leaves out the relaxations R + L + M + X the probe never found above the others; 0: "
+               "every term (docs/omega2.md)")
       .choice("exact_containers", &HierarchicalOptions::exact_containers,
               std::vector<std::pair<std::string, ExactContainers>>{{"none", ExactContainers::none},
                                                                    {"alternatives", ExactContainers::alternatives},

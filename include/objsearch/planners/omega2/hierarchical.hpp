@@ -17,6 +17,14 @@ enum class NavBound {
   tight,  ///< also a lower bound on the latency of the tour (see docs/omega2.md); never below paper
 };
 
+/// Whether the tight bound builds its joint tour table (docs/omega2.md,
+/// "Which terms the search evaluates").
+enum class JointTour {
+  automatic,  ///< when the open weight seen from containers' key-places is at least 1% of all the weight
+  on,
+  off,
+};
+
 struct HierarchicalOptions {
   bool anytime = false;  ///< ARA* instead of A*
   AraStarOptions arastar;
@@ -40,6 +48,16 @@ struct HierarchicalOptions {
   /// manipulation together, in a table of at most 2^pattern_bound values
   /// (8 bytes each) built once per problem. 0: off.
   int pattern_bound = 24;
+  /// The joint tour's table (2^n x n entries, n up to max_tour_keyplaces):
+  /// `automatic` builds it only where open weight at the containers'
+  /// key-places is worth it (docs/omega2.md).
+  JointTour joint_tour = JointTour::automatic;
+  /// Before the search, a probe of this many A* expansions evaluates every
+  /// term of the tight bound; the search then leaves out the two
+  /// relaxations R + L + M + X where the probe found them above the other
+  /// terms nowhere (any subset of the terms is admissible and consistent;
+  /// docs/omega2.md). 0: every term.
+  int term_probe = 100;
   /// Which containers (of up to kMaxByObjectContainer objects) are searched
   /// object by object instead of along their own plan (docs/omega2.md).
   /// `alternatives` (the default): those whose own best order may not be
