@@ -6,7 +6,10 @@
 // search; the search domain (domain.hpp) reads it. Internal to Omega^2.
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "objsearch/planners/omega2/hierarchical.hpp"
@@ -203,6 +206,109 @@ class HierarchyBounds {
     return cost;
   }
 
+  /// manip_both(progress, P's mask, ...), cached per progress vector: the
+  /// search meets the same container progress under many positions and
+  /// sets of key-places done. At most kManipCacheEntries entries, then it
+  /// starts again empty (about 100 bytes each).
+  template <class Progress>
+  void manip_cached(const Progress& progress, double& manip, double& outside) const {
+    ProgressKey key{};
+    for (std::size_t c = 0; c < h_.containers.size(); ++c)
+      key.p[c] = static_cast<std::uint16_t>(progress[c]);
+    auto it = manip_cache_.find(key);
+    if (it == manip_cache_.end()) {
+      if (manip_cache_.size() >= kManipCacheEntries) manip_cache_.clear();
+      double m, o;
+      manip_both(progress, pattern_.mask(), m, o);
+      it = manip_cache_.emplace(key, std::pair<double, double>{m, o}).first;
+    }
+    manip = it->second.first;
+    outside = it->second.second;
+  }
+
+  /// h_manip and h_manip_outside(progress, inside) from one ratio order.
+  template <class Progress>
+  void manip_both(const Progress& progress, std::uint32_t inside, double& manip, double& outside) const {
+    const Block* list[512];
+    bool in[512];
+    int n = 0;
+    double w = 0, w_out = 0;
+    for (std::size_t c = 0; c < h_.containers.size(); ++c) {
+      const int p = progress[c];
+      const bool is_in = inside >> c & 1;
+      double wc = 0;
+      if (h_.containers[c].by_object) {
+        for (const Block& b : blocks_[c][p]) wc += b.gain;
+      } else {
+        wc = suffix_weight_[c][p];
+      }
+      w += wc;
+      if (!is_in) w_out += wc;
+      for (const Block& b : blocks_[c][p])
+        if (n < 512) in[n] = is_in, list[n++] = &b;
+    }
+    int idx[512];
+    for (int i = 0; i < n; ++i) idx[i] = i;
+    std::sort(idx, idx + n, [&](int a, int b) { return list[a]->ratio > list[b]->ratio; });
+    manip = 0;
+    outside = 0;
+    for (int k = 0; k < n; ++k) {
+      const Block& b = *list[idx[k]];
+      manip += b.internal + (w - b.gain) * b.time;
+      w -= b.gain;
+      if (in[idx[k]]) {
+        outside += w_out * b.time;
+      } else {
+        w_out -= b.gain;
+        outside += b.internal + w * b.time;
+      }
+    }
+  }
+
+  /// arrival_travel(at, done, progress) and arrival_travel(at, done,
+  /// progress, skip) in one pass over the weights.
+  template <class Progress>
+  void arrival_both(int at, std::uint64_t done, const Progress& progress, std::uint32_t skip, double& all,
+                    double& without) const {
+    double node_weight[ArrivalBound::kMaxNodes] = {0}, node_out[ArrivalBound::kMaxNodes] = {0};
+    double direct = 0, direct_out = 0;
+    for (std::size_t g = 0; g < h_.nav.size(); ++g) {
+      if (h_.nav[g].keyplaces & done) continue;
+      const int part = nav_part_[g];
+      if (part >= 0) node_weight[part] += h_.nav[g].weight;
+      else if (part == kDirect) direct += h_.nav[g].weight * nav_dist_[at][g];
+    }
+    for (int i = 0; i < ArrivalBound::kMaxNodes; ++i) node_out[i] = node_weight[i];
+    direct_out = direct;
+    for (std::size_t c = 0; c < h_.containers.size(); ++c) {
+      const ContainerPlan& plan = h_.containers[c];
+      const bool skipped = skip >> c & 1;
+      const double left = suffix_weight_[c][progress[c]];
+      if (!plan.multi_keyplace()) {
+        const int node = arrival_.node_of(plan.keyplace);
+        if (node >= 0) {
+          node_weight[node] += left;
+          if (!skipped) node_out[node] += left;
+        } else {
+          direct += left * h_.travel[at][plan.keyplace];
+          if (!skipped) direct_out += left * h_.travel[at][plan.keyplace];
+        }
+        continue;
+      }
+      const ObjectTables& f = by_object_[c];
+      const std::size_t G = plan.sub.groups.size();
+      for (std::uint64_t b = f.unseen[progress[c]]; b; b &= b - 1) {
+        const std::size_t g = __builtin_ctzll(b);
+        direct += plan.sub.groups[g].weight * f.view_dist[at * G + g];
+        if (!skipped) direct_out += plan.sub.groups[g].weight * f.view_dist[at * G + g];
+      }
+    }
+    const search_bounds::TourBound& tour = viewpoint_tour_.table;
+    const double t = tour.active() ? tour.value(at, done) : 0.0;
+    all = arrival_.value(at, node_weight) + direct + t;
+    without = arrival_.value(at, node_out) + direct_out + t;
+  }
+
   /// h_nav (Sec. IV-B): every unrevealed weight times the direct travel to
   /// its nearest revealing key-place.
   template <class Progress>
@@ -236,9 +342,22 @@ class HierarchyBounds {
   double heuristic(int at, std::uint64_t done, const Progress& progress) const {
     if (nav_ == NavBound::paper) return base_term(at, done, progress);
     double best = 0;
-    if (terms_ & kTermBase) best = base_term(at, done, progress);
+    if ((terms_ & kTermBase) && !((terms_ & kTermPattern) && pattern_.active() && arrival_.active()))
+      best = base_term(at, done, progress);  // else with P below
     if (terms_ & kTermRelaxedViewpoint) best = std::max(best, relaxed(at, done, progress, viewpoint_tour_));
-    if ((terms_ & kTermPattern) && pattern_.active()) best = std::max(best, pattern_term(at, done, progress));
+    if ((terms_ & kTermPattern) && pattern_.active()) {
+      if ((terms_ & kTermBase) && arrival_.active()) {
+        // Both at once: one ratio order for h_manip and h_out, one pass
+        // over the weights for both first-arrival bounds (the same values
+        // as base_term and pattern_term).
+        double manip, outside, travel, travel_out;
+        manip_cached(progress, manip, outside);
+        arrival_both(at, done, progress, pattern_.mask(), travel, travel_out);
+        best = std::max(best, std::max(manip + travel, pattern_.value(at, progress) + outside + travel_out));
+      } else {
+        best = std::max(best, pattern_term(at, done, progress));
+      }
+    }
     if ((terms_ & kTermRelaxedJoint) && joint_tour_.table.active())
       best = std::max(best, relaxed(at, done, progress, joint_tour_));
     return best;
@@ -468,6 +587,23 @@ class HierarchyBounds {
   const Hierarchy& h_;
   NavBound nav_;
   std::uint32_t terms_ = kAllTerms;
+  // manip_cached's cache: per progress vector (a container group's index
+  // takes two bytes, hence 16 bits a container), h_manip and h_out.
+  struct ProgressKey {
+    std::uint16_t p[kMaxContainers + 1];
+    bool operator==(const ProgressKey& o) const { return std::memcmp(p, o.p, sizeof p) == 0; }
+  };
+  struct ProgressHash {
+    std::size_t operator()(const ProgressKey& k) const {
+      std::uint64_t w[6] = {0};
+      std::memcpy(w, k.p, sizeof k.p);
+      std::uint64_t h = 0x9E3779B97F4A7C15ULL;
+      for (std::uint64_t x : w) h = (h ^ x) * 0xff51afd7ed558ccdULL, h ^= h >> 32;
+      return static_cast<std::size_t>(h);
+    }
+  };
+  static constexpr std::size_t kManipCacheEntries = std::size_t{1} << 18;
+  mutable std::unordered_map<ProgressKey, std::pair<double, double>, ProgressHash> manip_cache_;
   // The first-arrival bound and, per open group, where its travel share is
   // counted there: a node's weight (>= 0), the viewpoint tour, or direct travel.
   static constexpr int kTour = -1, kDirect = -2;
