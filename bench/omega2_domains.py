@@ -11,7 +11,10 @@ speed-up of omega2-astar over it is printed per domain. The
 (`arrival_bound` 0, the bound of before issue 13), in the same process:
 per domain its expansions and times against omega2-astar's; the
 `omega2-astar-no-pattern` row the same without the pattern bound
-(`pattern_bound` 0).
+(`pattern_bound` 0); the `omega2-astar-every-term` row evaluates every
+term of the bound and builds the joint tour (`term_probe` 0, `joint_tour`
+on: the heuristic of before the term probe). Times are wall seconds of
+`objsearch.plan` and, per seed, its CPU seconds (the machine is shared).
 
     .venv/bin/python bench/omega2_domains.py --seeds 10 --out bench/out
 """
@@ -33,6 +36,7 @@ PLANNERS = [
     ("omega2-astar", "omega2-astar", {}, "search"),
     ("omega2-astar-before", "omega2-astar", {"arrival_bound": False}, "search"),
     ("omega2-astar-no-pattern", "omega2-astar", {"pattern_bound": 0}, "search"),
+    ("omega2-astar-every-term", "omega2-astar", {"term_probe": 0, "joint_tour": "on"}, "search"),
     ("omega2-arastar", "omega2-arastar", {}, "search"),
     ("omega2-astar-paper", "omega2-astar", {"nav_bound": "paper", "whole_blocks": False, "exact_containers": "none"}, "search"),
     ("flat-omega2", "flat-omega2", {}, "flat"),
@@ -55,16 +59,16 @@ def ci95(values):
 
 
 def run_one(problem, planner, settings, limit):
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     plan = objsearch.plan(problem, planner, time_limit=limit, memory_limit_mb=MEMORY_MB, **settings)
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     if plan.improvements:
         curve = [(i.time_s, i.cost) for i in plan.improvements]
         best_time = next(t for t, c in curve if c <= plan.cost * (1 + 1e-12))
     else:
         curve = [(plan.stats.planning_time_s, plan.cost)] if plan.steps else []
         best_time = plan.stats.planning_time_s
-    return {"plan": plan, "wall": wall, "curve": curve, "best_time": best_time,
+    return {"plan": plan, "wall": wall, "cpu": cpu, "curve": curve, "best_time": best_time,
             "finished": bool(plan.steps) and plan.stop_reason == "none" and plan.status != "timeout"
                         and (plan.space_bound if plan.space_bound is not None else (plan.bound or 1.0)) <= 1.0}
 
@@ -117,13 +121,15 @@ def first_solution(args) -> int:
 
 
 def one_second(args) -> int:
-    """omega2-arastar with 1 s: the proven bound of the plan it holds, with
-    and without the pattern bound, in the same process."""
+    """omega2-arastar with 1 s: the proven bound of the plan it holds, by
+    default, without the pattern bound, and with every term of the bound
+    evaluated (the joint tour built), in the same process."""
     print(f"# omega2-arastar with time_limit 1 s (objsearch {objsearch.__version__}, {args.seeds} seeds)\n")
     print("| domain | setting | median | min | max | within 1% | first plan, median |")
     print("|---|---|---:|---:|---:|---|---:|")
     for domain in args.domains.split(","):
-        for label, settings in (("pattern_bound 24 (default)", {}), ("pattern_bound 0", {"pattern_bound": 0})):
+        for label, settings in (("default", {}), ("pattern_bound 0", {"pattern_bound": 0}),
+                                ("term_probe 0, joint_tour on", {"term_probe": 0, "joint_tour": "on"})):
             bounds, firsts = [], []
             for seed in range(args.seeds):
                 p = objsearch.generators.omega2_domain(domain, seed)
@@ -147,7 +153,7 @@ def main(argv=None) -> int:
                     help="only time omega2-arastar's first solution (1 s budget per run)")
     ap.add_argument("--planners", default="", help="comma-separated row names to run (default: all)")
     ap.add_argument("--one-second", action="store_true",
-                    help="only omega2-arastar's proven bound at 1 s, with and without the pattern bound")
+                    help="only omega2-arastar's proven bound at 1 s: default, without the pattern bound, every term")
     args = ap.parse_args(argv)
     global PLANNERS
     if args.planners:
@@ -176,7 +182,8 @@ def main(argv=None) -> int:
                 runs[name] = run_one(p, planner, settings, limits[key])
                 print(f"  {domain} seed {seed} {name}: cost {runs[name]['plan'].cost:.6g} "
                       f"({runs[name]['plan'].status}) best at {runs[name]['best_time']:.3f} s, "
-                      f"wall {runs[name]['wall']:.2f} s", file=sys.stderr, flush=True)
+                      f"wall {runs[name]['wall']:.2f} s, CPU {runs[name]['cpu']:.2f} s, "
+                      f"{runs[name]['plan'].stats.expanded} expansions", file=sys.stderr, flush=True)
             results[seed] = runs
         best = {seed: min((r["plan"].cost for r in runs.values() if r["plan"].steps), default=None)
                 for seed, runs in results.items()}  # None: no planner of --planners found a plan
@@ -200,7 +207,9 @@ def main(argv=None) -> int:
                 ("omega2-astar-before", "before the first-arrival bound (arrival_bound 0)", "before / after",
                  "after / before", " (both stop at the time limit when unfinished)"),
                 ("omega2-astar-no-pattern", "without the pattern bound (pattern_bound 0)", "without / with",
-                 "with / without", "")):
+                 "with / without", ""),
+                ("omega2-astar-every-term", "evaluating every term, joint tour built (term_probe 0, joint_tour on)",
+                 "every term / chosen", "chosen / every term", "")):
             if key not in results[0]:
                 continue
             b = [results[s][key] for s in results]
@@ -211,17 +220,24 @@ def main(argv=None) -> int:
                   f"{statistics.median(r['plan'].stats.expanded for r in b):.0f}; expansions {expansions} per "
                   f"seed: median {statistics.median(ratio):.2f} (min {min(ratio):.2f}, max {max(ratio):.2f})"
                   f"{note}; start bound {bound}: median "
-                  f"{statistics.median(x['plan'].stats.counters['start_bound'] / y['plan'].stats.counters['start_bound'] for x, y in zip(a, b)):.3f}",
+                  f"{statistics.median(x['plan'].stats.counters['start_bound'] / y['plan'].stats.counters['start_bound'] for x, y in zip(a, b)):.3f}"
+                  f"; CPU s per expansion {expansions} per seed: median "
+                  f"{statistics.median((x['cpu'] / max(1, x['plan'].stats.expanded)) / (y['cpu'] / max(1, y['plan'].stats.expanded)) for x, y in zip(b, a)):.2f}"
+                  f"; median CPU {statistics.median(r['cpu'] for r in b):.3f} s against {statistics.median(r['cpu'] for r in a):.3f} s",
                   flush=True)
         for s in results:
             r = results[s]["omega2-astar"]
             print(f"  - {domain} seed {s}: omega2-astar {r['plan'].status}/{r['plan'].stop_reason}, "
-                  f"{r['plan'].stats.expanded} expansions, {r['plan'].stats.planning_time_s:.2f} s, "
+                  f"{r['plan'].stats.expanded} expansions, {r['plan'].stats.planning_time_s:.2f} s "
+                  f"(CPU {r['cpu']:.2f} s), "
                   f"search memory {r['plan'].stats.memory_bytes / 1e6:.0f} MB, start bound "
                   f"{r['plan'].stats.counters['start_bound']:.6g}", flush=True)
         proven = [r["plan"].stats.planning_time_s for r in a if r["finished"]]
         print(f"  - omega2-astar: proofs {len(proven)}/{len(a)}"
               + (f", slowest proof {max(proven):.3f} s" if proven else "")
+              + f"; median planning {statistics.median(r['plan'].stats.planning_time_s for r in a):.3f} s, median CPU "
+              f"{statistics.median(r['cpu'] for r in a):.3f} s, median expansions per CPU second "
+              f"{statistics.median(r['plan'].stats.expanded / max(1e-9, r['cpu']) for r in a):.0f}"
               + f"; largest search memory {max(r['plan'].stats.memory_bytes for r in a) / 1e6:.0f} MB "
               f"(the search's nodes and tables, not the tour tables); process peak RSS so far "
               f"{resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e6:.2f} GB", flush=True)
