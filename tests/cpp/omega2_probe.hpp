@@ -34,7 +34,8 @@ class HierarchicalProbe {
     if (!a.hold()) throw Error("Omega^2 probe: assumptions broken: " + a.summary());
     h_ = omega2::build_hierarchy(cp_, o.intra, Termination{}, o.exact_containers);
     bounds_ = std::make_unique<omega2::detail::HierarchyBounds>(h_, o.nav, o.max_tour_keyplaces, nullptr, o.arrival_bound,
-                                                                 o.whole_blocks ? o.pattern_bound : 0, o.joint_tour);
+                                                                 o.whole_blocks ? o.pattern_bound : 0, o.joint_tour,
+                                                                 o.pattern_outside);
     domain_ = std::make_unique<omega2::detail::HierarchicalDomain>(*bounds_, o.whole_blocks, o.stay_dominance);
     if (terms) bounds_->set_terms(terms);
     else if (o.nav == omega2::NavBound::tight && o.term_probe > 0)

@@ -34,7 +34,7 @@ Problem pattern_problem(std::uint64_t seed) {
 
 TEST_CASE("the pattern table is the best interleaving of the pattern's blocks", "[omega2][pattern]") {
   using namespace omega2::detail;
-  long long compared = 0;
+  long long compared = 0, compared_outside = 0;
   int partial = 0;
   for (std::uint64_t seed = 0; seed < 40; ++seed) {
     const Problem p = pattern_problem(seed);
@@ -62,12 +62,21 @@ TEST_CASE("the pattern table is the best interleaving of the pattern's blocks", 
         const double v = pat.value(s.at, progress);
         REQUIRE(v == Approx(pat.solve(s.at, progress)).epsilon(1e-12).margin(1e-9));
         ++compared;
+        if (pat.outside_active()) {
+          // The table with the first outside arrival, against brute force too.
+          REQUIRE(pat.value_outside(s.at, progress) ==
+                  Approx(pat.solve_outside(s.at, progress)).epsilon(1e-12).margin(1e-9));
+          ++compared_outside;
+        }
         d.successors(s, [&](const HState& t, const HAction&, double) { stack.push_back(t); });
       }
     }
   }
-  WARN("pattern table against brute force: " << compared << " states; " << partial << " small tables kept only some containers");
+  WARN("pattern table against brute force: " << compared << " states (" << compared_outside
+                                               << " with the first outside arrival); " << partial
+                                               << " small tables kept only some containers");
   CHECK(compared > 1000);
+  CHECK(compared_outside > 500);
   CHECK(partial > 5);
 }
 

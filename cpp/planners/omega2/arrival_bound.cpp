@@ -87,6 +87,25 @@ double ArrivalBound::value(int at, const double* weight) const {
   return first_leg(at, key.w, it->second);
 }
 
+double ArrivalBound::onward_min(const double* weight) const {
+  if (n_ == 0) return 0.0;
+  Key key{};
+  bool any = false;
+  for (int i = 0; i < n_; ++i) key.w[i] = weight[i] > 0 ? weight[i] : 0.0, any = any || weight[i] > 0;
+  if (!any) return 0.0;
+  auto it = cache_.find(key);
+  if (it == cache_.end()) {
+    if (cache_.size() >= kCacheEntries) cache_.clear();
+    Onward o;
+    onward(key.w, o);
+    it = cache_.emplace(key, o).first;
+  }
+  double best = kInf;
+  for (int i = 0; i < n_; ++i)
+    if (key.w[i] > 0) best = std::min(best, it->second.onward[i]);
+  return best;
+}
+
 double ArrivalBound::solve(int at, const double* weight) const {
   double w[kMaxNodes] = {0};
   for (int i = 0; i < n_; ++i) w[i] = weight[i] > 0 && kps_[i] != at ? weight[i] : 0.0;

@@ -40,6 +40,10 @@ class ArrivalBound {
   /// weight[i] x the travel until the robot first reaches node i, over
   /// every order of first arrivals.
   double value(int at, const double* weight) const;
+  /// The least cost of the arrivals after the first one, over every node
+  /// with weight that may come first: min over such i of onward(i) (0 when
+  /// no node has weight). The robot's node is not special here.
+  double onward_min(const double* weight) const;
   /// The same without the cache (the tests compare it with brute force).
   double solve(int at, const double* weight) const;
 

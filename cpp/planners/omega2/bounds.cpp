@@ -6,7 +6,7 @@
 namespace objsearch::omega2::detail {
 
 HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour, const Termination* stop,
-                                 bool arrival, int pattern_log2, JointTour joint)
+                                 bool arrival, int pattern_log2, JointTour joint, bool pattern_outside)
     : h_(h), nav_(nav), max_tour_(stop ? search_bounds::table_size_within(*stop, max_tour, 2) : max_tour) {
   const int K = h.num_keyplaces;
   nav_of_kp_.assign(K, {});
@@ -96,6 +96,21 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
   if (stop && stop->memory_limit_bytes)
     while (pattern_log2 > 0 && (std::size_t{8} << pattern_log2) > stop->memory_limit_bytes / 4) --pattern_log2;
   if (nav == NavBound::tight && arrival && pattern_log2 > 0) pattern_.build(h, blocks_, std::size_t{1} << pattern_log2, stop);
+  // P with the first outside arrival: the containers of one key-place
+  // outside P that are first-arrival nodes, their weight at the start.
+  outside_container_.assign(h.containers.size(), 0);
+  if (pattern_outside && pattern_.active()) {
+    std::vector<int> outside;
+    double weight = 0;
+    for (std::size_t c = 0; c < h.containers.size(); ++c) {
+      const ContainerPlan& plan = h.containers[c];
+      if ((pattern_.mask() >> c & 1) || plan.multi_keyplace() || arrival_.node_of(plan.keyplace) < 0) continue;
+      outside_container_[c] = 1;
+      weight += suffix_weight_[c][0];
+      if (std::find(outside.begin(), outside.end(), plan.keyplace) == outside.end()) outside.push_back(plan.keyplace);
+    }
+    pattern_.build_outside(outside, weight, stop);
+  }
   entry_.assign(K, kInf);
   for (int k = 0; k < K; ++k)
     for (int u = 0; u < K; ++u)

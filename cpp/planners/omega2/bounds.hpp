@@ -41,7 +41,8 @@ class HierarchyBounds {
   /// the open weight seen from containers' key-places is at least
   /// kJointTourShare of all the weight).
   HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour = 20, const Termination* stop = nullptr,
-                  bool arrival = true, int pattern_log2 = kDefaultPatternLog2, JointTour joint = JointTour::on);
+                  bool arrival = true, int pattern_log2 = kDefaultPatternLog2, JointTour joint = JointTour::on,
+                  bool pattern_outside = true);
   static constexpr double kJointTourShare = 0.01;
   static constexpr int kDefaultPatternLog2 = 24;
 
@@ -354,6 +355,7 @@ class HierarchyBounds {
         manip_cached(progress, manip, outside);
         arrival_both(at, done, progress, pattern_.mask(), travel, travel_out);
         best = std::max(best, std::max(manip + travel, pattern_.value(at, progress) + outside + travel_out));
+        best = std::max(best, pattern_outside_term(at, done, progress, outside));
       } else {
         best = std::max(best, pattern_term(at, done, progress));
       }
@@ -408,8 +410,64 @@ class HierarchyBounds {
   /// first-arrival bound without P's container weight.
   template <class Progress>
   double pattern_term(int at, std::uint64_t done, const Progress& progress) const {
-    return pattern_.value(at, progress) + h_manip_outside(progress, pattern_.mask()) +
-           arrival_travel(at, done, progress, pattern_.mask());
+    const double outside = h_manip_outside(progress, pattern_.mask());
+    return std::max(pattern_.value(at, progress) + outside + arrival_travel(at, done, progress, pattern_.mask()),
+                    pattern_outside_term(at, done, progress, outside));
+  }
+
+  /// P with the first outside arrival (docs/omega2.md): the weight W_o of
+  /// the first-arrival nodes outside P waits, in the restricted problem,
+  /// for the travel up to the first arrival at any of them (the table of
+  /// PatternBound::build_outside, built for W_o at the start, W_max; the
+  /// chord V_P + (W_o / W_max) (V' - V_P) of that concave function of the
+  /// weight, or V_P with the robot standing at one of them), and after it
+  /// for the first-arrival order among them from the best first one; the
+  /// open weight's travel by the first-arrival bound over its own weights;
+  /// h_out as in P. -infinity when off or when no outside weight is left.
+  /// `outside`: h_manip_outside(progress, P's mask).
+  template <class Progress>
+  double pattern_outside_term(int at, std::uint64_t done, const Progress& progress, double outside) const {
+    if (!pattern_.outside_active()) return -kInf;
+    double node_open[ArrivalBound::kMaxNodes] = {0}, node_o[ArrivalBound::kMaxNodes] = {0};
+    double direct = 0, w_o = 0;
+    bool standing = false;
+    for (std::size_t g = 0; g < h_.nav.size(); ++g) {
+      if (h_.nav[g].keyplaces & done) continue;
+      const int part = nav_part_[g];
+      if (part >= 0) node_open[part] += h_.nav[g].weight;
+      else if (part == kDirect) direct += h_.nav[g].weight * nav_dist_[at][g];
+    }
+    for (std::size_t c = 0; c < h_.containers.size(); ++c) {
+      const ContainerPlan& plan = h_.containers[c];
+      if (pattern_.mask() >> c & 1) continue;
+      const double left = suffix_weight_[c][progress[c]];
+      if (outside_container_[c]) {
+        const int node = arrival_.node_of(plan.keyplace);
+        node_o[node] += left;
+        w_o += left;
+        standing = standing || (left > 0 && plan.keyplace == at);
+        continue;
+      }
+      if (!plan.multi_keyplace()) {
+        const int node = arrival_.node_of(plan.keyplace);
+        if (node >= 0) node_open[node] += left;
+        else direct += left * h_.travel[at][plan.keyplace];
+        continue;
+      }
+      const ObjectTables& f = by_object_[c];
+      const std::size_t G = plan.sub.groups.size();
+      for (std::uint64_t b = f.unseen[progress[c]]; b; b &= b - 1) {
+        const std::size_t g = __builtin_ctzll(b);
+        direct += plan.sub.groups[g].weight * f.view_dist[at * G + g];
+      }
+    }
+    if (!(w_o > 0)) return -kInf;
+    const double vp = pattern_.value(at, progress);
+    const double coupled =
+        standing ? vp : vp + std::min(1.0, w_o / pattern_.outside_weight()) * (pattern_.value_outside(at, progress) - vp);
+    const double onward = standing ? arrival_.value(at, node_o) : arrival_.onward_min(node_o);
+    const search_bounds::TourBound& tour = viewpoint_tour_.table;
+    return coupled + outside + arrival_.value(at, node_open) + direct + onward + (tour.active() ? tour.value(at, done) : 0.0);
   }
 
   /// The travel share of every unrevealed weight (docs/omega2.md, "A"):
@@ -587,6 +645,7 @@ class HierarchyBounds {
   const Hierarchy& h_;
   NavBound nav_;
   std::uint32_t terms_ = kAllTerms;
+  std::vector<char> outside_container_;  ///< per container: a first-arrival node outside P (pattern_outside_term)
   // manip_cached's cache: per progress vector (a container group's index
   // takes two bytes, hence 16 bits a container), h_manip and h_out.
   struct ProgressKey {

@@ -79,7 +79,7 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
     }
   }
   HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound,
-                         o.whole_blocks ? o.pattern_bound : 0, o.joint_tour);
+                         o.whole_blocks ? o.pattern_bound : 0, o.joint_tour, o.pattern_outside);
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
   choose_terms(o, ctx, bounds, domain, plan);
   record_start_bound(bounds, domain, plan);
@@ -180,7 +180,7 @@ Plan hierarchical_plan(const CompiledProblem& cp, const HierarchicalOptions& o, 
     r = anytime_search(h, o, ctx, plan);
   } else {
     HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound,
-                           o.whole_blocks ? o.pattern_bound : 0, o.joint_tour);
+                           o.whole_blocks ? o.pattern_bound : 0, o.joint_tour, o.pattern_outside);
     HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
     choose_terms(o, ctx, bounds, domain, plan);
     record_start_bound(bounds, domain, plan);
@@ -216,6 +216,9 @@ ParameterSet<HierarchicalOptions> parameters(bool anytime) {
                "a table of at most 2^n values (docs/omega2.md, \"P\"); 0: off")
       .integer("max_tour_keyplaces", &HierarchicalOptions::max_tour_keyplaces, 2, 24,
                "largest tour table of the tight bound (2^n x n entries)")
+      .boolean("pattern_outside", &HierarchicalOptions::pattern_outside,
+               "with the pattern bound, also its coupling with the first arrival at the containers outside it "
+               "(docs/omega2.md)")
       .choice("joint_tour", &HierarchicalOptions::joint_tour,
               std::vector<std::pair<std::string, JointTour>>{
                   {"automatic", JointTour::automatic}, {"on", JointTour::on}, {"off", JointTour::off}},

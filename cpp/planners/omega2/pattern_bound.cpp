@@ -110,6 +110,88 @@ double PatternBound::value_at(int at, std::size_t idx) const {
   return best;
 }
 
+void PatternBound::build_outside(const std::vector<int>& outside, double weight, const Termination* stop) {
+  std::vector<double>().swap(value_outside_);
+  outside_ = outside;
+  outside_weight_ = weight;
+  if (!active() || outside.empty() || !(weight > 0)) return;
+  const std::size_t n = slots_.size();
+  value_outside_.assign(n * states_, 0.0);
+  std::vector<int> p(n);
+  for (std::size_t j = 0; j < n; ++j) p[j] = slots_[j].steps;
+  for (std::size_t idx = states_; idx-- > 0;) {
+    if ((idx & 4095) == 0 && stop && stop->check_now() != StopReason::none) {
+      std::vector<double>().swap(value_outside_);
+      return;
+    }
+    for (std::size_t from = 0; from < n; ++from) {
+      const int kp = slots_[from].keyplace;
+      // Go to an outside key-place (the weight revealed there, then P alone)...
+      double best = kInf;
+      for (int c : outside) best = std::min(best, (unrevealed_[idx] + weight) * travel_[kp][c] + value_at(c, idx));
+      // ... or take a block of P first.
+      for (std::size_t j = 0; j < n; ++j)
+        if (p[j] < slots_[j].steps) best = std::min(best, outside_step(kp, idx, j, p[j]));
+      value_outside_[from * states_ + idx] = best;
+    }
+    for (std::size_t j = 0; j < n && p[j]-- == 0; ++j) p[j] = slots_[j].steps;
+  }
+}
+
+/// As step_value, with the outside weight waiting for the travel too.
+double PatternBound::outside_step(int from, std::size_t idx, std::size_t j, int p) const {
+  const Slot& s = slots_[j];
+  const Block& b = s.block[p];
+  const double u = unrevealed_[idx];
+  return (u + outside_weight_) * travel_[from][s.keyplace] + b.internal + (u - b.gain) * b.time +
+         value_outside_[j * states_ + idx + stride_[j]];
+}
+
+double PatternBound::outside_at(int at, std::size_t idx) const {
+  if (const int j = slot_at_[at]; j >= 0) return value_outside_[static_cast<std::size_t>(j) * states_ + idx];
+  double best = kInf;
+  for (int c : outside_) best = std::min(best, (unrevealed_[idx] + outside_weight_) * travel_[at][c] + value_at(c, idx));
+  std::size_t rest = idx;
+  for (std::size_t j = 0; j < slots_.size(); ++j) {
+    const int p = static_cast<int>(rest % (slots_[j].steps + 1));
+    rest /= slots_[j].steps + 1;
+    if (p < slots_[j].steps) best = std::min(best, outside_step(at, idx, j, p));
+  }
+  return best;
+}
+
+double PatternBound::solve_outside(int at, const std::vector<int>& progress) const {
+  std::vector<int> p(slots_.size());
+  for (std::size_t j = 0; j < slots_.size(); ++j) p[j] = slots_[j].digit[progress[slots_[j].container]];
+  std::vector<int> ends(slots_.size());
+  std::function<double(int)> rec = [&](int where) {
+    double left = 0;
+    for (std::size_t j = 0; j < slots_.size(); ++j)
+      for (int i = p[j]; i < slots_[j].steps; ++i) left += slots_[j].block[i].gain;
+    double best = kInf;
+    for (int c : outside_) {
+      std::vector<int> prog(progress);
+      for (std::size_t j = 0; j < slots_.size(); ++j) {
+        // Back to plan indices at those block ends.
+        int end = 0;
+        for (int i = 0; i < p[j]; ++i) end += slots_[j].block[i].steps;
+        prog[slots_[j].container] = end;
+      }
+      best = std::min(best, (left + outside_weight_) * travel_[where][c] + solve(c, prog));
+    }
+    for (std::size_t j = 0; j < slots_.size(); ++j) {
+      if (p[j] >= slots_[j].steps) continue;
+      const Block& b = slots_[j].block[p[j]];
+      const double step = (left + outside_weight_) * travel_[where][slots_[j].keyplace] + b.internal + (left - b.gain) * b.time;
+      ++p[j];
+      best = std::min(best, step + rec(slots_[j].keyplace));
+      --p[j];
+    }
+    return best;
+  };
+  return rec(at);
+}
+
 double PatternBound::solve(int at, const std::vector<int>& progress) const {
   // Every interleaving of the remaining steps, by recursion.
   std::vector<int> p(slots_.size());

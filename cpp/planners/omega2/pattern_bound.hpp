@@ -47,6 +47,25 @@ class PatternBound {
       idx += stride_[j] * static_cast<std::size_t>(slots_[j].digit[progress[slots_[j].container]]);
     return value_at(at, idx);
   }
+  /// The outside coupling (docs/omega2.md, "P with the first outside
+  /// arrival"): the least cost of the restricted problem with an extra
+  /// weight W_max (build_outside) revealed at the robot's first arrival at
+  /// any of `outside` key-places, that weight waiting for travel only.
+  bool outside_active() const { return !value_outside_.empty(); }
+  double outside_weight() const { return outside_weight_; }
+  /// Builds that table (after build) for the key-places `outside` and the
+  /// weight `weight`. Left inactive if `stop` says stop.
+  void build_outside(const std::vector<int>& outside, double weight, const Termination* stop = nullptr);
+  template <class Progress>
+  double value_outside(int at, const Progress& progress) const {
+    std::size_t idx = 0;
+    for (std::size_t j = 0; j < slots_.size(); ++j)
+      idx += stride_[j] * static_cast<std::size_t>(slots_[j].digit[progress[slots_[j].container]]);
+    return outside_at(at, idx);
+  }
+  /// The same, by brute force (the tests).
+  double solve_outside(int at, const std::vector<int>& progress) const;
+
   /// The same, by brute force over every interleaving of the blocks (the
   /// tests); `progress` at block ends.
   double solve(int at, const std::vector<int>& progress) const;
@@ -58,6 +77,8 @@ class PatternBound {
     std::vector<int> digit;          ///< per plan index: blocks done (ended at or before it, rounded up)
   };
   double value_at(int at, std::size_t idx) const;
+  double outside_at(int at, std::size_t idx) const;
+  double outside_step(int from, std::size_t idx, std::size_t j, int p) const;
   double step_value(int from, std::size_t idx, std::size_t j, int p) const;
 
   std::vector<Slot> slots_;
@@ -68,6 +89,9 @@ class PatternBound {
   std::vector<std::vector<double>> travel_;
   std::vector<double> unrevealed_;  ///< per progress index: P's weight not yet revealed
   std::vector<double> value_;       ///< [slot * states + index]: cost-to-go with the robot at that slot's key-place
+  std::vector<int> outside_;        ///< build_outside's key-places
+  double outside_weight_ = 0;
+  std::vector<double> value_outside_;  ///< as value_, with the outside weight not yet revealed
 };
 
 }  // namespace objsearch::omega2::detail

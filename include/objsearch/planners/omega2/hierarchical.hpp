@@ -52,6 +52,10 @@ struct HierarchicalOptions {
   /// `automatic` builds it only where open weight at the containers'
   /// key-places is worth it (docs/omega2.md).
   JointTour joint_tour = JointTour::automatic;
+  /// With the pattern bound, also its coupling with the first arrival at
+  /// the containers outside P (docs/omega2.md, "P with the first outside
+  /// arrival"): a second table as large as P's.
+  bool pattern_outside = true;
   /// Before the search, a probe of this many A* expansions evaluates every
   /// term of the tight bound; the search then leaves out the two
   /// relaxations R + L + M + X where the probe found them above the other
