@@ -15,6 +15,8 @@ per domain its expansions and times against omega2-astar's; the
 term of the bound and builds the joint tour (`term_probe` 0, `joint_tour`
 on: the heuristic of before the term probe). Times are wall seconds of
 `objsearch.plan` and, per seed, its CPU seconds (the machine is shared).
+The `omega2-astar-no-outside` row leaves out P's coupling with the first
+arrival at the containers outside it (`pattern_outside` 0).
 
     .venv/bin/python bench/omega2_domains.py --seeds 10 --out bench/out
 """
@@ -37,6 +39,7 @@ PLANNERS = [
     ("omega2-astar-before", "omega2-astar", {"arrival_bound": False}, "search"),
     ("omega2-astar-no-pattern", "omega2-astar", {"pattern_bound": 0}, "search"),
     ("omega2-astar-every-term", "omega2-astar", {"term_probe": 0, "joint_tour": "on"}, "search"),
+    ("omega2-astar-no-outside", "omega2-astar", {"pattern_outside": False}, "search"),
     ("omega2-arastar", "omega2-arastar", {}, "search"),
     ("omega2-astar-paper", "omega2-astar", {"nav_bound": "paper", "whole_blocks": False, "exact_containers": "none"}, "search"),
     ("flat-omega2", "flat-omega2", {}, "flat"),
@@ -129,6 +132,7 @@ def one_second(args) -> int:
     print("|---|---|---:|---:|---:|---|---:|")
     for domain in args.domains.split(","):
         for label, settings in (("default", {}), ("pattern_bound 0", {"pattern_bound": 0}),
+                                ("pattern_outside 0", {"pattern_outside": False}),
                                 ("term_probe 0, joint_tour on", {"term_probe": 0, "joint_tour": "on"})):
             bounds, firsts = [], []
             for seed in range(args.seeds):
@@ -209,7 +213,9 @@ def main(argv=None) -> int:
                 ("omega2-astar-no-pattern", "without the pattern bound (pattern_bound 0)", "without / with",
                  "with / without", ""),
                 ("omega2-astar-every-term", "evaluating every term, joint tour built (term_probe 0, joint_tour on)",
-                 "every term / chosen", "chosen / every term", "")):
+                 "every term / chosen", "chosen / every term", ""),
+                ("omega2-astar-no-outside", "without P's first outside arrival (pattern_outside 0)",
+                 "without / with", "with / without", "")):
             if key not in results[0]:
                 continue
             b = [results[s][key] for s in results]

@@ -39,6 +39,7 @@ def optimum(problem, limit: float):
 
 BOUNDS = [  # (row name, planner, settings)
     ("omega2-astar", "omega2-astar", {}),
+    ("omega2-astar without P's first outside arrival (pattern_outside 0)", "omega2-astar", {"pattern_outside": False}),
     ("omega2-astar without the pattern bound (pattern_bound 0)", "omega2-astar", {"pattern_bound": 0}),
     ("omega2-astar before (arrival_bound 0)", "omega2-astar", {"arrival_bound": False}),
     ("flat-astar", "flat-astar", {}),
@@ -50,7 +51,8 @@ START_LIMIT = 5.0  # seconds: enough to build every tour table here (a stopped t
 
 def start_bound(problem, planner: str, settings) -> float:
     """h(start) of the planner's search (recorded before it searches)."""
-    plan = objsearch.plan(problem, planner, time_limit=START_LIMIT, **settings)
+    # One expansion: h(start) is recorded before the search, after the tables.
+    plan = objsearch.plan(problem, planner, time_limit=START_LIMIT, max_expansions=1, **settings)
     return plan.stats.counters["start_bound"]
 
 
@@ -67,8 +69,8 @@ def row(name: str, ratios, total: int) -> str:
             f"{max(ratios):.3f} |")
 
 
-def rows(name: str, problems, limit: float):
-    known = [(p, c) for p, c in ((p, optimum(p, limit)) for p in problems) if c is not None]
+def rows(name: str, problems, limit: float, best_only: bool = False):
+    known = [] if best_only else [(p, c) for p, c in ((p, optimum(p, limit)) for p in problems) if c is not None]
     reference = "optimum"
     if not known:  # none proven: the best plan found, a ratio at most the gap
         known = [(p, c) for p, c in ((p, best_found(p, limit)) for p in problems) if c is not None]
@@ -89,6 +91,9 @@ def main() -> None:
     ap.add_argument("--domains", default=",".join(objsearch.generators.omega2_domains()),
                     help="generated domains (comma-separated)")
     ap.add_argument("--no-small", action="store_true", help="leave out the small multi_container problems")
+    ap.add_argument("--best-found", default="",
+                    help="domains (comma-separated) whose reference is the best plan found, without trying "
+                         "flat-astar's proof first (Merom1: it proves none)")
     args = ap.parse_args()
     lines = [f"# Start bound against the optimum (objsearch {objsearch.__version__})", "",
              f"h(start) / optimal cost, over the problems whose optimum flat-astar proves within "
@@ -96,7 +101,7 @@ def main() -> None:
              "| problems, start bound of (over) | reference known | median | min | max |", "|---|---|---:|---:|---:|"]
     for domain in args.domains.split(","):
         problems = [objsearch.generators.omega2_domain(domain, seed) for seed in range(args.seeds)]
-        lines += rows(domain, problems, args.limit)
+        lines += rows(domain, problems, args.limit, domain in args.best_found.split(","))
     for containers, objects, viewpoints in () if args.no_small else ((2, 6, 2), (3, 9, 3), (3, 12, 4)):
         problems = [objsearch.generators.multi_container(seed, num_containers=containers, num_objects=objects,
                                                          num_viewpoints=viewpoints) for seed in range(args.seeds)]

@@ -94,7 +94,9 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
   // The pattern table (8 bytes a value) within a quarter of the memory
   // limit, as the tour tables keep within half of it.
   if (stop && stop->memory_limit_bytes)
-    while (pattern_log2 > 0 && (std::size_t{8} << pattern_log2) > stop->memory_limit_bytes / 4) --pattern_log2;
+    // (with its outside variant, two tables of that size)
+    while (pattern_log2 > 0 && (std::size_t{pattern_outside ? 16u : 8u} << pattern_log2) > stop->memory_limit_bytes / 4)
+      --pattern_log2;
   if (nav == NavBound::tight && arrival && pattern_log2 > 0) pattern_.build(h, blocks_, std::size_t{1} << pattern_log2, stop);
   // P with the first outside arrival: the containers of one key-place
   // outside P that are first-arrival nodes, their weight at the start.
