@@ -132,7 +132,7 @@ def one_second(args) -> int:
     print("|---|---|---:|---:|---:|---|---:|")
     for domain in args.domains.split(","):
         for label, settings in (("default", {}), ("pattern_bound 0", {"pattern_bound": 0}),
-                                ("pattern_outside 0", {"pattern_outside": False}),
+                                ("pattern_outside 1 (omega2-astar's default)", {"pattern_outside": True}),
                                 ("term_probe 0, joint_tour on", {"term_probe": 0, "joint_tour": "on"})):
             bounds, firsts = [], []
             for seed in range(args.seeds):

@@ -51,8 +51,7 @@ START_LIMIT = 5.0  # seconds: enough to build every tour table here (a stopped t
 
 def start_bound(problem, planner: str, settings) -> float:
     """h(start) of the planner's search (recorded before it searches)."""
-    # One expansion: h(start) is recorded before the search, after the tables.
-    plan = objsearch.plan(problem, planner, time_limit=START_LIMIT, max_expansions=1, **settings)
+    plan = objsearch.plan(problem, planner, time_limit=START_LIMIT, **settings)
     return plan.stats.counters["start_bound"]
 
 
@@ -75,6 +74,7 @@ def rows(name: str, problems, limit: float, best_only: bool = False):
     if not known:  # none proven: the best plan found, a ratio at most the gap
         known = [(p, c) for p, c in ((p, best_found(p, limit)) for p in problems) if c is not None]
         reference = "best plan found"
+        print(f"{name}: best plans found " + ", ".join(f"{c:.6g}" for _, c in known), flush=True)
     out = []
     for label, planner, settings in BOUNDS:
         ratios = [start_bound(p, planner, settings) / c for p, c in known]

@@ -243,6 +243,10 @@ ParameterSet<HierarchicalOptions> parameters(bool anytime) {
 HierarchicalOptions anytime_preset() {
   HierarchicalOptions o;
   o.anytime = true;
+  // Its second table, as large as P's, is built before the search starts:
+  // with a second or so, the time it takes costs ARA* more than its bound
+  // gives back (docs/benchmarks.md, the one-second table).
+  o.pattern_outside = false;
   return o;
 }
 

@@ -54,7 +54,8 @@ struct HierarchicalOptions {
   JointTour joint_tour = JointTour::automatic;
   /// With the pattern bound, also its coupling with the first arrival at
   /// the containers outside P (docs/omega2.md, "P with the first outside
-  /// arrival"): a second table as large as P's.
+  /// arrival"): a second table as large as P's. Off by default for
+  /// omega2-arastar (its preset), whose users want a plan within a second.
   bool pattern_outside = true;
   /// Before the search, a probe of this many A* expansions evaluates every
   /// term of the tight bound; the search then leaves out the two
