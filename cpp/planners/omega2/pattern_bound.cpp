@@ -114,7 +114,7 @@ void PatternBound::build_outside(const std::vector<int>& outside, double weight,
   std::vector<double>().swap(value_outside_);
   outside_ = outside;
   outside_weight_ = weight;
-  if (!active() || outside.empty() || !(weight > 0)) return;
+  if (!active() || outside.empty() || outside.size() > 64 || !(weight > 0)) return;
   const std::size_t n = slots_.size();
   value_outside_.assign(n * states_, 0.0);
   std::vector<int> p(n);
@@ -124,11 +124,26 @@ void PatternBound::build_outside(const std::vector<int>& outside, double weight,
       std::vector<double>().swap(value_outside_);
       return;
     }
+    // V_P at each outside key-place (value_at, with the digits at hand).
+    double at_outside[64];
+    for (std::size_t o = 0; o < outside.size() && o < 64; ++o) {
+      const int c = outside[o];
+      double v;
+      if (!(unrevealed_[idx] > 0)) v = 0.0;
+      else if (const int j = slot_at_[c]; j >= 0) v = value_[static_cast<std::size_t>(j) * states_ + idx];
+      else {
+        v = kInf;
+        for (std::size_t j = 0; j < n; ++j)
+          if (p[j] < slots_[j].steps) v = std::min(v, step_value(c, idx, j, p[j]));
+      }
+      at_outside[o] = v;
+    }
     for (std::size_t from = 0; from < n; ++from) {
       const int kp = slots_[from].keyplace;
       // Go to an outside key-place (the weight revealed there, then P alone)...
       double best = kInf;
-      for (int c : outside) best = std::min(best, (unrevealed_[idx] + weight) * travel_[kp][c] + value_at(c, idx));
+      for (std::size_t o = 0; o < outside.size(); ++o)
+        best = std::min(best, (unrevealed_[idx] + weight) * travel_[kp][outside[o]] + at_outside[o]);
       // ... or take a block of P first.
       for (std::size_t j = 0; j < n; ++j)
         if (p[j] < slots_[j].steps) best = std::min(best, outside_step(kp, idx, j, p[j]));
