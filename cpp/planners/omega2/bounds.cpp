@@ -6,7 +6,7 @@
 namespace objsearch::omega2::detail {
 
 HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour, const Termination* stop,
-                                 bool arrival, int pattern_log2)
+                                 bool arrival, int pattern_log2, JointTour joint, bool pattern_outside)
     : h_(h), nav_(nav), max_tour_(stop ? search_bounds::table_size_within(*stop, max_tour, 2) : max_tour) {
   const int K = h.num_keyplaces;
   nav_of_kp_.assign(K, {});
@@ -73,8 +73,19 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
                                 max_tour_, stop);
     // The joint tour: every open group, containers' key-places included
     // (a container's inside seen on arrival is most of a home's weight).
-    joint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all, containers, max_tour_), max_tour_,
-                            stop);
+    // With little open weight at the containers' key-places its table
+    // (up to 2^20 x 20 entries, most of a generated domain's set-up time)
+    // is left out under `automatic`: the relaxation with the viewpoint
+    // tour then covers nearly the same groups (docs/omega2.md).
+    double at_containers = 0, total = 0;
+    for (const NavGroup& g : h.nav) {
+      total += g.weight;
+      if (g.keyplaces & containers) at_containers += g.weight;
+    }
+    for (const ContainerPlan& c : h.containers) total += c.weight;
+    if (joint == JointTour::on || (joint == JointTour::automatic && at_containers >= kJointTourShare * total))
+      joint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all, containers, max_tour_), max_tour_,
+                              stop);
   }
   for (Tour* tour : {&viewpoint_tour_, &joint_tour_})
     for (int g : multi_open_)
@@ -83,8 +94,25 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
   // The pattern table (8 bytes a value) within a quarter of the memory
   // limit, as the tour tables keep within half of it.
   if (stop && stop->memory_limit_bytes)
-    while (pattern_log2 > 0 && (std::size_t{8} << pattern_log2) > stop->memory_limit_bytes / 4) --pattern_log2;
+    // (with its outside variant, two tables of that size)
+    while (pattern_log2 > 0 && (std::size_t{pattern_outside ? 16u : 8u} << pattern_log2) > stop->memory_limit_bytes / 4)
+      --pattern_log2;
   if (nav == NavBound::tight && arrival && pattern_log2 > 0) pattern_.build(h, blocks_, std::size_t{1} << pattern_log2, stop);
+  // P with the first outside arrival: the containers of one key-place
+  // outside P that are first-arrival nodes, their weight at the start.
+  outside_container_.assign(h.containers.size(), 0);
+  if (pattern_outside && pattern_.active()) {
+    std::vector<int> outside;
+    double weight = 0;
+    for (std::size_t c = 0; c < h.containers.size(); ++c) {
+      const ContainerPlan& plan = h.containers[c];
+      if ((pattern_.mask() >> c & 1) || plan.multi_keyplace() || arrival_.node_of(plan.keyplace) < 0) continue;
+      outside_container_[c] = 1;
+      weight += suffix_weight_[c][0];
+      if (std::find(outside.begin(), outside.end(), plan.keyplace) == outside.end()) outside.push_back(plan.keyplace);
+    }
+    pattern_.build_outside(outside, weight, stop);
+  }
   entry_.assign(K, kInf);
   for (int k = 0; k < K; ++k)
     for (int u = 0; u < K; ++u)
