@@ -367,7 +367,15 @@ JointPath plan_arm(const robot::RobotModel& robot, ArmChecker& checker, const Ei
   const int n = robot.dof();
   auto space = std::make_shared<ob::RealVectorStateSpace>(n);
   ob::RealVectorBounds bounds(n);
-  const Eigen::VectorXd lo = robot.lower(), hi = robot.upper();
+  Eigen::VectorXd lo = robot.lower(), hi = robot.upper();
+  // A joint that turns past a circle: one turn either side of the way from
+  // start to goal holds every pose of it once, and RRTConnect's samples do
+  // not spread over the copies (a UR5's +-2 pi joints: 2^5 the volume).
+  for (int i = 0; i < n; ++i)
+    if (robot.turns_past_circle(i)) {
+      lo[i] = std::max(lo[i], std::min(start[i], goal[i]) - M_PI);
+      hi[i] = std::min(hi[i], std::max(start[i], goal[i]) + M_PI);
+    }
   for (int i = 0; i < n; ++i) bounds.setLow(i, lo[i]), bounds.setHigh(i, hi[i]);
   space->setBounds(bounds);
   detail::seed_samplers(*space, stream_seed(seed, 0));
@@ -675,11 +683,15 @@ std::vector<Candidate> free_grasps(const robot::RobotModel& robot, ArmChecker& c
     const auto t0 = Clock::now();
     robot::IkStats ik_pre, ik_at;
     const Eigen::VectorXd start = torso_seed(robot, rest, grasps[k].pregrasp.translation().z());
-    const auto pre =
+    // A restart may land a whole turn from rest on a joint that turns past
+    // a circle (a UR5's): the same pose, taken the short way.
+    auto pre =
         robot::solve_ik(robot, to_arm * grasps[k].pregrasp, start, options.ik, stream_seed(seed, 2 * i), free, &ik_pre);
+    if (pre) pre = robot.nearest_turn(*pre, rest);
     std::optional<Eigen::VectorXd> at;
     if (pre)
       at = robot::solve_ik(robot, to_arm * grasps[k].tool, *pre, options.ik, stream_seed(seed, 2 * i + 1), free, &ik_at);
+    if (at) at = robot.nearest_turn(*at, *pre);
     stats.seconds_ik += seconds_since(t0);
     if (ik_pre.converged > 0 && (!pre || ik_at.converged > 0)) ++stats.ik_found;
     if (!pre || !at || !checker.segment_free(*pre, *at)) continue;

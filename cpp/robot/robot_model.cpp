@@ -120,6 +120,29 @@ Eigen::VectorXd RobotModel::clamp(const Eigen::VectorXd& q) const {
   return out;
 }
 
+bool RobotModel::turns_past_circle(int i) const {
+  const RobotJoint& j = joints_[arm_joints_[i]];
+  // Past a circle by more than a URDF's rounding of pi (a UR5's elbow: +-3.14159265359).
+  return j.type == JointType::Revolute && j.upper - j.lower > 2.0 * kPi + 1e-6;
+}
+
+Eigen::VectorXd RobotModel::nearest_turn(const Eigen::VectorXd& q, const Eigen::VectorXd& ref) const {
+  if (q.size() != dof() || ref.size() != dof())
+    throw Error("robot '" + name_ + "': nearest_turn needs configurations of " + std::to_string(dof()) + " values");
+  Eigen::VectorXd out = q;
+  for (int i = 0; i < dof(); ++i) {
+    if (!turns_past_circle(i)) continue;
+    const RobotJoint& j = joints_[arm_joints_[i]];
+    const double turns = std::round((ref[i] - q[i]) / (2.0 * kPi));
+    // The nearest whole turn, or the next one back inside the limits.
+    for (double k : {turns, turns - 1.0, turns + 1.0}) {
+      const double v = q[i] + 2.0 * kPi * k;
+      if (v >= j.lower && v <= j.upper && std::abs(v - ref[i]) < std::abs(out[i] - ref[i])) out[i] = v;
+    }
+  }
+  return out;
+}
+
 void RobotModel::clamp_in_place(Eigen::Ref<Eigen::VectorXd> q) const {
   if (q.size() != dof())
     throw Error("robot '" + name_ + "': configuration has " + std::to_string(q.size()) + " values, the arm has " +

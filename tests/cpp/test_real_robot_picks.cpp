@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <random>
 #include <string>
 
 #include "objsearch/error.hpp"
@@ -51,4 +52,49 @@ TEST_CASE("a pick from a table by the UR5, the Panda and the TIAGo Pro passes th
     REQUIRE(!motions.empty());
     check_motions(robot, scene, base, object, object_pose, motions, options);
   }
+}
+
+TEST_CASE("nearest_turn: the UR5's +-2 pi joints move by whole turns to the in-limit value nearest the reference",
+          "[arm_motion]") {
+  const robot::RobotModel ur5 = real_robot("ur5_mobile.yaml");
+  const robot::RobotModel panda = real_robot("panda_mobile.yaml");
+  const Eigen::VectorXd lo = ur5.lower(), hi = ur5.upper();
+  int wide = 0;
+  for (int i = 0; i < ur5.dof(); ++i) wide += ur5.turns_past_circle(i);
+  CHECK(wide == 5);  // all but the elbow (+-pi) and the torso lift
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Pose> pq, pout;
+  for (int trial = 0; trial < 500; ++trial) {
+    Eigen::VectorXd q(ur5.dof()), ref(ur5.dof());
+    for (int i = 0; i < ur5.dof(); ++i) {
+      q[i] = lo[i] + u(rng) * (hi[i] - lo[i]);
+      ref[i] = lo[i] + u(rng) * (hi[i] - lo[i]);
+    }
+    const Eigen::VectorXd out = ur5.nearest_turn(q, ref);
+    for (int i = 0; i < ur5.dof(); ++i) {
+      INFO("trial " << trial << " joint " << i);
+      REQUIRE(out[i] >= lo[i]);
+      REQUIRE(out[i] <= hi[i]);
+      if (!ur5.turns_past_circle(i)) {
+        REQUIRE(out[i] == q[i]);
+        continue;
+      }
+      const double k = (out[i] - q[i]) / (2 * M_PI);
+      REQUIRE(std::abs(k - std::round(k)) < 1e-9);
+      // Brute force: no in-limit whole-turn copy of q[i] is nearer ref[i].
+      for (int t = -3; t <= 3; ++t) {
+        const double v = q[i] + 2 * M_PI * t;
+        if (v >= lo[i] && v <= hi[i]) REQUIRE(std::abs(out[i] - ref[i]) <= std::abs(v - ref[i]) + 1e-12);
+      }
+    }
+    // The same pose of every link.
+    ur5.link_poses(Eigen::Vector3d(0.3, -0.2, 0.7), q, pq);
+    ur5.link_poses(Eigen::Vector3d(0.3, -0.2, 0.7), out, pout);
+    for (std::size_t l = 0; l < pq.size(); ++l) REQUIRE((pq[l].matrix() - pout[l].matrix()).cwiseAbs().maxCoeff() < 1e-9);
+  }
+  // The Panda's joints turn less than a circle: nothing moves.
+  for (int i = 0; i < panda.dof(); ++i) CHECK_FALSE(panda.turns_past_circle(i));
+  const Eigen::VectorXd qp = 0.5 * (panda.lower() + panda.upper());
+  CHECK(panda.nearest_turn(qp, panda.lower()) == qp);
 }

@@ -192,6 +192,12 @@ class RobotModel {
   Eigen::VectorXd clamp(const Eigen::VectorXd& q) const;
   /// The same in place (IK's inner loop: no allocation).
   void clamp_in_place(Eigen::Ref<Eigen::VectorXd> q) const;
+  /// Does arm joint i (index into the configuration) turn more than a full
+  /// circle within its limits? Then q[i] and q[i] +- 2 pi are one pose.
+  bool turns_past_circle(int i) const;
+  /// q with each such joint moved by whole turns, within its limits, to
+  /// the value nearest ref's: the same link poses, the shortest way from ref.
+  Eigen::VectorXd nearest_turn(const Eigen::VectorXd& q, const Eigen::VectorXd& ref) const;
   /// Rest configuration of the arm (default: 0 clamped into the limits).
   const Eigen::VectorXd& rest() const { return rest_; }
   void set_rest(const Eigen::VectorXd& q);
