@@ -243,4 +243,7 @@ if(OBJSEARCH_BUILD_BENCH)
   add_executable(omega2_frontier bench/cpp/omega2_frontier.cpp)
   target_link_libraries(omega2_frontier PRIVATE objsearch::objsearch)
   target_include_directories(omega2_frontier PRIVATE ${PROJECT_SOURCE_DIR}/cpp)
+  # A rest pose clear of the robot's own links (docs/robot-format.md).
+  add_executable(rest_pose_search bench/cpp/rest_pose_search.cpp)
+  target_link_libraries(rest_pose_search PRIVATE objsearch::objsearch)
 endif()

@@ -20,14 +20,18 @@ rest:
     mobile_torso_lift_joint: 0.85
     mobile_head_pan_joint: 0
     mobile_head_tilt_joint: 0.3490658504   # 20 deg down
-    # the arm folded over the base, inside its footprint (0.23 m) and under
-    # 1.65 m (found by a search for a configuration clear of the robot)
-    shoulder_pan_joint: -1.6614
-    shoulder_lift_joint: 1.3940
-    elbow_joint: 0.6744
-    wrist_1_joint: -2.1120
-    wrist_2_joint: -3.4407
-    wrist_3_joint: -1.9758
+    # the arm raised in front (tool 0.26 m ahead of the base, 1.21 m up),
+    # every checked pair 5 cm apart but the wrist's own (wrist_2 - ee_link,
+    # 2 cm at any q): bench/cpp/rest_pose_search, 150 restarts, --height
+    # 1.72. Folded over the base instead (the pose given first: forearm
+    # 3.9 mm from the gripper), RRTConnect started in a narrow passage and
+    # 59 of Pomaria2's 146 approaches found no motion (now 0 of 121).
+    shoulder_pan_joint: 1.4998
+    shoulder_lift_joint: -1.5747
+    elbow_joint: -2.5750
+    wrist_1_joint: -1.7046
+    wrist_2_joint: 0.9842
+    wrist_3_joint: 2.7115
 speeds:
   joint: 0.5235987756          # rad/s (30 deg/s), as objsearch_mm
   prismatic: 0.15
