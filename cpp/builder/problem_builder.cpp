@@ -61,6 +61,8 @@ struct ProblemBuilder::Cache {
   std::optional<keyplaces::KeyplaceSet> keyplaces;
   std::optional<std::vector<std::vector<perception::CellView>>> views;
   std::optional<std::vector<ObjectPicks>> picks;
+  /// What the picks stage reuses across reveals (robot picks only).
+  std::unique_ptr<detail::PickCache> pick_cache = std::make_unique<detail::PickCache>();
   std::optional<std::vector<Placement>> placements;
   std::optional<motion::BaseMotions> base;
   std::optional<Problem> problem;
@@ -103,6 +105,7 @@ void ProblemBuilder::set_pick_options(const motion::PickOptions& picks, const mo
   options_.swept = swept;
   options_.simple = simple;
   cache_->picks.reset();
+  cache_->pick_cache = std::make_unique<detail::PickCache>();
   cache_->placements.reset();
   cache_->problem.reset();
 }
@@ -148,7 +151,8 @@ void ProblemBuilder::set_revealed(std::vector<geometry::MovableObject> objects) 
   for (auto& o : next.objects) o.hidden = false;
   scene_ = std::move(next);
   revealed_ = std::move(objects);
-  // Key-places and base motions stay; what reads the objects is redone.
+  // Key-places and base motions stay; what reads the objects is redone
+  // (the picks stage reusing, through pick_cache, what they do not change).
   cache_->cells.reset();
   cache_->rays.reset();
   cache_->views.reset();
@@ -283,9 +287,10 @@ const std::vector<ObjectPicks>& ProblemBuilder::picks() {
     const auto& kps = keyplaces().keyplaces;
     const auto t0 = Clock::now();
     report_.seconds_swept = report_.seconds_pick_ik = report_.seconds_pick_ompl = 0;
+    report_.pick_queries_planned = report_.pick_queries_reused = 0;
     cache_->picks = options_.robot
                         ? detail::robot_picks(scene_, *options_.robot, *cache_->static_world(scene_), cells(), kps, v,
-                                              options_, ctx_, report_)
+                                              options_, ctx_, report_, cache_->pick_cache.get())
                         : detail::simple_manipulator_picks(scene_, kps, options_.simple);
     report_.seconds_picks = seconds_since(t0);
     stages_run_.push_back("picks");

@@ -12,7 +12,9 @@
 #include <chrono>
 #include <cmath>
 #include <iterator>
+#include <functional>
 #include <map>
+#include <optional>
 
 #include "objsearch/geometry/collision.hpp"
 #include "objsearch/motion/static_world.hpp"
@@ -29,6 +31,45 @@ Eigen::Vector3d keyplace_base(const geometry::Scene& scene, const perception::Ke
   if (kp.container < 0) return {kp.x, kp.y, 0.0};
   const Vec3 c = perception::container_centre(scene, kp.container);
   return {kp.x, kp.y, std::atan2(c.y() - kp.y, c.x() - kp.x)};
+}
+
+namespace {
+
+template <class T>
+void put(std::string& out, const T& v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+void put_pose(std::string& out, const Pose& p) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) put(out, p.matrix()(r, c));
+}
+
+}  // namespace
+
+std::string object_key(const geometry::MovableObject& o) {
+  const geometry::Shape& s = o.shape;
+  std::string out;
+  put(out, static_cast<int>(s.kind));
+  for (int a = 0; a < 3; ++a) put(out, s.size[a]), put(out, s.scale[a]);
+  put(out, s.radius);
+  put(out, s.length);
+  put(out, s.convex);
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  auto mix_bytes = [&h](const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 0x100000001b3ull;
+  };
+  if (!s.mesh.vertices.empty()) mix_bytes(s.mesh.vertices.data(), s.mesh.vertices.size() * sizeof(Vec3));
+  if (!s.mesh.triangles.empty())
+    mix_bytes(s.mesh.triangles.data(), s.mesh.triangles.size() * sizeof(s.mesh.triangles[0]));
+  put(out, s.mesh.vertices.size());
+  put(out, s.mesh.triangles.size());
+  put(out, h);
+  out += s.mesh_path;
+  out += '\0';
+  put_pose(out, o.pose);
+  return out;
 }
 
 namespace {
@@ -58,6 +99,10 @@ struct OccludedCells {
   /// Voxel cells: per pose, its merged box's shape (empty: the cell shape).
   std::vector<const geometry::CollisionShape*> shapes;
   std::map<std::array<long long, 3>, geometry::CollisionShape> box_shapes;  ///< by size in voxels
+  /// Voxel cells: per pose, its merged box's size in voxels.
+  std::vector<std::array<long long, 3>> box_sizes;
+  /// Per pose, its shape and pose as bytes (PickCache's obstacle key).
+  std::vector<std::string> keys;
 
   OccludedCells() = default;
   OccludedCells(OccludedCells&&) = default;  // map nodes move with it: `shapes` stay valid
@@ -82,7 +127,49 @@ void merge_voxel_cells(OccludedCells& oc, double voxel) {
       oc.poses.push_back(b.pose);
       oc.choice_of.push_back(static_cast<int>(ch));
       oc.shapes.push_back(&it->second);
+      oc.box_sizes.push_back(key);
     }
+}
+
+/// Each cell obstacle's key: "c", its box in voxels (0 0 0: the cell's own
+/// shape) and its pose.
+void key_cells(OccludedCells& oc) {
+  oc.keys.clear();
+  for (std::size_t c = 0; c < oc.poses.size(); ++c) {
+    std::string k = "c";
+    const std::array<long long, 3> size = oc.box_sizes.empty() ? std::array<long long, 3>{0, 0, 0} : oc.box_sizes[c];
+    for (long long v : size) put(k, v);
+    put_pose(k, oc.poses[c]);
+    oc.keys.push_back(std::move(k));
+  }
+}
+
+/// swept_hits with a memo of which obstacles (by key) the path meets: only
+/// the obstacles not in `met` are swept (each tagged on its own: whether
+/// one is met does not depend on the others), then the tags of those met.
+std::vector<int> memo_hits(const motion::SweptRobot& robot, const Eigen::Vector3d& base, const motion::JointPath& path,
+                           const std::vector<motion::SweptObstacle>& obstacles, const std::vector<const std::string*>& keys,
+                           const std::optional<motion::Carried>& carried, const motion::SweptOptions& options,
+                           std::unordered_map<std::string, bool>* met) {
+  if (!met) return motion::swept_hits(robot, base, path, obstacles, carried, options);
+  std::vector<motion::SweptObstacle> fresh;
+  std::vector<std::size_t> fresh_of;
+  for (std::size_t o = 0; o < obstacles.size(); ++o)
+    if (!met->count(*keys[o])) {
+      fresh.push_back({obstacles[o].shape, obstacles[o].pose, static_cast<int>(fresh.size())});
+      fresh_of.push_back(o);
+    }
+  if (!fresh.empty()) {
+    std::vector<char> hit(fresh.size(), 0);
+    for (int t : motion::swept_hits(robot, base, path, fresh, carried, options)) hit[t] = 1;
+    for (std::size_t f = 0; f < fresh.size(); ++f) (*met)[*keys[fresh_of[f]]] = hit[f] != 0;
+  }
+  std::vector<int> out;
+  for (std::size_t o = 0; o < obstacles.size(); ++o)
+    if (met->at(*keys[o])) out.push_back(obstacles[o].tag);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 OccludedCells occluded_cells(const perception::CellSet& cells,
@@ -117,11 +204,17 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
                                      const motion::StaticWorld& world, const perception::CellSet& cells,
                                      const std::vector<perception::KeyplaceCamera>& kps,
                                      const std::vector<std::vector<perception::CellView>>& views,
-                                     const BuildOptions& options, const RunContext& ctx, BuildReport& report) {
+                                     const BuildOptions& options, const RunContext& ctx, BuildReport& report,
+                                     PickCache* cache) {
   using Clock = std::chrono::steady_clock;
   const int n = static_cast<int>(scene.objects.size());
   std::vector<geometry::CollisionShape> object_shapes;
-  for (const auto& o : scene.objects) object_shapes.emplace_back(o.shape);
+  std::vector<std::string> object_keys, obstacle_keys;  // the object, and "o" + it as an obstacle
+  for (const auto& o : scene.objects) {
+    object_shapes.emplace_back(o.shape);
+    object_keys.push_back(object_key(o));
+    obstacle_keys.push_back("o" + object_keys.back());
+  }
   // What a cell occupies: a voxel, or the target at its pose.
   const geometry::CollisionShape cell_shape(
       cells.kind == geometry::CellModel::Kind::Voxels
@@ -132,48 +225,84 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
     if (kps[k].container >= 0) {
       occluded[k] = occluded_cells(cells, views, static_cast<int>(k));
       if (cells.kind == geometry::CellModel::Kind::Voxels) merge_voxel_cells(occluded[k], scene.cells.voxel_size);
+      if (cache) key_cells(occluded[k]);
     }
   const motion::SweptRobot swept_robot(robot);
   std::vector<ObjectPicks> out(n);
   std::vector<double> swept_seconds(n, 0.0), ik_seconds(n, 0.0), ompl_seconds(n, 0.0);
+  std::vector<std::size_t> planned_count(n, 0), reused_count(n, 0);
 
   // Object i's picks from key-place k (keyplace -1 when it has no motion
   // there), at most `max_grasps` motions, each swept against the others.
-  auto pick_at = [&](int i, std::size_t k, int max_grasps, const motion::StaticWorld& plan_world) {
+  // `world_key`: what plan_world holds besides the static parts (PickCache).
+  auto pick_at = [&](int i, std::size_t k, int max_grasps, const std::function<const motion::StaticWorld&()>& plan_world,
+                     const std::string& world_key) {
     ObjectPicks result;
     const auto& obj = scene.objects[i];
-    motion::PickOptions pick_options = options.picks;
-    pick_options.max_grasps = max_grasps;
-    const RunContext object_ctx =
-        ctx.with_seed(mix(ctx.seed, static_cast<std::uint64_t>(i) * 1000003u + id_stream(kps[k].id)));
     const Eigen::Vector3d base = keyplace_base(scene, kps[k]);
-    motion::PickStats stats;
-    std::vector<motion::PickMotion> motions =
-        motion::plan_picks(robot, plan_world, base, obj.shape, obj.pose, pick_options, object_ctx, &stats);
-    ik_seconds[i] += stats.seconds_ik;
-    ompl_seconds[i] += stats.seconds_ompl;
-    result.failure = stats.failure;
+    PickCache::Planned* planned = nullptr;
+    if (cache) {
+      const std::lock_guard<std::mutex> lock(cache->mutex);
+      for (auto& p : cache->planned[{i, static_cast<int>(k), max_grasps}])
+        if (p->object == object_keys[i] && p->world == world_key) planned = p.get();
+    }
+    std::vector<motion::PickMotion> motions;
+    if (planned) {
+      motions = planned->motions;
+      result.failure = planned->failure;
+      ++reused_count[i];
+    } else {
+      motion::PickOptions pick_options = options.picks;
+      pick_options.max_grasps = max_grasps;
+      const RunContext object_ctx =
+          ctx.with_seed(mix(ctx.seed, static_cast<std::uint64_t>(i) * 1000003u + id_stream(kps[k].id)));
+      motion::PickStats stats;
+      motions = motion::plan_picks(robot, plan_world(), base, obj.shape, obj.pose, pick_options, object_ctx, &stats);
+      ik_seconds[i] += stats.seconds_ik;
+      ompl_seconds[i] += stats.seconds_ompl;
+      result.failure = stats.failure;
+      ++planned_count[i];
+      if (cache) {
+        auto p = std::make_unique<PickCache::Planned>();
+        p->object = object_keys[i];
+        p->world = world_key;
+        p->motions = motions;
+        p->failure = stats.failure;
+        p->met.resize(motions.size());
+        planned = p.get();
+        const std::lock_guard<std::mutex> lock(cache->mutex);
+        cache->planned[{i, static_cast<int>(k), max_grasps}].push_back(std::move(p));
+      }
+    }
     if (motions.empty()) return result;
     result.keyplace = static_cast<int>(k);
     const OccludedCells& oc = occluded[k];
     // Obstacles: every other object (tag j), and the occluded cells
     // (tag n + choice) that i alone does not hide.
     std::vector<motion::SweptObstacle> obstacles;
+    std::vector<const std::string*> keys;  // with a cache
     for (int j = 0; j < n; ++j)
-      if (j != i) obstacles.push_back({&object_shapes[j], scene.objects[j].pose, j});
+      if (j != i) {
+        obstacles.push_back({&object_shapes[j], scene.objects[j].pose, j});
+        keys.push_back(&obstacle_keys[j]);
+      }
     for (std::size_t c = 0; c < oc.poses.size(); ++c) {
       const auto& sets = oc.choices[oc.choice_of[c]];
       if (sets.front().size() == 1 && std::count(sets.begin(), sets.end(), std::vector<int>{i})) continue;
       obstacles.push_back({oc.shapes.empty() ? &cell_shape : oc.shapes[c], oc.poses[c], n + oc.choice_of[c]});
+      if (cache) keys.push_back(&oc.keys[c]);
     }
     std::vector<motion::PickMotion> per_grasp;
-    for (auto& m : motions) {
+    for (std::size_t mi = 0; mi < motions.size(); ++mi) {
+      const motion::PickMotion& m = motions[mi];
       const auto t0 = Clock::now();
       // The way in (the object still stands where it is: the gripper
       // closes around it at the end) and the way out, with the object.
       const motion::Carried carried{&object_shapes[i], m.object_in_tool};
-      std::vector<int> hits = motion::swept_hits(swept_robot, base, m.approach, obstacles, {}, options.swept);
-      for (int h : motion::swept_hits(swept_robot, base, m.retreat, obstacles, carried, options.swept))
+      std::vector<int> hits = memo_hits(swept_robot, base, m.approach, obstacles, keys, {}, options.swept,
+                                        planned ? &planned->met[mi][0] : nullptr);
+      for (int h : memo_hits(swept_robot, base, m.retreat, obstacles, keys, carried, options.swept,
+                             planned ? &planned->met[mi][1] : nullptr))
         hits.push_back(h);
       swept_seconds[i] += std::chrono::duration<double>(Clock::now() - t0).count();
       // One grasp per way to clear the motion's path, each with the motion.
@@ -208,13 +337,13 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
   // From the first of its container's key-places with a motion; with
   // `stuck` (objects that cannot be picked), the first whose motions do not
   // all wait on one of them, if any.
-  auto pick_object = [&](int i, int max_grasps, const motion::StaticWorld& plan_world,
-                         const std::vector<bool>* stuck) {
+  auto pick_object = [&](int i, int max_grasps, const std::function<const motion::StaticWorld&()>& plan_world,
+                         const std::string& world_key, const std::vector<bool>* stuck) {
     const int ci = scene.container_index(scene.objects[i].container);
     ObjectPicks first;
     for (std::size_t k = 0; k < kps.size(); ++k) {
       if (kps[k].container != ci) continue;
-      ObjectPicks here = pick_at(i, k, max_grasps, plan_world);
+      ObjectPicks here = pick_at(i, k, max_grasps, plan_world, world_key);
       if (here.keyplace < 0) {
         // The most advanced failure over the key-places tried.
         if (first.keyplace < 0) first.failure = std::max(first.failure, here.failure);
@@ -242,12 +371,22 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
         const int i = which[w];
         if (around) {
           std::vector<int> obstacles;
+          std::string world_key;
           for (int j = 0; j < n; ++j)
-            if (j != i && (*around)[j]) obstacles.push_back(j);
-          ObjectPicks again = pick_object(i, max_grasps, motion::StaticWorld(scene, obstacles), around);
+            if (j != i && (*around)[j]) {
+              obstacles.push_back(j);
+              world_key += object_keys[j];
+            }
+          // Built only when some pick is not in the cache.
+          std::optional<motion::StaticWorld> around_world;
+          auto plan_world = [&]() -> const motion::StaticWorld& {
+            if (!around_world) around_world.emplace(scene, obstacles);
+            return *around_world;
+          };
+          ObjectPicks again = pick_object(i, max_grasps, plan_world, world_key, around);
           if (again.keyplace >= 0) out[i] = std::move(again);  // else the first round's reason stands
         } else {
-          out[i] = pick_object(i, max_grasps, world, nullptr);
+          out[i] = pick_object(i, max_grasps, [&]() -> const motion::StaticWorld& { return world; }, "", nullptr);
         }
         progress.step();
       }
@@ -275,6 +414,8 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
     report.seconds_swept += swept_seconds[i];
     report.seconds_pick_ik += ik_seconds[i];
     report.seconds_pick_ompl += ompl_seconds[i];
+    report.pick_queries_planned += planned_count[i];
+    report.pick_queries_reused += reused_count[i];
   }
   return out;
 }

@@ -1,6 +1,13 @@
 #pragma once
 // The builder's stages that are not perception: pick motions (simple
 // manipulator or robot) and the problem's assembly. Internal.
+#include <array>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <tuple>
+#include <unordered_map>
 #include <vector>
 
 #include "objsearch/builder/problem_builder.hpp"
@@ -40,6 +47,34 @@ struct SimpleSweep {
 SimpleSweep simple_sweep(const geometry::Scene& scene, int i, const std::vector<perception::KeyplaceCamera>& kps,
                          const SimpleManipulatorOptions& model);
 
+/// What robot_picks keeps between the builds of one ProblemBuilder, so that
+/// a reveal (set_revealed) computes again only what the new objects change.
+/// A pick's OMPL motions read the static world (plus, when planned again,
+/// the stuck objects planned around), the object's shape and pose, its
+/// index and the key-place (the seed), never the other objects; and whether
+/// a motion's sweep meets one obstacle reads that obstacle's shape and pose
+/// alone (swept_hits decides each obstacle on its own). So both are kept by
+/// those inputs and reused when they are the same, giving the same bytes as
+/// a fresh build. Cleared when the pick settings change.
+struct PickCache {
+  struct Planned {
+    std::string object;  ///< object_key of what was planned
+    std::string world;   ///< object_keys of the objects planned around ("" : the static world)
+    std::vector<motion::PickMotion> motions;
+    motion::PickFailure failure = motion::PickFailure::none;
+    /// Per motion, way in (0) and way out carrying (1): obstacle key -> met.
+    std::vector<std::array<std::unordered_map<std::string, bool>, 2>> met;
+  };
+  std::mutex mutex;
+  /// By (object index, key-place index, max_grasps).
+  std::map<std::tuple<int, int, int>, std::vector<std::unique_ptr<Planned>>> planned;
+};
+
+/// The inputs of a pick plan or a sweep that a scene object contributes:
+/// its shape and pose, as bytes (a mesh by its path, scale and a hash of
+/// its triangles).
+std::string object_key(const geometry::MovableObject& o);
+
 /// Robot picks: OMPL pick motions from each object's container key-places
 /// (first that works), swept-volume accessibility against the other objects
 /// and against the cells still occluded from that key-place.
@@ -47,7 +82,8 @@ std::vector<ObjectPicks> robot_picks(const geometry::Scene& scene, const robot::
                                      const motion::StaticWorld& world, const perception::CellSet& cells,
                                      const std::vector<perception::KeyplaceCamera>& kps,
                                      const std::vector<std::vector<perception::CellView>>& views,
-                                     const BuildOptions& options, const RunContext& ctx, BuildReport& report);
+                                     const BuildOptions& options, const RunContext& ctx, BuildReport& report,
+                                     PickCache* cache = nullptr);
 
 /// The placement stage (placement_stage.cpp): per picked scene object, where
 /// it goes and what that adds to each grasp; empty when the strategy is

@@ -7,11 +7,13 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "objsearch/builder/problem_builder.hpp"
 #include "objsearch/geometry/scene_io.hpp"
 #include "objsearch/objsearch.hpp"
 #include "objsearch/problem/json.hpp"
+#include "objsearch/robot/robot_model.hpp"
 #include "objsearch/session/hidden_simulate.hpp"
 #include "plan_checks.hpp"
 
@@ -130,6 +132,69 @@ TEST_CASE("hidden objects: the builder sets them aside and a reveal rebuilds onl
   on_floor.pose.translation() = geometry::Vec3(room.hi.x() + 1.0, room.hi.y() + 1.0, 0.05);
   CHECK_THROWS_WITH(b.set_revealed({on_floor}), Contains("revealed object 0 ('on_floor')") &&
                                                     Contains("outside every static's footprint"));
+}
+
+TEST_CASE("hidden objects: with a robot, a reveal replans only the new objects' picks and equals a fresh build",
+          "[hidden][hidden_robot]") {
+  // Dogar's tabletop with the default robot and two small boxes a robot
+  // might find: h1 right in front of box0 (box0's motions, kept from the
+  // first build, now meet it: box0 must wait), h2 behind box1 (its own pick
+  // waits on the objects in front; it hides cells behind it).
+  geometry::Scene s = geometry::load_scene(std::string(OBJSEARCH_DATA_DIR) + "/scenes/tabletop.yaml");
+  const std::size_t visible = s.objects.size();
+  for (const auto& [id, x, y] : {std::tuple<const char*, double, double>{"h1", 0.45, 0.10}, {"h2", 0.53, 0.45}}) {
+    geometry::MovableObject o;
+    o.id = id;
+    o.shape = geometry::Shape::box(geometry::Vec3(0.04, 0.04, 0.08));
+    o.pose.translation() = geometry::Vec3(x, y, 0.79);
+    o.container = "table";
+    o.hidden = true;
+    s.objects.push_back(o);
+  }
+  builder::BuildOptions options;
+  options.robot = std::make_shared<const robot::RobotModel>(robot::RobotModel::default_robot());
+  RunContext ctx;
+  ctx.threads = 2;
+  builder::ProblemBuilder b(s, options, ctx);
+  geometry::Scene without = s;
+  without.objects.resize(visible);
+  CHECK(problem_to_json(b.problem()) == problem_to_json(builder::build_problem(without, options, ctx)));
+  const std::size_t first_planned = b.report().pick_queries_planned;
+  CHECK(first_planned >= visible);
+  CHECK(b.report().pick_queries_reused == 0);
+
+  // Two then one: the second reveal's set is a subset, so it plans nothing.
+  for (const std::size_t h : {std::size_t{1}, std::size_t{2}, std::size_t{1}}) {
+    INFO("revealed: " << h);
+    const std::vector<geometry::MovableObject> revealed(b.hidden_objects().begin(), b.hidden_objects().begin() + h);
+    const std::size_t before = b.stages_run().size();
+    b.set_revealed(revealed);
+    const std::string got = problem_to_json(b.problem());
+    const std::vector<std::string> stages(b.stages_run().begin() + before, b.stages_run().end());
+    CHECK(joined(stages) == "cells views picks problem");
+    // Independent: a fresh build of the scene with those objects not hidden.
+    geometry::Scene plain = without;
+    for (const auto& o : revealed) plain.objects.push_back(o), plain.objects.back().hidden = false;
+    builder::BuildReport fresh_report;
+    const std::string fresh = problem_to_json(builder::build_problem(plain, options, ctx, &fresh_report));
+    CHECK(got == fresh);
+    // h1 is in box0's way out (so the check above covers a kept motion
+    // swept against a new object).
+    const Problem& rebuilt = b.problem();
+    const int box0 = rebuilt.object_index("box0"), h1 = rebuilt.object_index("h1");
+    REQUIRE(box0 >= 0);
+    REQUIRE(h1 >= 0);
+    for (const Grasp& g : rebuilt.objects[box0].grasps)
+      CHECK(std::count(g.blocked_by.begin(), g.blocked_by.end(), h1) == 1);
+    // The known objects' motions come from the first build; a fresh build
+    // plans every object (the table has one key-place: one query each).
+    CHECK(fresh_report.pick_queries_planned == visible + h);
+    CHECK(b.report().pick_queries_reused >= visible);
+    CHECK(b.report().pick_queries_planned + b.report().pick_queries_reused == fresh_report.pick_queries_planned +
+                                                                                  fresh_report.pick_queries_reused);
+  }
+  // The last reveal (h1 again) reused everything.
+  CHECK(b.report().pick_queries_planned == 0);
 }
 
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {

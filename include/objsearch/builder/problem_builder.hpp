@@ -81,6 +81,10 @@ struct BuildReport {
   /// Inside seconds_picks, summed over threads: collision-aware IK, OMPL
   /// queries (CPU seconds: with several threads they can exceed the stage's).
   double seconds_pick_ik = 0, seconds_pick_ompl = 0;
+  /// With a robot: pick plans (OMPL, per object and key-place tried) made
+  /// by the last picks stage, and those it took from an earlier build of
+  /// the same ProblemBuilder (a reveal replans only the new objects).
+  std::size_t pick_queries_planned = 0, pick_queries_reused = 0;
   /// Where each of the problem's cells is (its centre), in problem order:
   /// for pictures and for tying plans back to the scene.
   std::vector<geometry::Vec3> cell_centres;
@@ -173,6 +177,10 @@ class ProblemBuilder {
   /// rule) and have an id of its own. The key-places and base motions stay
   /// (the robot plans on with the places it has); cells, occluder sets,
   /// picks and the problem are rebuilt on the next call (Sec. 9's replan).
+  /// With a robot the picks stage reuses every pick motion and every
+  /// swept-volume check whose inputs are unchanged (the objects' poses and
+  /// shapes, the static world), so it plans only the new objects' motions and
+  /// sweeps only against what is new: the same bytes as a fresh build.
   void set_revealed(std::vector<geometry::MovableObject> objects);
   const std::vector<geometry::MovableObject>& revealed() const { return revealed_; }
   /// Where scene object `object` (an index of scene()) is entirely seen
