@@ -2,6 +2,7 @@
 // build_problem with the GIL released and Ctrl-C stopping the build.
 #include <algorithm>
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <type_traits>
 
@@ -15,6 +16,7 @@
 #include "mesh_arrays.hpp"
 #include "objsearch/builder/problem_builder.hpp"
 #include "objsearch/error.hpp"
+#include "objsearch/geometry/scene_io.hpp"
 #include "paths.hpp"
 
 namespace py = pybind11;
@@ -442,6 +444,69 @@ void init_builder(py::module_& m) {
     return *robot;
   }, py::arg("name"), py::arg("scene"), py::arg("search_paths") = std::vector<bindings::PathLike>{},
         "The robot build_problem uses for `name` (scene, default, simple, a robot file or URDF); None: Dogar's simple manipulator");
+  py::class_<builder::ProblemBuilder>(
+      m, "ProblemBuilder",
+      "A scene's build kept stage by stage (C++ ProblemBuilder), for the objects a robot finds: set_revealed, then "
+      "problem() rebuilds only what reads the objects (docs/execution.md, \"Hidden objects\")")
+      .def(py::init([](const geometry::Scene& scene, const py::typing::Optional<BuildOptions>& options,
+                       const py::typing::Union<bindings::PathLike, robot::RobotModel>& robot, std::uint64_t seed,
+                       int threads, const std::vector<bindings::PathLike>& search_paths) {
+        BuildOptions o = options.is_none() ? BuildOptions{} : options.cast<BuildOptions>();
+        std::vector<std::string> paths;
+        for (const bindings::PathLike& p : search_paths) paths.push_back(bindings::path_of(p));
+        if (py::isinstance<robot::RobotModel>(robot))
+          o.robot = std::make_shared<const robot::RobotModel>(robot.cast<const robot::RobotModel&>());
+        else
+          o.robot = builder::robot_named(bindings::path_of(robot), scene, paths);
+        RunContext ctx;
+        ctx.seed = seed;
+        ctx.threads = threads;
+        return std::make_unique<builder::ProblemBuilder>(scene, o, ctx);
+      }), py::arg("scene"), py::kw_only(), py::arg("options") = py::none(), py::arg("robot") = "scene",
+         py::arg("seed") = 1, py::arg("threads") = 0, py::arg("search_paths") = std::vector<bindings::PathLike>{},
+         "The builder of `scene` (nothing is built until problem()); options, robot, seed and threads as "
+         "build_problem's, so its first problem() is build_problem's")
+      .def("problem", [](builder::ProblemBuilder& b) -> std::pair<Problem, BuildReport> {
+        bindings::Interruptible run;
+        const Termination before = b.context().termination;
+        Termination t = before;
+        t.cancel = &run.cancel();
+        b.set_termination(t);
+        try {
+          Problem p = run.run([&] { return b.problem(); });
+          b.set_termination(before);
+          return {std::move(p), b.report()};
+        } catch (...) {
+          b.set_termination(before);
+          throw;
+        }
+      }, "(Problem, BuildReport) of the scene as now known; after set_revealed, the stages that read the objects "
+         "are run again (with a robot, only the new objects' pick motions and the sweeps against what is new)")
+      .def("set_revealed", [](builder::ProblemBuilder& b, const py::object& objects) {
+        const std::string text = py::isinstance<py::str>(objects)
+                                     ? objects.cast<std::string>()
+                                     : py::module_::import("json").attr("dumps")(objects).cast<std::string>();
+        geometry::SceneLoadOptions lo;
+        // Relative mesh paths as in the scene file.
+        if (!b.scene().source.empty()) lo.search_paths.push_back(std::filesystem::path(b.scene().source).parent_path().string());
+        b.set_revealed(geometry::objects_from_yaml(text, "revealed objects", lo));
+      }, py::arg("objects"),
+         "The objects found beyond the known ones, replacing those given before: a list of the scene format's object "
+         "entries (dicts, or their YAML/JSON text), e.g. {'id': 'can', 'shape': {'box': [0.04, 0.04, 0.08]}, "
+         "'pose': {'xyz': [x, y, z]}, 'container': 'shelf'}. Each must fit in the target (Dogar Sec. 9) and stand "
+         "over a static part; problem() then rebuilds")
+      .def_property_readonly("revealed_ids", [](const builder::ProblemBuilder& b) {
+        std::vector<std::string> out;
+        for (const auto& o : b.revealed()) out.push_back(o.id);
+        return out;
+      }, "the objects set_revealed gave, in its order")
+      .def_property_readonly("hidden_ids", [](const builder::ProblemBuilder& b) {
+        std::vector<std::string> out;
+        for (const auto& o : b.hidden_objects()) out.push_back(o.id);
+        return out;
+      }, "the scene's hidden objects (set aside until revealed), in file order")
+      .def_property_readonly("stages_run", &builder::ProblemBuilder::stages_run,
+                             "the stages computed so far, in order");
   m.def("build_problem", [](const geometry::Scene& scene, const py::typing::Optional<BuildOptions>& options,
                             const py::typing::Union<bindings::PathLike, robot::RobotModel>& robot, std::uint64_t seed,
                             int threads,

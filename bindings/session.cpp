@@ -220,6 +220,12 @@ void init_session(py::module_& m) {
          "The world as now known (an object revealed: the problem rebuilt with it): the state carries over by id, "
          "the cells seen are replayed, and next_step plans again")
       .def_property_readonly("problem_updates", &SearchSession::problem_updates, "update_problem calls so far")
+      .def_property("revealed_objects", &SearchSession::revealed_objects, &SearchSession::set_revealed_objects,
+                    "The objects revealed so far as a JSON list of the scene format's object entries, as given to "
+                    "the builder ('': none); saved and loaded with the state, not read by the session")
+      .def_static("saved_revealed_objects", [](const bindings::PathLike& path) {
+        return SearchSession::saved_revealed_objects(bindings::path_of(path));
+      }, py::arg("path"), "The revealed_objects of a saved session file ('': none), to rebuild its problem before load")
       .def_property_readonly("problem", &SearchSession::problem, "the problem searched")
       .def_property_readonly("planner", [](const SearchSession& self) { return self.options().planner; })
       .def_property_readonly("finished", &SearchSession::finished)

@@ -36,6 +36,8 @@ class Reader : public yaml_detail::YamlReader {
       : YamlReader(std::move(source), std::move(base_dir), options.search_paths) {}
 
   Scene scene(const Node& root);
+  /// A list of `objects` entries, as a scene file's.
+  std::vector<MovableObject> objects(const Node& list_node);
   /// Where a field came from, for validate_scene's messages.
   std::string where(const std::string& path) const;
 
@@ -167,6 +169,12 @@ MovableObject Reader::object(const Node& n, const std::string& path) {
   o.container = text(req(n, path, "container"), field(path, "container"));
   if (Node h = opt(n, "hidden"); h.IsDefined()) o.hidden = boolean(h, field(path, "hidden"));
   return o;
+}
+
+std::vector<MovableObject> Reader::objects(const Node& n) {
+  std::vector<MovableObject> out;
+  for (size_t i = 0; i < list(n, "objects").size(); ++i) out.push_back(object(n[i], item("objects", i)));
+  return out;
 }
 
 Camera Reader::camera(const Node& n) {
@@ -623,6 +631,22 @@ Scene load_scene(const std::string& path, const SceneLoadOptions& options) {
   text << in.rdbuf();
   const fs::path p(path);
   return parse(text.str(), path, p.has_parent_path() ? p.parent_path().string() : std::string("."), options);
+}
+
+std::vector<MovableObject> objects_from_yaml(const std::string& text, const std::string& source_name,
+                                             const SceneLoadOptions& options) {
+  Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(source_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + parser_message(e));
+  }
+  Reader reader(source_name, fs::path(source_name).parent_path().string(), options);
+  try {
+    return reader.objects(root);
+  } catch (const YAML::Exception& e) {
+    throw Error(source_name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
 }
 
 std::string scene_to_yaml(const Scene& scene) { return Writer().scene(scene); }

@@ -596,10 +596,61 @@ std::string SearchSession::to_json(int indent) const {
   for (std::size_t i = 0; i < history_.size(); ++i)
     if (history_[i].placed) hist[i]["placed_pose"] = history_[i].placed_pose;
   j["history"] = hist;
+  // Only after a reveal: older files read the same.
+  if (!revealed_.empty()) j["revealed"] = json::parse(revealed_);
   return j.dump(indent);
 }
 
 void SearchSession::save(const std::string& path) const { write_text_file_atomic(path, to_json()); }
+
+namespace {
+
+/// A JSON list as compact text ("" for none or an empty list); Error otherwise.
+std::string revealed_list(const json& j, const std::string& where) {
+  if (!j.is_array()) throw Error(where + ": must be a list of objects (the scene format's entries)");
+  for (std::size_t i = 0; i < j.size(); ++i)
+    if (!j[i].is_object() || !j[i].contains("id") || !j[i]["id"].is_string())
+      throw Error(where + "[" + std::to_string(i) + "]: must be an object entry with an id");
+  return j.empty() ? std::string() : j.dump();
+}
+
+std::string read_file(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw Error(path + ": cannot open the session file");
+  std::string text;
+  char buf[65536];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+  std::fclose(f);
+  return text;
+}
+
+}  // namespace
+
+void SearchSession::set_revealed_objects(const std::string& json_list) {
+  if (json_list.empty()) {
+    revealed_.clear();
+    return;
+  }
+  json j;
+  try {
+    j = json::parse(json_list);
+  } catch (const json::exception& e) {
+    throw Error(std::string("set_revealed_objects: not JSON: ") + e.what());
+  }
+  revealed_ = revealed_list(j, "set_revealed_objects");
+}
+
+std::string SearchSession::saved_revealed_objects(const std::string& path) {
+  json j;
+  try {
+    j = json::parse(read_file(path));
+  } catch (const json::exception& e) {
+    throw Error(path + ": not JSON: " + e.what());
+  }
+  if (!j.is_object() || !j.contains("revealed")) return "";
+  return revealed_list(j["revealed"], path + ": revealed");
+}
 
 SearchSession SearchSession::from_json(Problem problem, const std::string& text, StepMotions motions,
                                        const std::string& source) {
@@ -712,6 +763,7 @@ SearchSession SearchSession::from_json(Problem problem, const std::string& text,
     }
     s.history_.push_back(d);
   }
+  if (j.contains("revealed")) s.revealed_ = revealed_list(j["revealed"], source + ": revealed");
   // The rest of the plan must be legal from the saved state (it is
   // evaluated from there, as the residual problem would).
   if (!s.finished_ && !s.needs_replan_ && s.cursor_ < s.plan_.steps.size()) {
@@ -727,14 +779,7 @@ SearchSession SearchSession::from_json(Problem problem, const std::string& text,
 }
 
 SearchSession SearchSession::load(Problem problem, const std::string& path, StepMotions motions) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw Error(path + ": cannot open the session file");
-  std::string text;
-  char buf[65536];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
-  std::fclose(f);
-  return from_json(std::move(problem), text, std::move(motions), path);
+  return from_json(std::move(problem), read_file(path), std::move(motions), path);
 }
 
 }  // namespace objsearch::session

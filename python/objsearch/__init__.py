@@ -19,7 +19,7 @@ try:
     from . import _core
     from ._core import (Action, BaseOptions, BuildOptions, BuildReport, CellOptions, Error, Improvement,
                         KeyplaceOptions, OcclusionOptions, ParameterInfo, PickOptions, PlacementOptions, Plan,
-                        PlannerInfo, PlanStats, HiddenWorld, Problem, RayScene, RobotModel, Scene, SearchSession, SimpleManipulatorOptions,
+                        PlannerInfo, PlanStats, HiddenWorld, Problem, ProblemBuilder, RayScene, RobotModel, Scene, SearchSession, SimpleManipulatorOptions,
                         Status, Step,
                         Stopped, StopReason, SweptOptions, evaluate, generators, load_plan, load_problem, load_scene,
                         read_srdf, save_problem, save_scene)
@@ -41,7 +41,7 @@ __all__ = [
     "build_problem", "BuildOptions", "BuildReport", "CellOptions", "KeyplaceOptions", "OcclusionOptions",
     "PickOptions", "SweptOptions", "BaseOptions", "SimpleManipulatorOptions", "PlacementOptions", "RobotModel", "ProgressBar",
     "robot_data_paths", "read_srdf", "LossWarning", "data", "Search", "SearchSession", "Action", "simulate",
-    "HiddenWorld",
+    "HiddenWorld", "ProblemBuilder",
 ]
 
 PathLike = Union[str, os.PathLike[str]]  # what the bindings accept as a file name (bindings/paths.hpp)

@@ -15,6 +15,7 @@ assumed::
 """
 from __future__ import annotations
 
+import json
 import math
 import os
 from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
@@ -22,7 +23,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from . import _core
-from ._core import Action, BuildReport, Plan, Problem, Scene, SearchSession
+from ._core import Action, BuildReport, Plan, Problem, ProblemBuilder, Scene, SearchSession
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -66,16 +67,79 @@ class Search:
         self.session: SearchSession = SearchSession(
             p, planner=planner or "", settings=settings, time_limit=time_limit, max_expansions=max_expansions,
             seed=seed, replan=replan, report=r, initial_plan=initial_plan)
+        self._scene_of(problem, robot, seed, threads)
+
+    def _scene_of(self, source: Any, robot: str, seed: int, threads: int) -> None:
+        """Keeps the scene a session was made from, for reveal()."""
+        self._scene: Optional[Scene] = None
+        if isinstance(source, Scene):
+            self._scene = source
+        elif not isinstance(source, Problem) and str(os.fspath(source)).endswith((".yaml", ".yml")):
+            import objsearch
+
+            self._scene = objsearch.load_scene(source)
+        self._build_args: Tuple[str, int, int] = (robot, seed, threads)
+        self._builder: Optional[ProblemBuilder] = None
 
     @classmethod
-    def load(cls, problem: Problem, path: PathLike, report: Optional[BuildReport] = None) -> "Search":
+    def load(cls, problem: Union[Problem, Scene, PathLike], path: PathLike, report: Optional[BuildReport] = None,
+             *, robot: str = "scene", seed: int = 1, threads: int = 0) -> "Search":
         """A session saved with save(), for the same problem (and, for its
-        motions, the same build's report)."""
+        motions, the same build's report). Given the scene instead (a Scene
+        or its YAML file, built with ``robot`` and ``seed`` as when the
+        session was made), the problem is rebuilt with the objects the file
+        says were revealed (see reveal()), so a session saved after a reveal
+        loads."""
         self = cls.__new__(cls)
-        self.problem = problem
-        self.report = report
-        self.session = SearchSession.load(problem, path, report)
+        if isinstance(problem, Problem):
+            self._scene_of(problem, robot, seed, threads)
+            self.problem, self.report = problem, report
+        else:
+            if report is not None:
+                raise _core.Error("Search.load: give a report only with a Problem (a scene is built here, with its own)")
+            self._scene_of(problem, robot, seed, threads)
+            revealed = SearchSession.saved_revealed_objects(path)
+            builder = self._builder_for()
+            if revealed:
+                builder.set_revealed(revealed)
+            self.problem, self.report = builder.problem()
+        self.session = SearchSession.load(self.problem, path, self.report)
         return self
+
+    def _builder_for(self) -> ProblemBuilder:
+        if self._scene is None:
+            raise _core.Error("Search.reveal: the session was made from a problem, not a scene: build the problem "
+                              "again with the objects (objsearch.ProblemBuilder.set_revealed) and call "
+                              "update_problem")
+        if self._builder is None:
+            robot, seed, threads = self._build_args
+            self._builder = ProblemBuilder(self._scene, robot=robot, seed=seed, threads=threads)
+        return self._builder
+
+    def reveal(self, objects: Sequence[Dict[str, Any]]) -> None:
+        """Objects the robot's camera found where the problem had none
+        (Dogar et al. Sec. 9), after observe() of the step that showed them:
+        the scene format's object entries with the poses seen, e.g.
+        ``{"id": "can", "shape": {"box": [0.04, 0.04, 0.08]}, "pose": {"xyz":
+        [x, y, z]}, "container": "shelf"}`` (each must fit in the target and
+        stand over a static part). The scene is rebuilt with every object
+        revealed so far (objsearch.ProblemBuilder: only what reads the
+        objects), the session takes the new problem (update_problem: the
+        state carries over, next_step() plans again), and the objects go in
+        the saved state, so Search.load(scene, path) rebuilds the same
+        problem. Only for a session made from a scene."""
+        everything = list(self.revealed) + [dict(o) for o in objects]
+        builder = self._builder_for()
+        builder.set_revealed(everything)
+        problem, report = builder.problem()
+        self.update_problem(problem, report)
+        self.session.revealed_objects = json.dumps(everything)
+
+    @property
+    def revealed(self) -> List[Dict[str, Any]]:
+        """The objects reveal() was given so far, in order (kept in the saved state)."""
+        text = self.session.revealed_objects
+        return json.loads(text) if text else []
 
     def next_step(self) -> Action:
         """The next action, planning again first when an observation asked

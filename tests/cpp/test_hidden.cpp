@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <tuple>
@@ -195,6 +196,52 @@ TEST_CASE("hidden objects: with a robot, a reveal replans only the new objects' 
   }
   // The last reveal (h1 again) reused everything.
   CHECK(b.report().pick_queries_planned == 0);
+}
+
+TEST_CASE("hidden objects: a session saved after a reveal keeps the revealed objects and loads rebuilt", "[hidden]") {
+  // The robot's map: Fig. 13 without h1 and h2; the camera reports h1 as a
+  // scene-format entry (its pose as in the file).
+  geometry::Scene map = geometry::load_scene(kFig13);
+  map.objects.erase(std::remove_if(map.objects.begin(), map.objects.end(),
+                                   [](const geometry::MovableObject& o) { return o.hidden; }),
+                    map.objects.end());
+  const std::string seen =
+      R"([{"id": "h1", "shape": {"box": [0.05, 0.05, 0.1]}, "pose": {"xyz": [0.72, 0.45, 0.8]}, "container": "table"}])";
+  const std::vector<geometry::MovableObject> h1 = geometry::objects_from_yaml(seen, "camera");
+  REQUIRE(h1.size() == 1);
+  CHECK(h1[0].id == "h1");
+  CHECK(h1[0].pose.translation().isApprox(geometry::Vec3(0.72, 0.45, 0.8)));
+  CHECK_THROWS_WITH(geometry::objects_from_yaml(R"([{"id": "x"}])", "camera"),
+                    Contains("camera:1: objects[0]") && Contains("shape"));
+
+  builder::ProblemBuilder b(map);
+  SessionOptions o;
+  o.planner = "connected-components";
+  SearchSession s(b.problem(), o);
+  for (int i = 0; i < 2; ++i) {
+    s.next_step();
+    s.observe({});
+  }
+  b.set_revealed(h1);
+  s.update_problem(b.problem());
+  s.set_revealed_objects(seen);
+  s.next_step();
+  const std::string tmp = (std::filesystem::temp_directory_path() / "objsearch-test-hidden-session.json").string();
+  s.save(tmp);
+  // A restart: the file names the objects; a new builder of the map with
+  // them gives the problem the file was saved for.
+  const std::string again = SearchSession::saved_revealed_objects(tmp);
+  CHECK(again == s.revealed_objects());  // compact JSON of the same list
+  CHECK(again.find("\"h1\"") != std::string::npos);
+  builder::ProblemBuilder restarted(map);
+  restarted.set_revealed(geometry::objects_from_yaml(again, tmp));
+  const SearchSession back = SearchSession::load(restarted.problem(), tmp);
+  CHECK(back.to_json() == s.to_json());
+  CHECK(back.revealed_objects() == s.revealed_objects());
+  // Without the objects, the problem is not the one saved.
+  CHECK_THROWS_WITH(SearchSession::load(builder::ProblemBuilder(map).problem(), tmp), Contains("fingerprint"));
+  CHECK_THROWS_WITH(s.set_revealed_objects(R"({"id": "h1"})"), Contains("must be a list"));
+  std::remove(tmp.c_str());
 }
 
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {

@@ -139,6 +139,7 @@ def things(problems_dir_module):
             "ParameterInfo": info.parameters[0], "Status": _core.Status.optimal,
             "StopReason": _core.StopReason.none, "Step": plan.steps[0], "PlanStats": plan.stats,
             "RayScene": _core.RayScene([]), "HiddenWorld": _core.HiddenWorld(scene, robot="simple"),
+            "ProblemBuilder": _core.ProblemBuilder(scene, robot="simple", threads=1),
             "Improvement": objsearch.plan(problem, "omega2-arastar", time_limit=5).improvements[0]}
 
 

@@ -20,6 +20,12 @@ struct SceneLoadOptions {
 Scene load_scene(const std::string& path, const SceneLoadOptions& options = {});
 Scene scene_from_yaml(const std::string& text, const std::string& source_name,
                       const SceneLoadOptions& options = {});
+/// Objects as a scene file's `objects` entries (a YAML list; JSON is YAML),
+/// read with the same rules and messages (`source_name` before the line):
+/// what a robot saw, for ProblemBuilder::set_revealed. Not validated
+/// against a scene (set_revealed does that).
+std::vector<MovableObject> objects_from_yaml(const std::string& text, const std::string& source_name,
+                                             const SceneLoadOptions& options = {});
 /// Writes atomically (temporary file, then rename). Mesh shapes are written
 /// by path, URDF parts as the parts they expanded to.
 void save_scene(const Scene& scene, const std::string& path);

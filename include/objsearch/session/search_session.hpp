@@ -197,6 +197,18 @@ class SearchSession {
   /// the search is over, or for a problem that does not fit the state.
   void update_problem(Problem updated, StepMotions motions = {});
   int problem_updates() const { return updates_; }  ///< update_problem calls so far
+  /// The objects the scene layer revealed so far (Dogar Sec. 9), as it
+  /// gave them to ProblemBuilder::set_revealed: a JSON list of the scene
+  /// format's `objects` entries (geometry::objects_from_yaml reads it),
+  /// kept as given, so that a restart rebuilds the same problem. The
+  /// session does not read it; it is saved (key "revealed") and loaded.
+  /// Error unless a JSON list ("" or [] : none).
+  void set_revealed_objects(const std::string& json_list);
+  const std::string& revealed_objects() const { return revealed_; }
+  /// The "revealed" list of a saved session file ("" : none), read before
+  /// loading it: the caller rebuilds the problem with those objects, then
+  /// load()s the file for that problem.
+  static std::string saved_revealed_objects(const std::string& path);
 
   const Problem& problem() const { return problem_; }
   const SessionOptions& options() const { return options_; }
@@ -253,6 +265,7 @@ class SearchSession {
   int plans_ = 0, replans_ = 0, updates_ = 0;
   double planning_time_s_ = 0.0;
   std::vector<DoneStep> history_;
+  std::string revealed_;  ///< compact JSON list, "" : none
 };
 
 /// connected-components for Dogar's one-key-place problems, else

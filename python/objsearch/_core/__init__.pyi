@@ -8,7 +8,7 @@ import numpy.typing
 import os
 import typing
 from . import generators
-__all__: list[str] = ['Action', 'BaseOptions', 'BuildOptions', 'BuildReport', 'CellOptions', 'Error', 'HiddenWorld', 'Improvement', 'KeyplaceOptions', 'OcclusionOptions', 'ParameterInfo', 'PickOptions', 'PlacementOptions', 'Plan', 'PlanStats', 'PlannerInfo', 'Problem', 'RayScene', 'RobotModel', 'Scene', 'SearchSession', 'SimpleManipulatorOptions', 'Status', 'Step', 'StopReason', 'Stopped', 'SweptOptions', 'build_problem', 'evaluate', 'generators', 'load_plan', 'load_problem', 'load_scene', 'plan', 'planners', 'read_srdf', 'robot_named', 'save_problem', 'save_scene', 'simulate_hidden_searches', 'simulate_searches']
+__all__: list[str] = ['Action', 'BaseOptions', 'BuildOptions', 'BuildReport', 'CellOptions', 'Error', 'HiddenWorld', 'Improvement', 'KeyplaceOptions', 'OcclusionOptions', 'ParameterInfo', 'PickOptions', 'PlacementOptions', 'Plan', 'PlanStats', 'PlannerInfo', 'Problem', 'ProblemBuilder', 'RayScene', 'RobotModel', 'Scene', 'SearchSession', 'SimpleManipulatorOptions', 'Status', 'Step', 'StopReason', 'Stopped', 'SweptOptions', 'build_problem', 'evaluate', 'generators', 'load_plan', 'load_problem', 'load_scene', 'plan', 'planners', 'read_srdf', 'robot_named', 'save_problem', 'save_scene', 'simulate_hidden_searches', 'simulate_searches']
 class Error(ValueError):
     pass
 class Stopped(RuntimeError):
@@ -1076,6 +1076,37 @@ class BuildReport:
     @property
     def weight_unseen(self) -> float:
         ...
+class ProblemBuilder:
+    """
+    A scene's build kept stage by stage (C++ ProblemBuilder), for the objects a robot finds: set_revealed, then problem() rebuilds only what reads the objects (docs/execution.md, "Hidden objects")
+    """
+    def __init__(self, scene: Scene, *, options: BuildOptions | None = None, robot: str | os.PathLike[str] | RobotModel = 'scene', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, search_paths: collections.abc.Sequence[str | os.PathLike[str]] = []) -> None:
+        """
+        The builder of `scene` (nothing is built until problem()); options, robot, seed and threads as build_problem's, so its first problem() is build_problem's
+        """
+    def problem(self) -> tuple[Problem, BuildReport]:
+        """
+        (Problem, BuildReport) of the scene as now known; after set_revealed, the stages that read the objects are run again (with a robot, only the new objects' pick motions and the sweeps against what is new)
+        """
+    def set_revealed(self, objects: typing.Any) -> None:
+        """
+        The objects found beyond the known ones, replacing those given before: a list of the scene format's object entries (dicts, or their YAML/JSON text), e.g. {'id': 'can', 'shape': {'box': [0.04, 0.04, 0.08]}, 'pose': {'xyz': [x, y, z]}, 'container': 'shelf'}. Each must fit in the target (Dogar Sec. 9) and stand over a static part; problem() then rebuilds
+        """
+    @property
+    def hidden_ids(self) -> list[str]:
+        """
+        the scene's hidden objects (set aside until revealed), in file order
+        """
+    @property
+    def revealed_ids(self) -> list[str]:
+        """
+        the objects set_revealed gave, in its order
+        """
+    @property
+    def stages_run(self) -> list[str]:
+        """
+        the stages computed so far, in order
+        """
 class Action:
     """
     What the robot is to do next (SearchSession.next_step): a move, a pick, or done
@@ -1181,6 +1212,11 @@ class SearchSession:
         """
         A session saved with save, for the same problem
         """
+    @staticmethod
+    def saved_revealed_objects(path: str | os.PathLike[str]) -> str:
+        """
+        The revealed_objects of a saved session file ('': none), to rebuild its problem before load
+        """
     def __init__(self, problem: Problem, *, planner: str = '', settings: dict[str, typing.Any] = {}, time_limit: float | None = None, max_expansions: typing.SupportsInt | typing.SupportsIndex = -1, seed: typing.SupportsInt | typing.SupportsIndex = 1, replan: bool = True, report: BuildReport | None = None, initial_plan: Plan | None = None) -> None:
         """
         Plans `problem` ('' planner: the default); `report`: the BuildReport of the build that made it (motions with every action); `initial_plan`: start from this plan of `problem` instead
@@ -1283,6 +1319,14 @@ class SearchSession:
         """
         plans made after the first
         """
+    @property
+    def revealed_objects(self) -> str:
+        """
+        The objects revealed so far as a JSON list of the scene format's object entries, as given to the builder ('': none); saved and loaded with the state, not read by the session
+        """
+    @revealed_objects.setter
+    def revealed_objects(self, arg1: str) -> None:
+        ...
     @property
     def seen(self) -> numpy.typing.NDArray[numpy.bool]:
         """
