@@ -2,7 +2,8 @@
 al. Sec. 9; issue 14; docs/execution.md, "Hidden objects").
 
 For Dogar's shelf, cabinet and fridge with K hidden objects added (and the
-hand-made Fig. 13 scene), the same simulated searches twice: replanning at
+hand-made Fig. 13 scene; with --scenes home-pomaria2, a home with its default
+robot), the same simulated searches twice: replanning at
 each reveal, and executing the first plan unchanged (its rest, then a plan
 for what is left when it runs out; replan=False). Printed per scene: the
 mean time to find with its 95% interval both ways, the paired difference
@@ -10,20 +11,26 @@ with its interval, the wall time per replan (the planner's own clock) and
 the CPU seconds of each whole simulation, the rebuilds; and the exact
 expectation of both (every truth cell, weighted by the prior), with the
 check that replanning is never worse in expectation (exit 1 if it is, or if a search ends without the target).
+A home's 660,000 cells are too many for the exact expectation (one simulated
+search per cell); there the check is the paired difference's 95% interval.
+One key-place planners (connected-components, greedy) give way to
+omega2-astar (optimal over several key-places) on a home.
 
 The hidden objects are 4 x 4 x 8 cm boxes (they fit in the 5 x 5 x 10 cm
 target, as Sec. 9 requires), each placed right behind a visible object as
-seen from the key-place, on its support; a place is kept when it stays
-inside the container's region, meets no other object's footprint, and the
-camera cannot see the box from the start (HiddenWorld.revealed_at_start)
-but sees it entirely once every other object is gone (HiddenWorld.visible).
+seen from the key-place it is picked at, on its support; a place is kept
+when it stays inside the container's region, meets no other object's
+footprint, and the camera cannot see the box from the start
+(HiddenWorld.revealed_at_start) but sees it entirely from that key-place
+once every other object is gone (HiddenWorld.visible).
 Objects are tried in an order drawn from --seed.
 
-Usage: python bench/hidden_replan.py [--samples 1000] [--hidden 2 3 4] [--seed 1] [--scenes shelf cabinet fridge]
+Usage: python bench/hidden_replan.py [--samples 1000] [--hidden 2 3 4] [--seed 1] [--scenes shelf cabinet fridge home-pomaria2]
 """
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import sys
 import tempfile
@@ -39,6 +46,8 @@ from objsearch import _core, bench
 
 ROOT = Path(__file__).resolve().parents[1]
 HIDDEN = (0.04, 0.04, 0.08)
+ONE_KEYPLACE = ("connected-components", "greedy")
+MULTI_KEYPLACE = "omega2-astar"
 
 
 def footprint_radius(shape: Dict[str, Any]) -> float:
@@ -72,8 +81,12 @@ def inside(regions: List[Dict[str, Any]], p: np.ndarray, margin: float) -> bool:
 def with_hidden(scene_path: Path, k: int, seed: int, out: Path) -> Tuple[Path, List[str]]:
     """The scene with up to k hidden boxes, each behind a visible object."""
     doc = yaml.safe_load(scene_path.read_text())
-    _, report = objsearch.build_problem(scene_path)
-    kp = np.asarray(report.keyplace_positions[-1], dtype=float)  # Dogar's scenes: the one key-place
+    problem, report = objsearch.build_problem(scene_path)
+    # "Behind" as seen from the key-place the object is picked at (Dogar's
+    # scenes: the one key-place; a home: its container's).
+    picked_at = _picked_at(problem)
+    ids = [k for k, _ in problem.keyplaces]
+    last = (ids[-1], np.asarray(report.keyplace_positions[-1], dtype=float))
     regions = {c["id"]: c.get("regions", []) for c in doc["containers"]}
     r_h = 0.5 * math.hypot(HIDDEN[0], HIDDEN[1])
     order = np.random.default_rng(seed).permutation(len(doc["objects"]))
@@ -82,6 +95,12 @@ def with_hidden(scene_path: Path, k: int, seed: int, out: Path) -> Tuple[Path, L
         if len(placed) == k:
             break
         o = doc["objects"][int(i)]
+        if o.get("hidden"):
+            continue
+        kp_id, kp = last
+        if o["id"] in picked_at:
+            kp_id = picked_at[o["id"]]
+            kp = np.asarray(report.keyplace_positions[ids.index(kp_id)], dtype=float)
         c = np.asarray(o["pose"]["xyz"], dtype=float)
         d = c[:2] - kp
         d /= np.linalg.norm(d)
@@ -105,12 +124,21 @@ def with_hidden(scene_path: Path, k: int, seed: int, out: Path) -> Tuple[Path, L
         # It must come into view once what is in front of it is gone (not,
         # say, behind a frame, or never entirely in view).
         everything = [i for i in world.truth.object_ids if i != new]
-        if not world.visible(new, world.truth.start, everything):
+        if not world.visible(new, kp_id, everything):
             continue
         doc = trial
         placed.append(f"hidden{len(placed)} behind {o['id']}")
     out.write_text(yaml.safe_dump(doc, sort_keys=False))
     return out, placed
+
+
+def _picked_at(problem: Any) -> Dict[str, str]:
+    """Object id -> the key-place it is picked at (the problem's)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "p.json"
+        objsearch.save_problem(problem, path)
+        doc = json.loads(path.read_text())
+    return {o["id"]: o["keyplace"] for o in doc["objects"]}
 
 
 def interval(x: np.ndarray) -> Tuple[float, float, float]:
@@ -119,27 +147,35 @@ def interval(x: np.ndarray) -> Tuple[float, float, float]:
     return m, m - half, m + half
 
 
-def measure(scene: Path, samples: int, seed: int, planner: str) -> Dict[str, Any]:
+def measure(scene: Path, samples: int, seed: int, planner: str, max_every: int = 100_000) -> Dict[str, Any]:
+    """Both policies on the same draws; the exact expectation over every
+    truth cell only when there are at most `max_every` (a home's 660,000
+    would be as many simulated searches)."""
     world = objsearch.HiddenWorld(objsearch.load_scene(scene))
     start = world.start_problem()
+    if len(start.keyplaces) > 1 and planner in ONE_KEYPLACE:
+        planner = MULTI_KEYPLACE  # a home: the optimal planner of several key-places
     plan = objsearch.plan(start, planner)
     truth = world.truth
     cells = [int(c) for c in bench.draw_cells(truth.cell_weights, samples, seed)]
-    out: Dict[str, Any] = {"hidden": len(world.hidden_ids), "cells": truth.num_cells}
+    out: Dict[str, Any] = {"hidden": len(world.hidden_ids), "cells": truth.num_cells, "planner": planner,
+                           "first_plan_s": plan.stats.planning_time_s}
     for replan in (True, False):
         cpu = time.process_time()
         r = _core.simulate_hidden_searches(world, plan, cells, planner=planner, seed=seed, replan=replan)
         cpu = time.process_time() - cpu
-        every = _core.simulate_hidden_searches(world, plan, list(range(truth.num_cells)), planner=planner,
-                                               seed=seed, replan=replan)
-        w = np.asarray(truth.cell_weights, dtype=float)
         replans = int(np.sum(r["replans"]))
         out[replan] = {"t": np.asarray(r["time_to_find"], dtype=float), "cpu": cpu, "replans": replans,
                        "per_replan": float(np.sum(r["planning_time_s"])) / replans if replans else 0.0,
                        "reveals": sum(len(e) for e in r["reveals"]),
-                       "exact": float(np.dot(w, every["time_to_find"]) / w.sum()),
-                       "found": int(np.count_nonzero(r["found"])),
-                       "every_found": int(np.count_nonzero(every["found"])), "every": truth.num_cells}
+                       "found": int(np.count_nonzero(r["found"])), "exact": float("nan"), "every_found": 0,
+                       "every": 0}
+        if truth.num_cells <= max_every:
+            every = _core.simulate_hidden_searches(world, plan, list(range(truth.num_cells)), planner=planner,
+                                                   seed=seed, replan=replan)
+            w = np.asarray(truth.cell_weights, dtype=float)
+            out[replan].update(exact=float(np.dot(w, every["time_to_find"]) / w.sum()),
+                               every_found=int(np.count_nonzero(every["found"])), every=truth.num_cells)
     out["builds"], out["build_s"] = world.builds, world.build_seconds
     return out
 
@@ -169,8 +205,12 @@ def main() -> int:
             a, b = m[True], m[False]
             d = interval(b["t"] - a["t"])
             fmt = lambda x: f"{x[0]:.4g} [{x[1]:.4g}, {x[2]:.4g}]"  # noqa: E731
+            exact = (f"{a['exact']:.6g} / {b['exact']:.6g}" if a["every"] else
+                     f"not run ({m['cells']} cells)")
+            if m["planner"] != args.planner:
+                what += f" ({m['planner']})"
             print(f"| {name} | {what} | {fmt(interval(a['t']))} | {fmt(interval(b['t']))} | {fmt(d)} | "
-                  f"{a['exact']:.6g} / {b['exact']:.6g} | {a['reveals']} | {a['replans']} / {b['replans']} | "
+                  f"{exact} | {a['reveals']} | {a['replans']} / {b['replans']} | "
                   f"{a['per_replan'] * 1e3:.3f} | {a['cpu']:.2f} / {b['cpu']:.2f} | "
                   f"{m['builds']} ({m['build_s'] / max(1, m['builds']) * 1e3:.1f}) | {a['found']} / {b['found']} |", flush=True)
             for policy, runs_of in (("replanning", a), ("first plan", b)):
@@ -178,8 +218,12 @@ def main() -> int:
                     worse.append(f"{name} ({what}): {policy} ended without the target in "
                                  f"{args.samples - runs_of['found']} of {args.samples} draws and "
                                  f"{runs_of['every'] - runs_of['every_found']} of {runs_of['every']} cells")
-            if a["exact"] > b["exact"] * (1 + 1e-9):
+            if a["every"] and a["exact"] > b["exact"] * (1 + 1e-9):
                 worse.append(f"{name} ({what}): replanning {a['exact']:.6g} s > first plan {b['exact']:.6g} s")
+            # Without the exact expectation (a home), the paired difference:
+            # replanning must not be worse beyond its 95% interval.
+            if not a["every"] and d[2] < 0:
+                worse.append(f"{name} ({what}): replanning worse, paired difference {fmt(d)} s")
     for line in worse:
         print("FAILED:", line, file=sys.stderr)
     return 1 if worse else 0
