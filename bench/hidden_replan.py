@@ -11,8 +11,10 @@ with its interval, the wall time per replan (the planner's own clock) and
 the CPU seconds of each whole simulation, the rebuilds; and the exact
 expectation of both (every truth cell, weighted by the prior), with the
 check that replanning is never worse in expectation (exit 1 if it is, or if a search ends without the target).
-A home's 660,000 cells are too many for the exact expectation (one simulated
-search per cell); there the check is the paired difference's 95% interval.
+A home's 660,000 cells are too many for one simulated search per cell;
+there the exact expectation comes from one search run to its end (the path
+does not depend on where the target is until it is found), checked against
+every draw's simulated time.
 One key-place planners (connected-components, greedy) give way to
 omega2-astar (optimal over several key-places) on a home.
 
@@ -147,10 +149,59 @@ def interval(x: np.ndarray) -> Tuple[float, float, float]:
     return m, m - half, m + half
 
 
+def by_one_search(world: Any, plan: Any, planner: str, seed: int, replan: bool) -> Tuple[np.ndarray, np.ndarray]:
+    """Per truth cell, its time to find, from one search run to its end with
+    the target nowhere: until the target is seen, what the robot does
+    depends on what it has revealed, never on where the target is, so each
+    cell's time is the end of the first step after which the truth's views
+    show it (the simulator's rule, simulate_hidden_search, driven here
+    through a Search: the same first plan, planner, seed and reveals).
+    Returns (times, cell weights), in truth cell order; NaN: never seen."""
+    revealed = list(world.revealed_at_start())
+    ids = world.hidden_ids
+    search = objsearch.Search(world.known(revealed), planner=planner, initial_plan=plan, seed=seed, replan=replan)
+    states: List[Tuple[str, frozenset, float]] = []
+    while True:
+        a = search.next_step()
+        if a.kind == "done":
+            break
+        at, gone = search.keyplace, list(search.removed)
+        if a.kind == "move":
+            at = a.target
+        else:
+            gone.append(a.target)
+        search.observe(target_found=False)
+        states.append((at, frozenset(gone), search.elapsed))
+        if search.finished:
+            break
+        new = [h for h in range(len(ids)) if not revealed[h] and world.visible(ids[h], at, gone)]
+        for h in new:
+            revealed[h] = True
+        if new:
+            search.update_problem(world.known(revealed))
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "truth.json"
+        objsearch.save_problem(world.truth, path)
+        doc = json.loads(path.read_text())
+    if "cell_runs" not in doc:  # the listed form: one view list per cell
+        doc["cell_views"] = [c["views"] for c in doc["cells"]]
+        doc["cell_runs"] = [[i, c["weight"], 1] for i, c in enumerate(doc["cells"])]
+    per_list = np.full(len(doc["cell_views"]), np.nan)
+    for i, views in enumerate(doc["cell_views"]):
+        for at, gone, t in states:
+            if any(v["keyplace"] == at and gone.issuperset(v["occluders"]) for v in views):
+                per_list[i] = t
+                break
+    runs = np.asarray([(i, n) for i, _, n in doc["cell_runs"]], dtype=np.int64)
+    weights = np.repeat(np.asarray([w for _, w, _ in doc["cell_runs"]], dtype=float), runs[:, 1])
+    return per_list[np.repeat(runs[:, 0], runs[:, 1])], weights
+
+
 def measure(scene: Path, samples: int, seed: int, planner: str, max_every: int = 100_000) -> Dict[str, Any]:
-    """Both policies on the same draws; the exact expectation over every
-    truth cell only when there are at most `max_every` (a home's 660,000
-    would be as many simulated searches)."""
+    """Both policies on the same draws, and the exact expectation over every
+    truth cell: one simulated search per cell when there are at most
+    `max_every`, else (a home's 660,000) from one search to the end
+    (by_one_search), checked against every draw's simulated time."""
     world = objsearch.HiddenWorld(objsearch.load_scene(scene))
     start = world.start_problem()
     if len(start.keyplaces) > 1 and planner in ONE_KEYPLACE:
@@ -176,6 +227,15 @@ def measure(scene: Path, samples: int, seed: int, planner: str, max_every: int =
             w = np.asarray(truth.cell_weights, dtype=float)
             out[replan].update(exact=float(np.dot(w, every["time_to_find"]) / w.sum()),
                                every_found=int(np.count_nonzero(every["found"])), every=truth.num_cells)
+        else:
+            t, w = by_one_search(world, plan, planner, seed, replan)
+            seen = ~np.isnan(t)
+            drawn = t[np.asarray(cells)]
+            out[replan].update(exact=float(np.dot(w[seen], t[seen]) / w.sum()), every_found=int(seen.sum()),
+                               every=truth.num_cells, by_path=True,
+                               # every draw's simulated time must be its cell's time on the path
+                               path_mismatch=int(np.count_nonzero(~np.isclose(drawn, out[replan]["t"], rtol=1e-12,
+                                                                              atol=1e-9))))
     out["builds"], out["build_s"] = world.builds, world.build_seconds
     return out
 
@@ -205,8 +265,7 @@ def main() -> int:
             a, b = m[True], m[False]
             d = interval(b["t"] - a["t"])
             fmt = lambda x: f"{x[0]:.4g} [{x[1]:.4g}, {x[2]:.4g}]"  # noqa: E731
-            exact = (f"{a['exact']:.6g} / {b['exact']:.6g}" if a["every"] else
-                     f"not run ({m['cells']} cells)")
+            exact = f"{a['exact']:.6g} / {b['exact']:.6g}" + (" (one search to the end)" if a.get("by_path") else "")
             if m["planner"] != args.planner:
                 what += f" ({m['planner']})"
             print(f"| {name} | {what} | {fmt(interval(a['t']))} | {fmt(interval(b['t']))} | {fmt(d)} | "
@@ -220,10 +279,10 @@ def main() -> int:
                                  f"{runs_of['every'] - runs_of['every_found']} of {runs_of['every']} cells")
             if a["every"] and a["exact"] > b["exact"] * (1 + 1e-9):
                 worse.append(f"{name} ({what}): replanning {a['exact']:.6g} s > first plan {b['exact']:.6g} s")
-            # Without the exact expectation (a home), the paired difference:
-            # replanning must not be worse beyond its 95% interval.
-            if not a["every"] and d[2] < 0:
-                worse.append(f"{name} ({what}): replanning worse, paired difference {fmt(d)} s")
+            for policy, runs_of in (("replanning", a), ("first plan", b)):
+                if runs_of.get("path_mismatch"):
+                    worse.append(f"{name} ({what}): {policy}: {runs_of['path_mismatch']} draws' simulated times "
+                                 "differ from the one search to the end")
     for line in worse:
         print("FAILED:", line, file=sys.stderr)
     return 1 if worse else 0

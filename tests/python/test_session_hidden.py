@@ -151,3 +151,24 @@ def test_reveals_agree_with_brute_force_rays():
             assert world.visible(h, world.truth.start, removed) == seen, (h, removed)
             checked += 1
     assert checked == 32
+
+
+def test_the_bench_exact_expectation_from_one_search_equals_one_search_per_cell():
+    """bench/hidden_replan.py's exact expectation for a home comes from one
+    search run to its end; on Fig. 13 (both policies) its per-cell times are
+    the simulator's, one search per cell."""
+    import importlib.util
+
+    from objsearch import _core
+
+    spec = importlib.util.spec_from_file_location("hidden_replan", ROOT / "bench" / "hidden_replan.py")
+    hr = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(hr)
+    world = objsearch.HiddenWorld(objsearch.load_scene(FIG13))
+    plan = objsearch.plan(world.start_problem(), "connected-components")
+    for replan in (True, False):
+        every = _core.simulate_hidden_searches(world, plan, list(range(world.truth.num_cells)),
+                                               planner="connected-components", seed=1, replan=replan)
+        times, weights = hr.by_one_search(world, plan, "connected-components", 1, replan)
+        assert np.array_equal(times, np.asarray(every["time_to_find"], dtype=float))
+        assert np.array_equal(weights, np.asarray(world.truth.cell_weights, dtype=float))
