@@ -5,13 +5,16 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "objsearch/builder/problem_builder.hpp"
 #include "objsearch/geometry/scene_io.hpp"
 #include "objsearch/objsearch.hpp"
 #include "objsearch/problem/json.hpp"
+#include "objsearch/robot/robot_model.hpp"
 #include "objsearch/session/hidden_simulate.hpp"
 #include "plan_checks.hpp"
 
@@ -130,6 +133,115 @@ TEST_CASE("hidden objects: the builder sets them aside and a reveal rebuilds onl
   on_floor.pose.translation() = geometry::Vec3(room.hi.x() + 1.0, room.hi.y() + 1.0, 0.05);
   CHECK_THROWS_WITH(b.set_revealed({on_floor}), Contains("revealed object 0 ('on_floor')") &&
                                                     Contains("outside every static's footprint"));
+}
+
+TEST_CASE("hidden objects: with a robot, a reveal replans only the new objects' picks and equals a fresh build",
+          "[hidden][hidden_robot]") {
+  // Dogar's tabletop with the default robot and two small boxes a robot
+  // might find: h1 right in front of box0 (box0's motions, kept from the
+  // first build, now meet it: box0 must wait), h2 behind box1 (its own pick
+  // waits on the objects in front; it hides cells behind it).
+  geometry::Scene s = geometry::load_scene(std::string(OBJSEARCH_DATA_DIR) + "/scenes/tabletop.yaml");
+  const std::size_t visible = s.objects.size();
+  for (const auto& [id, x, y] : {std::tuple<const char*, double, double>{"h1", 0.45, 0.10}, {"h2", 0.53, 0.45}}) {
+    geometry::MovableObject o;
+    o.id = id;
+    o.shape = geometry::Shape::box(geometry::Vec3(0.04, 0.04, 0.08));
+    o.pose.translation() = geometry::Vec3(x, y, 0.79);
+    o.container = "table";
+    o.hidden = true;
+    s.objects.push_back(o);
+  }
+  builder::BuildOptions options;
+  options.robot = std::make_shared<const robot::RobotModel>(robot::RobotModel::default_robot());
+  RunContext ctx;
+  ctx.threads = 2;
+  builder::ProblemBuilder b(s, options, ctx);
+  geometry::Scene without = s;
+  without.objects.resize(visible);
+  CHECK(problem_to_json(b.problem()) == problem_to_json(builder::build_problem(without, options, ctx)));
+  const std::size_t first_planned = b.report().pick_queries_planned;
+  CHECK(first_planned >= visible);
+  CHECK(b.report().pick_queries_reused == 0);
+
+  // Two then one: the second reveal's set is a subset, so it plans nothing.
+  for (const std::size_t h : {std::size_t{1}, std::size_t{2}, std::size_t{1}}) {
+    INFO("revealed: " << h);
+    const std::vector<geometry::MovableObject> revealed(b.hidden_objects().begin(), b.hidden_objects().begin() + h);
+    const std::size_t before = b.stages_run().size();
+    b.set_revealed(revealed);
+    const std::string got = problem_to_json(b.problem());
+    const std::vector<std::string> stages(b.stages_run().begin() + before, b.stages_run().end());
+    CHECK(joined(stages) == "cells views picks problem");
+    // Independent: a fresh build of the scene with those objects not hidden.
+    geometry::Scene plain = without;
+    for (const auto& o : revealed) plain.objects.push_back(o), plain.objects.back().hidden = false;
+    builder::BuildReport fresh_report;
+    const std::string fresh = problem_to_json(builder::build_problem(plain, options, ctx, &fresh_report));
+    CHECK(got == fresh);
+    // h1 is in box0's way out (so the check above covers a kept motion
+    // swept against a new object).
+    const Problem& rebuilt = b.problem();
+    const int box0 = rebuilt.object_index("box0"), h1 = rebuilt.object_index("h1");
+    REQUIRE(box0 >= 0);
+    REQUIRE(h1 >= 0);
+    for (const Grasp& g : rebuilt.objects[box0].grasps)
+      CHECK(std::count(g.blocked_by.begin(), g.blocked_by.end(), h1) == 1);
+    // The known objects' motions come from the first build; a fresh build
+    // plans every object (the table has one key-place: one query each).
+    CHECK(fresh_report.pick_queries_planned == visible + h);
+    CHECK(b.report().pick_queries_reused >= visible);
+    CHECK(b.report().pick_queries_planned + b.report().pick_queries_reused == fresh_report.pick_queries_planned +
+                                                                                  fresh_report.pick_queries_reused);
+  }
+  // The last reveal (h1 again) reused everything.
+  CHECK(b.report().pick_queries_planned == 0);
+}
+
+TEST_CASE("hidden objects: a session saved after a reveal keeps the revealed objects and loads rebuilt", "[hidden]") {
+  // The robot's map: Fig. 13 without h1 and h2; the camera reports h1 as a
+  // scene-format entry (its pose as in the file).
+  geometry::Scene map = geometry::load_scene(kFig13);
+  map.objects.erase(std::remove_if(map.objects.begin(), map.objects.end(),
+                                   [](const geometry::MovableObject& o) { return o.hidden; }),
+                    map.objects.end());
+  const std::string seen =
+      R"([{"id": "h1", "shape": {"box": [0.05, 0.05, 0.1]}, "pose": {"xyz": [0.72, 0.45, 0.8]}, "container": "table"}])";
+  const std::vector<geometry::MovableObject> h1 = geometry::objects_from_yaml(seen, "camera");
+  REQUIRE(h1.size() == 1);
+  CHECK(h1[0].id == "h1");
+  CHECK(h1[0].pose.translation().isApprox(geometry::Vec3(0.72, 0.45, 0.8)));
+  CHECK_THROWS_WITH(geometry::objects_from_yaml(R"([{"id": "x"}])", "camera"),
+                    Contains("camera:1: objects[0]") && Contains("shape"));
+
+  builder::ProblemBuilder b(map);
+  SessionOptions o;
+  o.planner = "connected-components";
+  SearchSession s(b.problem(), o);
+  for (int i = 0; i < 2; ++i) {
+    s.next_step();
+    s.observe({});
+  }
+  b.set_revealed(h1);
+  s.update_problem(b.problem());
+  s.set_revealed_objects(seen);
+  s.next_step();
+  const std::string tmp = (std::filesystem::temp_directory_path() / "objsearch-test-hidden-session.json").string();
+  s.save(tmp);
+  // A restart: the file names the objects; a new builder of the map with
+  // them gives the problem the file was saved for.
+  const std::string again = SearchSession::saved_revealed_objects(tmp);
+  CHECK(again == s.revealed_objects());  // compact JSON of the same list
+  CHECK(again.find("\"h1\"") != std::string::npos);
+  builder::ProblemBuilder restarted(map);
+  restarted.set_revealed(geometry::objects_from_yaml(again, tmp));
+  const SearchSession back = SearchSession::load(restarted.problem(), tmp);
+  CHECK(back.to_json() == s.to_json());
+  CHECK(back.revealed_objects() == s.revealed_objects());
+  // Without the objects, the problem is not the one saved.
+  CHECK_THROWS_WITH(SearchSession::load(builder::ProblemBuilder(map).problem(), tmp), Contains("fingerprint"));
+  CHECK_THROWS_WITH(s.set_revealed_objects(R"({"id": "h1"})"), Contains("must be a list"));
+  std::remove(tmp.c_str());
 }
 
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
