@@ -34,7 +34,7 @@ Problem pattern_problem(std::uint64_t seed) {
 
 TEST_CASE("the pattern table is the best interleaving of the pattern's blocks", "[omega2][pattern]") {
   using namespace omega2::detail;
-  long long compared = 0, compared_outside = 0;
+  long long compared = 0, compared_outside = 0, compared_others = 0;
   int partial = 0;
   for (std::uint64_t seed = 0; seed < 40; ++seed) {
     const Problem p = pattern_problem(seed);
@@ -62,6 +62,15 @@ TEST_CASE("the pattern table is the best interleaving of the pattern's blocks", 
         const double v = pat.value(s.at, progress);
         REQUIRE(v == Approx(pat.solve(s.at, progress)).epsilon(1e-12).margin(1e-9));
         ++compared;
+        // The tables without P's heaviest containers, and Q (the same build
+        // over other containers), against brute force too.
+        std::vector<const PatternBound*> others{&b.second_pattern()};
+        for (const PatternBound& t : b.later_patterns()) others.push_back(&t);
+        for (const PatternBound* t : others)
+          if (t->active()) {
+            REQUIRE(t->value(s.at, progress) == Approx(t->solve(s.at, progress)).epsilon(1e-12).margin(1e-9));
+            ++compared_others;
+          }
         if (pat.outside_active()) {
           // The table with the first outside arrival, against brute force too.
           REQUIRE(pat.value_outside(s.at, progress) ==
@@ -74,10 +83,12 @@ TEST_CASE("the pattern table is the best interleaving of the pattern's blocks", 
   }
   WARN("pattern table against brute force: " << compared << " states (" << compared_outside
                                                << " with the first outside arrival); " << partial
-                                               << " small tables kept only some containers");
+                                               << " small tables kept only some containers; " << compared_others
+                                               << " values of the tables without P's heaviest containers and of Q");
   CHECK(compared > 1000);
   CHECK(compared_outside > 500);
   CHECK(partial > 5);
+  CHECK(compared_others > 1000);
 }
 
 TEST_CASE("with the pattern bound: admissible, consistent, optimal", "[omega2][pattern]") {

@@ -6,7 +6,8 @@
 namespace objsearch::omega2::detail {
 
 HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour, const Termination* stop,
-                                 bool arrival, int pattern_log2, JointTour joint, bool pattern_outside)
+                                 bool arrival, int pattern_log2, JointTour joint, bool pattern_outside,
+                                 bool pattern_second, int pattern_later)
     : h_(h), nav_(nav), max_tour_(stop ? search_bounds::table_size_within(*stop, max_tour, 2) : max_tour) {
   const int K = h.num_keyplaces;
   nav_of_kp_.assign(K, {});
@@ -95,9 +96,30 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
   // limit, as the tour tables keep within half of it.
   if (stop && stop->memory_limit_bytes)
     // (with its outside variant, two tables of that size)
-    while (pattern_log2 > 0 && (std::size_t{pattern_outside ? 16u : 8u} << pattern_log2) > stop->memory_limit_bytes / 4)
+    // (with its outside variant, two tables of that size; Q a quarter of one)
+    while (pattern_log2 > 0 &&
+           (std::size_t{(pattern_outside ? 16u : 8u) + (pattern_second ? 2u : 0u) + 8u * static_cast<unsigned>(std::clamp(pattern_later, 0, kMaxLater))} << pattern_log2) >
+                                   stop->memory_limit_bytes / 4)
       --pattern_log2;
   if (nav == NavBound::tight && arrival && pattern_log2 > 0) pattern_.build(h, blocks_, std::size_t{1} << pattern_log2, stop);
+  // P2: P's heaviest container left out, as large a table as P's.
+  // P without its i + 1 heaviest containers, for i < pattern_later: tables
+  // as large as P's, for the states after those are finished.
+  if (pattern_.active()) {
+    later_drop_ = pattern_.containers();
+    std::uint32_t dropped = 0;
+    for (int i = 0; i < std::min(pattern_later, kMaxLater) && i < static_cast<int>(later_drop_.size()); ++i) {
+      dropped |= std::uint32_t{1} << later_drop_[i];
+      PatternBound t;
+      t.build(h, blocks_, std::size_t{1} << pattern_log2, stop, dropped, 2);
+      if (!t.active()) break;
+      later_.push_back(std::move(t));
+    }
+  }
+  // Q: the chain containers P left out, as many as fit in a quarter of P's
+  // budget (one is enough: V_Q still couples its travel and picks).
+  if (pattern_second && pattern_.active() && pattern_log2 > 2)
+    second_.build(h, blocks_, std::size_t{1} << (pattern_log2 - 2), stop, pattern_.mask(), 1);
   // P with the first outside arrival: the containers of one key-place
   // outside P that are first-arrival nodes, their weight at the start.
   outside_container_.assign(h.containers.size(), 0);

@@ -42,7 +42,9 @@ class HierarchyBounds {
   /// kJointTourShare of all the weight).
   HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour = 20, const Termination* stop = nullptr,
                   bool arrival = true, int pattern_log2 = kDefaultPatternLog2, JointTour joint = JointTour::on,
-                  bool pattern_outside = true);
+                  bool pattern_outside = true, bool pattern_second = true, int pattern_later = kDefaultPatternLater);
+  static constexpr int kDefaultPatternLater = 3;
+
   static constexpr double kJointTourShare = 0.01;
   static constexpr int kDefaultPatternLog2 = 24;
 
@@ -207,24 +209,71 @@ class HierarchyBounds {
     return cost;
   }
 
-  /// manip_both(progress, P's mask, ...), cached per progress vector: the
-  /// search meets the same container progress under many positions and
-  /// sets of key-places done. At most kManipCacheEntries entries, then it
-  /// starts again empty (about 100 bytes each).
+  /// manip_both(progress, P's mask, ...) and manip_between(progress, P's
+  /// mask, Q's mask), cached per progress vector: the search meets the
+  /// same container progress under many positions and sets of key-places
+  /// done. At most kManipCacheEntries entries, then it starts again empty
+  /// (about 140 bytes each).
   template <class Progress>
-  void manip_cached(const Progress& progress, double& manip, double& outside) const {
+  void manip_cached(const Progress& progress, double& manip, double& outside, double& between,
+                    const double** later_outside = nullptr) const {
     ProgressKey key{};
     for (std::size_t c = 0; c < h_.containers.size(); ++c)
       key.p[c] = static_cast<std::uint16_t>(progress[c]);
     auto it = manip_cache_.find(key);
     if (it == manip_cache_.end()) {
       if (manip_cache_.size() >= kManipCacheEntries) manip_cache_.clear();
-      double m, o;
-      manip_both(progress, pattern_.mask(), m, o);
-      it = manip_cache_.emplace(key, std::pair<double, double>{m, o}).first;
+      ManipValues v;
+      manip_both(progress, pattern_.mask(), v.manip, v.outside);
+      v.between = second_.active() ? manip_between(progress, pattern_.mask(), second_.mask()) : 0.0;
+      for (std::size_t i = 0; i < later_.size(); ++i) v.later_outside[i] = h_manip_outside(progress, later_[i].mask());
+      it = manip_cache_.emplace(key, v).first;
     }
-    manip = it->second.first;
-    outside = it->second.second;
+    manip = it->second.manip;
+    outside = it->second.outside;
+    between = it->second.between;
+    if (later_outside) *later_outside = it->second.later_outside;
+  }
+
+  /// h_manip's pairs of blocks not both in `first` nor both in `second`
+  /// (two disjoint sets of containers), each at its cheaper order, plus the
+  /// internal cost of the blocks in neither: the pick times that the two
+  /// patterns' tables leave out (docs/omega2.md, "P and Q"). With `second`
+  /// empty, h_manip_outside(progress, first).
+  template <class Progress>
+  double manip_between(const Progress& progress, std::uint32_t first, std::uint32_t second) const {
+    const Block* list[512];
+    std::uint8_t group[512];
+    int n = 0;
+    double w = 0, wg[3] = {0, 0, 0};
+    for (std::size_t c = 0; c < h_.containers.size(); ++c) {
+      const int p = progress[c];
+      const std::uint8_t g = (first >> c & 1) ? 1 : (second >> c & 1) ? 2 : 0;
+      double wc = 0;
+      if (h_.containers[c].by_object) {
+        for (const Block& b : blocks_[c][p]) wc += b.gain;
+      } else {
+        wc = suffix_weight_[c][p];
+      }
+      w += wc;
+      wg[g] += wc;
+      for (const Block& b : blocks_[c][p])
+        if (n < 512) group[n] = g, list[n++] = &b;
+    }
+    int idx[512];
+    for (int i = 0; i < n; ++i) idx[i] = i;
+    std::sort(idx, idx + n, [&](int a, int b) { return list[a]->ratio > list[b]->ratio; });
+    double cost = 0;
+    for (int k = 0; k < n; ++k) {
+      const Block& b = *list[idx[k]];
+      const std::uint8_t g = group[idx[k]];
+      w -= b.gain;
+      wg[g] -= b.gain;
+      // The weight after b in the ratio order waits b's time, except that
+      // of b's own pattern (its table counts it).
+      cost += g == 0 ? b.internal + w * b.time : (w - wg[g]) * b.time;
+    }
+    return cost;
   }
 
   /// h_manip and h_manip_outside(progress, inside) from one ratio order.
@@ -351,11 +400,15 @@ class HierarchyBounds {
         // Both at once: one ratio order for h_manip and h_out, one pass
         // over the weights for both first-arrival bounds (the same values
         // as base_term and pattern_term).
-        double manip, outside, travel, travel_out;
-        manip_cached(progress, manip, outside);
+        double manip, outside, between, travel, travel_out;
+        const double* later_outside = nullptr;
+        manip_cached(progress, manip, outside, between, &later_outside);
         arrival_both(at, done, progress, pattern_.mask(), travel, travel_out);
         best = std::max(best, std::max(manip + travel, pattern_.value(at, progress) + outside + travel_out));
         best = std::max(best, pattern_outside_term(at, done, progress, outside));
+        best = std::max(best, pair_term(at, done, progress, between));
+        for (std::size_t i = 0; i < later_.size(); ++i)
+          best = std::max(best, later_term(i, at, done, progress, later_outside[i]));
       } else {
         best = std::max(best, pattern_term(at, done, progress));
       }
@@ -411,9 +464,47 @@ class HierarchyBounds {
   template <class Progress>
   double pattern_term(int at, std::uint64_t done, const Progress& progress) const {
     const double outside = h_manip_outside(progress, pattern_.mask());
-    return std::max(pattern_.value(at, progress) + outside + arrival_travel(at, done, progress, pattern_.mask()),
-                    pattern_outside_term(at, done, progress, outside));
+    const double between = second_.active() ? manip_between(progress, pattern_.mask(), second_.mask()) : 0.0;
+    double best = std::max(pattern_.value(at, progress) + outside + arrival_travel(at, done, progress, pattern_.mask()),
+                           pattern_outside_term(at, done, progress, outside));
+    best = std::max(best, pair_term(at, done, progress, between));
+    for (std::size_t i = 0; i < later_.size(); ++i)
+      best = std::max(best, later_term(i, at, done, progress, h_manip_outside(progress, later_[i].mask())));
+    return best;
   }
+
+  /// P once its heaviest containers are done (docs/omega2.md, "P after its
+  /// heaviest containers"): table i is P's construction without P's i + 1
+  /// heaviest containers (so it takes the next ones in); the same term as
+  /// P's first variant over it. `later_outside`: h_manip_outside for it.
+  template <class Progress>
+  double later_term(std::size_t i, int at, std::uint64_t done, const Progress& progress, double later_outside) const {
+    return later_[i].value(at, progress) + later_outside + arrival_travel(at, done, progress, later_[i].mask());
+  }
+  const std::vector<PatternBound>& later_patterns() const { return later_; }
+  static constexpr int kMaxLater = 4;
+
+  /// P's first variant alone (-infinity without P).
+  template <class Progress>
+  double pattern_plain_term(int at, std::uint64_t done, const Progress& progress) const {
+    if (!pattern_.active()) return -kInf;
+    return pattern_.value(at, progress) + h_manip_outside(progress, pattern_.mask()) +
+           arrival_travel(at, done, progress, pattern_.mask());
+  }
+
+  /// P and Q added (docs/omega2.md, "P and Q"): Q a second pattern over
+  /// chain containers outside P, so V_Q couples their travel and picks as
+  /// V_P does P's; the pick times neither table counts (pairs of blocks
+  /// not inside one pattern: `between`, manip_between), and the travel
+  /// share of every other weight by the first-arrival bound without P's
+  /// and Q's container weight. -infinity when Q is not built.
+  template <class Progress>
+  double pair_term(int at, std::uint64_t done, const Progress& progress, double between) const {
+    if (!second_.active() || !pattern_.active()) return -kInf;
+    return pattern_.value(at, progress) + second_.value(at, progress) + between +
+           arrival_travel(at, done, progress, pattern_.mask() | second_.mask());
+  }
+  const PatternBound& second_pattern() const { return second_; }
 
   /// P with the first outside arrival (docs/omega2.md): the weight W_o of
   /// the first-arrival nodes outside P waits, in the restricted problem,
@@ -662,13 +753,19 @@ class HierarchyBounds {
     }
   };
   static constexpr std::size_t kManipCacheEntries = std::size_t{1} << 18;
-  mutable std::unordered_map<ProgressKey, std::pair<double, double>, ProgressHash> manip_cache_;
+  struct ManipValues {
+    double manip = 0, outside = 0, between = 0, later_outside[kMaxLater] = {0};
+  };
+  mutable std::unordered_map<ProgressKey, ManipValues, ProgressHash> manip_cache_;
   // The first-arrival bound and, per open group, where its travel share is
   // counted there: a node's weight (>= 0), the viewpoint tour, or direct travel.
   static constexpr int kTour = -1, kDirect = -2;
   ArrivalBound arrival_;
   std::vector<int> nav_part_;
   PatternBound pattern_;
+  std::vector<PatternBound> later_;  ///< P without its heaviest containers (later_term)
+  std::vector<int> later_drop_;      ///< P's containers, heaviest first: table i leaves out the first i + 1
+  PatternBound second_;  ///< Q: a second pattern over chain containers outside P (pair_term)
   std::vector<ObjectTables> by_object_;  ///< per container; empty unless searched object by object
   std::vector<std::vector<int>> nav_of_kp_;
   std::vector<std::vector<double>> nav_dist_;

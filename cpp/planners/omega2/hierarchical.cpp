@@ -27,6 +27,15 @@ void record_start_bound(const HierarchyBounds& bounds, const HierarchicalDomain&
   for (std::size_t c = 0; c < bounds.h().containers.size(); ++c) p[c] = domain.progress(s, c);
   plan.stats.counters["start_manip"] = bounds.h_manip(p);
   plan.stats.counters["start_arrival_travel"] = bounds.arrival_active() ? bounds.arrival_travel(s.at, s.done, p) : 0.0;
+  // P's variants at the start (-1: not built), and Q's containers.
+  const double terms[3] = {bounds.pattern_plain_term(s.at, s.done, p),
+                           bounds.pattern_outside_term(s.at, s.done, p, bounds.h_manip_outside(p, bounds.pattern().mask())),
+                           bounds.pair_term(s.at, s.done, p,
+                                            bounds.manip_between(p, bounds.pattern().mask(), bounds.second_pattern().mask()))};
+  const char* names[3] = {"start_pattern", "start_pattern_outside", "start_pattern_second"};
+  for (int i = 0; i < 3; ++i) plan.stats.counters[names[i]] = terms[i] > -kInf ? terms[i] : -1.0;
+  plan.stats.counters["pattern_second_mask"] = static_cast<double>(bounds.second_pattern().mask());
+  plan.stats.counters["pattern_later"] = static_cast<double>(bounds.later_patterns().size());
 }
 
 /// The tight bound's terms the search evaluates (select_terms, domain.hpp):
@@ -79,7 +88,8 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
     }
   }
   HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound,
-                         o.whole_blocks ? o.pattern_bound : 0, o.joint_tour, o.pattern_outside);
+                         o.whole_blocks ? o.pattern_bound : 0, o.joint_tour, o.pattern_outside,
+                           o.pattern_second, o.pattern_later);
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
   choose_terms(o, ctx, bounds, domain, plan);
   record_start_bound(bounds, domain, plan);
@@ -180,11 +190,14 @@ Plan hierarchical_plan(const CompiledProblem& cp, const HierarchicalOptions& o, 
     r = anytime_search(h, o, ctx, plan);
   } else {
     HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound,
-                           o.whole_blocks ? o.pattern_bound : 0, o.joint_tour, o.pattern_outside);
+                           o.whole_blocks ? o.pattern_bound : 0, o.joint_tour, o.pattern_outside,
+                           o.pattern_second, o.pattern_later);
     HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
     choose_terms(o, ctx, bounds, domain, plan);
     record_start_bound(bounds, domain, plan);
     r = astar(domain, ctx.termination);
+    // Stopped early: the least f over OPEN, a lower bound on the space's optimum.
+    plan.stats.counters["search_lower_bound"] = r.solution.found ? r.solution.cost : r.solution.lower_bound;
   }
   objsearch::detail::record_search_stats(plan, r.stats);
   plan.stats.expanded += h.intra_expansions;
@@ -219,6 +232,12 @@ ParameterSet<HierarchicalOptions> parameters(bool anytime) {
       .boolean("pattern_outside", &HierarchicalOptions::pattern_outside,
                "with the pattern bound, also its coupling with the first arrival at the containers outside it "
                "(docs/omega2.md)")
+      .boolean("pattern_second", &HierarchicalOptions::pattern_second,
+               "with the pattern bound, also a second pattern over the containers P leaves out, added to P's "
+               "(docs/omega2.md, \"P and Q\")")
+      .integer("pattern_later", &HierarchicalOptions::pattern_later, 0, 4,
+               "with the pattern bound, also n tables without P's 1..n heaviest containers, each used once those "
+               "are finished (docs/omega2.md, \"P after its heaviest containers\"); 0: none")
       .choice("joint_tour", &HierarchicalOptions::joint_tour,
               std::vector<std::pair<std::string, JointTour>>{
                   {"automatic", JointTour::automatic}, {"on", JointTour::on}, {"off", JointTour::off}},

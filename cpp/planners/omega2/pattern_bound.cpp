@@ -11,8 +11,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }
 
 void PatternBound::build(const Hierarchy& h, const std::vector<std::vector<std::vector<Block>>>& blocks,
-                         std::size_t max_entries,
-                         const Termination* stop) {
+                         std::size_t max_entries, const Termination* stop, std::uint32_t exclude,
+                         std::size_t min_slots) {
   slots_.clear();
   stride_.clear();
   value_.clear();
@@ -23,7 +23,8 @@ void PatternBound::build(const Hierarchy& h, const std::vector<std::vector<std::
   // (positions x progress vectors) fits.
   std::vector<int> order;
   for (std::size_t c = 0; c < h.containers.size(); ++c)
-    if (!h.containers[c].by_object && !h.containers[c].multi_keyplace() && !h.containers[c].objects.empty())
+    if (!h.containers[c].by_object && !h.containers[c].multi_keyplace() && !h.containers[c].objects.empty() &&
+        !(exclude >> c & 1))
       order.push_back(static_cast<int>(c));
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return h.containers[a].weight > h.containers[b].weight; });
@@ -44,7 +45,7 @@ void PatternBound::build(const Hierarchy& h, const std::vector<std::vector<std::
     }
     slots_.push_back(std::move(s));
   }
-  if (slots_.size() < 2) {
+  if (slots_.size() < std::max<std::size_t>(1, min_slots)) {
     slots_.clear();
     return;
   }

@@ -28,12 +28,21 @@ class PatternBound {
   /// `blocks[c][0]`: container c's Sidney blocks from its start.
   /// Left inactive if `stop` says stop while the table is built (like the
   /// tour tables: a bound left out is still a bound).
+  /// `exclude` (bit c): containers left out (a second, disjoint pattern
+  /// over the containers the first left out); `min_slots`: fewer fit,
+  /// inactive.
   void build(const Hierarchy& h, const std::vector<std::vector<std::vector<Block>>>& blocks, std::size_t max_entries,
-             const Termination* stop = nullptr);
+             const Termination* stop = nullptr, std::uint32_t exclude = 0, std::size_t min_slots = 2);
   bool active() const { return !slots_.empty(); }
   /// Bit c: container c is in P.
   std::uint32_t mask() const { return mask_; }
   std::size_t entries() const { return value_.size(); }
+  /// P's containers, heaviest first.
+  std::vector<int> containers() const {
+    std::vector<int> c;
+    for (const Slot& s : slots_) c.push_back(s.container);
+    return c;
+  }
 
   /// The least cost, counting P's container weight only, of finishing P's
   /// containers from key-place `at` with `progress` (plan indices). A plan

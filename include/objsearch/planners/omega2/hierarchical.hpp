@@ -57,6 +57,14 @@ struct HierarchicalOptions {
   /// arrival"): a second table as large as P's. Off by default for
   /// omega2-arastar (its preset), whose users want a plan within a second.
   bool pattern_outside = true;
+  /// With the pattern bound, also a second pattern Q over the chain
+  /// containers P leaves out, added to P's (docs/omega2.md, "P and Q"): a
+  /// table of at most a quarter of P's size.
+  bool pattern_second = true;
+  /// With the pattern bound, also this many tables without P's 1, 2, ...
+  /// heaviest containers, each used once those are finished (docs/omega2.md,
+  /// "P after its heaviest containers"); 0: none.
+  int pattern_later = 3;
   /// Before the search, a probe of this many A* expansions evaluates every
   /// term of the tight bound; the search then leaves out the two
   /// relaxations R + L + M + X where the probe found them above the other
