@@ -16,7 +16,10 @@ term of the bound and builds the joint tour (`term_probe` 0, `joint_tour`
 on: the heuristic of before the term probe). Times are wall seconds of
 `objsearch.plan` and, per seed, its CPU seconds (the machine is shared).
 The `omega2-astar-no-outside` row leaves out P's coupling with the first
-arrival at the containers outside it (`pattern_outside` 0).
+arrival at the containers outside it (`pattern_outside` 0); the
+`omega2-astar-no-later` row the tables without P's heaviest containers and
+the second pattern Q (`pattern_later` 0, `pattern_second` 0: the bound of
+before them).
 
     .venv/bin/python bench/omega2_domains.py --seeds 10 --out bench/out
 """
@@ -40,6 +43,7 @@ PLANNERS = [
     ("omega2-astar-no-pattern", "omega2-astar", {"pattern_bound": 0}, "search"),
     ("omega2-astar-every-term", "omega2-astar", {"term_probe": 0, "joint_tour": "on"}, "search"),
     ("omega2-astar-no-outside", "omega2-astar", {"pattern_outside": False}, "search"),
+    ("omega2-astar-no-later", "omega2-astar", {"pattern_later": 0, "pattern_second": False}, "search"),
     ("omega2-arastar", "omega2-arastar", {}, "search"),
     ("omega2-astar-paper", "omega2-astar", {"nav_bound": "paper", "whole_blocks": False, "exact_containers": "none"}, "search"),
     ("flat-omega2", "flat-omega2", {}, "flat"),
@@ -133,6 +137,7 @@ def one_second(args) -> int:
     for domain in args.domains.split(","):
         for label, settings in (("default", {}), ("pattern_bound 0", {"pattern_bound": 0}),
                                 ("pattern_outside 1 (omega2-astar's default)", {"pattern_outside": True}),
+                                ("pattern_later 0, pattern_second 0", {"pattern_later": 0, "pattern_second": False}),
                                 ("term_probe 0, joint_tour on", {"term_probe": 0, "joint_tour": "on"})):
             bounds, firsts = [], []
             for seed in range(args.seeds):
@@ -215,6 +220,8 @@ def main(argv=None) -> int:
                 ("omega2-astar-every-term", "evaluating every term, joint tour built (term_probe 0, joint_tour on)",
                  "every term / chosen", "chosen / every term", ""),
                 ("omega2-astar-no-outside", "without P's first outside arrival (pattern_outside 0)",
+                 "without / with", "with / without", ""),
+                ("omega2-astar-no-later", "without the later tables and Q (pattern_later 0, pattern_second 0)",
                  "without / with", "with / without", "")):
             if key not in results[0]:
                 continue
@@ -237,7 +244,8 @@ def main(argv=None) -> int:
                   f"{r['plan'].stats.expanded} expansions, {r['plan'].stats.planning_time_s:.2f} s "
                   f"(CPU {r['cpu']:.2f} s), "
                   f"search memory {r['plan'].stats.memory_bytes / 1e6:.0f} MB, start bound "
-                  f"{r['plan'].stats.counters['start_bound']:.6g}", flush=True)
+                  f"{r['plan'].stats.counters['start_bound']:.6g}, lower bound at the stop "
+                  f"{r['plan'].stats.counters.get('search_lower_bound', float('nan')):.6g}", flush=True)
         proven = [r["plan"].stats.planning_time_s for r in a if r["finished"]]
         print(f"  - omega2-astar: proofs {len(proven)}/{len(a)}"
               + (f", slowest proof {max(proven):.3f} s" if proven else "")
