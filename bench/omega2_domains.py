@@ -137,7 +137,7 @@ def one_second(args) -> int:
     for domain in args.domains.split(","):
         for label, settings in (("default", {}), ("pattern_bound 0", {"pattern_bound": 0}),
                                 ("pattern_outside 1 (omega2-astar's default)", {"pattern_outside": True}),
-                                ("pattern_later 0, pattern_second 0", {"pattern_later": 0, "pattern_second": False}),
+                                ("pattern_later 3, pattern_second 1 (omega2-astar's default)", {"pattern_later": 3, "pattern_second": True}),
                                 ("term_probe 0, joint_tour on", {"term_probe": 0, "joint_tour": "on"})):
             bounds, firsts = [], []
             for seed in range(args.seeds):

@@ -266,6 +266,10 @@ HierarchicalOptions anytime_preset() {
   // with a second or so, the time it takes costs ARA* more than its bound
   // gives back (docs/benchmarks.md, the one-second table).
   o.pattern_outside = false;
+  // The same for P's later tables (each as large as P's) and Q: at 1 s on
+  // Merom1 they took the median proven bound from 1.029 to 1.396.
+  o.pattern_later = 0;
+  o.pattern_second = false;
   return o;
 }
 

@@ -62,8 +62,9 @@ struct HierarchicalOptions {
   /// table of at most a quarter of P's size.
   bool pattern_second = true;
   /// With the pattern bound, also this many tables without P's 1, 2, ...
-  /// heaviest containers, each used once those are finished (docs/omega2.md,
-  /// "P after its heaviest containers"); 0: none.
+  /// heaviest containers (docs/omega2.md, "P after its heaviest
+  /// containers"); 0: none. Off (0) in omega2-arastar's preset, as is
+  /// pattern_second: their tables are built before the search starts.
   int pattern_later = 3;
   /// Before the search, a probe of this many A* expansions evaluates every
   /// term of the tight bound; the search then leaves out the two
