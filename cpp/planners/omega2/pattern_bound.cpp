@@ -77,11 +77,22 @@ void PatternBound::build(const Hierarchy& h, const std::vector<std::vector<std::
       std::vector<double>().swap(value_);
       return;
     }
+    // Each next block's cost past its travel, read once for every `from`
+    // (the table reads dominate the construction).
+    const double u = unrevealed_[idx];
+    double after[kMaxContainers + 1];
+    int steps[kMaxContainers + 1], ns = 0;
+    if (u > 0)
+      for (std::size_t j = 0; j < n; ++j)
+        if (p[j] < slots_[j].steps) {
+          const Block& b = slots_[j].block[p[j]];
+          after[ns] = b.internal + (u - b.gain) * b.time + value_[j * states_ + idx + stride_[j]];
+          steps[ns++] = static_cast<int>(j);
+        }
     for (std::size_t from = 0; from < n; ++from) {
-      double best = unrevealed_[idx] > 0 ? kInf : 0.0;
-      if (best > 0)
-        for (std::size_t j = 0; j < n; ++j)
-          if (p[j] < slots_[j].steps) best = std::min(best, step_value(slots_[from].keyplace, idx, j, p[j]));
+      double best = u > 0 ? kInf : 0.0;
+      const std::vector<double>& t = travel_[slots_[from].keyplace];
+      for (int i = 0; i < ns; ++i) best = std::min(best, u * t[slots_[steps[i]].keyplace] + after[i]);
       value_[from * states_ + idx] = best;
     }
     for (std::size_t j = 0; j < n && p[j]-- == 0; ++j) p[j] = slots_[j].steps;
@@ -139,15 +150,23 @@ void PatternBound::build_outside(const std::vector<int>& outside, double weight,
       }
       at_outside[o] = v;
     }
+    // As in build: each next block's cost past its travel, read once.
+    const double u = unrevealed_[idx];
+    double after[kMaxContainers + 1];
+    int steps[kMaxContainers + 1], ns = 0;
+    for (std::size_t j = 0; j < n; ++j)
+      if (p[j] < slots_[j].steps) {
+        const Block& b = slots_[j].block[p[j]];
+        after[ns] = b.internal + (u - b.gain) * b.time + value_outside_[j * states_ + idx + stride_[j]];
+        steps[ns++] = static_cast<int>(j);
+      }
     for (std::size_t from = 0; from < n; ++from) {
-      const int kp = slots_[from].keyplace;
+      const std::vector<double>& t = travel_[slots_[from].keyplace];
       // Go to an outside key-place (the weight revealed there, then P alone)...
       double best = kInf;
-      for (std::size_t o = 0; o < outside.size(); ++o)
-        best = std::min(best, (unrevealed_[idx] + weight) * travel_[kp][outside[o]] + at_outside[o]);
+      for (std::size_t o = 0; o < outside.size(); ++o) best = std::min(best, (u + weight) * t[outside[o]] + at_outside[o]);
       // ... or take a block of P first.
-      for (std::size_t j = 0; j < n; ++j)
-        if (p[j] < slots_[j].steps) best = std::min(best, outside_step(kp, idx, j, p[j]));
+      for (int i = 0; i < ns; ++i) best = std::min(best, (u + weight) * t[slots_[steps[i]].keyplace] + after[i]);
       value_outside_[from * states_ + idx] = best;
     }
     for (std::size_t j = 0; j < n && p[j]-- == 0; ++j) p[j] = slots_[j].steps;
