@@ -95,14 +95,13 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
   // The pattern table (8 bytes a value) within a quarter of the memory
   // limit, as the tour tables keep within half of it.
   if (stop && stop->memory_limit_bytes)
-    // (with its outside variant, two tables of that size)
-    // (with its outside variant, two tables of that size; Q a quarter of one)
-    while (pattern_log2 > 0 &&
-           (std::size_t{(pattern_outside ? 16u : 8u) + (pattern_second ? 2u : 0u) + 8u * static_cast<unsigned>(std::clamp(pattern_later, 0, kMaxLater))} << pattern_log2) >
-                                   stop->memory_limit_bytes / 4)
+    // (with its outside variant two tables of that size, Q a quarter of
+    // one, each later table one more)
+    while (pattern_log2 > 0 && (std::size_t{(pattern_outside ? 16u : 8u) + (pattern_second ? 2u : 0u) +
+                                            8u * static_cast<unsigned>(std::clamp(pattern_later, 0, kMaxLater))}
+                                << pattern_log2) > stop->memory_limit_bytes / 4)
       --pattern_log2;
   if (nav == NavBound::tight && arrival && pattern_log2 > 0) pattern_.build(h, blocks_, std::size_t{1} << pattern_log2, stop);
-  // P2: P's heaviest container left out, as large a table as P's.
   // P without its i + 1 heaviest containers, for i < pattern_later: tables
   // as large as P's, for the states after those are finished.
   if (pattern_.active()) {

@@ -89,7 +89,7 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
   }
   HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound,
                          o.whole_blocks ? o.pattern_bound : 0, o.joint_tour, o.pattern_outside,
-                           o.pattern_second, o.pattern_later);
+                         o.pattern_second, o.pattern_later);
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
   choose_terms(o, ctx, bounds, domain, plan);
   record_start_bound(bounds, domain, plan);
@@ -236,8 +236,8 @@ ParameterSet<HierarchicalOptions> parameters(bool anytime) {
                "with the pattern bound, also a second pattern over the containers P leaves out, added to P's "
                "(docs/omega2.md, \"P and Q\")")
       .integer("pattern_later", &HierarchicalOptions::pattern_later, 0, 4,
-               "with the pattern bound, also n tables without P's 1..n heaviest containers, each used once those "
-               "are finished (docs/omega2.md, \"P after its heaviest containers\"); 0: none")
+               "with the pattern bound, also n tables built as P's without its 1..n heaviest containers, for the "
+               "states after those are finished (docs/omega2.md, \"P after its heaviest containers\"); 0: none")
       .choice("joint_tour", &HierarchicalOptions::joint_tour,
               std::vector<std::pair<std::string, JointTour>>{
                   {"automatic", JointTour::automatic}, {"on", JointTour::on}, {"off", JointTour::off}},
