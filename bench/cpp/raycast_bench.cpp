@@ -35,12 +35,11 @@ int main(int argc, char** argv) {
     for (int threads : {1, 2}) {
       perception::TraceOptions opt;
       opt.method = method;
-      opt.threads = threads;
       perception::TraceResult r;
       double best = 1e9;
       for (int rep = 0; rep < 3; ++rep) {
         auto t0 = std::chrono::steady_clock::now();
-        scene.trace(&cam, 1, ends.data(), ends.size(), r, opt);
+        scene.trace(&cam, 1, ends.data(), ends.size(), r, opt, threads);
         best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       }
       std::size_t hits = 0, blocked = 0;
