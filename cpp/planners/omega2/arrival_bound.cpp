@@ -18,26 +18,68 @@ void ArrivalBound::build(int K, const std::vector<std::vector<double>>& travel, 
   node_of_.assign(K, -1);
   for (int i = 0; i < n_; ++i) node_of_[nodes[i]] = i;
   travel_ = travel;
-  cache_.clear();
+  slots_.assign(std::size_t{1} << 12, Slot{});
+  entries_.clear();
+  count_ = 0;
 }
 
-std::size_t ArrivalBound::KeyHash::operator()(const Key& k) const {
+std::uint64_t ArrivalBound::hash(const double* key) const {
+  // One multiply a weight (each step a bijection of h, so keys differing in
+  // one weight never collide before the finaliser), one mix64 at the end:
+  // a twelfth of the mixing of a mix64 per weight.
   std::uint64_t h = 0x9E3779B97F4A7C15ULL;
-  for (double w : k.w) {
+  for (int i = 0; i < n_; ++i) {
     std::uint64_t bits;
-    std::memcpy(&bits, &w, sizeof bits);
-    h = mix64(h ^ bits);
+    std::memcpy(&bits, &key[i], sizeof bits);
+    h = (h ^ bits) * 0xff51afd7ed558ccdULL;
   }
-  return static_cast<std::size_t>(h);
+  return mix64(h);
 }
 
-void ArrivalBound::onward(const double* weight, Onward& out) const {
+const double* ArrivalBound::cached_onward(const double* key) const {
+  const std::size_t n = static_cast<std::size_t>(n_), bytes = n * sizeof(double);
+  const std::uint64_t h = hash(key);
+  const std::uint32_t tag = static_cast<std::uint32_t>(h >> 32);
+  std::size_t mask = slots_.size() - 1, i = h & mask;
+  for (; slots_[i].entry; i = (i + 1) & mask)
+    if (slots_[i].tag == tag) {
+      const double* e = entries_.data() + (slots_[i].entry - 1) * 2 * n;
+      if (std::memcmp(e, key, bytes) == 0) return e + n;
+    }
+  if (count_ >= kCacheEntries) {
+    std::fill(slots_.begin(), slots_.end(), Slot{});
+    entries_.clear();
+    count_ = 0;
+    i = h & mask;
+  } else if (2 * (count_ + 1) > slots_.size()) {
+    // Double the slots, re-placing every entry by its key's hash.
+    slots_.assign(2 * slots_.size(), Slot{});
+    mask = slots_.size() - 1;
+    for (std::size_t e = 0; e < count_; ++e) {
+      const std::uint64_t he = hash(entries_.data() + e * 2 * n);
+      std::size_t j = he & mask;
+      while (slots_[j].entry) j = (j + 1) & mask;
+      slots_[j] = Slot{static_cast<std::uint32_t>(he >> 32), static_cast<std::uint32_t>(e + 1)};
+    }
+    for (i = h & mask; slots_[i].entry; i = (i + 1) & mask) {
+    }
+  }
+  slots_[i] = Slot{tag, static_cast<std::uint32_t>(count_ + 1)};
+  entries_.resize((count_ + 1) * 2 * n);
+  double* e = entries_.data() + count_ * 2 * n;
+  ++count_;
+  std::memcpy(e, key, bytes);
+  onward(e, e + n);
+  return e + n;
+}
+
+void ArrivalBound::onward(const double* weight, double* out) const {
   // The nodes with weight, compacted.
   int kp[kMaxNodes], index[kMaxNodes];
   double w[kMaxNodes];
   int m = 0;
   for (int i = 0; i < n_; ++i) {
-    out.onward[i] = kInf;
+    out[i] = kInf;
     if (weight[i] > 0) kp[m] = kps_[i], w[m] = weight[i], index[m] = i, ++m;
   }
   if (m == 0) return;
@@ -46,7 +88,8 @@ void ArrivalBound::onward(const double* weight, Onward& out) const {
   const std::size_t subsets = std::size_t{1} << m;
   table_.assign(subsets * m, kInf);
   double* g = table_.data();
-  std::vector<double> left(subsets, 0.0);
+  left_.assign(subsets, 0.0);
+  double* left = left_.data();
   for (std::size_t R = 1; R < subsets; ++R) left[R] = left[R & (R - 1)] + w[__builtin_ctzll(R)];
   for (int t = 0; t < m; ++t) g[t] = 0.0;
   for (std::size_t R = 1; R < subsets; ++R)
@@ -60,56 +103,43 @@ void ArrivalBound::onward(const double* weight, Onward& out) const {
       g[R * m + t] = best;
     }
   const std::size_t all = subsets - 1;
-  for (int u = 0; u < m; ++u) out.onward[index[u]] = g[(all & ~(std::size_t{1} << u)) * m + u];
+  for (int u = 0; u < m; ++u) out[index[u]] = g[(all & ~(std::size_t{1} << u)) * m + u];
 }
 
-double ArrivalBound::first_leg(int at, const double* weight, const Onward& o) const {
+double ArrivalBound::first_leg(int at, const double* weight, const double* o) const {
   double total = 0;
   for (int i = 0; i < n_; ++i) total += weight[i];
   if (!(total > 0)) return 0.0;
   double best = kInf;
   for (int i = 0; i < n_; ++i)
-    if (weight[i] > 0) best = std::min(best, total * travel_[at][kps_[i]] + o.onward[i]);
+    if (weight[i] > 0) best = std::min(best, total * travel_[at][kps_[i]] + o[i]);
   return best;
 }
 
 double ArrivalBound::value(int at, const double* weight) const {
   if (n_ == 0) return 0.0;
-  Key key{};
-  for (int i = 0; i < n_; ++i) key.w[i] = weight[i] > 0 && kps_[i] != at ? weight[i] : 0.0;
-  auto it = cache_.find(key);
-  if (it == cache_.end()) {
-    if (cache_.size() >= kCacheEntries) cache_.clear();
-    Onward o;
-    onward(key.w, o);
-    it = cache_.emplace(key, o).first;
-  }
-  return first_leg(at, key.w, it->second);
+  double key[kMaxNodes];
+  for (int i = 0; i < n_; ++i) key[i] = weight[i] > 0 && kps_[i] != at ? weight[i] : 0.0;
+  return first_leg(at, key, cached_onward(key));
 }
 
 double ArrivalBound::onward_min(const double* weight) const {
   if (n_ == 0) return 0.0;
-  Key key{};
+  double key[kMaxNodes];
   bool any = false;
-  for (int i = 0; i < n_; ++i) key.w[i] = weight[i] > 0 ? weight[i] : 0.0, any = any || weight[i] > 0;
+  for (int i = 0; i < n_; ++i) key[i] = weight[i] > 0 ? weight[i] : 0.0, any = any || weight[i] > 0;
   if (!any) return 0.0;
-  auto it = cache_.find(key);
-  if (it == cache_.end()) {
-    if (cache_.size() >= kCacheEntries) cache_.clear();
-    Onward o;
-    onward(key.w, o);
-    it = cache_.emplace(key, o).first;
-  }
+  const double* o = cached_onward(key);
   double best = kInf;
   for (int i = 0; i < n_; ++i)
-    if (key.w[i] > 0) best = std::min(best, it->second.onward[i]);
+    if (key[i] > 0) best = std::min(best, o[i]);
   return best;
 }
 
 double ArrivalBound::solve(int at, const double* weight) const {
   double w[kMaxNodes] = {0};
   for (int i = 0; i < n_; ++i) w[i] = weight[i] > 0 && kps_[i] != at ? weight[i] : 0.0;
-  Onward o;
+  double o[kMaxNodes];
   onward(w, o);
   return first_leg(at, w, o);
 }

@@ -17,7 +17,6 @@
 // Internal to Omega^2.
 #include <cstdint>
 #include <cstring>
-#include <unordered_map>
 #include <vector>
 
 namespace objsearch::omega2::detail {
@@ -48,28 +47,32 @@ class ArrivalBound {
   double solve(int at, const double* weight) const;
 
  private:
-  struct Key {
-    double w[kMaxNodes];
-    bool operator==(const Key& o) const { return std::memcmp(w, o.w, sizeof w) == 0; }
-  };
-  /// onward[i]: the least cost of the arrivals after a first one at node i
-  /// (infinite unless node i has weight).
-  struct Onward {
-    double onward[kMaxNodes];
-  };
-  void onward(const double* weight, Onward& out) const;
-  double first_leg(int at, const double* weight, const Onward& o) const;
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const;
-  };
+  /// onward[i] (n_ values): the least cost of the arrivals after a first
+  /// one at node i (infinite unless node i has weight).
+  void onward(const double* weight, double* out) const;
+  double first_leg(int at, const double* weight, const double* onward) const;
+  /// The onward values of weight vector `key` (n_ values), from the cache
+  /// or computed into it; valid until the next call.
+  const double* cached_onward(const double* key) const;
+  std::uint64_t hash(const double* key) const;
   /// Cached values; cleared when it reaches kCacheEntries (memory stays bounded).
   static constexpr std::size_t kCacheEntries = std::size_t{1} << 19;
 
   int n_ = 0;
   std::vector<int> kps_, node_of_;
   std::vector<std::vector<double>> travel_;
-  mutable std::unordered_map<Key, Onward, KeyHash> cache_;
-  mutable std::vector<double> table_;  ///< the DP's scratch, 2^n x n
+  // The cache, open addressing with linear probing (it was a node-based
+  // map: its hashing and lookups were a third of the search's time). A
+  // slot holds the key's hash tag and its entry + 1 (0: empty); an entry
+  // is 2 n_ doubles in entries_, the key then its onward values, so a hit
+  // reads one slot and one contiguous entry.
+  struct Slot {
+    std::uint32_t tag = 0, entry = 0;
+  };
+  mutable std::vector<Slot> slots_;       ///< a power of two, at most half full
+  mutable std::vector<double> entries_;   ///< entry e at [e * 2 n_, (e + 1) * 2 n_)
+  mutable std::size_t count_ = 0;
+  mutable std::vector<double> table_, left_;  ///< the DP's scratch, 2^n x n and 2^n
 };
 
 }  // namespace objsearch::omega2::detail
