@@ -18,6 +18,9 @@ void ArrivalBound::build(int K, const std::vector<std::vector<double>>& travel, 
   node_of_.assign(K, -1);
   for (int i = 0; i < n_; ++i) node_of_[nodes[i]] = i;
   travel_ = travel;
+  to_node_.resize(static_cast<std::size_t>(K) * n_);
+  for (int k = 0; k < K; ++k)
+    for (int i = 0; i < n_; ++i) to_node_[static_cast<std::size_t>(k) * n_ + i] = travel[k][nodes[i]];
   slots_.assign(std::size_t{1} << 12, Slot{});
   entries_.clear();
   count_ = 0;
@@ -36,6 +39,21 @@ std::uint64_t ArrivalBound::hash(const double* key) const {
   return mix64(h);
 }
 
+namespace {
+/// Bitwise equality of n doubles (keys hold no -0 or NaN), inline: a libc
+/// memcmp call per hit cost as much as the rest of the probe.
+bool same_key(const double* a, const double* b, std::size_t n) {
+  std::uint64_t diff = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t x, y;
+    std::memcpy(&x, &a[i], sizeof x);
+    std::memcpy(&y, &b[i], sizeof y);
+    diff |= x ^ y;
+  }
+  return diff == 0;
+}
+}  // namespace
+
 const double* ArrivalBound::cached_onward(const double* key) const {
   const std::size_t n = static_cast<std::size_t>(n_), bytes = n * sizeof(double);
   const std::uint64_t h = hash(key);
@@ -44,7 +62,7 @@ const double* ArrivalBound::cached_onward(const double* key) const {
   for (; slots_[i].entry; i = (i + 1) & mask)
     if (slots_[i].tag == tag) {
       const double* e = entries_.data() + (slots_[i].entry - 1) * 2 * n;
-      if (std::memcmp(e, key, bytes) == 0) return e + n;
+      if (same_key(e, key, n)) return e + n;
     }
   if (count_ >= kCacheEntries) {
     std::fill(slots_.begin(), slots_.end(), Slot{});
@@ -111,15 +129,17 @@ double ArrivalBound::first_leg(int at, const double* weight, const double* o) co
   for (int i = 0; i < n_; ++i) total += weight[i];
   if (!(total > 0)) return 0.0;
   double best = kInf;
+  const double* to = &to_node_[static_cast<std::size_t>(at) * n_];
   for (int i = 0; i < n_; ++i)
-    if (weight[i] > 0) best = std::min(best, total * travel_[at][kps_[i]] + o[i]);
+    if (weight[i] > 0) best = std::min(best, total * to[i] + o[i]);
   return best;
 }
 
 double ArrivalBound::value(int at, const double* weight) const {
   if (n_ == 0) return 0.0;
   double key[kMaxNodes];
-  for (int i = 0; i < n_; ++i) key[i] = weight[i] > 0 && kps_[i] != at ? weight[i] : 0.0;
+  for (int i = 0; i < n_; ++i) key[i] = weight[i] > 0 ? weight[i] : 0.0;
+  if (at >= 0 && node_of_[at] >= 0) key[node_of_[at]] = 0.0;  // the robot's node: nothing to wait for
   return first_leg(at, key, cached_onward(key));
 }
 

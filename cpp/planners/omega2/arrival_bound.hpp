@@ -61,6 +61,7 @@ class ArrivalBound {
   int n_ = 0;
   std::vector<int> kps_, node_of_;
   std::vector<std::vector<double>> travel_;
+  std::vector<double> to_node_;  ///< [k * n_ + i]: travel_[k][kps_[i]], flat for first_leg
   // The cache, open addressing with linear probing (it was a node-based
   // map: its hashing and lookups were a third of the search's time). A
   // slot holds the key's hash tag and its entry + 1 (0: empty); an entry
