@@ -168,33 +168,51 @@ class HierarchyBounds {
     return cost;
   }
 
-  /// h_manip's terms that involve weight or time outside the containers of
-  /// `inside` (bit c: container c): the same ratio order, leaving out the
-  /// internal cost of the inside containers and what their weight waits for
-  /// their own blocks (the pattern bound counts those; docs/omega2.md, "P").
-  template <class Progress>
-  double h_manip_outside(const Progress& progress, std::uint32_t inside) const {
+  /// The blocks left at `progress` by ratio, highest first (idx into
+  /// list), each tagged with its container's group (0-2, group_of(c)), and
+  /// the weight left in all containers (w) and per group (wg), summed in
+  /// container order: what h_manip_outside, manip_both and manip_between
+  /// each walk in their own way.
+  struct OrderedBlocks {
     const Block* list[512];
-    bool in[512];
+    std::uint8_t group[512];
+    int idx[512];
     int n = 0;
-    double w = 0, w_out = 0;
+    double w = 0, wg[3] = {0, 0, 0};
+  };
+  template <class Progress, class GroupOf>
+  void order_blocks(const Progress& progress, GroupOf group_of, OrderedBlocks& o) const {
     for (std::size_t c = 0; c < h_.containers.size(); ++c) {
       const int p = progress[c];
-      const bool is_in = inside >> c & 1;
+      const std::uint8_t g = group_of(c);
       double wc = 0;
       if (h_.containers[c].by_object) {
         for (const Block& b : blocks_[c][p]) wc += b.gain;
       } else {
         wc = suffix_weight_[c][p];
       }
-      w += wc;
-      if (!is_in) w_out += wc;
+      o.w += wc;
+      o.wg[g] += wc;
       for (const Block& b : blocks_[c][p])
-        if (n < 512) in[n] = is_in, list[n++] = &b;
+        if (o.n < 512) o.group[o.n] = g, o.list[o.n++] = &b;
     }
-    int idx[512];
-    for (int i = 0; i < n; ++i) idx[i] = i;
-    std::sort(idx, idx + n, [&](int a, int b) { return list[a]->ratio > list[b]->ratio; });
+    for (int i = 0; i < o.n; ++i) o.idx[i] = i;
+    std::sort(o.idx, o.idx + o.n, [&o](int a, int b) { return o.list[a]->ratio > o.list[b]->ratio; });
+  }
+
+  /// h_manip's terms that involve weight or time outside the containers of
+  /// `inside` (bit c: container c): the same ratio order, leaving out the
+  /// internal cost of the inside containers and what their weight waits for
+  /// their own blocks (the pattern bound counts those; docs/omega2.md, "P").
+  template <class Progress>
+  double h_manip_outside(const Progress& progress, std::uint32_t inside) const {
+    OrderedBlocks o;
+    order_blocks(progress, [inside](std::size_t c) -> std::uint8_t { return inside >> c & 1; }, o);
+    const Block* const* list = o.list;
+    const std::uint8_t* in = o.group;
+    const int* idx = o.idx;
+    const int n = o.n;
+    double w = o.w, w_out = o.wg[0];
     double cost = 0;
     for (int k = 0; k < n; ++k) {
       const Block& b = *list[idx[k]];
@@ -242,27 +260,17 @@ class HierarchyBounds {
   /// empty, h_manip_outside(progress, first).
   template <class Progress>
   double manip_between(const Progress& progress, std::uint32_t first, std::uint32_t second) const {
-    const Block* list[512];
-    std::uint8_t group[512];
-    int n = 0;
-    double w = 0, wg[3] = {0, 0, 0};
-    for (std::size_t c = 0; c < h_.containers.size(); ++c) {
-      const int p = progress[c];
-      const std::uint8_t g = (first >> c & 1) ? 1 : (second >> c & 1) ? 2 : 0;
-      double wc = 0;
-      if (h_.containers[c].by_object) {
-        for (const Block& b : blocks_[c][p]) wc += b.gain;
-      } else {
-        wc = suffix_weight_[c][p];
-      }
-      w += wc;
-      wg[g] += wc;
-      for (const Block& b : blocks_[c][p])
-        if (n < 512) group[n] = g, list[n++] = &b;
-    }
-    int idx[512];
-    for (int i = 0; i < n; ++i) idx[i] = i;
-    std::sort(idx, idx + n, [&](int a, int b) { return list[a]->ratio > list[b]->ratio; });
+    OrderedBlocks o;
+    order_blocks(
+        progress,
+        [first, second](std::size_t c) -> std::uint8_t { return (first >> c & 1) ? 1 : (second >> c & 1) ? 2 : 0; },
+        o);
+    const Block* const* list = o.list;
+    const std::uint8_t* group = o.group;
+    const int* idx = o.idx;
+    const int n = o.n;
+    double w = o.w;
+    double* wg = o.wg;
     double cost = 0;
     for (int k = 0; k < n; ++k) {
       const Block& b = *list[idx[k]];
@@ -279,27 +287,13 @@ class HierarchyBounds {
   /// h_manip and h_manip_outside(progress, inside) from one ratio order.
   template <class Progress>
   void manip_both(const Progress& progress, std::uint32_t inside, double& manip, double& outside) const {
-    const Block* list[512];
-    bool in[512];
-    int n = 0;
-    double w = 0, w_out = 0;
-    for (std::size_t c = 0; c < h_.containers.size(); ++c) {
-      const int p = progress[c];
-      const bool is_in = inside >> c & 1;
-      double wc = 0;
-      if (h_.containers[c].by_object) {
-        for (const Block& b : blocks_[c][p]) wc += b.gain;
-      } else {
-        wc = suffix_weight_[c][p];
-      }
-      w += wc;
-      if (!is_in) w_out += wc;
-      for (const Block& b : blocks_[c][p])
-        if (n < 512) in[n] = is_in, list[n++] = &b;
-    }
-    int idx[512];
-    for (int i = 0; i < n; ++i) idx[i] = i;
-    std::sort(idx, idx + n, [&](int a, int b) { return list[a]->ratio > list[b]->ratio; });
+    OrderedBlocks o;
+    order_blocks(progress, [inside](std::size_t c) -> std::uint8_t { return inside >> c & 1; }, o);
+    const Block* const* list = o.list;
+    const std::uint8_t* in = o.group;
+    const int* idx = o.idx;
+    const int n = o.n;
+    double w = o.w, w_out = o.wg[0];
     manip = 0;
     outside = 0;
     for (int k = 0; k < n; ++k) {
