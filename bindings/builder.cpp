@@ -430,6 +430,18 @@ void bind_report(py::module_& m) {
       .def_static("from_dict", &report_from_dict, py::arg("data"));
 }
 
+/// build_problem's and ProblemBuilder's `robot`: a RobotModel, or a name
+/// (scene, default, simple, a robot file or URDF) found through search_paths.
+std::shared_ptr<const robot::RobotModel> robot_arg(const py::typing::Union<bindings::PathLike, robot::RobotModel>& robot,
+                                                   const geometry::Scene& scene,
+                                                   const std::vector<bindings::PathLike>& search_paths) {
+  if (py::isinstance<robot::RobotModel>(robot))
+    return std::make_shared<const robot::RobotModel>(robot.cast<const robot::RobotModel&>());
+  std::vector<std::string> paths;
+  for (const bindings::PathLike& p : search_paths) paths.push_back(bindings::path_of(p));
+  return builder::robot_named(bindings::path_of(robot), scene, paths);
+}
+
 }  // namespace
 
 void init_builder(py::module_& m) {
@@ -452,12 +464,7 @@ void init_builder(py::module_& m) {
                        const py::typing::Union<bindings::PathLike, robot::RobotModel>& robot, std::uint64_t seed,
                        int threads, const std::vector<bindings::PathLike>& search_paths) {
         BuildOptions o = options.is_none() ? BuildOptions{} : options.cast<BuildOptions>();
-        std::vector<std::string> paths;
-        for (const bindings::PathLike& p : search_paths) paths.push_back(bindings::path_of(p));
-        if (py::isinstance<robot::RobotModel>(robot))
-          o.robot = std::make_shared<const robot::RobotModel>(robot.cast<const robot::RobotModel&>());
-        else
-          o.robot = builder::robot_named(bindings::path_of(robot), scene, paths);
+        o.robot = robot_arg(robot, scene, search_paths);
         RunContext ctx;
         ctx.seed = seed;
         ctx.threads = threads;
@@ -517,12 +524,7 @@ void init_builder(py::module_& m) {
     BuildOptions o = options.is_none() ? BuildOptions{} : options.cast<BuildOptions>();  // a copy
     if (method == "plain") o.occlusion.trace.method = perception::TraceMethod::Plain;
     else if (method != "coherent") throw Error("build_problem: method '" + method + "' is not one of coherent, plain");
-    std::vector<std::string> paths;
-    for (const bindings::PathLike& p : search_paths) paths.push_back(bindings::path_of(p));
-    if (py::isinstance<robot::RobotModel>(robot))
-      o.robot = std::make_shared<const robot::RobotModel>(robot.cast<const robot::RobotModel&>());
-    else
-      o.robot = builder::robot_named(bindings::path_of(robot), scene, paths);
+    o.robot = robot_arg(robot, scene, search_paths);
     bindings::Interruptible run;
     RunContext ctx;
     ctx.seed = seed;
