@@ -9,6 +9,7 @@
 #include "objsearch/generators/random_structured.hpp"
 #include "objsearch/search/arastar.hpp"
 #include "objsearch/search/astar.hpp"
+#include "objsearch/search/descent.hpp"
 #include "objsearch/search/growth_bytes.hpp"
 
 using namespace objsearch;
@@ -138,6 +139,76 @@ TEST_CASE("ARA*: costs never rise, bounds hold, epsilon 1 is optimal", "[search]
     CHECK(r.solution.bound == 1.0);
   }
   CHECK(improvements > 200);  // some runs improve more than once
+}
+
+TEST_CASE("an upper bound from elsewhere: only cheaper solutions, and the lower bound stays valid", "[search]") {
+  int pruned_to_nothing = 0;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    Grid g = make_grid(seed, 14 + seed % 7, 10 + seed % 5);
+    const double best = dijkstra(g);
+    if (std::isinf(best)) continue;
+    INFO("seed " << seed);
+    Termination term;
+    // Just above the optimum (costs are integers): A* still finds it.
+    auto above = astar(g, term, 1.0, best + 0.5);
+    REQUIRE(above.solution.found);
+    CHECK(above.solution.cost == Approx(best));
+    CHECK(path_cost(g, above.solution.actions) == Approx(best));
+    // At the optimum: nothing cheaper exists; A*'s lower bound proves it,
+    // weighted A*'s is within its weight (its least key is not below U).
+    for (double w : {1.0, 2.0}) {
+      auto at = astar(g, term, w, best);
+      CHECK_FALSE(at.solution.found);
+      CHECK(at.stop == StopReason::none);
+      if (w == 1.0) CHECK(at.solution.lower_bound == Approx(best));
+      CHECK(at.solution.lower_bound <= best + 1e-9);
+      CHECK(at.solution.lower_bound * w >= best - 1e-9);
+      pruned_to_nothing += at.stats.expanded < above.stats.expanded;
+    }
+    // Below it (a wrong "incumbent"): nothing found, the bound not above it.
+    auto below = astar(g, term, 1.0, best * 0.8);
+    CHECK_FALSE(below.solution.found);
+    CHECK(below.solution.lower_bound <= best * 0.8 + 1e-9);
+  }
+  CHECK(pruned_to_nothing > 100);  // pruning with g + h >= U saves expansions
+}
+
+TEST_CASE("descend and pilot: paths whose cost is their edges', the pilot never dearer", "[search]") {
+  int found = 0, improved = 0;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    Grid g = make_grid(seed, 20, 15);
+    const double best = dijkstra(g);
+    if (std::isinf(best)) continue;
+    INFO("seed " << seed);
+    Termination term;
+    auto d = descend(g, term);
+    if (!d.solution.found) continue;  // a greedy walk may corner itself
+    ++found;
+    CHECK(path_cost(g, d.solution.actions) == Approx(d.solution.cost));
+    CHECK(d.solution.cost >= best - 1e-9);
+    std::vector<double> seen;
+    auto score = [&](const Grid::State&, const Grid::State& t, double edge) { return edge + g.heuristic(t); };
+    auto p = pilot(g, term, score, [&](const SearchSolution<int>& s) { seen.push_back(s.cost); });
+    REQUIRE(p.solution.found);
+    CHECK(path_cost(g, p.solution.actions) == Approx(p.solution.cost));
+    CHECK(p.solution.cost >= best - 1e-9);
+    CHECK(p.solution.cost <= d.solution.cost + 1e-9);
+    REQUIRE(!seen.empty());
+    CHECK(seen.front() == Approx(d.solution.cost));  // descend's own, reported first
+    for (std::size_t i = 1; i < seen.size(); ++i) CHECK(seen[i] < seen[i - 1]);
+    CHECK(seen.back() == Approx(p.solution.cost));
+    improved += p.solution.cost < d.solution.cost - 1e-9;
+    // A* pruning with the pilot's cost still finds the optimum when cheaper.
+    auto a = astar(g, term, 1.0, p.solution.cost);
+    if (best < p.solution.cost - 1e-9) {
+      REQUIRE(a.solution.found);
+      CHECK(a.solution.cost == Approx(best));
+    } else {
+      CHECK_FALSE(a.solution.found);
+    }
+  }
+  CHECK(found > 20);
+  CHECK(improved > 3);  // the pilot does beat the descent on some grids
 }
 
 TEST_CASE("termination: expansions, memory and the cancel flag stop the search", "[search]") {

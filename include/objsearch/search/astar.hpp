@@ -14,10 +14,15 @@ struct SearchResult {
 /// weight 1: A* (optimal for an admissible heuristic; closed nodes are
 /// reopened, so consistency is not needed). weight w > 1: weighted A*, whose
 /// solution costs at most w times the optimum; solution.bound is tighter.
+/// `upper_bound`: the cost of a solution known from elsewhere; only cheaper
+/// ones are looked for (none found: solution.found is false, and
+/// solution.lower_bound still bounds the optimum).
 template <class Domain>
 SearchResult<typename Domain::Action> astar(const Domain& domain, const Termination& termination,
-                                            double weight = 1.0) {
+                                            double weight = 1.0,
+                                            double upper_bound = std::numeric_limits<double>::infinity()) {
   BestFirstSearch<Domain> search(domain, termination);
+  search.set_upper_bound(upper_bound);
   SearchResult<typename Domain::Action> r;
   r.stop = search.improve(weight, /*reopen=*/true);
   r.solution = search.solution();

@@ -15,6 +15,9 @@
 // (g + eps*h, larger g first); a hash table maps states to node indices.
 // improve(eps) is ARA*'s ImprovePath (Likhachev, Gordon, Thrun 2003): with
 // reopen=false a closed node whose g improves goes to INCONS instead of OPEN.
+// set_upper_bound(U) says a solution of cost U exists elsewhere (a plan from
+// a cheaper planner): states with g + h >= U are not kept in OPEN, and the
+// proven lower bound is min(U, OPEN, INCONS), still valid for an admissible h.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -67,12 +70,17 @@ class BestFirstSearch {
     open_.push_or_update(n, Key{eps_ * nodes_[n].h, 0.0});
   }
 
+  /// A solution of cost `cost` is known outside this search: only cheaper
+  /// ones are looked for (call before improve()).
+  void set_upper_bound(double cost) { upper_ = std::min(upper_, cost); }
+
   /// ImprovePath at `eps`: expands until no OPEN key is below the incumbent
-  /// goal's cost. Returns why it stopped (none: finished).
+  /// (the goal's cost, or the upper bound). Returns why it stopped (none:
+  /// finished).
   StopReason improve(double eps, bool reopen) {
     if (eps != eps_) rekey(eps);
     while (!open_.empty()) {
-      if (goal_ >= 0 && !(open_.top_key().f < nodes_[goal_].g)) break;
+      if (!(open_.top_key().f < incumbent())) break;
       StopReason stop = term_.check(stats_.expanded, memory_bytes(), growth_bytes());
       if (stop != StopReason::none) return stop;
       std::int32_t n = open_.pop();
@@ -84,7 +92,7 @@ class BestFirstSearch {
       domain_.successors(s, [&](const State& t, const Action& a, double cost) {
         ++stats_.generated;
         const double gt = gs + cost;
-        if (goal_ >= 0 && gt >= nodes_[goal_].g) return;  // cannot beat the incumbent
+        if (gt >= incumbent()) return;  // cannot beat the incumbent
         const std::uint64_t hash = domain_.hash(t);
         std::int32_t m = table_.find(hash, [&](std::int32_t k) { return nodes_[k].state == t; });
         if (m == detail::StateTable::kEmpty) {
@@ -106,6 +114,9 @@ class BestFirstSearch {
           return;
         }
         if (node.h == kInf) return;  // dead end
+        // Cannot beat the outside solution (h admissible); not in OPEN, so
+        // it is reached again only with a smaller g.
+        if (gt + node.h >= upper_) return;
         if (node.closed && !reopen) {
           if (!node.incons) {
             node.incons = true;
@@ -138,7 +149,8 @@ class BestFirstSearch {
   /// INCONS of g + h), valid for an admissible heuristic.
   SearchSolution<Action> solution() const {
     SearchSolution<Action> sol;
-    double lb = goal_ >= 0 ? nodes_[goal_].g : kInf;
+    // What is pruned has g + h >= the incumbent.
+    double lb = incumbent();
     for (std::int32_t m : open_.items()) lb = std::min(lb, nodes_[m].g + nodes_[m].h);
     for (std::int32_t m : incons_) lb = std::min(lb, nodes_[m].g + nodes_[m].h);
     sol.lower_bound = lb == kInf ? 0.0 : lb;
@@ -185,6 +197,8 @@ class BestFirstSearch {
     bool operator<(const Key& o) const { return f < o.f || (f == o.f && g > o.g); }
   };
 
+  double incumbent() const { return goal_ >= 0 ? std::min(upper_, nodes_[goal_].g) : upper_; }
+
   std::int32_t add_node(const State& s, std::uint64_t hash) {
     std::int32_t n = static_cast<std::int32_t>(nodes_.size());
     nodes_.push_back(Node{s, kInf, 0.0, 0.0, -1, Action{}, false, false});
@@ -205,6 +219,7 @@ class BestFirstSearch {
   detail::IndexedHeap<Key> open_;
   std::vector<std::int32_t> incons_;
   std::int32_t goal_ = -1;
+  double upper_ = kInf;  ///< set_upper_bound's
   double eps_ = 1.0;
   SearchStats stats_;
 };
