@@ -354,6 +354,52 @@ TEST_CASE("ARA*: reported costs never rise, bounds hold, epsilon 1 is optimal", 
   CHECK(multi > 10);  // some runs improve more than once
 }
 
+TEST_CASE("the first plan: never dearer than the greedy descent, and returned with its bound when the search stops",
+          "[omega2][first_plan]") {
+  int runs = 0, pilot_better = 0, first_optimal = 0, stopped_runs = 0;
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    Problem p = small_problem(seed);
+    INFO(p.name);
+    const double opt = objsearch::plan(p, "exact").cost;
+    for (const char* name : {"omega2-astar", "omega2-arastar"}) {
+      INFO(name);
+      const Plan greedy = objsearch::plan(p, name, {{"pilot_expansions", 0.0}});
+      const Plan full = objsearch::plan(p, name);
+      const double descent = greedy.stats.counters.at("first_plan_cost");
+      const double first = full.stats.counters.at("first_plan_cost");
+      REQUIRE(descent >= opt * (1 - 1e-9));
+      REQUIRE(first <= descent * (1 + 1e-12));
+      pilot_better += first < descent * (1 - 1e-9);
+      first_optimal += rel_equal(first, opt);
+      ++runs;
+      // The search stopped early (the fewest expansions that let every
+      // container's own plan finish, which max_expansions limits too): the
+      // first plan or a cheaper one comes back, legal, costed as evaluate()
+      // does, with proven bounds that hold.
+      for (long long limit = 2; limit <= 64; limit *= 2) {
+        RunContext ctx;
+        ctx.termination.max_expansions = limit;
+        const Plan stopped = objsearch::plan(p, name, {}, ctx);
+        if (!stopped.stats.counters.count("first_plan_cost")) continue;  // a container's own plan did not finish
+        if (stopped.stop_reason == StopReason::none) break;
+        ++stopped_runs;
+        REQUIRE(!stopped.steps.empty());
+        check_plan(p, stopped);
+        CHECK(stopped.cost <= first * (1 + 1e-12));
+        CHECK(stopped.lower_bound <= opt * (1 + 1e-9));
+        CHECK(stopped.cost <= stopped.bound * opt * (1 + 1e-9));
+        if (!rel_equal(stopped.cost, opt)) CHECK(stopped.status != Status::optimal);
+        break;
+      }
+    }
+  }
+  WARN("first plan: " << runs << " runs, the pilot below the descent on " << pilot_better << ", optimal on "
+                      << first_optimal << "; stopped searches " << stopped_runs);
+  CHECK(stopped_runs > 100);
+  CHECK(pilot_better > 20);        // the pilot does improve the descent
+  CHECK(first_optimal < runs);     // and the searches still have work to do
+}
+
 TEST_CASE("the four domain generators have the paper's shapes", "[omega2][domains]") {
   struct Shape {
     const char* name;

@@ -8,6 +8,7 @@
 #include "objsearch/planners/detail/search_result.hpp"
 #include "objsearch/planners/flat/flat.hpp"
 #include "objsearch/search/astar.hpp"
+#include "objsearch/search/descent.hpp"
 
 namespace objsearch::omega2 {
 namespace {
@@ -51,42 +52,89 @@ void choose_terms(const HierarchicalOptions& o, const RunContext& ctx, Hierarchy
   plan.stats.counters["joint_tour"] = bounds.joint_tour_active() ? 1.0 : 0.0;
 }
 
-/// Omega^2-ARA*: a first solution fast (weighted A* at the first epsilon
-/// with the paper's h_nav, which needs no tour table; the tight heuristic's
-/// table, 2^viewpoints x viewpoints entries, can take a fraction of a
-/// second to build), then ARA* on the tight heuristic; only cheaper
-/// solutions (and the final epsilon-1 one) are reported after the quick one.
-/// The quick plan's bound also uses the tight heuristic at the start built
-/// without tour tables (the first-arrival bound needs none).
+/// The first plan (HierarchicalOptions::pilot_expansions): a greedy
+/// descent by revealed weight per second (Dogar's utility, Smith's rule:
+/// the edge is the unrevealed weight times the seconds, the same for every
+/// step from a state), then the pilot method over it. `on_plan` is called
+/// with each cheaper plan. Not found only when the termination stopped the
+/// descent itself.
+template <class OnPlan>
+SearchSolution<HAction> first_plan(const HierarchicalDomain& domain, const HierarchicalOptions& o,
+                                   const RunContext& ctx, Plan& plan, OnPlan&& on_plan) {
+  auto per_second = [](const detail::HState& s, const detail::HState& t, double edge) {
+    const double gain = s.unrevealed - t.unrevealed;
+    return edge > 0 ? -gain / edge : (gain > 0 ? -kInf : 0.0);
+  };
+  // Its own budget: the run's max_expansions counts the search's expansions
+  // (the descent alone makes at most one per step of the plan).
+  Termination budget = ctx.termination;
+  budget.max_expansions = o.pilot_expansions > 0 ? o.pilot_expansions : -1;
+  SearchResult<HAction> r = o.pilot_expansions > 0 ? pilot(domain, budget, per_second, on_plan)
+                                                   : descend(domain, budget, per_second);
+  if (o.pilot_expansions <= 0 && r.solution.found) on_plan(r.solution);
+  // Counters only: the plan's expansions stay the search's.
+  plan.stats.counters["first_plan_cost"] = r.solution.found ? r.solution.cost : -1.0;
+  plan.stats.counters["first_plan_expanded"] = static_cast<double>(r.stats.expanded);
+  return r.solution;
+}
+
+/// A lower bound on the space's optimum at once: the tight heuristic at the
+/// start without its tour tables (max_tour 0: no table, so no wait) and
+/// without the pattern table (a fraction of a second on Merom1-sized
+/// problems), or the paper's h_nav bound.
+double quick_lower_bound(const Hierarchy& h, const HierarchicalOptions& o, const HierarchicalDomain& paper) {
+  double lower = paper.heuristic(paper.start());
+  if (o.nav == NavBound::tight && o.arrival_bound) {
+    HierarchyBounds no_tables(h, NavBound::tight, 0, nullptr, true, 0);
+    HierarchicalDomain d(no_tables, o.whole_blocks, o.stay_dominance);
+    lower = std::max(lower, d.heuristic(d.start()));
+  }
+  return lower;
+}
+
+/// `first` (the first plan) against what the search returned: the cheaper
+/// of the two, with the better of their proven lower bounds.
+void keep_cheaper(SearchSolution<HAction> first, SearchResult<HAction>& r) {
+  if (!first.found) return;
+  if (!r.solution.found || first.cost < r.solution.cost) {
+    first.lower_bound = std::max(first.lower_bound, std::min(first.cost, r.solution.lower_bound));
+    first.bound = kInf;
+    if (r.solution.found) {
+      // The search's proof carries over (optimum >= its cost / its bound):
+      // the same plan summed in another order may differ in the last bit.
+      first.lower_bound = std::max(first.lower_bound, std::min(first.cost, r.solution.cost / r.solution.bound));
+      first.bound = std::max(1.0, r.solution.bound * first.cost / r.solution.cost);
+    }
+    r.solution = std::move(first);
+  } else {
+    r.solution.lower_bound = std::max(r.solution.lower_bound, std::min(first.lower_bound, r.solution.cost));
+  }
+  if (r.solution.lower_bound > 0)
+    r.solution.bound = std::min(r.solution.bound, std::max(1.0, r.solution.cost / r.solution.lower_bound));
+}
+
+/// Omega^2-ARA*: the first plan at once (before it, a weighted A* took the
+/// whole budget on the home Merom1 and returned none), then ARA* on the
+/// tight heuristic (its tables, 2^viewpoints x viewpoints entries, can take
+/// a fraction of a second to build); only cheaper plans (and the final
+/// epsilon-1 one) are reported. ARA* does not prune with the first plan:
+/// its own greedy first iterations, kept for the later ones, are what make
+/// them fast (pruning with it took generated Merom1's median bound at 1 s
+/// from 1.025 to 1.035).
 SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptions& o, const RunContext& ctx,
                                      Plan& plan) {
   double reported = kInf;
-  SearchSolution<HAction> quick;
-  if (o.nav == NavBound::tight) {
-    HierarchyBounds fast(h, NavBound::paper);
-    HierarchicalDomain fast_domain(fast, o.whole_blocks, o.stay_dominance);
-    auto q = astar(fast_domain, ctx.termination, std::max(1.0, o.arastar.initial_epsilon));
-    objsearch::detail::record_search_stats(plan, q.stats);
-    if (q.solution.found) {
-      quick = q.solution;
-      quick.bound = std::min(quick.bound, std::max(1.0, o.arastar.initial_epsilon));
-      // The quick plan's proven bound, tighter: the tight heuristic at the
-      // start without its tour tables (max_tour 0: no table, so no wait) is
-      // a lower bound on the optimum of the space.
-      if (o.arrival_bound) {
-        // (No pattern table either: on Merom1-sized problems it takes a
-        // fraction of a second, and this plan is reported at once.)
-        HierarchyBounds no_tables(h, NavBound::tight, 0, nullptr, true, 0);
-        HierarchicalDomain d(no_tables, o.whole_blocks, o.stay_dominance);
-        const double lower = std::min(quick.cost, d.heuristic(d.start()));
-        quick.lower_bound = std::max(quick.lower_bound, lower);
-        if (quick.lower_bound > 0) quick.bound = std::min(quick.bound, std::max(1.0, quick.cost / quick.lower_bound));
-      }
-      reported = quick.cost;
-      ctx.improved(Improvement{ctx.termination.elapsed_s(), quick.cost, quick.bound, o.arastar.initial_epsilon,
-                               q.stats.expanded});
-    }
-  }
+  HierarchyBounds paper(h, NavBound::paper);
+  HierarchicalDomain paper_domain(paper, o.whole_blocks, o.stay_dominance);
+  double lower = -1.0;
+  SearchSolution<HAction> first =
+      first_plan(paper_domain, o, ctx, plan, [&](const SearchSolution<HAction>& sol) {
+        if (lower < 0) lower = std::min(sol.cost, quick_lower_bound(h, o, paper_domain));
+        const double bound = lower > 0 ? std::max(1.0, sol.cost / lower) : kInf;
+        reported = sol.cost;
+        ctx.improved(Improvement{ctx.termination.elapsed_s(), sol.cost, bound, kInf, 0});
+      });
+  if (first.found) first.lower_bound = std::max(0.0, std::min(first.cost, lower));
   HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound,
                          o.whole_blocks ? o.pattern_bound : 0, o.joint_tour, o.pattern_outside,
                          o.pattern_second, o.pattern_later);
@@ -98,11 +146,34 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
     reported = std::min(reported, it.cost);
     ctx.improved(Improvement{it.time_s, it.cost, it.bound, it.epsilon, it.expanded});
   });
-  if (quick.found && (!r.solution.found || quick.cost < r.solution.cost)) {
-    quick.lower_bound = std::max(quick.lower_bound, r.solution.lower_bound);
-    quick.bound = std::min(quick.bound, quick.lower_bound > 0 ? quick.cost / quick.lower_bound : kInf);
-    r.solution = quick;
+  keep_cheaper(std::move(first), r);
+  return r;
+}
+
+/// Omega^2-A*: the first plan, then A* for a cheaper one (pruning what
+/// cannot beat it); when A* stops early, the first plan with its bound.
+SearchResult<HAction> proof_search(const Hierarchy& h, const HierarchicalOptions& o, const RunContext& ctx,
+                                   Plan& plan) {
+  HierarchyBounds paper(h, NavBound::paper);
+  HierarchicalDomain paper_domain(paper, o.whole_blocks, o.stay_dominance);
+  SearchSolution<HAction> first = first_plan(paper_domain, o, ctx, plan, [](const SearchSolution<HAction>&) {});
+  HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound,
+                         o.whole_blocks ? o.pattern_bound : 0, o.joint_tour, o.pattern_outside, o.pattern_second,
+                         o.pattern_later);
+  HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
+  choose_terms(o, ctx, bounds, domain, plan);
+  record_start_bound(bounds, domain, plan);
+  SearchResult<HAction> r = astar(domain, ctx.termination, 1.0, first.found ? first.cost : kInf);
+  // Stopped early: the least f over OPEN (and the first plan's cost), a
+  // lower bound on the space's optimum.
+  plan.stats.counters["search_lower_bound"] = r.solution.found ? r.solution.cost : r.solution.lower_bound;
+  if (first.found) {
+    first.lower_bound = std::max(0.0, std::min(first.cost, domain.heuristic(domain.start())));
+    // Finished without a cheaper plan: the first one is optimal.
+    if (r.stop == StopReason::none && !r.solution.found) first.lower_bound = first.cost;
   }
+  keep_cheaper(std::move(first), r);
+  if (r.stop == StopReason::none && r.solution.found) r.solution.bound = 1.0;
   return r;
 }
 
@@ -185,20 +256,7 @@ Plan hierarchical_plan(const CompiledProblem& cp, const HierarchicalOptions& o, 
   if (!assumptions.hold()) return fall_back(cp, o, assumptions, ctx);
   Plan plan;
   Hierarchy h = build_hierarchy(cp, o.intra, ctx.termination, o.exact_containers);
-  SearchResult<HAction> r;
-  if (o.anytime) {
-    r = anytime_search(h, o, ctx, plan);
-  } else {
-    HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound,
-                           o.whole_blocks ? o.pattern_bound : 0, o.joint_tour, o.pattern_outside,
-                           o.pattern_second, o.pattern_later);
-    HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
-    choose_terms(o, ctx, bounds, domain, plan);
-    record_start_bound(bounds, domain, plan);
-    r = astar(domain, ctx.termination);
-    // Stopped early: the least f over OPEN, a lower bound on the space's optimum.
-    plan.stats.counters["search_lower_bound"] = r.solution.found ? r.solution.cost : r.solution.lower_bound;
-  }
+  SearchResult<HAction> r = o.anytime ? anytime_search(h, o, ctx, plan) : proof_search(h, o, ctx, plan);
   objsearch::detail::record_search_stats(plan, r.stats);
   plan.stats.expanded += h.intra_expansions;
   plan.stats.counters["containers"] = static_cast<double>(h.containers.size());
@@ -243,6 +301,9 @@ ParameterSet<HierarchicalOptions> parameters(bool anytime) {
                   {"automatic", JointTour::automatic}, {"on", JointTour::on}, {"off", JointTour::off}},
               "with nav_bound tight, the joint tour's table: 'automatic' builds it where at least 1% of the "
               "weight is open volume seen from containers' key-places (docs/omega2.md)")
+      .integer("pilot_expansions", &HierarchicalOptions::pilot_expansions, 0, 1000000000,
+               "expansions of the pilot method that improves the greedy first plan (revealed weight per second); "
+               "0: the greedy plan alone (docs/omega2.md, \"The first plan\")")
       .integer("term_probe", &HierarchicalOptions::term_probe, 0, 1000000,
                "with nav_bound tight, A* expansions of a probe that evaluates every term of the bound; the "
                "search leaves out the relaxations R + L + M + X the probe never found above the others; 0: "

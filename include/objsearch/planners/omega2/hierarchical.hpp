@@ -72,6 +72,12 @@ struct HierarchicalOptions {
   /// terms nowhere (any subset of the terms is admissible and consistent;
   /// docs/omega2.md). 0: every term.
   int term_probe = 100;
+  /// The first plan: a greedy descent by revealed weight per second, made
+  /// better by the pilot method (descent.hpp) for at most this many
+  /// expansions of its descents; 0: the descent alone. The searches look
+  /// only for plans cheaper than it, and it is the plan returned when they
+  /// find none before they stop.
+  long long pilot_expansions = 200000;
   /// Which containers (of up to kMaxByObjectContainer objects) are searched
   /// object by object instead of along their own plan (docs/omega2.md).
   /// `alternatives` (the default): those whose own best order may not be
