@@ -52,7 +52,10 @@ def _print_plan(problem: Problem, plan: Plan) -> None:
     for i, s in enumerate(plan.steps, 1):
         print(f"  {i:3d}. {s.action:4s} {s.target:<{width}s}  {s.duration:9.3f} s   revealed {s.revealed:.6g}")
     st = plan.stats
-    print(f"expected time to find the target: {plan.expected_time:.6g} s   (cost {plan.cost:.6g})")
+    if plan.steps or str(plan.status) not in ("timeout", "infeasible", "out_of_memory", "cancelled"):
+        print(f"expected time to find the target: {plan.expected_time:.6g} s   (cost {plan.cost:.6g})")
+    else:
+        print(f"no plan found ({plan.status})")
     proof = f"proven within {plan.bound:.4g} of the optimum" if plan.bound is not None else "no bound proven"
     print(f"planning: {st.planning_time_s * 1e3:.3f} ms, {st.expanded} expansions; {proof}")
     if plan.stop_reason != "none":
