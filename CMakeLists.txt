@@ -145,6 +145,7 @@ add_library(objsearch_scene STATIC
   cpp/builder/camera_rig.cpp
   cpp/builder/placement.cpp
   cpp/builder/placement_stage.cpp
+  cpp/builder/scene_objects.cpp
   cpp/session/build_motions.cpp
   cpp/session/hidden_world.cpp
   cpp/session/hidden_simulate.cpp

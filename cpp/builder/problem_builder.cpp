@@ -9,6 +9,7 @@
 #include "objsearch/motion/static_world.hpp"
 #include "objsearch/problem/validate.hpp"
 #include "objsearch/robot/robot_file.hpp"
+#include "scene_objects.hpp"
 #include "stages.hpp"
 
 namespace objsearch::builder {
@@ -74,8 +75,8 @@ ProblemBuilder::ProblemBuilder(geometry::Scene scene, BuildOptions options, RunC
   // What the robot does not know at the start is not in its problem.
   std::vector<geometry::MovableObject> known;
   for (auto& o : scene_.objects) (o.hidden ? hidden_ : known).push_back(std::move(o));
-  scene_.objects = std::move(known);
-  known_objects_ = scene_.objects.size();
+  scene_.objects = known;
+  known_ = std::move(known);
   if (!options_.robot) return;
   const robot::RobotModel& robot = *options_.robot;
   // The base drives as a disc: the scene's, or the robot's own footprint
@@ -123,34 +124,31 @@ void ProblemBuilder::set_base_options(const motion::BaseOptions& base) {
 }
 
 void ProblemBuilder::set_revealed(std::vector<geometry::MovableObject> objects) {
+  set_objects(corrections_, std::move(objects));
+}
+
+void ProblemBuilder::set_corrections(std::vector<geometry::ObjectCorrection> corrections) {
+  set_objects(std::move(corrections), revealed_);
+}
+
+void ProblemBuilder::set_objects(std::vector<geometry::ObjectCorrection> corrections,
+                                 std::vector<geometry::MovableObject> revealed) {
   geometry::Scene next = scene_;
-  next.objects.resize(known_objects_);
-  for (const auto& o : objects) {
-    next.objects.push_back(o);
-    next.objects.back().hidden = true;  // validate_scene's size rule applies to what was hidden
-  }
+  next.objects = detail::corrected_objects(scene_, known_, hidden_, revealed, corrections);
+  const std::size_t first_revealed = next.objects.size() - revealed.size();
+  for (std::size_t i = first_revealed; i < next.objects.size(); ++i)
+    next.objects[i].hidden = true;  // validate_scene's size rule applies to what was hidden
   geometry::validate_scene(next);
   // The kept key-places and base motions were placed on the floor without
   // the revealed objects: one that adds to the floor's obstacles (below the
   // robot's height, outside every static's footprint) could stand on them.
-  for (std::size_t r = 0; r < objects.size(); ++r) {
-    const geometry::Aabb b = geometry::transformed_bounds(objects[r].shape.local_bounds(), objects[r].pose);
-    if (b.lo.z() >= scene_.floor.robot_height) continue;
-    const bool under_static = std::any_of(scene_.statics.begin(), scene_.statics.end(), [&](const auto& st) {
-      const geometry::Aabb s = geometry::transformed_bounds(st.shape.local_bounds(), st.pose);
-      return s.lo.z() < scene_.floor.robot_height && s.lo.x() <= b.lo.x() && s.lo.y() <= b.lo.y() &&
-             b.hi.x() <= s.hi.x() && b.hi.y() <= s.hi.y();
-    });
-    if (!under_static)
-      throw Error("set_revealed: revealed object " + std::to_string(r) + " ('" + objects[r].id + "') at (" +
-                  std::to_string(b.lo.x()) + ".." + std::to_string(b.hi.x()) + ", " + std::to_string(b.lo.y()) +
-                  ".." + std::to_string(b.hi.y()) +
-                  ") is outside every static's footprint: the key-places and base motions kept from the first "
-                  "build did not plan around it on the floor (build the scene with it instead)");
-  }
+  for (std::size_t r = 0; r < revealed.size(); ++r)
+    detail::check_on_floor(scene_, revealed[r],
+                           "set_revealed: revealed object " + std::to_string(r) + " ('" + revealed[r].id + "')");
   for (auto& o : next.objects) o.hidden = false;
   scene_ = std::move(next);
-  revealed_ = std::move(objects);
+  revealed_ = std::move(revealed);
+  corrections_ = std::move(corrections);
   // Key-places and base motions stay; what reads the objects is redone
   // (the picks stage reusing, through pick_cache, what they do not change).
   cache_->cells.reset();

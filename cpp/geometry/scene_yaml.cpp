@@ -38,6 +38,8 @@ class Reader : public yaml_detail::YamlReader {
   Scene scene(const Node& root);
   /// A list of `objects` entries, as a scene file's.
   std::vector<MovableObject> objects(const Node& list_node);
+  /// A list of corrections (corrections_from_yaml).
+  std::vector<ObjectCorrection> corrections(const Node& list_node);
   /// Where a field came from, for validate_scene's messages.
   std::string where(const std::string& path) const;
 
@@ -174,6 +176,40 @@ MovableObject Reader::object(const Node& n, const std::string& path) {
 std::vector<MovableObject> Reader::objects(const Node& n) {
   std::vector<MovableObject> out;
   for (size_t i = 0; i < list(n, "objects").size(); ++i) out.push_back(object(n[i], item("objects", i)));
+  return out;
+}
+
+std::vector<ObjectCorrection> Reader::corrections(const Node& n) {
+  std::vector<ObjectCorrection> out;
+  for (size_t i = 0; i < list(n, "corrections").size(); ++i) {
+    const Node e = n[i];
+    const std::string path = item("corrections", i);
+    map(e, path, {"id", "pose", "container", "missing"});
+    ObjectCorrection c;
+    c.id = text(req(e, path, "id"), field(path, "id"));
+    if (Node m = opt(e, "missing"); m.IsDefined()) c.missing = boolean(m, field(path, "missing"));
+    const Node p = opt(e, "pose");
+    if (c.missing && (p.IsDefined() || opt(e, "container").IsDefined()))
+      fail(e, path, "object '" + c.id + "' is missing: give no pose or container");
+    if (c.missing) {
+      out.push_back(std::move(c));
+      continue;
+    }
+    if (!p.IsDefined()) fail(e, path, "object '" + c.id + "': give its pose (moved) or missing: true");
+    // The scene format normalises a quaternion; an estimate that is not
+    // unit is refused instead.
+    if (p.IsMap())
+      if (Node q = opt(p, "quat"); q.IsDefined()) {
+        const auto v = numbers(q, field(field(path, "pose"), "quat"), 4);
+        const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+        if (!(std::abs(norm - 1.0) <= 1e-6))
+          fail(q, field(field(path, "pose"), "quat"),
+               "object '" + c.id + "': expected a unit quaternion [w, x, y, z], its norm is " + std::to_string(norm));
+      }
+    c.pose = pose(p, field(path, "pose"));
+    if (Node k = opt(e, "container"); k.IsDefined()) c.container = text(k, field(path, "container"));
+    out.push_back(std::move(c));
+  }
   return out;
 }
 
@@ -644,6 +680,21 @@ std::vector<MovableObject> objects_from_yaml(const std::string& text, const std:
   Reader reader(source_name, fs::path(source_name).parent_path().string(), options);
   try {
     return reader.objects(root);
+  } catch (const YAML::Exception& e) {
+    throw Error(source_name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+std::vector<ObjectCorrection> corrections_from_yaml(const std::string& text, const std::string& source_name) {
+  Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(source_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + parser_message(e));
+  }
+  Reader reader(source_name, "", {});
+  try {
+    return reader.corrections(root);
   } catch (const YAML::Exception& e) {
     throw Error(source_name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }

@@ -167,7 +167,8 @@ class ProblemBuilder {
   ~ProblemBuilder();
 
   /// The scene as the robot knows it: the objects not hidden, in file
-  /// order, then those revealed so far (set_revealed), in that order.
+  /// order (as corrected: set_corrections), then those revealed so far
+  /// (set_revealed), in that order.
   const geometry::Scene& scene() const { return scene_; }
   /// The scene's hidden objects, in file order (revealed or not).
   const std::vector<geometry::MovableObject>& hidden_objects() const { return hidden_; }
@@ -183,6 +184,20 @@ class ProblemBuilder {
   /// sweeps only against what is new: the same bytes as a fresh build.
   void set_revealed(std::vector<geometry::MovableObject> objects);
   const std::vector<geometry::MovableObject>& revealed() const { return revealed_; }
+  /// Known objects (the scene's, not hidden) found somewhere else or not
+  /// there at all, replacing those given before (docs/execution.md, "Moved
+  /// and missing objects"). A moved object takes its new pose (and
+  /// container, when given) in its place in the scene's order; a missing
+  /// one leaves the scene. As for set_revealed, the key-places and base
+  /// motions stay and cells, occluder sets, picks and the problem are
+  /// rebuilt on the next call. Error, naming the object and why, for an id
+  /// that is not a known object (unknown, hidden, revealed), one given
+  /// twice, a pose that is not finite or not a rotation, an unknown
+  /// container, a moved object that overlaps a static part or another
+  /// object (by more than 1 mm) or that stands on the floor outside every
+  /// static's footprint (set_revealed's rule). On error nothing changes.
+  void set_corrections(std::vector<geometry::ObjectCorrection> corrections);
+  const std::vector<geometry::ObjectCorrection>& corrections() const { return corrections_; }
   /// Where scene object `object` (an index of scene()) is entirely seen
   /// from, by the occluder-set rule of the cells (its surface samples,
   /// the target's rule): views at the problem's key-places, with the
@@ -227,8 +242,13 @@ class ProblemBuilder {
   const perception::RayScene& rays();
 
   geometry::Scene scene_;
-  std::size_t known_objects_ = 0;  ///< scene_.objects before the revealed ones
+  /// The scene with these corrections and revealed objects (validated);
+  /// the caches that read the objects reset.
+  void set_objects(std::vector<geometry::ObjectCorrection> corrections, std::vector<geometry::MovableObject> revealed);
+
+  std::vector<geometry::MovableObject> known_;  ///< the scene's objects not hidden, as in the file
   std::vector<geometry::MovableObject> hidden_, revealed_;
+  std::vector<geometry::ObjectCorrection> corrections_;
   BuildOptions options_;
   RunContext ctx_;
   BuildReport report_;

@@ -59,6 +59,16 @@ struct MovableObject {
   bool hidden = false;
 };
 
+/// A known object found elsewhere than the scene had it, or not there at
+/// all (docs/execution.md, "Moved and missing objects"): what a robot's
+/// camera corrects, for ProblemBuilder::set_corrections.
+struct ObjectCorrection {
+  std::string id;        ///< a known object of the scene
+  bool missing = false;  ///< not there: it leaves the scene
+  Pose pose = Pose::Identity();  ///< moved: where it is (ignored when missing)
+  std::string container;  ///< moved: the container it is in now; "": the one it had
+};
+
 /// A camera on the robot. At a container key-place it aims at the
 /// container's centre; at a viewpoint key-place it turns a full circle
 /// (every yaw), keeping its tilt.

@@ -26,6 +26,12 @@ Scene scene_from_yaml(const std::string& text, const std::string& source_name,
 /// against a scene (set_revealed does that).
 std::vector<MovableObject> objects_from_yaml(const std::string& text, const std::string& source_name,
                                              const SceneLoadOptions& options = {});
+/// Corrections of known objects (a YAML or JSON list): `{id, pose,
+/// container?}` for an object found elsewhere (the pose as a scene file's;
+/// a quaternion must be unit, to 1e-6: a robot's estimate that is not is a
+/// bug, not a rounding) or `{id, missing: true}` for one not there. Messages
+/// as objects_from_yaml's. Checked against a scene by set_corrections.
+std::vector<ObjectCorrection> corrections_from_yaml(const std::string& text, const std::string& source_name);
 /// Writes atomically (temporary file, then rename). Mesh shapes are written
 /// by path, URDF parts as the parts they expanded to.
 void save_scene(const Scene& scene, const std::string& path);
