@@ -412,9 +412,20 @@ void SearchSession::update_problem(Problem updated, StepMotions motions) {
   for (DoneStep& d : history) {
     if (d.kind == Action::Kind::move) {
       d.target = at = keyplace(d.target);
-    } else {
-      d.target = object(d.target, "picked");
-      if (!d.pick_failed) removed[d.target] = true;
+    } else if (d.target >= 0) {
+      // A failed pick of an object found missing since removed nothing:
+      // kept by id. One that took it away: the object must still be there.
+      const std::string& id = problem_.objects[d.target].id;
+      if (d.pick_failed && updated.object_index(id) < 0) {
+        d.gone_id = id;
+        d.target = -1;
+      } else {
+        d.target = object(d.target, "picked");
+        if (!d.pick_failed) removed[d.target] = true;
+      }
+    } else if (const int j = updated.object_index(d.gone_id); j >= 0) {
+      d.target = j;  // found again
+      d.gone_id.clear();
     }
     look();
   }
@@ -436,6 +447,7 @@ void SearchSession::update_problem(Problem updated, StepMotions motions) {
       throw Error(name + ": internal: the history does not remove '" + problem_.objects[o].id + "'");
 
   check_motions(updated, motions);  // before anything changes: a misfit leaves the session as it was
+  const bool changed = problem_to_json(updated) != problem_to_json(problem_);
   problem_ = std::move(updated);
   motions_ = std::move(motions);
   at_ = at;
@@ -446,7 +458,8 @@ void SearchSession::update_problem(Problem updated, StepMotions motions) {
   if (plan_.steps.empty()) cursor_ = 0;
   ++updates_;
   // Replanning is what Sec. 9 does; the baseline keeps the old plan while it can.
-  needs_replan_ = options_.replan || plan_.steps.empty() ||
+  // A problem that did not change leaves the plan as good as it was.
+  needs_replan_ = needs_replan_ || (options_.replan && changed) || plan_.steps.empty() ||
                   first_illegal_step(problem_, at_, removed_, plan_.steps, cursor_) >= 0;
   if (std::all_of(seen_.begin(), seen_.end(), [](bool b) { return b; })) finished_ = exhausted_ = true;
 }
@@ -587,7 +600,8 @@ std::string SearchSession::to_json(int indent) const {
   for (const DoneStep& d : history_)
     hist.push_back({{"action", to_string(d.kind)},
                     {"target", d.kind == Action::Kind::move ? problem_.keyplaces[d.target].id
-                                                            : problem_.objects[d.target].id},
+                               : d.target < 0                   ? d.gone_id
+                                                                : problem_.objects[d.target].id},
                     {"duration", d.duration},
                     {"pick_failed", d.pick_failed},
                     {"target_found", d.target_found},
@@ -598,6 +612,7 @@ std::string SearchSession::to_json(int indent) const {
   j["history"] = hist;
   // Only after a reveal: older files read the same.
   if (!revealed_.empty()) j["revealed"] = json::parse(revealed_);
+  if (!corrected_.empty()) j["corrected"] = json::parse(corrected_);  // likewise
   return j.dump(indent);
 }
 
@@ -625,32 +640,43 @@ std::string read_file(const std::string& path) {
   return text;
 }
 
-}  // namespace
-
-void SearchSession::set_revealed_objects(const std::string& json_list) {
-  if (json_list.empty()) {
-    revealed_.clear();
-    return;
-  }
+/// A list given by the scene layer, as compact text ("" : none).
+std::string given_list(const std::string& json_list, const std::string& where) {
+  if (json_list.empty()) return "";
   json j;
   try {
     j = json::parse(json_list);
   } catch (const json::exception& e) {
-    throw Error(std::string("set_revealed_objects: not JSON: ") + e.what());
+    throw Error(where + ": not JSON: " + e.what());
   }
-  revealed_ = revealed_list(j, "set_revealed_objects");
+  return revealed_list(j, where);
 }
 
-std::string SearchSession::saved_revealed_objects(const std::string& path) {
+/// The list under `key` of a saved session file ("" : none).
+std::string saved_list(const std::string& path, const char* key) {
   json j;
   try {
     j = json::parse(read_file(path));
   } catch (const json::exception& e) {
     throw Error(path + ": not JSON: " + e.what());
   }
-  if (!j.is_object() || !j.contains("revealed")) return "";
-  return revealed_list(j["revealed"], path + ": revealed");
+  if (!j.is_object() || !j.contains(key)) return "";
+  return revealed_list(j[key], path + ": " + key);
 }
+
+}  // namespace
+
+void SearchSession::set_revealed_objects(const std::string& json_list) {
+  revealed_ = given_list(json_list, "set_revealed_objects");
+}
+
+std::string SearchSession::saved_revealed_objects(const std::string& path) { return saved_list(path, "revealed"); }
+
+void SearchSession::set_corrected_objects(const std::string& json_list) {
+  corrected_ = given_list(json_list, "set_corrected_objects");
+}
+
+std::string SearchSession::saved_corrected_objects(const std::string& path) { return saved_list(path, "corrected"); }
 
 SearchSession SearchSession::from_json(Problem problem, const std::string& text, StepMotions motions,
                                        const std::string& source) {
@@ -744,12 +770,18 @@ SearchSession SearchSession::from_json(Problem problem, const std::string& text,
       d.target = r.keyplace(p, r.at(h, "target", f), f + ".target");
     } else if (kind == "pick") {
       d.kind = Action::Kind::pick;
-      d.target = r.object(p, r.at(h, "target", f), f + ".target");
+      // A failed pick of an object found missing since names an object
+      // the problem no longer has (checked below: only a failed one).
+      const json& t = r.at(h, "target", f);
+      if (t.is_string() && p.object_index(t.get<std::string>()) < 0) d.gone_id = t.get<std::string>();
+      else d.target = r.object(p, t, f + ".target");
     } else {
       r.fail(f + ".action", "must be move or pick, not '" + kind + "'");
     }
     d.duration = r.number(r.at(h, "duration", f), f + ".duration");
     d.pick_failed = r.boolean(r.at(h, "pick_failed", f), f + ".pick_failed");
+    if (!d.gone_id.empty() && !d.pick_failed)
+      r.fail(f + ".target", "names no object of the problem ('" + d.gone_id + "'; only a failed pick may)");
     d.target_found = r.boolean(r.at(h, "target_found", f), f + ".target_found");
     d.cells_seen = static_cast<std::size_t>(r.integer(r.at(h, "cells_seen", f), f + ".cells_seen", 0, cells));
     if (h.is_object() && h.contains("placed_pose")) {
@@ -764,6 +796,7 @@ SearchSession SearchSession::from_json(Problem problem, const std::string& text,
     s.history_.push_back(d);
   }
   if (j.contains("revealed")) s.revealed_ = revealed_list(j["revealed"], source + ": revealed");
+  if (j.contains("corrected")) s.corrected_ = revealed_list(j["corrected"], source + ": corrected");
   // The rest of the plan must be legal from the saved state (it is
   // evaluated from there, as the residual problem would).
   if (!s.finished_ && !s.needs_replan_ && s.cursor_ < s.plan_.steps.size()) {

@@ -132,7 +132,10 @@ struct SessionOptions {
 /// A step done, as the session's history keeps it.
 struct DoneStep {
   Action::Kind kind = Action::Kind::move;
+  /// Key-place or object index; -1 for a failed pick of an object that has
+  /// left the problem since (found missing): then `gone_id` names it.
   int target = -1;
+  std::string gone_id;
   double duration = 0.0;   ///< seconds it took (observed, or the problem's)
   bool pick_failed = false;
   bool target_found = false;
@@ -186,15 +189,20 @@ class SearchSession {
   /// or for pick_failed after a move).
   void observe(const Observation& observation);
   /// The world is not what the problem said (Dogar Sec. 9: an object was
-  /// revealed): `updated` is the problem of the world as now known (the
-  /// builder's, rebuilt: ProblemBuilder::set_revealed), with the same
+  /// revealed; or a known object is elsewhere or not there): `updated` is
+  /// the problem of the world as now known (the builder's, rebuilt:
+  /// ProblemBuilder::set_revealed, set_corrections), with the same
   /// key-places and every object the search has picked, by id. The state
   /// carries over by id: where the robot stands, what is removed; the
   /// cells seen are those some state so far shows in `updated` (the
   /// history replayed: a cell the revealed object hides was not seen after
-  /// all). next_step() then plans again; with replan=false the old plan
-  /// goes on while its steps are legal. Error with a step pending, after
-  /// the search is over, or for a problem that does not fit the state.
+  /// all). A failed pick of an object `updated` no longer has (missing)
+  /// stays in the history by id (DoneStep::gone_id). next_step() then
+  /// plans again, unless `updated` is the problem the session had (a
+  /// correction that changed no cell, view or pick); with replan=false the
+  /// old plan goes on while its steps are legal. Error with a step
+  /// pending, after the search is over, or for a problem that does not fit
+  /// the state.
   void update_problem(Problem updated, StepMotions motions = {});
   int problem_updates() const { return updates_; }  ///< update_problem calls so far
   /// The objects the scene layer revealed so far (Dogar Sec. 9), as it
@@ -209,6 +217,13 @@ class SearchSession {
   /// loading it: the caller rebuilds the problem with those objects, then
   /// load()s the file for that problem.
   static std::string saved_revealed_objects(const std::string& path);
+  /// The same for the known objects the scene layer corrected (found
+  /// elsewhere or missing: ProblemBuilder::set_corrections), as a JSON list
+  /// of geometry::corrections_from_yaml's entries, kept as given; saved as
+  /// "corrected" (apply_corrections sets it).
+  void set_corrected_objects(const std::string& json_list);
+  const std::string& corrected_objects() const { return corrected_; }
+  static std::string saved_corrected_objects(const std::string& path);
 
   const Problem& problem() const { return problem_; }
   const SessionOptions& options() const { return options_; }
@@ -266,6 +281,7 @@ class SearchSession {
   double planning_time_s_ = 0.0;
   std::vector<DoneStep> history_;
   std::string revealed_;  ///< compact JSON list, "" : none
+  std::string corrected_;  ///< compact JSON list, "" : none
 };
 
 /// connected-components for Dogar's one-key-place problems, else
