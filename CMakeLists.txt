@@ -148,6 +148,7 @@ add_library(objsearch_scene STATIC
   cpp/builder/scene_objects.cpp
   cpp/session/build_motions.cpp
   cpp/session/hidden_world.cpp
+  cpp/session/corrections.cpp
   cpp/session/hidden_simulate.cpp
 )
 foreach(lib objsearch_core objsearch_scene)

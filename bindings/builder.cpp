@@ -502,6 +502,20 @@ void init_builder(py::module_& m) {
          "entries (dicts, or their YAML/JSON text), e.g. {'id': 'can', 'shape': {'box': [0.04, 0.04, 0.08]}, "
          "'pose': {'xyz': [x, y, z]}, 'container': 'shelf'}. Each must fit in the target (Dogar Sec. 9) and stand "
          "over a static part; problem() then rebuilds")
+      .def("set_corrections", [](builder::ProblemBuilder& b, const py::object& corrections) {
+        const std::string text = py::isinstance<py::str>(corrections)
+                                     ? corrections.cast<std::string>()
+                                     : py::module_::import("json").attr("dumps")(corrections).cast<std::string>();
+        b.set_corrections(geometry::corrections_from_yaml(text, "corrections"));
+      }, py::arg("corrections"),
+         "Known objects found elsewhere or not there, replacing those given before: a list of {'id': ..., 'pose': "
+         "{'xyz': [x, y, z], 'quat': [w, x, y, z]}, 'container': ...} (container optional) or {'id': ..., "
+         "'missing': True} (dicts, or their YAML/JSON text); problem() then rebuilds what reads the objects")
+      .def_property_readonly("corrected_ids", [](const builder::ProblemBuilder& b) {
+        std::vector<std::string> out;
+        for (const auto& c : b.corrections()) out.push_back(c.id);
+        return out;
+      }, "the objects set_corrections gave, in its order")
       .def_property_readonly("revealed_ids", [](const builder::ProblemBuilder& b) {
         std::vector<std::string> out;
         for (const auto& o : b.revealed()) out.push_back(o.id);

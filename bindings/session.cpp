@@ -13,6 +13,7 @@
 #include "objsearch/builder/problem_builder.hpp"
 #include "objsearch/error.hpp"
 #include "objsearch/session/build_motions.hpp"
+#include "objsearch/session/corrections.hpp"
 #include "objsearch/session/hidden_simulate.hpp"
 #include "objsearch/session/search_session.hpp"
 #include "objsearch/session/simulate.hpp"
@@ -226,6 +227,12 @@ void init_session(py::module_& m) {
       .def_static("saved_revealed_objects", [](const bindings::PathLike& path) {
         return SearchSession::saved_revealed_objects(bindings::path_of(path));
       }, py::arg("path"), "The revealed_objects of a saved session file ('': none), to rebuild its problem before load")
+      .def_property("corrected_objects", &SearchSession::corrected_objects, &SearchSession::set_corrected_objects,
+                    "The known objects corrected so far (moved, missing) as a JSON list of correction entries, as "
+                    "given to the builder ('': none); saved and loaded with the state, not read by the session")
+      .def_static("saved_corrected_objects", [](const bindings::PathLike& path) {
+        return SearchSession::saved_corrected_objects(bindings::path_of(path));
+      }, py::arg("path"), "The corrected_objects of a saved session file ('': none), to rebuild its problem before load")
       .def_property_readonly("problem", &SearchSession::problem, "the problem searched")
       .def_property_readonly("planner", [](const SearchSession& self) { return self.options().planner; })
       .def_property_readonly("finished", &SearchSession::finished)
@@ -265,7 +272,8 @@ void init_session(py::module_& m) {
         for (const DoneStep& d : self.history()) {
           py::dict e(py::arg("action") = to_string(d.kind),
                      py::arg("target") = d.kind == Action::Kind::move ? self.problem().keyplaces[d.target].id
-                                                                      : self.problem().objects[d.target].id,
+                                         : d.target < 0                   ? d.gone_id
+                                                                          : self.problem().objects[d.target].id,
                      py::arg("duration") = d.duration, py::arg("pick_failed") = d.pick_failed,
                      py::arg("target_found") = d.target_found, py::arg("cells_seen") = d.cells_seen);
           // Only where something was put down, as in the saved state.
@@ -331,6 +339,12 @@ void init_session(py::module_& m) {
       .def_property_readonly("build_seconds", &HiddenWorld::build_seconds, "their seconds")
       .def_property_readonly("build_stages", &HiddenWorld::build_stages, "the stages each build ran");
 
+  m.def("apply_corrections", [](SearchSession& session, builder::ProblemBuilder& builder, const std::string& entries) {
+    session::apply_corrections(session, builder, entries);
+  }, py::arg("session"), py::arg("builder"), py::arg("entries"),
+        "Known objects found elsewhere or missing (a JSON list of {id, pose, container?} / {id, missing: true}), "
+        "after observe(): merged by id into the session's corrections, the builder rebuilt with them and its "
+        "problem handed to update_problem (C++ session::apply_corrections)");
   m.def("simulate_hidden_searches", [](HiddenWorld& world, const PlanView& plan, const std::vector<int>& target_cells,
                                        const std::string& planner, const AnyDict& settings,
                                        const py::typing::Optional<py::float_>& time_limit, std::uint64_t seed,
