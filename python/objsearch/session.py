@@ -88,8 +88,8 @@ class Search:
         motions, the same build's report). Given the scene instead (a Scene
         or its YAML file, built with ``robot`` and ``seed`` as when the
         session was made), the problem is rebuilt with the objects the file
-        says were revealed (see reveal()), so a session saved after a reveal
-        loads."""
+        says were revealed and corrected (see reveal(), moved(),
+        missing()), so a session saved after them loads."""
         self = cls.__new__(cls)
         if isinstance(problem, Problem):
             self._scene_of(problem, robot, seed, threads)
@@ -99,18 +99,21 @@ class Search:
                 raise _core.Error("Search.load: give a report only with a Problem (a scene is built here, with its own)")
             self._scene_of(problem, robot, seed, threads)
             revealed = SearchSession.saved_revealed_objects(path)
+            corrected = SearchSession.saved_corrected_objects(path)
             builder = self._builder_for()
             if revealed:
                 builder.set_revealed(revealed)
+            if corrected:
+                builder.set_corrections(corrected)
             self.problem, self.report = builder.problem()
         self.session = SearchSession.load(self.problem, path, self.report)
         return self
 
-    def _builder_for(self) -> ProblemBuilder:
+    def _builder_for(self, what: str = "reveal") -> ProblemBuilder:
         if self._scene is None:
-            raise _core.Error("Search.reveal: the session was made from a problem, not a scene: build the problem "
-                              "again with the objects (objsearch.ProblemBuilder.set_revealed) and call "
-                              "update_problem")
+            raise _core.Error(f"Search.{what}: the session was made from a problem, not a scene: build the problem "
+                              "again with the objects (objsearch.ProblemBuilder.set_revealed, set_corrections) and "
+                              "call update_problem")
         if self._builder is None:
             robot, seed, threads = self._build_args
             self._builder = ProblemBuilder(self._scene, robot=robot, seed=seed, threads=threads)
@@ -139,6 +142,43 @@ class Search:
     def revealed(self) -> List[Dict[str, Any]]:
         """The objects reveal() was given so far, in order (kept in the saved state)."""
         text = self.session.revealed_objects
+        return json.loads(text) if text else []
+
+    def moved(self, objects: Sequence[Dict[str, Any]]) -> None:
+        """Known objects the robot's camera found somewhere else than the
+        problem had them, after observe() of the step that showed them:
+        ``{"id": ..., "pose": {"xyz": [x, y, z], "quat": [w, x, y, z]}}``
+        (the scene format's pose; a quaternion must be unit), optionally
+        with ``"container"``. The scene is rebuilt with every correction so
+        far (objsearch.ProblemBuilder.set_corrections: only what reads the
+        objects), the session takes the new problem (update_problem: the
+        state carries over by id, the cells seen are replayed, next_step()
+        plans again), and the corrections go in the saved state. An object
+        the search has picked, one not in the scene, a pose inside a static
+        part or another object: an error naming it, nothing changed. Only
+        for a session made from a scene (docs/execution.md, "Moved and
+        missing objects")."""
+        self._correct([dict(o) for o in objects], "moved")
+
+    def missing(self, ids: Sequence[str]) -> None:
+        """Known objects that are not there at all (the camera sees where
+        they should stand, or a pick found nothing), after observe(): they
+        leave the problem (nothing to pick, nothing hidden behind them), as
+        moved() does otherwise."""
+        if isinstance(ids, str):
+            raise _core.Error("Search.missing: give a list of object ids, not one string")
+        self._correct([{"id": str(i), "missing": True} for i in ids], "missing")
+
+    def _correct(self, entries: List[Dict[str, Any]], what: str) -> None:
+        builder = self._builder_for(what)
+        _core.apply_corrections(self.session, builder, json.dumps(entries))
+        self.problem, self.report = builder.problem()
+
+    @property
+    def corrected(self) -> List[Dict[str, Any]]:
+        """The corrections moved() and missing() were given so far, one per
+        object (the latest), in the order first given (kept in the saved state)."""
+        text = self.session.corrected_objects
         return json.loads(text) if text else []
 
     def next_step(self) -> Action:

@@ -8,7 +8,7 @@ import numpy.typing
 import os
 import typing
 from . import generators
-__all__: list[str] = ['Action', 'BaseOptions', 'BuildOptions', 'BuildReport', 'CellOptions', 'Error', 'HiddenWorld', 'Improvement', 'KeyplaceOptions', 'OcclusionOptions', 'ParameterInfo', 'PickOptions', 'PlacementOptions', 'Plan', 'PlanStats', 'PlannerInfo', 'Problem', 'ProblemBuilder', 'RayScene', 'RobotModel', 'Scene', 'SearchSession', 'SimpleManipulatorOptions', 'Status', 'Step', 'StopReason', 'Stopped', 'SweptOptions', 'build_problem', 'evaluate', 'generators', 'load_plan', 'load_problem', 'load_scene', 'plan', 'planners', 'read_srdf', 'robot_named', 'save_problem', 'save_scene', 'simulate_hidden_searches', 'simulate_searches']
+__all__: list[str] = ['Action', 'BaseOptions', 'BuildOptions', 'BuildReport', 'CellOptions', 'Error', 'HiddenWorld', 'Improvement', 'KeyplaceOptions', 'OcclusionOptions', 'ParameterInfo', 'PickOptions', 'PlacementOptions', 'Plan', 'PlanStats', 'PlannerInfo', 'Problem', 'ProblemBuilder', 'RayScene', 'RobotModel', 'Scene', 'SearchSession', 'SimpleManipulatorOptions', 'Status', 'Step', 'StopReason', 'Stopped', 'SweptOptions', 'apply_corrections', 'build_problem', 'evaluate', 'generators', 'load_plan', 'load_problem', 'load_scene', 'plan', 'planners', 'read_srdf', 'robot_named', 'save_problem', 'save_scene', 'simulate_hidden_searches', 'simulate_searches']
 class Error(ValueError):
     pass
 class Stopped(RuntimeError):
@@ -1088,9 +1088,18 @@ class ProblemBuilder:
         """
         (Problem, BuildReport) of the scene as now known; after set_revealed, the stages that read the objects are run again (with a robot, only the new objects' pick motions and the sweeps against what is new)
         """
+    def set_corrections(self, corrections: typing.Any) -> None:
+        """
+        Known objects found elsewhere or not there, replacing those given before: a list of {'id': ..., 'pose': {'xyz': [x, y, z], 'quat': [w, x, y, z]}, 'container': ...} (container optional) or {'id': ..., 'missing': True} (dicts, or their YAML/JSON text); problem() then rebuilds what reads the objects
+        """
     def set_revealed(self, objects: typing.Any) -> None:
         """
         The objects found beyond the known ones, replacing those given before: a list of the scene format's object entries (dicts, or their YAML/JSON text), e.g. {'id': 'can', 'shape': {'box': [0.04, 0.04, 0.08]}, 'pose': {'xyz': [x, y, z]}, 'container': 'shelf'}. Each must fit in the target (Dogar Sec. 9) and stand over a static part; problem() then rebuilds
+        """
+    @property
+    def corrected_ids(self) -> list[str]:
+        """
+        the objects set_corrections gave, in its order
         """
     @property
     def hidden_ids(self) -> list[str]:
@@ -1213,6 +1222,11 @@ class SearchSession:
         A session saved with save, for the same problem
         """
     @staticmethod
+    def saved_corrected_objects(path: str | os.PathLike[str]) -> str:
+        """
+        The corrected_objects of a saved session file ('': none), to rebuild its problem before load
+        """
+    @staticmethod
     def saved_revealed_objects(path: str | os.PathLike[str]) -> str:
         """
         The revealed_objects of a saved session file ('': none), to rebuild its problem before load
@@ -1245,6 +1259,14 @@ class SearchSession:
         """
         The world as now known (an object revealed: the problem rebuilt with it): the state carries over by id, the cells seen are replayed, and next_step plans again
         """
+    @property
+    def corrected_objects(self) -> str:
+        """
+        The known objects corrected so far (moved, missing) as a JSON list of correction entries, as given to the builder ('': none); saved and loaded with the state, not read by the session
+        """
+    @corrected_objects.setter
+    def corrected_objects(self, arg1: str) -> None:
+        ...
     @property
     def elapsed(self) -> float:
         """
@@ -1381,6 +1403,10 @@ class HiddenWorld:
         """
         the problem with every object: where the target may be
         """
+def apply_corrections(session: SearchSession, builder: ProblemBuilder, entries: str) -> None:
+    """
+    Known objects found elsewhere or missing (a JSON list of {id, pose, container?} / {id, missing: true}), after observe(): merged by id into the session's corrections, the builder rebuilt with them and its problem handed to update_problem (C++ session::apply_corrections)
+    """
 def build_problem(scene: Scene, *, options: BuildOptions | None = None, robot: str | os.PathLike[str] | RobotModel = 'scene', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: collections.abc.Callable[[str, int, int], None] | None = None, search_paths: collections.abc.Sequence[str | os.PathLike[str]] = [], method: str = 'coherent') -> tuple[Problem, BuildReport]:
     """
     Scene -> (Problem, BuildReport): cells, key-places, occluder sets, pick and base motions. robot: 'scene', 'default', 'simple', a URDF file or a RobotModel; progress(stage, done, total)
