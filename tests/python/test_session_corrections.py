@@ -1,0 +1,152 @@
+"""Known objects found elsewhere or not there, from Python (docs/execution.md,
+"Moved and missing objects"): Search.moved and Search.missing rebuild the
+scene (ProblemBuilder.set_corrections) and the session replans; checked
+against fresh builds of the scene file as corrected, reveal times computed
+from that build by bench.reveal_times, and the exact planner. Then the
+errors, and the corrections in the saved state."""
+import json
+
+import pytest
+import yaml
+
+import objsearch
+from objsearch import bench
+
+from docs_snippets import ROOT
+
+TABLETOP = ROOT / "data/scenes/tabletop.yaml"
+# In front of box2 (left front of the table), clear of everything.
+FRONT_LEFT = {"xyz": [0.17, 0.15, 0.85]}
+
+
+def fresh(tmp_path, name, edit):
+    """An independent build: the scene file, its objects edited as a map
+    maker would, built from a file of its own."""
+    doc = yaml.safe_load(TABLETOP.read_text())
+    doc["objects"] = edit([dict(o) for o in doc["objects"]])
+    path = tmp_path / name / "tabletop.yaml"
+    path.parent.mkdir()
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    problem, _ = objsearch.build_problem(path)
+    return problem
+
+
+def moved_in_file(object_id, pose):
+    return lambda objects: [dict(o, pose=pose) if o["id"] == object_id else o for o in objects]
+
+
+def deleted_in_file(object_id):
+    return lambda objects: [o for o in objects if o["id"] != object_id]
+
+
+def as_dict(problem, tmp_path, name):
+    path = tmp_path / name
+    objsearch.save_problem(problem, path)
+    d = json.loads(path.read_text())
+    del d["meta"]["built_from"]  # the scene file's path: the fresh build's is another
+    return d
+
+
+def check_state_and_replan(search, truth, tmp_path):
+    """The cells seen are those the steps done reveal in the fresh build, and
+    the new plan is the exact planner's optimum of what is left."""
+    assert search.session.replan_pending
+    replans = search.replans
+    search.next_step()
+    assert search.replans == replans + 1
+    done = [(h["action"], h["target"]) for h in search.history if not h["pick_failed"]]
+    rest = search.session.plan_steps[search.session.plan_position:]
+    times = bench.reveal_times(as_dict(truth, tmp_path, "truth.json"), done + rest)
+    elapsed = sum(h["duration"] for h in search.history if not h["pick_failed"])
+    assert list(search.session.seen) == [t <= elapsed + 1e-9 for t in times]
+    w = truth.cell_weights
+    left = [c for c, s in enumerate(list(search.session.seen)) if not s]
+    remaining = sum(w[c] * (times[c] - elapsed) for c in left) / sum(w[c] for c in left)
+    optimum = objsearch.plan(search.residual_problem(), "exact")
+    assert optimum.status == "optimal"
+    assert remaining == pytest.approx(optimum.expected_time, rel=1e-9)
+
+
+def test_a_moved_then_a_missing_object_rebuild_the_problem_as_fresh_builds_and_the_session_replans(tmp_path):
+    search = objsearch.Search(TABLETOP, planner="connected-components")
+    for _ in range(2):
+        assert search.next_step().kind == "pick"
+        search.observe(target_found=False)
+    standing = [o for o in ("bottle1", "bottle2", "bottle0") if o not in search.removed]
+    assert "box2" not in search.removed
+    mover = standing[0]
+    search.moved([{"id": mover, "pose": FRONT_LEFT}])
+    truth = fresh(tmp_path, "moved", moved_in_file(mover, FRONT_LEFT))
+    assert as_dict(search.problem, tmp_path, "ours.json") == as_dict(truth, tmp_path, "fresh.json")
+    assert search.corrected == [{"id": mover, "pose": FRONT_LEFT}]
+    check_state_and_replan(search, truth, tmp_path)
+
+    # The next pick finds nothing there: the object is missing.
+    action = search.next_step()
+    assert action.kind == "pick"
+    search.observe(pick_failed=True)
+    search.missing([action.target])
+    edit = moved_in_file(mover, FRONT_LEFT)
+    truth = fresh(tmp_path, "missing", lambda objects: deleted_in_file(action.target)(edit(objects)))
+    assert as_dict(search.problem, tmp_path, "ours2.json") == as_dict(truth, tmp_path, "fresh2.json")
+    assert action.target not in search.problem.object_ids
+    assert search.history[-1]["target"] == action.target and search.history[-1]["pick_failed"]
+    check_state_and_replan(search, truth, tmp_path)
+    while search.next_step().kind != "done":
+        assert search.next_step().target != action.target
+        search.observe(target_found=False)
+    assert search.finished
+
+
+def test_corrections_refuse_what_they_cannot_rebuild(tmp_path):
+    problem, _ = objsearch.build_problem(TABLETOP)
+    with pytest.raises(objsearch.Error, match=r"Search.missing: the session was made from a problem, not a scene"):
+        objsearch.Search(problem, planner="connected-components").missing(["box1"])
+    search = objsearch.Search(TABLETOP, planner="connected-components")
+    picked = search.next_step().target
+    search.observe(target_found=False)
+    before = search.session.to_json()
+    with pytest.raises(objsearch.Error, match=f"object '{picked}' was picked by the search already"):
+        search.moved([{"id": picked, "pose": FRONT_LEFT}])
+    with pytest.raises(objsearch.Error, match="object 'mug' is not an object of the scene"):
+        search.missing(["mug"])
+    with pytest.raises(objsearch.Error, match="object 'bottle1': expected a unit quaternion"):
+        search.moved([{"id": "bottle1", "pose": {"xyz": [0.17, 0.15, 0.85], "quat": [1, 0, 0, 0.5]}}])
+    with pytest.raises(objsearch.Error, match="moved object 'bottle1' .* overlaps the static part 'table/top'"):
+        search.moved([{"id": "bottle1", "pose": {"xyz": [0.17, 0.15, 0.8]}}])
+    with pytest.raises(objsearch.Error, match="moved object 'bottle1' .* overlaps the object 'box2'"):
+        search.moved([{"id": "bottle1", "pose": {"xyz": [0.17, 0.37, 0.85]}}])
+    with pytest.raises(objsearch.Error, match="give a list of object ids"):
+        search.missing("box1")
+    assert search.session.to_json() == before and search.corrected == []
+
+
+def test_a_session_saved_after_corrections_loads_from_the_scene(tmp_path):
+    search = objsearch.Search(TABLETOP, planner="connected-components")
+    first = search.next_step().target
+    search.observe(pick_failed=True)
+    search.missing([first])
+    mover = "bottle2" if first == "bottle1" else "bottle1"
+    search.moved([{"id": mover, "pose": FRONT_LEFT}])
+    search.next_step()  # planned again; pending
+    saved = tmp_path / "state.json"
+    search.save(saved)
+    assert json.loads(saved.read_text())["corrected"] == [{"id": first, "missing": True},
+                                                         {"id": mover, "pose": FRONT_LEFT}]
+    back = objsearch.Search.load(TABLETOP, saved)
+    assert as_dict(back.problem, tmp_path, "back.json") == as_dict(search.problem, tmp_path, "ours.json")
+    assert back.session.to_json() == search.session.to_json()
+    assert back.corrected == search.corrected
+    assert back.history[0]["target"] == first  # the failed pick of the missing object, by id
+    # It goes on as the original does, and takes the next correction: the
+    # mover is moved again (its entry replaced, not added).
+    assert back.next_step().target == search.next_step().target
+    for s in (search, back):
+        s.observe(target_found=False)
+        s.moved([{"id": mover, "pose": {"xyz": [1.25, 0.4, 0.85]}}])
+    assert as_dict(back.problem, tmp_path, "back2.json") == as_dict(search.problem, tmp_path, "ours2.json")
+    assert [c["id"] for c in back.corrected] == [first, mover]
+    assert back.next_step().target == search.next_step().target
+    # The problem without the corrections is not the one the file was saved for.
+    with pytest.raises(objsearch.Error, match="fingerprint"):
+        objsearch.Search.load(objsearch.build_problem(TABLETOP)[0], saved)
