@@ -270,6 +270,32 @@ TEST_CASE("corrections: the session takes them, replans the residual problem opt
   CHECK(s.finished());
 }
 
+TEST_CASE("corrections: replanning after a move beats going on with the old plan, which stays legal",
+          "[corrections]") {
+  // bottle1 found at the table's front right, after the first plan's two
+  // picks: the old plan's rest can still be done, but is far from optimal.
+  std::vector<double> expected;
+  for (const bool replan : {true, false}) {
+    INFO("replan " << replan);
+    builder::ProblemBuilder b(geometry::load_scene(kTabletop));
+    SessionOptions o;
+    o.planner = "connected-components";
+    o.replan = replan;
+    SearchSession s(b.problem(), o);
+    for (int i = 0; i < 2; ++i) {
+      CHECK(s.next_step().target_id != "bottle1");
+      s.observe({});
+    }
+    apply_corrections(s, b, R"([{"id": "bottle1", "pose": {"xyz": [0.9, 0.05, 0.85]}}])");
+    CHECK(s.replan_pending() == replan);
+    const Residual res = s.residual();
+    s.next_step();
+    expected.push_back(evaluate(res.problem, rest_in(s, res.problem)).expected_time);
+    if (replan) CHECK(rel_equal(expected.back(), exact_optimum(res.problem), 1e-9));
+  }
+  CHECK(expected[1] > expected[0] * 1.2);
+}
+
 TEST_CASE("corrections: a moved object that would have blocked a pick done already", "[corrections]") {
   // The map was wrong, or the object was moved during the search: either
   // way the picked object is gone and the search goes on from there.

@@ -17,6 +17,9 @@ from docs_snippets import ROOT
 TABLETOP = ROOT / "data/scenes/tabletop.yaml"
 # In front of box2 (left front of the table), clear of everything.
 FRONT_LEFT = {"xyz": [0.17, 0.15, 0.85]}
+# The front right: after the first plan's two picks, bottle1 there leaves
+# the old plan's rest legal but far from optimal.
+FRONT_RIGHT = {"xyz": [0.9, 0.05, 0.85]}
 
 
 def fresh(tmp_path, name, edit):
@@ -72,13 +75,12 @@ def test_a_moved_then_a_missing_object_rebuild_the_problem_as_fresh_builds_and_t
     for _ in range(2):
         assert search.next_step().kind == "pick"
         search.observe(target_found=False)
-    standing = [o for o in ("bottle1", "bottle2", "bottle0") if o not in search.removed]
-    assert "box2" not in search.removed
-    mover = standing[0]
-    search.moved([{"id": mover, "pose": FRONT_LEFT}])
-    truth = fresh(tmp_path, "moved", moved_in_file(mover, FRONT_LEFT))
+    mover = "bottle1"
+    assert mover not in search.removed
+    search.moved([{"id": mover, "pose": FRONT_RIGHT}])
+    truth = fresh(tmp_path, "moved", moved_in_file(mover, FRONT_RIGHT))
     assert as_dict(search.problem, tmp_path, "ours.json") == as_dict(truth, tmp_path, "fresh.json")
-    assert search.corrected == [{"id": mover, "pose": FRONT_LEFT}]
+    assert search.corrected == [{"id": mover, "pose": FRONT_RIGHT}]
     check_state_and_replan(search, truth, tmp_path)
 
     # The next pick finds nothing there: the object is missing.
@@ -86,7 +88,7 @@ def test_a_moved_then_a_missing_object_rebuild_the_problem_as_fresh_builds_and_t
     assert action.kind == "pick"
     search.observe(pick_failed=True)
     search.missing([action.target])
-    edit = moved_in_file(mover, FRONT_LEFT)
+    edit = moved_in_file(mover, FRONT_RIGHT)
     truth = fresh(tmp_path, "missing", lambda objects: deleted_in_file(action.target)(edit(objects)))
     assert as_dict(search.problem, tmp_path, "ours2.json") == as_dict(truth, tmp_path, "fresh2.json")
     assert action.target not in search.problem.object_ids
