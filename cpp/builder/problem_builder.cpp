@@ -135,16 +135,20 @@ void ProblemBuilder::set_objects(std::vector<geometry::ObjectCorrection> correct
                                  std::vector<geometry::MovableObject> revealed) {
   geometry::Scene next = scene_;
   next.objects = detail::corrected_objects(scene_, known_, hidden_, revealed, corrections);
-  const std::size_t first_revealed = next.objects.size() - revealed.size();
-  for (std::size_t i = first_revealed; i < next.objects.size(); ++i)
-    next.objects[i].hidden = true;  // validate_scene's size rule applies to what was hidden
+  auto revealed_index = [&](const std::string& id) {
+    for (std::size_t r = 0; r < revealed.size(); ++r)
+      if (revealed[r].id == id) return static_cast<int>(r);
+    return -1;
+  };
+  // validate_scene's size rule applies to what was hidden.
+  for (auto& o : next.objects) o.hidden = revealed_index(o.id) >= 0;
   geometry::validate_scene(next);
   // The kept key-places and base motions were placed on the floor without
   // the revealed objects: one that adds to the floor's obstacles (below the
   // robot's height, outside every static's footprint) could stand on them.
-  for (std::size_t r = 0; r < revealed.size(); ++r)
-    detail::check_on_floor(scene_, revealed[r],
-                           "set_revealed: revealed object " + std::to_string(r) + " ('" + revealed[r].id + "')");
+  for (const auto& o : next.objects)
+    if (const int r = revealed_index(o.id); r >= 0)
+      detail::check_on_floor(scene_, o, "set_revealed: revealed object " + std::to_string(r) + " ('" + o.id + "')");
   for (auto& o : next.objects) o.hidden = false;
   scene_ = std::move(next);
   revealed_ = std::move(revealed);

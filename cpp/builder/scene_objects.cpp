@@ -71,14 +71,15 @@ std::vector<geometry::MovableObject> corrected_objects(const geometry::Scene& sc
       if (list[i].id == id) return static_cast<int>(i);
     return -1;
   };
-  std::vector<const geometry::ObjectCorrection*> of(known.size(), nullptr);
+  // Known objects, then revealed ones: a correction may name either.
+  std::vector<geometry::MovableObject> all = known;
+  all.insert(all.end(), revealed.begin(), revealed.end());
+  std::vector<const geometry::ObjectCorrection*> of(all.size(), nullptr);
   for (std::size_t k = 0; k < corrections.size(); ++k) {
     const geometry::ObjectCorrection& c = corrections[k];
     const std::string who = name + "object '" + c.id + "'";
-    const int i = index_in(known, c.id);
+    const int i = index_in(all, c.id);
     if (i < 0) {
-      if (index_in(revealed, c.id) >= 0)
-        throw Error(who + " was revealed, not in the scene: give set_revealed its new pose (or leave it out)");
       if (index_in(hidden, c.id) >= 0) throw Error(who + " is hidden and not revealed: the robot does not know it yet");
       throw Error(who + " is not an object of the scene" + (scene.source.empty() ? "" : " '" + scene.source + "'"));
     }
@@ -94,15 +95,14 @@ std::vector<geometry::MovableObject> corrected_objects(const geometry::Scene& sc
       throw Error(who + ": '" + c.container + "' is not a container of the scene");
   }
   std::vector<geometry::MovableObject> out;
-  for (std::size_t i = 0; i < known.size(); ++i) {
+  for (std::size_t i = 0; i < all.size(); ++i) {
     if (of[i] && of[i]->missing) continue;
-    out.push_back(known[i]);
+    out.push_back(all[i]);
     if (!of[i]) continue;
     out.back().pose = of[i]->pose;
     if (!of[i]->container.empty()) out.back().container = of[i]->container;
   }
   const std::size_t n = out.size();
-  for (const auto& r : revealed) out.push_back(r);
   // A moved object must be where it can be: not inside a static part or
   // another object (1 mm allowed: standing on or against one touches it).
   constexpr double kTouch = 1e-3;

@@ -13,9 +13,9 @@ namespace objsearch::builder::detail {
 /// object on the floor. `what` starts the message.
 void check_on_floor(const geometry::Scene& scene, const geometry::MovableObject& o, const std::string& what);
 
-/// `known` with `corrections` applied (in known's order, missing ones left
-/// out), then `revealed`. Error naming the object and why for a correction
-/// that does not fit (ProblemBuilder::set_corrections).
+/// `known`, then `revealed`, with `corrections` applied (a moved object in
+/// its place, a missing one left out). Error naming the object and why for
+/// a correction that does not fit (ProblemBuilder::set_corrections).
 std::vector<geometry::MovableObject> corrected_objects(const geometry::Scene& scene,
                                                        const std::vector<geometry::MovableObject>& known,
                                                        const std::vector<geometry::MovableObject>& hidden,

@@ -145,8 +145,9 @@ class Search:
         return json.loads(text) if text else []
 
     def moved(self, objects: Sequence[Dict[str, Any]]) -> None:
-        """Known objects the robot's camera found somewhere else than the
-        problem had them, after observe() of the step that showed them:
+        """Known objects (the scene's, or revealed ones) the robot's camera
+        found elsewhere than the problem had them, after observe() of the
+        step that showed them:
         ``{"id": ..., "pose": {"xyz": [x, y, z], "quat": [w, x, y, z]}}``
         (the scene format's pose; a quaternion must be unit), optionally
         with ``"container"``. The scene is rebuilt with every correction so

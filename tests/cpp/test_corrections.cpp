@@ -141,7 +141,7 @@ TEST_CASE("corrections: a moved or missing object rebuilds what a fresh build of
   CHECK(problem_to_json(b.problem()) == original);
 }
 
-TEST_CASE("corrections: kept through reveals, and a reveal's objects are not corrected", "[corrections]") {
+TEST_CASE("corrections: kept through reveals, and of revealed objects too", "[corrections]") {
   const geometry::Scene scene = geometry::load_scene(kFig13);
   builder::ProblemBuilder b(scene);
   REQUIRE(b.hidden_objects().size() == 2);
@@ -155,8 +155,14 @@ TEST_CASE("corrections: kept through reveals, and a reveal's objects are not cor
   object_of(fresh, "h1").hidden = false;
   CHECK(problem_to_json(b.problem()) == problem_to_json(builder::build_problem(fresh)));
   CHECK(b.corrections().size() == 1);
-  CHECK_THROWS_WITH(b.set_corrections(geometry::corrections_from_yaml(R"([{"id": "h1", "missing": true}])", "c")),
-                    Contains("object 'h1' was revealed") && Contains("set_revealed"));
+  // The revealed h1 seen again elsewhere on the table (its place in the
+  // scene's order kept: after the known objects).
+  const std::string before_move = problem_to_json(b.problem());
+  b.set_corrections(geometry::corrections_from_yaml(
+      R"([{"id": "a", "missing": true}, {"id": "h1", "pose": {"xyz": [0.6, 0.45, 0.8]}}])", "camera"));
+  object_of(fresh, "h1").pose.translation() = geometry::Vec3(0.6, 0.45, 0.8);
+  CHECK(problem_to_json(b.problem()) == problem_to_json(builder::build_problem(fresh)));
+  CHECK(problem_to_json(b.problem()) != before_move);
   CHECK_THROWS_WITH(b.set_corrections(geometry::corrections_from_yaml(R"([{"id": "h2", "missing": true}])", "c")),
                     Contains("object 'h2' is hidden and not revealed"));
 }

@@ -184,18 +184,20 @@ class ProblemBuilder {
   /// sweeps only against what is new: the same bytes as a fresh build.
   void set_revealed(std::vector<geometry::MovableObject> objects);
   const std::vector<geometry::MovableObject>& revealed() const { return revealed_; }
-  /// Known objects (the scene's, not hidden) found somewhere else or not
-  /// there at all, replacing those given before (docs/execution.md, "Moved
-  /// and missing objects"). A moved object takes its new pose (and
-  /// container, when given) in its place in the scene's order; a missing
-  /// one leaves the scene. As for set_revealed, the key-places and base
-  /// motions stay and cells, occluder sets, picks and the problem are
-  /// rebuilt on the next call. Error, naming the object and why, for an id
-  /// that is not a known object (unknown, hidden, revealed), one given
-  /// twice, a pose that is not finite or not a rotation, an unknown
-  /// container, a moved object that overlaps a static part or another
-  /// object (by more than 1 mm) or that stands on the floor outside every
-  /// static's footprint (set_revealed's rule). On error nothing changes.
+  /// Known objects (the scene's not hidden, or revealed ones) found
+  /// somewhere else or not there at all, replacing those given before
+  /// (docs/execution.md, "Moved and missing objects"). A moved object takes
+  /// its new pose (and container, when given) in its place in scene()'s
+  /// order; a missing one leaves the scene. Kept across set_revealed (which
+  /// must then still give every revealed object a correction names). As for
+  /// set_revealed, the key-places and base motions stay and cells, occluder
+  /// sets, picks and the problem are rebuilt on the next call. Error,
+  /// naming the object and why, for an id that is not a known object
+  /// (unknown, or hidden and not revealed), one given twice, a pose that is
+  /// not finite or not a rotation, an unknown container, a moved object
+  /// that overlaps a static part or another object (by more than 1 mm) or
+  /// that stands on the floor outside every static's footprint
+  /// (set_revealed's rule). On error nothing changes.
   void set_corrections(std::vector<geometry::ObjectCorrection> corrections);
   const std::vector<geometry::ObjectCorrection>& corrections() const { return corrections_; }
   /// Where scene object `object` (an index of scene()) is entirely seen
