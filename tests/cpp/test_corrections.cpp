@@ -14,6 +14,7 @@
 #include "objsearch/geometry/scene_io.hpp"
 #include "objsearch/objsearch.hpp"
 #include "objsearch/problem/json.hpp"
+#include "objsearch/robot/robot_model.hpp"
 #include "objsearch/session/corrections.hpp"
 #include "plan_checks.hpp"
 
@@ -368,4 +369,31 @@ TEST_CASE("corrections: a session saved after them keeps them and loads rebuilt"
   // Without them the problem is not the one saved.
   CHECK_THROWS_WITH(SearchSession::load(builder::ProblemBuilder(scene).problem(), tmp), Contains("fingerprint"));
   std::remove(tmp.c_str());
+}
+
+TEST_CASE("corrections: with a robot, the rebuild reuses what it can and equals a fresh build",
+          "[corrections][corrections_robot]") {
+  // The tabletop with the default robot: its one key-place does not depend
+  // on the objects, so a fresh build is the reference here too.
+  const geometry::Scene scene = geometry::load_scene(kTabletop);
+  builder::BuildOptions options;
+  options.robot = std::make_shared<const robot::RobotModel>(robot::RobotModel::default_robot());
+  RunContext ctx;
+  ctx.threads = 2;
+  builder::ProblemBuilder b(scene, options, ctx);
+  b.problem();
+  const std::size_t n = scene.objects.size();
+  // Moved: only its own pick is planned again (its pose is in the cache's key).
+  b.set_corrections(geometry::corrections_from_yaml(kMoveBottle1, "camera"));
+  geometry::Scene moved = scene;
+  object_of(moved, "bottle1").pose.translation() = geometry::Vec3(0.6, 0.05, 0.85);
+  CHECK(problem_to_json(b.problem()) == problem_to_json(builder::build_problem(moved, options, ctx)));
+  CHECK(b.report().pick_queries_planned == 1);
+  CHECK(b.report().pick_queries_reused == n - 1);
+  // Missing box0 (scene index 1): the objects after it move up one index,
+  // and their seeds with it, so they are planned again as a fresh build
+  // plans them; bottle0, before it, is reused.
+  b.set_corrections(geometry::corrections_from_yaml(R"([{"id": "box0", "missing": true}])", "camera"));
+  CHECK(problem_to_json(b.problem()) == problem_to_json(builder::build_problem(without(scene, "box0"), options, ctx)));
+  CHECK(b.report().pick_queries_reused == 1);
 }
