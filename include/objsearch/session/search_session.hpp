@@ -98,9 +98,9 @@ struct Action {
 };
 const char* to_string(Action::Kind kind);
 
-/// What happened in the step next_step() returned. (The next slices add
-/// objects newly revealed with their poses, objects found elsewhere, and
-/// where the picked object was put down: docs/execution.md.)
+/// What happened in the step next_step() returned. (Objects revealed,
+/// found elsewhere or missing come as a rebuilt problem, update_problem:
+/// docs/execution.md.)
 struct Observation {
   bool target_found = false;  ///< the target was seen during or at the end of the step
   /// A pick that did not take the object away (it is still where it was,
