@@ -773,7 +773,8 @@ SearchSession SearchSession::from_json(Problem problem, const std::string& text,
       // A failed pick of an object found missing since names an object
       // the problem no longer has (checked below: only a failed one).
       const json& t = r.at(h, "target", f);
-      if (t.is_string() && p.object_index(t.get<std::string>()) < 0) d.gone_id = t.get<std::string>();
+      if (t.is_string() && !t.get<std::string>().empty() && p.object_index(t.get<std::string>()) < 0)
+        d.gone_id = t.get<std::string>();
       else d.target = r.object(p, t, f + ".target");
     } else {
       r.fail(f + ".action", "must be move or pick, not '" + kind + "'");

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <limits>
 
+#include <nlohmann/json.hpp>
+
 #include "objsearch/builder/problem_builder.hpp"
 #include "objsearch/geometry/scene_io.hpp"
 #include "objsearch/objsearch.hpp"
@@ -366,6 +368,11 @@ TEST_CASE("corrections: a session saved after them keeps them and loads rebuilt"
   const SearchSession back = SearchSession::load(restarted.problem(), tmp);
   CHECK(back.to_json() == s.to_json());
   CHECK(back.history().front().gone_id == first.target_id);
+  // Only a failed pick may name an object the problem no longer has.
+  nlohmann::json edited = nlohmann::json::parse(s.to_json());
+  edited["history"][0]["pick_failed"] = false;
+  CHECK_THROWS_WITH(SearchSession::from_json(restarted.problem(), edited.dump(), {}, "edited"),
+                    Contains("edited: history[0].target") && Contains("only a failed pick may"));
   // Without them the problem is not the one saved.
   CHECK_THROWS_WITH(SearchSession::load(builder::ProblemBuilder(scene).problem(), tmp), Contains("fingerprint"));
   std::remove(tmp.c_str());
