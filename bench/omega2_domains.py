@@ -129,15 +129,16 @@ def first_solution(args) -> int:
 
 def one_second(args) -> int:
     """omega2-arastar with 1 s: the proven bound of the plan it holds, by
-    default, without the pattern bound, and with every term of the bound
-    evaluated (the joint tour built), in the same process."""
+    default, without the pattern bound, with P's outside table, without the
+    later tables and Q, and with every term of the bound evaluated (the
+    joint tour built), in the same process."""
     print(f"# omega2-arastar with time_limit 1 s (objsearch {objsearch.__version__}, {args.seeds} seeds)\n")
     print("| domain | setting | median | min | max | within 1% | first plan, median |")
     print("|---|---|---:|---:|---:|---|---:|")
     for domain in args.domains.split(","):
         for label, settings in (("default", {}), ("pattern_bound 0", {"pattern_bound": 0}),
                                 ("pattern_outside 1 (omega2-astar's default)", {"pattern_outside": True}),
-                                ("pattern_later 3, pattern_second 1 (omega2-astar's default)", {"pattern_later": 3, "pattern_second": True}),
+                                ("pattern_later 0, pattern_second 0 (the preset before the first plan)", {"pattern_later": 0, "pattern_second": False}),
                                 ("term_probe 0, joint_tour on", {"term_probe": 0, "joint_tour": "on"})):
             bounds, firsts = [], []
             for seed in range(args.seeds):

@@ -129,6 +129,9 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
   double lower = -1.0;
   SearchSolution<HAction> first =
       first_plan(paper_domain, o, ctx, plan, [&](const SearchSolution<HAction>& sol) {
+        // The pilot's completions are summed in another order than the
+        // descent's: the same plan may come back cheaper in the last bits.
+        if (!(sol.cost < reported * (1 - 1e-12))) return;
         if (lower < 0) lower = std::min(sol.cost, quick_lower_bound(h, o, paper_domain));
         const double bound = lower > 0 ? std::max(1.0, sol.cost / lower) : kInf;
         reported = sol.cost;
@@ -327,10 +330,9 @@ HierarchicalOptions anytime_preset() {
   // with a second or so, the time it takes costs ARA* more than its bound
   // gives back (docs/benchmarks.md, the one-second table).
   o.pattern_outside = false;
-  // The same for P's later tables (each as large as P's) and Q: at 1 s on
-  // Merom1 they took the median proven bound from 1.029 to 1.396.
-  o.pattern_later = 0;
-  o.pattern_second = false;
+  // P's later tables and Q stay (omega2-astar's defaults): since the
+  // first-arrival cache they pay for themselves within a second
+  // (generated Merom1, 1 s: median proven bound 1.023 -> 1.011-1.013).
   return o;
 }
 

@@ -63,8 +63,7 @@ struct HierarchicalOptions {
   bool pattern_second = true;
   /// With the pattern bound, also this many tables without P's 1, 2, ...
   /// heaviest containers (docs/omega2.md, "P after its heaviest
-  /// containers"); 0: none. Off (0) in omega2-arastar's preset, as is
-  /// pattern_second: their tables are built before the search starts.
+  /// containers"); 0: none.
   int pattern_later = 3;
   /// Before the search, a probe of this many A* expansions evaluates every
   /// term of the tight bound; the search then leaves out the two
