@@ -111,17 +111,16 @@ std::vector<geometry::MovableObject> corrected_objects(const geometry::Scene& sc
                                  [&](const geometry::ObjectCorrection& c) { return c.id == out[i].id; });
     if (at == corrections.end()) continue;
     const std::string who = name + "moved object '" + out[i].id + "'";
+    const geometry::Vec3 t = out[i].pose.translation();
+    const std::string at_where = who + " at (" + std::to_string(t.x()) + ", " + std::to_string(t.y()) + ", " +
+                                 std::to_string(t.z()) + ") overlaps ";
     const geometry::CollisionShape mine(shrunk(out[i].shape, kTouch));
     for (const auto& st : scene.statics)
       if (geometry::shapes_meet(mine, out[i].pose, geometry::CollisionShape(st.shape), st.pose))
-        throw Error(who + " at (" + std::to_string(out[i].pose.translation().x()) + ", " +
-                    std::to_string(out[i].pose.translation().y()) + ", " +
-                    std::to_string(out[i].pose.translation().z()) + ") overlaps the static part '" + st.name + "'");
+        throw Error(at_where + "the static part '" + st.name + "'");
     for (std::size_t j = 0; j < out.size(); ++j)
       if (j != i && geometry::shapes_meet(mine, out[i].pose, geometry::CollisionShape(out[j].shape), out[j].pose))
-        throw Error(who + " at (" + std::to_string(out[i].pose.translation().x()) + ", " +
-                    std::to_string(out[i].pose.translation().y()) + ", " +
-                    std::to_string(out[i].pose.translation().z()) + ") overlaps the object '" + out[j].id + "'");
+        throw Error(at_where + "the object '" + out[j].id + "'");
     check_on_floor(scene, out[i], who);
   }
   return out;
