@@ -354,14 +354,15 @@ TEST_CASE("ARA*: reported costs never rise, bounds hold, epsilon 1 is optimal", 
   CHECK(multi > 10);  // some runs improve more than once
 }
 
-TEST_CASE("the first plan: never dearer than the greedy descent, and returned with its bound when the search stops",
+TEST_CASE("the first plan (Omega^2 and flat): never dearer than the greedy descent, and returned with its bound when the "
+          "search stops",
           "[omega2][first_plan]") {
   int runs = 0, pilot_better = 0, first_optimal = 0, stopped_runs = 0;
   for (std::uint64_t seed = 0; seed < 300; ++seed) {
     Problem p = small_problem(seed);
     INFO(p.name);
     const double opt = objsearch::plan(p, "exact").cost;
-    for (const char* name : {"omega2-astar", "omega2-arastar"}) {
+    for (const char* name : {"omega2-astar", "omega2-arastar", "flat-astar", "flat-omega2"}) {
       INFO(name);
       const Plan greedy = objsearch::plan(p, name, {{"pilot_expansions", 0.0}});
       const Plan full = objsearch::plan(p, name);
@@ -395,8 +396,8 @@ TEST_CASE("the first plan: never dearer than the greedy descent, and returned wi
   }
   WARN("first plan: " << runs << " runs, the pilot below the descent on " << pilot_better << ", optimal on "
                       << first_optimal << "; stopped searches " << stopped_runs);
-  CHECK(stopped_runs > 100);
-  CHECK(pilot_better > 20);        // the pilot does improve the descent
+  CHECK(stopped_runs > 200);
+  CHECK(pilot_better > 40);        // the pilot does improve the descent
   CHECK(first_optimal < runs);     // and the searches still have work to do
 }
 

@@ -6,6 +6,7 @@
 
 #include "objsearch/error.hpp"
 #include "objsearch/planners/detail/arastar_parameters.hpp"
+#include "objsearch/planners/detail/first_plan.hpp"
 #include "objsearch/planners/detail/search_result.hpp"
 #include "objsearch/random.hpp"
 #include "objsearch/search/astar.hpp"
@@ -518,17 +519,39 @@ Plan run(const FlatModel& model, const FlatOptions& options, const RunContext& c
   // The admissible bound the search starts from (bench/omega2_gap.py
   // measures it against proven optima).
   const double start_bound = domain.heuristic(domain.start());
+  // The first plan (docs/omega2.md, "The first plan"), reported at once by
+  // the anytime planners; A* looks only for cheaper ones.
+  double reported = kInf;
+  const SearchResult<FAction> fp =
+      detail::first_plan(domain, options.pilot_expansions, ctx.termination, [&](const SearchSolution<FAction>& sol) {
+        // The pilot's completions may sum the same plan cheaper in the last bits.
+        if (!options.anytime || !(sol.cost < reported * (1 - 1e-12))) return;
+        reported = sol.cost;
+        const double lower = std::min(sol.cost, start_bound);
+        ctx.improved(
+            Improvement{ctx.termination.elapsed_s(), sol.cost, lower > 0 ? std::max(1.0, sol.cost / lower) : kInf, kInf, 0});
+      });
+  SearchSolution<FAction> first = fp.solution;
+  if (first.found) first.lower_bound = std::max(0.0, std::min(first.cost, start_bound));
   SearchResult<FAction> r;
   if (options.anytime) {
     r = arastar(domain, options.arastar, ctx.termination, [&](const AraStarIteration<FAction>& it) {
+      if (!(it.cost < reported) && it.epsilon > 1.0) return;
+      reported = std::min(reported, it.cost);
       ctx.improved(Improvement{it.time_s, it.cost, it.bound, it.epsilon, it.expanded});
     });
   } else {
-    r = astar(domain, ctx.termination);
+    r = astar(domain, ctx.termination, 1.0, first.found ? first.cost : kInf);
+    // Finished without a cheaper plan: the first one is optimal.
+    if (first.found && r.stop == StopReason::none && !r.solution.found) first.lower_bound = first.cost;
   }
+  detail::keep_cheaper(std::move(first), r);
+  if (!options.anytime && r.stop == StopReason::none && r.solution.found) r.solution.bound = 1.0;
   Plan plan;
   detail::record_search_stats(plan, r.stats);
   plan.stats.counters["start_bound"] = start_bound;
+  plan.stats.counters["first_plan_cost"] = fp.solution.found ? fp.solution.cost : -1.0;
+  plan.stats.counters["first_plan_expanded"] = static_cast<double>(fp.stats.expanded);
   plan.stop_reason = r.stop;
   if (!r.solution.found) {
     plan.status = detail::status_without_solution(r.stop);
@@ -577,9 +600,12 @@ double heuristic_at(const CompiledProblem& cp, FlatHeuristic heuristic, int at, 
 
 namespace {
 
-ParameterSet<FlatOptions> anytime_parameters() {
+ParameterSet<FlatOptions> parameters(bool anytime) {
   ParameterSet<FlatOptions> p;
-  detail::declare_arastar_parameters(p, [](FlatOptions& o) -> AraStarOptions& { return o.arastar; });
+  p.integer("pilot_expansions", &FlatOptions::pilot_expansions, 0, 1000000000,
+            "expansions of the pilot method that improves the greedy first plan (revealed weight per second); "
+            "0: the greedy plan alone (docs/omega2.md, \"The first plan\")");
+  if (anytime) detail::declare_arastar_parameters(p, [](FlatOptions& o) -> AraStarOptions& { return o.arastar; });
   return p;
 }
 
@@ -597,7 +623,7 @@ const Planner& flat_astar_planner() {
       {"flat-astar",
        "A* over objects and key-places with an admissible heuristic valid for every problem of the format", false,
        true},
-      ParameterSet<FlatOptions>{}, &flat_search, preset(false, FlatHeuristic::general));
+      parameters(false), &flat_search, preset(false, FlatHeuristic::general));
   return entry;
 }
 
@@ -605,7 +631,7 @@ const Planner& flat_omega2_planner() {
   static const PlannerEntry<FlatOptions> entry(
       {"flat-omega2", "Cho et al.'s FLAT baseline: ARA* over objects and viewpoints, navigation-aware heuristic",
        false, true, true},
-      anytime_parameters(), &flat_search, preset(true, FlatHeuristic::general));
+      parameters(true), &flat_search, preset(true, FlatHeuristic::general));
   return entry;
 }
 
@@ -613,7 +639,7 @@ const Planner& lin_planner() {
   static const PlannerEntry<FlatOptions> entry(
       {"lin", "Lin et al. as in Cho et al.: ARA* over objects and viewpoints, heuristic ignoring navigation", false,
        true, true},
-      anytime_parameters(), &flat_search, preset(true, FlatHeuristic::manip));
+      parameters(true), &flat_search, preset(true, FlatHeuristic::manip));
   return entry;
 }
 

@@ -5,10 +5,10 @@
 
 #include "domain.hpp"
 #include "objsearch/planners/detail/arastar_parameters.hpp"
+#include "objsearch/planners/detail/first_plan.hpp"
 #include "objsearch/planners/detail/search_result.hpp"
 #include "objsearch/planners/flat/flat.hpp"
 #include "objsearch/search/astar.hpp"
-#include "objsearch/search/descent.hpp"
 
 namespace objsearch::omega2 {
 namespace {
@@ -52,26 +52,13 @@ void choose_terms(const HierarchicalOptions& o, const RunContext& ctx, Hierarchy
   plan.stats.counters["joint_tour"] = bounds.joint_tour_active() ? 1.0 : 0.0;
 }
 
-/// The first plan (HierarchicalOptions::pilot_expansions): a greedy
-/// descent by revealed weight per second (Dogar's utility, Smith's rule:
-/// the edge is the unrevealed weight times the seconds, the same for every
-/// step from a state), then the pilot method over it. `on_plan` is called
-/// with each cheaper plan. Not found only when the termination stopped the
+/// The first plan (HierarchicalOptions::pilot_expansions; detail/first_plan.hpp),
+/// with its counters. Not found only when the termination stopped the
 /// descent itself.
 template <class OnPlan>
 SearchSolution<HAction> first_plan(const HierarchicalDomain& domain, const HierarchicalOptions& o,
                                    const RunContext& ctx, Plan& plan, OnPlan&& on_plan) {
-  auto per_second = [](const detail::HState& s, const detail::HState& t, double edge) {
-    const double gain = s.unrevealed - t.unrevealed;
-    return edge > 0 ? -gain / edge : (gain > 0 ? -kInf : 0.0);
-  };
-  // Its own budget: the run's max_expansions counts the search's expansions
-  // (the descent alone makes at most one per step of the plan).
-  Termination budget = ctx.termination;
-  budget.max_expansions = o.pilot_expansions > 0 ? o.pilot_expansions : -1;
-  SearchResult<HAction> r = o.pilot_expansions > 0 ? pilot(domain, budget, per_second, on_plan)
-                                                   : descend(domain, budget, per_second);
-  if (o.pilot_expansions <= 0 && r.solution.found) on_plan(r.solution);
+  const SearchResult<HAction> r = objsearch::detail::first_plan(domain, o.pilot_expansions, ctx.termination, on_plan);
   // Counters only: the plan's expansions stay the search's.
   plan.stats.counters["first_plan_cost"] = r.solution.found ? r.solution.cost : -1.0;
   plan.stats.counters["first_plan_expanded"] = static_cast<double>(r.stats.expanded);
@@ -90,27 +77,6 @@ double quick_lower_bound(const Hierarchy& h, const HierarchicalOptions& o, const
     lower = std::max(lower, d.heuristic(d.start()));
   }
   return lower;
-}
-
-/// `first` (the first plan) against what the search returned: the cheaper
-/// of the two, with the better of their proven lower bounds.
-void keep_cheaper(SearchSolution<HAction> first, SearchResult<HAction>& r) {
-  if (!first.found) return;
-  if (!r.solution.found || first.cost < r.solution.cost) {
-    first.lower_bound = std::max(first.lower_bound, std::min(first.cost, r.solution.lower_bound));
-    first.bound = kInf;
-    if (r.solution.found) {
-      // The search's proof carries over (optimum >= its cost / its bound):
-      // the same plan summed in another order may differ in the last bit.
-      first.lower_bound = std::max(first.lower_bound, std::min(first.cost, r.solution.cost / r.solution.bound));
-      first.bound = std::max(1.0, r.solution.bound * first.cost / r.solution.cost);
-    }
-    r.solution = std::move(first);
-  } else {
-    r.solution.lower_bound = std::max(r.solution.lower_bound, std::min(first.lower_bound, r.solution.cost));
-  }
-  if (r.solution.lower_bound > 0)
-    r.solution.bound = std::min(r.solution.bound, std::max(1.0, r.solution.cost / r.solution.lower_bound));
 }
 
 /// Omega^2-ARA*: the first plan at once (before it, a weighted A* took the
@@ -149,7 +115,7 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
     reported = std::min(reported, it.cost);
     ctx.improved(Improvement{it.time_s, it.cost, it.bound, it.epsilon, it.expanded});
   });
-  keep_cheaper(std::move(first), r);
+  objsearch::detail::keep_cheaper(std::move(first), r);
   return r;
 }
 
@@ -175,7 +141,7 @@ SearchResult<HAction> proof_search(const Hierarchy& h, const HierarchicalOptions
     // Finished without a cheaper plan: the first one is optimal.
     if (r.stop == StopReason::none && !r.solution.found) first.lower_bound = first.cost;
   }
-  keep_cheaper(std::move(first), r);
+  objsearch::detail::keep_cheaper(std::move(first), r);
   if (r.stop == StopReason::none && r.solution.found) r.solution.bound = 1.0;
   return r;
 }
@@ -243,6 +209,7 @@ Plan fall_back(const CompiledProblem& cp, const HierarchicalOptions& o, const As
   flat::FlatOptions fo;
   fo.anytime = o.anytime;
   fo.arastar = o.arastar;
+  fo.pilot_expansions = o.pilot_expansions;
   Plan plan = flat::flat_search(cp, fo, ctx);
   plan.fallback = o.anytime ? "flat-omega2" : "flat-astar";
   plan.fallback_reason = broken.summary();

@@ -33,6 +33,8 @@ struct FlatOptions {
   bool anytime = false;  ///< ARA* instead of A*
   AraStarOptions arastar;
   FlatHeuristic heuristic = FlatHeuristic::general;
+  /// The first plan's pilot budget, as omega2's (HierarchicalOptions).
+  long long pilot_expansions = 200000;
 };
 
 Plan flat_search(const CompiledProblem& problem, const FlatOptions& options, const RunContext& ctx);
