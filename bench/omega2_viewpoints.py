@@ -8,7 +8,7 @@ with Omega^2-A* (every container object by object: a proof), the paper's
 hierarchy (``exact_containers=none``) and flat-astar, and prints viewpoints,
 open space left unseen, planning time, expansions and status.
 
-    python bench/omega2_viewpoints.py [--home pomaria2] [--seeds 1 2 3] [--time-limit 30]
+    python bench/omega2_viewpoints.py [--home pomaria2] [--seeds 1 2 3] [--time-limit 30] [--gains 0.01 0.001 ...]
 
 Writes bench/out/omega2_viewpoints.md.
 """
@@ -48,6 +48,8 @@ def main():
     ap.add_argument("--home", default="pomaria2")
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
     ap.add_argument("--time-limit", type=float, default=30.0)
+    ap.add_argument("--gains", type=float, nargs="+", default=list(GAINS),
+                    help="values of open_space.viewpoint_min_gain (default: %(default)s)")
     ap.add_argument("--out", default=str(ROOT / "bench" / "out" / "omega2_viewpoints.md"))
     args = ap.parse_args()
     scene = ROOT / "data" / "scenes" / f"home-{args.home}.yaml"
@@ -55,7 +57,7 @@ def main():
              "| min gain | seed | viewpoints | open space unseen | omega2-astar s (expanded, status) | "
              "paper hierarchy s (expanded, cost / optimum, else status) | flat-astar s (expanded, status) |",
              "|---|---|---|---|---|---|---|"]
-    for gain in GAINS:
+    for gain in args.gains:
         for seed in args.seeds:
             tmp = scene_with_gain(scene, gain)
             try:
