@@ -102,8 +102,12 @@ TEST_CASE("defaults come from the options structs, one source for each", "[plann
   // Entries that share a run differ only in what their preset fixes.
   CHECK(info_of("omega2-arastar").anytime);
   CHECK_FALSE(info_of("omega2-astar").anytime);
-  CHECK(info_of("lin").parameters.size() == 2);
-  CHECK(info_of("flat-astar").parameters.empty());
+  CHECK(info_of("lin").parameters.size() == 3);  // the first plan's pilot, then ARA*'s two
+  CHECK(info_of("flat-astar").parameters.size() == 1);
+  CHECK(parameter("flat-astar", "pilot_expansions").default_value ==
+        detail::number_text(static_cast<double>(flat::FlatOptions{}.pilot_expansions)));
+  CHECK(parameter("omega2-astar", "pilot_expansions").default_value ==
+        detail::number_text(static_cast<double>(omega2::HierarchicalOptions{}.pilot_expansions)));
   CHECK(info_of("random").parameters.empty());  // its seed is the run's
 }
 

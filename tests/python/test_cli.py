@@ -34,12 +34,12 @@ def test_plan_json_then_evaluate(tmp_path, problems_dir):
 def test_plan_without_a_plan_says_so(problems_dir, capsys):
     from objsearch import cli
     problem = objsearch.load_problem(str(problems_dir / "default.json"))
-    plan = objsearch.plan(problem, "flat-astar", max_expansions=1)
+    plan = objsearch.plan(problem, "astar", max_expansions=1)  # Dogar's A*: no first plan of its own
     assert plan.status == "timeout" and not plan.steps
     cli._print_plan(problem, plan)
     out = capsys.readouterr().out
     assert "no plan found (timeout)" in out and "expected time" not in out
-    found = objsearch.plan(problem, "flat-astar")
+    found = objsearch.plan(problem, "astar")
     cli._print_plan(problem, found)
     assert "expected time to find the target" in capsys.readouterr().out
 
