@@ -16,6 +16,8 @@ import argparse
 import os
 import pathlib
 import re
+import signal
+import sys
 import tempfile
 
 import objsearch
@@ -44,6 +46,9 @@ def scene_with_gain(path: pathlib.Path, gain: float) -> str:
 
 
 def main():
+    # A kill (SIGTERM) runs the finally clauses too, so no scene copy is left
+    # in data/scenes (it would show as a bundled scene).
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--home", default="pomaria2")
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
