@@ -79,3 +79,34 @@ class ProgressBar:
         parts = [f"{stage} {done:g}/{total:g} in {seconds:.1f} s" + (f" ({done / seconds:.3g}/s)" if seconds > 0 else "")
                  for stage, (done, total, seconds) in self.stages.items()]
         return f"{self.name}: {'; '.join(parts) or 'nothing to do'}; {time.perf_counter() - self.started:.1f} s in all"
+
+
+class ImprovementLine:
+    """An anytime planner's progress (``plan(on_improvement=...)``): on a
+    terminal, one line redrawn in place with the best plan so far, its
+    proven bound and the time it came; anywhere else nothing (the plan's
+    summary says the same once it ends). ``close()`` ends the line."""
+
+    def __init__(self, stream: Optional[IO[str]] = None) -> None:
+        self.stream = stream if stream is not None else sys.stderr
+        isatty = getattr(self.stream, "isatty", None)
+        self.live = bool(isatty and isatty())
+        self.bar: Optional[tqdm[NoReturn]] = None
+        self.count = 0
+
+    def __call__(self, improvement) -> None:
+        self.count += 1
+        if not self.live:
+            return
+        if self.bar is None:
+            self.bar = tqdm(desc="planning", file=self.stream, leave=False, dynamic_ncols=True,
+                            bar_format="{desc}: {n_fmt} plans [{elapsed}{postfix}]")
+        bound = "no bound" if improvement.bound == float("inf") else f"within {improvement.bound:.4g}"
+        self.bar.update(1)
+        # Redrawn at each improvement: they are few, and each is news.
+        self.bar.set_postfix_str(f"best cost {improvement.cost:.6g} ({bound}) at {improvement.time_s:.2f} s")
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+            self.bar = None

@@ -141,11 +141,16 @@ def _cmd_plan(args: argparse.Namespace) -> int:
             raise objsearch.Stopped(f"{args.problem}: the --time-limit of {args.time_limit:g} s passed while "
                                     "loading and validating it") from None
     settings: Dict[str, Any] = dict(_parse_setting(s) for s in args.set)
+    from ._progress import ImprovementLine
+
+    progress = ImprovementLine()  # an anytime planner's best plan so far, on a terminal
     try:
         plan = objsearch.plan(problem, args.planner, time_limit=_time_left(args.time_limit), seed=args.seed,
-                              memory_limit_mb=args.memory_limit or 0.0, **settings)
+                              memory_limit_mb=args.memory_limit or 0.0, on_improvement=progress, **settings)
     except objsearch.Error as e:
         raise objsearch.Error(f"{args.problem}: {e}") from None
+    finally:
+        progress.close()
     if args.json:
         print(plan.to_json())
     else:

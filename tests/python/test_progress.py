@@ -4,6 +4,7 @@ import pathlib
 import subprocess
 import sys
 
+import objsearch
 from objsearch import ProgressBar
 
 CLI = [sys.executable, "-m", "objsearch"]
@@ -77,3 +78,20 @@ def test_bench_to_a_log_file_writes_one_progress_line(tmp_path):
     assert "\r" not in text
     lines = text.splitlines()
     assert len(lines) == 1 and lines[0].startswith("dogar-sec6: scenes 3/3 in "), lines
+
+
+
+def test_an_anytime_plan_shows_its_best_so_far_on_a_terminal_only(problems_dir):
+    from objsearch._progress import ImprovementLine
+
+    problem = objsearch.load_problem(str(problems_dir / "two-shelves.json"))
+    term, log = Terminal(), io.StringIO()
+    for stream in (term, log):
+        line = ImprovementLine(stream)
+        plan = objsearch.plan(problem, "omega2-arastar", on_improvement=line)
+        line.close()
+        assert line.count == len(plan.improvements) > 0
+    assert log.getvalue() == ""  # off a terminal: the plan's own summary says it
+    text = term.getvalue()
+    last = plan.improvements[-1]
+    assert "planning:" in text and f"best cost {last.cost:.6g} (within {last.bound:.4g})" in text
