@@ -8,9 +8,12 @@ from __future__ import annotations
 
 import sys
 import time
-from typing import IO, Dict, List, NoReturn, Optional
+from typing import IO, TYPE_CHECKING, Dict, List, NoReturn, Optional
 
 from tqdm import tqdm
+
+if TYPE_CHECKING:
+    from ._core import Improvement
 
 #: the stage name the builder reports last
 DONE = "done"
@@ -94,7 +97,7 @@ class ImprovementLine:
         self.bar: Optional[tqdm[NoReturn]] = None
         self.count = 0
 
-    def __call__(self, improvement) -> None:
+    def __call__(self, improvement: Improvement) -> None:
         self.count += 1
         if not self.live:
             return
