@@ -206,25 +206,9 @@ class HierarchyBounds {
   /// their own blocks (the pattern bound counts those; docs/omega2.md, "P").
   template <class Progress>
   double h_manip_outside(const Progress& progress, std::uint32_t inside) const {
-    OrderedBlocks o;
-    order_blocks(progress, [inside](std::size_t c) -> std::uint8_t { return inside >> c & 1; }, o);
-    const Block* const* list = o.list;
-    const std::uint8_t* in = o.group;
-    const int* idx = o.idx;
-    const int n = o.n;
-    double w = o.w, w_out = o.wg[0];
-    double cost = 0;
-    for (int k = 0; k < n; ++k) {
-      const Block& b = *list[idx[k]];
-      w -= b.gain;
-      if (in[idx[k]]) {
-        cost += w_out * b.time;  // the outside weight still waiting
-      } else {
-        w_out -= b.gain;
-        cost += b.internal + w * b.time;  // every weight still waiting
-      }
-    }
-    return cost;
+    double manip, outside;
+    manip_both(progress, inside, manip, outside);
+    return outside;
   }
 
   /// manip_both(progress, P's mask, ...) and manip_between(progress, P's
