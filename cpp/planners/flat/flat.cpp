@@ -524,12 +524,7 @@ Plan run(const FlatModel& model, const FlatOptions& options, const RunContext& c
   double reported = kInf;
   const SearchResult<FAction> fp =
       detail::first_plan(domain, options.pilot_expansions, ctx.termination, [&](const SearchSolution<FAction>& sol) {
-        // The pilot's completions may sum the same plan cheaper in the last bits.
-        if (!options.anytime || !(sol.cost < reported * (1 - 1e-12))) return;
-        reported = sol.cost;
-        const double lower = std::min(sol.cost, start_bound);
-        ctx.improved(
-            Improvement{ctx.termination.elapsed_s(), sol.cost, lower > 0 ? std::max(1.0, sol.cost / lower) : kInf, kInf, 0});
+        if (options.anytime) detail::report_first_plan(ctx, sol, start_bound, reported);
       });
   SearchSolution<FAction> first = fp.solution;
   if (first.found) first.lower_bound = std::max(0.0, std::min(first.cost, start_bound));

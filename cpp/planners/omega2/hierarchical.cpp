@@ -65,6 +65,13 @@ SearchSolution<HAction> first_plan(const HierarchicalDomain& domain, const Hiera
   return r.solution;
 }
 
+/// The bounds the search runs on, as the options say.
+HierarchyBounds search_bounds(const Hierarchy& h, const HierarchicalOptions& o, const RunContext& ctx) {
+  return HierarchyBounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound,
+                         o.whole_blocks ? o.pattern_bound : 0, o.joint_tour, o.pattern_outside, o.pattern_second,
+                         o.pattern_later);
+}
+
 /// A lower bound on the space's optimum at once: the tight heuristic at the
 /// start without its tour tables (max_tour 0: no table, so no wait) and
 /// without the pattern table (a fraction of a second on Merom1-sized
@@ -92,21 +99,14 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
   double reported = kInf;
   HierarchyBounds paper(h, NavBound::paper);
   HierarchicalDomain paper_domain(paper, o.whole_blocks, o.stay_dominance);
-  double lower = -1.0;
+  double lower = -1.0;  // computed at the first plan, not before
   SearchSolution<HAction> first =
       first_plan(paper_domain, o, ctx, plan, [&](const SearchSolution<HAction>& sol) {
-        // The pilot's completions are summed in another order than the
-        // descent's: the same plan may come back cheaper in the last bits.
-        if (!(sol.cost < reported * (1 - 1e-12))) return;
-        if (lower < 0) lower = std::min(sol.cost, quick_lower_bound(h, o, paper_domain));
-        const double bound = lower > 0 ? std::max(1.0, sol.cost / lower) : kInf;
-        reported = sol.cost;
-        ctx.improved(Improvement{ctx.termination.elapsed_s(), sol.cost, bound, kInf, 0});
+        if (lower < 0) lower = quick_lower_bound(h, o, paper_domain);
+        objsearch::detail::report_first_plan(ctx, sol, lower, reported);
       });
   if (first.found) first.lower_bound = std::max(0.0, std::min(first.cost, lower));
-  HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound,
-                         o.whole_blocks ? o.pattern_bound : 0, o.joint_tour, o.pattern_outside,
-                         o.pattern_second, o.pattern_later);
+  HierarchyBounds bounds = search_bounds(h, o, ctx);
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
   choose_terms(o, ctx, bounds, domain, plan);
   record_start_bound(bounds, domain, plan);
@@ -126,9 +126,7 @@ SearchResult<HAction> proof_search(const Hierarchy& h, const HierarchicalOptions
   HierarchyBounds paper(h, NavBound::paper);
   HierarchicalDomain paper_domain(paper, o.whole_blocks, o.stay_dominance);
   SearchSolution<HAction> first = first_plan(paper_domain, o, ctx, plan, [](const SearchSolution<HAction>&) {});
-  HierarchyBounds bounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound,
-                         o.whole_blocks ? o.pattern_bound : 0, o.joint_tour, o.pattern_outside, o.pattern_second,
-                         o.pattern_later);
+  HierarchyBounds bounds = search_bounds(h, o, ctx);
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
   choose_terms(o, ctx, bounds, domain, plan);
   record_start_bound(bounds, domain, plan);

@@ -16,6 +16,17 @@
 #include "objsearch/search/astar.hpp"
 
 namespace objsearch {
+namespace detail {
+
+/// Whether `t` (with `hash`) is one of the states of `path`.
+template <class State>
+bool on_path(const std::vector<std::pair<std::uint64_t, State>>& path, std::uint64_t hash, const State& t) {
+  for (const auto& p : path)
+    if (p.first == hash && p.second == t) return true;
+  return false;
+}
+
+}  // namespace detail
 
 /// descend from `from` (g = 0 there). `score(from, to, edge)` ranks a step
 /// (the least is taken; infinite or NaN: never). Each state stepped from is
@@ -51,9 +62,7 @@ SearchSolution<typename Domain::Action> descend_from(const Domain& domain, const
     double best_edge = 0.0, best_score = kInf;
     domain.successors(s, [&](const State& t, const Action& a, double edge) {
       ++stats.generated;
-      const std::uint64_t hash = domain.hash(t);
-      for (const auto& p : path)
-        if (p.first == hash && p.second == t) return;
+      if (detail::on_path(path, domain.hash(t), t)) return;
       const double v = score(s, t, edge);
       ++stats.evaluated;
       if (!(v < best_score)) return;
@@ -120,9 +129,7 @@ SearchResult<typename Domain::Action> pilot(const Domain& domain, const Terminat
     double next_edge = 0.0;
     domain.successors(s, [&](const State& t, const Action& a, double edge) {
       if (r.stop != StopReason::none) return;
-      const std::uint64_t hash = domain.hash(t);
-      for (const auto& p : path)
-        if (p.first == hash && p.second == t) return;
+      if (detail::on_path(path, domain.hash(t), t)) return;
       StopReason stop = StopReason::none;
       SearchSolution<Action> tail = descend_from(domain, t, termination, score, r.stats, stop);
       if (stop != StopReason::none) r.stop = stop;

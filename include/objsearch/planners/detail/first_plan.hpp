@@ -8,6 +8,7 @@
 #include <limits>
 #include <utility>
 
+#include "objsearch/run_context.hpp"
 #include "objsearch/search/descent.hpp"
 
 namespace objsearch::detail {
@@ -39,6 +40,20 @@ SearchResult<typename Domain::Action> first_plan(const Domain& domain, long long
   SearchResult<typename Domain::Action> r = descend(domain, budget, RevealedPerSecond{});
   if (r.solution.found) on_plan(r.solution);
   return r;
+}
+
+/// For an anytime planner: `sol`, a first plan, reported through
+/// ctx.improved when cheaper than `reported` (then updated) beyond rounding
+/// (the pilot's completions sum the same plan in another order than the
+/// descent did), with the bound cost / `lower` (a lower bound on the
+/// optimum; <= 0: none) and epsilon infinite (no inflated search found it).
+template <class Action>
+void report_first_plan(const RunContext& ctx, const SearchSolution<Action>& sol, double lower, double& reported) {
+  if (!(sol.cost < reported * (1 - 1e-12))) return;
+  reported = sol.cost;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  ctx.improved(Improvement{ctx.termination.elapsed_s(), sol.cost, lower > 0 ? std::max(1.0, sol.cost / lower) : kInf,
+                           kInf, 0});
 }
 
 /// `first` (a first plan with its lower bound) against what the search
