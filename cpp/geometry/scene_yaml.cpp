@@ -631,8 +631,10 @@ std::string Writer::scene(const Scene& s) {
 
 namespace {
 
-Scene parse(const std::string& text, const std::string& source, const std::string& base_dir,
-            const SceneLoadOptions& options) {
+/// `read(reader, root)` on the YAML of `text`; YAML errors with their line.
+template <class Read>
+auto read_yaml(const std::string& text, const std::string& source, const std::string& base_dir,
+               const SceneLoadOptions& options, Read&& read) {
   Node root;
   try {
     root = YAML::Load(text);
@@ -640,14 +642,20 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     throw Error(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + parser_message(e));
   }
   Reader reader(source, base_dir, options);
-  Scene scene;
   try {
-    scene = reader.scene(root);
+    return read(reader, root);
   } catch (const YAML::Exception& e) {  // a yaml-cpp surprise, still with a place
     throw Error(source + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
-  validate_scene(scene, [&](const std::string& f) { return reader.where(f); });
-  return scene;
+}
+
+Scene parse(const std::string& text, const std::string& source, const std::string& base_dir,
+            const SceneLoadOptions& options) {
+  return read_yaml(text, source, base_dir, options, [](Reader& reader, const Node& root) {
+    Scene scene = reader.scene(root);
+    validate_scene(scene, [&](const std::string& f) { return reader.where(f); });
+    return scene;
+  });
 }
 
 }  // namespace
@@ -671,33 +679,12 @@ Scene load_scene(const std::string& path, const SceneLoadOptions& options) {
 
 std::vector<MovableObject> objects_from_yaml(const std::string& text, const std::string& source_name,
                                              const SceneLoadOptions& options) {
-  Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw Error(source_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + parser_message(e));
-  }
-  Reader reader(source_name, fs::path(source_name).parent_path().string(), options);
-  try {
-    return reader.objects(root);
-  } catch (const YAML::Exception& e) {
-    throw Error(source_name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  return read_yaml(text, source_name, fs::path(source_name).parent_path().string(), options,
+                   [](Reader& reader, const Node& root) { return reader.objects(root); });
 }
 
 std::vector<ObjectCorrection> corrections_from_yaml(const std::string& text, const std::string& source_name) {
-  Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw Error(source_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + parser_message(e));
-  }
-  Reader reader(source_name, "", {});
-  try {
-    return reader.corrections(root);
-  } catch (const YAML::Exception& e) {
-    throw Error(source_name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  return read_yaml(text, source_name, "", {}, [](Reader& reader, const Node& root) { return reader.corrections(root); });
 }
 
 std::string scene_to_yaml(const Scene& scene) { return Writer().scene(scene); }
