@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "objsearch/objsearch.hpp"
 
@@ -21,6 +23,20 @@ inline void check_plan(const Problem& p, const Plan& plan) {
   REQUIRE(rel_equal(ev.cost, plan.cost));
   REQUIRE(rel_equal(ev.expected_time, plan.expected_time));
   REQUIRE(ev.complete_after == static_cast<int>(plan.steps.size()) - 1);
+}
+
+/// The exact planner's optimal expected time (it must prove it).
+inline double exact_optimum(const Problem& p) {
+  const Plan q = objsearch::plan(p, "exact");
+  REQUIRE(q.status == Status::optimal);
+  return q.expected_time;
+}
+
+/// Ids joined by spaces: an order as the tests write it.
+inline std::string joined(const std::vector<std::string>& ids) {
+  std::string out;
+  for (const auto& id : ids) out += (out.empty() ? "" : " ") + id;
+  return out;
 }
 
 }  // namespace objsearch::testing

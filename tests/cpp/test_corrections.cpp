@@ -23,6 +23,8 @@
 using namespace objsearch;
 using namespace objsearch::session;
 using Catch::Matchers::Contains;
+using objsearch::testing::exact_optimum;
+using objsearch::testing::joined;
 using objsearch::testing::rel_equal;
 
 namespace {
@@ -48,18 +50,6 @@ geometry::Scene without(geometry::Scene s, const std::string& id) {
                   s.objects.end());
   REQUIRE(s.objects.size() + 1 == n);
   return s;
-}
-
-std::string joined(const std::vector<std::string>& v) {
-  std::string out;
-  for (const auto& x : v) out += (out.empty() ? "" : " ") + x;
-  return out;
-}
-
-double exact_optimum(const Problem& p) {
-  const Plan q = objsearch::plan(p, "exact");
-  REQUIRE(q.status == Status::optimal);
-  return q.expected_time;
 }
 
 /// The session's plan from its cursor on, in `p`'s object indices (by id).

@@ -21,6 +21,8 @@
 using namespace objsearch;
 using namespace objsearch::session;
 using Catch::Matchers::Contains;
+using objsearch::testing::exact_optimum;
+using objsearch::testing::joined;
 using objsearch::testing::rel_equal;
 
 namespace {
@@ -38,18 +40,6 @@ std::string replace_once(std::string text, const std::string& from, const std::s
   const auto at = text.find(from);
   REQUIRE(at != std::string::npos);
   return text.replace(at, from.size(), to);
-}
-
-std::string joined(const std::vector<std::string>& ids) {
-  std::string out;
-  for (const auto& id : ids) out += (out.empty() ? "" : " ") + id;
-  return out;
-}
-
-double exact_optimum(const Problem& p) {
-  const Plan q = objsearch::plan(p, "exact");
-  REQUIRE(q.status == Status::optimal);
-  return q.expected_time;
 }
 
 /// The plan of `ids` (object ids, one key-place) on `p`, evaluated.

@@ -13,6 +13,7 @@ import objsearch
 from objsearch import bench
 
 from docs_snippets import ROOT
+from problem_dicts import as_dict
 
 TABLETOP = ROOT / "data/scenes/tabletop.yaml"
 # In front of box2 (left front of the table), clear of everything.
@@ -40,14 +41,6 @@ def moved_in_file(object_id, pose):
 
 def deleted_in_file(object_id):
     return lambda objects: [o for o in objects if o["id"] != object_id]
-
-
-def as_dict(problem, tmp_path, name):
-    path = tmp_path / name
-    objsearch.save_problem(problem, path)
-    d = json.loads(path.read_text())
-    del d["meta"]["built_from"]  # the scene file's path: the fresh build's is another
-    return d
 
 
 def check_state_and_replan(search, truth, tmp_path):

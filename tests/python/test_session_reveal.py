@@ -13,6 +13,7 @@ import objsearch
 from objsearch import bench
 
 from docs_snippets import ROOT
+from problem_dicts import as_dict
 
 FIG13 = ROOT / "data/scenes/hidden-fig13.yaml"
 
@@ -37,14 +38,6 @@ def fresh(tmp_path, doc, objects):
     path.write_text(yaml.safe_dump(dict(doc, objects=doc["objects"] + objects), sort_keys=False))
     problem, _ = objsearch.build_problem(path)
     return problem
-
-
-def as_dict(problem, tmp_path, name):
-    path = tmp_path / name
-    objsearch.save_problem(problem, path)
-    d = json.loads(path.read_text())
-    del d["meta"]["built_from"]  # the scene file's path: the fresh build's is another
-    return d
 
 
 def done_steps(search):
