@@ -182,12 +182,12 @@ class TourBound {
 };
 
 /// The key-places of `allowed` a table of at most `max_size` should use:
-/// all the groups inside `allowed` use if they are few enough, else those of
-/// `first` and then the ones carrying most weight (each group's weight
-/// shared among its key-places). Groups using a key-place left out are not
-/// covered (their weight keeps the direct-travel bound).
+/// all the groups inside `allowed` use if they are few enough, else the
+/// ones carrying most weight (each group's weight shared among its
+/// key-places). Groups using a key-place left out are not covered (their
+/// weight keeps the direct-travel bound).
 inline std::uint64_t choose_keyplaces(int K, const std::vector<TourGroup>& groups, std::uint64_t allowed,
-                                      std::uint64_t first, int max_size) {
+                                      int max_size) {
   std::uint64_t used = 0;
   std::vector<double> share(K, 0.0);
   for (const TourGroup& g : groups) {
@@ -200,10 +200,7 @@ inline std::uint64_t choose_keyplaces(int K, const std::vector<TourGroup>& group
   std::vector<int> order;
   for (int k = 0; k < K; ++k)
     if (used >> k & 1) order.push_back(k);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    const bool fa = first >> a & 1, fb = first >> b & 1;
-    return fa != fb ? fa : share[a] > share[b];
-  });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return share[a] > share[b]; });
   std::uint64_t chosen = 0;
   for (int i = 0; i < max_size && i < static_cast<int>(order.size()); ++i) chosen |= std::uint64_t{1} << order[i];
   return chosen;

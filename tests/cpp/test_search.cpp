@@ -319,3 +319,14 @@ TEST_CASE("a tour table stopped while it is built is left out, not used half-bui
   for (std::size_t g = 0; g < groups.size(); ++g) CHECK_FALSE(stopped.covers(g));
   for (int k = 0; k < K; ++k) CHECK(stopped.bit(k) == -1);
 }
+
+TEST_CASE("a tour table over too many key-places keeps those carrying the most weight", "[search]") {
+  // Key-places 0-4; groups: {0} 1.0, {1} 0.2, {2, 3} 1.0 (0.5 each), {4} 0.6.
+  // Shares: 0 -> 1.0, 1 -> 0.2, 2 -> 0.5, 3 -> 0.5, 4 -> 0.6.
+  const std::vector<search_bounds::TourGroup> groups = {{1, 1.0}, {2, 0.2}, {4 | 8, 1.0}, {16, 0.6}};
+  CHECK(search_bounds::choose_keyplaces(5, groups, 31, 5) == 31);           // all fit
+  CHECK(search_bounds::choose_keyplaces(5, groups, 31, 2) == (1u | 16u));   // 0 and 4
+  CHECK(search_bounds::choose_keyplaces(5, groups, 31, 4) == (31u & ~2u));  // all but 1
+  // Only groups inside `allowed` count: without 4, key-places 0 and 2.
+  CHECK(search_bounds::choose_keyplaces(5, groups, 15, 2) == (1u | 4u));
+}

@@ -67,10 +67,10 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
     const std::uint64_t all = K == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << K) - 1;
     std::vector<search_bounds::TourGroup> groups;
     for (const NavGroup& g : h.nav) groups.push_back({g.keyplaces, g.weight});
-    // Above max_tour_ key-places, the tables keep the heaviest (containers
-    // first for the joint one) and leave the rest to direct travel.
+    // Above max_tour_ key-places, the tables keep those carrying the most
+    // open weight and leave the rest to direct travel.
     using search_bounds::choose_keyplaces;
-    viewpoint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all & ~containers, 0, max_tour_),
+    viewpoint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all & ~containers, max_tour_),
                                 max_tour_, stop);
     // The joint tour: every open group, containers' key-places included
     // (a container's inside seen on arrival is most of a home's weight).
@@ -85,7 +85,7 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
     }
     for (const ContainerPlan& c : h.containers) total += c.weight;
     if (joint == JointTour::on || (joint == JointTour::automatic && at_containers >= kJointTourShare * total))
-      joint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all, containers, max_tour_), max_tour_,
+      joint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all, max_tour_), max_tour_,
                               stop);
   }
   for (Tour* tour : {&viewpoint_tour_, &joint_tour_})
