@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Tuple, Union
@@ -33,7 +34,29 @@ def _seconds_since_start() -> float:
 
 
 def _time_left(limit: Optional[float]) -> Optional[float]:
-    return None if limit is None else max(0.0, limit - _seconds_since_start())
+    if limit is None or math.isinf(limit):
+        return None
+    return max(0.0, limit - _seconds_since_start())
+
+
+# Planning time of `objsearch plan` without --time-limit: an anytime planner
+# then prints its best plan and proven bound rather than run for hours on a
+# home it cannot prove (docs/tutorial.md).
+DEFAULT_PLAN_TIME = 60.0
+
+
+def _planning_limit(limit: Optional[float]) -> Optional[float]:
+    return DEFAULT_PLAN_TIME if limit is None else _time_left(limit)
+
+
+def _positive_seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not value > 0:  # NaN too
+        raise argparse.ArgumentTypeError(f"expected seconds above 0 (or inf for no limit), not '{text}'")
+    return value
 
 
 def _parse_setting(text: str) -> Tuple[str, Union[float, str]]:
@@ -145,7 +168,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 
     progress = ImprovementLine()  # an anytime planner's best plan so far, on a terminal
     try:
-        plan = objsearch.plan(problem, args.planner, time_limit=_time_left(args.time_limit), seed=args.seed,
+        plan = objsearch.plan(problem, args.planner, time_limit=_planning_limit(args.time_limit), seed=args.seed,
                               memory_limit_mb=args.memory_limit or 0.0, on_improvement=progress, **settings)
     except objsearch.Error as e:
         raise objsearch.Error(f"{args.problem}: {e}") from None
@@ -155,6 +178,9 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         print(plan.to_json())
     else:
         _print_plan(problem, plan)
+    if args.time_limit is None and plan.stop_reason == "time":
+        print(f"note: planning stopped at the default limit of {DEFAULT_PLAN_TIME:g} s; --time-limit S for "
+              "another, --time-limit inf for none", file=sys.stderr if args.json else sys.stdout)
     if args.picture:
         if report is None:
             raise objsearch.Error(f"{args.problem}: --picture needs a scene file (.yaml), not a problem file")
@@ -365,9 +391,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--example", metavar="NAME",
                    help="a bundled scene or problem by name instead of a file (e.g. home-pomaria2, two-shelves)")
     p.add_argument("--planner", default=None, help="planner name (default: connected-components for one key-place, else omega2-arastar)")
-    p.add_argument("--time-limit", type=float, default=None, metavar="S",
+    p.add_argument("--time-limit", type=_positive_seconds, default=None, metavar="S",
                    help="time budget in seconds for the whole command: loading and validating a problem file, "
-                        "or building a scene (cached; minutes for a home), included")
+                        "or building a scene (cached; minutes for a home), included; inf for none (default: "
+                        f"no limit on loading or building, {DEFAULT_PLAN_TIME:g} s of planning, then the best "
+                        "plan found and its proven bound)")
     p.add_argument("--memory-limit", type=float, default=None, metavar="MB",
                    help="memory the planning may add, in MB: the search's own count and the process's resident "
                         "set and heap above what they were when planning started (default: none)")

@@ -243,3 +243,24 @@ def test_hull_vertices_flag_is_for_urdf_robots_and_checked(tmp_path):
     assert r.returncode == 2
     assert "hull_vertices 5" in r.stderr and "at least 8" in r.stderr
     assert not out.exists()
+
+
+def test_plan_stops_at_the_default_planning_limit_and_says_so(tmp_path, monkeypatch, capsys):
+    from objsearch import cli
+    from test_api import hard_problem
+    f = tmp_path / "hard.json"
+    objsearch.save_problem(hard_problem(), str(f))
+    monkeypatch.setattr(cli, "DEFAULT_PLAN_TIME", 0.5)  # the hard problem takes far longer
+    start = time.monotonic()
+    code = cli.main(["plan", str(f), "--planner", "astar", "--set", "heuristic=dogar", "--set", "prune_irrelevant=0"])
+    assert time.monotonic() - start < 10
+    out = capsys.readouterr().out
+    assert code == 1 and "no plan found (timeout)" in out
+    assert "stopped at the default limit of 0.5 s" in out
+    # An explicit limit: no such note; a bad one: a clear error.
+    code = cli.main(["plan", str(f), "--planner", "astar", "--set", "heuristic=dogar", "--set", "prune_irrelevant=0",
+                     "--time-limit", "0.5"])
+    assert "default limit" not in capsys.readouterr().out
+    with pytest.raises(SystemExit):
+        cli.main(["plan", str(f), "--time-limit", "-1"])
+    assert "expected seconds above 0 (or inf for no limit), not '-1'" in capsys.readouterr().err
