@@ -12,6 +12,7 @@
 #include "interruptible.hpp"
 #include "objsearch/builder/problem_builder.hpp"
 #include "objsearch/error.hpp"
+#include "objsearch/geometry/scene_io.hpp"
 #include "objsearch/session/build_motions.hpp"
 #include "objsearch/session/corrections.hpp"
 #include "objsearch/session/hidden_simulate.hpp"
@@ -300,19 +301,30 @@ void init_session(py::module_& m) {
          "A session saved with save, for the same problem");
 
   py::class_<HiddenWorld>(m, "HiddenWorld",
-                          "A scene with hidden objects as the simulator sees it (docs/execution.md): the robot's "
-                          "problems per revealed set, the truth, perfect perception")
+                          "A scene with hidden objects, or a map the world differs from, as the simulator sees it "
+                          "(docs/execution.md): the robot's problems per revealed set and reports, the truth, "
+                          "perfect perception")
       .def(py::init([](const geometry::Scene& scene, const bindings::PathLike& robot, std::uint64_t seed,
-                       int threads) {
+                       int threads, const std::string& world, const std::string& world_source) {
         builder::BuildOptions o;
         o.robot = builder::robot_named(bindings::path_of(robot), scene);
         RunContext ctx;
         ctx.seed = seed;
         ctx.threads = threads;
+        std::vector<geometry::ObjectCorrection> corrections;
+        if (!world.empty()) corrections = geometry::corrections_from_yaml(world, world_source);
         py::gil_scoped_release release;
-        return std::make_unique<HiddenWorld>(scene, o, ctx);
+        return std::make_unique<HiddenWorld>(scene, o, ctx, std::move(corrections));
       }), py::arg("scene"), py::kw_only(), py::arg("robot") = "scene", py::arg("seed") = 1, py::arg("threads") = 0,
-         "Builds the truth (every object) and where each hidden object is seen from")
+         py::arg("world") = "", py::arg("world_source") = "world",
+         "Builds the truth (every object, the known ones where `world` puts them: a YAML or JSON list of "
+         "corrections, {id, pose, container?} or {id, missing: true}, read as from `world_source`) and where "
+         "each hidden or moved object, and each mapped place the world empties, is seen from")
+      .def_property_readonly("world_ids", [](const HiddenWorld& w) {
+        std::vector<std::string> out;
+        for (const geometry::ObjectCorrection& c : w.world()) out.push_back(c.id);
+        return out;
+      }, "the objects the world has elsewhere than the map, or not at all, as given")
       .def_property_readonly("hidden_ids", [](const HiddenWorld& w) {
         std::vector<std::string> out;
         for (std::size_t h = 0; h < w.hidden(); ++h) out.push_back(w.hidden_id(h));
@@ -323,6 +335,13 @@ void init_session(py::module_& m) {
            py::arg("revealed"), "The robot's problem with the hidden objects flagged revealed")
       .def("start_problem", [](HiddenWorld& w) { return start_problem(w); },
            "The robot's problem at the start (the hidden objects in view there revealed)")
+      .def("start_corrections", [](const HiddenWorld& w) {
+        std::vector<AnyDict> out;
+        for (const geometry::ObjectCorrection& c : start_corrections(w))
+          out.push_back(py::dict(py::arg("id") = c.id, py::arg("missing") = c.missing));
+        return out;
+      }, "The map's corrections the camera makes where the robot starts, {id, missing} (moved: missing False), "
+         "in the world's order; start_problem() has them")
       .def("revealed_at_start", &HiddenWorld::revealed_at_start,
            "Per hidden object: in plain view from where the robot starts (revealed before the first plan)")
       .def("visible", [](const HiddenWorld& w, const std::string& id, const std::string& keyplace,
@@ -368,7 +387,8 @@ void init_session(py::module_& m) {
     for (const HiddenSearch& r : runs) {
       py::list events;
       for (const Reveal& v : r.reveals)
-        events.append(py::dict(py::arg("step") = v.step, py::arg("objects") = v.objects,
+        events.append(py::dict(py::arg("step") = v.step, py::arg("objects") = v.objects, py::arg("moved") = v.moved,
+                               py::arg("missing") = v.missing,
                                py::arg("plan_before") = v.plan_before, py::arg("plan_after") = v.plan_after,
                                py::arg("rebuild_s") = v.rebuild_s, py::arg("planning_s") = v.planning_s));
       reveals.append(events);
@@ -381,7 +401,8 @@ void init_session(py::module_& m) {
      py::arg("replan") = true, py::arg("pick_failure") = 0.0,
      "One simulated search per target cell (of world.truth), each a session from `plan` (of "
      "world.start_problem()) with perfect perception from the scene: the simulate_searches arrays, first_plan, "
-     "and per run the reveals {step, objects, plan_before, plan_after, rebuild_s, planning_s}");
+     "and per run the reveals and corrections {step, objects, moved, missing, plan_before, plan_after, "
+     "rebuild_s, planning_s}");
 
   m.def("simulate_searches", [](const PlanView& plan, const std::vector<int>& target_cells,
                                 const std::string& planner, const AnyDict& settings,

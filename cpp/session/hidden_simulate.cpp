@@ -1,6 +1,7 @@
 // The simulator for scenes with hidden objects.
 #include "objsearch/session/hidden_simulate.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "objsearch/error.hpp"
@@ -26,9 +27,67 @@ std::vector<std::string> removed_ids(const SearchSession& s) {
   return out;
 }
 
+/// What the robot has reported of the world's corrections: per entry 0
+/// nothing, 1 its mapped place empty (a moved object, reported missing),
+/// 2 all of it; the reports, one per object, in the order first made.
+struct Reports {
+  std::vector<int> level;
+  std::vector<geometry::ObjectCorrection> list;
+  explicit Reports(const HiddenWorld& w) : level(w.world().size(), 0) {}
+};
+
+/// Reports what the camera shows at `at` with `gone` removed; `tried`: the
+/// entry whose object a pick just failed to find (its place is empty).
+/// Adds the ids to `event`; whether anything changed.
+bool look(const HiddenWorld& world, int at, const std::vector<std::string>& gone, int tried, Reports& reports,
+          Reveal* event) {
+  bool changed = false;
+  for (std::size_t c = 0; c < world.world().size(); ++c) {
+    HiddenWorld::Sight sight = world.sight(c, at, gone);
+    if (static_cast<int>(c) == tried && sight == HiddenWorld::kNothing) sight = HiddenWorld::kEmpty;
+    if (sight == HiddenWorld::kNothing) continue;
+    const int level = sight == HiddenWorld::kSeen || world.world()[c].missing ? 2 : 1;
+    if (level <= reports.level[c]) continue;
+    reports.level[c] = level;
+    const geometry::ObjectCorrection report = world.correction(c, sight);
+    auto same = std::find_if(reports.list.begin(), reports.list.end(),
+                             [&](const geometry::ObjectCorrection& r) { return r.id == report.id; });
+    if (same != reports.list.end()) *same = report;
+    else reports.list.push_back(report);
+    if (event) (report.missing ? event->missing : event->moved).push_back(report.id);
+    changed = true;
+    if (sight != HiddenWorld::kSeen) continue;
+    // Seen where the map has others: they are not there.
+    for (std::size_t d : world.displaces(c)) {
+      if (reports.level[d] > 0) continue;
+      geometry::ObjectCorrection gone = world.correction(d, HiddenWorld::kEmpty);
+      reports.level[d] = world.world()[d].missing ? 2 : 1;
+      reports.list.push_back(gone);
+      if (event) event->missing.push_back(gone.id);
+    }
+  }
+  return changed;
+}
+
+/// The world entry of an object the map still has where the world does
+/// not (-1: none): a pick of it finds nothing.
+int unreported(const HiddenWorld& world, const Reports& reports, const std::string& id) {
+  for (std::size_t c = 0; c < world.world().size(); ++c)
+    if (world.world()[c].id == id && reports.level[c] == 0) return static_cast<int>(c);
+  return -1;
+}
+
 }  // namespace
 
-const Problem& start_problem(HiddenWorld& world) { return world.known(world.revealed_at_start()); }
+std::vector<geometry::ObjectCorrection> start_corrections(const HiddenWorld& world) {
+  Reports reports(world);
+  look(world, world.truth().start, {}, -1, reports, nullptr);
+  return reports.list;
+}
+
+const Problem& start_problem(HiddenWorld& world) {
+  return world.known(world.revealed_at_start(), start_corrections(world));
+}
 
 HiddenSearch simulate_hidden_search(HiddenWorld& world, const Plan& initial, int target_cell,
                                     const SessionOptions& session_options, const SimulationOptions& options,
@@ -40,7 +99,9 @@ HiddenSearch simulate_hidden_search(HiddenWorld& world, const Plan& initial, int
   if (!(options.pick_failure >= 0.0 && options.pick_failure < 1.0))
     throw Error("simulate: pick_failure must be in [0, 1), not " + std::to_string(options.pick_failure));
   std::vector<bool> revealed = world.revealed_at_start();
-  SearchSession s(world.known(revealed), initial, session_options);
+  Reports reports(world);
+  look(world, truth.start, {}, -1, reports, nullptr);
+  SearchSession s(world.known(revealed, reports.list), initial, session_options);
   const double planning_before = s.planning_time_s();
   SplitMix64 rng(stream_seed(options.seed, sample));
   HiddenSearch out;
@@ -64,8 +125,12 @@ HiddenSearch simulate_hidden_search(HiddenWorld& world, const Plan& initial, int
     int at = s.keyplace();
     std::vector<std::string> gone = removed_ids(s);
     Observation obs;
+    int tried = -1;
     if (a.kind == Action::Kind::move) {
       at = a.target;
+    } else if ((tried = unreported(world, reports, a.target_id)) >= 0) {
+      obs.pick_failed = true;  // not where the map has it: the gripper closes on nothing
+      ++out.pick_failures;
     } else if (options.pick_failure > 0.0 && rng.uniform() < options.pick_failure) {
       obs.pick_failed = true;
       ++out.pick_failures;
@@ -82,12 +147,13 @@ HiddenSearch simulate_hidden_search(HiddenWorld& world, const Plan& initial, int
         revealed[h] = true;
         r.objects.push_back(world.hidden_id(h));
       }
-    if (r.objects.empty()) continue;
+    const bool corrected = look(world, at, gone, tried, reports, &r);
+    if (r.objects.empty() && !corrected) continue;
     r.step = out.steps;
     r.plan_before = rest_of_plan(s);
     const int builds = world.builds();
     const double built = world.build_seconds();
-    const Problem& updated = world.known(revealed);
+    const Problem& updated = world.known(revealed, reports.list);
     if (world.builds() > builds) r.rebuild_s = world.build_seconds() - built;
     s.update_problem(updated);
     out.reveals.push_back(std::move(r));

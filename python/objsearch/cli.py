@@ -242,10 +242,12 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     import objsearch
 
     problem: Any
-    if _is_yaml(args.problem) and objsearch.load_scene(args.problem).hidden_object_ids:
+    if args.world and not _is_yaml(args.problem):
+        raise objsearch.Error(f"{args.problem}: --world needs a scene (.yaml), the map the world differs from")
+    if _is_yaml(args.problem) and (args.world or objsearch.load_scene(args.problem).hidden_object_ids):
         if args.placement != "surfaces":
-            raise objsearch.Error(f"{args.problem}: --placement {args.placement}: a scene with hidden objects is "
-                                  "built by the simulator with the default placement (surfaces) only")
+            raise objsearch.Error(f"{args.problem}: --placement {args.placement}: a scene with hidden objects (or "
+                                  "--world) is built by the simulator with the default placement (surfaces) only")
         problem = args.problem  # built, and rebuilt as objects are revealed, by the simulator
     elif _is_yaml(args.problem):
         problem, _ = _build(args, args.problem, quiet=args.quiet or args.json)
@@ -255,7 +257,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     try:
         r = objsearch.simulate(problem, samples=args.samples, planner=args.planner, time_limit=args.time_limit,
                                seed=args.seed, pick_failure=args.pick_failure, replan=not args.no_replan,
-                               robot=args.robot, threads=args.threads, **settings)
+                               robot=args.robot, threads=args.threads, world=args.world, **settings)
     except objsearch.Error as e:
         raise objsearch.Error(f"{args.problem}: {e}") from None
     if args.json:
@@ -269,8 +271,14 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
           f"pick failure {r['pick_failure']:g}, {'replanning' if r['replan'] else 'no replanning'})")
     print(f"time to find the target: mean {r['mean']:.6g} s, sd {r['sd']:.6g} s, 95% CI [{lo:.6g}, {hi:.6g}]")
     if "hidden" in r:
+        hidden = f"{len(r['hidden'])} hidden: {', '.join(r['hidden'])}" if r["hidden"] else "none hidden"
         print(f"the first plan's expected time: {r['expected_time']:.6g} s (of the objects known at the start; "
-              f"{len(r['hidden'])} hidden: {', '.join(r['hidden'])})")
+              f"{hidden})")
+        if r["world"]:
+            first = ", ".join(f"{c['id']} {'missing' if c['missing'] else 'moved'}" for c in r["world_at_start"])
+            print(f"the world differs from the map for {len(r['world'])} objects ({', '.join(r['world'])}); "
+                  f"seen from the start: {first or 'none'}; during the searches {r['moved']} seen moved, "
+                  f"{r['missing']} places seen empty")
         print(f"{r['reveals']} reveals; {r['rebuilds']} problems built, {r['rebuild_time_s'] * 1e3:.3f} ms each")
     else:
         print(f"the plan's expected time: {r['expected_time']:.6g} s ({inside} the interval)")
@@ -441,6 +449,10 @@ def build_parser() -> argparse.ArgumentParser:
     si.add_argument("--pick-failure", type=float, default=0.0, metavar="P",
                     help="probability that a pick fails, the object left in place (default 0)")
     si.add_argument("--no-replan", action="store_true", help="retry a failed pick instead of planning again")
+    si.add_argument("--world", metavar="FILE", default=None,
+                    help="scenes only: where the world differs from the scene (a YAML/JSON list of corrections, "
+                         "{id, pose, container?} or {id, missing: true}, as Search.moved/missing take them): the "
+                         "target hides in that world, the camera reports what it shows, the session replans")
     si.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a planner setting (repeatable)")
     si.add_argument("--json", action="store_true", help="print the summary as JSON on stdout")
     si.add_argument("--quiet", action="store_true", help="no progress bar")

@@ -257,7 +257,8 @@ class Search:
 
 def simulate(problem: Union[Problem, Scene, PathLike], *, samples: int = 1000, planner: Optional[str] = None,
              time_limit: Optional[float] = None, seed: int = 1, pick_failure: float = 0.0, replan: bool = True,
-             robot: str = "scene", threads: int = 0, **settings: Any) -> Dict[str, Any]:
+             robot: str = "scene", threads: int = 0,
+             world: Union[None, PathLike, Sequence[Dict[str, Any]]] = None, **settings: Any) -> Dict[str, Any]:
     """Simulated searches at the problem level (docs/execution.md): plans
     once, hides the target ``samples`` times in a cell drawn from the prior
     (the draws of objsearch.bench.simulate_execution for ``seed``), runs a
@@ -265,15 +266,27 @@ def simulate(problem: Union[Problem, Scene, PathLike], *, samples: int = 1000, p
     picks that fail with probability ``pick_failure``, and sums up: the
     mean time to find with its 95% confidence interval, the plan's expected
     time, the replans and the planning time. ``time_to_find`` holds every
-    run's time."""
+    run's time.
+
+    ``world`` (a scene only): where the world differs from the scene, the
+    robot's map: corrections as ``Search.moved`` and ``Search.missing``
+    take them (``{"id", "pose", "container"?}``, ``{"id", "missing":
+    True}``), a list or a YAML/JSON file of one. The target hides in the
+    world; the camera reports an object where the world has it once in
+    view, and its mapped place empty once that is (a pick of it finds
+    nothing), and the session plans again (docs/execution.md, "The
+    simulator")."""
     from . import bench
 
     if not (isinstance(samples, int) and samples >= 2):
         raise _core.Error(f"simulate: samples must be a whole number >= 2, not {samples!r}")
-    scene = _scene_with_hidden_objects(problem)
+    scene = _scene_with_hidden_objects(problem, world is not None)
     if scene is not None:
         return _simulate_hidden(scene, samples=samples, planner=planner, time_limit=time_limit, seed=seed,
-                                pick_failure=pick_failure, replan=replan, robot=robot, threads=threads, **settings)
+                                pick_failure=pick_failure, replan=replan, robot=robot, threads=threads,
+                                world=world, **settings)
+    if world is not None:
+        raise _core.Error("simulate: world needs a scene (the map to correct), not a problem")
     p, _ = _problem_and_report(problem, None, robot, seed, threads)
     import objsearch
 
@@ -300,8 +313,9 @@ def simulate(problem: Union[Problem, Scene, PathLike], *, samples: int = 1000, p
     }
 
 
-def _scene_with_hidden_objects(source: Union[Problem, Scene, PathLike]) -> Optional[Scene]:
-    """The scene ``source`` names when it has hidden objects (else None)."""
+def _scene_with_hidden_objects(source: Union[Problem, Scene, PathLike], with_world: bool = False) -> Optional[Scene]:
+    """The scene ``source`` names when it has hidden objects or the world
+    differs from it (else None)."""
     import objsearch
 
     if isinstance(source, Problem):
@@ -310,7 +324,19 @@ def _scene_with_hidden_objects(source: Union[Problem, Scene, PathLike]) -> Optio
         if not str(os.fspath(source)).endswith((".yaml", ".yml")):
             return None
         source = objsearch.load_scene(source)
-    return source if source.hidden_object_ids else None
+    return source if source.hidden_object_ids or with_world else None
+
+
+def _world_text(world: Union[PathLike, Sequence[Dict[str, Any]]]) -> Tuple[str, str]:
+    """The world's corrections as text for HiddenWorld, and where they came from."""
+    if isinstance(world, (str, os.PathLike)):
+        path = os.fspath(world)
+        try:
+            with open(path, encoding="utf-8") as f:
+                return f.read(), path
+        except OSError as e:
+            raise _core.Error(f"simulate: world file {path}: {e.strerror}") from None
+    return json.dumps([dict(c) for c in world]), "world"
 
 
 def _summary(times: np.ndarray, samples: int) -> Dict[str, Any]:
@@ -320,21 +346,24 @@ def _summary(times: np.ndarray, samples: int) -> Dict[str, Any]:
 
 
 def _simulate_hidden(scene: Scene, *, samples: int, planner: Optional[str], time_limit: Optional[float], seed: int,
-                     pick_failure: float, replan: bool, robot: str, threads: int, **settings: Any) -> Dict[str, Any]:
-    """simulate() for a scene with hidden objects (Dogar et al. Sec. 9): the
-    target drawn from the prior of the scene with every object, perfect
-    perception from the scene (docs/execution.md, "Hidden objects")."""
+                     pick_failure: float, replan: bool, robot: str, threads: int,
+                     world: Union[None, PathLike, Sequence[Dict[str, Any]]], **settings: Any) -> Dict[str, Any]:
+    """simulate() for a scene with hidden objects (Dogar et al. Sec. 9) or a
+    world that differs from it: the target drawn from the prior of the
+    world with every object, perfect perception from it (docs/execution.md,
+    "Hidden objects", "The simulator")."""
     from . import bench
     import objsearch
 
-    world = _core.HiddenWorld(scene, robot=robot, seed=seed, threads=threads)
-    start = world.start_problem()
+    text, source = _world_text(world) if world is not None else ("", "world")
+    hidden_world = _core.HiddenWorld(scene, robot=robot, seed=seed, threads=threads, world=text, world_source=source)
+    start = hidden_world.start_problem()
     plan = objsearch.plan(start, planner, time_limit=time_limit, seed=seed, **settings)
     if not plan.steps:
         raise _core.Error(f"simulate: {plan.planner} found no plan for '{start.name}' ({plan.status}: {plan.message})")
-    truth = world.truth
+    truth = hidden_world.truth
     cells = bench.draw_cells(truth.cell_weights, samples, seed)
-    runs = _core.simulate_hidden_searches(world, plan, [int(c) for c in cells], planner=plan.planner,
+    runs = _core.simulate_hidden_searches(hidden_world, plan, [int(c) for c in cells], planner=plan.planner,
                                           settings=settings, time_limit=time_limit, seed=seed, replan=replan,
                                           pick_failure=pick_failure)
     t = np.asarray(runs["time_to_find"], dtype=float)
@@ -345,10 +374,9 @@ def _simulate_hidden(scene: Scene, *, samples: int, planner: Optional[str], time
     if missed:
         raise _core.Error(f"simulate: {len(missed)} of {samples} searches of '{start.name}' ended without the "
                           f"target (target cells {missed[:5]}{'...' if len(missed) > 5 else ''}): a cell was "
-                          "counted as seen while a hidden object not yet revealed still hides it")
+                          "counted as seen while an object not yet revealed or corrected still hides it")
     replans = np.asarray(runs["replans"])
     planning = np.asarray(runs["planning_time_s"], dtype=float)
-    reveals = [len(r) for r in runs["reveals"]]
     out = {
         "problem": start.name, "planner": plan.planner, "samples": samples, "seed": seed,
         "pick_failure": pick_failure, "replan": replan, "expected_time": plan.expected_time,
@@ -357,8 +385,12 @@ def _simulate_hidden(scene: Scene, *, samples: int, planner: Optional[str], time
         "pick_failures": int(np.sum(runs["pick_failures"])), "replans": int(replans.sum()),
         "planning_time_s": plan.stats.planning_time_s,
         "replan_time_s": float(planning.sum() / replans.sum()) if replans.sum() else 0.0,
-        "hidden": list(world.hidden_ids), "reveals": int(sum(reveals)),
-        "rebuilds": world.builds, "rebuild_time_s": world.build_seconds / max(1, world.builds),
+        "hidden": list(hidden_world.hidden_ids),
+        "reveals": int(sum(len(e["objects"]) > 0 for r in runs["reveals"] for e in r)),
+        "world": list(hidden_world.world_ids), "world_at_start": hidden_world.start_corrections(),
+        "moved": int(sum(len(e["moved"]) for r in runs["reveals"] for e in r)),
+        "missing": int(sum(len(e["missing"]) for r in runs["reveals"] for e in r)),
+        "rebuilds": hidden_world.builds, "rebuild_time_s": hidden_world.build_seconds / max(1, hidden_world.builds),
         "first_plan": list(runs["first_plan"]), "reveal_events": runs["reveals"],
         "target_cells": cells, "time_to_find": t,
     }

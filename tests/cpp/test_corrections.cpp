@@ -18,6 +18,7 @@
 #include "objsearch/problem/json.hpp"
 #include "objsearch/robot/robot_model.hpp"
 #include "objsearch/session/corrections.hpp"
+#include "objsearch/session/hidden_simulate.hpp"
 #include "plan_checks.hpp"
 
 using namespace objsearch;
@@ -393,4 +394,217 @@ TEST_CASE("corrections: with a robot, the rebuild reuses what it can and equals 
   b.set_corrections(geometry::corrections_from_yaml(R"([{"id": "box0", "missing": true}])", "camera"));
   CHECK(problem_to_json(b.problem()) == problem_to_json(builder::build_problem(without(scene, "box0"), options, ctx)));
   CHECK(b.report().pick_queries_reused == 1);
+}
+
+// The simulator's world differs from the map (docs/execution.md, "The
+// simulator"): bottle1 stands at the table's back left (its mapped place,
+// back right, is in view from the start, its new one is not), box1 is not
+// there at all.
+namespace {
+
+const std::string kWorld =
+    R"([{"id": "bottle1", "pose": {"xyz": [0.3, 0.5, 0.85]}}, {"id": "box1", "missing": true}])";
+
+/// The scene with these corrections made by hand: what a fresh build of them is.
+geometry::Scene applied(geometry::Scene s, const std::vector<geometry::ObjectCorrection>& corrections) {
+  for (const geometry::ObjectCorrection& c : corrections) {
+    if (c.missing) s = without(s, c.id);
+    else object_of(s, c.id).pose = c.pose;
+  }
+  return s;
+}
+
+/// Is scene object `id` entirely in view from the problem's start with nothing in front (a fresh build)?
+bool in_plain_view_at_start(const geometry::Scene& s, const std::string& id) {
+  builder::ProblemBuilder b(s);
+  const int start = b.problem().start;
+  int index = -1;
+  for (std::size_t i = 0; i < b.scene().objects.size(); ++i)
+    if (b.scene().objects[i].id == id) index = static_cast<int>(i);
+  REQUIRE(index >= 0);
+  for (const builder::ObjectView& v : b.object_views(index))
+    if (v.keyplace == start && v.occluders.empty()) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("the simulator's world: the truth and the robot's problems are fresh builds of what they describe",
+          "[corrections]") {
+  const geometry::Scene scene = geometry::load_scene(kTabletop);
+  const auto world = geometry::corrections_from_yaml(kWorld, "world");
+  HiddenWorld w(scene, {}, {}, world);
+  CHECK(problem_to_json(w.truth()) == problem_to_json(builder::build_problem(applied(scene, world))));
+  // From the start the camera sees bottle1's mapped place (with box1 gone)
+  // but not bottle1 where it is: it reports bottle1 missing, nothing of box1.
+  REQUIRE(in_plain_view_at_start(without(scene, "box1"), "bottle1"));
+  REQUIRE_FALSE(in_plain_view_at_start(applied(scene, world), "bottle1"));
+  const std::vector<geometry::ObjectCorrection> first = start_corrections(w);
+  REQUIRE(first.size() == 1);
+  CHECK(first[0].id == "bottle1");
+  CHECK(first[0].missing);
+  CHECK(problem_to_json(start_problem(w)) == problem_to_json(builder::build_problem(without(scene, "bottle1"))));
+  CHECK(problem_to_json(w.known({}, world)) == problem_to_json(w.truth()));
+  CHECK(problem_to_json(w.known({})) == problem_to_json(builder::build_problem(scene)));
+
+  // What the world may not say, naming the entry.
+  CHECK_THROWS_WITH(HiddenWorld(geometry::load_scene(kFig13), {}, {},
+                                geometry::corrections_from_yaml(R"([{"id": "h1", "missing": true}])", "w")),
+                    Contains("world[0]: object 'h1' is hidden: the world corrects the map"));
+  CHECK_THROWS_WITH(HiddenWorld(scene, {}, {}, geometry::corrections_from_yaml(R"([{"id": "mug", "missing": true}])", "w")),
+                    Contains("'mug'"));
+}
+
+TEST_CASE("the simulator's world: every search finds the target; at each correction the problem, the cells seen "
+          "and the replan checked",
+          "[corrections]") {
+  const geometry::Scene scene = geometry::load_scene(kTabletop);
+  HiddenWorld w(scene, {}, {}, geometry::corrections_from_yaml(kWorld, "world"));
+  const Problem& start = start_problem(w);
+  const Plan first = objsearch::plan(start, "connected-components");
+  SessionOptions o;
+  o.planner = "connected-components";
+  // Every cell of the world once: a search that counted a cell seen which
+  // the world still hides would end without the target.
+  int cell = -1, moved = 0, missing = 0;
+  double last = -1;
+  for (int c = 0; c < static_cast<int>(w.truth().cells.size()); ++c) {
+    const HiddenSearch r = simulate_hidden_search(w, first, c, o);
+    INFO("cell " << c);
+    CHECK(r.found);
+    CHECK(r.pick_failures == 0);  // each mapped place is seen empty before its pick
+    for (const Reveal& v : r.reveals) {
+      moved += static_cast<int>(v.moved.size());
+      missing += static_cast<int>(v.missing.size());
+      CHECK(v.objects.empty());
+    }
+    if (r.time_to_find > last) last = r.time_to_find, cell = c;
+  }
+  CHECK(moved > 0);
+  CHECK(missing > 0);
+
+  // The search of the cell found last, driven here: at each of the
+  // simulator's corrections the camera does show it (HiddenWorld::sight),
+  // the session's problem is a fresh build of the map so corrected, and
+  // the cells it counts as seen and its new plan are checked (check_replan:
+  // evaluate() on the corrected problem, the exact planner).
+  const HiddenSearch r = simulate_hidden_search(w, first, cell, o);
+  REQUIRE(!r.reveals.empty());
+  std::vector<geometry::ObjectCorrection> reports = start_corrections(w);
+  auto report = [&](const geometry::ObjectCorrection& c) {
+    auto same = std::find_if(reports.begin(), reports.end(), [&](const auto& x) { return x.id == c.id; });
+    if (same != reports.end()) *same = c;
+    else reports.push_back(c);
+  };
+  auto entry = [&](const std::string& id) {
+    for (std::size_t c = 0; c < w.world().size(); ++c)
+      if (w.world()[c].id == id) return c;
+    FAIL("no world entry " << id);
+    return std::size_t{0};
+  };
+  SearchSession s(start, first, o);
+  std::vector<std::string> gone;
+  std::size_t event = 0;
+  while (true) {
+    const Action a = s.next_step();
+    if (a.kind == Action::Kind::done) break;
+    REQUIRE(a.kind == Action::Kind::pick);  // one key-place
+    gone.push_back(a.target_id);
+    Observation obs;
+    obs.target_found = w.target_seen(cell, s.keyplace(), gone);
+    s.observe(obs);
+    if (s.finished()) break;
+    if (event == r.reveals.size() || r.reveals[event].step != static_cast<int>(s.history().size())) continue;
+    const Reveal& v = r.reveals[event++];
+    INFO("correction after step " << v.step);
+    for (const std::string& id : v.moved) {
+      CHECK(w.sight(entry(id), s.keyplace(), gone) == HiddenWorld::kSeen);
+      report(w.world()[entry(id)]);
+    }
+    for (const std::string& id : v.missing) {
+      CHECK(w.sight(entry(id), s.keyplace(), gone) != HiddenWorld::kNothing);
+      geometry::ObjectCorrection m;
+      m.id = id;
+      m.missing = true;
+      report(m);
+    }
+    s.update_problem(w.known({}, reports));
+    CHECK(problem_to_json(s.problem()) == problem_to_json(builder::build_problem(applied(scene, reports))));
+    check_replan(s);
+  }
+  CHECK(event == r.reveals.size());
+  CHECK(s.found());
+  CHECK(rel_equal(s.elapsed(), r.time_to_find, 1e-12));
+}
+
+TEST_CASE("the simulator's world: all of it in view from the start, the simulated mean is the plan's expected time",
+          "[corrections]") {
+  // bottle1 at the table's front: in view from the start, so the first
+  // plan is planned on the world itself and never changes; the prior's
+  // mean of the time to find over every cell is its expected time.
+  const geometry::Scene scene = geometry::load_scene(kTabletop);
+  HiddenWorld w(scene, {}, {}, geometry::corrections_from_yaml(kMoveBottle1, "world"));
+  const Problem& start = start_problem(w);
+  REQUIRE(start_corrections(w).size() == 1);
+  REQUIRE(problem_to_json(start) == problem_to_json(w.truth()));
+  const Plan first = objsearch::plan(start, "connected-components");
+  SessionOptions o;
+  o.planner = "connected-components";
+  double weighted = 0, total = 0;
+  for (int c = 0; c < static_cast<int>(w.truth().cells.size()); ++c) {
+    const HiddenSearch r = simulate_hidden_search(w, first, c, o);
+    CHECK(r.found);
+    CHECK(r.reveals.empty());
+    weighted += w.truth().cells[c].weight * r.time_to_find;
+    total += w.truth().cells[c].weight;
+  }
+  CHECK(rel_equal(weighted / total, first.expected_time, 1e-9));
+}
+
+TEST_CASE("the simulator's world: an object seen where the map has another, and a pick that finds nothing",
+          "[corrections]") {
+  SessionOptions o;
+  o.planner = "connected-components";
+  {
+    // bottle1 stands where the map has box1, which is not there: box1's
+    // place is never seen empty, and bottle1 seen there says box1 is gone.
+    geometry::Scene scene = geometry::load_scene(kTabletop);
+    const geometry::Vec3 at = object_of(scene, "box1").pose.translation();
+    HiddenWorld w(scene, {}, {},
+                  geometry::corrections_from_yaml(R"([{"id": "box1", "missing": true}, {"id": "bottle1", "pose": {"xyz": [)" +
+                                                      std::to_string(at.x()) + ", " + std::to_string(at.y()) + R"(, 0.85]}}])",
+                                                  "world"));
+    CHECK(w.displaces(0).empty());
+    CHECK(w.displaces(1) == std::vector<std::size_t>{0});
+    const Plan first = objsearch::plan(start_problem(w), "connected-components");
+    for (int c = 0; c < static_cast<int>(w.truth().cells.size()); ++c) {
+      const HiddenSearch r = simulate_hidden_search(w, first, c, o);
+      INFO("cell " << c);
+      CHECK(r.found);
+      for (const Reveal& v : r.reveals)  // never one without the other
+        CHECK((std::count(v.moved.begin(), v.moved.end(), "bottle1") ==
+               std::count(v.missing.begin(), v.missing.end(), "box1")));
+    }
+  }
+  {
+    // chips_can0 at the shelf's back is never entirely in view: the robot
+    // learns that it is not there when a pick of it closes on nothing.
+    HiddenWorld w(geometry::load_scene(std::string(OBJSEARCH_DATA_DIR) + "/scenes/shelf.yaml"), {}, {},
+                  geometry::corrections_from_yaml(R"([{"id": "chips_can0", "missing": true}])", "world"));
+    REQUIRE(start_corrections(w).empty());
+    const Plan first = objsearch::plan(start_problem(w), "connected-components");
+    int failed = 0;
+    for (int c = 0; c < static_cast<int>(w.truth().cells.size()); ++c) {
+      const HiddenSearch r = simulate_hidden_search(w, first, c, o);
+      INFO("cell " << c);
+      CHECK(r.found);
+      CHECK(r.pick_failures <= 1);
+      failed += r.pick_failures;
+      // A failed pick is chips_can0's, reported missing right after it.
+      int reported = 0;
+      for (const Reveal& v : r.reveals) reported += static_cast<int>(std::count(v.missing.begin(), v.missing.end(), "chips_can0"));
+      CHECK(reported == r.pick_failures);
+    }
+    CHECK(failed > 0);
+  }
 }

@@ -145,3 +145,57 @@ def test_a_session_saved_after_corrections_loads_from_the_scene(tmp_path):
     # The problem without the corrections is not the one the file was saved for.
     with pytest.raises(objsearch.Error, match="fingerprint"):
         objsearch.Search.load(objsearch.build_problem(TABLETOP)[0], saved)
+
+
+# The simulator's world differs from the map: bottle1 at the table's back
+# left (its mapped place is in view from the start, its new one is not),
+# box1 not there at all.
+WORLD = [{"id": "bottle1", "pose": {"xyz": [0.3, 0.5, 0.85]}}, {"id": "box1", "missing": True}]
+
+
+def test_simulate_a_world_that_differs_from_the_map(tmp_path):
+    import subprocess
+    import sys
+    r = objsearch.simulate(TABLETOP, world=WORLD, samples=300, robot="simple", seed=1,
+                           planner="connected-components")
+    assert r["found"] == 300  # every search found the target where the world hid it
+    assert r["world"] == ["bottle1", "box1"]
+    assert r["world_at_start"] == [{"id": "bottle1", "missing": True}]
+    assert r["moved"] > 0 and r["missing"] > 0
+    # The first plan is of the map with bottle1 gone: a fresh build of that file.
+    start = fresh(tmp_path, "start", lambda objs: [o for o in objs if o["id"] != "bottle1"])
+    assert r["expected_time"] == pytest.approx(objsearch.plan(start, "exact").expected_time, rel=1e-9)
+    # The CLI, with the world in a file: the same searches.
+    f = tmp_path / "world.yaml"
+    f.write_text(yaml.safe_dump(WORLD))
+    cli = subprocess.run([sys.executable, "-m", "objsearch", "simulate", str(TABLETOP), "--world", str(f),
+                          "--samples", "300", "--robot", "simple", "--planner", "connected-components", "--json"],
+                         capture_output=True, text=True)
+    assert cli.returncode == 0, cli.stderr
+    assert json.loads(cli.stdout)["mean"] == pytest.approx(r["mean"], rel=1e-12)
+    text = subprocess.run([sys.executable, "-m", "objsearch", "simulate", str(TABLETOP), "--world", str(f),
+                           "--samples", "50", "--robot", "simple"], capture_output=True, text=True)
+    assert "the world differs from the map for 2 objects (bottle1, box1); seen from the start: bottle1 missing" \
+        in text.stdout, text.stdout + text.stderr
+
+
+def test_a_world_seen_whole_from_the_start_simulates_its_plans_expected_time():
+    # bottle1 at the table's front: the first plan is planned on the world.
+    r = objsearch.simulate(TABLETOP, world=[{"id": "bottle1", "pose": {"xyz": [0.6, 0.05, 0.85]}}], samples=2000,
+                           robot="simple", seed=1, planner="connected-components")
+    assert r["world_at_start"] == [{"id": "bottle1", "missing": False}] and r["replans"] == 0
+    lo, hi = r["ci95"]
+    assert lo <= r["expected_time"] <= hi
+
+
+def test_simulate_refuses_a_world_it_cannot_use(tmp_path, problems_dir):
+    with pytest.raises(objsearch.Error, match="world needs a scene"):
+        objsearch.simulate(problems_dir / "default.json", world=WORLD, samples=10)
+    with pytest.raises(objsearch.Error, match=r"world file .*nope.yaml: No such file"):
+        objsearch.simulate(TABLETOP, world=tmp_path / "nope.yaml", samples=10, robot="simple")
+    with pytest.raises(objsearch.Error, match="object 'mug' is not an object of the scene"):
+        objsearch.simulate(TABLETOP, world=[{"id": "mug", "missing": True}], samples=10, robot="simple")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("- {id: bottle1}\n")
+    with pytest.raises(objsearch.Error, match=r"bad.yaml.*bottle1.*give its pose \(moved\) or missing: true"):
+        objsearch.simulate(TABLETOP, world=bad, samples=10, robot="simple")

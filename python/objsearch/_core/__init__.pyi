@@ -1356,11 +1356,11 @@ class SearchSession:
         """
 class HiddenWorld:
     """
-    A scene with hidden objects as the simulator sees it (docs/execution.md): the robot's problems per revealed set, the truth, perfect perception
+    A scene with hidden objects, or a map the world differs from, as the simulator sees it (docs/execution.md): the robot's problems per revealed set and reports, the truth, perfect perception
     """
-    def __init__(self, scene: Scene, *, robot: str | os.PathLike[str] = 'scene', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, scene: Scene, *, robot: str | os.PathLike[str] = 'scene', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, world: str = '', world_source: str = 'world') -> None:
         """
-        Builds the truth (every object) and where each hidden object is seen from
+        Builds the truth (every object, the known ones where `world` puts them: a YAML or JSON list of corrections, {id, pose, container?} or {id, missing: true}, read as from `world_source`) and where each hidden or moved object, and each mapped place the world empties, is seen from
         """
     def known(self, revealed: collections.abc.Sequence[bool]) -> Problem:
         """
@@ -1369,6 +1369,10 @@ class HiddenWorld:
     def revealed_at_start(self) -> list[bool]:
         """
         Per hidden object: in plain view from where the robot starts (revealed before the first plan)
+        """
+    def start_corrections(self) -> list[dict[str, typing.Any]]:
+        """
+        The map's corrections the camera makes where the robot starts, {id, missing} (moved: missing False), in the world's order; start_problem() has them
         """
     def start_problem(self) -> Problem:
         """
@@ -1402,6 +1406,11 @@ class HiddenWorld:
     def truth(self) -> Problem:
         """
         the problem with every object: where the target may be
+        """
+    @property
+    def world_ids(self) -> list[str]:
+        """
+        the objects the world has elsewhere than the map, or not at all, as given
         """
 def apply_corrections(session: SearchSession, builder: ProblemBuilder, entries: str) -> None:
     """
@@ -1457,7 +1466,7 @@ def save_scene(scene: Scene, path: str | os.PathLike[str]) -> None:
     """
 def simulate_hidden_searches(world: HiddenWorld, plan: Plan, target_cells: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], *, planner: str = '', settings: dict[str, typing.Any] = {}, time_limit: float | None = None, seed: typing.SupportsInt | typing.SupportsIndex = 1, replan: bool = True, pick_failure: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> dict[str, typing.Any]:
     """
-    One simulated search per target cell (of world.truth), each a session from `plan` (of world.start_problem()) with perfect perception from the scene: the simulate_searches arrays, first_plan, and per run the reveals {step, objects, plan_before, plan_after, rebuild_s, planning_s}
+    One simulated search per target cell (of world.truth), each a session from `plan` (of world.start_problem()) with perfect perception from the scene: the simulate_searches arrays, first_plan, and per run the reveals and corrections {step, objects, moved, missing, plan_before, plan_after, rebuild_s, planning_s}
     """
 def simulate_searches(plan: Plan, target_cells: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], *, planner: str = '', settings: dict[str, typing.Any] = {}, time_limit: float | None = None, seed: typing.SupportsInt | typing.SupportsIndex = 1, replan: bool = True, pick_failure: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> dict[str, typing.Any]:
     """
