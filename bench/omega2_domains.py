@@ -19,7 +19,9 @@ The `omega2-astar-no-outside` row leaves out P's coupling with the first
 arrival at the containers outside it (`pattern_outside` 0); the
 `omega2-astar-no-later` row the tables without P's heaviest containers and
 the second pattern Q (`pattern_later` 0, `pattern_second` 0: the bound of
-before them).
+before them). The `omega2-astar-eager` row computes the whole bound at every
+generated state (`lazy_heuristic` 0: the search of before lazy
+evaluation; the same expansions).
 
     .venv/bin/python bench/omega2_domains.py --seeds 10 --out bench/out
 """
@@ -44,6 +46,7 @@ PLANNERS = [
     ("omega2-astar-every-term", "omega2-astar", {"term_probe": 0, "joint_tour": "on"}, "search"),
     ("omega2-astar-no-outside", "omega2-astar", {"pattern_outside": False}, "search"),
     ("omega2-astar-no-later", "omega2-astar", {"pattern_later": 0, "pattern_second": False}, "search"),
+    ("omega2-astar-eager", "omega2-astar", {"lazy_heuristic": False}, "search"),
     ("omega2-arastar", "omega2-arastar", {}, "search"),
     ("omega2-astar-paper", "omega2-astar", {"nav_bound": "paper", "whole_blocks": False, "exact_containers": "none"}, "search"),
     ("flat-omega2", "flat-omega2", {}, "flat"),
@@ -223,7 +226,9 @@ def main(argv=None) -> int:
                 ("omega2-astar-no-outside", "without P's first outside arrival (pattern_outside 0)",
                  "without / with", "with / without", ""),
                 ("omega2-astar-no-later", "without the later tables and Q (pattern_later 0, pattern_second 0)",
-                 "without / with", "with / without", "")):
+                 "without / with", "with / without", ""),
+                ("omega2-astar-eager", "the whole bound at every generated state (lazy_heuristic 0)",
+                 "eager / lazy", "lazy / eager", "")):
             if key not in results[0]:
                 continue
             b = [results[s][key] for s in results]

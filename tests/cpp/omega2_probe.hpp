@@ -44,6 +44,8 @@ class HierarchicalProbe {
   const omega2::detail::HierarchyBounds& bounds() const { return *bounds_; }
 
   double heuristic(const State& s) const { return domain_->heuristic(packed(s)); }
+  /// The cheap part lazy evaluation keys new states by.
+  double cheap_heuristic(const State& s) const { return domain_->cheap_heuristic(packed(s)); }
   bool is_goal(const State& s) const { return domain_->is_goal(packed(s)); }
   State start() const { return plain(domain_->start()); }
   /// Successors with their edge costs, in the search's order.
@@ -119,6 +121,9 @@ inline HeuristicWalk check_heuristic_everywhere(const Problem& p, const omega2::
     ++walk.states;
     // (Messages built only on a failure: the walk passes millions of edges.)
     if (!(h <= hstar * (1 + 1e-9) + 1e-9)) FAIL("inadmissible at " << key(st) << ": h " << h << " > h* " << hstar);
+    // Lazy evaluation's key: never above the bound it stands in for.
+    if (const double cheap = probe.cheap_heuristic(st); !(cheap <= h * (1 + 1e-12) + 1e-12))
+      FAIL("the cheap bound above the bound at " << key(st) << ": " << cheap << " > " << h);
     if (probe.is_goal(st)) continue;
     for (const auto& [t, c] : probe.successors(st)) {
       ++walk.edges;

@@ -40,7 +40,7 @@ Problem small_problem(std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the assumptions", "[omega2][agreement]") {
-  int total = 0, omega2_optimal = 0, paper_optimal = 0, altviews = 0, by_object_containers = 0;
+  int total = 0, omega2_optimal = 0, paper_optimal = 0, altviews = 0, by_object_containers = 0, lazy_same = 0;
   std::map<std::string, double> worst;
   for (std::uint64_t seed = 0; seed < 1200; ++seed) {
     Problem p = small_problem(seed);
@@ -68,6 +68,12 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     Plan before = objsearch::plan(p, "omega2-astar", {{"arrival_bound", 0.0}});
     REQUIRE(rel_equal(before.cost, a.cost));
     REQUIRE(before.stats.counters.at("start_bound") <= a.stats.counters.at("start_bound") * (1 + 1e-12));
+    // Lazy evaluation of the bound (on by default) is the same search:
+    // the same cost, and the same expansions save for ties.
+    Plan eager = objsearch::plan(p, "omega2-astar", {{"lazy_heuristic", 0.0}});
+    REQUIRE(rel_equal(eager.cost, a.cost));
+    REQUIRE(eager.stats.counters.at("lazy_completed") == 0.0);
+    lazy_same += eager.stats.expanded == a.stats.expanded;
     // So does the pattern bound (on by default).
     Plan no_pattern = objsearch::plan(p, "omega2-astar", {{"pattern_bound", 0.0}});
     REQUIRE(rel_equal(no_pattern.cost, a.cost));
@@ -131,7 +137,8 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
                             << by_object_containers << " containers object by object with exact_containers=alternatives); "
                             << "omega2 proven optimal on all, with exact_containers=alternatives optimal on " << omega2_optimal
                             << ", the paper's hierarchy on " << paper_optimal << "; worst dogar-greedy "
-                            << worst["dogar-greedy"] << ", dogar-tsp " << worst["dogar-tsp"]);
+                            << worst["dogar-greedy"] << ", dogar-tsp " << worst["dogar-tsp"]
+                            << "; lazy evaluation: the same expansions on " << lazy_same);
   CHECK(total >= 1000);
   CHECK(paper_optimal < total);  // the paper's hierarchy does lose on some: the comparison has teeth
 }

@@ -112,6 +112,60 @@ TEST_CASE("A* and weighted A* match Dijkstra on random grids", "[search]") {
   }
 }
 
+namespace {
+
+/// The grid with a lazy heuristic: the cheap bound a third of Manhattan's
+/// (so that many states go back to OPEN with their full key).
+struct LazyGrid : Grid {
+  bool lazy = true;
+  bool lazy_heuristic() const { return lazy; }
+  double cheap_heuristic(const State& s) const { return heuristic(s) / 3.0; }
+};
+
+}  // namespace
+
+TEST_CASE("lazy evaluation: the same optimum and expansions as A* with the full heuristic, fewer full evaluations",
+          "[search]") {
+  long long full_eager = 0, full_lazy = 0;
+  int same_expansions = 0, solved = 0;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    LazyGrid g{make_grid(seed, 12 + seed % 9, 9 + seed % 7)};
+    const double best = dijkstra(g);
+    if (std::isinf(best)) continue;
+    INFO("seed " << seed);
+    ++solved;
+    Termination term;
+    const auto lazy = astar(g, term);
+    g.lazy = false;
+    const auto eager = astar(g, term);
+    REQUIRE(lazy.solution.found);
+    CHECK(lazy.solution.cost == Approx(best));
+    CHECK(path_cost(g, lazy.solution.actions) == Approx(best));
+    CHECK(lazy.solution.bound == 1.0);
+    CHECK(eager.stats.completed == 0);
+    CHECK(lazy.stats.completed <= lazy.stats.evaluated);
+    same_expansions += lazy.stats.expanded == eager.stats.expanded;
+    full_eager += eager.stats.evaluated;
+    full_lazy += lazy.stats.completed;
+    // Stopped early: the lower bound still bounds the optimum.
+    Termination few;
+    few.max_expansions = 5;
+    g.lazy = true;
+    const auto stopped = astar(g, few);
+    CHECK(stopped.solution.lower_bound <= best + 1e-9);
+    for (double w : {1.5, 3.0}) {
+      const auto rw = astar(g, term, w);
+      REQUIRE(rw.solution.found);
+      CHECK(rw.solution.cost <= w * best + 1e-9);
+      CHECK(rw.solution.lower_bound <= best + 1e-9);
+    }
+  }
+  WARN("lazy evaluation on " << solved << " grids: the same expansions on " << same_expansions << "; full evaluations "
+                             << full_lazy << " against " << full_eager);
+  CHECK(full_lazy < full_eager);
+  CHECK(same_expansions * 10 >= solved * 9);  // A*'s search with the full heuristic, not the cheap one's
+}
+
 TEST_CASE("ARA*: costs never rise, bounds hold, epsilon 1 is optimal", "[search][arastar]") {
   int improvements = 0;
   for (std::uint64_t seed = 0; seed < 200; ++seed) {

@@ -396,6 +396,22 @@ class HierarchyBounds {
     return best;
   }
 
+  /// A lower bound on heuristic() that costs a fraction of it, for the
+  /// search's lazy evaluation: with both h_manip + A and P, their max (one
+  /// ratio order, one pass of the first-arrival bound) without P's other
+  /// variants and the relaxations; otherwise heuristic() itself.
+  template <class Progress>
+  double cheap_heuristic(int at, std::uint64_t done, const Progress& progress) const {
+    if (nav_ == NavBound::paper || !((terms_ & kTermBase) && (terms_ & kTermPattern) && pattern_.active() &&
+                                     arrival_.active()))
+      return heuristic(at, done, progress);
+    double manip, outside, between, travel, travel_out;
+    const double* later_outside = nullptr;
+    manip_cached(progress, manip, outside, between, &later_outside);
+    arrival_both(at, done, progress, pattern_.mask(), travel, travel_out);
+    return std::max(manip + travel, pattern_.value(at, progress) + outside + travel_out);
+  }
+
   /// The terms of the tight bound's max (bits of terms()): h_manip + A (or
   /// h_nav), R + L + M + X with the viewpoint tour, P, R + L + M + X with
   /// the joint tour. Each alone is admissible and consistent, so is the max

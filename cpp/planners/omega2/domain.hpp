@@ -121,6 +121,16 @@ class HierarchicalDomain {
     for (std::size_t c = 0; c < h_.containers.size(); ++c) p[c] = progress(s, c);
     return m_.heuristic(s.at, s.done, p);
   }
+  /// The search's lazy evaluation (best_first.hpp): cheap_heuristic at
+  /// generation, heuristic() once a state reaches the top of OPEN.
+  bool lazy_heuristic() const { return lazy_; }
+  void set_lazy_heuristic(bool lazy) { lazy_ = lazy; }
+  double cheap_heuristic(const State& s) const {
+    if (!m_.has_wide()) return m_.cheap_heuristic(s.at, s.done, s.progress);
+    int p[kMaxContainers + 1];
+    for (std::size_t c = 0; c < h_.containers.size(); ++c) p[c] = progress(s, c);
+    return m_.cheap_heuristic(s.at, s.done, p);
+  }
   std::uint64_t hash(const State& s) const {
     std::uint64_t w[4];
     std::memcpy(w, &s, 32);
@@ -209,6 +219,7 @@ class HierarchicalDomain {
   const Hierarchy& h_;
   bool whole_blocks_;
   bool stay_;
+  bool lazy_ = false;
 };
 
 /// Which terms of the tight bound the search evaluates (docs/omega2.md,

@@ -110,6 +110,7 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
   choose_terms(o, ctx, bounds, domain, plan);
   record_start_bound(bounds, domain, plan);
+  domain.set_lazy_heuristic(o.lazy_heuristic);
   SearchResult<HAction> r = arastar(domain, o.arastar, ctx.termination, [&](const AraStarIteration<HAction>& it) {
     if (!(it.cost < reported) && it.epsilon > 1.0) return;
     reported = std::min(reported, it.cost);
@@ -130,7 +131,9 @@ SearchResult<HAction> proof_search(const Hierarchy& h, const HierarchicalOptions
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
   choose_terms(o, ctx, bounds, domain, plan);
   record_start_bound(bounds, domain, plan);
+  domain.set_lazy_heuristic(o.lazy_heuristic);
   SearchResult<HAction> r = astar(domain, ctx.termination, 1.0, first.found ? first.cost : kInf);
+  plan.stats.counters["lazy_completed"] = static_cast<double>(r.stats.completed);
   // Stopped early: the least f over OPEN (and the first plan's cost), a
   // lower bound on the space's optimum.
   plan.stats.counters["search_lower_bound"] = r.solution.found ? r.solution.cost : r.solution.lower_bound;
@@ -272,6 +275,9 @@ ParameterSet<HierarchicalOptions> parameters(bool anytime) {
       .integer("pilot_expansions", &HierarchicalOptions::pilot_expansions, 0, 1000000000,
                "expansions of the pilot method that improves the greedy first plan (revealed weight per second); "
                "0: the greedy plan alone (docs/omega2.md, \"The first plan\")")
+      .boolean("lazy_heuristic", &HierarchicalOptions::lazy_heuristic,
+               "with nav_bound tight, key generated states by the bound's cheap part and complete it when one "
+               "reaches the top of OPEN: the same expansions, fewer evaluations (docs/omega2.md)")
       .integer("term_probe", &HierarchicalOptions::term_probe, 0, 1000000,
                "with nav_bound tight, A* expansions of a probe that evaluates every term of the bound; the "
                "search leaves out the relaxations R + L + M + X the probe never found above the others; 0: "
@@ -295,6 +301,9 @@ HierarchicalOptions anytime_preset() {
   // with a second or so, the time it takes costs ARA* more than its bound
   // gives back (docs/benchmarks.md, the one-second table).
   o.pattern_outside = false;
+  // Its proven bound is the least g + h over OPEN: cheap keys there lower
+  // it (generated Merom1, 1 s: 2/10 within 1% lazy, 3/10 not).
+  o.lazy_heuristic = false;
   // P's later tables and Q stay (omega2-astar's defaults): since the
   // first-arrival cache they pay for themselves within a second
   // (generated Merom1, 1 s: median proven bound 1.023 -> 1.011-1.013).

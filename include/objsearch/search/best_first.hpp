@@ -18,10 +18,21 @@
 // set_upper_bound(U) says a solution of cost U exists elsewhere (a plan from
 // a cheaper planner): states with g + h >= U are not kept in OPEN, and the
 // proven lower bound is min(U, OPEN, INCONS), still valid for an admissible h.
+//
+// Lazy evaluation (Tolpin et al. 2013, "Towards rational deployment of
+// multiple heuristics in A*"): a Domain that also has
+//   bool lazy_heuristic() const;                     // use it
+//   double cheap_heuristic(const State&) const;      // admissible, <= heuristic
+// keys a new state by the cheap bound; heuristic() is computed only when the
+// state reaches the top of OPEN, and the state goes back with its full key
+// when that is higher. What is expanded, and in which order of full keys,
+// is A*'s with heuristic(); most generated states never reach the top.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "objsearch/search/indexed_heap.hpp"
@@ -42,6 +53,15 @@ struct SearchSolution {
   double lower_bound = 0.0;
 };
 
+namespace detail {
+template <class D, class = void>
+struct has_cheap_heuristic : std::false_type {};
+template <class D>
+struct has_cheap_heuristic<D, std::void_t<decltype(std::declval<const D&>().cheap_heuristic(
+                                  std::declval<const typename D::State&>())),
+                              decltype(std::declval<const D&>().lazy_heuristic())>> : std::true_type {};
+}  // namespace detail
+
 template <class Domain>
 class BestFirstSearch {
  public:
@@ -58,10 +78,12 @@ class BestFirstSearch {
     Action action;
     bool closed;
     bool incons;
+    bool partial;  ///< h is the cheap bound: heuristic() not computed yet
   };
 
   BestFirstSearch(const Domain& domain, const Termination& termination)
       : domain_(domain), term_(termination) {
+    if constexpr (detail::has_cheap_heuristic<Domain>::value) lazy_ = domain_.lazy_heuristic();
     State s = domain_.start();
     std::int32_t n = add_node(s, domain_.hash(s));
     nodes_[n].g = 0.0;
@@ -84,6 +106,7 @@ class BestFirstSearch {
       StopReason stop = term_.check(stats_.expanded, memory_bytes(), growth_bytes());
       if (stop != StopReason::none) return stop;
       std::int32_t n = open_.pop();
+      if (nodes_[n].partial && complete_heuristic(n)) continue;  // back in OPEN with its full key, or out
       nodes_[n].closed = true;
       if (domain_.is_goal(nodes_[n].state)) continue;
       ++stats_.expanded;
@@ -97,7 +120,12 @@ class BestFirstSearch {
         std::int32_t m = table_.find(hash, [&](std::int32_t k) { return nodes_[k].state == t; });
         if (m == detail::StateTable::kEmpty) {
           m = add_node(t, hash);
-          nodes_[m].h = domain_.heuristic(t);
+          if (lazy_) {
+            nodes_[m].h = cheap_heuristic(t);
+            nodes_[m].partial = true;
+          } else {
+            nodes_[m].h = domain_.heuristic(t);
+          }
           ++stats_.evaluated;
         } else if (!(gt < nodes_[m].g)) {
           return;
@@ -111,6 +139,7 @@ class BestFirstSearch {
           if (goal_ < 0 || gt < nodes_[goal_].g) goal_ = m;
           node.closed = true;  // goals are never expanded
           node.h = 0.0;
+          node.partial = false;
           return;
         }
         if (node.h == kInf) return;  // dead end
@@ -199,9 +228,28 @@ class BestFirstSearch {
 
   double incumbent() const { return goal_ >= 0 ? std::min(upper_, nodes_[goal_].g) : upper_; }
 
+  double cheap_heuristic(const State& s) const {
+    if constexpr (detail::has_cheap_heuristic<Domain>::value) return domain_.cheap_heuristic(s);
+    else return domain_.heuristic(s);
+  }
+  /// The full heuristic of node n, just popped with its cheap key: whether
+  /// the node went back to OPEN with a higher key, or out of it (a dead
+  /// end, or no better than the upper bound); false: expand it now.
+  bool complete_heuristic(std::int32_t n) {
+    Node& node = nodes_[n];
+    node.partial = false;
+    ++stats_.completed;
+    const double h = domain_.heuristic(node.state);
+    if (!(h > node.h)) return false;
+    node.h = h;
+    if (h == kInf || node.g + h >= upper_) return true;
+    open_.push_or_update(n, Key{node.g + eps_ * h, node.g});
+    return true;
+  }
+
   std::int32_t add_node(const State& s, std::uint64_t hash) {
     std::int32_t n = static_cast<std::int32_t>(nodes_.size());
-    nodes_.push_back(Node{s, kInf, 0.0, 0.0, -1, Action{}, false, false});
+    nodes_.push_back(Node{s, kInf, 0.0, 0.0, -1, Action{}, false, false, false});
     table_.insert(hash, n, [&](std::int32_t k) { return domain_.hash(nodes_[k].state); });
     return n;
   }
@@ -221,6 +269,7 @@ class BestFirstSearch {
   std::int32_t goal_ = -1;
   double upper_ = kInf;  ///< set_upper_bound's
   double eps_ = 1.0;
+  bool lazy_ = false;
   SearchStats stats_;
 };
 

@@ -65,6 +65,13 @@ struct HierarchicalOptions {
   /// heaviest containers (docs/omega2.md, "P after its heaviest
   /// containers"); 0: none.
   int pattern_later = 3;
+  /// Lazy evaluation of the tight bound (best_first.hpp, docs/omega2.md):
+  /// a generated state is keyed by the cheap part of the bound (h_manip +
+  /// A and P's first variant) and the rest is computed once it reaches the
+  /// top of OPEN. The same expansions, fewer evaluations. Off in
+  /// omega2-arastar's preset: its proven bound is read off OPEN, where the
+  /// cheap keys are lower.
+  bool lazy_heuristic = true;
   /// Before the search, a probe of this many A* expansions evaluates every
   /// term of the tight bound; the search then leaves out the two
   /// relaxations R + L + M + X where the probe found them above the other
