@@ -117,6 +117,16 @@ TEST_CASE("with the pattern bound: admissible, consistent, optimal", "[omega2][p
     // Every term evaluated and the joint tour built: the same cost.
     Plan every = objsearch::plan(p, "omega2-astar", {{"term_probe", 0.0}, {"joint_tour", std::string("on")}});
     REQUIRE(rel_equal(d.cost, every.cost));
+    // The tables built on one thread and on two: the same search.
+    for (const int threads : {1, 2}) {
+      RunContext ctx;
+      ctx.threads = threads;
+      const Plan t = objsearch::plan(p, "omega2-astar", {}, ctx);
+      REQUIRE(t.cost == d.cost);
+      REQUIRE(t.stats.expanded == d.stats.expanded);
+      REQUIRE(t.stats.counters.at("start_bound") == d.stats.counters.at("start_bound"));
+      REQUIRE(t.stats.counters.at("pattern_later") == d.stats.counters.at("pattern_later"));
+    }
     check_plan(p, d);
     check_plan(p, ara);
     REQUIRE(e.status == Status::optimal);

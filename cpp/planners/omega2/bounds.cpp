@@ -1,13 +1,33 @@
 #include "bounds.hpp"
 
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "../../detail/parallel.hpp"
 #include "local_states.hpp"
 #include "objsearch/error.hpp"
 
 namespace objsearch::omega2::detail {
 
+namespace {
+
+/// Runs table builds on up to `threads` threads (0: every core), each with
+/// its own copy of `stop` (its memory reading is not shared between threads).
+void run_tables(const std::vector<std::function<void(const Termination*)>>& jobs, const Termination* stop,
+                int threads) {
+  objsearch::detail::parallel_chunks(jobs.size(), 1, threads, [] {}, [&](std::size_t begin, std::size_t end) {
+    std::optional<Termination> own;
+    if (stop) own.emplace(*stop);
+    for (std::size_t j = begin; j < end; ++j) jobs[j](own ? &*own : nullptr);
+  });
+}
+
+}  // namespace
+
 HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour, const Termination* stop,
                                  bool arrival, int pattern_log2, JointTour joint, bool pattern_outside,
-                                 bool pattern_second, int pattern_later)
+                                 bool pattern_second, int pattern_later, int threads)
     : h_(h), nav_(nav), max_tour_(stop ? search_bounds::table_size_within(*stop, max_tour, 2) : max_tour) {
   const int K = h.num_keyplaces;
   nav_of_kp_.assign(K, {});
@@ -60,18 +80,36 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
     if (__builtin_popcountll(h.nav[g].keyplaces) == 1) single_open_[__builtin_ctzll(h.nav[g].keyplaces)] += h.nav[g].weight;
     else multi_open_.push_back(g);
   }
+  // The pattern tables (8 bytes a value) within a quarter of the memory
+  // limit, as the tour tables keep within half of it (with its outside
+  // variant two tables of P's size, Q a quarter of one, each later table one
+  // more).
+  if (stop && stop->memory_limit_bytes)
+    while (pattern_log2 > 0 && (std::size_t{(pattern_outside ? 16u : 8u) + (pattern_second ? 2u : 0u) +
+                                            8u * static_cast<unsigned>(std::clamp(pattern_later, 0, kMaxLater))}
+                                << pattern_log2) > stop->memory_limit_bytes / 4)
+      --pattern_log2;
+  const bool patterns = nav == NavBound::tight && arrival && pattern_log2 > 0;
+  const std::size_t budget = patterns ? std::size_t{1} << pattern_log2 : 0;
+  // The tables are independent of each other but for the order below: the
+  // tours and P on as many threads as `threads` allows, then P's variants
+  // (each job polls its own copy of `stop`; the results do not depend on
+  // the threads).
+  std::vector<std::function<void(const Termination*)>> first;
   if (nav == NavBound::tight) {
-    // The viewpoint tour: groups seen only from non-container key-places.
     std::uint64_t containers = 0;
     for (const ContainerPlan& c : h.containers) containers |= std::uint64_t{1} << c.keyplace;
     const std::uint64_t all = K == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << K) - 1;
-    std::vector<search_bounds::TourGroup> groups;
-    for (const NavGroup& g : h.nav) groups.push_back({g.keyplaces, g.weight});
+    auto groups = std::make_shared<std::vector<search_bounds::TourGroup>>();
+    for (const NavGroup& g : h.nav) groups->push_back({g.keyplaces, g.weight});
     // Above max_tour_ key-places, the tables keep those carrying the most
     // open weight and leave the rest to direct travel.
     using search_bounds::choose_keyplaces;
-    viewpoint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all & ~containers, max_tour_),
-                                max_tour_, stop);
+    // The viewpoint tour: groups seen only from non-container key-places.
+    first.push_back([this, &h, groups, K, all, containers](const Termination* t) {
+      viewpoint_tour_.table.build(K, h.travel, *groups, choose_keyplaces(K, *groups, all & ~containers, max_tour_),
+                                  max_tour_, t);
+    });
     // The joint tour: every open group, containers' key-places included
     // (a container's inside seen on arrival is most of a home's weight).
     // With little open weight at the containers' key-places its table
@@ -85,40 +123,39 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
     }
     for (const ContainerPlan& c : h.containers) total += c.weight;
     if (joint == JointTour::on || (joint == JointTour::automatic && at_containers >= kJointTourShare * total))
-      joint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all, max_tour_), max_tour_,
-                              stop);
+      first.push_back([this, &h, groups, K, all](const Termination* t) {
+        joint_tour_.table.build(K, h.travel, *groups, choose_keyplaces(K, *groups, all, max_tour_), max_tour_, t);
+      });
   }
+  if (patterns) first.push_back([this, &h, budget](const Termination* t) { pattern_.build(h, blocks_, budget, t); });
+  run_tables(first, stop, threads);
   for (Tour* tour : {&viewpoint_tour_, &joint_tour_})
     for (int g : multi_open_)
       if (!tour->table.covers(g)) tour->uncovered.push_back(g);
   if (nav == NavBound::tight && arrival) build_arrival();
-  // The pattern table (8 bytes a value) within a quarter of the memory
-  // limit, as the tour tables keep within half of it.
-  if (stop && stop->memory_limit_bytes)
-    // (with its outside variant two tables of that size, Q a quarter of
-    // one, each later table one more)
-    while (pattern_log2 > 0 && (std::size_t{(pattern_outside ? 16u : 8u) + (pattern_second ? 2u : 0u) +
-                                            8u * static_cast<unsigned>(std::clamp(pattern_later, 0, kMaxLater))}
-                                << pattern_log2) > stop->memory_limit_bytes / 4)
-      --pattern_log2;
-  if (nav == NavBound::tight && arrival && pattern_log2 > 0) pattern_.build(h, blocks_, std::size_t{1} << pattern_log2, stop);
+  std::vector<std::function<void(const Termination*)>> variants;
   // P without its i + 1 heaviest containers, for i < pattern_later: tables
-  // as large as P's, for the states after those are finished.
+  // as large as P's, for the states after those are finished (kept up to
+  // the first that is not built).
+  std::vector<PatternBound> later;
   if (pattern_.active()) {
     later_drop_ = pattern_.containers();
+    const int n = std::min(std::min(pattern_later, kMaxLater), static_cast<int>(later_drop_.size()));
+    later.resize(n);
     std::uint32_t dropped = 0;
-    for (int i = 0; i < std::min(pattern_later, kMaxLater) && i < static_cast<int>(later_drop_.size()); ++i) {
+    for (int i = 0; i < n; ++i) {
       dropped |= std::uint32_t{1} << later_drop_[i];
-      PatternBound t;
-      t.build(h, blocks_, std::size_t{1} << pattern_log2, stop, dropped, 2);
-      if (!t.active()) break;
-      later_.push_back(std::move(t));
+      variants.push_back([this, &h, &later, i, dropped, budget](const Termination* t) {
+        later[i].build(h, blocks_, budget, t, dropped, 2);
+      });
     }
   }
   // Q: the chain containers P left out, as many as fit in a quarter of P's
   // budget (one is enough: V_Q still couples its travel and picks).
   if (pattern_second && pattern_.active() && pattern_log2 > 2)
-    second_.build(h, blocks_, std::size_t{1} << (pattern_log2 - 2), stop, pattern_.mask(), 1);
+    variants.push_back([this, &h, budget, mask = pattern_.mask()](const Termination* t) {
+      second_.build(h, blocks_, budget / 4, t, mask, 1);
+    });
   // P with the first outside arrival: the containers of one key-place
   // outside P that are first-arrival nodes, their weight at the start.
   outside_container_.assign(h.containers.size(), 0);
@@ -132,7 +169,12 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
       weight += suffix_weight_[c][0];
       if (std::find(outside.begin(), outside.end(), plan.keyplace) == outside.end()) outside.push_back(plan.keyplace);
     }
-    pattern_.build_outside(outside, weight, stop);
+    variants.push_back([this, outside, weight](const Termination* t) { pattern_.build_outside(outside, weight, t); });
+  }
+  run_tables(variants, stop, threads);
+  for (PatternBound& t : later) {
+    if (!t.active()) break;
+    later_.push_back(std::move(t));
   }
   entry_.assign(K, kInf);
   for (int k = 0; k < K; ++k)

@@ -39,10 +39,12 @@ class HierarchyBounds {
   /// at most 2^pattern_log2 values.
   /// `joint`: whether to build the joint tour's table (automatic: where
   /// the open weight seen from containers' key-places is at least
-  /// kJointTourShare of all the weight).
+  /// kJointTourShare of all the weight). `threads`: for the tables' builds
+  /// (0: every core); the tables do not depend on it.
   HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour = 20, const Termination* stop = nullptr,
                   bool arrival = true, int pattern_log2 = kDefaultPatternLog2, JointTour joint = JointTour::on,
-                  bool pattern_outside = true, bool pattern_second = true, int pattern_later = kDefaultPatternLater);
+                  bool pattern_outside = true, bool pattern_second = true, int pattern_later = kDefaultPatternLater,
+                  int threads = 1);
   static constexpr int kDefaultPatternLater = 3;
 
   static constexpr double kJointTourShare = 0.01;

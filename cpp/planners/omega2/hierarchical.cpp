@@ -69,7 +69,7 @@ SearchSolution<HAction> first_plan(const HierarchicalDomain& domain, const Hiera
 HierarchyBounds search_bounds(const Hierarchy& h, const HierarchicalOptions& o, const RunContext& ctx) {
   return HierarchyBounds(h, o.nav, o.max_tour_keyplaces, &ctx.termination, o.arrival_bound,
                          o.whole_blocks ? o.pattern_bound : 0, o.joint_tour, o.pattern_outside, o.pattern_second,
-                         o.pattern_later);
+                         o.pattern_later, ctx.threads);
 }
 
 /// A lower bound on the space's optimum at once: the tight heuristic at the
@@ -106,9 +106,11 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
         objsearch::detail::report_first_plan(ctx, sol, lower, reported);
       });
   if (first.found) first.lower_bound = std::max(0.0, std::min(first.cost, lower));
+  const double before_tables = ctx.termination.elapsed_s();
   HierarchyBounds bounds = search_bounds(h, o, ctx);
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
   choose_terms(o, ctx, bounds, domain, plan);
+  plan.stats.counters["tables_s"] = ctx.termination.elapsed_s() - before_tables;
   record_start_bound(bounds, domain, plan);
   domain.set_lazy_heuristic(o.lazy_heuristic);
   SearchResult<HAction> r = arastar(domain, o.arastar, ctx.termination, [&](const AraStarIteration<HAction>& it) {
@@ -127,9 +129,11 @@ SearchResult<HAction> proof_search(const Hierarchy& h, const HierarchicalOptions
   HierarchyBounds paper(h, NavBound::paper);
   HierarchicalDomain paper_domain(paper, o.whole_blocks, o.stay_dominance);
   SearchSolution<HAction> first = first_plan(paper_domain, o, ctx, plan, [](const SearchSolution<HAction>&) {});
+  const double before_tables = ctx.termination.elapsed_s();
   HierarchyBounds bounds = search_bounds(h, o, ctx);
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
   choose_terms(o, ctx, bounds, domain, plan);
+  plan.stats.counters["tables_s"] = ctx.termination.elapsed_s() - before_tables;
   record_start_bound(bounds, domain, plan);
   domain.set_lazy_heuristic(o.lazy_heuristic);
   SearchResult<HAction> r = astar(domain, ctx.termination, 1.0, first.found ? first.cost : kInf);
