@@ -60,13 +60,20 @@ bool look(const HiddenWorld& world, int at, const std::vector<std::string>& gone
     // Seen where the map has others: they are not there.
     for (std::size_t d : world.displaces(c)) {
       if (reports.level[d] > 0) continue;
-      geometry::ObjectCorrection gone = world.correction(d, HiddenWorld::kEmpty);
+      const geometry::ObjectCorrection absent = world.correction(d, HiddenWorld::kEmpty);
       reports.level[d] = world.world()[d].missing ? 2 : 1;
-      reports.list.push_back(gone);
-      if (event) event->missing.push_back(gone.id);
+      reports.list.push_back(absent);
+      if (event) event->missing.push_back(absent.id);
     }
   }
   return changed;
+}
+
+/// What the camera reports where the robot starts.
+Reports reports_at_start(const HiddenWorld& world) {
+  Reports reports(world);
+  look(world, world.truth().start, {}, -1, reports, nullptr);
+  return reports;
 }
 
 /// The world entry of an object the map still has where the world does
@@ -80,9 +87,7 @@ int unreported(const HiddenWorld& world, const Reports& reports, const std::stri
 }  // namespace
 
 std::vector<geometry::ObjectCorrection> start_corrections(const HiddenWorld& world) {
-  Reports reports(world);
-  look(world, world.truth().start, {}, -1, reports, nullptr);
-  return reports.list;
+  return reports_at_start(world).list;
 }
 
 const Problem& start_problem(HiddenWorld& world) {
@@ -99,8 +104,7 @@ HiddenSearch simulate_hidden_search(HiddenWorld& world, const Plan& initial, int
   if (!(options.pick_failure >= 0.0 && options.pick_failure < 1.0))
     throw Error("simulate: pick_failure must be in [0, 1), not " + std::to_string(options.pick_failure));
   std::vector<bool> revealed = world.revealed_at_start();
-  Reports reports(world);
-  look(world, truth.start, {}, -1, reports, nullptr);
+  Reports reports = reports_at_start(world);
   SearchSession s(world.known(revealed, reports.list), initial, session_options);
   const double planning_before = s.planning_time_s();
   SplitMix64 rng(stream_seed(options.seed, sample));

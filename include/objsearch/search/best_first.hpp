@@ -104,7 +104,10 @@ class BestFirstSearch {
     while (!open_.empty()) {
       if (!(open_.top_key().f < incumbent())) break;
       StopReason stop = term_.check(stats_.expanded, memory_bytes(), growth_bytes());
-      if (stop != StopReason::none) return stop;
+      if (stop != StopReason::none) {
+        settle_top();
+        return stop;
+      }
       std::int32_t n = open_.pop();
       if (nodes_[n].partial && complete_heuristic(n)) continue;  // back in OPEN with its full key, or out
       nodes_[n].closed = true;
@@ -231,6 +234,18 @@ class BestFirstSearch {
   double cheap_heuristic(const State& s) const {
     if constexpr (detail::has_cheap_heuristic<Domain>::value) return domain_.cheap_heuristic(s);
     else return domain_.heuristic(s);
+  }
+  /// Lazy, stopped: the lower bound read off OPEN is its least key, which may
+  /// be a cheap one; the whole bound of the states at the top, at most
+  /// kSettle of them, makes it the least whole key where it can.
+  static constexpr int kSettle = 4096;
+  void settle_top() {
+    for (int budget = kSettle; lazy_ && budget > 0 && !open_.empty(); --budget) {
+      const std::int32_t n = open_.top();
+      if (!nodes_[n].partial) return;
+      open_.pop();
+      if (!complete_heuristic(n)) open_.push_or_update(n, Key{nodes_[n].g + eps_ * nodes_[n].h, nodes_[n].g});
+    }
   }
   /// The full heuristic of node n, just popped with its cheap key: whether
   /// the node went back to OPEN with a higher key, or out of it (a dead
