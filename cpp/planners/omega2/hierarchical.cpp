@@ -138,6 +138,7 @@ SearchResult<HAction> proof_search(const Hierarchy& h, const HierarchicalOptions
   domain.set_lazy_heuristic(o.lazy_heuristic);
   SearchResult<HAction> r = astar(domain, ctx.termination, 1.0, first.found ? first.cost : kInf);
   plan.stats.counters["lazy_completed"] = static_cast<double>(r.stats.completed);
+  plan.stats.counters["discarded"] = static_cast<double>(r.stats.discarded);
   // Stopped early: the least f over OPEN (and the first plan's cost), a
   // lower bound on the space's optimum.
   plan.stats.counters["search_lower_bound"] = r.solution.found ? r.solution.cost : r.solution.lower_bound;

@@ -16,8 +16,9 @@
 // improve(eps) is ARA*'s ImprovePath (Likhachev, Gordon, Thrun 2003): with
 // reopen=false a closed node whose g improves goes to INCONS instead of OPEN.
 // set_upper_bound(U) says a solution of cost U exists elsewhere (a plan from
-// a cheaper planner): states with g + h >= U are not kept in OPEN, and the
-// proven lower bound is min(U, OPEN, INCONS), still valid for an admissible h.
+// a cheaper planner): a new state with g + h >= U is not stored, a stored one
+// is not put back on OPEN, and the proven lower bound is min(U, OPEN,
+// INCONS), still valid for an admissible h.
 //
 // Lazy evaluation (Tolpin et al. 2013, "Towards rational deployment of
 // multiple heuristics in A*"): a Domain that also has
@@ -122,14 +123,17 @@ class BestFirstSearch {
         const std::uint64_t hash = domain_.hash(t);
         std::int32_t m = table_.find(hash, [&](std::int32_t k) { return nodes_[k].state == t; });
         if (m == detail::StateTable::kEmpty) {
-          m = add_node(t, hash);
-          if (lazy_) {
-            nodes_[m].h = cheap_heuristic(t);
-            nodes_[m].partial = true;
-          } else {
-            nodes_[m].h = domain_.heuristic(t);
-          }
+          const double h = lazy_ ? cheap_heuristic(t) : domain_.heuristic(t);
           ++stats_.evaluated;
+          // Cannot beat the outside solution, nor ever be expanded: not
+          // stored (met again, it is evaluated again).
+          if (gt + h >= upper_) {
+            ++stats_.discarded;
+            return;
+          }
+          m = add_node(t, hash);
+          nodes_[m].h = h;
+          nodes_[m].partial = lazy_;
         } else if (!(gt < nodes_[m].g)) {
           return;
         }
