@@ -40,7 +40,8 @@ Problem small_problem(std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the assumptions", "[omega2][agreement]") {
-  int total = 0, omega2_optimal = 0, paper_optimal = 0, altviews = 0, by_object_containers = 0, lazy_same = 0;
+  int total = 0, omega2_optimal = 0, paper_optimal = 0, altviews = 0, by_object_containers = 0, lazy_same = 0,
+      cheaper_incumbent = 0;
   std::map<std::string, double> worst;
   for (std::uint64_t seed = 0; seed < 1200; ++seed) {
     Problem p = small_problem(seed);
@@ -74,6 +75,13 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     REQUIRE(rel_equal(eager.cost, a.cost));
     REQUIRE(eager.stats.counters.at("lazy_completed") == 0.0);
     lazy_same += eager.stats.expanded == a.stats.expanded;
+    // So is the short ARA* for a cheaper incumbent (on by default): the same
+    // cost, never more expansions (A* stops at the incumbent's cost).
+    Plan first_only = objsearch::plan(p, "omega2-astar", {{"incumbent_expansions", 0.0}});
+    REQUIRE(rel_equal(first_only.cost, a.cost));
+    REQUIRE(a.stats.expanded <= first_only.stats.expanded);
+    REQUIRE(a.stats.counters.at("incumbent_cost") >= e.cost * (1 - 1e-9));
+    cheaper_incumbent += a.stats.counters.at("incumbent_cost") < a.stats.counters.at("first_plan_cost") * (1 - 1e-12);
     // So does the pattern bound (on by default).
     Plan no_pattern = objsearch::plan(p, "omega2-astar", {{"pattern_bound", 0.0}});
     REQUIRE(rel_equal(no_pattern.cost, a.cost));
@@ -138,7 +146,8 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
                             << "omega2 proven optimal on all, with exact_containers=alternatives optimal on " << omega2_optimal
                             << ", the paper's hierarchy on " << paper_optimal << "; worst dogar-greedy "
                             << worst["dogar-greedy"] << ", dogar-tsp " << worst["dogar-tsp"]
-                            << "; lazy evaluation: the same expansions on " << lazy_same);
+                            << "; lazy evaluation: the same expansions on " << lazy_same
+                            << "; the short ARA* beat the first plan on " << cheaper_incumbent);
   CHECK(total >= 1000);
   CHECK(paper_optimal < total);  // the paper's hierarchy does lose on some: the comparison has teeth
 }

@@ -122,8 +122,28 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
   return r;
 }
 
-/// Omega^2-A*: the first plan, then A* for a cheaper one (pruning what
-/// cannot beat it); when A* stops early, the first plan with its bound.
+/// A short ARA* on the search's own tables (its greedy first iterations
+/// find good plans fast: generated Merom1 seed 4, 325 expansions,
+/// 9,099,590 against the first plan's 9,202,488); `first` becomes its plan
+/// when that is cheaper. Counters only: the plan's expansions stay A*'s.
+void cheaper_incumbent(HierarchicalDomain& domain, const HierarchicalOptions& o, const RunContext& ctx, Plan& plan,
+                       SearchSolution<HAction>& first) {
+  Termination brief = ctx.termination;
+  brief.max_expansions = brief.max_expansions < 0 ? o.incumbent_expansions
+                                                  : std::min(brief.max_expansions, o.incumbent_expansions);
+  domain.set_lazy_heuristic(o.lazy_heuristic);  // only its plan counts here, not its bound
+  const SearchResult<HAction> ara = arastar(domain, o.arastar, brief, [](const AraStarIteration<HAction>&) {});
+  plan.stats.counters["incumbent_cost"] = ara.solution.found ? ara.solution.cost : -1.0;
+  plan.stats.counters["incumbent_expanded"] = static_cast<double>(ara.stats.expanded);
+  if (ara.solution.found && ara.solution.cost < first.cost) {
+    first.cost = ara.solution.cost;
+    first.actions = ara.solution.actions;
+  }
+}
+
+/// Omega^2-A*: the first plan (made cheaper by a short ARA*), then A* for a
+/// cheaper one (storing only what can beat it); when A* stops early, that
+/// plan with its bound.
 SearchResult<HAction> proof_search(const Hierarchy& h, const HierarchicalOptions& o, const RunContext& ctx,
                                    Plan& plan) {
   HierarchyBounds paper(h, NavBound::paper);
@@ -135,6 +155,7 @@ SearchResult<HAction> proof_search(const Hierarchy& h, const HierarchicalOptions
   choose_terms(o, ctx, bounds, domain, plan);
   plan.stats.counters["tables_s"] = ctx.termination.elapsed_s() - before_tables;
   record_start_bound(bounds, domain, plan);
+  if (first.found && o.incumbent_expansions > 0) cheaper_incumbent(domain, o, ctx, plan, first);
   domain.set_lazy_heuristic(o.lazy_heuristic);
   SearchResult<HAction> r = astar(domain, ctx.termination, 1.0, first.found ? first.cost : kInf);
   plan.stats.counters["lazy_completed"] = static_cast<double>(r.stats.completed);
@@ -296,6 +317,10 @@ ParameterSet<HierarchicalOptions> parameters(bool anytime) {
               "hierarchy");
   if (anytime)
     objsearch::detail::declare_arastar_parameters(p, [](HierarchicalOptions& o) -> AraStarOptions& { return o.arastar; });
+  else
+    p.integer("incumbent_expansions", &HierarchicalOptions::incumbent_expansions, 0, 1000000000,
+              "expansions of a short ARA* before A*, for an incumbent cheaper than the first plan (A* stores only "
+              "states that can beat it; docs/omega2.md, \"The incumbent\"); 0: the first plan alone");
   return p;
 }
 

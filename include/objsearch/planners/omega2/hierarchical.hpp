@@ -72,6 +72,11 @@ struct HierarchicalOptions {
   /// omega2-arastar's preset: its proven bound is read off OPEN, where the
   /// cheap keys are lower.
   bool lazy_heuristic = true;
+  /// omega2-astar: before A*, ARA* on the same tables for at most this many
+  /// expansions, for an incumbent cheaper than the first plan; A* then
+  /// stores only states that can beat it (docs/omega2.md, "The incumbent").
+  /// 0: the first plan alone.
+  long long incumbent_expansions = 1000;
   /// Before the search, a probe of this many A* expansions evaluates every
   /// term of the tight bound; the search then leaves out the two
   /// relaxations R + L + M + X where the probe found them above the other
