@@ -131,7 +131,7 @@ void cheaper_incumbent(HierarchicalDomain& domain, const HierarchicalOptions& o,
   Termination brief = ctx.termination;
   brief.max_expansions = brief.max_expansions < 0 ? o.incumbent_expansions
                                                   : std::min(brief.max_expansions, o.incumbent_expansions);
-  domain.set_lazy_heuristic(o.lazy_heuristic);  // only its plan counts here, not its bound
+  domain.set_lazy_heuristic(false);  // as omega2-arastar (a stopped lazy search settles its top: work for nothing here)
   const SearchResult<HAction> ara = arastar(domain, o.arastar, brief, [](const AraStarIteration<HAction>&) {});
   plan.stats.counters["incumbent_cost"] = ara.solution.found ? ara.solution.cost : -1.0;
   plan.stats.counters["incumbent_expanded"] = static_cast<double>(ara.stats.expanded);
