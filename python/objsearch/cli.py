@@ -41,7 +41,7 @@ def _time_left(limit: Optional[float]) -> Optional[float]:
 
 # Planning time of `objsearch plan` without --time-limit: an anytime planner
 # then prints its best plan and proven bound rather than run for hours on a
-# home it cannot prove (docs/tutorial.md).
+# home it cannot prove (README, docs/architecture.md).
 DEFAULT_PLAN_TIME = 60.0
 
 
