@@ -16,9 +16,10 @@
 // improve(eps) is ARA*'s ImprovePath (Likhachev, Gordon, Thrun 2003): with
 // reopen=false a closed node whose g improves goes to INCONS instead of OPEN.
 // set_upper_bound(U) says a solution of cost U exists elsewhere (a plan from
-// a cheaper planner): a new state with g + h >= U is not stored, a stored one
-// is not put back on OPEN, and the proven lower bound is min(U, OPEN,
-// INCONS), still valid for an admissible h.
+// a cheaper planner). A new state with g + h at or above the incumbent (U,
+// or the cheapest goal found so far) is not stored, a stored one is not put
+// back on OPEN: no path through it is cheaper. The proven lower bound is
+// min(incumbent, OPEN, INCONS), still valid for an admissible h.
 //
 // Lazy evaluation (Tolpin et al. 2013, "Towards rational deployment of
 // multiple heuristics in A*"): a Domain that also has
@@ -125,9 +126,9 @@ class BestFirstSearch {
         if (m == detail::StateTable::kEmpty) {
           const double h = lazy_ ? cheap_heuristic(t) : domain_.heuristic(t);
           ++stats_.evaluated;
-          // Cannot beat the outside solution, nor ever be expanded: not
-          // stored (met again, it is evaluated again).
-          if (gt + h >= upper_) {
+          // Cannot beat the incumbent, nor ever be expanded: not stored
+          // (met again, it is evaluated again).
+          if (gt + h >= incumbent()) {
             ++stats_.discarded;
             return;
           }
@@ -150,9 +151,9 @@ class BestFirstSearch {
           return;
         }
         if (node.h == kInf) return;  // dead end
-        // Cannot beat the outside solution (h admissible); not in OPEN, so
-        // it is reached again only with a smaller g.
-        if (gt + node.h >= upper_) return;
+        // Cannot beat the incumbent (h admissible); not in OPEN, so it is
+        // reached again only with a smaller g.
+        if (gt + node.h >= incumbent()) return;
         if (node.closed && !reopen) {
           if (!node.incons) {
             node.incons = true;
@@ -261,7 +262,7 @@ class BestFirstSearch {
     const double h = domain_.heuristic(node.state);
     if (!(h > node.h)) return false;
     node.h = h;
-    if (h == kInf || node.g + h >= upper_) return true;
+    if (h == kInf || node.g + h >= incumbent()) return true;
     open_.push_or_update(n, Key{node.g + eps_ * h, node.g});
     return true;
   }
