@@ -1,7 +1,6 @@
 #include "bounds.hpp"
 
 #include <functional>
-#include <memory>
 #include <optional>
 
 #include "../../detail/parallel.hpp"
@@ -96,18 +95,18 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
   // (each job polls its own copy of `stop`; the results do not depend on
   // the threads).
   std::vector<std::function<void(const Termination*)>> first;
+  std::vector<search_bounds::TourGroup> groups;  // the tours' open groups, read by their jobs
   if (nav == NavBound::tight) {
     std::uint64_t containers = 0;
     for (const ContainerPlan& c : h.containers) containers |= std::uint64_t{1} << c.keyplace;
     const std::uint64_t all = K == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << K) - 1;
-    auto groups = std::make_shared<std::vector<search_bounds::TourGroup>>();
-    for (const NavGroup& g : h.nav) groups->push_back({g.keyplaces, g.weight});
+    for (const NavGroup& g : h.nav) groups.push_back({g.keyplaces, g.weight});
     // Above max_tour_ key-places, the tables keep those carrying the most
     // open weight and leave the rest to direct travel.
     using search_bounds::choose_keyplaces;
     // The viewpoint tour: groups seen only from non-container key-places.
-    first.push_back([this, &h, groups, K, all, containers](const Termination* t) {
-      viewpoint_tour_.table.build(K, h.travel, *groups, choose_keyplaces(K, *groups, all & ~containers, max_tour_),
+    first.push_back([this, &h, &groups, K, all, containers](const Termination* t) {
+      viewpoint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all & ~containers, max_tour_),
                                   max_tour_, t);
     });
     // The joint tour: every open group, containers' key-places included
@@ -123,8 +122,8 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
     }
     for (const ContainerPlan& c : h.containers) total += c.weight;
     if (joint == JointTour::on || (joint == JointTour::automatic && at_containers >= kJointTourShare * total))
-      first.push_back([this, &h, groups, K, all](const Termination* t) {
-        joint_tour_.table.build(K, h.travel, *groups, choose_keyplaces(K, *groups, all, max_tour_), max_tour_, t);
+      first.push_back([this, &h, &groups, K, all](const Termination* t) {
+        joint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all, max_tour_), max_tour_, t);
       });
   }
   if (patterns) first.push_back([this, &h, budget](const Termination* t) { pattern_.build(h, blocks_, budget, t); });

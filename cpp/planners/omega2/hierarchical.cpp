@@ -52,6 +52,16 @@ void choose_terms(const HierarchicalOptions& o, const RunContext& ctx, Hierarchy
   plan.stats.counters["joint_tour"] = bounds.joint_tour_active() ? 1.0 : 0.0;
 }
 
+/// After the tables are built (`started`: when they began): the terms the
+/// search evaluates, the set-up's time (counter `tables_s`) and the start
+/// bound, for both searches.
+void set_up_search(const HierarchicalOptions& o, const RunContext& ctx, HierarchyBounds& bounds,
+                   const HierarchicalDomain& domain, Plan& plan, double started) {
+  choose_terms(o, ctx, bounds, domain, plan);
+  plan.stats.counters["tables_s"] = ctx.termination.elapsed_s() - started;
+  record_start_bound(bounds, domain, plan);
+}
+
 /// The first plan (HierarchicalOptions::pilot_expansions; detail/first_plan.hpp),
 /// with its counters. Not found only when the termination stopped the
 /// descent itself.
@@ -109,9 +119,7 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
   const double before_tables = ctx.termination.elapsed_s();
   HierarchyBounds bounds = search_bounds(h, o, ctx);
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
-  choose_terms(o, ctx, bounds, domain, plan);
-  plan.stats.counters["tables_s"] = ctx.termination.elapsed_s() - before_tables;
-  record_start_bound(bounds, domain, plan);
+  set_up_search(o, ctx, bounds, domain, plan, before_tables);
   domain.set_lazy_heuristic(o.lazy_heuristic);
   SearchResult<HAction> r = arastar(domain, o.arastar, ctx.termination, [&](const AraStarIteration<HAction>& it) {
     if (!(it.cost < reported) && it.epsilon > 1.0) return;
@@ -152,9 +160,7 @@ SearchResult<HAction> proof_search(const Hierarchy& h, const HierarchicalOptions
   const double before_tables = ctx.termination.elapsed_s();
   HierarchyBounds bounds = search_bounds(h, o, ctx);
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
-  choose_terms(o, ctx, bounds, domain, plan);
-  plan.stats.counters["tables_s"] = ctx.termination.elapsed_s() - before_tables;
-  record_start_bound(bounds, domain, plan);
+  set_up_search(o, ctx, bounds, domain, plan, before_tables);
   if (first.found && o.incumbent_expansions > 0) cheaper_incumbent(domain, o, ctx, plan, first);
   domain.set_lazy_heuristic(o.lazy_heuristic);
   SearchResult<HAction> r = astar(domain, ctx.termination, 1.0, first.found ? first.cost : kInf);
