@@ -280,7 +280,7 @@ def simulate(problem: Union[Problem, Scene, PathLike], *, samples: int = 1000, p
 
     if not (isinstance(samples, int) and samples >= 2):
         raise _core.Error(f"simulate: samples must be a whole number >= 2, not {samples!r}")
-    scene = _scene_with_hidden_objects(problem, world is not None)
+    scene = _simulator_scene(problem, world is not None)
     if scene is not None:
         return _simulate_hidden(scene, samples=samples, planner=planner, time_limit=time_limit, seed=seed,
                                 pick_failure=pick_failure, replan=replan, robot=robot, threads=threads,
@@ -313,7 +313,7 @@ def simulate(problem: Union[Problem, Scene, PathLike], *, samples: int = 1000, p
     }
 
 
-def _scene_with_hidden_objects(source: Union[Problem, Scene, PathLike], with_world: bool = False) -> Optional[Scene]:
+def _simulator_scene(source: Union[Problem, Scene, PathLike], with_world: bool = False) -> Optional[Scene]:
     """The scene ``source`` names when it has hidden objects or the world
     differs from it (else None)."""
     import objsearch
