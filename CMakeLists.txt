@@ -147,6 +147,7 @@ add_library(objsearch_scene STATIC
   cpp/builder/placement_stage.cpp
   cpp/builder/scene_objects.cpp
   cpp/session/build_motions.cpp
+  cpp/session/explored_placer.cpp
   cpp/session/hidden_world.cpp
   cpp/session/corrections.cpp
   cpp/session/hidden_simulate.cpp

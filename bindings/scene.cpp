@@ -98,6 +98,11 @@ void init_scene(py::module_& m) {
           if (o.hidden) ids.push_back(o.id);
         return ids;
       }, "the objects hidden at the start (docs/scene-format.md), in file order")
+      .def_property_readonly("placement_surface_ids", [](const geometry::Scene& s) {
+        std::vector<std::string> ids;
+        for (const auto& p : s.placement_surfaces) ids.push_back(p.id);
+        return ids;
+      }, "the placement surfaces (docs/scene-format.md), in file order")
       .def_property_readonly("num_containers", [](const geometry::Scene& s) { return s.containers.size(); })
       .def_property_readonly("object_ids", [](const geometry::Scene& s) {
         std::vector<std::string> ids;

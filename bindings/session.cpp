@@ -15,6 +15,7 @@
 #include "objsearch/geometry/scene_io.hpp"
 #include "objsearch/session/build_motions.hpp"
 #include "objsearch/session/corrections.hpp"
+#include "objsearch/session/explored_placer.hpp"
 #include "objsearch/session/hidden_simulate.hpp"
 #include "objsearch/session/search_session.hpp"
 #include "objsearch/session/simulate.hpp"
@@ -148,13 +149,19 @@ void init_session(py::module_& m) {
       .def_readonly("has_placement", &Action::has_placement,
                     "pick: the session was given the build's placement of this object")
       .def_readonly("placement_surface", &Action::placement_surface,
-                    "pick with a placement: the placement surface's id; '' when put back where it was")
+                    "pick with a placement: the placement surface's id; '' when in its container (put back, or "
+                    "explored space)")
       .def_property_readonly("placement_pose", [](const Action& a) {
         return a.has_placement ? std::vector<double>(a.placement_pose.begin(), a.placement_pose.end())
                                : std::vector<double>{};
       }, "pick with a placement: where to put the object down, [x, y, z, qw, qx, qy, qz]; else []")
       .def_readonly("placement_time", &Action::placement_time,
                     "pick with a placement: the seconds of duration that carry, set down and come back")
+      .def_readonly("placement_chosen", &Action::placement_chosen,
+                    "pick: the place was chosen now, in explored space (use_explored_placement); duration is the "
+                    "problem's less placement_bound - placement_time")
+      .def_readonly("placement_bound", &Action::placement_bound,
+                    "pick with a chosen place: the planned place's seconds (the problem's, a bound)")
       .def("__repr__", [](const Action& a) {
         if (a.kind == Action::Kind::done) return "<Action done (" + a.done_reason + ")>";
         return "<Action " + std::string(to_string(a.kind)) + " " + a.target_id + " (" + std::to_string(a.duration) +
@@ -222,6 +229,13 @@ void init_session(py::module_& m) {
          "The world as now known (an object revealed: the problem rebuilt with it): the state carries over by id, "
          "the cells seen are replayed, and next_step plans again")
       .def_property_readonly("problem_updates", &SearchSession::problem_updates, "update_problem calls so far")
+      .def("use_explored_placement", [](SearchSession& self, builder::ProblemBuilder& b) {
+        // The session keeps the builder alive (keep_alive), so a non-owning pointer will do.
+        self.set_placer(explored_placer(std::shared_ptr<builder::ProblemBuilder>(&b, [](builder::ProblemBuilder*) {})));
+      }, py::arg("builder"), py::keep_alive<1, 2>(),
+         "Each pick's place chosen when handed out, in explored space (placement strategy 'explored' with "
+         "placement surfaces; docs/execution.md): `builder` is the ProblemBuilder whose problem the session plans "
+         "(rebuilt with it on a reveal or correction). Not saved: call again after load")
       .def_property("revealed_objects", &SearchSession::revealed_objects, &SearchSession::set_revealed_objects,
                     "The objects revealed so far as a JSON list of the scene format's object entries, as given to "
                     "the builder ('': none); saved and loaded with the state, not read by the session")
@@ -407,28 +421,41 @@ void init_session(py::module_& m) {
   m.def("simulate_searches", [](const PlanView& plan, const std::vector<int>& target_cells,
                                 const std::string& planner, const AnyDict& settings,
                                 const py::typing::Optional<py::float_>& time_limit, std::uint64_t seed, bool replan,
-                                double pick_failure) {
+                                double pick_failure, const py::typing::Optional<builder::ProblemBuilder>& explored_arg) {
+    builder::ProblemBuilder* explored = explored_arg.is_none() ? nullptr : explored_arg.cast<builder::ProblemBuilder*>();
     const Problem& problem = plan.source();
     const SessionOptions o = options_from(planner.empty() ? plan.plan.planner : planner, settings, time_limit, -1,
                                           seed, replan);
     SimulationOptions so;
     so.pick_failure = pick_failure;
     so.seed = seed;
+    StepMotions motions;
+    Placer placer;
+    if (explored) {
+      motions = motions_from_report(explored->report());
+      placer = explored_placer(std::shared_ptr<builder::ProblemBuilder>(explored, [](builder::ProblemBuilder*) {}));
+    }
     bindings::Interruptible run;
-    const std::vector<SimulatedSearch> runs = run.run([&] {
-      std::vector<SimulatedSearch> out;
-      out.reserve(target_cells.size());
+    std::vector<SimulatedSearch> runs;
+    double expected = 0;
+    run.run([&] {
+      runs.reserve(target_cells.size());
       for (std::size_t i = 0; i < target_cells.size(); ++i) {
         if (run.cancel()) throw Stopped(StopReason::cancelled, "simulate: cancelled");
-        out.push_back(simulate_search(problem, plan.plan, target_cells[i], o, so, i, &run.cancel()));
+        runs.push_back(simulate_search(problem, plan.plan, target_cells[i], o, so, i, &run.cancel(), motions, placer));
       }
-      return out;
+      expected = expected_time_with_placer(problem, plan.plan, motions, placer);
+      return 0;
     });
-    return run_arrays(runs);
+    AnyDict d = run_arrays(runs);
+    d["expected_time"] = py::float_(expected);
+    return d;
   }, py::arg("plan"), py::arg("target_cells"), py::kw_only(), py::arg("planner") = "",
      py::arg("settings") = AnyDict(), py::arg("time_limit") = py::none(), py::arg("seed") = 1,
-     py::arg("replan") = true, py::arg("pick_failure") = 0.0,
+     py::arg("replan") = true, py::arg("pick_failure") = 0.0, py::arg("explored") = py::none(),
      "One simulated search per target cell, each a session from `plan` with perfect perception from the "
-     "problem's views: arrays time_to_find, found, steps, replans, pick_failures, planning_time_s "
-     "(objsearch.simulate draws the cells and sums up)");
+     "problem's views: arrays time_to_find, found, steps, replans, pick_failures, planning_time_s, and "
+     "expected_time, the plan's with the places chosen (objsearch.simulate draws the cells and sums up). "
+     "`explored`: the ProblemBuilder that made the plan's problem (strategy 'explored' with placement "
+     "surfaces): each pick's place is chosen in explored space, with its time");
 }

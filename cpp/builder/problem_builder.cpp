@@ -67,6 +67,7 @@ struct ProblemBuilder::Cache {
   std::optional<std::vector<Placement>> placements;
   std::optional<motion::BaseMotions> base;
   std::optional<Problem> problem;
+  std::vector<int> problem_cells;  ///< per cell: its problem index (-1, -2: dropped), with `problem`
 };
 
 ProblemBuilder::ProblemBuilder(geometry::Scene scene, BuildOptions options, RunContext ctx)
@@ -315,6 +316,20 @@ const std::vector<Placement>& ProblemBuilder::placements() {
   return *cache_->placements;
 }
 
+Placement ProblemBuilder::place_now(const ExploredState& state) {
+  if (options_.placement.strategy != PlacementOptions::Strategy::explored || scene_.placement_surfaces.empty())
+    throw Error(where(scene_) + ": place_now: placement is chosen when picking only with strategy 'explored' and "
+                "placement_surfaces (strategy '" + std::string(to_string(options_.placement.strategy)) + "', " +
+                std::to_string(scene_.placement_surfaces.size()) + " surfaces)");
+  const auto& bounds = placements();
+  return detail::place_in_explored(scene_, cells(), keyplaces().keyplaces, picks(), bounds, options_, state);
+}
+
+const std::vector<int>& ProblemBuilder::problem_cells() {
+  problem();
+  return cache_->problem_cells;
+}
+
 const motion::BaseMotions& ProblemBuilder::base_motions() {
   if (!cache_->base) {
     const auto& kps = keyplaces().keyplaces;
@@ -468,6 +483,7 @@ void ProblemBuilder::assemble_cells(Problem& p, const std::vector<int>& remap, i
   report_.containers.assign(scene_.containers.size() + 1, {});
   for (std::size_t c = 0; c < scene_.containers.size(); ++c) report_.containers[c].id = scene_.containers[c].id;
   report_.containers.back().id = "open space";
+  cache_->problem_cells.assign(cells_.cells.size(), -2);
   for (std::size_t i = 0; i < cells_.cells.size(); ++i) {
     const double w = cells_.cells[i].weight;
     const int ci = cells_.cells[i].container;
@@ -495,6 +511,7 @@ void ProblemBuilder::assemble_cells(Problem& p, const std::vector<int>& remap, i
       c.views.push_back(std::move(view));
     }
     if (seen_at_start) {
+      cache_->problem_cells[i] = -1;
       ++report_.cells_seen_at_start;
       report_.weight_seen_at_start += w;
       continue;
@@ -505,6 +522,7 @@ void ProblemBuilder::assemble_cells(Problem& p, const std::vector<int>& remap, i
       where.unreachable += w;
       continue;
     }
+    cache_->problem_cells[i] = static_cast<int>(p.cells.size());
     p.cells.push_back(std::move(c));
     report_.cell_centres.push_back(cells_.cells[i].centre);
     bool hidden = true;

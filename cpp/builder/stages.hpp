@@ -93,6 +93,13 @@ std::vector<Placement> plan_placements(const geometry::Scene& scene, const perce
                                        const std::vector<std::vector<perception::CellView>>& views,
                                        const std::vector<ObjectPicks>& picks, const BuildOptions& options);
 
+/// Strategy explored, chosen when picking (ProblemBuilder::place_now):
+/// `bounds` are plan_placements' surface places.
+Placement place_in_explored(const geometry::Scene& scene, const perception::CellSet& cells,
+                            const std::vector<perception::KeyplaceCamera>& kps, const std::vector<ObjectPicks>& picks,
+                            const std::vector<Placement>& bounds, const BuildOptions& options,
+                            const ExploredState& state);
+
 /// Base pose (x, y, yaw) at a key-place: facing its container's centre, or
 /// the world's +x at a viewpoint.
 Eigen::Vector3d keyplace_base(const geometry::Scene& scene, const perception::KeyplaceCamera& kp);

@@ -42,14 +42,25 @@ StepMotions motions_from_report(const builder::BuildReport& report) {
     PlacementData d;
     d.object = pl.object;
     d.surface = pl.surface;
-    const Eigen::Vector3d t = pl.pose.translation();
-    Eigen::Quaterniond q(pl.pose.linear());
-    if (q.w() < 0) q.coeffs() = -q.coeffs();  // one sign for one rotation
-    d.pose = {t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()};
+    d.pose = pose_array(pl.pose);
     d.seconds = pl.seconds;
     m.placements.push_back(std::move(d));
   }
   return m;
+}
+
+PoseArray pose_array(const geometry::Pose& pose) {
+  const Eigen::Vector3d t = pose.translation();
+  Eigen::Quaterniond q(pose.linear());
+  if (q.w() < 0) q.coeffs() = -q.coeffs();  // one sign for one rotation
+  return {t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()};
+}
+
+geometry::Pose pose_from_array(const PoseArray& a) {
+  geometry::Pose p = geometry::Pose::Identity();
+  p.linear() = Eigen::Quaterniond(a[3], a[4], a[5], a[6]).normalized().toRotationMatrix();
+  p.translation() = Eigen::Vector3d(a[0], a[1], a[2]);
+  return p;
 }
 
 }  // namespace objsearch::session

@@ -292,6 +292,29 @@ Action SearchSession::make_action(const Step& step) const {
   return a;
 }
 
+void SearchSession::set_placer(Placer placer) {
+  placer_ = std::move(placer);
+  pending_action_.reset();
+}
+
+Action SearchSession::chosen_action(const Step& step) const {
+  Action a = make_action(step);
+  if (!placer_ || a.kind != Action::Kind::pick || !a.has_placement) return a;
+  const PlacementChoice c = placer_(*this, a);
+  if (!(c.seconds >= 0) || c.seconds > a.placement_time + 1e-9)
+    throw Error("SearchSession: the placer put '" + a.target_id + "' where it takes " + std::to_string(c.seconds) +
+                " s, the plan's bound is " + std::to_string(a.placement_time) + " s");
+  if (const std::string why = pose_problem(c.pose); !why.empty())
+    throw Error("SearchSession: the placer's pose for '" + a.target_id + "': " + why);
+  a.placement_chosen = true;
+  a.placement_bound = a.placement_time;
+  a.duration -= a.placement_time - c.seconds;
+  a.placement_surface = c.surface;
+  a.placement_pose = c.pose;
+  a.placement_time = c.seconds;
+  return a;
+}
+
 Action SearchSession::next_step(const std::atomic<bool>* cancel) {
   if (finished_) {
     Action a;
@@ -309,8 +332,9 @@ Action SearchSession::next_step(const std::atomic<bool>* cancel) {
                                         free_grasp(problem_.objects[s.target], removed_) < 0))
     throw Error("SearchSession: internal: plan step " + std::to_string(cursor_) + " is illegal " +
                 state_text(problem_, at_, removed_));
+  if (!pending_ || !pending_action_) pending_action_ = chosen_action(s);
   pending_ = true;
-  return make_action(s);
+  return *pending_action_;
 }
 
 std::size_t SearchSession::see_here() {
@@ -336,7 +360,7 @@ void SearchSession::observe(const Observation& obs) {
     throw Error("observe: duration must be a finite number of seconds (negative: the problem's), not " +
                 std::to_string(obs.duration));
   const Step& s = plan_.steps[cursor_];
-  const Action a = make_action(s);
+  const Action a = pending_action_ ? *pending_action_ : chosen_action(s);
   if (obs.pick_failed && s.action != Step::Action::Pick)
     throw Error("observe: pick_failed for step " + std::to_string(a.step) + ", a move to '" + a.target_id +
                 "', not a pick");
@@ -363,6 +387,7 @@ void SearchSession::observe(const Observation& obs) {
   elapsed_ += d.duration;
   d.cells_seen = see_here();
   pending_ = false;
+  pending_action_.reset();
   if (obs.pick_failed) {
     // The world is not what the plan assumed after this step.
     if (options_.replan) needs_replan_ = true;  // else: the same pick again (cursor stays)

@@ -249,6 +249,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
             raise objsearch.Error(f"{args.problem}: --placement {args.placement}: a scene with hidden objects (or "
                                   "--world) is built by the simulator with the default placement (surfaces) only")
         problem = args.problem  # built, and rebuilt as objects are revealed, by the simulator
+    elif _is_yaml(args.problem) and args.placement != "surfaces":
+        problem = args.problem  # built by the simulator, whose sessions choose places (docs/execution.md)
     elif _is_yaml(args.problem):
         problem, _ = _build(args, args.problem, quiet=args.quiet or args.json)
     else:
@@ -257,7 +259,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     try:
         r = objsearch.simulate(problem, samples=args.samples, planner=args.planner, time_limit=args.time_limit,
                                seed=args.seed, pick_failure=args.pick_failure, replan=not args.no_replan,
-                               robot=args.robot, threads=args.threads, world=args.world, **settings)
+                               robot=args.robot, threads=args.threads, world=args.world,
+                               placement=args.placement, **settings)
     except objsearch.Error as e:
         raise objsearch.Error(f"{args.problem}: {e}") from None
     if args.json:
@@ -280,6 +283,9 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
                   f"seen from the start: {first or 'none'}; during the searches {r['moved']} seen moved, "
                   f"{r['missing']} places seen empty")
         print(f"{r['reveals']} reveals; {r['rebuilds']} problems built, {r['rebuild_time_s'] * 1e3:.3f} ms each")
+    elif r.get("places_chosen"):
+        print(f"the plan's expected time with the places chosen in explored space: {r['expected_time']:.6g} s "
+              f"({inside} the interval); planned with the surfaces' times: {r['planned_expected_time']:.6g} s")
     else:
         print(f"the plan's expected time: {r['expected_time']:.6g} s ({inside} the interval)")
     print(f"found {r['found']} of {r['samples']}; {r['steps_mean']:.3g} steps per search; "
@@ -382,8 +388,9 @@ def _robot_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--placement", choices=("surfaces", "explored"), default="surfaces",
                    help="scenes only: where each picked object is put down (docs/execution.md, Placement): "
                         "'surfaces' (fixed poses on the scene's placement_surfaces; none named: not modelled; "
-                        "default) or 'explored' (put back where it was, after looking: scenes without "
-                        "accessibility relations or joint occlusions)")
+                        "default) or 'explored' (with placement surfaces: plan with their times, and simulate "
+                        "choosing each place in explored space when picking; without: put back where it was, "
+                        "after looking, in scenes without accessibility relations or joint occlusions)")
     p.add_argument("--threads", type=int, default=0, help="scenes only: build threads (default: all cores)")
     p.add_argument("--seed", type=int, default=1,
                    help="seed of every randomised step: the build's stages and randomised planners (random)")

@@ -52,7 +52,12 @@ class Search:
     ``settings`` are the planner's parameters. ``replan=False`` keeps
     executing the first plan (a failed pick is tried again): the baseline
     replanning is compared with. ``initial_plan`` starts from a plan of the
-    problem instead of planning it.
+    problem instead of planning it. ``placement`` (a scene only) is the
+    placement strategy of its build (BuildOptions.placement.strategy):
+    with "explored" and the scene's placement surfaces, each pick's place is
+    chosen when it is handed out, in space already explored (never slower
+    than its surface place, which the plan's times are; docs/execution.md,
+    "Re-use of explored space").
 
     The session is in ``session`` (objsearch's C++ SearchSession); the
     methods here are its own, by name."""
@@ -60,16 +65,26 @@ class Search:
     def __init__(self, problem: Union[Problem, Scene, PathLike], *, planner: Optional[str] = None,
                  time_limit: Optional[float] = None, report: Optional[BuildReport] = None, robot: str = "scene",
                  seed: int = 1, threads: int = 0, replan: bool = True, initial_plan: Optional[Plan] = None,
-                 max_expansions: int = -1, **settings: Any) -> None:
-        p, r = _problem_and_report(problem, report, robot, seed, threads)
+                 max_expansions: int = -1, placement: str = "surfaces", **settings: Any) -> None:
+        self._scene_of(problem, robot, seed, threads, placement)
+        r: Optional[BuildReport]
+        if placement != "surfaces":
+            if self._scene is None:
+                raise _core.Error(f"Search: placement {placement!r} applies to a scene (a problem's places are "
+                                  "built in)")
+            if report is not None:
+                raise _core.Error("Search: give a report only with a Problem (a scene is built here, with its own)")
+            p, r = self._builder_for("placement").problem()
+        else:
+            p, r = _problem_and_report(problem, report, robot, seed, threads)
         self.problem: Problem = p
         self.report: Optional[BuildReport] = r
         self.session: SearchSession = SearchSession(
             p, planner=planner or "", settings=settings, time_limit=time_limit, max_expansions=max_expansions,
             seed=seed, replan=replan, report=r, initial_plan=initial_plan)
-        self._scene_of(problem, robot, seed, threads)
+        self._place_when_picking()
 
-    def _scene_of(self, source: Any, robot: str, seed: int, threads: int) -> None:
+    def _scene_of(self, source: Any, robot: str, seed: int, threads: int, placement: str = "surfaces") -> None:
         """Keeps the scene a session was made from, for reveal()."""
         self._scene: Optional[Scene] = None
         if isinstance(source, Scene):
@@ -79,11 +94,19 @@ class Search:
 
             self._scene = objsearch.load_scene(source)
         self._build_args: Tuple[str, int, int] = (robot, seed, threads)
+        self._placement = placement
         self._builder: Optional[ProblemBuilder] = None
+
+    def _place_when_picking(self) -> None:
+        """Strategy explored beside placement surfaces: each pick's place is
+        chosen when it is handed out (docs/execution.md, "Re-use of explored
+        space")."""
+        if self._placement == "explored" and self._scene is not None and self._scene.placement_surface_ids:
+            self.session.use_explored_placement(self._builder_for("placement"))
 
     @classmethod
     def load(cls, problem: Union[Problem, Scene, PathLike], path: PathLike, report: Optional[BuildReport] = None,
-             *, robot: str = "scene", seed: int = 1, threads: int = 0) -> "Search":
+             *, robot: str = "scene", seed: int = 1, threads: int = 0, placement: str = "surfaces") -> "Search":
         """A session saved with save(), for the same problem (and, for its
         motions, the same build's report). Given the scene instead (a Scene
         or its YAML file, built with ``robot`` and ``seed`` as when the
@@ -92,12 +115,14 @@ class Search:
         missing()), so a session saved after them loads."""
         self = cls.__new__(cls)
         if isinstance(problem, Problem):
+            if placement != "surfaces":
+                raise _core.Error("Search.load: placement applies to a scene (a problem's places are built in)")
             self._scene_of(problem, robot, seed, threads)
             self.problem, self.report = problem, report
         else:
             if report is not None:
                 raise _core.Error("Search.load: give a report only with a Problem (a scene is built here, with its own)")
-            self._scene_of(problem, robot, seed, threads)
+            self._scene_of(problem, robot, seed, threads, placement)
             revealed = SearchSession.saved_revealed_objects(path)
             corrected = SearchSession.saved_corrected_objects(path)
             builder = self._builder_for()
@@ -107,7 +132,16 @@ class Search:
                 builder.set_corrections(corrected)
             self.problem, self.report = builder.problem()
         self.session = SearchSession.load(self.problem, path, self.report)
+        self._place_when_picking()
         return self
+
+    def _no_chosen_places(self, what: str) -> None:
+        """A rebuild lays the surface places out again (the bounds the chosen
+        places keep free): not with places chosen when picking."""
+        if self._placement == "explored" and self._scene is not None and self._scene.placement_surface_ids:
+            raise _core.Error(f"Search.{what}: not with placement 'explored' beside placement surfaces: a rebuild "
+                              "lays the surface places out again, where objects already put down may stand "
+                              "(docs/execution.md, \"What is not built yet\")")
 
     def _builder_for(self, what: str = "reveal") -> ProblemBuilder:
         if self._scene is None:
@@ -116,7 +150,9 @@ class Search:
                               "call update_problem")
         if self._builder is None:
             robot, seed, threads = self._build_args
-            self._builder = ProblemBuilder(self._scene, robot=robot, seed=seed, threads=threads)
+            options = _core.BuildOptions()
+            options.placement.strategy = self._placement
+            self._builder = ProblemBuilder(self._scene, options=options, robot=robot, seed=seed, threads=threads)
         return self._builder
 
     def reveal(self, objects: Sequence[Dict[str, Any]]) -> None:
@@ -131,6 +167,7 @@ class Search:
         state carries over, next_step() plans again), and the objects go in
         the saved state, so Search.load(scene, path) rebuilds the same
         problem. Only for a session made from a scene."""
+        self._no_chosen_places("reveal")
         everything = list(self.revealed) + [dict(o) for o in objects]
         builder = self._builder_for()
         builder.set_revealed(everything)
@@ -171,6 +208,7 @@ class Search:
         self._correct([{"id": str(i), "missing": True} for i in ids], "missing")
 
     def _correct(self, entries: List[Dict[str, Any]], what: str) -> None:
+        self._no_chosen_places(what)
         builder = self._builder_for(what)
         _core.apply_corrections(self.session, builder, json.dumps(entries))
         self.problem, self.report = builder.problem()
@@ -258,7 +296,8 @@ class Search:
 def simulate(problem: Union[Problem, Scene, PathLike], *, samples: int = 1000, planner: Optional[str] = None,
              time_limit: Optional[float] = None, seed: int = 1, pick_failure: float = 0.0, replan: bool = True,
              robot: str = "scene", threads: int = 0,
-             world: Union[None, PathLike, Sequence[Dict[str, Any]]] = None, **settings: Any) -> Dict[str, Any]:
+             world: Union[None, PathLike, Sequence[Dict[str, Any]]] = None, placement: str = "surfaces",
+             **settings: Any) -> Dict[str, Any]:
     """Simulated searches at the problem level (docs/execution.md): plans
     once, hides the target ``samples`` times in a cell drawn from the prior
     (the draws of objsearch.bench.simulate_execution for ``seed``), runs a
@@ -275,19 +314,40 @@ def simulate(problem: Union[Problem, Scene, PathLike], *, samples: int = 1000, p
     world; the camera reports an object where the world has it once in
     view, and its mapped place empty once that is (a pick of it finds
     nothing), and the session plans again (docs/execution.md, "The
-    simulator")."""
+    simulator").
+
+    ``placement`` (a scene only): the build's placement strategy. With
+    "explored" and the scene's placement surfaces, each pick's place is
+    chosen in explored space when picking (Search's ``placement``):
+    ``expected_time`` is then the plan's with those places (exact) and
+    ``planned_expected_time`` the plan's own, with the surfaces' times."""
     from . import bench
 
     if not (isinstance(samples, int) and samples >= 2):
         raise _core.Error(f"simulate: samples must be a whole number >= 2, not {samples!r}")
     scene = _simulator_scene(problem, world is not None)
     if scene is not None:
+        if placement != "surfaces":
+            raise _core.Error(f"simulate: placement {placement!r}: a scene with hidden objects (or a world) is "
+                              "built by the simulator with the default placement (surfaces) only")
         return _simulate_hidden(scene, samples=samples, planner=planner, time_limit=time_limit, seed=seed,
                                 pick_failure=pick_failure, replan=replan, robot=robot, threads=threads,
                                 world=world, **settings)
     if world is not None:
         raise _core.Error("simulate: world needs a scene (the map to correct), not a problem")
-    p, _ = _problem_and_report(problem, None, robot, seed, threads)
+    builder: Optional[ProblemBuilder] = None
+    if placement != "surfaces":
+        search = Search.__new__(Search)
+        search._scene_of(problem, robot, seed, threads, placement)
+        if search._scene is None:
+            raise _core.Error(f"simulate: placement {placement!r} applies to a scene (a problem's places are "
+                              "built in)")
+        builder = search._builder_for("placement")
+        p, _ = builder.problem()
+        if not search._scene.placement_surface_ids:
+            builder = None  # put back where it was: the problem's times are the true ones
+    else:
+        p, _ = _problem_and_report(problem, None, robot, seed, threads)
     import objsearch
 
     plan = objsearch.plan(p, planner, time_limit=time_limit, seed=seed, **settings)
@@ -295,7 +355,8 @@ def simulate(problem: Union[Problem, Scene, PathLike], *, samples: int = 1000, p
         raise _core.Error(f"simulate: {plan.planner} found no plan for '{p.name}' ({plan.status}: {plan.message})")
     cells = bench.draw_cells(p.cell_weights, samples, seed)
     runs = _core.simulate_searches(plan, [int(c) for c in cells], planner=plan.planner, settings=settings,
-                                   time_limit=time_limit, seed=seed, replan=replan, pick_failure=pick_failure)
+                                   time_limit=time_limit, seed=seed, replan=replan, pick_failure=pick_failure,
+                                   explored=builder)
     t = np.asarray(runs["time_to_find"], dtype=float)
     mean, sd = float(t.mean()), float(t.std(ddof=1))
     half = 1.959963984540054 * sd / math.sqrt(samples)
@@ -303,7 +364,9 @@ def simulate(problem: Union[Problem, Scene, PathLike], *, samples: int = 1000, p
     planning = np.asarray(runs["planning_time_s"], dtype=float)
     return {
         "problem": p.name, "planner": plan.planner, "samples": samples, "seed": seed, "pick_failure": pick_failure,
-        "replan": replan, "expected_time": plan.expected_time, "mean": mean, "sd": sd,
+        "replan": replan, "placement": placement, "places_chosen": builder is not None,
+        "expected_time": float(runs["expected_time"]),
+        "planned_expected_time": plan.expected_time, "mean": mean, "sd": sd,
         "ci95": (mean - half, mean + half),
         "found": int(np.count_nonzero(runs["found"])), "steps_mean": float(np.mean(runs["steps"])),
         "pick_failures": int(np.sum(runs["pick_failures"])), "replans": int(replans.sum()),

@@ -27,7 +27,8 @@ add_executable(objsearch_tests
   test_session.cpp
   test_hidden.cpp
   test_corrections.cpp
-  test_placement.cpp)
+  test_placement.cpp
+  test_explored_placement.cpp)
 target_link_libraries(objsearch_tests PRIVATE objsearch::objsearch Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
 # Test data is found through these definitions, never through the current directory.
 # The tests walk internal planner structures (cpp/planners/omega2/domain.hpp).

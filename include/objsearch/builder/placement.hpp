@@ -20,10 +20,15 @@ struct PlacementOptions {
     /// one per object, chosen before planning. A scene without surfaces:
     /// no placement is modelled (the pick times stay as they are).
     surfaces,
-    /// Re-use of explored space. Built: the paper's special case (no
-    /// accessibility relation, no joint occlusion, every occluder removed
-    /// where it hides its cells): put each object back where it was, after
-    /// looking. Any other scene is an error naming the relation.
+    /// Re-use of explored space. With placement_surfaces: the problem's
+    /// times are the surfaces' (a bound), and each place is chosen when the
+    /// object is picked (ProblemBuilder::place_now): the nearest in the
+    /// explored space of its container that breaks none of the four
+    /// constraints and is no slower than its surface place, else that
+    /// place. Without surfaces: the paper's special case (no accessibility
+    /// relation, no joint occlusion, every occluder removed where it hides
+    /// its cells), put back where it was, after looking; any other scene
+    /// is an error naming the relation.
     explored,
   };
   Strategy strategy = Strategy::surfaces;
@@ -41,7 +46,7 @@ PlacementOptions::Strategy placement_strategy(const std::string& name);
 /// every grasp of it (per grasp: put back, the arm retraces that grasp).
 struct Placement {
   int object = -1;           ///< scene object index
-  std::string surface;       ///< placement surface id; "" when put back where it was
+  std::string surface;       ///< placement surface id; "" when in its container (put back, or explored space)
   geometry::Pose pose = geometry::Pose::Identity();
   std::vector<double> seconds;  ///< per grasp of the object (ObjectPicks::grasps)
 };
@@ -84,6 +89,17 @@ struct PlacementWorld {
     geometry::Pose pose = geometry::Pose::Identity();
   };
   std::vector<Obstacle> obstacles;
+};
+
+/// What the robot has done when it puts `object` down, for a place chosen
+/// then (re-use of explored space): indices of ProblemBuilder::scene() and
+/// cells().
+struct ExploredState {
+  int object = -1;             ///< the scene object being put down
+  std::vector<bool> explored;  ///< per cell: seen by now (the look behind `object` included)
+  std::vector<bool> moved;     ///< per scene object: picked by now (`object` included)
+  /// Per scene object: where a moved one stands now (others: ignored).
+  std::vector<geometry::Pose> stands;
 };
 
 /// Bits of PlacementViolation the object's box `box` breaks in `world`

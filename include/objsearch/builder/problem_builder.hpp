@@ -224,6 +224,19 @@ class ProblemBuilder {
   /// Per scene object with a place, in scene order (docs/execution.md,
   /// "Placement"); run after picks.
   const std::vector<Placement>& placements();
+  /// Strategy explored with placement surfaces: where `state.object` goes
+  /// now (docs/execution.md, "Re-use of explored space"): the nearest pose
+  /// in its container's region, at its own height and rotation, that
+  /// breaks none of the four constraints in `state` and takes no longer
+  /// than its place in placements() (the problem's bound), else that
+  /// place. Error for another strategy, a state that does not fit the
+  /// scene, or a bound place that `state` makes infeasible (an object put
+  /// down elsewhere than chosen).
+  Placement place_now(const ExploredState& state);
+  /// Per cell of cells(): its index in problem()'s cells, or -1 when the
+  /// problem dropped it as seen at the start, or -2 when no plan sees it
+  /// (no view, or every view needs an object that cannot be picked).
+  const std::vector<int>& problem_cells();
   /// A new placement strategy or settings: placements and the problem are redone.
   void set_placement_options(const PlacementOptions& placement);
   const motion::BaseMotions& base_motions();

@@ -12,4 +12,8 @@ namespace objsearch::session {
 /// object in tool). Empty for a report without motions.
 StepMotions motions_from_report(const builder::BuildReport& report);
 
+/// A pose as the session's x, y, z, qw, qx, qy, qz (w >= 0), and back.
+PoseArray pose_array(const geometry::Pose& pose);
+geometry::Pose pose_from_array(const PoseArray& pose);
+
 }  // namespace objsearch::session

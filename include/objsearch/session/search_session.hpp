@@ -13,6 +13,8 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -92,9 +94,14 @@ struct Action {
   /// Pick, with a build's placements: where the object is to be put down
   /// (its time, placement_time, is inside `duration`).
   bool has_placement = false;
-  std::string placement_surface;  ///< "" : back where it was
+  std::string placement_surface;  ///< "" : in its container (back where it was, or explored space)
   PoseArray placement_pose = kIdentityPose;
   double placement_time = 0.0;
+  /// The place was chosen now (SearchSession::set_placer): `duration` is
+  /// the grasp's time less (placement_bound - placement_time), where
+  /// placement_bound is the problem's (the planned place's) time.
+  bool placement_chosen = false;
+  double placement_bound = 0.0;
 };
 const char* to_string(Action::Kind kind);
 
@@ -114,6 +121,19 @@ struct Observation {
   bool placed = false;
   PoseArray placed_pose = kIdentityPose;
 };
+
+class SearchSession;
+
+/// A place chosen when a pick is handed out (re-use of explored space,
+/// docs/execution.md): where, and the seconds it adds to the pick.
+struct PlacementChoice {
+  std::string surface;  ///< as Action::placement_surface
+  PoseArray pose = kIdentityPose;
+  double seconds = 0.0;  ///< at most the action's planned placement_time
+};
+/// Chooses a pick's place from the session's state (before the pick) and
+/// the action as planned (its placement the problem's, a bound).
+using Placer = std::function<PlacementChoice(const SearchSession& session, const Action& planned)>;
 
 /// How the session plans.
 struct SessionOptions {
@@ -205,6 +225,11 @@ class SearchSession {
   /// the state.
   void update_problem(Problem updated, StepMotions motions = {});
   int problem_updates() const { return updates_; }  ///< update_problem calls so far
+  /// Picks with a planned placement get their place from `placer` when
+  /// handed out (an Error if it takes longer than planned: the plan's
+  /// times are bounds). Not saved: set it again after load(). Empty: the
+  /// planned places.
+  void set_placer(Placer placer);
   /// The objects the scene layer revealed so far (Dogar Sec. 9), as it
   /// gave them to ProblemBuilder::set_revealed: a JSON list of the scene
   /// format's `objects` entries (geometry::objects_from_yaml reads it),
@@ -265,6 +290,8 @@ class SearchSession {
   void set_plan(Plan plan, const std::vector<int>& object_of);
   std::size_t see_here();
   Action make_action(const Step& step) const;
+  /// make_action with the placer's place (the action handed out).
+  Action chosen_action(const Step& step) const;
   static void check_motions(const Problem& problem, const StepMotions& motions);
 
   Problem problem_;
@@ -282,6 +309,8 @@ class SearchSession {
   std::vector<DoneStep> history_;
   std::string revealed_;  ///< compact JSON list, "" : none
   std::string corrected_;  ///< compact JSON list, "" : none
+  Placer placer_;
+  std::optional<Action> pending_action_;  ///< the action handed out, while pending_
 };
 
 /// connected-components for Dogar's one-key-place problems, else

@@ -36,10 +36,22 @@ struct SimulatedSearch {
 };
 
 /// Runs a session on `problem` from `initial` (a plan of it) with the target
-/// in `target_cell`. Error for a cell index out of range or a bad option.
+/// in `target_cell`. With `motions` (a build's) and a `placer`, each pick
+/// with a planned placement gets the placer's place and its time
+/// (explored_placer: a place creates no relation, so the problem's views
+/// stay the world's). Error for a cell index out of range or a bad option.
 SimulatedSearch simulate_search(const Problem& problem, const Plan& initial, int target_cell,
                                 const SessionOptions& session, const SimulationOptions& options = {},
-                                std::uint64_t sample = 0, const std::atomic<bool>* cancel = nullptr);
+                                std::uint64_t sample = 0, const std::atomic<bool>* cancel = nullptr,
+                                const StepMotions& motions = {}, const Placer& placer = {});
+
+/// The expected time of `initial` when `placer` chooses the places (each
+/// pick's time less its planned placement's, plus the chosen one's): a
+/// session runs the plan to its end with the target nowhere (no pick
+/// fails, so no run departs from it), and the plan is evaluated on the
+/// problem with those pick times. Without a placer: the plan's own.
+double expected_time_with_placer(const Problem& problem, const Plan& initial, const StepMotions& motions,
+                                 const Placer& placer);
 
 /// Is `cell` visible from key-place `at` with `removed` gone (perfect
 /// perception from the problem's views)?

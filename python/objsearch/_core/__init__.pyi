@@ -447,6 +447,11 @@ class Scene:
     def object_ids(self) -> list[str]:
         ...
     @property
+    def placement_surface_ids(self) -> list[str]:
+        """
+        the placement surfaces (docs/scene-format.md), in file order
+        """
+    @property
     def source(self) -> str:
         ...
     @property
@@ -1173,6 +1178,16 @@ class Action:
         4x4: pick with a robot: the carried object in the tool frame (identity otherwise)
         """
     @property
+    def placement_bound(self) -> float:
+        """
+        pick with a chosen place: the planned place's seconds (the problem's, a bound)
+        """
+    @property
+    def placement_chosen(self) -> bool:
+        """
+        pick: the place was chosen now, in explored space (use_explored_placement); duration is the problem's less placement_bound - placement_time
+        """
+    @property
     def placement_pose(self) -> list[float]:
         """
         pick with a placement: where to put the object down, [x, y, z, qw, qx, qy, qz]; else []
@@ -1180,7 +1195,7 @@ class Action:
     @property
     def placement_surface(self) -> str:
         """
-        pick with a placement: the placement surface's id; '' when put back where it was
+        pick with a placement: the placement surface's id; '' when in its container (put back, or explored space)
         """
     @property
     def placement_time(self) -> float:
@@ -1258,6 +1273,10 @@ class SearchSession:
     def update_problem(self, updated: Problem, report: BuildReport | None = None) -> None:
         """
         The world as now known (an object revealed: the problem rebuilt with it): the state carries over by id, the cells seen are replayed, and next_step plans again
+        """
+    def use_explored_placement(self, builder: ProblemBuilder) -> None:
+        """
+        Each pick's place chosen when handed out, in explored space (placement strategy 'explored' with placement surfaces; docs/execution.md): `builder` is the ProblemBuilder whose problem the session plans (rebuilt with it on a reveal or correction). Not saved: call again after load
         """
     @property
     def corrected_objects(self) -> str:
@@ -1468,8 +1487,8 @@ def simulate_hidden_searches(world: HiddenWorld, plan: Plan, target_cells: colle
     """
     One simulated search per target cell (of world.truth), each a session from `plan` (of world.start_problem()) with perfect perception from the scene: the simulate_searches arrays, first_plan, and per run the reveals and corrections {step, objects, moved, missing, plan_before, plan_after, rebuild_s, planning_s}
     """
-def simulate_searches(plan: Plan, target_cells: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], *, planner: str = '', settings: dict[str, typing.Any] = {}, time_limit: float | None = None, seed: typing.SupportsInt | typing.SupportsIndex = 1, replan: bool = True, pick_failure: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> dict[str, typing.Any]:
+def simulate_searches(plan: Plan, target_cells: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], *, planner: str = '', settings: dict[str, typing.Any] = {}, time_limit: float | None = None, seed: typing.SupportsInt | typing.SupportsIndex = 1, replan: bool = True, pick_failure: typing.SupportsFloat | typing.SupportsIndex = 0.0, explored: ProblemBuilder | None = None) -> dict[str, typing.Any]:
     """
-    One simulated search per target cell, each a session from `plan` with perfect perception from the problem's views: arrays time_to_find, found, steps, replans, pick_failures, planning_time_s (objsearch.simulate draws the cells and sums up)
+    One simulated search per target cell, each a session from `plan` with perfect perception from the problem's views: arrays time_to_find, found, steps, replans, pick_failures, planning_time_s, and expected_time, the plan's with the places chosen (objsearch.simulate draws the cells and sums up). `explored`: the ProblemBuilder that made the plan's problem (strategy 'explored' with placement surfaces): each pick's place is chosen in explored space, with its time
     """
 __version__: str = '0.1.0'
