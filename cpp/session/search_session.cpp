@@ -293,8 +293,7 @@ Action SearchSession::make_action(const Step& step) const {
 }
 
 void SearchSession::set_placer(Placer placer) {
-  placer_ = std::move(placer);
-  pending_action_.reset();
+  placer_ = std::move(placer);  // a step handed out already keeps its place
 }
 
 Action SearchSession::chosen_action(const Step& step) const {

@@ -18,10 +18,12 @@
 #include "objsearch/builder/problem_builder.hpp"
 #include "objsearch/error.hpp"
 #include "objsearch/generators/scenes.hpp"
+#include "objsearch/motion/static_world.hpp"
 #include "objsearch/perception/cells.hpp"
 #include "objsearch/perception/occlusion.hpp"
 #include "objsearch/planners/planner.hpp"
 #include "objsearch/problem/evaluate.hpp"
+#include "objsearch/robot/robot_model.hpp"
 #include "objsearch/session/build_motions.hpp"
 #include "objsearch/session/explored_placer.hpp"
 #include "objsearch/session/simulate.hpp"
@@ -53,7 +55,8 @@ struct Checked {
 /// moved object where it stands, the others where they were. Checked with
 /// the build's own stages against the state's cells still unexplored and
 /// picks still to come.
-void check_state(builder::ProblemBuilder& b, const builder::ExploredState& st, const Pose& pose) {
+void check_state(builder::ProblemBuilder& b, const builder::ExploredState& st, const Pose& pose,
+                 builder::detail::PickCache* robot_cache = nullptr) {
   geometry::Scene now = b.scene();
   const std::size_t n = now.objects.size();
   for (std::size_t i = 0; i < n; ++i)
@@ -85,8 +88,22 @@ void check_state(builder::ProblemBuilder& b, const builder::ExploredState& st, c
   }
   CHECK(hidden == 0);
   CHECK(lost == 0);
-  // Accessibility: the picks still to come are blocked by no moved object.
-  const auto picks_now = builder::detail::simple_manipulator_picks(now, kps, b.options().simple);
+  // Accessibility: the picks still to come are blocked by no moved object
+  // (with a robot: its pick stage, the motions reused from the first build
+  // by the builder's own cache, their sweeps against what moved).
+  // The arm may not sweep a cell it has not seen (robot_picks): the cells
+  // explored are in plain view now, the others as the scene now hides them.
+  std::vector<std::vector<perception::CellView>> views_state = views_now;
+  for (std::size_t c = 0; c < cells.cells.size(); ++c)
+    if (st.explored[c]) {
+      views_state[c].clear();
+      for (std::size_t k = 0; k < kps.size(); ++k) views_state[c].push_back({static_cast<int>(k), {}});
+    }
+  builder::BuildReport scratch;
+  const auto picks_now =
+      robot_cache ? builder::detail::robot_picks(now, *b.options().robot, motion::StaticWorld(now), cells, kps,
+                                                 views_state, b.options(), RunContext{}, scratch, robot_cache)
+                  : builder::detail::simple_manipulator_picks(now, kps, b.options().simple);
   std::size_t blocked = 0;
   for (std::size_t i = 0; i < n; ++i)
     if (!st.moved[i])
@@ -107,10 +124,17 @@ void check_state(builder::ProblemBuilder& b, const builder::ExploredState& st, c
 }
 
 /// Runs the plan to the end (the target nowhere), checking every pick.
-Checked run_and_check(const geometry::Scene& scene) {
+Checked run_and_check(const geometry::Scene& scene, std::shared_ptr<const robot::RobotModel> robot = nullptr) {
   builder::BuildOptions options;
   options.placement.strategy = builder::PlacementOptions::Strategy::explored;
+  options.robot = robot;
   auto b = std::make_shared<builder::ProblemBuilder>(scene, options);
+  builder::detail::PickCache cache;
+  if (robot) {  // the first build's motions, for the checks' pick stages
+    builder::BuildReport scratch;
+    builder::detail::robot_picks(b->scene(), *robot, motion::StaticWorld(b->scene()), b->cells(),
+                                 b->keyplaces().keyplaces, b->views(), b->options(), RunContext{}, scratch, &cache);
+  }
   const Problem& problem = b->problem();
   const session::StepMotions motions = session::motions_from_report(b->report());
   REQUIRE(motions.placements.size() == problem.objects.size());
@@ -127,7 +151,7 @@ Checked run_and_check(const geometry::Scene& scene) {
       CHECK(a.placement_time <= a.placement_bound + 1e-12);
       const builder::ExploredState st = session::explored_state(*b, s, a);
       INFO("pick " << a.target_id << " at step " << a.step);
-      check_state(*b, st, session::pose_from_array(a.placement_pose));
+      check_state(*b, st, session::pose_from_array(a.placement_pose), robot ? &cache : nullptr);
       ++out.picks;
       out.in_explored += a.placement_surface.empty() ? 1 : 0;
       for (Grasp& g : actual.objects[a.target].grasps) g.time -= a.placement_bound - a.placement_time;
@@ -173,4 +197,13 @@ TEST_CASE("explored space re-used when picking: no new relation, never slower th
   WARN("picks " << all.picks << ", in explored space " << all.in_explored);
   CHECK(all.picks > 20);
   CHECK(all.in_explored > 5);
+}
+
+TEST_CASE("with a robot, a place chosen when picking blocks none of the arm's motions still to come (the shelf)",
+          "[placement][explored]") {
+  geometry::Scene s = generators::shelf_scene();
+  s.placement_surfaces.push_back(counter(-0.35, 0.5, 2.4));
+  const Checked c = run_and_check(s, std::make_shared<const robot::RobotModel>(robot::RobotModel::default_robot()));
+  CHECK(c.picks == s.objects.size());
+  CHECK(c.in_explored >= 6);
 }
