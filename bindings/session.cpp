@@ -228,6 +228,13 @@ void init_session(py::module_& m) {
       }, py::arg("updated"), py::arg("report") = py::none(),
          "The world as now known (an object revealed: the problem rebuilt with it): the state carries over by id, "
          "the cells seen are replayed, and next_step plans again")
+      .def("update_problem_moved", [](SearchSession& self, const Problem& updated, const std::vector<int>& cell_of_old,
+                                      const py::typing::Optional<builder::BuildReport>& report) {
+        self.update_problem_moved(updated, cell_of_old, motions_of(report));
+      }, py::arg("updated"), py::arg("cell_of_old"), py::arg("report") = py::none(),
+         "As update_problem, for objects that may have moved at any moment of the search: cell_of_old[c] is the "
+         "session's cell that cell c of `updated` is (-1: none); a cell keeps its state when its views are the same "
+         "in both, else it is seen only if in view now")
       .def_property_readonly("problem_updates", &SearchSession::problem_updates, "update_problem calls so far")
       .def("use_explored_placement", [](SearchSession& self, builder::ProblemBuilder& b) {
         // The session keeps the builder alive (keep_alive), so a non-owning pointer will do.
@@ -372,12 +379,14 @@ void init_session(py::module_& m) {
       .def_property_readonly("build_seconds", &HiddenWorld::build_seconds, "their seconds")
       .def_property_readonly("build_stages", &HiddenWorld::build_stages, "the stages each build ran");
 
-  m.def("apply_corrections", [](SearchSession& session, builder::ProblemBuilder& builder, const std::string& entries) {
-    session::apply_corrections(session, builder, entries);
-  }, py::arg("session"), py::arg("builder"), py::arg("entries"),
+  m.def("apply_corrections", [](SearchSession& session, builder::ProblemBuilder& builder, const std::string& entries,
+                                bool moved_during_search) {
+    session::apply_corrections(session, builder, entries, moved_during_search);
+  }, py::arg("session"), py::arg("builder"), py::arg("entries"), py::kw_only(), py::arg("moved_during_search") = false,
         "Known objects found elsewhere or missing (a JSON list of {id, pose, container?} / {id, missing: true}), "
         "after observe(): merged by id into the session's corrections, the builder rebuilt with them and its "
-        "problem handed to update_problem (C++ session::apply_corrections)");
+        "problem handed to update_problem (C++ session::apply_corrections); moved_during_search: they may have "
+        "moved at any moment, so a cell whose views they change counts as seen only if in view now");
   m.def("simulate_hidden_searches", [](HiddenWorld& world, const PlanView& plan, const std::vector<int>& target_cells,
                                        const std::string& planner, const AnyDict& settings,
                                        const py::typing::Optional<py::float_>& time_limit, std::uint64_t seed,

@@ -2,6 +2,9 @@
 // (include/objsearch/session/corrections.hpp).
 #include "objsearch/session/corrections.hpp"
 
+#include <array>
+#include <map>
+
 #include <nlohmann/json.hpp>
 
 #include "objsearch/error.hpp"
@@ -29,9 +32,26 @@ json parsed_list(const std::string& text, const std::string& where) {
   return j;
 }
 
+using CellKey = std::array<double, 4>;
+
+/// Where each of the builder's problem cells is (centre, yaw): the same
+/// target pose in two builds of one scene is the same cell.
+std::vector<CellKey> problem_cell_keys(builder::ProblemBuilder& builder) {
+  const std::vector<int>& pc = builder.problem_cells();
+  const perception::CellSet& cells = builder.cells();
+  std::vector<CellKey> out(builder.problem().cells.size());
+  for (std::size_t b = 0; b < pc.size(); ++b)
+    if (pc[b] >= 0) {
+      const perception::Cell& c = cells.cells[b];
+      out[pc[b]] = {c.centre.x(), c.centre.y(), c.centre.z(), c.yaw};
+    }
+  return out;
+}
+
 }  // namespace
 
-void apply_corrections(SearchSession& session, builder::ProblemBuilder& builder, const std::string& entries) {
+void apply_corrections(SearchSession& session, builder::ProblemBuilder& builder, const std::string& entries,
+                       bool moved_during_search) {
   const json given = parsed_list(entries, "corrections");
   const Problem& p = session.problem();
   for (const json& e : given) {
@@ -53,10 +73,24 @@ void apply_corrections(SearchSession& session, builder::ProblemBuilder& builder,
   }
   const std::string text = merged.dump();
   const std::vector<geometry::ObjectCorrection> before = builder.corrections();
+  std::map<CellKey, int> old_cells;
+  if (moved_during_search) {
+    const std::vector<CellKey> keys = problem_cell_keys(builder);
+    for (std::size_t c = 0; c < keys.size(); ++c) old_cells.emplace(keys[c], static_cast<int>(c));
+  }
   builder.set_corrections(geometry::corrections_from_yaml(text, "corrections"));
   try {
     Problem updated = builder.problem();
-    session.update_problem(std::move(updated), motions_from_report(builder.report()));
+    if (moved_during_search) {
+      std::vector<int> cell_of_old;
+      for (const CellKey& k : problem_cell_keys(builder)) {
+        const auto it = old_cells.find(k);
+        cell_of_old.push_back(it == old_cells.end() ? -1 : it->second);
+      }
+      session.update_problem_moved(std::move(updated), cell_of_old, motions_from_report(builder.report()));
+    } else {
+      session.update_problem(std::move(updated), motions_from_report(builder.report()));
+    }
   } catch (...) {
     builder.set_corrections(before);  // checked before: it fits
     throw;

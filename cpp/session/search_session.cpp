@@ -402,7 +402,35 @@ void SearchSession::observe(const Observation& obs) {
 }
 
 void SearchSession::update_problem(Problem updated, StepMotions motions) {
-  const std::string name = "update_problem";
+  update(std::move(updated), std::move(motions), nullptr);
+}
+
+void SearchSession::update_problem_moved(Problem updated, const std::vector<int>& cell_of_old, StepMotions motions) {
+  update(std::move(updated), std::move(motions), &cell_of_old);
+}
+
+namespace {
+
+using ViewSet = std::vector<std::pair<int, std::vector<int>>>;
+
+/// A cell's views as (key-place, sorted occluders), indices mapped through
+/// `kp` and `obj` (an occluder mapped to -1: the set cannot match).
+ViewSet view_set(const Problem& p, int c, const std::vector<int>& kp, const std::vector<int>& obj) {
+  ViewSet out;
+  for (const View& v : p.cells[c].views) {
+    std::vector<int> o;
+    for (int b : v.occluders) o.push_back(obj[b]);
+    std::sort(o.begin(), o.end());
+    out.emplace_back(kp[v.keyplace], std::move(o));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+void SearchSession::update(Problem updated, StepMotions motions, const std::vector<int>* cell_of_old) {
+  const std::string name = cell_of_old ? "update_problem_moved" : "update_problem";
   if (finished_) throw Error(name + ": the search is over: nothing to update");
   if (pending_) throw Error(name + ": a step is pending: observe it first");
   validate(updated, updated.name.empty() ? "updated problem" : "updated problem '" + updated.name + "'");
@@ -470,6 +498,32 @@ void SearchSession::update_problem(Problem updated, StepMotions motions) {
     if (removed_[o] && !removed[object(static_cast<int>(o), "removed")])
       throw Error(name + ": internal: the history does not remove '" + problem_.objects[o].id + "'");
 
+  if (cell_of_old) {
+    // Moved at an unknown moment: only what the move cannot have changed
+    // keeps its state; the rest is seen if it is in view now.
+    if (cell_of_old->size() != updated.cells.size())
+      throw Error(name + ": cell_of_old has " + std::to_string(cell_of_old->size()) + " entries, the updated problem " +
+                  std::to_string(updated.cells.size()) + " cells");
+    std::vector<bool> taken(problem_.cells.size(), false);
+    std::vector<int> kp_new(problem_.keyplaces.size()), obj_new(problem_.objects.size());
+    for (std::size_t k = 0; k < kp_new.size(); ++k) kp_new[k] = keyplace(static_cast<int>(k));
+    for (std::size_t o = 0; o < obj_new.size(); ++o) obj_new[o] = updated.object_index(problem_.objects[o].id);
+    std::vector<int> kp_same(updated.keyplaces.size()), obj_same(updated.objects.size());
+    for (std::size_t k = 0; k < kp_same.size(); ++k) kp_same[k] = static_cast<int>(k);
+    for (std::size_t o = 0; o < obj_same.size(); ++o) obj_same[o] = static_cast<int>(o);
+    std::fill(seen.begin(), seen.end(), false);
+    for (int c : visible_cells(updated, at, removed)) seen[c] = true;
+    for (std::size_t c = 0; c < updated.cells.size(); ++c) {
+      const int i = (*cell_of_old)[c];
+      if (i < -1 || i >= static_cast<int>(problem_.cells.size()) || (i >= 0 && taken[i]))
+        throw Error(name + ": cell_of_old[" + std::to_string(c) + "] = " + std::to_string(i) +
+                    " is not a cell of the session's problem, or one given twice");
+      if (i < 0) continue;
+      taken[i] = true;
+      if (seen_[i] && view_set(updated, static_cast<int>(c), kp_same, obj_same) == view_set(problem_, i, kp_new, obj_new))
+        seen[c] = true;
+    }
+  }
   check_motions(updated, motions);  // before anything changes: a misfit leaves the session as it was
   const bool changed = problem_to_json(updated) != problem_to_json(problem_);
   problem_ = std::move(updated);

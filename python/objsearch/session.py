@@ -181,7 +181,7 @@ class Search:
         text = self.session.revealed_objects
         return json.loads(text) if text else []
 
-    def moved(self, objects: Sequence[Dict[str, Any]]) -> None:
+    def moved(self, objects: Sequence[Dict[str, Any]], *, during_search: bool = False) -> None:
         """Known objects (the scene's, or revealed ones) the robot's camera
         found elsewhere than the problem had them, after observe() of the
         step that showed them:
@@ -195,22 +195,29 @@ class Search:
         the search has picked, one not in the scene, a pose inside a static
         part or another object: an error naming it, nothing changed. Only
         for a session made from a scene (docs/execution.md, "Moved and
-        missing objects")."""
-        self._correct([dict(o) for o in objects], "moved")
+        missing objects").
 
-    def missing(self, ids: Sequence[str]) -> None:
+        ``during_search=False`` reads it as the map wrong from the start
+        (every past state replayed with the objects where they are now);
+        ``True``: they may have moved at any moment (someone moved them),
+        so a cell whose views they change counts as seen only if it is in
+        view now (sound whenever they moved; cells the replay would count
+        seen are searched again)."""
+        self._correct([dict(o) for o in objects], "moved", during_search)
+
+    def missing(self, ids: Sequence[str], *, during_search: bool = False) -> None:
         """Known objects that are not there at all (the camera sees where
         they should stand, or a pick found nothing), after observe(): they
         leave the problem (nothing to pick, nothing hidden behind them), as
-        moved() does otherwise."""
+        moved() does otherwise (``during_search`` as there)."""
         if isinstance(ids, str):
             raise _core.Error("Search.missing: give a list of object ids, not one string")
-        self._correct([{"id": str(i), "missing": True} for i in ids], "missing")
+        self._correct([{"id": str(i), "missing": True} for i in ids], "missing", during_search)
 
-    def _correct(self, entries: List[Dict[str, Any]], what: str) -> None:
+    def _correct(self, entries: List[Dict[str, Any]], what: str, during_search: bool) -> None:
         self._no_chosen_places(what)
         builder = self._builder_for(what)
-        _core.apply_corrections(self.session, builder, json.dumps(entries))
+        _core.apply_corrections(self.session, builder, json.dumps(entries), moved_during_search=during_search)
         self.problem, self.report = builder.problem()
 
     @property

@@ -542,3 +542,59 @@ TEST_CASE("a problem update that does not fit is a clear error", "[session][upda
   }
   CHECK_THROWS_WITH(s.update_problem(p), Catch::Contains("the search is over"));
 }
+
+namespace {
+
+/// Two shelves; X stands at shelf a in front of cell 0 (old map), Y at
+/// shelf b in front of cell 2. `moved`: X stands in front of cell 3
+/// instead, and the place it left is cell 4.
+Problem two_shelves(bool moved) {
+  Problem p;
+  p.name = "two-shelves";
+  p.keyplaces = {{"start", KeyplaceKind::Start}, {"a", KeyplaceKind::Container}, {"b", KeyplaceKind::Container}};
+  p.travel_time = {{0, 1, 1}, {1, 0, 1}, {1, 1, 0}};
+  p.objects = {{"X", 1, {{1.0, {}}}, false}, {"Y", 2, {{1.0, {}}}, false}};
+  auto cell = [](int kp, std::vector<int> occluders) { return Cell{1.0, {View{kp, std::move(occluders)}}}; };
+  p.cells = {cell(1, moved ? std::vector<int>{} : std::vector<int>{0}), cell(1, {}), cell(2, {1}),
+             cell(1, moved ? std::vector<int>{0} : std::vector<int>{})};
+  if (moved) p.cells.push_back(cell(1, {}));
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("an object moved at an unknown moment: only cells whose views it leaves alone keep their state",
+          "[session]") {
+  const Problem old = two_shelves(false), updated = two_shelves(true);
+  Plan initial;
+  initial.steps = {Step::move(1), Step::move(2), Step::pick(1), Step::move(1), Step::pick(0)};
+  auto drive = [&](int steps) {
+    SearchSession s(old, initial);
+    for (int i = 0; i < steps; ++i) {
+      s.next_step();
+      s.observe({});
+    }
+    return s;
+  };
+  // At b after a visit to a (X still in front of cell 0): cells 1 and 3 seen.
+  SearchSession replayed = drive(2), moved = drive(2);
+  CHECK(replayed.seen() == std::vector<bool>{false, true, false, true});
+  // The map wrong from the start: the visit to a showed cells 0, 1 and 4, not 3.
+  replayed.update_problem(updated);
+  CHECK(replayed.seen() == std::vector<bool>{true, true, false, false, true});
+  // Moved at an unknown moment: cell 1 keeps its state (its views are the
+  // same); cells 0 and 3 (views changed) and 4 (new) only if in view from b: no.
+  const std::vector<int> cell_of_old{0, 1, 2, 3, -1};
+  moved.update_problem_moved(updated, cell_of_old);
+  CHECK(moved.seen() == std::vector<bool>{false, true, false, false, false});
+  CHECK(moved.replan_pending());
+  // Back at a (after picking Y at b), the same correction: in view now.
+  SearchSession back = drive(4);
+  back.update_problem_moved(updated, cell_of_old);
+  CHECK(back.seen() == std::vector<bool>{true, true, true, false, true});
+  // A misfit is refused, the session unchanged.
+  SearchSession bad = drive(2);
+  CHECK_THROWS_WITH(bad.update_problem_moved(updated, {0, 1, 2}), Catch::Contains("cell_of_old has 3 entries"));
+  CHECK_THROWS_WITH(bad.update_problem_moved(updated, {0, 0, 2, 3, -1}), Catch::Contains("given twice"));
+  CHECK(bad.seen() == std::vector<bool>{false, true, false, true});
+}

@@ -199,3 +199,63 @@ def test_simulate_refuses_a_world_it_cannot_use(tmp_path, problems_dir):
     bad.write_text("- {id: bottle1}\n")
     with pytest.raises(objsearch.Error, match=r"bad.yaml.*bottle1.*give its pose \(moved\) or missing: true"):
         objsearch.simulate(TABLETOP, world=bad, samples=10, robot="simple")
+
+
+
+def two_tables(tmp_path):
+    """The tabletop and a copy of its table 2.5 m to the right (objects 3-5
+    moved there): two key-places, so the robot leaves one table with
+    objects on it."""
+    doc = yaml.safe_load(TABLETOP.read_text())
+    doc["name"] = "two-tables"
+    doc["statics"] += [dict(s, name=s["name"].replace("table/", "table2/"),
+                            pose={"xyz": [s["pose"]["xyz"][0] + 2.5] + s["pose"]["xyz"][1:]})
+                       for s in doc["statics"]]
+    doc["containers"].append({"id": "table2", "prior": 1,
+                              "regions": [{"pose": {"xyz": [3.2, 0.4, 0.9]}, "size": [1.4, 0.8, 0.3]}],
+                              "surfaces": [{"pose": {"xyz": [3.2, 0.4, 0.75]}, "size": [1.4, 0.8]}]})
+    for o in doc["objects"][3:]:
+        o["id"] += "b"
+        o["container"] = "table2"
+        o["pose"] = dict(o["pose"], xyz=[o["pose"]["xyz"][0] + 2.5] + o["pose"]["xyz"][1:])
+    doc["floor"]["areas"] = [{"pose": {"xyz": [1.95, -1.1, 0.005]}, "size": [5.5, 2.2, 0.01]}]
+    doc["start"] = [1.95, -1.5, 90]
+    path = tmp_path / "two-tables.yaml"
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return path
+
+
+def test_an_object_moved_during_the_search_keeps_only_what_its_move_cannot_have_changed(tmp_path):
+    """during_search=True: after the robot left the first table (bottle1
+    still on it) for the second, bottle1 is seen elsewhere. A cell counts as
+    seen after that only if its views are the same in both builds (matched
+    by pose) and it was seen, or it is in view now: never more than the
+    replay's, which counts the cells behind bottle1's old place as seen
+    from the first table, where bottle1 may then still have stood."""
+    scene = two_tables(tmp_path)
+    searches = [objsearch.Search(scene) for _ in range(2)]
+    for s in searches:
+        while not (s.keyplace == "table2" and s.history[-1]["action"] == "move"):
+            s.next_step()
+            s.observe(target_found=False)
+        assert "bottle1" not in s.removed and any(h["target"] == "table" for h in s.history)
+    replayed, during = searches
+    replayed.moved([{"id": "bottle1", "pose": FRONT_RIGHT}])
+    during.moved([{"id": "bottle1", "pose": FRONT_RIGHT}], during_search=True)
+    assert as_dict(during.problem, tmp_path, "a.json") == as_dict(replayed.problem, tmp_path, "b.json")
+    seen_replayed, seen_during = list(replayed.session.seen), list(during.session.seen)
+    assert all(r or not d for r, d in zip(seen_replayed, seen_during))  # never more than the replay
+    cells = during.problem.to_dict()["cells"]
+    gone = set(during.removed)
+    now = [any(v["keyplace"] == during.keyplace and set(v.get("occluders", [])) <= gone for v in c["views"])
+           for c in cells]
+    assert all(d for d, n in zip(seen_during, now) if n)  # in view now: seen
+    # Carried over by the pose matching: seen at the first table, out of view now.
+    assert sum(1 for d, n in zip(seen_during, now) if d and not n) > 100
+    dropped = [c for c, (r, d) in enumerate(zip(seen_replayed, seen_during)) if r and not d]
+    assert dropped and not any(now[c] for c in dropped)
+    assert all(any(v["keyplace"] == "table" for v in cells[c]["views"]) for c in dropped)
+    # It searches them again: run to the end, every cell seen.
+    while during.next_step().kind != "done":
+        during.observe(target_found=False)
+    assert during.finished and all(during.session.seen)

@@ -21,8 +21,12 @@ namespace objsearch::session {
 /// as "corrected"). Error naming the object and why for an object the
 /// search has picked (it is no longer where any pose of the scene puts
 /// it) and for what set_corrections refuses; on error the session and the
-/// builder are as they were.
-void apply_corrections(SearchSession& session, builder::ProblemBuilder& builder, const std::string& entries);
+/// builder are as they were. `moved_during_search`: the objects may have
+/// moved at any moment (SearchSession::update_problem_moved, the cells of
+/// the two builds matched by pose); else the map was wrong from the start
+/// (update_problem: the history replayed).
+void apply_corrections(SearchSession& session, builder::ProblemBuilder& builder, const std::string& entries,
+                       bool moved_during_search = false);
 
 /// The corrections a saved session file holds, for its builder before
 /// load(): set_corrections(corrections_from_yaml(saved_corrected_objects)).

@@ -224,6 +224,18 @@ class SearchSession {
   /// pending, after the search is over, or for a problem that does not fit
   /// the state.
   void update_problem(Problem updated, StepMotions motions = {});
+  /// The same for known objects that may have moved at any moment of the
+  /// search (someone moved them), not the map wrong from the start: the
+  /// history cannot be replayed, since before the unknown moment the
+  /// objects stood where the session had them. `cell_of_old` gives, per
+  /// cell of `updated`, the session's cell it is (-1: none; the scene layer
+  /// matches them by pose). A cell keeps its state when its views (by
+  /// key-place and occluder ids) are the same in both problems (no move
+  /// changes what it takes to see it); any other cell counts as seen only
+  /// if it is in view now. Sound whenever the objects moved; it searches
+  /// again what the replay would have counted seen. Error also for a
+  /// cell_of_old that does not fit.
+  void update_problem_moved(Problem updated, const std::vector<int>& cell_of_old, StepMotions motions = {});
   int problem_updates() const { return updates_; }  ///< update_problem calls so far
   /// Picks with a planned placement get their place from `placer` when
   /// handed out (an Error if it takes longer than planned: the plan's
@@ -287,6 +299,7 @@ class SearchSession {
  private:
   SearchSession(Problem problem, SessionOptions options, StepMotions motions, int);  // state only, no plan
   void plan_residual(const std::atomic<bool>* cancel);
+  void update(Problem updated, StepMotions motions, const std::vector<int>* cell_of_old);
   void set_plan(Plan plan, const std::vector<int>& object_of);
   std::size_t see_here();
   Action make_action(const Step& step) const;

@@ -1274,6 +1274,10 @@ class SearchSession:
         """
         The world as now known (an object revealed: the problem rebuilt with it): the state carries over by id, the cells seen are replayed, and next_step plans again
         """
+    def update_problem_moved(self, updated: Problem, cell_of_old: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], report: BuildReport | None = None) -> None:
+        """
+        As update_problem, for objects that may have moved at any moment of the search: cell_of_old[c] is the session's cell that cell c of `updated` is (-1: none); a cell keeps its state when its views are the same in both, else it is seen only if in view now
+        """
     def use_explored_placement(self, builder: ProblemBuilder) -> None:
         """
         Each pick's place chosen when handed out, in explored space (placement strategy 'explored' with placement surfaces; docs/execution.md): `builder` is the ProblemBuilder whose problem the session plans (rebuilt with it on a reveal or correction). Not saved: call again after load
@@ -1431,9 +1435,9 @@ class HiddenWorld:
         """
         the objects the world has elsewhere than the map, or not at all, as given
         """
-def apply_corrections(session: SearchSession, builder: ProblemBuilder, entries: str) -> None:
+def apply_corrections(session: SearchSession, builder: ProblemBuilder, entries: str, *, moved_during_search: bool = False) -> None:
     """
-    Known objects found elsewhere or missing (a JSON list of {id, pose, container?} / {id, missing: true}), after observe(): merged by id into the session's corrections, the builder rebuilt with them and its problem handed to update_problem (C++ session::apply_corrections)
+    Known objects found elsewhere or missing (a JSON list of {id, pose, container?} / {id, missing: true}), after observe(): merged by id into the session's corrections, the builder rebuilt with them and its problem handed to update_problem (C++ session::apply_corrections); moved_during_search: they may have moved at any moment, so a cell whose views they change counts as seen only if in view now
     """
 def build_problem(scene: Scene, *, options: BuildOptions | None = None, robot: str | os.PathLike[str] | RobotModel = 'scene', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: collections.abc.Callable[[str, int, int], None] | None = None, search_paths: collections.abc.Sequence[str | os.PathLike[str]] = [], method: str = 'coherent') -> tuple[Problem, BuildReport]:
     """
