@@ -186,9 +186,10 @@ std::vector<Placement> on_surfaces(const geometry::Scene& scene, const perceptio
 }
 
 /// Candidate poses of object o in the explored space of its container: its
-/// rotation kept, lifted by the clearance (as on a surface), moved within the region of its container that
-/// holds its origin (its box inside the region's rectangle), on a grid
-/// through its own pose; nearest first, none farther than `reach`.
+/// rotation kept, lifted by the clearance (as on a surface), moved within
+/// the region of its container that holds its origin (its box inside the
+/// region's rectangle), on a grid through its own pose; nearest first, none
+/// farther than `reach`.
 std::vector<geometry::Pose> in_container(const geometry::Scene& scene, const geometry::MovableObject& o,
                                          const PlacementOptions& opt, double reach) {
   std::vector<geometry::Pose> out;
