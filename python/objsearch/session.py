@@ -86,13 +86,7 @@ class Search:
 
     def _scene_of(self, source: Any, robot: str, seed: int, threads: int, placement: str = "surfaces") -> None:
         """Keeps the scene a session was made from, for reveal()."""
-        self._scene: Optional[Scene] = None
-        if isinstance(source, Scene):
-            self._scene = source
-        elif not isinstance(source, Problem) and str(os.fspath(source)).endswith((".yaml", ".yml")):
-            import objsearch
-
-            self._scene = objsearch.load_scene(source)
+        self._scene: Optional[Scene] = _scene_source(source)
         self._build_args: Tuple[str, int, int] = (robot, seed, threads)
         self._placement = placement
         self._builder: Optional[ProblemBuilder] = None
@@ -150,9 +144,7 @@ class Search:
                               "call update_problem")
         if self._builder is None:
             robot, seed, threads = self._build_args
-            options = _core.BuildOptions()
-            options.placement.strategy = self._placement
-            self._builder = ProblemBuilder(self._scene, options=options, robot=robot, seed=seed, threads=threads)
+            self._builder = _scene_builder(self._scene, robot, seed, threads, self._placement)
         return self._builder
 
     def reveal(self, objects: Sequence[Dict[str, Any]]) -> None:
@@ -344,14 +336,13 @@ def simulate(problem: Union[Problem, Scene, PathLike], *, samples: int = 1000, p
         raise _core.Error("simulate: world needs a scene (the map to correct), not a problem")
     builder: Optional[ProblemBuilder] = None
     if placement != "surfaces":
-        search = Search.__new__(Search)
-        search._scene_of(problem, robot, seed, threads, placement)
-        if search._scene is None:
+        source = _scene_source(problem)
+        if source is None:
             raise _core.Error(f"simulate: placement {placement!r} applies to a scene (a problem's places are "
                               "built in)")
-        builder = search._builder_for("placement")
+        builder = _scene_builder(source, robot, seed, threads, placement)
         p, _ = builder.problem()
-        if not search._scene.placement_surface_ids:
+        if not source.placement_surface_ids:
             builder = None  # put back where it was: the problem's times are the true ones
     else:
         p, _ = _problem_and_report(problem, None, robot, seed, threads)
@@ -383,18 +374,30 @@ def simulate(problem: Union[Problem, Scene, PathLike], *, samples: int = 1000, p
     }
 
 
+def _scene_source(source: Any) -> Optional[Scene]:
+    """The Scene ``source`` is or names (a .yaml file), else None."""
+    if isinstance(source, Scene):
+        return source
+    if not isinstance(source, Problem) and str(os.fspath(source)).endswith((".yaml", ".yml")):
+        import objsearch
+
+        return objsearch.load_scene(source)
+    return None
+
+
+def _scene_builder(scene: Scene, robot: str, seed: int, threads: int, placement: str) -> ProblemBuilder:
+    """The scene's ProblemBuilder with the placement strategy (its first
+    problem() is build_problem's with those options)."""
+    options = _core.BuildOptions()
+    options.placement.strategy = placement
+    return ProblemBuilder(scene, options=options, robot=robot, seed=seed, threads=threads)
+
+
 def _simulator_scene(source: Union[Problem, Scene, PathLike], with_world: bool = False) -> Optional[Scene]:
     """The scene ``source`` names when it has hidden objects or the world
     differs from it (else None)."""
-    import objsearch
-
-    if isinstance(source, Problem):
-        return None
-    if not isinstance(source, Scene):
-        if not str(os.fspath(source)).endswith((".yaml", ".yml")):
-            return None
-        source = objsearch.load_scene(source)
-    return source if source.hidden_object_ids or with_world else None
+    scene = _scene_source(source)
+    return scene if scene is not None and (scene.hidden_object_ids or with_world) else None
 
 
 def _world_text(world: Union[PathLike, Sequence[Dict[str, Any]]]) -> Tuple[str, str]:

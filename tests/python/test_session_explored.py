@@ -12,7 +12,6 @@ import pytest
 
 import objsearch
 from objsearch import _core
-from objsearch.session import Search
 
 from docs_snippets import ROOT
 
@@ -53,7 +52,7 @@ def test_each_pick_gets_a_place_no_slower_than_planned(scene_with_counter, tmp_p
             if not saved:  # a robot restarts: the loaded session chooses places again
                 path = tmp_path / "state.json"
                 search.save(path)
-                loaded = Search.load(scene_with_counter, path, placement="explored")
+                loaded = objsearch.Search.load(scene_with_counter, path, placement="explored")
                 again = loaded.next_step()
                 assert (again.target, again.placement_pose, again.duration) == \
                     (a.target, a.placement_pose, a.duration)
@@ -68,9 +67,9 @@ def test_each_pick_gets_a_place_no_slower_than_planned(scene_with_counter, tmp_p
 
 
 def test_the_simulator_times_are_shorter_and_their_mean_is_the_exact_expected_time(scene_with_counter):
-    search = Search.__new__(Search)
-    search._scene_of(scene_with_counter, "scene", 1, 0, "explored")
-    builder = search._builder_for("placement")
+    options = objsearch.BuildOptions()
+    options.placement.strategy = "explored"
+    builder = objsearch.ProblemBuilder(objsearch.load_scene(scene_with_counter), options=options)
     problem, _ = builder.problem()
     plan = objsearch.plan(problem, "connected-components")
     cells = list(range(len(problem.cell_weights)))  # every cell once: the exact mean
