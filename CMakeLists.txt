@@ -68,6 +68,20 @@ endforeach()
 configure_file(cmake/builtin_urdfs.cpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_urdfs.cpp @ONLY)
 
+# A compiler cache when one is installed (Debian's ccache; scripts/setup.sh
+# installs it): the wheel's tree and the tests' tree compile the same sources
+# with the same flags, so the second build is mostly cache hits. Paths under
+# the source tree are hashed relative to the build tree (CCACHE_BASEDIR), and
+# build/<wheel_tag> and build/tests sit at the same depth.
+option(OBJSEARCH_CCACHE "Compile through ccache when it is installed" ON)
+if(OBJSEARCH_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(OBJSEARCH_CCACHE_PROGRAM ccache)
+  if(OBJSEARCH_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR}
+        ${OBJSEARCH_CCACHE_PROGRAM})
+  endif()
+endif()
+
 # Two libraries. objsearch::core: the problem, the search engine, the
 # planners and the problem generators; it needs only nlohmann-json (private,
 # header-only), zlib and threads, so a planner of a user's own links it alone.

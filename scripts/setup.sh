@@ -49,6 +49,7 @@ APT_PACKAGES=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   cmake ninja-build nlohmann-json3-dev libyaml-cpp-dev libtinyxml2-dev libqhull-dev zlib1g-dev
   doxygen chromium
+  ccache  # the tests' tree reuses the wheel's compiled objects (CMakeLists.txt, OBJSEARCH_CCACHE)
 )
 # One dpkg-query for all; unknown packages print nothing on stdout.
 installed="$(dpkg-query -W -f='${Package} ${db:Status-Abbrev}\n' "${APT_PACKAGES[@]}" 2>/dev/null || true)"

@@ -89,8 +89,15 @@ fi
 # ---- C++: configure, build, ctest -------------------------------------------
 ctest_rc=0
 say "configuring $BUILD"
+# The wheel tree's compiler (scikit-build-core picks g++), so that ccache,
+# when installed, serves this tree's library objects from the wheel's build
+# (it hashes the compiler's name: c++ and g++ never share an entry).
+CXX_ARGS=()
+WHEEL_CXX="$(sed -n 's/^CMAKE_CXX_COMPILER:FILEPATH=//p' "$ROOT"/build/cp*/CMakeCache.txt 2>/dev/null | head -1 || true)"
+if [[ -n "$WHEEL_CXX" ]]; then CXX_ARGS=(-DCMAKE_CXX_COMPILER="$WHEEL_CXX"); fi
 if cmake -S "$ROOT" -B "$BUILD" -G Ninja --no-warn-unused-cli \
     -DCMAKE_BUILD_TYPE=Release \
+    "${CXX_ARGS[@]}" \
     -DOBJSEARCH_BUILD_TESTS=ON \
     -Dpybind11_DIR="$PYBIND11_DIR" \
     -DPython_EXECUTABLE="$PY"; then
