@@ -262,7 +262,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
                                robot=args.robot, threads=args.threads, world=args.world,
                                placement=args.placement, **settings)
     except objsearch.Error as e:
-        raise objsearch.Error(f"{args.problem}: {e}") from None
+        # The builder's errors name the scene file already.
+        raise objsearch.Error(str(e) if str(e).startswith(str(args.problem)) else f"{args.problem}: {e}") from None
     if args.json:
         out = {k: v for k, v in r.items() if k not in ("target_cells", "time_to_find", "reveal_events")}
         out["ci95"] = list(r["ci95"])

@@ -102,3 +102,9 @@ def test_placement_needs_a_scene_and_the_cli_says_what_it_did(scene_with_counter
                        capture_output=True, text=True, cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     assert "places chosen in explored space" in r.stdout and "planned with the surfaces' times" in r.stdout
+    # Without surfaces and with blocks: refused, naming the relation and the file once.
+    shelf = ROOT / "data" / "scenes" / "shelf.yaml"
+    r = subprocess.run(CLI + ["simulate", str(shelf), "--placement", "explored", "--samples", "10"],
+                       capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode != 0 and "accessibility relation" in r.stderr
+    assert r.stderr.count(f"{shelf}:") == 1, r.stderr
