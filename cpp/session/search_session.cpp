@@ -457,11 +457,16 @@ void SearchSession::update(Problem updated, StepMotions motions, const std::vect
   std::vector<DoneStep> history = history_;
   std::vector<bool> removed(updated.objects.size(), false), seen(updated.cells.size(), false);
   int at = updated.start;
+  // After an object moved during the search, the states before that
+  // correction may have had it elsewhere: only the later ones are replayed.
+  int state = 0;
   auto look = [&] {
-    for (int c : visible_cells(updated, at, removed)) seen[c] = true;
+    if (state >= moved_since_)
+      for (int c : visible_cells(updated, at, removed)) seen[c] = true;
   };
   look();
   for (DoneStep& d : history) {
+    ++state;
     if (d.kind == Action::Kind::move) {
       d.target = at = keyplace(d.target);
     } else if (d.target >= 0) {
@@ -525,6 +530,7 @@ void SearchSession::update(Problem updated, StepMotions motions, const std::vect
     }
   }
   check_motions(updated, motions);  // before anything changes: a misfit leaves the session as it was
+  if (cell_of_old) moved_since_ = static_cast<int>(history_.size());
   const bool changed = problem_to_json(updated) != problem_to_json(problem_);
   problem_ = std::move(updated);
   motions_ = std::move(motions);
@@ -691,6 +697,7 @@ std::string SearchSession::to_json(int indent) const {
   // Only after a reveal: older files read the same.
   if (!revealed_.empty()) j["revealed"] = json::parse(revealed_);
   if (!corrected_.empty()) j["corrected"] = json::parse(corrected_);  // likewise
+  if (moved_since_ > 0) j["moved_since"] = moved_since_;                // likewise
   return j.dump(indent);
 }
 
@@ -876,6 +883,9 @@ SearchSession SearchSession::from_json(Problem problem, const std::string& text,
   }
   if (j.contains("revealed")) s.revealed_ = revealed_list(j["revealed"], source + ": revealed");
   if (j.contains("corrected")) s.corrected_ = revealed_list(j["corrected"], source + ": corrected");
+  if (j.contains("moved_since"))
+    s.moved_since_ = static_cast<int>(
+        r.integer(j["moved_since"], "moved_since", 1, static_cast<long long>(s.history_.size())));
   // The rest of the plan must be legal from the saved state (it is
   // evaluated from there, as the residual problem would).
   if (!s.finished_ && !s.needs_replan_ && s.cursor_ < s.plan_.steps.size()) {

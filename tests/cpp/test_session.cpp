@@ -8,6 +8,8 @@
 #include <numeric>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "objsearch/objsearch.hpp"
 #include "objsearch/session/search_session.hpp"
 #include "objsearch/session/simulate.hpp"
@@ -588,6 +590,15 @@ TEST_CASE("an object moved at an unknown moment: only cells whose views it leave
   moved.update_problem_moved(updated, cell_of_old);
   CHECK(moved.seen() == std::vector<bool>{false, true, false, false, false});
   CHECK(moved.replan_pending());
+  // A later replay (a reveal) counts only the states from the move's report
+  // on: from b nothing of shelf a, so cell 1 too is searched again. Saved
+  // and loaded, the same.
+  SearchSession loaded = SearchSession::from_json(updated, moved.to_json());
+  CHECK(nlohmann::json::parse(moved.to_json())["moved_since"] == 2);
+  moved.update_problem(updated);
+  loaded.update_problem(updated);
+  CHECK(moved.seen() == std::vector<bool>(5, false));
+  CHECK(loaded.seen() == moved.seen());
   // Back at a (after picking Y at b), the same correction: in view now.
   SearchSession back = drive(4);
   back.update_problem_moved(updated, cell_of_old);

@@ -234,7 +234,10 @@ class SearchSession {
   /// changes what it takes to see it); any other cell counts as seen only
   /// if it is in view now. Sound whenever the objects moved; it searches
   /// again what the replay would have counted seen. Error also for a
-  /// cell_of_old that does not fit.
+  /// cell_of_old that does not fit. After it, update_problem (a reveal,
+  /// a correction read as the map wrong) replays only the states from this
+  /// one on (before it the object may have stood elsewhere); saved as
+  /// "moved_since".
   void update_problem_moved(Problem updated, const std::vector<int>& cell_of_old, StepMotions motions = {});
   int problem_updates() const { return updates_; }  ///< update_problem calls so far
   /// Picks with a planned placement get their place from `placer` when
@@ -324,6 +327,9 @@ class SearchSession {
   std::string corrected_;  ///< compact JSON list, "" : none
   Placer placer_;
   std::optional<Action> pending_action_;  ///< the action handed out, while pending_
+  /// States (0: the start, k: after step k) before this one are not
+  /// replayed by update_problem: update_problem_moved's state (0: none).
+  int moved_since_ = 0;
 };
 
 /// connected-components for Dogar's one-key-place problems, else
