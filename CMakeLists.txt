@@ -77,8 +77,24 @@ option(OBJSEARCH_CCACHE "Compile through ccache when it is installed" ON)
 if(OBJSEARCH_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(OBJSEARCH_CCACHE_PROGRAM ccache)
   if(OBJSEARCH_CCACHE_PROGRAM)
-    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR}
-        ${OBJSEARCH_CCACHE_PROGRAM})
+    # Only with a cache it can write: else ccache fails every compile.
+    execute_process(COMMAND ${OBJSEARCH_CCACHE_PROGRAM} --get-config cache_dir RESULT_VARIABLE ccache_rc
+                    OUTPUT_VARIABLE ccache_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    set(ccache_ok FALSE)
+    if(ccache_rc EQUAL 0 AND ccache_dir)
+      execute_process(COMMAND ${CMAKE_COMMAND} -E make_directory ${ccache_dir} RESULT_VARIABLE mkdir_rc ERROR_QUIET)
+      execute_process(COMMAND ${CMAKE_COMMAND} -E touch ${ccache_dir}/.objsearch-probe RESULT_VARIABLE touch_rc
+                      ERROR_QUIET)
+      if(mkdir_rc EQUAL 0 AND touch_rc EQUAL 0)
+        set(ccache_ok TRUE)
+      endif()
+    endif()
+    if(ccache_ok)
+      set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR}
+          ${OBJSEARCH_CCACHE_PROGRAM})
+    else()
+      message(STATUS "objsearch: ccache cannot write its cache ('${ccache_dir}'): compiling without it")
+    endif()
   endif()
 endif()
 
