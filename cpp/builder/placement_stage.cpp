@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "objsearch/builder/placement.hpp"
 #include "objsearch/error.hpp"
@@ -30,6 +31,14 @@ double cell_radius(const geometry::Scene& scene) {
   for (int k = 0; k < 8; ++k)
     r = std::max(r, Vec3(k & 1 ? b.hi.x() : b.lo.x(), k & 2 ? b.hi.y() : b.lo.y(), k & 4 ? b.hi.z() : b.lo.z()).norm());
   return r;
+}
+
+/// The box a placed object keeps free: its bounding box grown by the
+/// clearance (kept apart from its neighbours).
+geometry::OrientedBox placed_box(const geometry::Shape& shape, const geometry::Pose& pose, double clearance) {
+  geometry::OrientedBox box = bounding_box(shape, pose);
+  box.size += Vec3::Constant(clearance);
+  return box;
 }
 
 /// The world a placement is judged in. Without `state` (a surface place,
@@ -78,8 +87,7 @@ PlacementWorld placement_world(const geometry::Scene& scene, const perception::C
   if (state && bounds)
     for (const Placement& b : *bounds)
       if (!state->moved[b.object]) {
-        geometry::OrientedBox box = bounding_box(scene.objects[b.object].shape, b.pose);
-        box.size += Vec3::Constant(options.placement.clearance);
+        const geometry::OrientedBox box = placed_box(scene.objects[b.object].shape, b.pose, options.placement.clearance);
         w.obstacles.push_back({std::make_shared<const geometry::CollisionShape>(geometry::Shape::box(box.size)), box.pose});
       }
   if (options.robot) {
@@ -106,20 +114,33 @@ PlacementWorld placement_world(const geometry::Scene& scene, const perception::C
   return w;
 }
 
-/// Candidate poses of object o on a surface: its rotation kept, resting on
-/// the surface (lifted by the clearance), its box inside the rectangle, on
-/// a grid; nearest to where it stood first.
-std::vector<geometry::Pose> candidates(const geometry::MovableObject& o, const geometry::PlacementSurface& s,
-                                       const PlacementOptions& opt) {
+/// The object's box, its rotation kept, in the frame `frame` (rotation
+/// only), about its origin: {lo, hi}.
+std::pair<Vec3, Vec3> box_in_frame(const geometry::MovableObject& o, const Eigen::Matrix3d& frame) {
   const geometry::Aabb lb = o.shape.local_bounds();
-  // The object's box in the surface frame, about its origin.
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  const Eigen::Matrix3d rel = s.pose.linear().transpose() * o.pose.linear();
+  const Eigen::Matrix3d rel = frame.transpose() * o.pose.linear();
   for (int k = 0; k < 8; ++k) {
     const Vec3 q = rel * Vec3(k & 1 ? lb.hi.x() : lb.lo.x(), k & 2 ? lb.hi.y() : lb.lo.y(), k & 4 ? lb.hi.z() : lb.lo.z());
     lo = lo.cwiseMin(q);
     hi = hi.cwiseMax(q);
   }
+  return {lo, hi};
+}
+
+/// Nearest to `from` first (a stable sort: grid order among equals).
+void nearest_first(std::vector<geometry::Pose>& poses, const Vec3& from) {
+  std::stable_sort(poses.begin(), poses.end(), [&](const geometry::Pose& a, const geometry::Pose& b) {
+    return (a.translation() - from).squaredNorm() < (b.translation() - from).squaredNorm();
+  });
+}
+
+/// Candidate poses of object o on a surface: its rotation kept, resting on
+/// the surface (lifted by the clearance), its box inside the rectangle, on
+/// a grid; nearest to where it stood first.
+std::vector<geometry::Pose> candidates(const geometry::MovableObject& o, const geometry::PlacementSurface& s,
+                                       const PlacementOptions& opt) {
+  const auto [lo, hi] = box_in_frame(o, s.pose.linear());
   std::vector<geometry::Pose> out;
   const double hx = s.size.x() / 2, hy = s.size.y() / 2;
   if (hi.x() - lo.x() > s.size.x() || hi.y() - lo.y() > s.size.y()) return out;
@@ -129,10 +150,7 @@ std::vector<geometry::Pose> candidates(const geometry::MovableObject& o, const g
       p.translation() = s.pose * Vec3(x, y, opt.clearance - lo.z());
       out.push_back(p);
     }
-  const Vec3 from = o.pose.translation();
-  std::stable_sort(out.begin(), out.end(), [&](const geometry::Pose& a, const geometry::Pose& b) {
-    return (a.translation() - from).squaredNorm() < (b.translation() - from).squaredNorm();
-  });
+  nearest_first(out, o.pose.translation());
   return out;
 }
 
@@ -151,8 +169,7 @@ std::vector<Placement> on_surfaces(const geometry::Scene& scene, const perceptio
     for (const auto& s : scene.placement_surfaces) {
       for (const geometry::Pose& p : candidates(o, s, opt)) {
         ++tried;
-        geometry::OrientedBox box = bounding_box(o.shape, p);
-        box.size += Vec3::Constant(opt.clearance);  // kept apart from its neighbours
+        const geometry::OrientedBox box = placed_box(o.shape, p, opt.clearance);
         const int v = placement_violations(world, box, true);
         if (v != 0) {
           for (int b = 0; b < 4; ++b) rejected[b] += (v >> b) & 1;
@@ -195,18 +212,10 @@ std::vector<geometry::Pose> in_container(const geometry::Scene& scene, const geo
   std::vector<geometry::Pose> out;
   const int ci = scene.container_index(o.container);
   if (ci < 0) return out;
-  const geometry::Aabb lb = o.shape.local_bounds();
   for (const geometry::OrientedBox& region : scene.containers[ci].regions) {
     const Vec3 at = region.pose.inverse() * o.pose.translation();
     if ((at.cwiseAbs() - region.size / 2).maxCoeff() > 1e-9) continue;
-    // The object's box in the region's frame, about its origin.
-    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-    const Eigen::Matrix3d rel = region.pose.linear().transpose() * o.pose.linear();
-    for (int k = 0; k < 8; ++k) {
-      const Vec3 q = rel * Vec3(k & 1 ? lb.hi.x() : lb.lo.x(), k & 2 ? lb.hi.y() : lb.lo.y(), k & 4 ? lb.hi.z() : lb.lo.z());
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-    }
+    const auto [lo, hi] = box_in_frame(o, region.pose.linear());
     const double hx = region.size.x() / 2, hy = region.size.y() / 2;
     const int steps = static_cast<int>(std::ceil(reach / opt.grid_step));
     for (int i = -steps; i <= steps; ++i)
@@ -220,10 +229,7 @@ std::vector<geometry::Pose> in_container(const geometry::Scene& scene, const geo
       }
     break;
   }
-  const Vec3 from = o.pose.translation();
-  std::stable_sort(out.begin(), out.end(), [&](const geometry::Pose& a, const geometry::Pose& b) {
-    return (a.translation() - from).squaredNorm() < (b.translation() - from).squaredNorm();
-  });
+  nearest_first(out, o.pose.translation());
   return out;
 }
 
@@ -314,13 +320,8 @@ Placement place_in_explored(const geometry::Scene& scene, const perception::Cell
   // 2 d / speed + place_time <= the bound.
   const double reach = std::max(0.0, (bound_s - opt.place_time) * opt.speed / 2);
   const PlacementWorld world = placement_world(scene, cells, kps, picks, options, &state, &bounds);
-  auto box_at = [&](const geometry::Pose& p) {
-    geometry::OrientedBox box = bounding_box(o.shape, p);
-    box.size += Vec3::Constant(opt.clearance);
-    return box;
-  };
   for (const geometry::Pose& p : in_container(scene, o, opt, reach)) {
-    if (placement_violations(world, box_at(p), true) != 0) continue;
+    if (placement_violations(world, placed_box(o.shape, p, opt.clearance), true) != 0) continue;
     Placement pl;
     pl.object = state.object;
     pl.pose = p;
@@ -328,7 +329,7 @@ Placement place_in_explored(const geometry::Scene& scene, const perception::Cell
     pl.seconds.assign(bound->seconds.size(), std::min(bound_s, 2 * d / opt.speed + opt.place_time));
     return pl;
   }
-  if (const int v = placement_violations(world, box_at(bound->pose)); v != 0)
+  if (const int v = placement_violations(world, placed_box(o.shape, bound->pose, opt.clearance)); v != 0)
     throw Error(where + "'" + o.id + "': its place on surface '" + bound->surface + "' breaks constraint bits " +
                 std::to_string(v) + " in this state (an object put down elsewhere than chosen?): no place keeps the "
                 "problem's time");
