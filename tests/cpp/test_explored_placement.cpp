@@ -28,21 +28,13 @@
 #include "objsearch/session/explored_placer.hpp"
 #include "objsearch/session/simulate.hpp"
 #include "../../cpp/builder/stages.hpp"
+#include "placement_scenes.hpp"
 
 using namespace objsearch;
 using geometry::Pose;
 using geometry::Vec3;
 
 namespace {
-
-geometry::PlacementSurface counter(double y, double z, double sx) {
-  geometry::PlacementSurface s;
-  s.id = "counter";
-  s.pose = Pose::Identity();
-  s.pose.translation() = Vec3(0.7, y, z);
-  s.size = Eigen::Vector2d(sx, 0.3);
-  return s;
-}
 
 using CellKey = std::tuple<double, double, double, double>;
 CellKey key(const perception::Cell& c) { return {c.centre.x(), c.centre.y(), c.centre.z(), c.yaw}; }
@@ -176,19 +168,15 @@ TEST_CASE("explored space re-used when picking: no new relation, never slower th
   Checked all;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     geometry::Scene s = generators::tabletop_scene(seed);
-    s.placement_surfaces.push_back(counter(-0.15 - 0.3 * u(rng), 0.75, 2.4 + 0.6 * u(rng)));
+    s.placement_surfaces.push_back(testing::counter_strip(0.7, -0.15 - 0.3 * u(rng), 0.75, 2.4 + 0.6 * u(rng), 0.3));
     INFO("tabletop seed " << seed);
     const Checked c = run_and_check(s);
     all.picks += c.picks;
     all.in_explored += c.in_explored;
   }
   for (int k = 0; k < 3; ++k) {
-    geometry::Scene s = generators::shelf_scene();
-    std::vector<geometry::MovableObject> kept;
-    for (const auto& o : s.objects)
-      if (u(rng) < 0.7) kept.push_back(o);
-    s.objects = kept;
-    s.placement_surfaces.push_back(counter(-0.2 - 0.2 * u(rng), 0.3 + 0.4 * u(rng), 2.2));
+    geometry::Scene s = testing::random_shelf_subset(rng, u, 0.7);
+    s.placement_surfaces.push_back(testing::counter_strip(0.7, -0.2 - 0.2 * u(rng), 0.3 + 0.4 * u(rng), 2.2, 0.3));
     INFO("shelf variant " << k);
     const Checked c = run_and_check(s);
     all.picks += c.picks;
@@ -202,7 +190,7 @@ TEST_CASE("explored space re-used when picking: no new relation, never slower th
 TEST_CASE("with a robot, a place chosen when picking blocks none of the arm's motions still to come (the shelf)",
           "[placement][explored]") {
   geometry::Scene s = generators::shelf_scene();
-  s.placement_surfaces.push_back(counter(-0.35, 0.5, 2.4));
+  s.placement_surfaces.push_back(testing::counter_strip(0.7, -0.35, 0.5, 2.4, 0.3));
   const Checked c = run_and_check(s, std::make_shared<const robot::RobotModel>(robot::RobotModel::default_robot()));
   CHECK(c.picks == s.objects.size());
   CHECK(c.in_explored >= 6);

@@ -23,12 +23,14 @@
 #include "objsearch/planners/planner.hpp"
 #include "objsearch/problem/evaluate.hpp"
 #include "../../cpp/builder/stages.hpp"
+#include "placement_scenes.hpp"
 
 using namespace objsearch;
 using builder::PlacementWorld;
 using geometry::OrientedBox;
 using geometry::Pose;
 using geometry::Vec3;
+using testing::counter_strip;
 
 namespace {
 
@@ -137,16 +139,6 @@ TEST_CASE("Fig. 11: each constraint rules out its own poses of the large box", "
 
 namespace {
 
-/// A strip in front of the furniture, at `z`, wide enough that its sides are
-/// clear of every ray and corridor: some of its places are in the way, some not.
-geometry::PlacementSurface strip(double x, double y, double z, double sx, double sy) {
-  geometry::PlacementSurface s;
-  s.id = "counter";
-  s.pose = at(x, y, z);
-  s.size = Eigen::Vector2d(sx, sy);
-  return s;
-}
-
 struct BuildReportHolder {
   builder::BuildReport report;
 };
@@ -233,19 +225,15 @@ TEST_CASE("a placement on a surface creates no occlusion or block (random tablet
     geometry::Scene s = generators::tabletop_scene(seed);
     // In front of the table (top 0.75 m high, front edge y = 0), up to 2 m
     // wide: the middle lies under the camera's rays and the gripper's way out.
-    s.placement_surfaces.push_back(strip(0.7, -0.15 - 0.3 * u(rng), 0.75, 2.4 + 0.6 * u(rng), 0.3));
+    s.placement_surfaces.push_back(counter_strip(0.7, -0.15 - 0.3 * u(rng), 0.75, 2.4 + 0.6 * u(rng), 0.3));
     INFO("tabletop seed " << seed);
     placed += check_no_new_relation(s);
     ++scenes;
   }
   for (int k = 0; k < 4; ++k) {
-    geometry::Scene s = generators::shelf_scene();
     // A random half of the objects, and a counter in front at a random height.
-    std::vector<geometry::MovableObject> kept;
-    for (const auto& o : s.objects)
-      if (u(rng) < 0.6) kept.push_back(o);
-    s.objects = kept;
-    s.placement_surfaces.push_back(strip(0.0, -0.2 - 0.2 * u(rng), 0.3 + 0.4 * u(rng), 2.2, 0.3));
+    geometry::Scene s = testing::random_shelf_subset(rng, u, 0.6);
+    s.placement_surfaces.push_back(counter_strip(0.0, -0.2 - 0.2 * u(rng), 0.3 + 0.4 * u(rng), 2.2, 0.3));
     INFO("shelf variant " << k);
     placed += check_no_new_relation(s);
     ++scenes;
@@ -256,7 +244,7 @@ TEST_CASE("a placement on a surface creates no occlusion or block (random tablet
 
 TEST_CASE("with a robot, a placement creates no block for its arm's motions (the shelf)", "[placement]") {
   geometry::Scene s = generators::shelf_scene();
-  s.placement_surfaces.push_back(strip(0.0, -0.35, 0.5, 2.4, 0.3));
+  s.placement_surfaces.push_back(counter_strip(0.0, -0.35, 0.5, 2.4, 0.3));
   builder::BuildOptions options;
   options.robot = std::make_shared<const robot::RobotModel>(robot::RobotModel::default_robot());
   CHECK(check_no_new_relation(s, options) == s.objects.size());
@@ -268,7 +256,7 @@ TEST_CASE("the placement's time is in each pick, and plans weigh it (hand formul
     to.num_objects = 4;
     geometry::Scene s = generators::tabletop_scene(seed, to);
     const Problem plain = builder::build_problem(s);
-    s.placement_surfaces.push_back(strip(0.7, -0.3, 0.75, 2.6, 0.3));
+    s.placement_surfaces.push_back(counter_strip(0.7, -0.3, 0.75, 2.6, 0.3));
     builder::BuildOptions options;
     options.placement.speed = 0.25;
     options.placement.place_time = 1.5;
@@ -369,7 +357,7 @@ TEST_CASE("a scene without placement surfaces builds as before; an object with n
   CHECK(std::find(b.stages_run().begin(), b.stages_run().end(), "placements") == b.stages_run().end());
   CHECK(b.report().placements.empty());
   // A surface inside the table's region: every place fills volume not explored yet.
-  s.placement_surfaces.push_back(strip(0.7, 0.4, 0.75, 1.2, 0.6));
+  s.placement_surfaces.push_back(counter_strip(0.7, 0.4, 0.75, 1.2, 0.6));
   try {
     builder::build_problem(s);
     FAIL("no error");
@@ -384,7 +372,7 @@ TEST_CASE("placement surfaces in the scene file: read, written back, bad fields 
   const std::string dir = std::string(OBJSEARCH_DATA_DIR) + "/scenes/";
   geometry::Scene s = geometry::load_scene(dir + "tabletop.yaml");
   REQUIRE(s.placement_surfaces.empty());
-  s.placement_surfaces.push_back(strip(0.7, -0.3, 0.75, 2.6, 0.3));
+  s.placement_surfaces.push_back(counter_strip(0.7, -0.3, 0.75, 2.6, 0.3));
   const std::string path = "/tmp/objsearch_placement_test.yaml";
   geometry::save_scene(s, path);
   const geometry::Scene r = geometry::load_scene(path);

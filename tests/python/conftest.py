@@ -16,6 +16,23 @@ def problems_dir() -> pathlib.Path:
     return DATA / "problems"
 
 
+# A counter in front of the bundled tabletop, clear of the camera's rays and
+# the gripper's ways out at its sides (the placement tests' surface).
+COUNTER = """placement_surfaces:
+  - id: counter
+    pose: {xyz: [0.7, -0.3, 0.75]}
+    size: [2.6, 0.3]
+"""
+
+
+@pytest.fixture
+def scene_with_counter(tmp_path) -> pathlib.Path:
+    """data/scenes/tabletop.yaml with COUNTER, as a file of its own."""
+    path = tmp_path / "tabletop-counter.yaml"
+    path.write_text((DATA / "scenes" / "tabletop.yaml").read_text() + COUNTER)
+    return path
+
+
 @pytest.fixture(autouse=True)
 def _private_build_cache(tmp_path_factory, monkeypatch):
     """Builds cached by `objsearch plan SCENE` go to a fresh folder per test,

@@ -16,18 +16,6 @@ from objsearch import _core
 from docs_snippets import ROOT
 
 CLI = [sys.executable, "-m", "objsearch"]
-COUNTER = """placement_surfaces:
-  - id: counter
-    pose: {xyz: [0.7, -0.3, 0.75]}
-    size: [2.6, 0.3]
-"""
-
-
-@pytest.fixture
-def scene_with_counter(tmp_path):
-    path = tmp_path / "tabletop-counter.yaml"
-    path.write_text((ROOT / "data" / "scenes" / "tabletop.yaml").read_text() + COUNTER)
-    return path
 
 
 def test_each_pick_gets_a_place_no_slower_than_planned(scene_with_counter, tmp_path):

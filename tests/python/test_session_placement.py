@@ -14,18 +14,6 @@ import objsearch
 from docs_snippets import ROOT
 
 CLI = [sys.executable, "-m", "objsearch"]
-COUNTER = """placement_surfaces:
-  - id: counter
-    pose: {xyz: [0.7, -0.3, 0.75]}
-    size: [2.6, 0.3]
-"""
-
-
-@pytest.fixture
-def scene_with_counter(tmp_path):
-    path = tmp_path / "tabletop-counter.yaml"
-    path.write_text((ROOT / "data" / "scenes" / "tabletop.yaml").read_text() + COUNTER)
-    return path
 
 
 def test_the_build_places_every_object_and_adds_the_time(scene_with_counter):
