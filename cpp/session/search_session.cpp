@@ -414,14 +414,15 @@ namespace {
 using ViewSet = std::vector<std::pair<int, std::vector<int>>>;
 
 /// A cell's views as (key-place, sorted occluders), indices mapped through
-/// `kp` and `obj` (an occluder mapped to -1: the set cannot match).
-ViewSet view_set(const Problem& p, int c, const std::vector<int>& kp, const std::vector<int>& obj) {
+/// `kp` and `obj` when given (an occluder mapped to -1: the set cannot match).
+ViewSet view_set(const Problem& p, int c, const std::vector<int>* kp = nullptr,
+                 const std::vector<int>* obj = nullptr) {
   ViewSet out;
   for (const View& v : p.cells[c].views) {
     std::vector<int> o;
-    for (int b : v.occluders) o.push_back(obj[b]);
+    for (int b : v.occluders) o.push_back(obj ? (*obj)[b] : b);
     std::sort(o.begin(), o.end());
-    out.emplace_back(kp[v.keyplace], std::move(o));
+    out.emplace_back(kp ? (*kp)[v.keyplace] : v.keyplace, std::move(o));
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -460,8 +461,8 @@ void SearchSession::update(Problem updated, StepMotions motions, const std::vect
   // After an object moved during the search, the states before that
   // correction may have had it elsewhere: only the later ones are replayed.
   int state = 0;
-  auto look = [&] {
-    if (state >= moved_since_)
+  auto look = [&] {  // (update_problem_moved sets `seen` its own way below)
+    if (!cell_of_old && state >= moved_since_)
       for (int c : visible_cells(updated, at, removed)) seen[c] = true;
   };
   look();
@@ -513,9 +514,6 @@ void SearchSession::update(Problem updated, StepMotions motions, const std::vect
     std::vector<int> kp_new(problem_.keyplaces.size()), obj_new(problem_.objects.size());
     for (std::size_t k = 0; k < kp_new.size(); ++k) kp_new[k] = keyplace(static_cast<int>(k));
     for (std::size_t o = 0; o < obj_new.size(); ++o) obj_new[o] = updated.object_index(problem_.objects[o].id);
-    std::vector<int> kp_same(updated.keyplaces.size()), obj_same(updated.objects.size());
-    for (std::size_t k = 0; k < kp_same.size(); ++k) kp_same[k] = static_cast<int>(k);
-    for (std::size_t o = 0; o < obj_same.size(); ++o) obj_same[o] = static_cast<int>(o);
     std::fill(seen.begin(), seen.end(), false);
     for (int c : visible_cells(updated, at, removed)) seen[c] = true;
     for (std::size_t c = 0; c < updated.cells.size(); ++c) {
@@ -525,7 +523,7 @@ void SearchSession::update(Problem updated, StepMotions motions, const std::vect
                     " is not a cell of the session's problem, or one given twice");
       if (i < 0) continue;
       taken[i] = true;
-      if (seen_[i] && view_set(updated, static_cast<int>(c), kp_same, obj_same) == view_set(problem_, i, kp_new, obj_new))
+      if (seen_[i] && view_set(updated, static_cast<int>(c)) == view_set(problem_, i, &kp_new, &obj_new))
         seen[c] = true;
     }
   }

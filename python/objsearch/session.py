@@ -91,11 +91,14 @@ class Search:
         self._placement = placement
         self._builder: Optional[ProblemBuilder] = None
 
-    def _place_when_picking(self) -> None:
+    def _chooses_places(self) -> bool:
         """Strategy explored beside placement surfaces: each pick's place is
         chosen when it is handed out (docs/execution.md, "Re-use of explored
         space")."""
-        if self._placement == "explored" and self._scene is not None and self._scene.placement_surface_ids:
+        return self._placement == "explored" and self._scene is not None and bool(self._scene.placement_surface_ids)
+
+    def _place_when_picking(self) -> None:
+        if self._chooses_places():
             self.session.use_explored_placement(self._builder_for("placement"))
 
     @classmethod
@@ -132,7 +135,7 @@ class Search:
     def _no_chosen_places(self, what: str) -> None:
         """A rebuild lays the surface places out again (the bounds the chosen
         places keep free): not with places chosen when picking."""
-        if self._placement == "explored" and self._scene is not None and self._scene.placement_surface_ids:
+        if self._chooses_places():
             raise _core.Error(f"Search.{what}: not with placement 'explored' beside placement surfaces: a rebuild "
                               "lays the surface places out again, where objects already put down may stand "
                               "(docs/execution.md, \"What is not built yet\")")
