@@ -1,6 +1,7 @@
 // The search templates on a domain of their own (a weighted grid with
 // obstacles), against Dijkstra written independently here.
 #include <catch2/catch.hpp>
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <queue>
@@ -383,4 +384,110 @@ TEST_CASE("a tour table over too many key-places keeps those carrying the most w
   CHECK(search_bounds::choose_keyplaces(5, groups, 31, 4) == (31u & ~2u));  // all but 1
   // Only groups inside `allowed` count: without 4, key-places 0 and 2.
   CHECK(search_bounds::choose_keyplaces(5, groups, 15, 2) == (1u | 4u));
+}
+
+namespace {
+
+/// The grid for A*'s parallel rounds: which search slot (worker_slot.hpp)
+/// evaluated each bound is counted, and `wobble` makes the bound
+/// admissible but inconsistent (Manhattan times a factor in [0.2, 1] that
+/// depends on the cell), so that a state expanded in a round before
+/// another's successors give it a smaller g must be reopened.
+struct ParallelGrid : LazyGrid {
+  bool wobble = false;
+  mutable std::atomic<long long> by_slot[kSearchSlots] = {};
+  mutable std::atomic<int> prepared{0};
+  void prepare_parallel_heuristic() const { ++prepared; }
+  double heuristic(const State& s) const {
+    ++by_slot[search_slot];
+    const double f = wobble ? 0.2 + 0.8 * static_cast<double>(mix64(s.cell) % 1000) / 999.0 : 1.0;
+    return Grid::heuristic(s) * f;
+  }
+  double cheap_heuristic(const State& s) const { return heuristic(s) / 3.0; }
+};
+
+}  // namespace
+
+TEST_CASE("parallel rounds: Dijkstra's optimum on random grids, the bound evaluated on both threads, the same run twice",
+          "[search][parallel]") {
+  long long rounds = 0, on_worker = 0, reopened = 0;
+  int solved = 0;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    for (int variant = 0; variant < 3; ++variant) {
+      ParallelGrid g;
+      static_cast<Grid&>(g) = make_grid(seed, 12 + seed % 9, 9 + seed % 7);
+      g.lazy = variant != 1;
+      g.wobble = variant == 2;
+      const double best = dijkstra(g);
+      INFO("seed " << seed << " variant " << variant);
+      Termination term;
+      BestFirstSearch<ParallelGrid> search(g, term);
+      search.set_threads(2, 0);
+      REQUIRE(search.improve(1.0, true) == StopReason::none);
+      const auto sol = search.solution();
+      const SearchStats stats = search.stats();
+      if (std::isinf(best)) {
+        CHECK_FALSE(sol.found);
+        continue;
+      }
+      ++solved;
+      REQUIRE(sol.found);
+      CHECK(sol.cost == Approx(best));
+      CHECK(path_cost(g, sol.actions) == Approx(sol.cost));
+      CHECK(sol.lower_bound <= best + 1e-9);
+      rounds += stats.rounds;
+      reopened += stats.reopened;
+      on_worker += g.by_slot[1];
+      CHECK(g.prepared <= 1);
+      // The rounds do not depend on the threads' timing: the same run again.
+      ParallelGrid again;
+      static_cast<Grid&>(again) = static_cast<const Grid&>(g);
+      again.lazy = g.lazy;
+      again.wobble = g.wobble;
+      BestFirstSearch<ParallelGrid> second(again, term);
+      second.set_threads(2, 0);
+      second.improve(1.0, true);
+      CHECK(second.stats().expanded == stats.expanded);
+      CHECK(second.stats().generated == stats.generated);
+      CHECK(second.solution().actions == sol.actions);
+    }
+  }
+  WARN("parallel rounds on " << solved << " grid searches: " << rounds << " rounds, " << on_worker
+                             << " bounds evaluated on the worker, " << reopened << " states reopened");
+  CHECK(rounds > 0);
+  CHECK(on_worker > 0);
+  CHECK(reopened > 0);  // the inconsistent bound's case happens
+}
+
+TEST_CASE("parallel rounds: stopped early, the lower bound holds; one thread or weighted, no rounds", "[search][parallel]") {
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    ParallelGrid g;
+    static_cast<Grid&>(g) = make_grid(seed, 20, 15);
+    const double best = dijkstra(g);
+    if (std::isinf(best)) continue;
+    INFO("seed " << seed);
+    Termination few;
+    few.max_expansions = 7;
+    BestFirstSearch<ParallelGrid> stopped(g, few);
+    stopped.set_threads(2, 0);
+    CHECK(stopped.improve(1.0, true) == StopReason::expansions);
+    CHECK(stopped.solution().lower_bound <= best + 1e-9);
+    CHECK(stopped.stats().expanded <= 8);
+    Termination term;
+    BestFirstSearch<ParallelGrid> one(g, term);
+    one.set_threads(1, 0);
+    one.improve(1.0, true);
+    CHECK(one.stats().rounds == 0);
+    CHECK(one.solution().cost == Approx(best));
+    BestFirstSearch<ParallelGrid> weighted(g, term);
+    weighted.set_threads(2, 0);
+    weighted.improve(2.0, true);
+    CHECK(weighted.stats().rounds == 0);
+    CHECK(weighted.solution().cost <= 2 * best + 1e-9);
+    // A Domain without prepare_parallel_heuristic() never runs rounds.
+    BestFirstSearch<LazyGrid> plain(g, term);
+    plain.set_threads(2, 0);
+    plain.improve(1.0, true);
+    CHECK(plain.stats().rounds == 0);
+  }
 }
