@@ -42,6 +42,7 @@ Problem small_problem(std::uint64_t seed) {
 TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the assumptions", "[omega2][agreement]") {
   int total = 0, omega2_optimal = 0, paper_optimal = 0, altviews = 0, by_object_containers = 0, lazy_same = 0,
       cheaper_incumbent = 0;
+  double rounds = 0;
   std::map<std::string, double> worst;
   for (std::uint64_t seed = 0; seed < 1200; ++seed) {
     Problem p = small_problem(seed);
@@ -82,6 +83,13 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     REQUIRE(a.stats.expanded <= first_only.stats.expanded);
     REQUIRE(a.stats.counters.at("incumbent_cost") >= e.cost * (1 - 1e-9));
     cheaper_incumbent += a.stats.counters.at("incumbent_cost") < a.stats.counters.at("first_plan_cost") * (1 - 1e-12);
+    // A*'s parallel rounds from the first expansion (by default only past
+    // 2,000): the same cost and proof.
+    Plan parallel = objsearch::plan(p, "omega2-astar", {{"search_threads", 2.0}, {"parallel_after", 0.0}});
+    REQUIRE(rel_equal(parallel.cost, a.cost));
+    REQUIRE(parallel.space_bound == 1.0);
+    check_plan(p, parallel);
+    rounds += parallel.stats.counters.at("parallel_rounds");
     // So does the pattern bound (on by default).
     Plan no_pattern = objsearch::plan(p, "omega2-astar", {{"pattern_bound", 0.0}});
     REQUIRE(rel_equal(no_pattern.cost, a.cost));
@@ -103,8 +111,12 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
     // none has more than 8 objects here): a proof, and it agrees with exact.
     Plan proof = objsearch::plan(p, "omega2-astar", {{"exact_containers", std::string("all")}});
     Plan proof_ara = objsearch::plan(p, "omega2-arastar", {{"exact_containers", std::string("all")}});
+    Plan proof_parallel = objsearch::plan(p, "omega2-astar", {{"exact_containers", std::string("all")},
+                                                              {"search_threads", 2.0}, {"parallel_after", 0.0}});
     REQUIRE(proof.status == Status::optimal);
     REQUIRE(proof_ara.status == Status::optimal);
+    REQUIRE(proof_parallel.status == Status::optimal);
+    REQUIRE(rel_equal(proof_parallel.cost, e.cost));
     REQUIRE(rel_equal(proof.cost, e.cost));
     REQUIRE(rel_equal(proof_ara.cost, e.cost));
     // Only the containers with alternatives object by object: checked, not
@@ -147,8 +159,10 @@ TEST_CASE("Omega^2 and the flat planners against exact on problems meeting the a
                             << ", the paper's hierarchy on " << paper_optimal << "; worst dogar-greedy "
                             << worst["dogar-greedy"] << ", dogar-tsp " << worst["dogar-tsp"]
                             << "; lazy evaluation: the same expansions on " << lazy_same
-                            << "; the short ARA* beat the first plan on " << cheaper_incumbent);
+                            << "; the short ARA* beat the first plan on " << cheaper_incumbent
+                            << "; parallel rounds " << rounds);
   CHECK(total >= 1000);
+  CHECK(rounds > 1000);
   CHECK(paper_optimal < total);  // the paper's hierarchy does lose on some: the comparison has teeth
 }
 

@@ -94,6 +94,7 @@ TEST_CASE("container groups over several key-places: Omega^2 plans them, equal t
           "[omega2][groups][agreement]") {
   int total = 0, grouped = 0;
   long long omega2_expanded = 0, flat_expanded = 0;
+  double rounds = 0;
   double omega2_s = 0, flat_s = 0;
   for (std::uint64_t seed = 0; seed < 300; ++seed) {
     Problem p = split_problem(seed);
@@ -121,14 +122,21 @@ TEST_CASE("container groups over several key-places: Omega^2 plans them, equal t
     REQUIRE(ara.fallback.empty());
     REQUIRE(rel_equal(ara.cost, e.cost));
     check_exhaustive_and_plain(p, e.cost);  // proven optimal with exact_containers=all
+    // A*'s parallel rounds from the first expansion: the same cost.
+    Plan parallel = objsearch::plan(p, "omega2-astar", {{"search_threads", 2.0}, {"parallel_after", 0.0}});
+    check_plan(p, parallel);
+    REQUIRE(rel_equal(parallel.cost, e.cost));
+    rounds += parallel.stats.counters.at("parallel_rounds");
     // Dogar's baselines still need one key-place per container, and say why.
     CHECK_THROWS_WITH(objsearch::plan(p, "dogar-greedy"), Catch::Matchers::Contains("needs independent containers"));
   }
   WARN("container groups: " << grouped << " of " << total << " problems with a group over several key-places; "
                             << "omega2-astar equal to exact and flat-astar on all, proven optimal (exact_containers=all) on "
                             << grouped << "; expansions omega2-astar " << omega2_expanded << " (" << omega2_s
-                            << " s) vs flat-astar " << flat_expanded << " (" << flat_s << " s)");
+                            << " s) vs flat-astar " << flat_expanded << " (" << flat_s << " s); parallel rounds "
+                            << rounds);
   CHECK(grouped >= 250);
+  CHECK(rounds > 0);
 }
 
 TEST_CASE("container groups: the hierarchical heuristic is admissible and consistent at every reachable state",

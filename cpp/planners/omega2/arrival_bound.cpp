@@ -21,9 +21,17 @@ void ArrivalBound::build(int K, const std::vector<std::vector<double>>& travel, 
   to_node_.resize(static_cast<std::size_t>(K) * n_);
   for (int k = 0; k < K; ++k)
     for (int i = 0; i < n_; ++i) to_node_[static_cast<std::size_t>(k) * n_ + i] = travel[k][nodes[i]];
-  slots_.assign(std::size_t{1} << 12, Slot{});
-  entries_.clear();
-  count_ = 0;
+  for (Cache& c : caches_) c = Cache{std::vector<Slot>(std::size_t{1} << 12), {}, 0, nullptr, {}, {}};
+  shared_.reset();
+}
+
+void ArrivalBound::share_memo() const {
+  if (shared_ || n_ == 0) return;
+  auto s = std::make_unique<Shared>();
+  s->slots.reset(new std::atomic<std::uint64_t>[2 * kCacheEntries]());
+  s->entries.reset(new double[kCacheEntries * 2 * static_cast<std::size_t>(n_)]);
+  s->mask = 2 * kCacheEntries - 1;
+  shared_ = std::move(s);
 }
 
 std::uint64_t ArrivalBound::hash(const double* key) const {
@@ -54,38 +62,75 @@ bool same_key(const double* a, const double* b, std::size_t n) {
 }
 }  // namespace
 
-const double* ArrivalBound::cached_onward(const double* key) const {
-  const std::size_t n = static_cast<std::size_t>(n_), bytes = n * sizeof(double);
-  const std::uint64_t h = hash(key);
+const double* ArrivalBound::shared_onward(Shared& s, std::uint64_t h, const double* key) const {
+  const std::size_t n = static_cast<std::size_t>(n_);
   const std::uint32_t tag = static_cast<std::uint32_t>(h >> 32);
-  std::size_t mask = slots_.size() - 1, i = h & mask;
-  for (; slots_[i].entry; i = (i + 1) & mask)
-    if (slots_[i].tag == tag) {
-      const double* e = entries_.data() + (slots_[i].entry - 1) * 2 * n;
-      if (same_key(e, key, n)) return e + n;
+  for (std::size_t i = h & s.mask;; i = (i + 1) & s.mask) {
+    const std::uint64_t v = s.slots[i].load(std::memory_order_acquire);
+    if (!v) break;
+    if (static_cast<std::uint32_t>(v >> 32) != tag) continue;
+    const double* e = s.entries.get() + (static_cast<std::uint32_t>(v) - 1) * 2 * n;
+    if (same_key(e, key, n)) return e;
+  }
+  if (s.count.load(std::memory_order_relaxed) >= kCacheEntries) return nullptr;
+  const std::size_t index = s.count.fetch_add(1, std::memory_order_relaxed);
+  if (index >= kCacheEntries) return nullptr;
+  double* e = s.entries.get() + index * 2 * n;
+  std::memcpy(e, key, n * sizeof(double));
+  onward(e, e + n);
+  // Published after it is written; at most kCacheEntries of the 2 x that
+  // many slots are ever taken, so a free one is always found.
+  const std::uint64_t v = std::uint64_t{tag} << 32 | (index + 1);
+  for (std::size_t i = h & s.mask;; i = (i + 1) & s.mask) {
+    std::uint64_t empty = 0;
+    if (s.slots[i].compare_exchange_strong(empty, v, std::memory_order_release, std::memory_order_relaxed)) break;
+  }
+  return e;
+}
+
+const double* ArrivalBound::cached_onward(const double* key) const {
+  Cache& c = cache();
+  const std::size_t n = static_cast<std::size_t>(n_), bytes = n * sizeof(double);
+  if (c.last && same_key(c.last, key, n)) return c.last + n;
+  const std::uint64_t h = hash(key);
+  if (shared_)
+    if (const double* e = shared_onward(*shared_, h, key)) {
+      c.last = e;
+      return e + n;
     }
-  if (count_ >= kCacheEntries) {
-    std::fill(slots_.begin(), slots_.end(), Slot{});
-    entries_.clear();
-    count_ = 0;
+  const std::uint32_t tag = static_cast<std::uint32_t>(h >> 32);
+  std::size_t mask = c.slots.size() - 1, i = h & mask;
+  for (; c.slots[i].entry; i = (i + 1) & mask)
+    if (c.slots[i].tag == tag) {
+      const double* e = c.entries.data() + (c.slots[i].entry - 1) * 2 * n;
+      if (same_key(e, key, n)) {
+        c.last = e;
+        return e + n;
+      }
+    }
+  if (c.count >= kCacheEntries) {
+    std::fill(c.slots.begin(), c.slots.end(), Slot{});
+    c.entries.clear();
+    c.count = 0;
     i = h & mask;
-  } else if (2 * (count_ + 1) > slots_.size()) {
+  } else if (2 * (c.count + 1) > c.slots.size()) {
     // Double the slots, re-placing every entry by its key's hash.
-    slots_.assign(2 * slots_.size(), Slot{});
-    mask = slots_.size() - 1;
-    for (std::size_t e = 0; e < count_; ++e) {
-      const std::uint64_t he = hash(entries_.data() + e * 2 * n);
+    c.slots.assign(2 * c.slots.size(), Slot{});
+    mask = c.slots.size() - 1;
+    for (std::size_t e = 0; e < c.count; ++e) {
+      const std::uint64_t he = hash(c.entries.data() + e * 2 * n);
       std::size_t j = he & mask;
-      while (slots_[j].entry) j = (j + 1) & mask;
-      slots_[j] = Slot{static_cast<std::uint32_t>(he >> 32), static_cast<std::uint32_t>(e + 1)};
+      while (c.slots[j].entry) j = (j + 1) & mask;
+      c.slots[j] = Slot{static_cast<std::uint32_t>(he >> 32), static_cast<std::uint32_t>(e + 1)};
     }
-    for (i = h & mask; slots_[i].entry; i = (i + 1) & mask) {
+    for (i = h & mask; c.slots[i].entry; i = (i + 1) & mask) {
     }
   }
-  slots_[i] = Slot{tag, static_cast<std::uint32_t>(count_ + 1)};
-  entries_.resize((count_ + 1) * 2 * n);
-  double* e = entries_.data() + count_ * 2 * n;
-  ++count_;
+  c.slots[i] = Slot{tag, static_cast<std::uint32_t>(c.count + 1)};
+  c.entries.resize((c.count + 1) * 2 * n);
+  double* e = c.entries.data() + c.count * 2 * n;
+  ++c.count;
+  c.last = e;  // entries may have moved: the last entry is this one
   std::memcpy(e, key, bytes);
   onward(e, e + n);
   return e + n;
@@ -104,10 +149,11 @@ void ArrivalBound::onward(const double* weight, double* out) const {
   // g[R * m + t]: least cost of reaching every node of R from t (t not in
   // R), each leg costing the weight of R not yet reached times its travel.
   const std::size_t subsets = std::size_t{1} << m;
-  table_.assign(subsets * m, kInf);
-  double* g = table_.data();
-  left_.assign(subsets, 0.0);
-  double* left = left_.data();
+  Cache& c = cache();
+  c.table.assign(subsets * m, kInf);
+  double* g = c.table.data();
+  c.left.assign(subsets, 0.0);
+  double* left = c.left.data();
   for (std::size_t R = 1; R < subsets; ++R) left[R] = left[R & (R - 1)] + w[__builtin_ctzll(R)];
   for (int t = 0; t < m; ++t) g[t] = 0.0;
   for (std::size_t R = 1; R < subsets; ++R)

@@ -15,9 +15,13 @@
 // viewpoint sets, and the cache keeps, per weight vector, the cost onwards
 // from each first node.
 // Internal to Omega^2.
+#include <atomic>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <vector>
+
+#include "objsearch/search/worker_slot.hpp"
 
 namespace objsearch::omega2::detail {
 
@@ -45,6 +49,11 @@ class ArrivalBound {
   double onward_min(const double* weight) const;
   /// The same without the cache (the tests compare it with brute force).
   double solve(int at, const double* weight) const;
+  /// Before two search threads evaluate it (worker_slot.hpp): a memo both
+  /// share, insert-only and of fixed size (kCacheEntries); past it each
+  /// thread's own cache takes the rest. Without it each thread's misses
+  /// repeat the other's (generated Merom1: twice the dynamic programs).
+  void share_memo() const;
 
  private:
   /// onward[i] (n_ values): the least cost of the arrivals after a first
@@ -65,15 +74,34 @@ class ArrivalBound {
   // The cache, open addressing with linear probing (it was a node-based
   // map: its hashing and lookups were a third of the search's time). A
   // slot holds the key's hash tag and its entry + 1 (0: empty); an entry
-  // is 2 n_ doubles in entries_, the key then its onward values, so a hit
-  // reads one slot and one contiguous entry.
+  // is 2 n_ doubles in entries, the key then its onward values, so a hit
+  // reads one slot and one contiguous entry. One cache per search thread
+  // (worker_slot.hpp); the last key looked up is kept in front (a state's
+  // successors that move between viewpoints share their weight vector).
   struct Slot {
     std::uint32_t tag = 0, entry = 0;
   };
-  mutable std::vector<Slot> slots_;       ///< a power of two, at most half full
-  mutable std::vector<double> entries_;   ///< entry e at [e * 2 n_, (e + 1) * 2 n_)
-  mutable std::size_t count_ = 0;
-  mutable std::vector<double> table_, left_;  ///< the DP's scratch, 2^n x n and 2^n
+  struct alignas(64) Cache {  // a cache line each: the threads write their own
+    std::vector<Slot> slots;      ///< a power of two, at most half full
+    std::vector<double> entries;  ///< entry e at [e * 2 n_, (e + 1) * 2 n_)
+    std::size_t count = 0;
+    const double* last = nullptr;     ///< the entry of the last lookup, until the next one
+    std::vector<double> table, left;  ///< the DP's scratch, 2^n x n and 2^n
+  };
+  Cache& cache() const { return caches_[search_slot]; }
+  mutable Cache caches_[kSearchSlots];
+  // share_memo's: a slot holds tag << 32 | entry + 1 (0: empty), set once by
+  // a compare-exchange after its entry is written; entries are claimed by
+  // a counter and never move. Two threads missing the same key may both
+  // store it (the same values).
+  struct Shared {
+    std::unique_ptr<std::atomic<std::uint64_t>[]> slots;
+    std::unique_ptr<double[]> entries;
+    std::size_t mask = 0;
+    alignas(64) std::atomic<std::size_t> count{0};
+  };
+  const double* shared_onward(Shared& s, std::uint64_t h, const double* key) const;
+  mutable std::unique_ptr<Shared> shared_;
 };
 
 }  // namespace objsearch::omega2::detail

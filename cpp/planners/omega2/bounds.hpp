@@ -224,19 +224,25 @@ class HierarchyBounds {
     ProgressKey key{};
     for (std::size_t c = 0; c < h_.containers.size(); ++c)
       key.p[c] = static_cast<std::uint16_t>(progress[c]);
-    auto it = manip_cache_.find(key);
-    if (it == manip_cache_.end()) {
-      if (manip_cache_.size() >= kManipCacheEntries) manip_cache_.clear();
-      ManipValues v;
-      manip_both(progress, pattern_.mask(), v.manip, v.outside);
-      v.between = second_.active() ? manip_between(progress, pattern_.mask(), second_.mask()) : 0.0;
-      for (std::size_t i = 0; i < later_.size(); ++i) v.later_outside[i] = h_manip_outside(progress, later_[i].mask());
-      it = manip_cache_.emplace(key, v).first;
+    ManipCache& cache = manip_caches_[search_slot];
+    if (!(cache.has_last && cache.last_key == key)) {
+      auto it = cache.map.find(key);
+      if (it == cache.map.end()) {
+        if (cache.map.size() >= kManipCacheEntries) cache.map.clear();
+        ManipValues v;
+        manip_both(progress, pattern_.mask(), v.manip, v.outside);
+        v.between = second_.active() ? manip_between(progress, pattern_.mask(), second_.mask()) : 0.0;
+        for (std::size_t i = 0; i < later_.size(); ++i) v.later_outside[i] = h_manip_outside(progress, later_[i].mask());
+        it = cache.map.emplace(key, v).first;
+      }
+      cache.last_key = key;
+      cache.last = it->second;
+      cache.has_last = true;
     }
-    manip = it->second.manip;
-    outside = it->second.outside;
-    between = it->second.between;
-    if (later_outside) *later_outside = it->second.later_outside;
+    manip = cache.last.manip;
+    outside = cache.last.outside;
+    between = cache.last.between;
+    if (later_outside) *later_outside = cache.last.later_outside;
   }
 
   /// h_manip's pairs of blocks not both in `first` nor both in `second`
@@ -397,6 +403,10 @@ class HierarchyBounds {
       best = std::max(best, relaxed(at, done, progress, joint_tour_));
     return best;
   }
+
+  /// Before two search threads evaluate the bound (best_first.hpp): the
+  /// first-arrival memo shared by both.
+  void prepare_parallel() const { arrival_.share_memo(); }
 
   /// A lower bound on heuristic() that costs a fraction of it, for the
   /// search's lazy evaluation: with both h_manip + A and P, their max (one
@@ -752,7 +762,15 @@ class HierarchyBounds {
   struct ManipValues {
     double manip = 0, outside = 0, between = 0, later_outside[kMaxLater] = {0};
   };
-  mutable std::unordered_map<ProgressKey, ManipValues, ProgressHash> manip_cache_;
+  // One per search thread (worker_slot.hpp), the last lookup in front (a
+  // state's successors that move between key-places share their progress).
+  struct alignas(64) ManipCache {  // a cache line each: the threads write their own
+    std::unordered_map<ProgressKey, ManipValues, ProgressHash> map;
+    ProgressKey last_key{};
+    ManipValues last;
+    bool has_last = false;
+  };
+  mutable ManipCache manip_caches_[kSearchSlots];
   // The first-arrival bound and, per open group, where its travel share is
   // counted there: a node's weight (>= 0), the viewpoint tour, or direct travel.
   static constexpr int kTour = -1, kDirect = -2;

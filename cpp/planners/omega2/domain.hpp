@@ -124,6 +124,9 @@ class HierarchicalDomain {
   /// The search's lazy evaluation (best_first.hpp): cheap_heuristic at
   /// generation, heuristic() once a state reaches the top of OPEN.
   bool lazy_heuristic() const { return lazy_; }
+  /// The bounds keep their memos per search_slot or shared safely: A*'s
+  /// parallel rounds may evaluate them on two threads (best_first.hpp).
+  void prepare_parallel_heuristic() const { m_.prepare_parallel(); }
   void set_lazy_heuristic(bool lazy) { lazy_ = lazy; }
   double cheap_heuristic(const State& s) const {
     if (!m_.has_wide()) return m_.cheap_heuristic(s.at, s.done, s.progress);

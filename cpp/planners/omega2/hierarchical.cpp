@@ -9,6 +9,7 @@
 #include "objsearch/planners/detail/search_result.hpp"
 #include "objsearch/planners/flat/flat.hpp"
 #include "objsearch/search/astar.hpp"
+#include "../../detail/parallel.hpp"
 
 namespace objsearch::omega2 {
 namespace {
@@ -68,7 +69,9 @@ void set_up_search(const HierarchicalOptions& o, const RunContext& ctx, Hierarch
 template <class OnPlan>
 SearchSolution<HAction> first_plan(const HierarchicalDomain& domain, const HierarchicalOptions& o,
                                    const RunContext& ctx, Plan& plan, OnPlan&& on_plan) {
+  const double started = ctx.termination.elapsed_s();
   const SearchResult<HAction> r = objsearch::detail::first_plan(domain, o.pilot_expansions, ctx.termination, on_plan);
+  plan.stats.counters["first_plan_s"] = ctx.termination.elapsed_s() - started;
   // Counters only: the plan's expansions stay the search's.
   plan.stats.counters["first_plan_cost"] = r.solution.found ? r.solution.cost : -1.0;
   plan.stats.counters["first_plan_expanded"] = static_cast<double>(r.stats.expanded);
@@ -136,6 +139,7 @@ SearchResult<HAction> anytime_search(const Hierarchy& h, const HierarchicalOptio
 /// when that is cheaper. Counters only: the plan's expansions stay A*'s.
 void cheaper_incumbent(HierarchicalDomain& domain, const HierarchicalOptions& o, const RunContext& ctx, Plan& plan,
                        SearchSolution<HAction>& first) {
+  const double started = ctx.termination.elapsed_s();
   Termination brief = ctx.termination;
   brief.max_expansions = brief.max_expansions < 0 ? o.incumbent_expansions
                                                   : std::min(brief.max_expansions, o.incumbent_expansions);
@@ -143,6 +147,7 @@ void cheaper_incumbent(HierarchicalDomain& domain, const HierarchicalOptions& o,
   const SearchResult<HAction> ara = arastar(domain, o.arastar, brief, [](const AraStarIteration<HAction>&) {});
   plan.stats.counters["incumbent_cost"] = ara.solution.found ? ara.solution.cost : -1.0;
   plan.stats.counters["incumbent_expanded"] = static_cast<double>(ara.stats.expanded);
+  plan.stats.counters["incumbent_s"] = ctx.termination.elapsed_s() - started;
   if (ara.solution.found && ara.solution.cost < first.cost) {
     first.cost = ara.solution.cost;
     first.actions = ara.solution.actions;
@@ -163,7 +168,11 @@ SearchResult<HAction> proof_search(const Hierarchy& h, const HierarchicalOptions
   set_up_search(o, ctx, bounds, domain, plan, before_tables);
   if (first.found && o.incumbent_expansions > 0) cheaper_incumbent(domain, o, ctx, plan, first);
   domain.set_lazy_heuristic(o.lazy_heuristic);
-  SearchResult<HAction> r = astar(domain, ctx.termination, 1.0, first.found ? first.cost : kInf);
+  const int threads = objsearch::detail::resolve_threads(o.search_threads > 0 ? o.search_threads : ctx.threads);
+  SearchResult<HAction> r = astar(domain, ctx.termination, 1.0, first.found ? first.cost : kInf, threads,
+                                  o.parallel_after);
+  plan.stats.counters["search_threads"] = std::min(threads, 2);
+  plan.stats.counters["parallel_rounds"] = static_cast<double>(r.stats.rounds);
   plan.stats.counters["lazy_completed"] = static_cast<double>(r.stats.completed);
   plan.stats.counters["discarded"] = static_cast<double>(r.stats.discarded);
   // Stopped early: the least f over OPEN (and the first plan's cost), a
@@ -326,7 +335,12 @@ ParameterSet<HierarchicalOptions> parameters(bool anytime) {
   else
     p.integer("incumbent_expansions", &HierarchicalOptions::incumbent_expansions, 0, 1000000000,
               "expansions of a short ARA* before A*, for an incumbent cheaper than the first plan (A* stores only "
-              "states that can beat it; docs/omega2.md, \"The incumbent\"); 0: the first plan alone");
+              "states that can beat it; docs/omega2.md, \"The incumbent\"); 0: the first plan alone")
+        .integer("search_threads", &HierarchicalOptions::search_threads, 0, 64,
+                 "A*'s threads (parallel rounds of two states, at most 2 used; the same cost and proof): 0 the "
+                 "run context's, 1 one thread (docs/omega2.md, \"Two threads\")")
+        .integer("parallel_after", &HierarchicalOptions::parallel_after, 0, 1000000000,
+                 "expansions before A*'s parallel rounds start (small searches stay on one thread)");
   return p;
 }
 

@@ -77,6 +77,12 @@ struct HierarchicalOptions {
   /// stores only states that can beat it (docs/omega2.md, "The incumbent").
   /// 0: the first plan alone.
   long long incumbent_expansions = 1000;
+  /// omega2-astar: A*'s threads (best_first.hpp's parallel rounds, at most
+  /// 2): 0 the run context's (every core by default), 1 one thread. The
+  /// same cost and proof; the rounds start after `parallel_after`
+  /// expansions (small searches stay on one thread).
+  int search_threads = 0;
+  long long parallel_after = 2000;
   /// Before the search, a probe of this many A* expansions evaluates every
   /// term of the tight bound; the search then leaves out the two
   /// relaxations R + L + M + X where the probe found them above the other
