@@ -457,13 +457,13 @@ class BestFirstSearch {
   std::int32_t add_node(const State& s, std::uint64_t hash) {
     std::int32_t n = static_cast<std::int32_t>(nodes_.size());
     nodes_.push_back(Node{s, kInf, 0.0, 0.0, -1, Action{}, false, false, false});
-    table_.insert(hash, n, [&](std::int32_t k) { return domain_.hash(nodes_[k].state); });
+    table_.insert(hash, n);
     return n;
   }
 
   void rekey(double eps) {
     eps_ = eps;
-    std::vector<std::int32_t> items = open_.items();
+    const std::vector<std::int32_t> items = open_.items();
     for (std::int32_t m : items) open_.push_or_update(m, Key{nodes_[m].g + eps_ * nodes_[m].h, nodes_[m].g});
   }
 

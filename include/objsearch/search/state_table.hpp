@@ -23,10 +23,9 @@ class StateTable {
     }
   }
 
-  /// Adds a node known to be absent. `rehash(node)` gives a stored node's hash.
-  template <class Rehash>
-  void insert(std::uint64_t hash, std::int32_t node, Rehash&& rehash) {
-    if ((size_ + 1) * 10 > slots_.size() * 7) grow(rehash);
+  /// Adds a node known to be absent.
+  void insert(std::uint64_t hash, std::int32_t node) {
+    if ((size_ + 1) * 10 > slots_.size() * 7) grow();
     place(hash, node);
     ++size_;
   }
@@ -53,16 +52,19 @@ class StateTable {
     slots_[i] = node;
     hashes_[i] = static_cast<std::uint32_t>(hash);
   }
-  template <class Rehash>
-  void grow(Rehash&& rehash) {
+  /// Doubles the table. A slot is chosen by the hash's low bits, which
+  /// hashes_ keeps (32 of them, more than any mask of int32 nodes uses), so
+  /// the nodes' states are not read again.
+  void grow() {
     std::vector<std::int32_t> old = std::move(slots_);
+    std::vector<std::uint32_t> old_hashes = std::move(hashes_);
     reset(old.size() * 2);
-    for (std::int32_t n : old)
-      if (n != kEmpty) place(rehash(n), n);
+    for (std::size_t i = 0; i < old.size(); ++i)
+      if (old[i] != kEmpty) place(old_hashes[i], old[i]);
   }
 
   std::vector<std::int32_t> slots_;
-  std::vector<std::uint32_t> hashes_;  // low bits of the hash: most mismatches skip the state compare
+  std::vector<std::uint32_t> hashes_;  // low 32 bits of the hash: most mismatches skip the state compare
   std::size_t mask_ = 0;
   std::size_t size_ = 0;
 };
