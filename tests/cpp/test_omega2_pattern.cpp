@@ -44,7 +44,11 @@ TEST_CASE("the pattern table is the best interleaving of the pattern's blocks", 
     // Full tables, and small ones that keep only some containers.
     for (int log2 : {20, 5}) {
       const HierarchyBounds b(h, omega2::NavBound::tight, 20, nullptr, true, log2);
+      // The same tables filled by two threads at once (PatternBound::backwards).
+      const HierarchyBounds b2(h, omega2::NavBound::tight, 20, nullptr, true, log2, omega2::JointTour::on, true, true,
+                               HierarchyBounds::kDefaultPatternLater, 2);
       const PatternBound& pat = b.pattern();
+      REQUIRE(b2.pattern().mask() == pat.mask());
       if (!pat.active()) continue;
       partial += log2 == 5 && pat.mask() != (1u << h.containers.size()) - 1;
       const HierarchicalDomain d(b, true, false);
@@ -61,6 +65,7 @@ TEST_CASE("the pattern table is the best interleaving of the pattern's blocks", 
         if (!seen.insert(key).second) continue;
         const double v = pat.value(s.at, progress);
         REQUIRE(v == Approx(pat.solve(s.at, progress)).epsilon(1e-12).margin(1e-9));
+        REQUIRE(b2.pattern().value(s.at, progress) == v);
         ++compared;
         // The tables without P's heaviest containers, and Q (the same build
         // over other containers), against brute force too.
@@ -75,6 +80,7 @@ TEST_CASE("the pattern table is the best interleaving of the pattern's blocks", 
           // The table with the first outside arrival, against brute force too.
           REQUIRE(pat.value_outside(s.at, progress) ==
                   Approx(pat.solve_outside(s.at, progress)).epsilon(1e-12).margin(1e-9));
+          REQUIRE(b2.pattern().value_outside(s.at, progress) == pat.value_outside(s.at, progress));
           ++compared_outside;
         }
         d.successors(s, [&](const HState& t, const HAction&, double) { stack.push_back(t); });

@@ -91,9 +91,10 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
   const bool patterns = nav == NavBound::tight && arrival && pattern_log2 > 0;
   const std::size_t budget = patterns ? std::size_t{1} << pattern_log2 : 0;
   // The tables are independent of each other but for the order below: the
-  // tours and P on as many threads as `threads` allows, then P's variants
-  // (each job polls its own copy of `stop`; the results do not depend on
-  // the threads).
+  // tours on as many threads as `threads` allows, then P filled by those
+  // threads at once, then P's outside variant the same way, then P's other
+  // variants as jobs (each job polls its own copy of `stop`; the results
+  // do not depend on the threads).
   std::vector<std::function<void(const Termination*)>> first;
   std::vector<search_bounds::TourGroup> groups;  // the tours' open groups, read by their jobs
   if (nav == NavBound::tight) {
@@ -126,8 +127,14 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
         joint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all, max_tour_), max_tour_, t);
       });
   }
-  if (patterns) first.push_back([this, &h, budget](const Termination* t) { pattern_.build(h, blocks_, budget, t); });
   run_tables(first, stop, threads);
+  // P, the largest table, then on every thread itself (its entries in an
+  // order two threads can share; the same table).
+  if (patterns) {
+    std::optional<Termination> own;
+    if (stop) own.emplace(*stop);
+    pattern_.build(h, blocks_, budget, own ? &*own : nullptr, 0, 2, objsearch::detail::resolve_threads(threads));
+  }
   for (Tour* tour : {&viewpoint_tour_, &joint_tour_})
     for (int g : multi_open_)
       if (!tour->table.covers(g)) tour->uncovered.push_back(g);
@@ -168,7 +175,10 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
       weight += suffix_weight_[c][0];
       if (std::find(outside.begin(), outside.end(), plan.keyplace) == outside.end()) outside.push_back(plan.keyplace);
     }
-    variants.push_back([this, outside, weight](const Termination* t) { pattern_.build_outside(outside, weight, t); });
+    // As large as P, on every thread itself, before the others.
+    std::optional<Termination> own;
+    if (stop) own.emplace(*stop);
+    pattern_.build_outside(outside, weight, own ? &*own : nullptr, objsearch::detail::resolve_threads(threads));
   }
   run_tables(variants, stop, threads);
   for (PatternBound& t : later) {

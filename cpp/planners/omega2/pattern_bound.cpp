@@ -1,18 +1,70 @@
 #include "pattern_bound.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <numeric>
+#include <optional>
+#include <thread>
 
 namespace objsearch::omega2::detail {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }
 
+template <class Fill>
+bool PatternBound::backwards(Fill&& fill, const Termination* stop, int threads) const {
+  const std::size_t n = slots_.size(), top = n - 1, blocks = static_cast<std::size_t>(slots_[top].steps) + 1;
+  const std::size_t S = stride_[top];
+  // low[d]: the least index block d has done (all above it in the block too).
+  std::unique_ptr<std::atomic<std::size_t>[]> low(new std::atomic<std::size_t>[blocks]);
+  for (std::size_t d = 0; d < blocks; ++d) low[d].store((d + 1) * S, std::memory_order_relaxed);
+  std::atomic<bool> abort{false};
+  constexpr std::size_t kBatch = 1024;
+  auto run = [&](std::size_t first_block, std::size_t step, const Termination* own) {
+    std::vector<int> p(n);
+    for (std::size_t d = first_block + 1; d-- > 0;) {
+      if ((first_block - d) % step) continue;
+      for (std::size_t j = 0; j < top; ++j) p[j] = slots_[j].steps;
+      p[top] = static_cast<int>(d);
+      for (std::size_t hi = (d + 1) * S, lo; hi > d * S; hi = lo) {
+        lo = std::max(d * S, hi - std::min(hi, kBatch));
+        // Block d + 1 done down to lo + S: every index this batch reads there.
+        for (int spins = 0; d + 1 < blocks && low[d + 1].load(std::memory_order_acquire) > lo + S; ++spins) {
+          if (abort.load(std::memory_order_relaxed)) return;
+          if (spins > 64) std::this_thread::yield();
+        }
+        if (abort.load(std::memory_order_relaxed) || (own && own->check_now() != StopReason::none)) {
+          abort.store(true, std::memory_order_relaxed);
+          return;
+        }
+        for (std::size_t idx = hi; idx-- > lo;) {
+          fill(idx, p.data());
+          for (std::size_t j = 0; j < n && p[j]-- == 0; ++j) p[j] = slots_[j].steps;
+        }
+        low[d].store(lo, std::memory_order_release);
+      }
+    }
+  };
+  if (threads < 2 || blocks < 2) {
+    run(blocks - 1, 1, stop);
+  } else {
+    // Blocks of the top slot's digit, alternately: each thread's block
+    // reads the other's one above it, a batch behind.
+    std::optional<Termination> second;
+    if (stop) second.emplace(*stop);
+    std::thread other([&] { run(blocks - 2, 2, second ? &*second : nullptr); });
+    run(blocks - 1, 2, stop);
+    other.join();
+  }
+  return !abort.load();
+}
+
 void PatternBound::build(const Hierarchy& h, const std::vector<std::vector<std::vector<Block>>>& blocks,
                          std::size_t max_entries, const Termination* stop, std::uint32_t exclude,
-                         std::size_t min_slots) {
+                         std::size_t min_slots, int threads) {
   slots_.clear();
   stride_.clear();
   value_.clear();
@@ -68,34 +120,32 @@ void PatternBound::build(const Hierarchy& h, const std::vector<std::vector<std::
   }
   // Backwards over the progress vectors: every step raises the index.
   value_.assign(n * states_, 0.0);
-  std::fill(p.begin(), p.end(), 0);
-  for (std::size_t j = 0; j < n; ++j) p[j] = slots_[j].steps;
-  for (std::size_t idx = states_; idx-- > 0;) {
-    if ((idx & 4095) == 0 && stop && stop->check_now() != StopReason::none) {
-      slots_.clear();
-      mask_ = 0;
-      std::vector<double>().swap(value_);
-      return;
-    }
-    // Each next block's cost past its travel, read once for every `from`
-    // (the table reads dominate the construction).
-    const double u = unrevealed_[idx];
-    double after[kMaxContainers + 1];
-    int steps[kMaxContainers + 1], ns = 0;
-    if (u > 0)
-      for (std::size_t j = 0; j < n; ++j)
-        if (p[j] < slots_[j].steps) {
-          const Block& b = slots_[j].block[p[j]];
-          after[ns] = b.internal + (u - b.gain) * b.time + value_[j * states_ + idx + stride_[j]];
-          steps[ns++] = static_cast<int>(j);
+  const bool done = backwards(
+      [&](std::size_t idx, const int* p) {
+        // Each next block's cost past its travel, read once for every
+        // `from` (the table reads dominate the construction).
+        const double u = unrevealed_[idx];
+        double after[kMaxContainers + 1];
+        int steps[kMaxContainers + 1], ns = 0;
+        if (u > 0)
+          for (std::size_t j = 0; j < n; ++j)
+            if (p[j] < slots_[j].steps) {
+              const Block& b = slots_[j].block[p[j]];
+              after[ns] = b.internal + (u - b.gain) * b.time + value_[j * states_ + idx + stride_[j]];
+              steps[ns++] = static_cast<int>(j);
+            }
+        for (std::size_t from = 0; from < n; ++from) {
+          double best = u > 0 ? kInf : 0.0;
+          const std::vector<double>& t = travel_[slots_[from].keyplace];
+          for (int i = 0; i < ns; ++i) best = std::min(best, u * t[slots_[steps[i]].keyplace] + after[i]);
+          value_[from * states_ + idx] = best;
         }
-    for (std::size_t from = 0; from < n; ++from) {
-      double best = u > 0 ? kInf : 0.0;
-      const std::vector<double>& t = travel_[slots_[from].keyplace];
-      for (int i = 0; i < ns; ++i) best = std::min(best, u * t[slots_[steps[i]].keyplace] + after[i]);
-      value_[from * states_ + idx] = best;
-    }
-    for (std::size_t j = 0; j < n && p[j]-- == 0; ++j) p[j] = slots_[j].steps;
+      },
+      stop, threads);
+  if (!done) {
+    slots_.clear();
+    mask_ = 0;
+    std::vector<double>().swap(value_);
   }
 }
 
@@ -122,55 +172,53 @@ double PatternBound::value_at(int at, std::size_t idx) const {
   return best;
 }
 
-void PatternBound::build_outside(const std::vector<int>& outside, double weight, const Termination* stop) {
+void PatternBound::build_outside(const std::vector<int>& outside, double weight, const Termination* stop,
+                                 int threads) {
   std::vector<double>().swap(value_outside_);
   outside_ = outside;
   outside_weight_ = weight;
   if (!active() || outside.empty() || outside.size() > 64 || !(weight > 0)) return;
   const std::size_t n = slots_.size();
   value_outside_.assign(n * states_, 0.0);
-  std::vector<int> p(n);
-  for (std::size_t j = 0; j < n; ++j) p[j] = slots_[j].steps;
-  for (std::size_t idx = states_; idx-- > 0;) {
-    if ((idx & 4095) == 0 && stop && stop->check_now() != StopReason::none) {
-      std::vector<double>().swap(value_outside_);
-      return;
-    }
-    // V_P at each outside key-place (value_at, with the digits at hand).
-    double at_outside[64];
-    for (std::size_t o = 0; o < outside.size() && o < 64; ++o) {
-      const int c = outside[o];
-      double v;
-      if (!(unrevealed_[idx] > 0)) v = 0.0;
-      else if (const int j = slot_at_[c]; j >= 0) v = value_[static_cast<std::size_t>(j) * states_ + idx];
-      else {
-        v = kInf;
+  const bool done = backwards(
+      [&](std::size_t idx, const int* p) {
+        // V_P at each outside key-place (value_at, with the digits at hand).
+        double at_outside[64];
+        for (std::size_t o = 0; o < outside.size() && o < 64; ++o) {
+          const int c = outside[o];
+          double v;
+          if (!(unrevealed_[idx] > 0)) v = 0.0;
+          else if (const int j = slot_at_[c]; j >= 0) v = value_[static_cast<std::size_t>(j) * states_ + idx];
+          else {
+            v = kInf;
+            for (std::size_t j = 0; j < n; ++j)
+              if (p[j] < slots_[j].steps) v = std::min(v, step_value(c, idx, j, p[j]));
+          }
+          at_outside[o] = v;
+        }
+        // As in build: each next block's cost past its travel, read once.
+        const double u = unrevealed_[idx];
+        double after[kMaxContainers + 1];
+        int steps[kMaxContainers + 1], ns = 0;
         for (std::size_t j = 0; j < n; ++j)
-          if (p[j] < slots_[j].steps) v = std::min(v, step_value(c, idx, j, p[j]));
-      }
-      at_outside[o] = v;
-    }
-    // As in build: each next block's cost past its travel, read once.
-    const double u = unrevealed_[idx];
-    double after[kMaxContainers + 1];
-    int steps[kMaxContainers + 1], ns = 0;
-    for (std::size_t j = 0; j < n; ++j)
-      if (p[j] < slots_[j].steps) {
-        const Block& b = slots_[j].block[p[j]];
-        after[ns] = b.internal + (u - b.gain) * b.time + value_outside_[j * states_ + idx + stride_[j]];
-        steps[ns++] = static_cast<int>(j);
-      }
-    for (std::size_t from = 0; from < n; ++from) {
-      const std::vector<double>& t = travel_[slots_[from].keyplace];
-      // Go to an outside key-place (the weight revealed there, then P alone)...
-      double best = kInf;
-      for (std::size_t o = 0; o < outside.size(); ++o) best = std::min(best, (u + weight) * t[outside[o]] + at_outside[o]);
-      // ... or take a block of P first.
-      for (int i = 0; i < ns; ++i) best = std::min(best, (u + weight) * t[slots_[steps[i]].keyplace] + after[i]);
-      value_outside_[from * states_ + idx] = best;
-    }
-    for (std::size_t j = 0; j < n && p[j]-- == 0; ++j) p[j] = slots_[j].steps;
-  }
+          if (p[j] < slots_[j].steps) {
+            const Block& b = slots_[j].block[p[j]];
+            after[ns] = b.internal + (u - b.gain) * b.time + value_outside_[j * states_ + idx + stride_[j]];
+            steps[ns++] = static_cast<int>(j);
+          }
+        for (std::size_t from = 0; from < n; ++from) {
+          const std::vector<double>& t = travel_[slots_[from].keyplace];
+          // Go to an outside key-place (the weight revealed there, then P alone)...
+          double best = kInf;
+          for (std::size_t o = 0; o < outside.size(); ++o)
+            best = std::min(best, (u + weight) * t[outside[o]] + at_outside[o]);
+          // ... or take a block of P first.
+          for (int i = 0; i < ns; ++i) best = std::min(best, (u + weight) * t[slots_[steps[i]].keyplace] + after[i]);
+          value_outside_[from * states_ + idx] = best;
+        }
+      },
+      stop, threads);
+  if (!done) std::vector<double>().swap(value_outside_);
 }
 
 /// As step_value, with the outside weight waiting for the travel too.

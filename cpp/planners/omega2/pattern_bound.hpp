@@ -30,9 +30,11 @@ class PatternBound {
   /// tour tables: a bound left out is still a bound).
   /// `exclude` (bit c): containers left out (a second, disjoint pattern
   /// over the containers the first left out); `min_slots`: fewer fit,
-  /// inactive.
+  /// inactive. `threads` (at most 2 used): the same table, filled by two
+  /// threads at once (backwards()).
   void build(const Hierarchy& h, const std::vector<std::vector<std::vector<Block>>>& blocks, std::size_t max_entries,
-             const Termination* stop = nullptr, std::uint32_t exclude = 0, std::size_t min_slots = 2);
+             const Termination* stop = nullptr, std::uint32_t exclude = 0, std::size_t min_slots = 2,
+             int threads = 1);
   bool active() const { return !slots_.empty(); }
   /// Bit c: container c is in P.
   std::uint32_t mask() const { return mask_; }
@@ -64,7 +66,8 @@ class PatternBound {
   double outside_weight() const { return outside_weight_; }
   /// Builds that table (after build) for the key-places `outside` and the
   /// weight `weight`. Left inactive if `stop` says stop.
-  void build_outside(const std::vector<int>& outside, double weight, const Termination* stop = nullptr);
+  void build_outside(const std::vector<int>& outside, double weight, const Termination* stop = nullptr,
+                     int threads = 1);
   template <class Progress>
   double value_outside(int at, const Progress& progress) const {
     std::size_t idx = 0;
@@ -85,6 +88,14 @@ class PatternBound {
     std::vector<Block> block;        ///< from the plan's start
     std::vector<int> digit;          ///< per plan index: blocks done (ended at or before it, rounded up)
   };
+  /// fill(idx, digits) for every progress index, the last first: an entry
+  /// reads only entries one block further (idx + stride_[j]). On two
+  /// threads the indices split by the last slot's digit (stride_ back():
+  /// blocks of indices), each thread a block in turn, reading the block
+  /// above it (the other thread's) a batch behind it. False: `stop` said
+  /// stop.
+  template <class Fill>
+  bool backwards(Fill&& fill, const Termination* stop, int threads) const;
   double value_at(int at, std::size_t idx) const;
   double outside_at(int at, std::size_t idx) const;
   double outside_step(int from, std::size_t idx, std::size_t j, int p) const;
