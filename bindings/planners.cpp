@@ -225,13 +225,15 @@ void init_planners(py::module_& m) {
 
   m.def("plan", [](const bindings::ProblemObject& problem, const std::string& planner, const AnyDict& settings,
                    const py::typing::Optional<py::float_>& time_limit, long long max_expansions, double memory_limit_mb,
-                   std::uint64_t seed,
+                   std::uint64_t seed, int threads,
                    const py::typing::Optional<py::typing::Callable<void(Improvement)>>& on_improvement) {
     const Problem& p = problem.cast<const Problem&>();
     const ParameterValues values = values_from_python(settings);
     bindings::Interruptible run;
     RunContext ctx;
     ctx.seed = seed;
+    if (threads < 0) throw Error("threads must be >= 0 (0: every core)");
+    ctx.threads = threads;
     ctx.termination.time_limit_s = bindings::time_limit_seconds(time_limit);
     ctx.termination.max_expansions = max_expansions;
     if (memory_limit_mb < 0) throw Error("memory_limit_mb must be >= 0 (0: no limit)");
@@ -243,7 +245,7 @@ void init_planners(py::module_& m) {
     return PlanView{std::move(plan), problem};
   }, py::arg("problem"), py::arg("planner"), py::kw_only(), py::arg("settings") = AnyDict(),
      py::arg("time_limit") = py::none(), py::arg("max_expansions") = -1, py::arg("memory_limit_mb") = 0.0,
-     py::arg("seed") = 1, py::arg("on_improvement") = py::none(),
+     py::arg("seed") = 1, py::arg("threads") = 0, py::arg("on_improvement") = py::none(),
      "Plan with the named planner; the GIL is released and Ctrl-C stops it (KeyboardInterrupt)");
 
   m.def("load_plan", [](const bindings::ProblemObject& problem, const bindings::PathLike& path) {

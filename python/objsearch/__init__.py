@@ -78,12 +78,14 @@ def default_planner(problem: Problem) -> str:
 
 
 def plan(problem: Problem, planner: Optional[str] = None, *, time_limit: Optional[float] = None,
-         max_expansions: int = -1, memory_limit_mb: float = 0.0, seed: int = 1,
+         max_expansions: int = -1, memory_limit_mb: float = 0.0, seed: int = 1, threads: int = 0,
          on_improvement: Optional[Callable[[Improvement], None]] = None, **settings: Any) -> Plan:
     """Plan with a named planner (see planners()); ``settings`` are the
     planner's parameters (numbers, booleans, or names for choices).
 
-    ``seed`` seeds the randomised planners (random). Anytime planners
+    ``seed`` seeds the randomised planners (random). ``threads``: the cores
+    a planner may use (0: every core; Omega^2 builds its tables and runs
+    omega2-astar's A* on two, docs/omega2.md "Two threads"). Anytime planners
     (omega2-arastar, flat-omega2, lin) call ``on_improvement(Improvement)``
     for every improved solution and list them in ``Plan.improvements``. The
     GIL is released while planning and Ctrl-C stops it cleanly
@@ -91,7 +93,8 @@ def plan(problem: Problem, planner: Optional[str] = None, *, time_limit: Optiona
     """
     name = default_planner(problem) if planner is None else planner  # '' is a bad name, not the default
     return _core.plan(problem, name, settings=settings, time_limit=time_limit, max_expansions=max_expansions,
-                      memory_limit_mb=memory_limit_mb, seed=seed, on_improvement=on_improvement)
+                      memory_limit_mb=memory_limit_mb, seed=seed, threads=threads,
+                      on_improvement=on_improvement)
 
 
 def build_problem(scene: Union[Scene, PathLike], *, options: Optional[BuildOptions] = None,

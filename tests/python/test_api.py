@@ -132,6 +132,19 @@ def test_memory_limit_stops_cleanly():
     assert not math.isnan(plan.stats.planning_time_s)
 
 
+def test_threads_one_or_two_the_same_omega2_plan():
+    p = objsearch.generators.omega2_domain("merom0", 1)
+    one = objsearch.plan(p, "omega2-astar", threads=1, parallel_after=0)
+    two = objsearch.plan(p, "omega2-astar", threads=2, parallel_after=0)
+    assert one.stats.counters["parallel_rounds"] == 0 and one.stats.counters["search_threads"] == 1
+    assert two.stats.counters["parallel_rounds"] > 0 and two.stats.counters["search_threads"] == 2
+    assert two.cost == pytest.approx(one.cost, rel=1e-12) and two.space_bound == one.space_bound == 1.0
+    again = objsearch.plan(p, "omega2-astar", threads=2, parallel_after=0)
+    assert again.stats.expanded == two.stats.expanded and list(again.steps) == list(two.steps)
+    with pytest.raises(objsearch.Error, match="threads must be >= 0"):
+        objsearch.plan(p, "omega2-astar", threads=-1)
+
+
 def test_omega2_from_python_with_improvements():
     p = objsearch.generators.omega2_domain("pomaria2", 1)
     seen = []

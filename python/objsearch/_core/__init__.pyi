@@ -1463,7 +1463,7 @@ def load_scene(path: str | os.PathLike[str], search_paths: collections.abc.Seque
     """
     Read and check an objsearch.scene/1 YAML file; search_paths resolve package:// URIs
     """
-def plan(problem: Problem, planner: str, *, settings: dict[str, typing.Any] = {}, time_limit: float | None = None, max_expansions: typing.SupportsInt | typing.SupportsIndex = -1, memory_limit_mb: typing.SupportsFloat | typing.SupportsIndex = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 1, on_improvement: collections.abc.Callable[[Improvement], None] | None = None) -> Plan:
+def plan(problem: Problem, planner: str, *, settings: dict[str, typing.Any] = {}, time_limit: float | None = None, max_expansions: typing.SupportsInt | typing.SupportsIndex = -1, memory_limit_mb: typing.SupportsFloat | typing.SupportsIndex = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, on_improvement: collections.abc.Callable[[Improvement], None] | None = None) -> Plan:
     """
     Plan with the named planner; the GIL is released and Ctrl-C stops it (KeyboardInterrupt)
     """
