@@ -1,7 +1,10 @@
 #include "objsearch/planners/omega2/hierarchical.hpp"
 
 #include <algorithm>
+#include <exception>
+#include <optional>
 #include <string>
+#include <thread>
 
 #include "domain.hpp"
 #include "objsearch/planners/detail/arastar_parameters.hpp"
@@ -53,9 +56,10 @@ void choose_terms(const HierarchicalOptions& o, const RunContext& ctx, Hierarchy
   plan.stats.counters["joint_tour"] = bounds.joint_tour_active() ? 1.0 : 0.0;
 }
 
-/// After the tables are built (`started`: when they began): the terms the
-/// search evaluates, the set-up's time (counter `tables_s`) and the start
-/// bound, for both searches.
+/// After the tables are built (`started`: when they began; in omega2-astar
+/// with the first plan, which runs beside them): the terms the search
+/// evaluates, the set-up's time (counter `tables_s`) and the start bound,
+/// for both searches.
 void set_up_search(const HierarchicalOptions& o, const RunContext& ctx, HierarchyBounds& bounds,
                    const HierarchicalDomain& domain, Plan& plan, double started) {
   choose_terms(o, ctx, bounds, domain, plan);
@@ -63,19 +67,32 @@ void set_up_search(const HierarchicalOptions& o, const RunContext& ctx, Hierarch
   record_start_bound(bounds, domain, plan);
 }
 
-/// The first plan (HierarchicalOptions::pilot_expansions; detail/first_plan.hpp),
-/// with its counters. Not found only when the termination stopped the
-/// descent itself.
+/// The first plan (HierarchicalOptions::pilot_expansions;
+/// detail/first_plan.hpp) and its time. Not found only when the
+/// termination stopped the descent itself.
+struct FirstPlan {
+  SearchResult<HAction> result;
+  double seconds = 0;
+};
+template <class OnPlan>
+FirstPlan run_first_plan(const HierarchicalDomain& domain, const HierarchicalOptions& o, const RunContext& ctx,
+                         OnPlan&& on_plan) {
+  const double started = ctx.termination.elapsed_s();
+  FirstPlan f{objsearch::detail::first_plan(domain, o.pilot_expansions, ctx.termination, on_plan)};
+  f.seconds = ctx.termination.elapsed_s() - started;
+  return f;
+}
+/// Its counters (the plan's expansions stay the search's), and the plan.
+SearchSolution<HAction> record_first_plan(FirstPlan&& f, Plan& plan) {
+  plan.stats.counters["first_plan_s"] = f.seconds;
+  plan.stats.counters["first_plan_cost"] = f.result.solution.found ? f.result.solution.cost : -1.0;
+  plan.stats.counters["first_plan_expanded"] = static_cast<double>(f.result.stats.expanded);
+  return std::move(f.result.solution);
+}
 template <class OnPlan>
 SearchSolution<HAction> first_plan(const HierarchicalDomain& domain, const HierarchicalOptions& o,
                                    const RunContext& ctx, Plan& plan, OnPlan&& on_plan) {
-  const double started = ctx.termination.elapsed_s();
-  const SearchResult<HAction> r = objsearch::detail::first_plan(domain, o.pilot_expansions, ctx.termination, on_plan);
-  plan.stats.counters["first_plan_s"] = ctx.termination.elapsed_s() - started;
-  // Counters only: the plan's expansions stay the search's.
-  plan.stats.counters["first_plan_cost"] = r.solution.found ? r.solution.cost : -1.0;
-  plan.stats.counters["first_plan_expanded"] = static_cast<double>(r.stats.expanded);
-  return r.solution;
+  return record_first_plan(run_first_plan(domain, o, ctx, on_plan), plan);
 }
 
 /// The bounds the search runs on, as the options say.
@@ -161,9 +178,35 @@ SearchResult<HAction> proof_search(const Hierarchy& h, const HierarchicalOptions
                                    Plan& plan) {
   HierarchyBounds paper(h, NavBound::paper);
   HierarchicalDomain paper_domain(paper, o.whole_blocks, o.stay_dominance);
-  SearchSolution<HAction> first = first_plan(paper_domain, o, ctx, plan, [](const SearchSolution<HAction>&) {});
+  const auto no_report = [](const SearchSolution<HAction>&) {};
   const double before_tables = ctx.termination.elapsed_s();
-  HierarchyBounds bounds = search_bounds(h, o, ctx);
+  // With threads to spare the first plan runs beside the tables (neither
+  // reads what the other writes; each has its own bounds and termination).
+  FirstPlan first_run;
+  std::optional<HierarchyBounds> built;
+  if (objsearch::detail::resolve_threads(ctx.threads) >= 2) {
+    std::exception_ptr error;
+    std::thread pilot([&] {
+      try {
+        first_run = run_first_plan(paper_domain, o, ctx, no_report);
+      } catch (...) {
+        error = std::current_exception();
+      }
+    });
+    try {
+      built.emplace(search_bounds(h, o, ctx));
+    } catch (...) {
+      pilot.join();
+      throw;
+    }
+    pilot.join();
+    if (error) std::rethrow_exception(error);
+  } else {
+    first_run = run_first_plan(paper_domain, o, ctx, no_report);
+    built.emplace(search_bounds(h, o, ctx));
+  }
+  SearchSolution<HAction> first = record_first_plan(std::move(first_run), plan);
+  HierarchyBounds& bounds = *built;
   HierarchicalDomain domain(bounds, o.whole_blocks, o.stay_dominance);
   set_up_search(o, ctx, bounds, domain, plan, before_tables);
   if (first.found && o.incumbent_expansions > 0) cheaper_incumbent(domain, o, ctx, plan, first);
