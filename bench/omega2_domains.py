@@ -21,7 +21,10 @@ arrival at the containers outside it (`pattern_outside` 0); the
 the second pattern Q (`pattern_later` 0, `pattern_second` 0: the bound of
 before them). The `omega2-astar-eager` row computes the whole bound at every
 generated state (`lazy_heuristic` 0: the search of before lazy
-evaluation; the same expansions).
+evaluation; the same expansions). The `omega2-astar-one-thread` row is
+omega2-astar on one thread (`threads` 1: its tables and A* without the
+parallel rounds, docs/omega2.md "Two threads"), in the same process: the
+wall time of the default over it per seed.
 
     .venv/bin/python bench/omega2_domains.py --seeds 10 --out bench/out
 """
@@ -47,6 +50,7 @@ PLANNERS = [
     ("omega2-astar-no-outside", "omega2-astar", {"pattern_outside": False}, "search"),
     ("omega2-astar-no-later", "omega2-astar", {"pattern_later": 0, "pattern_second": False}, "search"),
     ("omega2-astar-eager", "omega2-astar", {"lazy_heuristic": False}, "search"),
+    ("omega2-astar-one-thread", "omega2-astar", {"threads": 1}, "search"),
     ("omega2-arastar", "omega2-arastar", {}, "search"),
     ("omega2-astar-paper", "omega2-astar", {"nav_bound": "paper", "whole_blocks": False, "exact_containers": "none"}, "search"),
     ("flat-omega2", "flat-omega2", {}, "flat"),
@@ -228,7 +232,9 @@ def main(argv=None) -> int:
                 ("omega2-astar-no-later", "without the later tables and Q (pattern_later 0, pattern_second 0)",
                  "without / with", "with / without", ""),
                 ("omega2-astar-eager", "the whole bound at every generated state (lazy_heuristic 0)",
-                 "eager / lazy", "lazy / eager", "")):
+                 "eager / lazy", "lazy / eager", ""),
+                ("omega2-astar-one-thread", "on one thread (threads 1: tables and A*)", "one / two", "two / one",
+                 "")):
             if key not in results[0]:
                 continue
             b = [results[s][key] for s in results]
@@ -242,7 +248,10 @@ def main(argv=None) -> int:
                   f"{statistics.median(x['plan'].stats.counters['start_bound'] / y['plan'].stats.counters['start_bound'] for x, y in zip(a, b)):.3f}"
                   f"; CPU s per expansion {expansions} per seed: median "
                   f"{statistics.median((x['cpu'] / max(1, x['plan'].stats.expanded)) / (y['cpu'] / max(1, y['plan'].stats.expanded)) for x, y in zip(b, a)):.2f}"
-                  f"; median CPU {statistics.median(r['cpu'] for r in b):.3f} s against {statistics.median(r['cpu'] for r in a):.3f} s",
+                  f"; median CPU {statistics.median(r['cpu'] for r in b):.3f} s against {statistics.median(r['cpu'] for r in a):.3f} s"
+                  f"; wall {what.split(' (')[0]} over omega2-astar's per seed: median "
+                  f"{statistics.median(x['wall'] / y['wall'] for x, y in zip(b, a)):.2f} (min "
+                  f"{min(x['wall'] / y['wall'] for x, y in zip(b, a)):.2f}, max {max(x['wall'] / y['wall'] for x, y in zip(b, a)):.2f})",
                   flush=True)
         for s in results:
             r = results[s]["omega2-astar"]

@@ -169,7 +169,8 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     progress = ImprovementLine()  # an anytime planner's best plan so far, on a terminal
     try:
         plan = objsearch.plan(problem, args.planner, time_limit=_planning_limit(args.time_limit), seed=args.seed,
-                              memory_limit_mb=args.memory_limit or 0.0, on_improvement=progress, **settings)
+                              memory_limit_mb=args.memory_limit or 0.0, threads=args.threads,
+                              on_improvement=progress, **settings)
     except objsearch.Error as e:
         raise objsearch.Error(f"{args.problem}: {e}") from None
     finally:
@@ -392,7 +393,8 @@ def _robot_arguments(p: argparse.ArgumentParser) -> None:
                         "default) or 'explored' (with placement surfaces: plan with their times, and simulate "
                         "choosing each place in explored space when picking; without: put back where it was, "
                         "after looking, in scenes without accessibility relations or joint occlusions)")
-    p.add_argument("--threads", type=int, default=0, help="scenes only: build threads (default: all cores)")
+    p.add_argument("--threads", type=int, default=0,
+                   help="threads of a scene's build and of plan's planning (default: all cores; Omega^2 plans on two)")
     p.add_argument("--seed", type=int, default=1,
                    help="seed of every randomised step: the build's stages and randomised planners (random)")
 

@@ -202,6 +202,17 @@ def test_memory_limit_on_the_command_line(problems_dir):
     assert bad.returncode == 2 and "memory_limit_mb must be >= 0" in bad.stderr
 
 
+def test_threads_on_the_command_line(problems_dir):
+    one = run("plan", problems_dir / "mobile-small.json", "--planner", "omega2-astar", "--threads", "1",
+              "--set", "parallel_after=0", "--json")
+    two = run("plan", problems_dir / "mobile-small.json", "--planner", "omega2-astar", "--threads", "2",
+              "--set", "parallel_after=0", "--json")
+    assert one.returncode == 0 and two.returncode == 0, one.stderr + two.stderr
+    assert json.loads(one.stdout)["cost"] == pytest.approx(json.loads(two.stdout)["cost"], rel=1e-12)
+    bad = run("plan", problems_dir / "mobile-small.json", "--threads", "-1")
+    assert bad.returncode == 2 and "threads must be >= 0" in bad.stderr
+
+
 def test_a_time_limit_the_build_used_up_says_so_in_one_line(tmp_path, data_dir):
     """--time-limit counts the whole command, a scene's build included: when
     the build leaves nothing, the one line says so and what to do (it used to
