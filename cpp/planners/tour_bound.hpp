@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "../detail/pipelined.hpp"
 #include "objsearch/search/termination.hpp"
 
 namespace objsearch::search_bounds {
@@ -52,9 +53,10 @@ class TourBound {
   /// `travel` (K x K, obeying the triangle inequality) between key-places.
   /// Returns whether the table was built (false: no such group, more
   /// than `max_size` key-places among them, or `stop` said stop while it
-  /// was built: a big table takes a fraction of a second).
+  /// was built: a big table takes a fraction of a second). `threads` (at
+  /// most 2 used): the same table, filled by two threads at once.
   bool build(int K, const std::vector<std::vector<double>>& travel, const std::vector<TourGroup>& groups,
-             std::uint64_t allowed, int max_size, const Termination* stop = nullptr) {
+             std::uint64_t allowed, int max_size, const Termination* stop = nullptr, int threads = 1) {
     travel_ = &travel;
     std::uint64_t used = 0;
     for (const TourGroup& g : groups)
@@ -116,31 +118,36 @@ class TourBound {
     std::vector<double> d(static_cast<std::size_t>(m) * m);
     for (int j = 0; j < m; ++j)
       for (int k = 0; k < m; ++k) d[j * m + k] = travel[kps_[j]][kps_[k]];
-    std::vector<double> next_cost(m);
-    std::vector<int> out(m);
-    for (std::size_t set = full; set-- > 0;) {
-      if ((set & 4095) == 0 && stop && stop->check_now() != StopReason::none) return give_up();
-      if (count_[set] == 0) {  // nothing left to reveal: no cost from here
-        std::fill(&cost_[set * m], &cost_[set * m] + m, 0.0);
-        continue;
-      }
-      // The key-places outside the set and the cost-to-go after stepping to
-      // each, gathered once per set (not once per (j, k)).
-      int r = 0;
-      for (int k = 0; k < m; ++k)
-        if (!(set >> k & 1)) {
-          out[r] = k;
-          next_cost[r++] = cost_[(set | (std::size_t{1} << k)) * m + k];
-        }
-      const double w = left_[set];
-      for (int j = 0; j < m; ++j) {
-        if (!(set >> j & 1)) continue;
-        const double* row = &d[static_cast<std::size_t>(j) * m];
-        double best = kInf;
-        for (int i = 0; i < r; ++i) best = std::min(best, w * row[out[i]] + next_cost[i]);
-        cost_[set * m + j] = best;
-      }
-    }
+    // Backwards over the sets (a set reads the sets of one more key-place),
+    // on two threads in halves by the highest key-place (fill_backwards).
+    const bool done = objsearch::detail::fill_backwards(
+        2, full / 2, threads, stop, [&](std::size_t lo, std::size_t hi) {
+          double next_cost[64];
+          int out[64];
+          for (std::size_t set = hi; set-- > lo;) {
+            if (count_[set] == 0) {  // nothing left to reveal: no cost from here
+              std::fill(&cost_[set * m], &cost_[set * m] + m, 0.0);
+              continue;
+            }
+            // The key-places outside the set and the cost-to-go after
+            // stepping to each, gathered once per set (not once per (j, k)).
+            int r = 0;
+            for (int k = 0; k < m; ++k)
+              if (!(set >> k & 1)) {
+                out[r] = k;
+                next_cost[r++] = cost_[(set | (std::size_t{1} << k)) * m + k];
+              }
+            const double w = left_[set];
+            for (int j = 0; j < m; ++j) {
+              if (!(set >> j & 1)) continue;
+              const double* row = &d[static_cast<std::size_t>(j) * m];
+              double best = kInf;
+              for (int i = 0; i < r; ++i) best = std::min(best, w * row[out[i]] + next_cost[i]);
+              cost_[set * m + j] = best;
+            }
+          }
+        });
+    if (!done) return give_up();
     return true;
   }
 

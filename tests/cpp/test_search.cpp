@@ -375,6 +375,53 @@ TEST_CASE("a tour table stopped while it is built is left out, not used half-bui
   for (int k = 0; k < K; ++k) CHECK(stopped.bit(k) == -1);
 }
 
+TEST_CASE("a tour table filled by two threads is the one-thread table, and stops as it does", "[search][parallel]") {
+  long long compared = 0;
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    generators::Rng rng(seed);
+    const int K = seed < 24 ? 3 + static_cast<int>(seed % 12) : 17;  // the last ones large enough to race
+    // Points in the plane: Euclidean travel obeys the triangle inequality.
+    std::vector<double> x(K), y(K);
+    for (int k = 0; k < K; ++k) x[k] = rng.uniform(0, 10), y[k] = rng.uniform(0, 10);
+    std::vector<std::vector<double>> travel(K, std::vector<double>(K));
+    for (int a = 0; a < K; ++a)
+      for (int b = 0; b < K; ++b) travel[a][b] = std::hypot(x[a] - x[b], y[a] - y[b]);
+    std::vector<search_bounds::TourGroup> groups;
+    for (int g = 0; g < K + 2; ++g) {
+      std::uint64_t kp = std::uint64_t{1} << static_cast<int>(rng.uniform(0, K - 1e-9));
+      if (rng.chance(0.3)) kp |= std::uint64_t{1} << static_cast<int>(rng.uniform(0, K - 1e-9));
+      groups.push_back({kp, rng.uniform(0.1, 3.0)});
+    }
+    const std::uint64_t all = (std::uint64_t{1} << K) - 1;
+    search_bounds::TourBound one, two;
+    REQUIRE(one.build(K, travel, groups, all, 20));
+    REQUIRE(two.build(K, travel, groups, all, 20, nullptr, 2));
+    for (int at = 0; at < K; ++at)
+      for (std::uint64_t done = 0; done <= all; done += 1 + (all >> 6)) {
+        INFO("seed " << seed << " at " << at << " done " << done);
+        REQUIRE(two.value(at, done | (std::uint64_t{1} << at)) == one.value(at, done | (std::uint64_t{1} << at)));
+        ++compared;
+      }
+  }
+  CHECK(compared > 1000);
+  // Stopped while two threads fill it: left out, as on one thread.
+  const int K = 18;
+  std::vector<std::vector<double>> travel(K, std::vector<double>(K));
+  for (int a = 0; a < K; ++a)
+    for (int b = 0; b < K; ++b) travel[a][b] = std::abs(a - b);
+  std::vector<search_bounds::TourGroup> groups;
+  for (int k = 0; k < K; ++k) groups.push_back({std::uint64_t{1} << k, 1.0});
+  Termination t;
+  t.memory_limit_bytes = 20u << 20;
+  t.restart();
+  search_bounds::TourBound stopped;
+  CHECK_FALSE(stopped.build(K, travel, groups, (std::uint64_t{1} << K) - 1, 20, &t, 2));
+  CHECK_FALSE(stopped.active());
+  search_bounds::TourBound line;
+  REQUIRE(line.build(K, travel, groups, (std::uint64_t{1} << K) - 1, 20, nullptr, 2));
+  CHECK(line.value(0, 1) == Approx(153.0));
+}
+
 TEST_CASE("a tour table over too many key-places keeps those carrying the most weight", "[search]") {
   // Key-places 0-4; groups: {0} 1.0, {1} 0.2, {2, 3} 1.0 (0.5 each), {4} 0.6.
   // Shares: 0 -> 1.0, 1 -> 0.2, 2 -> 0.5, 3 -> 0.5, 4 -> 0.6.

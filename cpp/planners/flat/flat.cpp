@@ -10,6 +10,7 @@
 #include "objsearch/planners/detail/search_result.hpp"
 #include "objsearch/random.hpp"
 #include "objsearch/search/astar.hpp"
+#include "../../detail/parallel.hpp"
 #include "../tour_bound.hpp"
 
 namespace objsearch::flat {
@@ -49,8 +50,8 @@ struct FObject {
 class FlatModel {
  public:
   /// `stop`: the tour table fits its memory limit and is left out if it
-  /// says stop while the table is built.
-  FlatModel(const CompiledProblem& cp, FlatHeuristic heuristic, const Termination* stop = nullptr)
+  /// says stop while the table is built; `threads` fill it (the same table).
+  FlatModel(const CompiledProblem& cp, FlatHeuristic heuristic, const Termination* stop = nullptr, int threads = 1)
       : heuristic_(heuristic), max_tour_(stop ? search_bounds::table_size_within(*stop, kMaxTour, 1) : kMaxTour) {
     n_ = cp.num_objects;
     K_ = cp.num_keyplaces;
@@ -98,7 +99,7 @@ class FlatModel {
       for (std::size_t g = 0; g < groups_.size(); ++g)
         for (const auto& [kp, occ] : groups_[g].views) nav_dist_[a][g] = std::min(nav_dist_[a][g], travel_[a][kp]);
     weight_.assign(n_, 0.0);
-    if (heuristic_ == FlatHeuristic::general && K_ <= 64) build_tour(stop);
+    if (heuristic_ == FlatHeuristic::general && K_ <= 64) build_tour(stop, threads);
   }
   FlatModel(const FlatModel&) = delete;  // tour_ points into travel_
   FlatModel& operator=(const FlatModel&) = delete;
@@ -209,7 +210,7 @@ class FlatModel {
   /// key-places are merged; if they use more than kMaxTour key-places, the
   /// ones with most weight of their own are kept and the groups reaching
   /// beyond them are left to direct travel.
-  void build_tour(const Termination* stop) {
+  void build_tour(const Termination* stop, int threads) {
     tour_ok_ = true;
     const int G = static_cast<int>(groups_.size());
     mask_.assign(G, 0);
@@ -262,7 +263,8 @@ class FlatModel {
       if (it == merged.end()) merged.push_back({mask_[g], groups_[g].weight});
       else it->weight += groups_[g].weight;
     }
-    if (!tour_.build(K_, travel_, merged, allowed, max_tour_, stop)) std::fill(in_tour_.begin(), in_tour_.end(), 0);
+    if (!tour_.build(K_, travel_, merged, allowed, max_tour_, stop, threads))
+      std::fill(in_tour_.begin(), in_tour_.end(), 0);
     job_group_.assign(G, JobGroup{0, 0, 0});
   }
 
@@ -575,7 +577,7 @@ Plan flat_search(const CompiledProblem& cp, const FlatOptions& options, const Ru
   if (G > static_cast<std::size_t>(kMaxGroups))
     throw Error("the flat search takes at most " + std::to_string(kMaxGroups) + " cell groups; this problem has " +
                 std::to_string(G));
-  FlatModel model(cp, options.heuristic, &ctx.termination);
+  FlatModel model(cp, options.heuristic, &ctx.termination, objsearch::detail::resolve_threads(ctx.threads));
   const std::size_t words = 2 + (G + 63) / 64;
   if (words <= 4) return run<4>(model, options, ctx);
   if (words <= 8) return run<8>(model, options, ctx);
@@ -584,8 +586,8 @@ Plan flat_search(const CompiledProblem& cp, const FlatOptions& options, const Ru
 }
 
 double heuristic_at(const CompiledProblem& cp, FlatHeuristic heuristic, int at, const std::vector<int>& removed,
-                    const std::vector<int>& revealed_groups, const Termination* stop) {
-  FlatModel model(cp, heuristic, stop);
+                    const std::vector<int>& revealed_groups, const Termination* stop, int threads) {
+  FlatModel model(cp, heuristic, stop, threads);
   u128 r = 0;
   for (int o : removed) r |= obit(o);
   std::vector<char> rev(cp.groups.size(), 0);

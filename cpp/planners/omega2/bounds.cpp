@@ -105,11 +105,6 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
     // Above max_tour_ key-places, the tables keep those carrying the most
     // open weight and leave the rest to direct travel.
     using search_bounds::choose_keyplaces;
-    // The viewpoint tour: groups seen only from non-container key-places.
-    first.push_back([this, &h, &groups, K, all, containers](const Termination* t) {
-      viewpoint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all & ~containers, max_tour_),
-                                  max_tour_, t);
-    });
     // The joint tour: every open group, containers' key-places included
     // (a container's inside seen on arrival is most of a home's weight).
     // With little open weight at the containers' key-places its table
@@ -122,7 +117,16 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
       if (g.keyplaces & containers) at_containers += g.weight;
     }
     for (const ContainerPlan& c : h.containers) total += c.weight;
-    if (joint == JointTour::on || (joint == JointTour::automatic && at_containers >= kJointTourShare * total))
+    const bool with_joint =
+        joint == JointTour::on || (joint == JointTour::automatic && at_containers >= kJointTourShare * total);
+    // One tour alone is filled by the threads together; two, one each.
+    const int tour_threads = with_joint ? 1 : objsearch::detail::resolve_threads(threads);
+    // The viewpoint tour: groups seen only from non-container key-places.
+    first.push_back([this, &h, &groups, K, all, containers, tour_threads](const Termination* t) {
+      viewpoint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all & ~containers, max_tour_),
+                                  max_tour_, t, tour_threads);
+    });
+    if (with_joint)
       first.push_back([this, &h, &groups, K, all](const Termination* t) {
         joint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all, max_tour_), max_tour_, t);
       });

@@ -243,7 +243,7 @@ SearchResult<HAction> proof_search(const Hierarchy& h, const HierarchicalOptions
 /// claims feasibility, and lower_bound is the flat search's heuristic at
 /// the start, a bound valid for every problem.
 void report_proof(const CompiledProblem& cp, const Hierarchy& h, const SearchResult<HAction>& r,
-                  const Termination& termination, Plan& plan) {
+                  const Termination& termination, int threads, Plan& plan) {
   int by_object = 0, chains_with_alternatives = 0, groups = 0;
   bool intra_optimal = true, every_plan = true;
   for (const ContainerPlan& c : h.containers) {
@@ -269,7 +269,8 @@ void report_proof(const CompiledProblem& cp, const Hierarchy& h, const SearchRes
     plan.bound = finished ? 1.0 : r.solution.bound;
   } else {
     plan.lower_bound =
-        std::min(plan.cost, flat::heuristic_at(cp, flat::FlatHeuristic::general, cp.start, {}, {}, &bound_stop));
+        std::min(plan.cost, flat::heuristic_at(cp, flat::FlatHeuristic::general, cp.start, {}, {}, &bound_stop,
+                                               objsearch::detail::resolve_threads(threads)));
   }
   plan.stats.counters["containers_by_object"] = by_object;  // container groups of several key-places among them
   plan.stats.counters["container_groups"] = groups;
@@ -322,7 +323,7 @@ Plan hierarchical_plan(const CompiledProblem& cp, const HierarchicalOptions& o, 
   }
   plan.steps = detail::to_steps(h, r.solution.actions);
   plan.cost = r.solution.cost;
-  report_proof(cp, h, r, ctx.termination, plan);
+  report_proof(cp, h, r, ctx.termination, ctx.threads, plan);
   return plan;
 }
 

@@ -1,13 +1,11 @@
 #include "pattern_bound.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <functional>
 #include <limits>
-#include <memory>
 #include <numeric>
-#include <optional>
-#include <thread>
+
+#include "../../detail/pipelined.hpp"
 
 namespace objsearch::omega2::detail {
 namespace {
@@ -16,50 +14,24 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 template <class Fill>
 bool PatternBound::backwards(Fill&& fill, const Termination* stop, int threads) const {
-  const std::size_t n = slots_.size(), top = n - 1, blocks = static_cast<std::size_t>(slots_[top].steps) + 1;
-  const std::size_t S = stride_[top];
-  // low[d]: the least index block d has done (all above it in the block too).
-  std::unique_ptr<std::atomic<std::size_t>[]> low(new std::atomic<std::size_t>[blocks]);
-  for (std::size_t d = 0; d < blocks; ++d) low[d].store((d + 1) * S, std::memory_order_relaxed);
-  std::atomic<bool> abort{false};
-  constexpr std::size_t kBatch = 1024;
-  auto run = [&](std::size_t first_block, std::size_t step, const Termination* own) {
-    std::vector<int> p(n);
-    for (std::size_t d = first_block + 1; d-- > 0;) {
-      if ((first_block - d) % step) continue;
-      for (std::size_t j = 0; j < top; ++j) p[j] = slots_[j].steps;
-      p[top] = static_cast<int>(d);
-      for (std::size_t hi = (d + 1) * S, lo; hi > d * S; hi = lo) {
-        lo = std::max(d * S, hi - std::min(hi, kBatch));
-        // Block d + 1 done down to lo + S: every index this batch reads there.
-        for (int spins = 0; d + 1 < blocks && low[d + 1].load(std::memory_order_acquire) > lo + S; ++spins) {
-          if (abort.load(std::memory_order_relaxed)) return;
-          if (spins > 64) std::this_thread::yield();
-        }
-        if (abort.load(std::memory_order_relaxed) || (own && own->check_now() != StopReason::none)) {
-          abort.store(true, std::memory_order_relaxed);
-          return;
+  // Blocks of the last slot's digit (the largest stride): an entry reads
+  // entries one block of some slot further, so its own block or the next.
+  const std::size_t n = slots_.size(), top = n - 1;
+  return objsearch::detail::fill_backwards(
+      static_cast<std::size_t>(slots_[top].steps) + 1, stride_[top], threads, stop,
+      [&](std::size_t lo, std::size_t hi) {
+        // The digits of hi - 1, then counted down along the batch.
+        int p[kMaxContainers + 1];
+        std::size_t rest = hi - 1;
+        for (std::size_t j = 0; j < n; ++j) {
+          p[j] = static_cast<int>(rest % (slots_[j].steps + 1));
+          rest /= slots_[j].steps + 1;
         }
         for (std::size_t idx = hi; idx-- > lo;) {
-          fill(idx, p.data());
+          fill(idx, static_cast<const int*>(p));
           for (std::size_t j = 0; j < n && p[j]-- == 0; ++j) p[j] = slots_[j].steps;
         }
-        low[d].store(lo, std::memory_order_release);
-      }
-    }
-  };
-  if (threads < 2 || blocks < 2) {
-    run(blocks - 1, 1, stop);
-  } else {
-    // Blocks of the top slot's digit, alternately: each thread's block
-    // reads the other's one above it, a batch behind.
-    std::optional<Termination> second;
-    if (stop) second.emplace(*stop);
-    std::thread other([&] { run(blocks - 2, 2, second ? &*second : nullptr); });
-    run(blocks - 1, 2, stop);
-    other.join();
-  }
-  return !abort.load();
+      });
 }
 
 void PatternBound::build(const Hierarchy& h, const std::vector<std::vector<std::vector<Block>>>& blocks,

@@ -42,9 +42,10 @@ Plan flat_search(const CompiledProblem& problem, const FlatOptions& options, con
 /// The heuristic at a state given by the removed objects, the revealed cell
 /// groups (CompiledProblem order) and the key-place (the tests, and a lower
 /// bound other planners report). With `stop`, its tour table fits the
-/// memory limit and is left out (a weaker bound) once it says stop.
+/// memory limit and is left out (a weaker bound) once it says stop;
+/// `threads` fill that table (the same table).
 double heuristic_at(const CompiledProblem& problem, FlatHeuristic heuristic, int at, const std::vector<int>& removed,
-                    const std::vector<int>& revealed_groups, const Termination* stop = nullptr);
+                    const std::vector<int>& revealed_groups, const Termination* stop = nullptr, int threads = 1);
 
 const Planner& flat_astar_planner();   ///< A*, general heuristic: optimal for every problem
 const Planner& flat_omega2_planner();  ///< Cho et al.'s FLAT baseline: ARA*, general heuristic
