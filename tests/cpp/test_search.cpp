@@ -348,14 +348,28 @@ TEST_CASE("vector_growth_bytes: the copy of a vector about to grow, nothing othe
 
 #include "planners/tour_bound.hpp"
 
+namespace {
+
+/// K key-places on a line one second apart, one group of weight 1 at each.
+struct LineTour {
+  int K;
+  std::vector<std::vector<double>> travel;
+  std::vector<search_bounds::TourGroup> groups;
+  explicit LineTour(int k) : K(k), travel(k, std::vector<double>(k)) {
+    for (int a = 0; a < K; ++a)
+      for (int b = 0; b < K; ++b) travel[a][b] = std::abs(a - b);
+    for (int i = 0; i < K; ++i) groups.push_back({std::uint64_t{1} << i, 1.0});
+  }
+};
+
+}  // namespace
+
 TEST_CASE("a tour table stopped while it is built is left out, not used half-built", "[search]") {
   // 18 key-places on a line, one group each: a 2^18 x 18 table (38 MB).
-  const int K = 18;
-  std::vector<std::vector<double>> travel(K, std::vector<double>(K));
-  for (int a = 0; a < K; ++a)
-    for (int b = 0; b < K; ++b) travel[a][b] = std::abs(a - b);
-  std::vector<search_bounds::TourGroup> groups;
-  for (int k = 0; k < K; ++k) groups.push_back({std::uint64_t{1} << k, 1.0});
+  const LineTour line(18);
+  const int K = line.K;
+  const auto& travel = line.travel;
+  const auto& groups = line.groups;
   const std::uint64_t all = (std::uint64_t{1} << K) - 1;
   search_bounds::TourBound built;
   REQUIRE(built.build(K, travel, groups, all, 20));
@@ -405,12 +419,10 @@ TEST_CASE("a tour table filled by two threads is the one-thread table, and stops
   }
   CHECK(compared > 1000);
   // Stopped while two threads fill it: left out, as on one thread.
-  const int K = 18;
-  std::vector<std::vector<double>> travel(K, std::vector<double>(K));
-  for (int a = 0; a < K; ++a)
-    for (int b = 0; b < K; ++b) travel[a][b] = std::abs(a - b);
-  std::vector<search_bounds::TourGroup> groups;
-  for (int k = 0; k < K; ++k) groups.push_back({std::uint64_t{1} << k, 1.0});
+  const LineTour on_line(18);
+  const int K = on_line.K;
+  const auto& travel = on_line.travel;
+  const auto& groups = on_line.groups;
   Termination t;
   t.memory_limit_bytes = 20u << 20;
   t.restart();

@@ -95,6 +95,7 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
   // threads at once, then P's outside variant the same way, then P's other
   // variants as jobs (each job polls its own copy of `stop`; the results
   // do not depend on the threads).
+  const int all_threads = objsearch::detail::resolve_threads(threads);
   std::vector<std::function<void(const Termination*)>> first;
   std::vector<search_bounds::TourGroup> groups;  // the tours' open groups, read by their jobs
   if (nav == NavBound::tight) {
@@ -120,7 +121,7 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
     const bool with_joint =
         joint == JointTour::on || (joint == JointTour::automatic && at_containers >= kJointTourShare * total);
     // One tour alone is filled by the threads together; two, one each.
-    const int tour_threads = with_joint ? 1 : objsearch::detail::resolve_threads(threads);
+    const int tour_threads = with_joint ? 1 : all_threads;
     // The viewpoint tour: groups seen only from non-container key-places.
     first.push_back([this, &h, &groups, K, all, containers, tour_threads](const Termination* t) {
       viewpoint_tour_.table.build(K, h.travel, groups, choose_keyplaces(K, groups, all & ~containers, max_tour_),
@@ -134,11 +135,8 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
   run_tables(first, stop, threads);
   // P, the largest table, then on every thread itself (its entries in an
   // order two threads can share; the same table).
-  if (patterns) {
-    std::optional<Termination> own;
-    if (stop) own.emplace(*stop);
-    pattern_.build(h, blocks_, budget, own ? &*own : nullptr, 0, 2, objsearch::detail::resolve_threads(threads));
-  }
+  if (patterns)
+    run_tables({[&](const Termination* t) { pattern_.build(h, blocks_, budget, t, 0, 2, all_threads); }}, stop, 1);
   for (Tour* tour : {&viewpoint_tour_, &joint_tour_})
     for (int g : multi_open_)
       if (!tour->table.covers(g)) tour->uncovered.push_back(g);
@@ -180,9 +178,7 @@ HierarchyBounds::HierarchyBounds(const Hierarchy& h, NavBound nav, int max_tour,
       if (std::find(outside.begin(), outside.end(), plan.keyplace) == outside.end()) outside.push_back(plan.keyplace);
     }
     // As large as P, on every thread itself, before the others.
-    std::optional<Termination> own;
-    if (stop) own.emplace(*stop);
-    pattern_.build_outside(outside, weight, own ? &*own : nullptr, objsearch::detail::resolve_threads(threads));
+    run_tables({[&](const Termination* t) { pattern_.build_outside(outside, weight, t, all_threads); }}, stop, 1);
   }
   run_tables(variants, stop, threads);
   for (PatternBound& t : later) {

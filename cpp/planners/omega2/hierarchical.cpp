@@ -183,12 +183,13 @@ SearchResult<HAction> proof_search(const Hierarchy& h, const HierarchicalOptions
   // With threads to spare the first plan runs beside the tables (neither
   // reads what the other writes; each has its own bounds and termination).
   FirstPlan first_run;
+  const auto pilot = [&] { first_run = run_first_plan(paper_domain, o, ctx, no_report); };
   std::optional<HierarchyBounds> built;
   if (objsearch::detail::resolve_threads(ctx.threads) >= 2) {
     std::exception_ptr error;
-    std::thread pilot([&] {
+    std::thread beside([&] {
       try {
-        first_run = run_first_plan(paper_domain, o, ctx, no_report);
+        pilot();
       } catch (...) {
         error = std::current_exception();
       }
@@ -196,13 +197,13 @@ SearchResult<HAction> proof_search(const Hierarchy& h, const HierarchicalOptions
     try {
       built.emplace(search_bounds(h, o, ctx));
     } catch (...) {
-      pilot.join();
+      beside.join();
       throw;
     }
-    pilot.join();
+    beside.join();
     if (error) std::rethrow_exception(error);
   } else {
-    first_run = run_first_plan(paper_domain, o, ctx, no_report);
+    pilot();
     built.emplace(search_bounds(h, o, ctx));
   }
   SearchSolution<HAction> first = record_first_plan(std::move(first_run), plan);

@@ -34,6 +34,23 @@ bool PatternBound::backwards(Fill&& fill, const Termination* stop, int threads) 
       });
 }
 
+/// Each slot's next block at digits p (index idx): its cost past the travel
+/// to it (its own cost, the rest of P's weight waiting for it, and
+/// `table`'s entry one block further) into after[], its slot into steps[];
+/// how many. build and build_outside read it once for every `from`.
+inline int PatternBound::next_blocks(std::size_t idx, const int* p, const std::vector<double>& table, double* after,
+                                     int* steps) const {
+  const double u = unrevealed_[idx];
+  int ns = 0;
+  for (std::size_t j = 0; j < slots_.size(); ++j)
+    if (p[j] < slots_[j].steps) {
+      const Block& b = slots_[j].block[p[j]];
+      after[ns] = b.internal + (u - b.gain) * b.time + table[j * states_ + idx + stride_[j]];
+      steps[ns++] = static_cast<int>(j);
+    }
+  return ns;
+}
+
 void PatternBound::build(const Hierarchy& h, const std::vector<std::vector<std::vector<Block>>>& blocks,
                          std::size_t max_entries, const Termination* stop, std::uint32_t exclude,
                          std::size_t min_slots, int threads) {
@@ -98,14 +115,8 @@ void PatternBound::build(const Hierarchy& h, const std::vector<std::vector<std::
         // `from` (the table reads dominate the construction).
         const double u = unrevealed_[idx];
         double after[kMaxContainers + 1];
-        int steps[kMaxContainers + 1], ns = 0;
-        if (u > 0)
-          for (std::size_t j = 0; j < n; ++j)
-            if (p[j] < slots_[j].steps) {
-              const Block& b = slots_[j].block[p[j]];
-              after[ns] = b.internal + (u - b.gain) * b.time + value_[j * states_ + idx + stride_[j]];
-              steps[ns++] = static_cast<int>(j);
-            }
+        int steps[kMaxContainers + 1];
+        const int ns = u > 0 ? next_blocks(idx, p, value_, after, steps) : 0;
         for (std::size_t from = 0; from < n; ++from) {
           double best = u > 0 ? kInf : 0.0;
           const std::vector<double>& t = travel_[slots_[from].keyplace];
@@ -171,13 +182,8 @@ void PatternBound::build_outside(const std::vector<int>& outside, double weight,
         // As in build: each next block's cost past its travel, read once.
         const double u = unrevealed_[idx];
         double after[kMaxContainers + 1];
-        int steps[kMaxContainers + 1], ns = 0;
-        for (std::size_t j = 0; j < n; ++j)
-          if (p[j] < slots_[j].steps) {
-            const Block& b = slots_[j].block[p[j]];
-            after[ns] = b.internal + (u - b.gain) * b.time + value_outside_[j * states_ + idx + stride_[j]];
-            steps[ns++] = static_cast<int>(j);
-          }
+        int steps[kMaxContainers + 1];
+        const int ns = next_blocks(idx, p, value_outside_, after, steps);
         for (std::size_t from = 0; from < n; ++from) {
           const std::vector<double>& t = travel_[slots_[from].keyplace];
           // Go to an outside key-place (the weight revealed there, then P alone)...

@@ -96,6 +96,7 @@ class PatternBound {
   /// stop.
   template <class Fill>
   bool backwards(Fill&& fill, const Termination* stop, int threads) const;
+  int next_blocks(std::size_t idx, const int* p, const std::vector<double>& table, double* after, int* steps) const;
   double value_at(int at, std::size_t idx) const;
   double outside_at(int at, std::size_t idx) const;
   double outside_step(int from, std::size_t idx, std::size_t j, int p) const;

@@ -49,8 +49,8 @@
 #include <cmath>
 #include <cstdint>
 #include <exception>
-#include <memory>
 #include <limits>
+#include <memory>
 #include <type_traits>
 #include <utility>
 #include <vector>
